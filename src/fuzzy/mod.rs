@@ -1,0 +1,13 @@
+//! Fuzzy logic systems: membership functions, partitions, the rule grid and its regressor.
+
+pub mod config;
+pub mod membership;
+pub mod partition;
+pub mod regressor;
+pub mod system;
+
+pub use config::{FuzzyConfig, InputConfig};
+pub use membership::Membership;
+pub use partition::Partition;
+pub use regressor::Regressor;
+pub use system::{FuzzySystem, NoRuleFires};

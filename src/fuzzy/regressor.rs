@@ -1,0 +1,89 @@
+//! The regressor `xi` of a fuzzy logic system (13), stored sparsely: only firing rules.
+
+/// The normalised firing strengths `xi_l` of the rules that fire, as (rule index, strength)
+/// pairs. The strengths sum to one. `theta^T xi` (13) is [`Regressor::dot`].
+#[derive(Clone, Debug)]
+pub struct Regressor {
+    idx: Vec<usize>,
+    w: Vec<f64>,
+    len: usize,
+    rules: usize,
+}
+
+impl Regressor {
+    /// An empty regressor with room for all `rules` rules.
+    pub fn new(rules: usize) -> Self {
+        Self {
+            idx: vec![0; rules],
+            w: vec![0.0; rules],
+            len: 0,
+            rules,
+        }
+    }
+
+    /// Total number of rules `m` (the length of the dense `xi`).
+    pub fn rules(&self) -> usize {
+        self.rules
+    }
+
+    pub(super) fn clear(&mut self) {
+        self.len = 0;
+    }
+
+    #[inline]
+    pub(super) fn push(&mut self, rule: usize, strength: f64) {
+        self.idx[self.len] = rule;
+        self.w[self.len] = strength;
+        self.len += 1;
+    }
+
+    /// Divides every strength by `total` (the center-average denominator of (11)).
+    #[inline]
+    pub(super) fn normalise(&mut self, total: f64) {
+        let inv = 1.0 / total;
+        for w in &mut self.w[..self.len] {
+            *w *= inv;
+        }
+    }
+
+    /// The (rule, xi) pairs of the firing rules.
+    pub fn firing(&self) -> impl Iterator<Item = (usize, f64)> + '_ {
+        self.idx[..self.len]
+            .iter()
+            .copied()
+            .zip(self.w[..self.len].iter().copied())
+    }
+
+    /// Number of firing rules.
+    pub fn firing_count(&self) -> usize {
+        self.len
+    }
+
+    /// `theta^T xi`, the output of the fuzzy system (13).
+    #[inline]
+    pub fn dot(&self, theta: &[f64]) -> f64 {
+        let mut s = 0.0;
+        for k in 0..self.len {
+            s += theta[self.idx[k]] * self.w[k];
+        }
+        s
+    }
+
+    /// The Euclidean norm `||xi||`; at most one, since the strengths sum to one.
+    #[inline]
+    pub fn norm(&self) -> f64 {
+        let mut s = 0.0;
+        for &w in &self.w[..self.len] {
+            s += w * w;
+        }
+        s.sqrt()
+    }
+
+    /// Writes `scale * xi` into the dense vector `out` (zero where no rule fires).
+    pub fn write_dense(&self, scale: f64, out: &mut [f64]) {
+        out.fill(0.0);
+        for (i, w) in self.firing() {
+            out[i] = scale * w;
+        }
+    }
+}

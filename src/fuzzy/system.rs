@@ -1,0 +1,260 @@
+//! Fuzzy logic system with product inference and the center-average defuzzifier, (11)-(13).
+
+use super::partition::Partition;
+use super::regressor::Regressor;
+
+/// Most inputs a fuzzy system may have (the rule grid grows as the product of set counts).
+pub const MAX_INPUTS: usize = 4;
+
+/// Error raised when no rule fires at a point (outside every set's support).
+#[derive(Clone, Debug, PartialEq)]
+pub struct NoRuleFires {
+    /// Index of the input none of whose sets fires.
+    pub input: usize,
+    /// The value of that input.
+    pub value: f64,
+}
+
+/// A fuzzy logic system on the full rule grid of its input partitions.
+///
+/// Rule `l` combines one set of each input; the first input varies slowest, so with inputs
+/// `x` (N, P) and `x'` (LN .. LP) rule 1 is (N, LN) and rule 12 is (P, LP), as in the report's
+/// Example 1. The output is `u = theta^T xi` (13), with
+/// `xi_l = prod_j mu_{F_j^l}(v_j) / sum_l prod_j mu_{F_j^l}(v_j)` (12).
+#[derive(Clone, Debug)]
+pub struct FuzzySystem {
+    partitions: Vec<Partition>,
+    strides: Vec<usize>,
+    rules: usize,
+    // Scratch: firing sets per input, `fired[j][..counts[j]]`.
+    fired: Vec<Vec<(usize, f64)>>,
+    counts: Vec<usize>,
+}
+
+impl FuzzySystem {
+    /// The system on the given partitions (at most [`MAX_INPUTS`]; validated by the caller).
+    pub fn new(partitions: Vec<Partition>) -> Self {
+        assert!(!partitions.is_empty() && partitions.len() <= MAX_INPUTS);
+        let mut strides = vec![1; partitions.len()];
+        for j in (0..partitions.len() - 1).rev() {
+            strides[j] = strides[j + 1] * partitions[j + 1].sets.len();
+        }
+        let rules = partitions.iter().map(|p| p.sets.len()).product();
+        let fired = partitions
+            .iter()
+            .map(|p| vec![(0, 0.0); p.sets.len()])
+            .collect();
+        let counts = vec![0; partitions.len()];
+        Self {
+            partitions,
+            strides,
+            rules,
+            fired,
+            counts,
+        }
+    }
+
+    /// Number of rules `m`.
+    pub fn rules(&self) -> usize {
+        self.rules
+    }
+
+    /// Number of inputs `q`.
+    pub fn inputs(&self) -> usize {
+        self.partitions.len()
+    }
+
+    /// The input partitions.
+    pub fn partitions(&self) -> &[Partition] {
+        &self.partitions
+    }
+
+    /// A regressor buffer sized for this system.
+    pub fn regressor(&self) -> Regressor {
+        Regressor::new(self.rules)
+    }
+
+    /// The label of rule `l` (0-based), such as `N & LN`.
+    pub fn rule_label(&self, l: usize) -> String {
+        let mut parts = Vec::with_capacity(self.partitions.len());
+        for (j, p) in self.partitions.iter().enumerate() {
+            let set = (l / self.strides[j]) % p.sets.len();
+            parts.push(
+                p.labels
+                    .get(set)
+                    .cloned()
+                    .unwrap_or_else(|| set.to_string()),
+            );
+        }
+        parts.join(" & ")
+    }
+
+    /// Computes the regressor `xi(v)` (12) into `reg`, touching only the rules that fire.
+    #[inline]
+    pub fn evaluate(&mut self, v: &[f64], reg: &mut Regressor) -> Result<(), NoRuleFires> {
+        let q = self.partitions.len();
+        for j in 0..q {
+            let n = self.partitions[j].fire(v[j], &mut self.fired[j]);
+            if n == 0 {
+                return Err(NoRuleFires {
+                    input: j,
+                    value: v[j],
+                });
+            }
+            self.counts[j] = n;
+        }
+        reg.clear();
+        let mut digit = [0usize; MAX_INPUTS];
+        let mut total = 0.0;
+        loop {
+            let mut strength = 1.0;
+            let mut rule = 0;
+            for j in 0..q {
+                let (set, g) = self.fired[j][digit[j]];
+                strength *= g;
+                rule += set * self.strides[j];
+            }
+            reg.push(rule, strength);
+            total += strength;
+            // Odometer over the firing sets, last input fastest.
+            let mut j = q;
+            loop {
+                if j == 0 {
+                    reg.normalise(total);
+                    return Ok(());
+                }
+                j -= 1;
+                digit[j] += 1;
+                if digit[j] < self.counts[j] {
+                    break;
+                }
+                digit[j] = 0;
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fuzzy::membership::Membership;
+
+    fn example_system() -> FuzzySystem {
+        let mut x = Partition::shoulder_triangle("x", &[-1.5, 1.5], [-2.0, 2.0], "x").unwrap();
+        x.labels = vec!["N".into(), "P".into()];
+        let mut xd = Partition::shoulder_triangle(
+            "x'",
+            &[-20.0, -5.0, -0.5, 0.5, 5.0, 20.0],
+            [-30.0, 30.0],
+            "xd",
+        )
+        .unwrap();
+        xd.labels = ["LN", "MN", "SN", "SP", "MP", "LP"]
+            .iter()
+            .map(|s| s.to_string())
+            .collect();
+        FuzzySystem::new(vec![x, xd])
+    }
+
+    #[test]
+    fn twelve_rules_in_report_order() {
+        let fs = example_system();
+        assert_eq!(fs.rules(), 12);
+        assert_eq!(fs.rule_label(0), "N & LN");
+        assert_eq!(fs.rule_label(11), "P & LP");
+        assert_eq!(fs.rule_label(6), "P & LN");
+    }
+
+    #[test]
+    fn xi_sums_to_one_on_the_domain() {
+        let mut fs = example_system();
+        let mut reg = fs.regressor();
+        for i in 0..=40 {
+            for k in 0..=60 {
+                let v = [-2.0 + 0.1 * i as f64, -30.0 + k as f64];
+                fs.evaluate(&v, &mut reg).unwrap();
+                let s: f64 = reg.firing().map(|(_, w)| w).sum();
+                assert!((s - 1.0).abs() < 1e-12);
+                assert!(reg.firing_count() <= 4);
+                assert!(reg.norm() <= 1.0 + 1e-12 && reg.norm() >= 0.5 - 1e-12);
+            }
+        }
+    }
+
+    #[test]
+    fn known_regressor_value() {
+        // x = 0: N = P = 0.5; x' = 2.75: SP = MP = 0.5. Four rules at 0.25 each.
+        let mut fs = example_system();
+        let mut reg = fs.regressor();
+        fs.evaluate(&[0.0, 2.75], &mut reg).unwrap();
+        let mut dense = vec![0.0; 12];
+        reg.write_dense(1.0, &mut dense);
+        let mut expect = vec![0.0; 12];
+        for l in [3, 4, 9, 10] {
+            expect[l] = 0.25;
+        }
+        assert_eq!(dense, expect);
+        let theta: Vec<f64> = (0..12).map(|i| i as f64).collect();
+        assert!((reg.dot(&theta) - (3.0 + 4.0 + 9.0 + 10.0) / 4.0).abs() < 1e-12);
+        assert!((reg.norm() - 0.5).abs() < 1e-12);
+    }
+
+    #[test]
+    fn matches_dense_formula_with_gaussians() {
+        // Direct evaluation of (12) over all rules, against the sparse path.
+        let a = Partition {
+            name: "a".into(),
+            labels: vec![],
+            sets: vec![
+                Membership::Gaussian([-1.0, 0.7]),
+                Membership::Gaussian([0.0, 0.5]),
+                Membership::Gaussian([1.0, 0.9]),
+            ],
+            domain: [-2.0, 2.0],
+        };
+        let b = Partition {
+            name: "b".into(),
+            labels: vec![],
+            sets: vec![
+                Membership::Trapezoid([-3.0, -1.0, 0.0, 1.0]),
+                Membership::RightShoulder([-0.5, 2.0]),
+            ],
+            domain: [-2.0, 2.0],
+        };
+        let mut fs = FuzzySystem::new(vec![a.clone(), b.clone()]);
+        let mut reg = fs.regressor();
+        let v = [0.3, 0.2];
+        fs.evaluate(&v, &mut reg).unwrap();
+        let mut dense = vec![0.0; 6];
+        reg.write_dense(1.0, &mut dense);
+        let mut raw = Vec::new();
+        for sa in &a.sets {
+            for sb in &b.sets {
+                raw.push(sa.grade(v[0]) * sb.grade(v[1]));
+            }
+        }
+        let total: f64 = raw.iter().sum();
+        for (l, r) in raw.iter().enumerate() {
+            assert!((dense[l] - r / total).abs() < 1e-14);
+        }
+    }
+
+    #[test]
+    fn no_rule_is_an_error_not_a_nan() {
+        let p = Partition {
+            name: "x".into(),
+            labels: vec![],
+            sets: vec![Membership::Triangle([-1.0, 0.0, 1.0])],
+            domain: [-0.5, 0.5],
+        };
+        let mut fs = FuzzySystem::new(vec![p]);
+        let mut reg = fs.regressor();
+        assert_eq!(
+            fs.evaluate(&[3.0], &mut reg),
+            Err(NoRuleFires {
+                input: 0,
+                value: 3.0
+            })
+        );
+    }
+}

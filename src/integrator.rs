@@ -1,0 +1,104 @@
+//! Fixed-step classical Runge-Kutta (RK4) integration with preallocated stage buffers.
+
+/// Classical fourth-order Runge-Kutta for `y' = f(t, y)` on a state of fixed length.
+///
+/// `y_{k+1} = y_k + dt/6 (k1 + 2 k2 + 2 k3 + k4)`. The stage buffers are allocated once, in
+/// [`Rk4::new`]; [`Rk4::step`] allocates nothing.
+#[derive(Clone, Debug)]
+pub struct Rk4 {
+    k1: Vec<f64>,
+    k2: Vec<f64>,
+    k3: Vec<f64>,
+    k4: Vec<f64>,
+    tmp: Vec<f64>,
+}
+
+impl Rk4 {
+    /// Buffers for a state of `len` components.
+    pub fn new(len: usize) -> Self {
+        Self {
+            k1: vec![0.0; len],
+            k2: vec![0.0; len],
+            k3: vec![0.0; len],
+            k4: vec![0.0; len],
+            tmp: vec![0.0; len],
+        }
+    }
+
+    /// Advances `y` from `t` to `t + dt`. `f(stage, t, y, dy)` writes the derivative at stage
+    /// `0..4` (stage 0 is evaluated at the start of the step, on `y` itself).
+    pub fn step<F>(&mut self, t: f64, dt: f64, y: &mut [f64], mut f: F)
+    where
+        F: FnMut(usize, f64, &[f64], &mut [f64]),
+    {
+        let half = 0.5 * dt;
+        f(0, t, y, &mut self.k1);
+        for ((o, &yi), &k) in self.tmp.iter_mut().zip(y.iter()).zip(&self.k1) {
+            *o = yi + half * k;
+        }
+        f(1, t + half, &self.tmp, &mut self.k2);
+        for ((o, &yi), &k) in self.tmp.iter_mut().zip(y.iter()).zip(&self.k2) {
+            *o = yi + half * k;
+        }
+        f(2, t + half, &self.tmp, &mut self.k3);
+        for ((o, &yi), &k) in self.tmp.iter_mut().zip(y.iter()).zip(&self.k3) {
+            *o = yi + dt * k;
+        }
+        f(3, t + dt, &self.tmp, &mut self.k4);
+        let sixth = dt / 6.0;
+        for (i, yi) in y.iter_mut().enumerate() {
+            *yi += sixth * (self.k1[i] + 2.0 * (self.k2[i] + self.k3[i]) + self.k4[i]);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn exponential_decay_is_fourth_order() {
+        // y' = -y, y(0) = 1: global error of RK4 scales as dt^4.
+        let err = |dt: f64| {
+            let mut rk = Rk4::new(1);
+            let mut y = [1.0];
+            let n = (1.0 / dt).round() as usize;
+            for k in 0..n {
+                rk.step(k as f64 * dt, dt, &mut y, |_, _, y, dy| dy[0] = -y[0]);
+            }
+            (y[0] - (-1.0f64).exp()).abs()
+        };
+        let (e1, e2) = (err(0.1), err(0.05));
+        let order = (e1 / e2).log2();
+        assert!((order - 4.0).abs() < 0.2, "observed order {order}");
+    }
+
+    #[test]
+    fn harmonic_oscillator_keeps_energy() {
+        let mut rk = Rk4::new(2);
+        let mut y = [1.0, 0.0];
+        let dt = 1e-3;
+        for k in 0..10_000 {
+            rk.step(k as f64 * dt, dt, &mut y, |_, _, y, dy| {
+                dy[0] = y[1];
+                dy[1] = -y[0];
+            });
+        }
+        let energy = y[0] * y[0] + y[1] * y[1];
+        assert!((energy - 1.0).abs() < 1e-10);
+        assert!((y[0] - 10.0f64.cos()).abs() < 1e-9);
+    }
+
+    #[test]
+    fn stage_times_are_classical() {
+        let mut rk = Rk4::new(1);
+        let mut seen = Vec::new();
+        let mut y = [0.0];
+        rk.step(1.0, 0.5, &mut y, |s, t, _, dy| {
+            seen.push((s, t));
+            dy[0] = 1.0;
+        });
+        assert_eq!(seen, vec![(0, 1.0), (1, 1.25), (2, 1.25), (3, 1.5)]);
+        assert!((y[0] - 0.5).abs() < 1e-15);
+    }
+}

@@ -1,0 +1,156 @@
+//! One configuration type for every lab, read from JSON with errors that name the field.
+
+use serde::{Deserialize, Serialize};
+use serde_json::Value;
+
+use crate::error::ConfigError;
+use crate::tracking::TrackingConfig;
+
+/// A run of one of the labs; in JSON the field `"lab"` says which (`"tracking"`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "lab", rename_all = "snake_case")]
+pub enum LabConfig {
+    /// Tracking lab (report section 4).
+    Tracking(TrackingConfig),
+}
+
+impl LabConfig {
+    /// Reads a configuration from a JSON value. A missing `"lab"` means `"tracking"`.
+    /// Type errors and unknown fields name the field's dotted path.
+    pub fn from_value(mut value: Value) -> Result<Self, ConfigError> {
+        let Some(obj) = value.as_object_mut() else {
+            return Err(ConfigError::new(
+                "",
+                format!("a configuration must be a JSON object, got {value}"),
+            ));
+        };
+        let lab = match obj.remove("lab") {
+            None => "tracking".to_string(),
+            Some(Value::String(s)) => s,
+            Some(other) => {
+                return Err(ConfigError::new(
+                    "lab",
+                    format!("must be a string naming the lab (\"tracking\"), got {other}"),
+                ))
+            }
+        };
+        match lab.as_str() {
+            "tracking" => Ok(LabConfig::Tracking(deserialize(value)?)),
+            other => Err(ConfigError::new(
+                "lab",
+                format!("must be one of \"tracking\", got \"{other}\""),
+            )),
+        }
+    }
+
+    /// Reads a configuration from JSON text.
+    pub fn from_json(text: &str) -> Result<Self, ConfigError> {
+        let value: Value = serde_json::from_str(text)
+            .map_err(|e| ConfigError::new("", format!("is not valid JSON: {e}")))?;
+        Self::from_value(value)
+    }
+
+    /// The configuration as a JSON value, with its `"lab"` tag.
+    pub fn to_value(&self) -> Value {
+        serde_json::to_value(self).expect("configurations serialise")
+    }
+}
+
+/// Deserialises `value` into `T`, turning serde's error into one that names the field path.
+pub fn deserialize<T: serde::de::DeserializeOwned>(value: Value) -> Result<T, ConfigError> {
+    serde_path_to_error::deserialize(value).map_err(|e| {
+        let path = e.path().to_string();
+        let path = if path == "." { String::new() } else { path };
+        ConfigError::new(path, format!("is invalid: {}", e.inner()))
+    })
+}
+
+/// Sets the field at dotted `path` (`controller.gamma_f`, `fuzzy.inputs.0.domain`) of a JSON
+/// configuration to `new`. The parent of the field must exist.
+pub fn set_path(root: &mut Value, path: &str, new: Value) -> Result<(), ConfigError> {
+    let parts: Vec<&str> = path.split('.').collect();
+    if parts.iter().any(|p| p.is_empty()) {
+        return Err(ConfigError::new(path, "is not a dotted field path"));
+    }
+    let mut node = root;
+    for (i, key) in parts.iter().enumerate() {
+        let last = i + 1 == parts.len();
+        let here = parts[..=i].join(".");
+        node = match node {
+            Value::Object(map) => {
+                if last {
+                    map.insert(key.to_string(), new);
+                    return Ok(());
+                }
+                map.get_mut(*key)
+                    .ok_or_else(|| ConfigError::new(here, "is not a field of this configuration"))?
+            }
+            Value::Array(items) => {
+                let len = items.len();
+                let slot = key
+                    .parse::<usize>()
+                    .ok()
+                    .and_then(|k| items.get_mut(k))
+                    .ok_or_else(|| {
+                        ConfigError::new(
+                            here.clone(),
+                            format!("must index a list of {len} entries (0..{len})"),
+                        )
+                    })?;
+                if last {
+                    *slot = new;
+                    return Ok(());
+                }
+                slot
+            }
+            _ => {
+                return Err(ConfigError::new(
+                    parts[..i].join("."),
+                    "is a value, not a group of fields",
+                ))
+            }
+        };
+    }
+    Ok(())
+}
+
+/// Parses the value of a `--set PATH=VALUE`: JSON when it parses, a string otherwise (so
+/// `--set disturbance.kind=none` works without shell quoting).
+pub fn parse_set_value(text: &str) -> Value {
+    serde_json::from_str(text).unwrap_or_else(|_| Value::String(text.to_string()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::json;
+
+    #[test]
+    fn set_nested_and_indexed() {
+        let mut v = json!({"a": {"b": 1, "c": [1, 2]}});
+        set_path(&mut v, "a.b", json!(5)).unwrap();
+        set_path(&mut v, "a.c.1", json!(7)).unwrap();
+        assert_eq!(v, json!({"a": {"b": 5, "c": [1, 7]}}));
+        let e = set_path(&mut v, "a.c.9", json!(0)).unwrap_err();
+        assert_eq!(e.field, "a.c.9");
+        let e = set_path(&mut v, "x.y", json!(0)).unwrap_err();
+        assert_eq!(e.to_string(), "x is not a field of this configuration");
+    }
+
+    #[test]
+    fn set_values_parse_as_json_or_string() {
+        assert_eq!(parse_set_value("2000"), json!(2000));
+        assert_eq!(parse_set_value("[1,-1,0.5]"), json!([1, -1, 0.5]));
+        assert_eq!(parse_set_value("\"none\""), json!("none"));
+        assert_eq!(parse_set_value("none"), json!("none"));
+    }
+
+    #[test]
+    fn unknown_lab_and_non_object() {
+        assert!(LabConfig::from_value(json!({"lab": "nope"}))
+            .unwrap_err()
+            .to_string()
+            .starts_with("lab must be one of"));
+        assert!(LabConfig::from_value(json!(3)).is_err());
+    }
+}

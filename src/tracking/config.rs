@@ -1,0 +1,453 @@
+//! Configuration of a tracking-lab run: one JSON document, every field validated.
+
+use serde::{Deserialize, Serialize};
+
+use super::controller::{Controller, FuzzyKnownG, FuzzyUnknownG, IdealLaw};
+use super::plant::{ElectricDrive, InvertedPendulum, Plant};
+use super::reference::Reference;
+use crate::error::{check, ConfigError};
+use crate::fuzzy::FuzzyConfig;
+use crate::signals::Signal;
+use crate::sliding_surface::SlidingSurface;
+
+/// A whole run of the tracking lab.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TrackingConfig {
+    /// Final time `T`, s.
+    pub t_end: f64,
+    /// Integration step, s (`2e-5` is safe for the report's gains; see REFERENCES.md).
+    pub dt: f64,
+    /// Record one trace row every `record_every` steps (the summary's maxima use every step).
+    pub record_every: usize,
+    /// Seed of the random reference levels and the random disturbance.
+    pub seed: u64,
+    /// A run stops as diverged when `|x|` or `|x'|` exceeds this.
+    pub divergence_limit: f64,
+    /// The plant (9).
+    pub plant: PlantConfig,
+    /// The desired trajectory.
+    pub reference: ReferenceConfig,
+    /// The disturbance `eta` (10).
+    pub disturbance: DisturbanceConfig,
+    /// Fuzzy sets of the approximators (shared by `theta_f` and `theta_g`).
+    pub fuzzy: FuzzyConfig,
+    /// The controller.
+    pub controller: ControllerConfig,
+}
+
+/// Which plant.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PlantKind {
+    /// The electric drive (51).
+    ElectricDrive,
+    /// The inverted pendulum on a cart.
+    InvertedPendulum,
+}
+
+/// The plant and its initial state. Fields of the other plant kind are kept but unused, so a
+/// switch of `kind` loses no setting.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlantConfig {
+    /// Plant kind.
+    pub kind: PlantKind,
+    /// Electric drive inertia `J`, kg m^2.
+    pub j: f64,
+    /// Electric drive torque constant `c_T`, Nm/A.
+    pub c_t: f64,
+    /// Pendulum cart mass, kg.
+    pub cart_mass: f64,
+    /// Pendulum pole mass, kg.
+    pub pole_mass: f64,
+    /// Pendulum half length, m.
+    pub half_length: f64,
+    /// Gravity, m/s^2.
+    pub gravity: f64,
+    /// Initial state `[x(0), x'(0)]`.
+    pub x0: [f64; 2],
+}
+
+/// Which reference.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ReferenceKind {
+    /// Piecewise-constant `w(t)` through the reference model.
+    Levels,
+    /// A step of `w` through the reference model.
+    Step,
+    /// `x_d = amplitude sin(omega t)`.
+    Sine,
+}
+
+/// The desired trajectory.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ReferenceConfig {
+    /// Reference kind.
+    pub kind: ReferenceKind,
+    /// Levels: random levels lie in `[-amplitude, amplitude]`; step: its height; sine: `A`.
+    pub amplitude: f64,
+    /// Levels: hold time of each level, s.
+    pub period: f64,
+    /// Levels: the given levels (the first holds on `[0, period)`, the list repeats); empty
+    /// for random levels from the seed.
+    pub levels: Vec<f64>,
+    /// Step: time of the step, s.
+    pub step_time: f64,
+    /// Sine: angular frequency, rad/s.
+    pub omega: f64,
+    /// Reference model natural frequency, rad/s (20 for `400/(s^2+40s+400)`).
+    pub model_wn: f64,
+    /// Reference model damping ratio (1 for `400/(s^2+40s+400)`).
+    pub model_zeta: f64,
+}
+
+/// Which disturbance.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DisturbanceKind {
+    /// `eta = 0`.
+    None,
+    /// Uniform in `[-amplitude, amplitude]`, a new value every `period` s.
+    Random,
+    /// `amplitude sin(omega t)`.
+    Sine,
+}
+
+/// The disturbance `eta(t)`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DisturbanceConfig {
+    /// Disturbance kind.
+    pub kind: DisturbanceKind,
+    /// Peak value, in units of `x''`.
+    pub amplitude: f64,
+    /// Random: hold time, s.
+    pub period: f64,
+    /// Sine: angular frequency, rad/s.
+    pub omega: f64,
+}
+
+/// Which control law.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ControllerKind {
+    /// The ideal law (17) with the true `f` and `g`.
+    Ideal,
+    /// Controller I (27): unknown `f`, known `g`.
+    FuzzyKnownG,
+    /// Controller II (44): unknown `f` and `g`.
+    FuzzyUnknownG,
+}
+
+/// How the controller meets the plant.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ControlMode {
+    /// Evaluated in every RK4 stage, like the report's Simulink runs.
+    Continuous,
+    /// Zero-order hold with period `ts`: `u` and the adaptation rates are computed at the
+    /// sampling instants from the sampled state and held.
+    Sampled,
+}
+
+/// The controller's design parameters. Fields a kind does not use are kept but ignored.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ControllerConfig {
+    /// Control law.
+    pub kind: ControllerKind,
+    /// `mu > 0` of (17), (27), (44), 1/s.
+    pub mu: f64,
+    /// Free coefficients `[s_1, ..., s_{n-1}]` of the surface `s = [s_1 ... 1]`.
+    pub s: Vec<f64>,
+    /// Adaptation gain `gamma_f > 0`.
+    pub gamma_f: f64,
+    /// Adaptation gain `gamma_g > 0` (controller II).
+    pub gamma_g: f64,
+    /// Bounds `[theta_under, theta_bar]` of every component of `theta_f`.
+    pub theta_f_bounds: [f64; 2],
+    /// Bounds of every component of `theta_g` (controller II); the lower bound must be > 0.
+    pub theta_g_bounds: [f64; 2],
+    /// Initial value of every component of `theta_f`.
+    pub theta_f0: f64,
+    /// Initial value of every component of `theta_g`.
+    pub theta_g0: f64,
+    /// Approximation error bound `d_f` (21).
+    pub d_f: f64,
+    /// Approximation error bound `d_g` (40).
+    pub d_g: f64,
+    /// Disturbance bound `d` (10), used when the disturbance is on.
+    pub d: f64,
+    /// `eps1 > 0`.
+    pub eps1: f64,
+    /// `eps2 > 0`.
+    pub eps2: f64,
+    /// `eps3 > 0` (controller I: disturbance term; controller II: `h_g` term).
+    pub eps3: f64,
+    /// `eps4 > 0` (controller II: disturbance term).
+    pub eps4: f64,
+    /// Lower bound `g_lower > 0` of `g` (controller II).
+    pub g_lower: f64,
+    /// Actuator limit: `|u| <= u_max`; `null` for none.
+    pub u_max: Option<f64>,
+    /// Continuous or sampled.
+    pub mode: ControlMode,
+    /// Sampling period (sampled mode), s: a whole number of `dt`.
+    pub ts: f64,
+}
+
+/// The validated parts a simulation is built from.
+#[derive(Clone, Debug)]
+pub struct TrackingParts {
+    /// The plant.
+    pub plant: Plant,
+    /// The reference.
+    pub reference: Reference,
+    /// The disturbance signal.
+    pub disturbance: Signal,
+    /// The controller.
+    pub controller: Controller,
+    /// Steps per controller sample (1 in continuous mode, `ts/dt` when sampled).
+    pub hold_steps: Option<usize>,
+    /// Number of components of `theta_f` and `theta_g` (0 when unused).
+    pub params: [usize; 2],
+    /// `eps` of the Theorem bound (31)/(49): the sum of the `eps_i` in use.
+    pub eps_total: f64,
+}
+
+impl TrackingConfig {
+    /// Checks every field and builds the plant, signals and controller.
+    pub fn build(&self) -> Result<TrackingParts, ConfigError> {
+        check::positive("t_end", self.t_end)?;
+        check::positive("dt", self.dt)?;
+        if self.dt > self.t_end {
+            return Err(ConfigError::new(
+                "dt",
+                format!("must be <= t_end ({}), got {}", self.t_end, self.dt),
+            ));
+        }
+        let steps = self.t_end / self.dt;
+        if steps > 5.0e7 {
+            return Err(ConfigError::new(
+                "dt",
+                format!("must give at most 5e7 steps (t_end/dt), got {steps:.3e}"),
+            ));
+        }
+        if self.record_every == 0 {
+            return Err(ConfigError::new("record_every", "must be >= 1, got 0"));
+        }
+        check::positive("divergence_limit", self.divergence_limit)?;
+        let plant = self.plant.build()?;
+        let reference = self.reference.build(self.seed)?;
+        let disturbance = self.disturbance.build(self.seed)?;
+        let disturbance_on = self.disturbance.kind != DisturbanceKind::None;
+        let fuzzy = self.fuzzy.build("fuzzy", 2)?;
+        let c = &self.controller;
+        let surface = c.surface()?;
+        check::positive("controller.mu", c.mu)?;
+        if let Some(u_max) = c.u_max {
+            check::positive("controller.u_max", u_max)?;
+        }
+        let hold_steps = match c.mode {
+            ControlMode::Continuous => None,
+            ControlMode::Sampled => {
+                check::positive("controller.ts", c.ts)?;
+                let n = (c.ts / self.dt).round();
+                if n < 1.0 || (n * self.dt - c.ts).abs() > 1e-9 * c.ts {
+                    return Err(ConfigError::new(
+                        "controller.ts",
+                        format!("must be a whole multiple of dt ({}), got {}", self.dt, c.ts),
+                    ));
+                }
+                Some(n as usize)
+            }
+        };
+        let m = fuzzy.rules();
+        let (controller, params, eps_total) = match c.kind {
+            ControllerKind::Ideal => (
+                Controller::Ideal(IdealLaw { surface, mu: c.mu }),
+                [0, 0],
+                0.0,
+            ),
+            ControllerKind::FuzzyKnownG => {
+                let bounds = c.theta_bounds("theta_f", c.theta_f_bounds, c.theta_f0)?;
+                check::positive("controller.gamma_f", c.gamma_f)?;
+                check::non_negative("controller.d_f", c.d_f)?;
+                let eps1 = check::positive("controller.eps1", c.eps1)?;
+                let eps2 = check::positive("controller.eps2", c.eps2)?;
+                let dist = if disturbance_on {
+                    check::non_negative("controller.d", c.d)?;
+                    Some((c.d, check::positive("controller.eps3", c.eps3)?))
+                } else {
+                    None
+                };
+                let eps_total = eps1 + eps2 + dist.map_or(0.0, |d| d.1);
+                let law = FuzzyKnownG::new(
+                    surface,
+                    c.mu,
+                    c.gamma_f,
+                    bounds,
+                    c.d_f,
+                    [eps1, eps2],
+                    dist,
+                    fuzzy,
+                );
+                (Controller::FuzzyKnownG(law), [m, 0], eps_total)
+            }
+            ControllerKind::FuzzyUnknownG => {
+                let bf = c.theta_bounds("theta_f", c.theta_f_bounds, c.theta_f0)?;
+                let bg = c.theta_bounds("theta_g", c.theta_g_bounds, c.theta_g0)?;
+                if bg[0] <= 0.0 {
+                    return Err(ConfigError::new(
+                        "controller.theta_g_bounds",
+                        format!(
+                            "must have a lower bound > 0 so that theta_g^T xi > 0, got {}",
+                            bg[0]
+                        ),
+                    ));
+                }
+                check::positive("controller.gamma_f", c.gamma_f)?;
+                check::positive("controller.gamma_g", c.gamma_g)?;
+                check::non_negative("controller.d_f", c.d_f)?;
+                check::non_negative("controller.d_g", c.d_g)?;
+                check::positive("controller.g_lower", c.g_lower)?;
+                let eps = [
+                    check::positive("controller.eps1", c.eps1)?,
+                    check::positive("controller.eps2", c.eps2)?,
+                    check::positive("controller.eps3", c.eps3)?,
+                ];
+                let dist = if disturbance_on {
+                    check::non_negative("controller.d", c.d)?;
+                    Some((c.d, check::positive("controller.eps4", c.eps4)?))
+                } else {
+                    None
+                };
+                let eps_total = eps.iter().sum::<f64>() + dist.map_or(0.0, |d| d.1);
+                let law = FuzzyUnknownG::new(
+                    surface,
+                    c.mu,
+                    [c.gamma_f, c.gamma_g],
+                    bf,
+                    bg,
+                    [c.d_f, c.d_g],
+                    eps,
+                    dist,
+                    c.g_lower,
+                    fuzzy,
+                );
+                (Controller::FuzzyUnknownG(law), [m, m], eps_total)
+            }
+        };
+        Ok(TrackingParts {
+            plant,
+            reference,
+            disturbance,
+            controller,
+            hold_steps,
+            params,
+            eps_total,
+        })
+    }
+}
+
+impl PlantConfig {
+    fn build(&self) -> Result<Plant, ConfigError> {
+        check::finite("plant.x0.0", self.x0[0])?;
+        check::finite("plant.x0.1", self.x0[1])?;
+        Ok(match self.kind {
+            PlantKind::ElectricDrive => Plant::ElectricDrive(ElectricDrive {
+                j: check::positive("plant.j", self.j)?,
+                c_t: check::positive("plant.c_t", self.c_t)?,
+            }),
+            PlantKind::InvertedPendulum => Plant::InvertedPendulum(InvertedPendulum {
+                cart_mass: check::positive("plant.cart_mass", self.cart_mass)?,
+                pole_mass: check::positive("plant.pole_mass", self.pole_mass)?,
+                half_length: check::positive("plant.half_length", self.half_length)?,
+                gravity: check::non_negative("plant.gravity", self.gravity)?,
+            }),
+        })
+    }
+}
+
+impl ReferenceConfig {
+    fn build(&self, seed: u64) -> Result<Reference, ConfigError> {
+        check::finite("reference.amplitude", self.amplitude)?;
+        let model = |w: Signal| -> Result<Reference, ConfigError> {
+            Ok(Reference::Model {
+                wn: check::positive("reference.model_wn", self.model_wn)?,
+                zeta: check::positive("reference.model_zeta", self.model_zeta)?,
+                w,
+            })
+        };
+        match self.kind {
+            ReferenceKind::Levels => {
+                check::positive("reference.period", self.period)?;
+                for (i, l) in self.levels.iter().enumerate() {
+                    check::finite(&format!("reference.levels.{i}"), *l)?;
+                }
+                model(Signal::Levels {
+                    period: self.period,
+                    amplitude: self.amplitude.abs(),
+                    levels: self.levels.clone(),
+                    seed,
+                    stream: 1,
+                })
+            }
+            ReferenceKind::Step => model(Signal::Step {
+                amplitude: self.amplitude,
+                at: check::non_negative("reference.step_time", self.step_time)?,
+            }),
+            ReferenceKind::Sine => Ok(Reference::Sine {
+                amplitude: self.amplitude,
+                omega: check::finite("reference.omega", self.omega)?,
+            }),
+        }
+    }
+}
+
+impl DisturbanceConfig {
+    fn build(&self, seed: u64) -> Result<Signal, ConfigError> {
+        Ok(match self.kind {
+            DisturbanceKind::None => Signal::Zero,
+            DisturbanceKind::Random => Signal::Levels {
+                period: check::positive("disturbance.period", self.period)?,
+                amplitude: check::non_negative("disturbance.amplitude", self.amplitude)?,
+                levels: Vec::new(),
+                seed,
+                stream: 2,
+            },
+            DisturbanceKind::Sine => Signal::Sine {
+                amplitude: check::finite("disturbance.amplitude", self.amplitude)?,
+                omega: check::finite("disturbance.omega", self.omega)?,
+            },
+        })
+    }
+}
+
+impl ControllerConfig {
+    fn surface(&self) -> Result<SlidingSurface, ConfigError> {
+        if self.s.len() != 1 {
+            return Err(ConfigError::new(
+                "controller.s",
+                format!(
+                    "must list s_1 .. s_(n-1), 1 value for a second-order plant, got {}",
+                    self.s.len()
+                ),
+            ));
+        }
+        for (i, v) in self.s.iter().enumerate() {
+            // s_i > 0 makes the sliding dynamics of a second-order plant stable.
+            check::positive(&format!("controller.s.{i}"), *v)?;
+        }
+        Ok(SlidingSurface::new(self.s.clone()))
+    }
+
+    fn theta_bounds(&self, name: &str, b: [f64; 2], init: f64) -> Result<[f64; 2], ConfigError> {
+        let b = check::interval(&format!("controller.{name}_bounds"), b)?;
+        check::within(&format!("controller.{name}0"), init, b[0], b[1])?;
+        Ok(b)
+    }
+}

@@ -1,0 +1,153 @@
+//! Controller I (27): `f` unknown and approximated by a fuzzy system, `g` known.
+
+use super::gains::k_s_known_g;
+use super::{projected_rate, ControlInput, ControlOutput, TrackingLaw};
+use crate::fuzzy::{FuzzySystem, NoRuleFires, Regressor};
+use crate::sliding_surface::SlidingSurface;
+use crate::tracking::plant::Plant;
+
+/// Control law (27) with `u_s = -k_s sigma` (32) and `k_s` from (33); adaptation law (25)
+/// `theta_f' = Proj(gamma_f sigma xi_f)`.
+#[derive(Clone, Debug)]
+pub struct FuzzyKnownG {
+    /// Sliding surface `s`.
+    pub surface: SlidingSurface,
+    /// `mu > 0`.
+    pub mu: f64,
+    /// Adaptation gain `gamma_f > 0`.
+    pub gamma_f: f64,
+    /// Bounds `[theta_under, theta_bar]` of every component of `theta_f`.
+    pub bounds_f: [f64; 2],
+    /// `d_f` of (21).
+    pub d_f: f64,
+    /// `eps1`, `eps2` of (33).
+    pub eps: [f64; 2],
+    /// `Some((d, eps3))` when the disturbance term of (33) is in use.
+    pub disturbance: Option<(f64, f64)>,
+    /// The fuzzy system for `f`.
+    pub fuzzy: FuzzySystem,
+    xi: Regressor,
+    width: f64,
+}
+
+impl FuzzyKnownG {
+    /// Controller I on `fuzzy`; see the field docs for the parameters.
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        surface: SlidingSurface,
+        mu: f64,
+        gamma_f: f64,
+        bounds_f: [f64; 2],
+        d_f: f64,
+        eps: [f64; 2],
+        disturbance: Option<(f64, f64)>,
+        fuzzy: FuzzySystem,
+    ) -> Self {
+        let xi = fuzzy.regressor();
+        // ||theta_bar - theta_under|| over all m components.
+        let width = (fuzzy.rules() as f64).sqrt() * (bounds_f[1] - bounds_f[0]);
+        Self {
+            surface,
+            mu,
+            gamma_f,
+            bounds_f,
+            d_f,
+            eps,
+            disturbance,
+            fuzzy,
+            xi,
+            width,
+        }
+    }
+}
+
+impl TrackingLaw for FuzzyKnownG {
+    #[inline]
+    fn evaluate(
+        &mut self,
+        plant: &Plant,
+        input: &ControlInput,
+        dtheta_f: &mut [f64],
+        _dtheta_g: &mut [f64],
+    ) -> Result<ControlOutput, NoRuleFires> {
+        self.fuzzy.evaluate(&input.x, &mut self.xi)?;
+        let sigma = self.surface.sigma(&input.e);
+        let kte = self.surface.k_dot_e(&input.e);
+        let f_hat = self.xi.dot(input.theta_f);
+        let h = self.xi.norm() * self.width;
+        let k_s = k_s_known_g(self.d_f, self.eps[0], h, self.eps[1], self.disturbance);
+        let u_s = -k_s * sigma;
+        let u = (-f_hat - self.mu * sigma + input.xd_n - kte + u_s) / plant.g(&input.x);
+        projected_rate(
+            &self.xi,
+            self.gamma_f * sigma,
+            input.theta_f,
+            self.bounds_f,
+            dtheta_f,
+        );
+        Ok(ControlOutput { u, sigma, k_s })
+    }
+
+    fn regressor(&self) -> Option<&Regressor> {
+        Some(&self.xi)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fuzzy::Partition;
+    use crate::tracking::plant::ElectricDrive;
+
+    pub(crate) fn example_fuzzy() -> FuzzySystem {
+        let x = Partition::shoulder_triangle("x", &[-1.5, 1.5], [-2.0, 2.0], "x").unwrap();
+        let xd = Partition::shoulder_triangle(
+            "x'",
+            &[-20.0, -5.0, -0.5, 0.5, 5.0, 20.0],
+            [-30.0, 30.0],
+            "xd",
+        )
+        .unwrap();
+        FuzzySystem::new(vec![x, xd])
+    }
+
+    #[test]
+    fn hand_computed_law_and_rate() {
+        let plant = Plant::ElectricDrive(ElectricDrive { j: 0.1, c_t: 10.0 });
+        let mut c = FuzzyKnownG::new(
+            SlidingSurface::new(vec![40.0]),
+            250.0,
+            5000.0,
+            [-200.0, 200.0],
+            50.0,
+            [50.0, 50.0],
+            None,
+            example_fuzzy(),
+        );
+        // x = 0, x' = 2.75: rules 3, 4, 9, 10 fire at 0.25 each; ||xi|| = 0.5.
+        let mut theta = vec![0.0; 12];
+        theta[3] = 8.0;
+        theta[4] = -4.0;
+        theta[9] = 200.0; // on the upper bound
+        let input = ControlInput {
+            x: [0.0, 2.75],
+            e: [0.001, 0.02],
+            xd_n: 100.0,
+            theta_f: &theta,
+            theta_g: &[],
+        };
+        let mut d = vec![0.0; 12];
+        let out = c.evaluate(&plant, &input, &mut d, &mut []).unwrap();
+        let sigma = 40.0 * 0.001 + 0.02;
+        let f_hat = 0.25 * (8.0 - 4.0 + 200.0);
+        let k_s = 2500.0 / 200.0 + (0.5 * 12f64.sqrt() * 400.0).powi(2) / 200.0;
+        let u = (-f_hat - 250.0 * sigma + 100.0 - 40.0 * 0.02 - k_s * sigma) / 100.0;
+        assert!((out.k_s - k_s).abs() < 1e-9);
+        assert!((out.u - u).abs() < 1e-12);
+        let rate = 5000.0 * sigma * 0.25;
+        assert!((d[3] - rate).abs() < 1e-12 && (d[4] - rate).abs() < 1e-12);
+        assert_eq!(d[9], 0.0, "projection stops theta_9 on its upper bound");
+        assert!((d[10] - rate).abs() < 1e-12);
+        assert_eq!(d.iter().filter(|v| **v != 0.0).count(), 3);
+    }
+}

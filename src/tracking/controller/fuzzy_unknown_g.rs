@@ -1,0 +1,181 @@
+//! Controller II (44): `f` and `g` both unknown, each approximated by a fuzzy system.
+
+use super::gains::{k_s_unknown_g, UnknownGTerms};
+use super::{projected_rate, ControlInput, ControlOutput, TrackingLaw};
+use crate::fuzzy::{FuzzySystem, NoRuleFires, Regressor};
+use crate::sliding_surface::SlidingSurface;
+use crate::tracking::plant::Plant;
+
+/// Control law (44), i.e. `u = u_a - (1/g_lower) mu sigma + u_s` (47) with `u_a` from (42),
+/// `u_s = -k_s sigma` and `k_s` from (50); adaptation laws `theta_f' = Proj(gamma_f sigma xi_f)`
+/// and `theta_g' = Proj(gamma_g sigma xi_g u_a)`, as in (48).
+///
+/// `theta_f` and `theta_g` use the same fuzzy sets (as in the report's Example 2), so one
+/// regressor serves both: `xi_f = xi_g = xi`.
+#[derive(Clone, Debug)]
+pub struct FuzzyUnknownG {
+    /// Sliding surface `s`.
+    pub surface: SlidingSurface,
+    /// `mu > 0`.
+    pub mu: f64,
+    /// Adaptation gains `gamma_f`, `gamma_g`.
+    pub gamma: [f64; 2],
+    /// Bounds of every component of `theta_f`.
+    pub bounds_f: [f64; 2],
+    /// Bounds of every component of `theta_g`; the lower one is positive.
+    pub bounds_g: [f64; 2],
+    /// `d_f` of (21) and `d_g` of (40).
+    pub d_fg: [f64; 2],
+    /// `eps1`, `eps2`, `eps3` of (50).
+    pub eps: [f64; 3],
+    /// `Some((d, eps4))` when the disturbance term of (50) is in use.
+    pub disturbance: Option<(f64, f64)>,
+    /// Lower bound `g_lower` of `g(x)`.
+    pub g_lower: f64,
+    /// The fuzzy system for `f` and `g`.
+    pub fuzzy: FuzzySystem,
+    xi: Regressor,
+    widths: [f64; 2],
+}
+
+impl FuzzyUnknownG {
+    /// Controller II on `fuzzy`; see the field docs for the parameters.
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        surface: SlidingSurface,
+        mu: f64,
+        gamma: [f64; 2],
+        bounds_f: [f64; 2],
+        bounds_g: [f64; 2],
+        d_fg: [f64; 2],
+        eps: [f64; 3],
+        disturbance: Option<(f64, f64)>,
+        g_lower: f64,
+        fuzzy: FuzzySystem,
+    ) -> Self {
+        let xi = fuzzy.regressor();
+        let root_m = (fuzzy.rules() as f64).sqrt();
+        let widths = [
+            root_m * (bounds_f[1] - bounds_f[0]),
+            root_m * (bounds_g[1] - bounds_g[0]),
+        ];
+        Self {
+            surface,
+            mu,
+            gamma,
+            bounds_f,
+            bounds_g,
+            d_fg,
+            eps,
+            disturbance,
+            g_lower,
+            fuzzy,
+            xi,
+            widths,
+        }
+    }
+}
+
+impl TrackingLaw for FuzzyUnknownG {
+    #[inline]
+    fn evaluate(
+        &mut self,
+        _plant: &Plant,
+        input: &ControlInput,
+        dtheta_f: &mut [f64],
+        dtheta_g: &mut [f64],
+    ) -> Result<ControlOutput, NoRuleFires> {
+        self.fuzzy.evaluate(&input.x, &mut self.xi)?;
+        let sigma = self.surface.sigma(&input.e);
+        let kte = self.surface.k_dot_e(&input.e);
+        let f_hat = self.xi.dot(input.theta_f);
+        let g_hat = self.xi.dot(input.theta_g);
+        let u_a = (-f_hat + input.xd_n - kte) / g_hat;
+        let norm = self.xi.norm();
+        let terms = UnknownGTerms {
+            d_f: self.d_fg[0],
+            d_g: self.d_fg[1],
+            h_f: norm * self.widths[0],
+            h_g: norm * self.widths[1] * u_a.abs(),
+            u_a,
+            g_lower: self.g_lower,
+        };
+        let k_s = k_s_unknown_g(&terms, self.eps, self.disturbance);
+        let u = u_a - self.mu * sigma / self.g_lower - k_s * sigma;
+        projected_rate(
+            &self.xi,
+            self.gamma[0] * sigma,
+            input.theta_f,
+            self.bounds_f,
+            dtheta_f,
+        );
+        projected_rate(
+            &self.xi,
+            self.gamma[1] * sigma * u_a,
+            input.theta_g,
+            self.bounds_g,
+            dtheta_g,
+        );
+        Ok(ControlOutput { u, sigma, k_s })
+    }
+
+    fn regressor(&self) -> Option<&Regressor> {
+        Some(&self.xi)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fuzzy::Partition;
+    use crate::tracking::plant::ElectricDrive;
+
+    #[test]
+    fn hand_computed_law_and_rates() {
+        let x = Partition::shoulder_triangle("x", &[-1.5, 1.5], [-2.0, 2.0], "x").unwrap();
+        let xd = Partition::shoulder_triangle(
+            "x'",
+            &[-20.0, -5.0, -0.5, 0.5, 5.0, 20.0],
+            [-30.0, 30.0],
+            "xd",
+        )
+        .unwrap();
+        let mut c = FuzzyUnknownG::new(
+            SlidingSurface::new(vec![40.0]),
+            250.0,
+            [5000.0, 1000.0],
+            [-200.0, 200.0],
+            [50.0, 150.0],
+            [50.0, 10.0],
+            [50.0, 100.0, 50.0],
+            Some((100.0, 50.0)),
+            50.0,
+            FuzzySystem::new(vec![x, xd]),
+        );
+        let plant = Plant::ElectricDrive(ElectricDrive { j: 0.1, c_t: 10.0 });
+        let theta_f = vec![4.0; 12];
+        let theta_g = vec![150.0; 12];
+        let input = ControlInput {
+            x: [0.0, 2.75],
+            e: [0.001, 0.02],
+            xd_n: 100.0,
+            theta_f: &theta_f,
+            theta_g: &theta_g,
+        };
+        let (mut df, mut dg) = (vec![0.0; 12], vec![0.0; 12]);
+        let out = c.evaluate(&plant, &input, &mut df, &mut dg).unwrap();
+        let sigma = 0.06;
+        let u_a = (-4.0 + 100.0 - 0.8) / 150.0;
+        let (hf, hg) = (0.5 * 12f64.sqrt() * 400.0, 0.5 * 12f64.sqrt() * 100.0 * u_a);
+        let k_s = ((2500.0 + u_a * u_a * 100.0) / 100.0
+            + hf * hf / 400.0
+            + hg * hg / 200.0
+            + 10000.0 / 200.0)
+            / 50.0;
+        assert!((out.k_s - k_s).abs() < 1e-9);
+        assert!((out.u - (u_a - 250.0 * sigma / 50.0 - k_s * sigma)).abs() < 1e-12);
+        assert!((df[3] - 5000.0 * sigma * 0.25).abs() < 1e-12);
+        // theta_g sits on its upper bound and sigma u_a > 0 pushes it outward.
+        assert!(dg.iter().all(|v| *v == 0.0));
+    }
+}

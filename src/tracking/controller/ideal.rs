@@ -1,0 +1,63 @@
+//! The ideal law (17), which knows the true `f` and `g`: the baseline the fuzzy laws approach.
+
+use super::{ControlInput, ControlOutput, TrackingLaw};
+use crate::fuzzy::NoRuleFires;
+use crate::sliding_surface::SlidingSurface;
+use crate::tracking::plant::Plant;
+
+/// `u* = (1/g) (-f - mu sigma + x_d^(n) - k^T e)` (17); with `eta = 0` it gives
+/// `V' = -mu sigma^2` (19).
+#[derive(Clone, Debug)]
+pub struct IdealLaw {
+    /// Sliding surface `s`.
+    pub surface: SlidingSurface,
+    /// `mu > 0`.
+    pub mu: f64,
+}
+
+impl TrackingLaw for IdealLaw {
+    #[inline]
+    fn evaluate(
+        &mut self,
+        plant: &Plant,
+        input: &ControlInput,
+        _dtheta_f: &mut [f64],
+        _dtheta_g: &mut [f64],
+    ) -> Result<ControlOutput, NoRuleFires> {
+        let sigma = self.surface.sigma(&input.e);
+        let kte = self.surface.k_dot_e(&input.e);
+        let u = (-plant.f(&input.x) - self.mu * sigma + input.xd_n - kte) / plant.g(&input.x);
+        Ok(ControlOutput { u, sigma, k_s: 0.0 })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::tracking::plant::ElectricDrive;
+
+    #[test]
+    fn hand_computed_value() {
+        let plant = Plant::ElectricDrive(ElectricDrive { j: 0.1, c_t: 10.0 });
+        let mut law = IdealLaw {
+            surface: SlidingSurface::new(vec![40.0]),
+            mu: 250.0,
+        };
+        let input = ControlInput {
+            x: [0.1, 0.2],
+            e: [0.01, -0.1],
+            xd_n: 30.0,
+            theta_f: &[],
+            theta_g: &[],
+        };
+        let out = law.evaluate(&plant, &input, &mut [], &mut []).unwrap();
+        let f = -50.0 * 1.0f64.atan();
+        let sigma = 40.0 * 0.01 - 0.1;
+        let expect = (-f - 250.0 * sigma + 30.0 - 40.0 * -0.1) / 100.0;
+        assert!((out.sigma - sigma).abs() < 1e-15);
+        assert!((out.u - expect).abs() < 1e-12);
+        // Closed loop: sigma' = f + g u - x_d'' + k^T e = -mu sigma (19).
+        let sigma_dot = f + 100.0 * out.u - 30.0 + 40.0 * -0.1;
+        assert!((sigma_dot + 250.0 * sigma).abs() < 1e-9);
+    }
+}

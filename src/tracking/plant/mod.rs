@@ -1,0 +1,42 @@
+//! Plants of the form `x^(n) = f(x) + g(x) u + eta` (9), here of order `n = 2`.
+
+mod electric_drive;
+mod inverted_pendulum;
+
+pub use electric_drive::ElectricDrive;
+pub use inverted_pendulum::InvertedPendulum;
+
+/// A second-order plant (9): `x'' = f(x, x') + g(x, x') u + eta`.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Plant {
+    /// The electric drive (51).
+    ElectricDrive(ElectricDrive),
+    /// The inverted pendulum, with a state-dependent `g`.
+    InvertedPendulum(InvertedPendulum),
+}
+
+impl Plant {
+    /// The drift term `f(x)` of (9).
+    #[inline]
+    pub fn f(&self, x: &[f64; 2]) -> f64 {
+        match self {
+            Plant::ElectricDrive(p) => p.f(x),
+            Plant::InvertedPendulum(p) => p.f(x),
+        }
+    }
+
+    /// The input gain `g(x)` of (9).
+    #[inline]
+    pub fn g(&self, x: &[f64; 2]) -> f64 {
+        match self {
+            Plant::ElectricDrive(p) => p.g(x),
+            Plant::InvertedPendulum(p) => p.g(x),
+        }
+    }
+
+    /// `x'' = f + g u + eta` (9).
+    #[inline]
+    pub fn acceleration(&self, x: &[f64; 2], u: f64, eta: f64) -> f64 {
+        self.f(x) + self.g(x) * u + eta
+    }
+}

@@ -1,0 +1,160 @@
+//! Tracking-lab presets with the report's numbers (section 4.4, Examples 1 and 2).
+
+use super::config::*;
+use crate::fuzzy::{FuzzyConfig, InputConfig};
+
+fn labels(names: &[&str]) -> Option<Vec<String>> {
+    Some(names.iter().map(|s| s.to_string()).collect())
+}
+
+/// The fuzzy sets standing in for the report's Figure 5 (not in its text): `x` has N and P,
+/// complementary shoulders with breakpoints -1.5 and 1.5; `x'` has LN, MN, SN, SP, MP, LP, a
+/// shoulder-triangle partition centred at -20, -5, -0.5, 0.5, 5, 20. Twelve rules.
+pub fn figure5_sets() -> FuzzyConfig {
+    FuzzyConfig {
+        inputs: vec![
+            InputConfig {
+                name: "x".into(),
+                domain: [-2.0, 2.0],
+                centres: Some(vec![-1.5, 1.5]),
+                sets: None,
+                labels: labels(&["N", "P"]),
+            },
+            InputConfig {
+                name: "x'".into(),
+                domain: [-30.0, 30.0],
+                centres: Some(vec![-20.0, -5.0, -0.5, 0.5, 5.0, 20.0]),
+                sets: None,
+                labels: labels(&["LN", "MN", "SN", "SP", "MP", "LP"]),
+            },
+        ],
+    }
+}
+
+/// Example 1: controller I (27) on the electric drive (51), `g = 100` known, `eta = 0`.
+pub fn example1() -> TrackingConfig {
+    TrackingConfig {
+        t_end: 10.0,
+        dt: 2e-5,
+        record_every: 50,
+        seed: 1,
+        divergence_limit: 1e4,
+        plant: PlantConfig {
+            kind: PlantKind::ElectricDrive,
+            j: 0.1,
+            c_t: 10.0,
+            cart_mass: 1.0,
+            pole_mass: 0.1,
+            half_length: 0.5,
+            gravity: 9.8,
+            x0: [0.0, 0.0],
+        },
+        reference: ReferenceConfig {
+            kind: ReferenceKind::Levels,
+            amplitude: 1.5,
+            period: 0.5,
+            levels: Vec::new(),
+            step_time: 0.0,
+            omega: 1.0,
+            model_wn: 20.0,
+            model_zeta: 1.0,
+        },
+        disturbance: DisturbanceConfig {
+            kind: DisturbanceKind::None,
+            amplitude: 100.0,
+            period: 0.01,
+            omega: 10.0,
+        },
+        fuzzy: figure5_sets(),
+        controller: ControllerConfig {
+            kind: ControllerKind::FuzzyKnownG,
+            mu: 250.0,
+            s: vec![40.0],
+            gamma_f: 5000.0,
+            gamma_g: 1000.0,
+            theta_f_bounds: [-200.0, 200.0],
+            theta_g_bounds: [50.0, 150.0],
+            theta_f0: 0.0,
+            theta_g0: 150.0,
+            d_f: 50.0,
+            d_g: 10.0,
+            d: 100.0,
+            eps1: 50.0,
+            eps2: 50.0,
+            eps3: 50.0,
+            eps4: 50.0,
+            g_lower: 50.0,
+            u_max: None,
+            mode: ControlMode::Continuous,
+            ts: 1e-3,
+        },
+    }
+}
+
+/// Example 2: controller II (44), `f` and `g` unknown, `eta` random in `[-100, 100]` held 10 ms.
+pub fn example2() -> TrackingConfig {
+    let mut c = example1();
+    c.disturbance.kind = DisturbanceKind::Random;
+    let k = &mut c.controller;
+    k.kind = ControllerKind::FuzzyUnknownG;
+    k.eps2 = 100.0;
+    c
+}
+
+/// Controller II on the inverted pendulum tracking `(pi/30) sin t`, with `g(x)` unknown.
+///
+/// Sets: `x` in N, Z, P centred at -0.2, 0, 0.2 rad; `x'` in N, Z, P at -0.5, 0, 0.5 rad/s
+/// (nine rules). Bounds: `|theta_f| <= 20` (|f| < 8 for |x| < pi/6) and `theta_g` in
+/// `[1, 2]` around `g(0) = 1.46`, with `g_lower = 1` (`g > 1.24` for `|x| <= pi/6`).
+pub fn pendulum() -> TrackingConfig {
+    let mut c = example1();
+    c.plant.kind = PlantKind::InvertedPendulum;
+    c.plant.x0 = [-std::f64::consts::PI / 60.0, 0.0];
+    c.reference = ReferenceConfig {
+        kind: ReferenceKind::Sine,
+        amplitude: std::f64::consts::PI / 30.0,
+        omega: 1.0,
+        ..c.reference
+    };
+    c.fuzzy = FuzzyConfig {
+        inputs: vec![
+            InputConfig {
+                name: "x".into(),
+                domain: [-0.6, 0.6],
+                centres: Some(vec![-0.2, 0.0, 0.2]),
+                sets: None,
+                labels: labels(&["N", "Z", "P"]),
+            },
+            InputConfig {
+                name: "x'".into(),
+                domain: [-2.0, 2.0],
+                centres: Some(vec![-0.5, 0.0, 0.5]),
+                sets: None,
+                labels: labels(&["N", "Z", "P"]),
+            },
+        ],
+    };
+    c.disturbance.amplitude = 0.5;
+    c.disturbance.period = 0.05;
+    c.controller = ControllerConfig {
+        kind: ControllerKind::FuzzyUnknownG,
+        mu: 2.0,
+        s: vec![2.0],
+        gamma_f: 50.0,
+        gamma_g: 5.0,
+        theta_f_bounds: [-20.0, 20.0],
+        theta_g_bounds: [1.0, 2.0],
+        theta_f0: 0.0,
+        theta_g0: 1.5,
+        d_f: 2.0,
+        d_g: 0.3,
+        d: 0.5,
+        eps1: 1.0,
+        eps2: 20.0,
+        eps3: 20.0,
+        eps4: 1.0,
+        g_lower: 1.0,
+        ..c.controller
+    };
+    c
+}

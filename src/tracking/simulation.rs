@@ -1,0 +1,491 @@
+//! The tracking-lab simulation: fixed-step RK4 over plant, reference model and adaptation
+//! states, deterministic for a given configuration.
+
+use super::config::{TrackingConfig, TrackingParts};
+use super::controller::{ControlInput, ControlOutput, Controller};
+use super::plant::Plant;
+use super::reference::Reference;
+use super::summary::{theorem_bound, Metrics, Sample, TrackingSummary};
+use crate::error::ConfigError;
+use crate::fuzzy::NoRuleFires;
+use crate::integrator::Rk4;
+use crate::projection::clamp_into;
+use crate::signals::Signal;
+use crate::sliding_surface::SlidingSurface;
+use crate::trace::Trace;
+
+/// Where and why a run stopped early.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Divergence {
+    /// Time of detection, s.
+    pub at_s: f64,
+    /// The variable (`x`, `x'`, `regressor`, `state`).
+    pub variable: String,
+}
+
+/// Values held between two controller samples in sampled mode.
+#[derive(Clone, Debug, Default)]
+struct Held {
+    out: ControlOutput,
+    rates: Vec<f64>,
+}
+
+/// Everything the right-hand side needs; separate from the integrator and the trace so the
+/// RK4 closure can borrow it while the simulation records.
+#[derive(Clone, Debug)]
+struct Dynamics {
+    plant: Plant,
+    reference: Reference,
+    disturbance: Signal,
+    controller: Controller,
+    surface: SlidingSurface,
+    u_max: Option<f64>,
+    m_f: usize,
+}
+
+/// Offset of `theta_f` in the state vector `[x, x', x_d, x_d', theta_f.., theta_g..]`.
+const THETA: usize = 4;
+
+impl Dynamics {
+    /// Writes `y'` at stage time `t` (inside the step whose midpoint is `t_mid`) and returns the
+    /// sample at that instant. With `held`, `u` and the adaptation rates are the held ones.
+    #[inline]
+    fn eval(
+        &mut self,
+        t: f64,
+        t_mid: f64,
+        y: &[f64],
+        dy: &mut [f64],
+        held: Option<&Held>,
+    ) -> Result<Sample, NoRuleFires> {
+        let x = [y[0], y[1]];
+        let w = self.reference.input(t, t_mid);
+        let xd = self.reference.desired(t, [y[2], y[3]], w);
+        let e = [x[0] - xd[0], x[1] - xd[1]];
+        let (head, rates) = dy.split_at_mut(THETA);
+        let out = match held {
+            Some(h) => {
+                rates.copy_from_slice(&h.rates);
+                h.out
+            }
+            None => {
+                let (df, dg) = rates.split_at_mut(self.m_f);
+                let theta = &y[THETA..];
+                let input = ControlInput {
+                    x,
+                    e,
+                    xd_n: xd[2],
+                    theta_f: &theta[..self.m_f],
+                    theta_g: &theta[self.m_f..],
+                };
+                self.controller.evaluate(&self.plant, &input, df, dg)?
+            }
+        };
+        let u = match self.u_max {
+            Some(m) => out.u.clamp(-m, m),
+            None => out.u,
+        };
+        let eta = self.disturbance.value_in_step(t, t_mid);
+        head[0] = x[1];
+        head[1] = self.plant.acceleration(&x, u, eta);
+        let dr = self.reference.state_derivative(xd);
+        head[2] = dr[0];
+        head[3] = dr[1];
+        Ok(Sample {
+            t,
+            x: x[0],
+            x_dot: x[1],
+            x_d: xd[0],
+            e: e[0],
+            sigma: self.surface.sigma(&e),
+            u,
+            k_s: out.k_s,
+            eta,
+        })
+    }
+
+    /// Computes a fresh controller output and rates at the current state, for the hold.
+    fn sample_controller(
+        &mut self,
+        t: f64,
+        y: &[f64],
+        dy: &mut [f64],
+        held: &mut Held,
+    ) -> Result<(), NoRuleFires> {
+        let s = self.eval(t, t, y, dy, None)?;
+        held.rates.copy_from_slice(&dy[THETA..]);
+        held.out = ControlOutput {
+            u: s.u,
+            sigma: s.sigma,
+            k_s: s.k_s,
+        };
+        Ok(())
+    }
+}
+
+/// A tracking-lab run in progress.
+#[derive(Clone, Debug)]
+pub struct TrackingSim {
+    config: TrackingConfig,
+    dyn_: Dynamics,
+    rk: Rk4,
+    y: Vec<f64>,
+    dy: Vec<f64>,
+    step: u64,
+    total_steps: u64,
+    hold_steps: Option<u64>,
+    held: Held,
+    bounds: [[f64; 2]; 2],
+    m: [usize; 2],
+    mu: f64,
+    eps_total: f64,
+    sigma0: f64,
+    trace: Trace,
+    metrics: Metrics,
+    last: Sample,
+    diverged: Option<Divergence>,
+}
+
+impl TrackingSim {
+    /// Validates `config` and sets up the run at `t = 0`.
+    pub fn new(config: &TrackingConfig) -> Result<Self, ConfigError> {
+        let TrackingParts {
+            plant,
+            reference,
+            disturbance,
+            controller,
+            hold_steps,
+            params,
+            eps_total,
+        } = config.build()?;
+        let c = &config.controller;
+        let surface = SlidingSurface::new(c.s.clone());
+        let len = THETA + params[0] + params[1];
+        let mut y = vec![0.0; len];
+        y[0] = config.plant.x0[0];
+        y[1] = config.plant.x0[1];
+        y[THETA..THETA + params[0]].fill(c.theta_f0);
+        y[THETA + params[0]..].fill(c.theta_g0);
+        let mut names: Vec<String> = [
+            "t", "x", "x_dot", "x_d", "e", "sigma", "u", "k_s", "eta", "bound",
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+        names.extend((1..=params[0]).map(|i| format!("theta_f{i}")));
+        names.extend((1..=params[1]).map(|i| format!("theta_g{i}")));
+        let total_steps = (config.t_end / config.dt).round().max(1.0) as u64;
+        let mut trace = Trace::new(names);
+        trace.reserve((total_steps / config.record_every as u64 + 2) as usize);
+        let mut sim = Self {
+            config: config.clone(),
+            dyn_: Dynamics {
+                plant,
+                reference,
+                disturbance,
+                controller,
+                surface,
+                u_max: c.u_max,
+                m_f: params[0],
+            },
+            rk: Rk4::new(len),
+            dy: vec![0.0; len],
+            y,
+            step: 0,
+            total_steps,
+            hold_steps: hold_steps.map(|n| n as u64),
+            held: Held {
+                out: ControlOutput::default(),
+                rates: vec![0.0; params[0] + params[1]],
+            },
+            bounds: [c.theta_f_bounds, c.theta_g_bounds],
+            m: params,
+            mu: c.mu,
+            eps_total,
+            sigma0: 0.0,
+            trace,
+            metrics: Metrics::default(),
+            last: Sample::default(),
+            diverged: None,
+        };
+        match sim.observe() {
+            Ok(s) => {
+                sim.sigma0 = s.sigma;
+                sim.last = s;
+            }
+            Err(e) => sim.diverge_no_rule(e),
+        }
+        Ok(sim)
+    }
+
+    /// The configuration of this run.
+    pub fn config(&self) -> &TrackingConfig {
+        &self.config
+    }
+
+    /// Current time, s.
+    pub fn time(&self) -> f64 {
+        self.step as f64 * self.config.dt
+    }
+
+    /// True when the run reached `t_end` or diverged.
+    pub fn finished(&self) -> bool {
+        self.step >= self.total_steps || self.diverged.is_some()
+    }
+
+    /// The divergence, if the run stopped early.
+    pub fn divergence(&self) -> Option<&Divergence> {
+        self.diverged.as_ref()
+    }
+
+    /// The recorded trace.
+    pub fn trace(&self) -> &Trace {
+        &self.trace
+    }
+
+    /// The latest sample (the current state).
+    pub fn last_sample(&self) -> &Sample {
+        &self.last
+    }
+
+    /// Current `theta_f` (empty for the ideal law).
+    pub fn theta_f(&self) -> &[f64] {
+        &self.y[THETA..THETA + self.m[0]]
+    }
+
+    /// Current `theta_g` (empty unless controller II).
+    pub fn theta_g(&self) -> &[f64] {
+        &self.y[THETA + self.m[0]..]
+    }
+
+    /// The plant.
+    pub fn plant(&self) -> &Plant {
+        &self.dyn_.plant
+    }
+
+    /// The controller.
+    pub fn controller_mut(&mut self) -> &mut Controller {
+        &mut self.dyn_.controller
+    }
+
+    /// Plant state `[x, x']`.
+    pub fn state(&self) -> [f64; 2] {
+        [self.y[0], self.y[1]]
+    }
+
+    fn observe(&mut self) -> Result<Sample, NoRuleFires> {
+        let t = self.time();
+        let held = self.hold_steps.map(|_| &self.held);
+        self.dyn_.eval(t, t, &self.y, &mut self.dy, held)
+    }
+
+    fn bound(&self, t: f64) -> f64 {
+        theorem_bound(t, self.mu, self.sigma0, self.eps_total)
+    }
+
+    fn record(&mut self, s: &Sample) {
+        let bound = self.bound(s.t);
+        self.metrics.on_record(s, bound);
+        let head = [
+            s.t, s.x, s.x_dot, s.x_d, s.e, s.sigma, s.u, s.k_s, s.eta, bound,
+        ];
+        self.trace
+            .push_row(head.into_iter().chain(self.y[THETA..].iter().copied()));
+    }
+
+    fn diverge_no_rule(&mut self, e: NoRuleFires) {
+        let name = self
+            .config
+            .fuzzy
+            .inputs
+            .get(e.input)
+            .map_or("input".to_string(), |i| i.name.clone());
+        self.diverged = Some(Divergence {
+            at_s: self.time(),
+            variable: format!("regressor (no rule fires at {name} = {})", e.value),
+        });
+    }
+
+    /// Takes one integration step; does nothing once finished.
+    pub fn step(&mut self) {
+        if self.finished() {
+            return;
+        }
+        let dt = self.config.dt;
+        let t0 = self.time();
+        if let Some(n) = self.hold_steps {
+            if self.step % n == 0 {
+                if let Err(e) =
+                    self.dyn_
+                        .sample_controller(t0, &self.y, &mut self.dy, &mut self.held)
+                {
+                    self.diverge_no_rule(e);
+                    return;
+                }
+            }
+        }
+        let t_mid = t0 + 0.5 * dt;
+        let mut first = None;
+        let mut failure = None;
+        let dyn_ = &mut self.dyn_;
+        let held = self.hold_steps.map(|_| &self.held);
+        self.rk.step(t0, dt, &mut self.y, |stage, t, y, dy| {
+            match dyn_.eval(t, t_mid, y, dy, held) {
+                Ok(s) => {
+                    if stage == 0 {
+                        first = Some(s);
+                    }
+                }
+                Err(e) => {
+                    dy.fill(0.0);
+                    failure.get_or_insert(e);
+                }
+            }
+        });
+        if let Some(s) = first {
+            self.metrics.on_step(&s, dt);
+            if self.step % self.config.record_every as u64 == 0 {
+                self.record(&s);
+            }
+            self.last = s;
+        }
+        self.step += 1;
+        if let Some(e) = failure {
+            self.diverge_no_rule(e);
+            return;
+        }
+        let (m_f, m_g) = (self.m[0], self.m[1]);
+        clamp_into(
+            &mut self.y[THETA..THETA + m_f],
+            self.bounds[0][0],
+            self.bounds[0][1],
+        );
+        clamp_into(
+            &mut self.y[THETA + m_f..THETA + m_f + m_g],
+            self.bounds[1][0],
+            self.bounds[1][1],
+        );
+        let limit = self.config.divergence_limit;
+        let bad = if !(self.y[0].is_finite() && self.y[0].abs() <= limit) {
+            Some("x")
+        } else if !(self.y[1].is_finite() && self.y[1].abs() <= limit) {
+            Some("x'")
+        } else if self.y.iter().any(|v| !v.is_finite()) {
+            Some("state")
+        } else {
+            None
+        };
+        if let Some(v) = bad {
+            self.diverged = Some(Divergence {
+                at_s: self.time(),
+                variable: v.to_string(),
+            });
+            return;
+        }
+        if self.step == self.total_steps {
+            self.finish();
+        }
+    }
+
+    /// Records the final state as the last trace row.
+    fn finish(&mut self) {
+        if let Ok(s) = self.observe() {
+            if self.step % self.config.record_every as u64 != 0 {
+                self.record(&s);
+            }
+            self.last = s;
+        }
+    }
+
+    /// Steps until the simulated time has grown by `seconds` (or the run ends); returns the
+    /// number of steps taken.
+    pub fn advance(&mut self, seconds: f64) -> u64 {
+        let target = self.step + (seconds.max(0.0) / self.config.dt).round() as u64;
+        let start = self.step;
+        while self.step < target && !self.finished() {
+            self.step();
+        }
+        self.step - start
+    }
+
+    /// Runs to `t_end` (or divergence).
+    pub fn run(&mut self) {
+        while !self.finished() {
+            self.step();
+        }
+    }
+
+    /// The summary metrics so far.
+    pub fn summary(&self) -> TrackingSummary {
+        let mut s = self.metrics.summary();
+        s.theta_f_final = (self.m[0] > 0).then(|| self.theta_f().to_vec());
+        s.theta_g_final = (self.m[1] > 0).then(|| self.theta_g().to_vec());
+        s.steps = self.step;
+        s.sim_time_s = self.time();
+        s.diverged_at_s = self.diverged.as_ref().map(|d| d.at_s);
+        s.diverged_variable = self.diverged.as_ref().map(|d| d.variable.clone());
+        s
+    }
+
+    /// The true `f` and `g` against the fuzzy estimates `theta_f^T xi` and `theta_g^T xi`
+    /// along `x'` (over its fuzzy domain) at the current `x`, on `points` points.
+    pub fn learned_curve(&mut self, points: usize) -> LearnedCurve {
+        let points = points.clamp(2, 2000);
+        let x = self.y[0];
+        let [lo, hi] = self
+            .config
+            .fuzzy
+            .inputs
+            .get(1)
+            .map_or([-1.0, 1.0], |i| i.domain);
+        let mut c = LearnedCurve::default();
+        let (m_f, m_g) = (self.m[0], self.m[1]);
+        let fuzzy = match &mut self.dyn_.controller {
+            Controller::Ideal(_) => None,
+            Controller::FuzzyKnownG(k) => Some(&mut k.fuzzy),
+            Controller::FuzzyUnknownG(k) => Some(&mut k.fuzzy),
+        };
+        let mut fuzzy = fuzzy;
+        let mut xi = fuzzy.as_ref().map(|f| f.regressor());
+        for i in 0..points {
+            let v = lo + (hi - lo) * i as f64 / (points - 1) as f64;
+            let s = [x, v];
+            c.x_dot.push(v);
+            c.f_true.push(self.dyn_.plant.f(&s));
+            c.g_true.push(self.dyn_.plant.g(&s));
+            let (mut f_hat, mut g_hat) = (f64::NAN, f64::NAN);
+            if let (Some(fs), Some(reg)) = (fuzzy.as_deref_mut(), xi.as_mut()) {
+                if fs.evaluate(&s, reg).is_ok() {
+                    let theta = &self.y[THETA..];
+                    if m_f > 0 {
+                        f_hat = reg.dot(&theta[..m_f]);
+                    }
+                    if m_g > 0 {
+                        g_hat = reg.dot(&theta[m_f..]);
+                    }
+                }
+            }
+            c.f_hat.push(f_hat);
+            c.g_hat.push(g_hat);
+        }
+        c.x = x;
+        c
+    }
+}
+
+/// The learned functions along `x'` at a fixed `x`; NaN where there is no estimate.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct LearnedCurve {
+    /// The `x` the curve is drawn at.
+    pub x: f64,
+    /// Grid of `x'`.
+    pub x_dot: Vec<f64>,
+    /// True `f(x, x')`.
+    pub f_true: Vec<f64>,
+    /// `theta_f^T xi(x, x')`.
+    pub f_hat: Vec<f64>,
+    /// True `g(x, x')`.
+    pub g_true: Vec<f64>,
+    /// `theta_g^T xi(x, x')`.
+    pub g_hat: Vec<f64>,
+}

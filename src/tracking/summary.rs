@@ -1,0 +1,194 @@
+//! Summary metrics of a tracking run, accumulated step by step.
+
+use serde::{Deserialize, Serialize};
+
+/// The state of the closed loop at one instant, as the summary and the trace see it.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Sample {
+    /// Time, s.
+    pub t: f64,
+    /// `x`.
+    pub x: f64,
+    /// `x'`.
+    pub x_dot: f64,
+    /// `x_d`.
+    pub x_d: f64,
+    /// `e = x - x_d`.
+    pub e: f64,
+    /// `sigma = s e`.
+    pub sigma: f64,
+    /// Control applied, after the actuator limit.
+    pub u: f64,
+    /// Robust gain `k_s` in use.
+    pub k_s: f64,
+    /// Disturbance `eta`.
+    pub eta: f64,
+}
+
+/// The summary a run reports: one JSON object on the CLI, a JS object from the wasm API.
+///
+/// Maxima and the control energy use every integration step; `rms_e` and the envelope
+/// statistics use the recorded samples (every `record_every` steps), as the trace shows them.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TrackingSummary {
+    /// `max |e|` over the run, rad.
+    pub max_abs_e: f64,
+    /// `max |e|` for `t >= 0.5 s`, after the first reference level, rad.
+    pub max_abs_e_after_0_5s: f64,
+    /// Root mean square of `e` over the recorded samples, rad.
+    pub rms_e: f64,
+    /// `max |u|` of the applied control.
+    pub max_abs_u: f64,
+    /// `integral of u^2 dt`.
+    pub control_energy: f64,
+    /// `max |sigma|`.
+    pub max_abs_sigma: f64,
+    /// Recorded samples with `sigma^2` above the Theorem 1/2 bound (31)/(49).
+    pub envelope_violations: usize,
+    /// Smallest `bound - sigma^2` over the recorded samples (negative when violated).
+    pub envelope_min_margin: f64,
+    /// Final `theta_f` (null for the ideal law).
+    pub theta_f_final: Option<Vec<f64>>,
+    /// Final `theta_g` (null unless controller II).
+    pub theta_g_final: Option<Vec<f64>>,
+    /// Integration steps taken.
+    pub steps: u64,
+    /// Simulated time reached, s.
+    pub sim_time_s: f64,
+    /// Time at which the run diverged, s; null when it did not.
+    pub diverged_at_s: Option<f64>,
+    /// What diverged (`x`, `x'`, `regressor`, ...); null when the run did not diverge.
+    pub diverged_variable: Option<String>,
+}
+
+/// Running maxima and sums behind [`TrackingSummary`].
+#[derive(Clone, Debug)]
+pub struct Metrics {
+    max_abs_e: f64,
+    max_abs_e_after: f64,
+    sum_e2: f64,
+    recorded: usize,
+    max_abs_u: f64,
+    energy: f64,
+    max_abs_sigma: f64,
+    violations: usize,
+    min_margin: f64,
+}
+
+impl Default for Metrics {
+    fn default() -> Self {
+        Self {
+            max_abs_e: 0.0,
+            max_abs_e_after: 0.0,
+            sum_e2: 0.0,
+            recorded: 0,
+            max_abs_u: 0.0,
+            energy: 0.0,
+            max_abs_sigma: 0.0,
+            violations: 0,
+            min_margin: f64::INFINITY,
+        }
+    }
+}
+
+/// Start of the window of `max_abs_e_after_0_5s`, s.
+pub const SETTLE_TIME: f64 = 0.5;
+
+impl Metrics {
+    /// Accounts for one integration step that starts at sample `s` and lasts `dt`.
+    #[inline]
+    pub fn on_step(&mut self, s: &Sample, dt: f64) {
+        let ae = s.e.abs();
+        self.max_abs_e = self.max_abs_e.max(ae);
+        if s.t >= SETTLE_TIME - 1e-12 {
+            self.max_abs_e_after = self.max_abs_e_after.max(ae);
+        }
+        self.max_abs_u = self.max_abs_u.max(s.u.abs());
+        self.energy += s.u * s.u * dt;
+        self.max_abs_sigma = self.max_abs_sigma.max(s.sigma.abs());
+    }
+
+    /// Accounts for one recorded sample, with the Theorem bound on `sigma^2` at that time.
+    pub fn on_record(&mut self, s: &Sample, bound: f64) {
+        self.sum_e2 += s.e * s.e;
+        self.recorded += 1;
+        let margin = bound - s.sigma * s.sigma;
+        if margin < 0.0 {
+            self.violations += 1;
+        }
+        self.min_margin = self.min_margin.min(margin);
+    }
+
+    /// Number of recorded samples so far.
+    pub fn recorded(&self) -> usize {
+        self.recorded
+    }
+
+    /// The summary fields that come from the metrics; the caller fills in the rest.
+    pub fn summary(&self) -> TrackingSummary {
+        TrackingSummary {
+            max_abs_e: self.max_abs_e,
+            max_abs_e_after_0_5s: self.max_abs_e_after,
+            rms_e: if self.recorded > 0 {
+                (self.sum_e2 / self.recorded as f64).sqrt()
+            } else {
+                0.0
+            },
+            max_abs_u: self.max_abs_u,
+            control_energy: self.energy,
+            max_abs_sigma: self.max_abs_sigma,
+            envelope_violations: self.violations,
+            envelope_min_margin: if self.recorded > 0 {
+                self.min_margin
+            } else {
+                0.0
+            },
+            theta_f_final: None,
+            theta_g_final: None,
+            steps: 0,
+            sim_time_s: 0.0,
+            diverged_at_s: None,
+            diverged_variable: None,
+        }
+    }
+}
+
+/// The Theorem 1/2 bound (31)/(49): `sigma^2(t) <= e^(-2 mu t) sigma^2(0) + eps/mu`.
+#[inline]
+pub fn theorem_bound(t: f64, mu: f64, sigma0: f64, eps: f64) -> f64 {
+    libm::exp(-2.0 * mu * t) * sigma0 * sigma0 + eps / mu
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bound_values() {
+        assert!((theorem_bound(0.0, 250.0, 0.3, 100.0) - (0.09 + 0.4)).abs() < 1e-15);
+        assert!((theorem_bound(1.0, 250.0, 0.3, 100.0) - 0.4).abs() < 1e-15);
+    }
+
+    #[test]
+    fn accumulates() {
+        let mut m = Metrics::default();
+        let s = |t: f64, e: f64, u: f64| Sample {
+            t,
+            e,
+            u,
+            sigma: 2.0 * e,
+            ..Sample::default()
+        };
+        m.on_step(&s(0.0, 0.3, 2.0), 0.1);
+        m.on_step(&s(0.6, -0.1, -1.0), 0.1);
+        m.on_record(&s(0.0, 0.3, 2.0), 1.0);
+        m.on_record(&s(0.6, -0.1, -1.0), 0.01);
+        let r = m.summary();
+        assert_eq!(r.max_abs_e, 0.3);
+        assert_eq!(r.max_abs_e_after_0_5s, 0.1);
+        assert!((r.control_energy - 0.5).abs() < 1e-15);
+        assert!((r.rms_e - (0.05f64).sqrt()).abs() < 1e-15);
+        assert_eq!(r.envelope_violations, 1);
+        assert!((r.envelope_min_margin - (0.01 - 0.04)).abs() < 1e-15);
+    }
+}

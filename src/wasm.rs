@@ -1,0 +1,150 @@
+//! The WebAssembly binding: a thin wrapper over the Rust core, compiled for `wasm32` only.
+//!
+//! Configurations come in as JS objects (through serde-wasm-bindgen, into the same JSON path
+//! the CLI uses), traces go out as `Float64Array` copies, errors are thrown as JS `Error`s with
+//! the validation message. Nothing here panics on bad input.
+
+use js_sys::{Float64Array, Object, Reflect};
+use serde::Serialize;
+use wasm_bindgen::prelude::*;
+
+use crate::lab::LabConfig;
+use crate::tracking::TrackingSim;
+
+/// Installs a panic hook that writes the panic message to the console, so a bug shows up as
+/// a readable message (the page shows it too) instead of a bare `unreachable`.
+#[wasm_bindgen(start)]
+pub fn start() {
+    std::panic::set_hook(Box::new(|info| {
+        web_sys::console::error_1(&JsValue::from_str(&format!("smclab panicked: {info}")));
+    }));
+}
+
+fn to_js<T: Serialize>(value: &T) -> Result<JsValue, JsError> {
+    value
+        .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+        .map_err(|e| JsError::new(&e.to_string()))
+}
+
+fn parse(config: JsValue) -> Result<LabConfig, JsError> {
+    let value: serde_json::Value = serde_wasm_bindgen::from_value(config)
+        .map_err(|e| JsError::new(&format!("configuration is not a plain object: {e}")))?;
+    LabConfig::from_value(value).map_err(|e| JsError::new(&e.to_string()))
+}
+
+/// Every preset as `{name, description, config}`.
+#[wasm_bindgen]
+pub fn presets() -> Result<JsValue, JsError> {
+    to_js(&crate::presets::all())
+}
+
+/// Checks a configuration; throws the validation message when it is not valid.
+#[wasm_bindgen]
+pub fn validate(config: JsValue) -> Result<(), JsError> {
+    match parse(config)? {
+        LabConfig::Tracking(c) => c.build().map(|_| ()),
+    }
+    .map_err(|e| JsError::new(&e.to_string()))
+}
+
+/// A tracking-lab run, stepped from JS.
+#[wasm_bindgen]
+pub struct Simulation {
+    inner: TrackingSim,
+}
+
+fn copy(data: &[f64]) -> Float64Array {
+    let out = Float64Array::new_with_length(data.len() as u32);
+    out.copy_from(data);
+    out
+}
+
+#[wasm_bindgen]
+impl Simulation {
+    /// Validates `config` (a JS object) and sets up the run; throws on a bad configuration.
+    #[wasm_bindgen(constructor)]
+    pub fn new(config: JsValue) -> Result<Simulation, JsError> {
+        match parse(config)? {
+            LabConfig::Tracking(c) => TrackingSim::new(&c)
+                .map(|inner| Simulation { inner })
+                .map_err(|e| JsError::new(&e.to_string())),
+        }
+    }
+
+    /// Steps until simulated time has grown by `seconds` or the run ends; returns the steps.
+    pub fn advance(&mut self, seconds: f64) -> f64 {
+        self.inner.advance(seconds) as f64
+    }
+
+    /// Runs to the end at once.
+    pub fn run(&mut self) {
+        self.inner.run();
+    }
+
+    /// True when the run reached `t_end` or diverged.
+    pub fn finished(&self) -> bool {
+        self.inner.finished()
+    }
+
+    /// Current simulated time, s.
+    pub fn time(&self) -> f64 {
+        self.inner.time()
+    }
+
+    /// Final time of the run, s.
+    #[wasm_bindgen(js_name = tEnd)]
+    pub fn t_end(&self) -> f64 {
+        self.inner.config().t_end
+    }
+
+    /// Trace column names.
+    pub fn columns(&self) -> Vec<String> {
+        self.inner.trace().names().to_vec()
+    }
+
+    /// Number of recorded trace rows.
+    pub fn rows(&self) -> usize {
+        self.inner.trace().len()
+    }
+
+    /// Rows `from..` of column `index`, copied into a new `Float64Array` (empty when out of
+    /// range).
+    pub fn column(&self, index: usize, from: usize) -> Float64Array {
+        let col = self.inner.trace().column(index).unwrap_or(&[]);
+        copy(col.get(from..).unwrap_or(&[]))
+    }
+
+    /// The summary metrics so far, as a plain object.
+    pub fn summary(&self) -> Result<JsValue, JsError> {
+        to_js(&self.inner.summary())
+    }
+
+    /// The current `theta_f` and `theta_g`.
+    #[wasm_bindgen(js_name = thetaF)]
+    pub fn theta_f(&self) -> Float64Array {
+        copy(self.inner.theta_f())
+    }
+
+    /// The current `theta_g` (empty unless controller II).
+    #[wasm_bindgen(js_name = thetaG)]
+    pub fn theta_g(&self) -> Float64Array {
+        copy(self.inner.theta_g())
+    }
+
+    /// The true `f`, `g` and their fuzzy estimates along `x'` at the current `x`:
+    /// `{x, xDot, fTrue, fHat, gTrue, gHat}` with `Float64Array` fields.
+    #[wasm_bindgen(js_name = learnedCurve)]
+    pub fn learned_curve(&mut self, points: usize) -> Result<Object, JsError> {
+        let c = self.inner.learned_curve(points);
+        let o = Object::new();
+        let set = |k: &str, v: JsValue| Reflect::set(&o, &JsValue::from_str(k), &v).map(|_| ());
+        let fail = |_| JsError::new("could not build the learned-curve object");
+        set("x", JsValue::from_f64(c.x)).map_err(fail)?;
+        set("xDot", copy(&c.x_dot).into()).map_err(fail)?;
+        set("fTrue", copy(&c.f_true).into()).map_err(fail)?;
+        set("fHat", copy(&c.f_hat).into()).map_err(fail)?;
+        set("gTrue", copy(&c.g_true).into()).map_err(fail)?;
+        set("gHat", copy(&c.g_hat).into()).map_err(fail)?;
+        Ok(o)
+    }
+}
