@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Every test: native unit and integration tests, wasm-bindgen-test in node, and the browser
+# end-to-end tests against the built dist/. Installs what is missing first.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export NO_COLOR=1
+bash scripts/setup.sh --browser
+
+echo "== native tests (cargo test --release)"
+cargo test --release
+
+echo "== wasm-bindgen-test in node"
+cargo test --release --target wasm32-unknown-unknown --test wasm_api
+
+echo "== build the page"
+bash scripts/build-wasm.sh
+npx vite build --logLevel warn
+
+echo "== node and browser tests (node --test)"
+node --test tests/node/

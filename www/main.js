@@ -1,0 +1,28 @@
+// Entry point: loads the wasm module, reads the URL state and mounts the chosen lab.
+import 'uplot/dist/uPlot.min.css';
+import './style.css';
+import init, * as wasm from './pkg/smclab.js';
+import { readState } from './url_state.js';
+import { mountTracking } from './tracking/lab.js';
+
+function showFatal(message) {
+  const el = document.getElementById('fatal');
+  el.textContent = message;
+  el.hidden = false;
+}
+
+// A panic in wasm surfaces as a RuntimeError; show it rather than leave a frozen page.
+window.addEventListener('error', (ev) => showFatal(`The simulator stopped: ${ev.message}. Reload the page to start again.`));
+window.addEventListener('unhandledrejection', (ev) => showFatal(`The simulator stopped: ${ev.reason}`));
+
+async function boot() {
+  const state = readState(window.location.search);
+  document.body.classList.toggle('embed', state.embed);
+  await init();
+  const presets = wasm.presets();
+  const app = document.getElementById('app');
+  app.replaceChildren();
+  mountTracking(app, { wasm, presets, state });
+}
+
+boot();
