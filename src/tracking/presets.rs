@@ -138,10 +138,10 @@ pub fn pendulum() -> TrackingConfig {
     c.disturbance.period = 0.05;
     c.controller = ControllerConfig {
         kind: ControllerKind::FuzzyUnknownG,
-        mu: 2.0,
-        s: vec![2.0],
-        gamma_f: 50.0,
-        gamma_g: 5.0,
+        mu: 20.0,
+        s: vec![10.0],
+        gamma_f: 500.0,
+        gamma_g: 50.0,
         theta_f_bounds: [-20.0, 20.0],
         theta_g_bounds: [1.0, 2.0],
         theta_f0: 0.0,
