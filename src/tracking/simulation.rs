@@ -387,12 +387,10 @@ impl TrackingSim {
         }
     }
 
-    /// Records the final state as the last trace row.
+    /// Records the final state as the last trace row (the steps record their start states).
     fn finish(&mut self) {
         if let Ok(s) = self.observe() {
-            if self.step % self.config.record_every as u64 != 0 {
-                self.record(&s);
-            }
+            self.record(&s);
             self.last = s;
         }
     }

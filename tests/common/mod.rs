@@ -25,3 +25,35 @@ pub fn run(config: &TrackingConfig) -> (TrackingSim, TrackingSummary) {
     let s = sim.summary();
     (sim, s)
 }
+
+/// Path of the golden example1 summary.
+pub const GOLDEN_EXAMPLE1: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/tests/golden/example1.summary.json"
+);
+
+/// Largest relative difference between two summaries' numbers, over every number in them.
+pub fn max_rel_diff(a: &serde_json::Value, b: &serde_json::Value) -> f64 {
+    use serde_json::Value::*;
+    match (a, b) {
+        (Number(x), Number(y)) => {
+            let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
+            if x == y {
+                0.0
+            } else {
+                (x - y).abs() / x.abs().max(y.abs())
+            }
+        }
+        (Array(x), Array(y)) if x.len() == y.len() => x
+            .iter()
+            .zip(y)
+            .map(|(p, q)| max_rel_diff(p, q))
+            .fold(0.0, f64::max),
+        (Object(x), Object(y)) if x.len() == y.len() => x
+            .iter()
+            .map(|(k, v)| y.get(k).map_or(f64::INFINITY, |w| max_rel_diff(v, w)))
+            .fold(0.0, f64::max),
+        _ if a == b => 0.0,
+        _ => f64::INFINITY,
+    }
+}

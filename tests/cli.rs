@@ -1,0 +1,126 @@
+//! The `smclab` command line: presets, runs with --set, CSV traces, errors on stderr.
+
+use std::process::Command;
+
+fn smclab(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_smclab"))
+        .args(args)
+        .output()
+        .expect("runs")
+}
+
+#[test]
+fn presets_one_line_each() {
+    let out = smclab(&["presets"]);
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    let names: Vec<&str> = text
+        .lines()
+        .map(|l| l.split_whitespace().next().unwrap())
+        .collect();
+    assert_eq!(names, ["example1", "example2", "pendulum"]);
+}
+
+#[test]
+fn run_prints_the_summary_as_one_json_object() {
+    let out = smclab(&[
+        "run",
+        "example1",
+        "--set",
+        "t_end=0.5",
+        "--set",
+        "controller.gamma_f=2000",
+        "--set",
+        "reference.levels=[1,-1,0.5]",
+        "--set",
+        "disturbance.kind=\"none\"",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for key in [
+        "max_abs_e",
+        "max_abs_e_after_0_5s",
+        "rms_e",
+        "max_abs_u",
+        "control_energy",
+        "max_abs_sigma",
+        "envelope_violations",
+        "envelope_min_margin",
+        "theta_f_final",
+        "theta_g_final",
+        "steps",
+        "sim_time_s",
+        "diverged_at_s",
+    ] {
+        assert!(v.get(key).is_some(), "missing {key}");
+    }
+    assert_eq!(v["steps"], 25_000);
+    assert!(v["diverged_at_s"].is_null());
+}
+
+#[test]
+fn csv_trace_has_a_header_and_every_nth_row() {
+    let path = std::env::temp_dir().join(format!("smclab-cli-{}.csv", std::process::id()));
+    let p = path.to_str().unwrap();
+    let out = smclab(&[
+        "run",
+        "example2",
+        "--set",
+        "t_end=0.1",
+        "--every",
+        "500",
+        "--csv",
+        p,
+    ]);
+    assert!(out.status.success());
+    let text = std::fs::read_to_string(&path).unwrap();
+    std::fs::remove_file(&path).ok();
+    let mut lines = text.lines();
+    let header = lines.next().unwrap();
+    assert!(header.starts_with("t,x,x_dot,x_d,e,sigma,u,k_s,eta,bound,theta_f1"));
+    assert!(header.ends_with("theta_g12"));
+    // 5000 steps, every 500th recorded: rows at steps 0, 500, ..., 4500, plus the final state.
+    assert_eq!(lines.count(), 11);
+}
+
+#[test]
+fn bad_input_exits_non_zero_with_the_message() {
+    let out = smclab(&["run", "example1", "--set", "controller.gamma_f=-3"]);
+    assert!(!out.status.success());
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(
+        err.contains("controller.gamma_f must be > 0, got -3"),
+        "{err}"
+    );
+    assert!(out.stdout.is_empty());
+
+    let out = smclab(&["run", "nope"]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8(out.stderr)
+        .unwrap()
+        .contains("neither a preset"));
+
+    let out = smclab(&["run", "example1", "--set", "controller.nothing.deeper=1"]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8(out.stderr)
+        .unwrap()
+        .contains("controller.nothing is not a field"));
+}
+
+#[test]
+fn config_file_round_trip() {
+    let out = smclab(&["run", "pendulum", "--config"]);
+    assert!(out.status.success());
+    let path = std::env::temp_dir().join(format!("smclab-cfg-{}.json", std::process::id()));
+    std::fs::write(&path, &out.stdout).unwrap();
+    let p = path.to_str().unwrap();
+    let a = smclab(&["run", p, "--set", "t_end=0.2"]);
+    let b = smclab(&["run", "pendulum", "--set", "t_end=0.2"]);
+    std::fs::remove_file(&path).ok();
+    assert!(a.status.success());
+    assert_eq!(a.stdout, b.stdout);
+}

@@ -1,0 +1,26 @@
+//! The native example1 summary against the committed golden file, which the wasm test
+//! (tests/wasm_api.rs) checks too: together they show that wasm and native agree.
+//!
+//! After an intended change of the model, regenerate it with
+//! `SMCLAB_BLESS=1 cargo test --release --test golden_summary`.
+
+mod common;
+
+use common::{max_rel_diff, preset, run, GOLDEN_EXAMPLE1};
+
+#[test]
+fn example1_matches_the_golden_summary() {
+    let (_, s) = run(&preset("example1", &[]));
+    let got = serde_json::to_value(&s).unwrap();
+    if std::env::var_os("SMCLAB_BLESS").is_some() {
+        std::fs::write(
+            GOLDEN_EXAMPLE1,
+            serde_json::to_string_pretty(&got).unwrap() + "\n",
+        )
+        .unwrap();
+    }
+    let want: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(GOLDEN_EXAMPLE1).unwrap()).unwrap();
+    let d = max_rel_diff(&got, &want);
+    assert!(d < 1e-9, "relative difference {d}");
+}
