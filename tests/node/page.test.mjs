@@ -1,0 +1,90 @@
+// Browser end-to-end tests of the built page (dist/) in Debian's Chromium.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { start, open, canvasHash, summary } from './browser.mjs';
+
+let run;
+before(async () => { run = await start(); });
+after(async () => { await run?.close(); });
+
+const field = (path) => `.field[data-path="${path}"]`;
+
+test('loads with no console error and no request outside its origin', async () => {
+  const { page, errors, foreign } = await open(run.browser, `${run.url}?lab=tracking&preset=example2`);
+  await page.waitForTimeout(300);
+  assert.deepEqual(errors, []);
+  assert.deepEqual(foreign, []);
+  assert.equal(await page.locator('#charts canvas').count() >= 8, true);
+  assert.match(await page.textContent('#status'), /t = 10\.00 s of 10 s/);
+  await page.close();
+});
+
+test('play makes the charts change while the run advances', async () => {
+  const { page, errors } = await open(run.browser, `${run.url}?preset=example1`);
+  await page.click('#reset');
+  await page.waitForTimeout(100);
+  const before = await canvasHash(page);
+  await page.click('#play');
+  await page.waitForTimeout(1200);
+  await page.click('#play'); // pause
+  const after = await canvasHash(page);
+  assert.notEqual(after, before);
+  const t = Number((await page.textContent('#status')).match(/t = ([\d.]+)/)[1]);
+  assert.ok(t > 0.2 && t < 10, `t = ${t}`);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('changing gamma_f re-runs at once and changes the summary; the URL keeps it', async () => {
+  const { page } = await open(run.browser, `${run.url}?preset=example1`);
+  const first = await summary(page);
+  await page.fill(`${field('controller.gamma_f')} input`, '500');
+  await page.press(`${field('controller.gamma_f')} input`, 'Enter');
+  await page.waitForFunction((v) => document.querySelector('#summary tr[data-key="rms_e"] td.value').textContent !== v, first.rms_e);
+  const second = await summary(page);
+  assert.notEqual(second.rms_e, first.rms_e);
+  assert.equal(second.steps, '500000');
+  const url = page.url();
+  assert.match(url, /controller\.gamma_f=500/);
+  // A copied link reopens the same run.
+  const again = await open(run.browser, url);
+  assert.equal(await again.page.inputValue(`${field('controller.gamma_f')} input`), '500');
+  assert.deepEqual(await summary(again.page), second);
+  await again.page.close();
+  await page.close();
+});
+
+test('an invalid entry shows its message beside the field and keeps the last valid run', async () => {
+  const { page } = await open(run.browser, `${run.url}?preset=example1`);
+  const valid = await summary(page);
+  await page.fill(`${field('controller.gamma_f')} input`, '-3');
+  await page.press(`${field('controller.gamma_f')} input`, 'Enter');
+  const msg = page.locator(`${field('controller.gamma_f')} .error`);
+  await msg.waitFor();
+  assert.equal(await msg.textContent(), 'controller.gamma_f must be > 0, got -3');
+  assert.deepEqual(await summary(page), valid);
+  assert.doesNotMatch(page.url(), /gamma_f/);
+  await page.fill(`${field('controller.mu')} input`, 'abc');
+  await page.press(`${field('controller.mu')} input`, 'Enter');
+  assert.match(await page.textContent(`${field('controller.mu')} .error`), /controller\.mu must be a number/);
+  await page.close();
+});
+
+test('embed=1 shows the lab alone', async () => {
+  const { page } = await open(run.browser, `${run.url}?preset=example2&embed=1`, { width: 900, height: 700 });
+  assert.equal(await page.isVisible('header.site'), false);
+  assert.equal(await page.isVisible('#charts'), true);
+  await page.close();
+});
+
+test('the static build works under a sub-path', async () => {
+  const sub = await start('/course/smclab/');
+  try {
+    const { page, errors, foreign } = await open(sub.browser, `${sub.url}?preset=pendulum`);
+    assert.deepEqual(errors, []);
+    assert.deepEqual(foreign, []);
+    assert.match(await page.textContent('#preset-description'), /pendulum/);
+  } finally {
+    await sub.close();
+  }
+});

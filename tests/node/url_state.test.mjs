@@ -1,0 +1,34 @@
+// Unit tests of the page's URL state and configuration editing (no browser needed).
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { readState, formatState, parseValue } from '../../www/url_state.js';
+import { applyOverrides, fieldOfMessage, getPath, withPath } from '../../www/config_edit.js';
+
+test('URL state round-trips lab, preset, embed and typed overrides', () => {
+  const state = {
+    lab: 'tracking', preset: 'example2', embed: true,
+    overrides: { 'controller.gamma_f': 2000, 'disturbance.kind': 'none', 'reference.levels': [1, -1, 0.5], 'controller.u_max': null },
+  };
+  const back = readState(formatState(state));
+  assert.deepEqual(back, state);
+  assert.deepEqual(readState(''), { lab: 'tracking', preset: null, embed: false, overrides: {} });
+  assert.equal(parseValue('none'), 'none');
+  assert.equal(parseValue('1e-5'), 1e-5);
+});
+
+test('dotted paths read and write nested fields without touching the original', () => {
+  const base = { controller: { s: [40], mu: 250 }, dt: 2e-5 };
+  const next = withPath(base, 'controller.s.0', 30);
+  assert.equal(getPath(next, 'controller.s.0'), 30);
+  assert.equal(base.controller.s[0], 40);
+  const all = applyOverrides(base, { 'controller.mu': 100, dt: 1e-5 });
+  assert.deepEqual(all, { controller: { s: [40], mu: 100 }, dt: 1e-5 });
+});
+
+test('a validation message is matched to the field it names', () => {
+  const paths = ['controller.mu', 'controller.theta_f_bounds.0', 'controller.theta_f_bounds.1', 'dt'];
+  assert.equal(fieldOfMessage('controller.mu must be > 0, got 0', paths), 'controller.mu');
+  assert.equal(fieldOfMessage('dt must be > 0, got 0', paths), 'dt');
+  assert.equal(fieldOfMessage('controller.theta_f_bounds must be [lower, upper]', paths), null);
+  assert.equal(fieldOfMessage('controller.theta_f_bounds.1 is invalid', paths), 'controller.theta_f_bounds.1');
+});
