@@ -1,1 +1,37 @@
-fn main() {}
+//! Closed-loop RK4 steps per second for Example 2 (controller II with the random disturbance),
+//! native. Prints the median of several full runs and the ratio to the issue's target.
+//! `cargo bench` runs it; the wasm figure comes from `npm run bench`.
+
+use std::time::Instant;
+
+use smclab::lab::LabConfig;
+use smclab::tracking::TrackingSim;
+
+const RUNS: usize = 9;
+const TARGET: f64 = 4.0e6;
+
+fn main() {
+    let config = match smclab::presets::find("example2").unwrap().config {
+        LabConfig::Tracking(c) => c,
+    };
+    let mut rates = Vec::with_capacity(RUNS);
+    for _ in 0..RUNS {
+        let mut sim = TrackingSim::new(&config).unwrap();
+        let start = Instant::now();
+        sim.run();
+        let secs = start.elapsed().as_secs_f64();
+        let steps = sim.summary().steps as f64;
+        std::hint::black_box(sim.summary().max_abs_e);
+        rates.push(steps / secs);
+    }
+    rates.sort_by(f64::total_cmp);
+    let median = rates[RUNS / 2];
+    println!(
+        "example2 native: median {:.3} M steps/s over {RUNS} runs of 500000 steps \
+         (min {:.3}, max {:.3}); {:.2} x the 4 M steps/s target",
+        median / 1e6,
+        rates[0] / 1e6,
+        rates[RUNS - 1] / 1e6,
+        median / TARGET
+    );
+}

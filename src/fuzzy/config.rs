@@ -52,6 +52,7 @@ impl InputConfig {
                     .collect(),
                 sets: sets.clone(),
                 domain: self.domain,
+                centres: None,
             },
             _ => {
                 return Err(ConfigError::new(

@@ -14,6 +14,8 @@ pub struct Partition {
     pub sets: Vec<Membership>,
     /// Operating range `[lower, upper]` on which at least one set must fire.
     pub domain: [f64; 2],
+    /// The centres when this is a shoulder-triangle partition (a fast path of [`Self::fire`]).
+    pub centres: Option<Vec<f64>>,
 }
 
 impl Partition {
@@ -56,6 +58,7 @@ impl Partition {
             labels,
             sets,
             domain,
+            centres: Some(centres.to_vec()),
         })
     }
 
@@ -63,6 +66,9 @@ impl Partition {
     /// and returns how many were written. `out` must hold `self.sets.len()` entries.
     #[inline]
     pub fn fire(&self, v: f64, out: &mut [(usize, f64)]) -> usize {
+        if let Some(c) = &self.centres {
+            return fire_shoulder_triangle(c, v, out);
+        }
         let mut n = 0;
         for (i, set) in self.sets.iter().enumerate() {
             let g = set.grade(v);
@@ -117,6 +123,42 @@ impl Partition {
     }
 }
 
+/// [`Partition::fire`] for a shoulder-triangle partition on sorted `c`: at most the two sets
+/// around `v` fire, with the same grades (bit for bit) as the generic membership formulas.
+#[inline]
+fn fire_shoulder_triangle(c: &[f64], v: f64, out: &mut [(usize, f64)]) -> usize {
+    let last = c.len() - 1;
+    if v.is_nan() {
+        return 0;
+    }
+    if v <= c[0] {
+        out[0] = (0, 1.0);
+        return 1;
+    }
+    if v >= c[last] {
+        out[0] = (last, 1.0);
+        return 1;
+    }
+    // c[i] < v < c[i + 1] or v == c[i] for some interior i.
+    let mut i = 0;
+    while v >= c[i + 1] {
+        i += 1;
+    }
+    let width = c[i + 1] - c[i];
+    let down = (c[i + 1] - v) / width;
+    let up = (v - c[i]) / width;
+    let mut n = 0;
+    if down > 0.0 {
+        out[n] = (i, down);
+        n += 1;
+    }
+    if up > 0.0 {
+        out[n] = (i + 1, up);
+        n += 1;
+    }
+    n
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -146,6 +188,34 @@ mod tests {
     }
 
     #[test]
+    fn fast_path_equals_the_generic_formulas_bit_for_bit() {
+        let fast = xdot();
+        let generic = Partition {
+            centres: None,
+            ..fast.clone()
+        };
+        let (mut a, mut b) = ([(0, 0.0); 6], [(0, 0.0); 6]);
+        for k in 0..=120_000 {
+            let v = -30.0 + 0.0005 * k as f64;
+            let (na, nb) = (fast.fire(v, &mut a), generic.fire(v, &mut b));
+            assert_eq!(&a[..na], &b[..nb], "at {v}");
+        }
+        for v in [
+            -20.0,
+            -5.0,
+            -0.5,
+            0.5,
+            5.0,
+            20.0,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        ] {
+            let (na, nb) = (fast.fire(v, &mut a), generic.fire(v, &mut b));
+            assert_eq!(&a[..na], &b[..nb], "at {v}");
+        }
+    }
+
+    #[test]
     fn known_firing() {
         let p = xdot();
         let mut out = [(0, 0.0); 6];
@@ -165,6 +235,7 @@ mod tests {
                 Membership::Triangle([0.5, 1.0, 2.0]),
             ],
             domain: [-1.5, 1.5],
+            centres: None,
         };
         let e = p.validate("fuzzy.inputs.0").unwrap_err();
         assert_eq!(e.field, "fuzzy.inputs.0.sets");
@@ -182,6 +253,7 @@ mod tests {
                 Membership::Triangle([0.0, 0.5, 1.0]),
             ],
             domain: [-0.9, 0.9],
+            centres: None,
         };
         assert!(p.validate("in").is_err());
     }

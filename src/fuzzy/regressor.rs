@@ -72,11 +72,17 @@ impl Regressor {
     /// The Euclidean norm `||xi||`; at most one, since the strengths sum to one.
     #[inline]
     pub fn norm(&self) -> f64 {
+        self.norm_sq().sqrt()
+    }
+
+    /// `||xi||^2`.
+    #[inline]
+    pub fn norm_sq(&self) -> f64 {
         let mut s = 0.0;
         for &w in &self.w[..self.len] {
             s += w * w;
         }
-        s.sqrt()
+        s
     }
 
     /// Writes `scale * xi` into the dense vector `out` (zero where no rule fires).

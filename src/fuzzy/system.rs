@@ -104,6 +104,24 @@ impl FuzzySystem {
             self.counts[j] = n;
         }
         reg.clear();
+        if q == 2 {
+            // The common two-input case without the odometer.
+            let (f0, f1) = (
+                &self.fired[0][..self.counts[0]],
+                &self.fired[1][..self.counts[1]],
+            );
+            let stride = self.strides[0];
+            let mut total = 0.0;
+            for &(s0, g0) in f0 {
+                for &(s1, g1) in f1 {
+                    let strength = g0 * g1;
+                    reg.push(s0 * stride + s1, strength);
+                    total += strength;
+                }
+            }
+            reg.normalise(total);
+            return Ok(());
+        }
         let mut digit = [0usize; MAX_INPUTS];
         let mut total = 0.0;
         loop {
@@ -211,6 +229,7 @@ mod tests {
                 Membership::Gaussian([1.0, 0.9]),
             ],
             domain: [-2.0, 2.0],
+            centres: None,
         };
         let b = Partition {
             name: "b".into(),
@@ -220,6 +239,7 @@ mod tests {
                 Membership::RightShoulder([-0.5, 2.0]),
             ],
             domain: [-2.0, 2.0],
+            centres: None,
         };
         let mut fs = FuzzySystem::new(vec![a.clone(), b.clone()]);
         let mut reg = fs.regressor();
@@ -246,6 +266,7 @@ mod tests {
             labels: vec![],
             sets: vec![Membership::Triangle([-1.0, 0.0, 1.0])],
             domain: [-0.5, 0.5],
+            centres: None,
         };
         let mut fs = FuzzySystem::new(vec![p]);
         let mut reg = fs.regressor();

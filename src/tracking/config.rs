@@ -358,10 +358,10 @@ impl PlantConfig {
         check::finite("plant.x0.0", self.x0[0])?;
         check::finite("plant.x0.1", self.x0[1])?;
         Ok(match self.kind {
-            PlantKind::ElectricDrive => Plant::ElectricDrive(ElectricDrive {
-                j: check::positive("plant.j", self.j)?,
-                c_t: check::positive("plant.c_t", self.c_t)?,
-            }),
+            PlantKind::ElectricDrive => Plant::ElectricDrive(ElectricDrive::new(
+                check::positive("plant.j", self.j)?,
+                check::positive("plant.c_t", self.c_t)?,
+            )),
             PlantKind::InvertedPendulum => Plant::InvertedPendulum(InvertedPendulum {
                 cart_mass: check::positive("plant.cart_mass", self.cart_mass)?,
                 pole_mass: check::positive("plant.pole_mass", self.pole_mass)?,

@@ -41,25 +41,42 @@ struct Dynamics {
     surface: SlidingSurface,
     u_max: Option<f64>,
     m_f: usize,
+    /// `w` and `eta` of the current step, when they are piecewise constant (read once per
+    /// step at its midpoint instead of in every stage).
+    step_w: Option<f64>,
+    step_eta: Option<f64>,
 }
 
 /// Offset of `theta_f` in the state vector `[x, x', x_d, x_d', theta_f.., theta_g..]`.
 const THETA: usize = 4;
 
 impl Dynamics {
-    /// Writes `y'` at stage time `t` (inside the step whose midpoint is `t_mid`) and returns the
-    /// sample at that instant. With `held`, `u` and the adaptation rates are the held ones.
+    /// Reads the piecewise-constant inputs for the step whose midpoint is `t_mid`.
+    #[inline]
+    fn begin_step(&mut self, t_mid: f64) {
+        self.step_w = match &self.reference {
+            Reference::Model { w, .. } if w.is_piecewise_constant() => Some(w.value(t_mid)),
+            _ => None,
+        };
+        self.step_eta = self
+            .disturbance
+            .is_piecewise_constant()
+            .then(|| self.disturbance.value(t_mid));
+    }
+
+    /// Writes `y'` at stage time `t` (inside the step set up by [`Self::begin_step`]) and
+    /// returns the sample at that instant. With `held`, `u` and the adaptation rates are the
+    /// held ones.
     #[inline]
     fn eval(
         &mut self,
         t: f64,
-        t_mid: f64,
         y: &[f64],
         dy: &mut [f64],
         held: Option<&Held>,
     ) -> Result<Sample, NoRuleFires> {
         let x = [y[0], y[1]];
-        let w = self.reference.input(t, t_mid);
+        let w = self.step_w.unwrap_or_else(|| self.reference.input(t, t));
         let xd = self.reference.desired(t, [y[2], y[3]], w);
         let e = [x[0] - xd[0], x[1] - xd[1]];
         let (head, rates) = dy.split_at_mut(THETA);
@@ -85,7 +102,7 @@ impl Dynamics {
             Some(m) => out.u.clamp(-m, m),
             None => out.u,
         };
-        let eta = self.disturbance.value_in_step(t, t_mid);
+        let eta = self.step_eta.unwrap_or_else(|| self.disturbance.value(t));
         head[0] = x[1];
         head[1] = self.plant.acceleration(&x, u, eta);
         let dr = self.reference.state_derivative(xd);
@@ -112,7 +129,7 @@ impl Dynamics {
         dy: &mut [f64],
         held: &mut Held,
     ) -> Result<(), NoRuleFires> {
-        let s = self.eval(t, t, y, dy, None)?;
+        let s = self.eval(t, y, dy, None)?;
         held.rates.copy_from_slice(&dy[THETA..]);
         held.out = ControlOutput {
             u: s.u,
@@ -187,6 +204,8 @@ impl TrackingSim {
                 surface,
                 u_max: c.u_max,
                 m_f: params[0],
+                step_w: None,
+                step_eta: None,
             },
             rk: Rk4::new(len),
             dy: vec![0.0; len],
@@ -275,8 +294,9 @@ impl TrackingSim {
 
     fn observe(&mut self) -> Result<Sample, NoRuleFires> {
         let t = self.time();
+        self.dyn_.begin_step(t + 0.5 * self.config.dt);
         let held = self.hold_steps.map(|_| &self.held);
-        self.dyn_.eval(t, t, &self.y, &mut self.dy, held)
+        self.dyn_.eval(t, &self.y, &mut self.dy, held)
     }
 
     fn bound(&self, t: f64) -> f64 {
@@ -313,6 +333,7 @@ impl TrackingSim {
         }
         let dt = self.config.dt;
         let t0 = self.time();
+        self.dyn_.begin_step(t0 + 0.5 * dt);
         if let Some(n) = self.hold_steps {
             if self.step % n == 0 {
                 if let Err(e) =
@@ -324,13 +345,12 @@ impl TrackingSim {
                 }
             }
         }
-        let t_mid = t0 + 0.5 * dt;
         let mut first = None;
         let mut failure = None;
         let dyn_ = &mut self.dyn_;
         let held = self.hold_steps.map(|_| &self.held);
         self.rk.step(t0, dt, &mut self.y, |stage, t, y, dy| {
-            match dyn_.eval(t, t_mid, y, dy, held) {
+            match dyn_.eval(t, y, dy, held) {
                 Ok(s) => {
                     if stage == 0 {
                         first = Some(s);

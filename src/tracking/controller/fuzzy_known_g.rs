@@ -1,6 +1,6 @@
 //! Controller I (27): `f` unknown and approximated by a fuzzy system, `g` known.
 
-use super::gains::k_s_known_g;
+use super::gains::KnownGGain;
 use super::{projected_rate, ControlInput, ControlOutput, TrackingLaw};
 use crate::fuzzy::{FuzzySystem, NoRuleFires, Regressor};
 use crate::sliding_surface::SlidingSurface;
@@ -27,7 +27,7 @@ pub struct FuzzyKnownG {
     /// The fuzzy system for `f`.
     pub fuzzy: FuzzySystem,
     xi: Regressor,
-    width: f64,
+    gain: KnownGGain,
 }
 
 impl FuzzyKnownG {
@@ -46,6 +46,7 @@ impl FuzzyKnownG {
         let xi = fuzzy.regressor();
         // ||theta_bar - theta_under|| over all m components.
         let width = (fuzzy.rules() as f64).sqrt() * (bounds_f[1] - bounds_f[0]);
+        let gain = KnownGGain::new(d_f, eps, width, disturbance);
         Self {
             surface,
             mu,
@@ -56,7 +57,7 @@ impl FuzzyKnownG {
             disturbance,
             fuzzy,
             xi,
-            width,
+            gain,
         }
     }
 }
@@ -74,8 +75,8 @@ impl TrackingLaw for FuzzyKnownG {
         let sigma = self.surface.sigma(&input.e);
         let kte = self.surface.k_dot_e(&input.e);
         let f_hat = self.xi.dot(input.theta_f);
-        let h = self.xi.norm() * self.width;
-        let k_s = k_s_known_g(self.d_f, self.eps[0], h, self.eps[1], self.disturbance);
+        // (33) with h = ||xi|| ||theta_bar - theta_under||.
+        let k_s = self.gain.at(self.xi.norm_sq());
         let u_s = -k_s * sigma;
         let u = (-f_hat - self.mu * sigma + input.xd_n - kte + u_s) / plant.g(&input.x);
         projected_rate(
@@ -113,7 +114,7 @@ mod tests {
 
     #[test]
     fn hand_computed_law_and_rate() {
-        let plant = Plant::ElectricDrive(ElectricDrive { j: 0.1, c_t: 10.0 });
+        let plant = Plant::ElectricDrive(ElectricDrive::new(0.1, 10.0));
         let mut c = FuzzyKnownG::new(
             SlidingSurface::new(vec![40.0]),
             250.0,

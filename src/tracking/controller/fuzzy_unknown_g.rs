@@ -1,6 +1,6 @@
 //! Controller II (44): `f` and `g` both unknown, each approximated by a fuzzy system.
 
-use super::gains::{k_s_unknown_g, UnknownGTerms};
+use super::gains::UnknownGGain;
 use super::{projected_rate, ControlInput, ControlOutput, TrackingLaw};
 use crate::fuzzy::{FuzzySystem, NoRuleFires, Regressor};
 use crate::sliding_surface::SlidingSurface;
@@ -35,7 +35,8 @@ pub struct FuzzyUnknownG {
     /// The fuzzy system for `f` and `g`.
     pub fuzzy: FuzzySystem,
     xi: Regressor,
-    widths: [f64; 2],
+    gain: UnknownGGain,
+    mu_over_g_lower: f64,
 }
 
 impl FuzzyUnknownG {
@@ -59,6 +60,7 @@ impl FuzzyUnknownG {
             root_m * (bounds_f[1] - bounds_f[0]),
             root_m * (bounds_g[1] - bounds_g[0]),
         ];
+        let gain = UnknownGGain::new(d_fg, eps, widths, g_lower, disturbance);
         Self {
             surface,
             mu,
@@ -71,7 +73,8 @@ impl FuzzyUnknownG {
             g_lower,
             fuzzy,
             xi,
-            widths,
+            gain,
+            mu_over_g_lower: mu / g_lower,
         }
     }
 }
@@ -91,17 +94,9 @@ impl TrackingLaw for FuzzyUnknownG {
         let f_hat = self.xi.dot(input.theta_f);
         let g_hat = self.xi.dot(input.theta_g);
         let u_a = (-f_hat + input.xd_n - kte) / g_hat;
-        let norm = self.xi.norm();
-        let terms = UnknownGTerms {
-            d_f: self.d_fg[0],
-            d_g: self.d_fg[1],
-            h_f: norm * self.widths[0],
-            h_g: norm * self.widths[1] * u_a.abs(),
-            u_a,
-            g_lower: self.g_lower,
-        };
-        let k_s = k_s_unknown_g(&terms, self.eps, self.disturbance);
-        let u = u_a - self.mu * sigma / self.g_lower - k_s * sigma;
+        // (50) with h_f = ||xi|| ||theta_f_bar - theta_f_under||, h_g = ||xi|| ||..|| |u_a|.
+        let k_s = self.gain.at(self.xi.norm_sq(), u_a);
+        let u = u_a - self.mu_over_g_lower * sigma - k_s * sigma;
         projected_rate(
             &self.xi,
             self.gamma[0] * sigma,
@@ -152,7 +147,7 @@ mod tests {
             50.0,
             FuzzySystem::new(vec![x, xd]),
         );
-        let plant = Plant::ElectricDrive(ElectricDrive { j: 0.1, c_t: 10.0 });
+        let plant = Plant::ElectricDrive(ElectricDrive::new(0.1, 10.0));
         let theta_f = vec![4.0; 12];
         let theta_g = vec![150.0; 12];
         let input = ControlInput {

@@ -48,9 +48,96 @@ pub fn k_s_unknown_g(t: &UnknownGTerms, eps: [f64; 3], disturbance: Option<(f64,
     k / t.g_lower
 }
 
+/// (33) with its constants folded: `k_s = a + c ||xi||^2`, evaluated in the inner loop.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct KnownGGain {
+    a: f64,
+    c: f64,
+}
+
+impl KnownGGain {
+    /// Folds (33) for `h = ||xi|| width`, `width = ||theta_bar - theta_under||`.
+    pub fn new(d_f: f64, eps: [f64; 2], width: f64, disturbance: Option<(f64, f64)>) -> Self {
+        Self {
+            a: k_s_known_g(d_f, eps[0], 0.0, eps[1], disturbance),
+            c: width * width / (4.0 * eps[1]),
+        }
+    }
+
+    /// `k_s` at `||xi||^2 = norm_sq`.
+    #[inline]
+    pub fn at(&self, norm_sq: f64) -> f64 {
+        self.a + self.c * norm_sq
+    }
+}
+
+/// (50) with its constants folded:
+/// `k_s = a + b u_a^2 + c ||xi||^2 + e ||xi||^2 u_a^2`, evaluated in the inner loop.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct UnknownGGain {
+    a: f64,
+    b: f64,
+    c: f64,
+    e: f64,
+}
+
+impl UnknownGGain {
+    /// Folds (50) for `h_f = ||xi|| widths[0]` and `h_g = ||xi|| widths[1] |u_a|`.
+    pub fn new(
+        d_fg: [f64; 2],
+        eps: [f64; 3],
+        widths: [f64; 2],
+        g_lower: f64,
+        disturbance: Option<(f64, f64)>,
+    ) -> Self {
+        let [eps1, eps2, eps3] = eps;
+        let dist = disturbance.map_or(0.0, |(d, eps4)| d * d / (4.0 * eps4));
+        Self {
+            a: (d_fg[0] * d_fg[0] / (2.0 * eps1) + dist) / g_lower,
+            b: d_fg[1] * d_fg[1] / (2.0 * eps1) / g_lower,
+            c: widths[0] * widths[0] / (4.0 * eps2) / g_lower,
+            e: widths[1] * widths[1] / (4.0 * eps3) / g_lower,
+        }
+    }
+
+    /// `k_s` at `||xi||^2 = norm_sq` and `u_a`.
+    #[inline]
+    pub fn at(&self, norm_sq: f64, u_a: f64) -> f64 {
+        let ua2 = u_a * u_a;
+        self.a + self.b * ua2 + norm_sq * (self.c + self.e * ua2)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn folded_gains_equal_the_formulas() {
+        let (width_f, width_g) = (1385.64, 346.41);
+        for (norm, u_a) in [(0.5, 2.0), (1.0, -7.5), (0.7071, 0.0), (0.62, 11.0)] {
+            let k33 = k_s_known_g(50.0, 50.0, norm * width_f, 50.0, Some((100.0, 50.0)));
+            let folded = KnownGGain::new(50.0, [50.0, 50.0], width_f, Some((100.0, 50.0)));
+            assert!((folded.at(norm * norm) - k33).abs() < 1e-9 * k33);
+            let t = UnknownGTerms {
+                d_f: 50.0,
+                d_g: 10.0,
+                h_f: norm * width_f,
+                h_g: norm * width_g * f64::abs(u_a),
+                u_a,
+                g_lower: 50.0,
+            };
+            let k50 = k_s_unknown_g(&t, [50.0, 100.0, 50.0], Some((100.0, 50.0)));
+            let folded = UnknownGGain::new(
+                [50.0, 10.0],
+                [50.0, 100.0, 50.0],
+                [width_f, width_g],
+                50.0,
+                Some((100.0, 50.0)),
+            );
+            assert!((folded.at(norm * norm, u_a) - k50).abs() < 1e-9 * k50);
+        }
+    }
 
     #[test]
     fn formula_33_by_hand() {

@@ -38,7 +38,7 @@ mod tests {
 
     #[test]
     fn hand_computed_value() {
-        let plant = Plant::ElectricDrive(ElectricDrive { j: 0.1, c_t: 10.0 });
+        let plant = Plant::ElectricDrive(ElectricDrive::new(0.1, 10.0));
         let mut law = IdealLaw {
             surface: SlidingSurface::new(vec![40.0]),
             mu: 250.0,

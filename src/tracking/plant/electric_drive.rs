@@ -9,19 +9,31 @@ pub struct ElectricDrive {
     pub j: f64,
     /// Torque constant `c_T`, Nm/A.
     pub c_t: f64,
+    five_over_j: f64,
+    g: f64,
 }
 
 impl ElectricDrive {
+    /// The drive with inertia `j` (kg m^2) and torque constant `c_t` (Nm/A).
+    pub fn new(j: f64, c_t: f64) -> Self {
+        Self {
+            j,
+            c_t,
+            five_over_j: 5.0 / j,
+            g: c_t / j,
+        }
+    }
+
     /// `f(x) = -(5/J) atan(5 x')`: speed-dependent friction.
     #[inline]
     pub fn f(&self, x: &[f64; 2]) -> f64 {
-        -(5.0 / self.j) * libm::atan(5.0 * x[1])
+        -self.five_over_j * libm::atan(5.0 * x[1])
     }
 
     /// `g = c_T / J`, constant.
     #[inline]
     pub fn g(&self, _x: &[f64; 2]) -> f64 {
-        self.c_t / self.j
+        self.g
     }
 }
 
@@ -31,7 +43,7 @@ mod tests {
 
     #[test]
     fn report_values() {
-        let p = ElectricDrive { j: 0.1, c_t: 10.0 };
+        let p = ElectricDrive::new(0.1, 10.0);
         assert!((p.g(&[0.0, 0.0]) - 100.0).abs() < 1e-12);
         assert_eq!(p.f(&[0.3, 0.0]), 0.0);
         assert!((p.f(&[0.0, 0.2]) + 50.0 * 1.0f64.atan()).abs() < 1e-12);
