@@ -56,7 +56,8 @@ impl Signal {
                 seed,
                 stream,
             } => {
-                let k = (t / period).floor().max(0.0) as u64;
+                // Truncation is floor for t >= 0, and saturates to level 0 before t = 0.
+                let k = (t / period) as u64;
                 if levels.is_empty() {
                     amplitude * uniform_pm1(*seed, *stream, k)
                 } else {

@@ -150,6 +150,8 @@ pub struct TrackingSim {
     dy: Vec<f64>,
     step: u64,
     total_steps: u64,
+    next_record: u64,
+    next_sample: u64,
     hold_steps: Option<u64>,
     held: Held,
     bounds: [[f64; 2]; 2],
@@ -212,6 +214,8 @@ impl TrackingSim {
             y,
             step: 0,
             total_steps,
+            next_record: 0,
+            next_sample: 0,
             hold_steps: hold_steps.map(|n| n as u64),
             held: Held {
                 out: ControlOutput::default(),
@@ -335,7 +339,8 @@ impl TrackingSim {
         let t0 = self.time();
         self.dyn_.begin_step(t0 + 0.5 * dt);
         if let Some(n) = self.hold_steps {
-            if self.step % n == 0 {
+            if self.step == self.next_sample {
+                self.next_sample += n;
                 if let Err(e) =
                     self.dyn_
                         .sample_controller(t0, &self.y, &mut self.dy, &mut self.held)
@@ -364,7 +369,8 @@ impl TrackingSim {
         });
         if let Some(s) = first {
             self.metrics.on_step(&s, dt);
-            if self.step % self.config.record_every as u64 == 0 {
+            if self.step == self.next_record {
+                self.next_record += self.config.record_every as u64;
                 self.record(&s);
             }
             self.last = s;
