@@ -11,9 +11,7 @@ const RUNS: usize = 9;
 const TARGET: f64 = 4.0e6;
 
 fn main() {
-    let config = match smclab::presets::find("example2").unwrap().config {
-        LabConfig::Tracking(c) => c,
-    };
+    let LabConfig::Tracking(config) = smclab::presets::find("example2").unwrap().config;
     let mut rates = Vec::with_capacity(RUNS);
     for _ in 0..RUNS {
         let mut sim = TrackingSim::new(&config).unwrap();

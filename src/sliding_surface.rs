@@ -27,8 +27,8 @@ impl SlidingSurface {
     pub fn sigma(&self, e: &[f64]) -> f64 {
         let n = self.s.len();
         let mut v = e[n];
-        for i in 0..n {
-            v += self.s[i] * e[i];
+        for (s, e) in self.s.iter().zip(e) {
+            v += s * e;
         }
         v
     }

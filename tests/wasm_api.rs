@@ -58,7 +58,7 @@ fn bad_config_throws_the_validation_message() {
     let cfg = config_js("example1", &[("controller.gamma_f", (-3).into())]);
     let e = Simulation::new(cfg.clone()).err().expect("rejected");
     assert_eq!(message(e), "controller.gamma_f must be > 0, got -3");
-    let e = validate(cfg).err().expect("rejected");
+    let e = validate(cfg).expect_err("rejected");
     assert_eq!(message(e), "controller.gamma_f must be > 0, got -3");
     let e = Simulation::new(JsValue::from_str("not a config"))
         .err()

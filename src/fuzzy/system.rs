@@ -91,6 +91,7 @@ impl FuzzySystem {
 
     /// Computes the regressor `xi(v)` (12) into `reg`, touching only the rules that fire.
     #[inline]
+    #[allow(clippy::needless_range_loop)] // inputs, partitions and digits share the index j
     pub fn evaluate(&mut self, v: &[f64], reg: &mut Regressor) -> Result<(), NoRuleFires> {
         let q = self.partitions.len();
         for j in 0..q {

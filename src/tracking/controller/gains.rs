@@ -115,7 +115,7 @@ mod tests {
     #[test]
     fn folded_gains_equal_the_formulas() {
         let (width_f, width_g) = (1385.64, 346.41);
-        for (norm, u_a) in [(0.5, 2.0), (1.0, -7.5), (0.7071, 0.0), (0.62, 11.0)] {
+        for (norm, u_a) in [(0.5, 2.0), (1.0, -7.5), (0.75, 0.0), (0.62, 11.0)] {
             let k33 = k_s_known_g(50.0, 50.0, norm * width_f, 50.0, Some((100.0, 50.0)));
             let folded = KnownGGain::new(50.0, [50.0, 50.0], width_f, Some((100.0, 50.0)));
             assert!((folded.at(norm * norm) - k33).abs() < 1e-9 * k33);
