@@ -74,17 +74,6 @@ impl Signal {
             Signal::Sine { amplitude, omega } => amplitude * libm::sin(omega * t),
         }
     }
-
-    /// The value used inside one integration step `[t0, t0 + dt]` at stage time `t`:
-    /// piecewise-constant signals are read at the step's midpoint, so a switching instant that
-    /// falls on a step boundary never splits an RK4 step, whatever the rounding of `t`.
-    pub fn value_in_step(&self, t: f64, t_mid: f64) -> f64 {
-        if self.is_piecewise_constant() {
-            self.value(t_mid)
-        } else {
-            self.value(t)
-        }
-    }
 }
 
 #[cfg(test)]

@@ -26,11 +26,11 @@ pub enum Reference {
 }
 
 impl Reference {
-    /// The input `w` during the step `[t0, t0 + dt]` at stage time `t` (zero for a sine).
+    /// The input `w(t)` of the model (zero for a sine).
     #[inline]
-    pub fn input(&self, t: f64, t_mid: f64) -> f64 {
+    pub fn input(&self, t: f64) -> f64 {
         match self {
-            Reference::Model { w, .. } => w.value_in_step(t, t_mid),
+            Reference::Model { w, .. } => w.value(t),
             Reference::Sine { .. } => 0.0,
         }
     }
@@ -85,7 +85,7 @@ mod tests {
         for k in 0..2000 {
             let t = k as f64 * dt;
             rk.step(t, dt, &mut y, |_, ts, y, dy| {
-                let xd = r.desired(ts, [y[0], y[1]], r.input(ts, t + 0.5 * dt));
+                let xd = r.desired(ts, [y[0], y[1]], r.input(t + 0.5 * dt));
                 dy.copy_from_slice(&r.state_derivative(xd));
             });
         }

@@ -76,7 +76,7 @@ impl Dynamics {
         held: Option<&Held>,
     ) -> Result<Sample, NoRuleFires> {
         let x = [y[0], y[1]];
-        let w = self.step_w.unwrap_or_else(|| self.reference.input(t, t));
+        let w = self.step_w.unwrap_or_else(|| self.reference.input(t));
         let xd = self.reference.desired(t, [y[2], y[3]], w);
         let e = [x[0] - xd[0], x[1] - xd[1]];
         let (head, rates) = dy.split_at_mut(THETA);
@@ -464,12 +464,7 @@ impl TrackingSim {
             .map_or([-1.0, 1.0], |i| i.domain);
         let mut c = LearnedCurve::default();
         let (m_f, m_g) = (self.m[0], self.m[1]);
-        let fuzzy = match &mut self.dyn_.controller {
-            Controller::Ideal(_) => None,
-            Controller::FuzzyKnownG(k) => Some(&mut k.fuzzy),
-            Controller::FuzzyUnknownG(k) => Some(&mut k.fuzzy),
-        };
-        let mut fuzzy = fuzzy;
+        let mut fuzzy = self.dyn_.controller.fuzzy_mut();
         let mut xi = fuzzy.as_ref().map(|f| f.regressor());
         for i in 0..points {
             let v = lo + (hi - lo) * i as f64 / (points - 1) as f64;

@@ -88,10 +88,6 @@ impl TrackingLaw for FuzzyKnownG {
         );
         Ok(ControlOutput { u, sigma, k_s })
     }
-
-    fn regressor(&self) -> Option<&Regressor> {
-        Some(&self.xi)
-    }
 }
 
 #[cfg(test)]

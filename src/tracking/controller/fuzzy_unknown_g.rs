@@ -113,10 +113,6 @@ impl TrackingLaw for FuzzyUnknownG {
         );
         Ok(ControlOutput { u, sigma, k_s })
     }
-
-    fn regressor(&self) -> Option<&Regressor> {
-        Some(&self.xi)
-    }
 }
 
 #[cfg(test)]

@@ -48,11 +48,6 @@ pub trait TrackingLaw {
         dtheta_f: &mut [f64],
         dtheta_g: &mut [f64],
     ) -> Result<ControlOutput, NoRuleFires>;
-
-    /// The regressor of the last evaluation, when the law has a fuzzy system.
-    fn regressor(&self) -> Option<&Regressor> {
-        None
-    }
 }
 
 /// The controllers, dispatched without a vtable in the inner loop.
@@ -67,12 +62,12 @@ pub enum Controller {
 }
 
 impl Controller {
-    /// The law behind the enum.
-    pub fn law(&mut self) -> &mut dyn TrackingLaw {
+    /// The fuzzy system of the law, if it has one.
+    pub fn fuzzy_mut(&mut self) -> Option<&mut crate::fuzzy::FuzzySystem> {
         match self {
-            Controller::Ideal(c) => c,
-            Controller::FuzzyKnownG(c) => c,
-            Controller::FuzzyUnknownG(c) => c,
+            Controller::Ideal(_) => None,
+            Controller::FuzzyKnownG(c) => Some(&mut c.fuzzy),
+            Controller::FuzzyUnknownG(c) => Some(&mut c.fuzzy),
         }
     }
 
