@@ -18,20 +18,16 @@ pub struct FuzzyKnownG {
     pub gamma_f: f64,
     /// Bounds `[theta_under, theta_bar]` of every component of `theta_f`.
     pub bounds_f: [f64; 2],
-    /// `d_f` of (21).
-    pub d_f: f64,
-    /// `eps1`, `eps2` of (33).
-    pub eps: [f64; 2],
-    /// `Some((d, eps3))` when the disturbance term of (33) is in use.
-    pub disturbance: Option<(f64, f64)>,
     /// The fuzzy system for `f`.
     pub fuzzy: FuzzySystem,
     xi: Regressor,
+    /// (33) folded from `d_f`, `eps1`, `eps2` and, with a disturbance, `(d, eps3)`.
     gain: KnownGGain,
 }
 
 impl FuzzyKnownG {
-    /// Controller I on `fuzzy`; see the field docs for the parameters.
+    /// Controller I on `fuzzy`: `d_f` of (21), `eps = [eps1, eps2]` of (33), and
+    /// `disturbance = Some((d, eps3))` when the disturbance term of (33) is in use.
     #[allow(clippy::too_many_arguments)]
     pub fn new(
         surface: SlidingSurface,
@@ -52,9 +48,6 @@ impl FuzzyKnownG {
             mu,
             gamma_f,
             bounds_f,
-            d_f,
-            eps,
-            disturbance,
             fuzzy,
             xi,
             gain,

@@ -16,31 +16,24 @@ use crate::tracking::plant::Plant;
 pub struct FuzzyUnknownG {
     /// Sliding surface `s`.
     pub surface: SlidingSurface,
-    /// `mu > 0`.
-    pub mu: f64,
     /// Adaptation gains `gamma_f`, `gamma_g`.
     pub gamma: [f64; 2],
     /// Bounds of every component of `theta_f`.
     pub bounds_f: [f64; 2],
     /// Bounds of every component of `theta_g`; the lower one is positive.
     pub bounds_g: [f64; 2],
-    /// `d_f` of (21) and `d_g` of (40).
-    pub d_fg: [f64; 2],
-    /// `eps1`, `eps2`, `eps3` of (50).
-    pub eps: [f64; 3],
-    /// `Some((d, eps4))` when the disturbance term of (50) is in use.
-    pub disturbance: Option<(f64, f64)>,
-    /// Lower bound `g_lower` of `g(x)`.
-    pub g_lower: f64,
     /// The fuzzy system for `f` and `g`.
     pub fuzzy: FuzzySystem,
     xi: Regressor,
+    /// (50) folded from `d_f`, `d_g`, `eps1..eps3`, `g_lower` and `(d, eps4)`.
     gain: UnknownGGain,
+    /// `mu / g_lower` of (44).
     mu_over_g_lower: f64,
 }
 
 impl FuzzyUnknownG {
-    /// Controller II on `fuzzy`; see the field docs for the parameters.
+    /// Controller II on `fuzzy`: `d_fg = [d_f, d_g]` of (21), (40), `eps = [eps1, eps2, eps3]`
+    /// of (50), `disturbance = Some((d, eps4))` when its term is in use, and `g_lower`.
     #[allow(clippy::too_many_arguments)]
     pub fn new(
         surface: SlidingSurface,
@@ -63,14 +56,9 @@ impl FuzzyUnknownG {
         let gain = UnknownGGain::new(d_fg, eps, widths, g_lower, disturbance);
         Self {
             surface,
-            mu,
             gamma,
             bounds_f,
             bounds_g,
-            d_fg,
-            eps,
-            disturbance,
-            g_lower,
             fuzzy,
             xi,
             gain,
