@@ -46,6 +46,7 @@ impl Signal {
     }
 
     /// The value at `t`.
+    #[inline]
     pub fn value(&self, t: f64) -> f64 {
         match self {
             Signal::Zero => 0.0,
@@ -74,11 +75,95 @@ impl Signal {
             Signal::Sine { amplitude, omega } => amplitude * libm::sin(omega * t),
         }
     }
+
+    /// A time up to which the value stays what it is at `t` (on `[t, until)`); infinite when
+    /// it never changes again, `t` itself for a signal that is not piecewise constant.
+    pub fn level_end(&self, t: f64) -> f64 {
+        match self {
+            Signal::Zero => f64::INFINITY,
+            Signal::Levels { period, .. } => {
+                // Level k ends at (k + 1) period; stop a little short of it so that rounding
+                // in `t / period` can never put a time before `until` in the next level.
+                let k = (t / period).max(0.0).floor();
+                ((k + 1.0) * period * (1.0 - 1e-12)).max(t)
+            }
+            Signal::Step { at, .. } if t < *at => *at,
+            Signal::Step { .. } => f64::INFINITY,
+            Signal::Sine { .. } => t,
+        }
+    }
+}
+
+/// The value of a piecewise-constant [`Signal`], read again only when its level may have
+/// changed: a step then costs a comparison instead of a division and a hash.
+#[derive(Clone, Debug)]
+pub struct HeldLevel {
+    value: f64,
+    until: f64,
+}
+
+impl Default for HeldLevel {
+    fn default() -> Self {
+        Self {
+            value: 0.0,
+            until: f64::NEG_INFINITY,
+        }
+    }
+}
+
+impl HeldLevel {
+    /// `signal.value(t)`, for times that do not decrease between calls.
+    #[inline]
+    pub fn at(&mut self, signal: &Signal, t: f64) -> f64 {
+        if t >= self.until {
+            self.value = signal.value(t);
+            self.until = signal.level_end(t);
+        }
+        self.value
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn held_level_equals_the_signal() {
+        let signals = [
+            Signal::Levels {
+                period: 0.01,
+                amplitude: 100.0,
+                levels: vec![],
+                seed: 9,
+                stream: 2,
+            },
+            Signal::Levels {
+                period: 0.5,
+                amplitude: 1.5,
+                levels: vec![1.0, -1.0, 0.5],
+                seed: 0,
+                stream: 0,
+            },
+            Signal::Step {
+                amplitude: 2.0,
+                at: 0.3,
+            },
+            Signal::Zero,
+        ];
+        for s in &signals {
+            // Midpoints of 2e-5 s steps, as the tracking simulation reads them, and exact
+            // multiples of 1 ms, which land on the level boundaries.
+            let mid = |k: u64| (k as f64 + 0.5) * 2e-5;
+            let ms = |k: u64| k as f64 * 1e-3;
+            for (times, n) in [(&mid as &dyn Fn(u64) -> f64, 200_000), (&ms, 4_000)] {
+                let mut held = HeldLevel::default();
+                for k in 0..n {
+                    let t = times(k);
+                    assert_eq!(held.at(s, t), s.value(t), "{s:?} at {t}");
+                }
+            }
+        }
+    }
 
     #[test]
     fn given_levels_hold_and_repeat() {

@@ -37,6 +37,30 @@ impl Regressor {
         self.len += 1;
     }
 
+    /// The two-input product rule (12): every pair of firing sets `(s0, g0)` of input 1 and
+    /// `(s1, g1)` of input 2 fires rule `s0 stride + s1` with `g0 g1`, normalised.
+    #[inline]
+    pub(super) fn set_product(&mut self, a: &[(usize, f64)], b: &[(usize, f64)], stride: usize) {
+        let n = a.len() * b.len();
+        let (idx, w) = (&mut self.idx[..n], &mut self.w[..n]);
+        let mut k = 0;
+        let mut total = 0.0;
+        for &(s0, g0) in a {
+            for &(s1, g1) in b {
+                let strength = g0 * g1;
+                idx[k] = s0 * stride + s1;
+                w[k] = strength;
+                total += strength;
+                k += 1;
+            }
+        }
+        let inv = 1.0 / total;
+        for x in w {
+            *x *= inv;
+        }
+        self.len = n;
+    }
+
     /// Divides every strength by `total` (the center-average denominator of (11)).
     #[inline]
     pub(super) fn normalise(&mut self, total: f64) {
@@ -63,8 +87,8 @@ impl Regressor {
     #[inline]
     pub fn dot(&self, theta: &[f64]) -> f64 {
         let mut s = 0.0;
-        for k in 0..self.len {
-            s += theta[self.idx[k]] * self.w[k];
+        for (&i, &w) in self.idx[..self.len].iter().zip(&self.w[..self.len]) {
+            s += theta[i] * w;
         }
         s
     }

@@ -1,6 +1,6 @@
 //! Fuzzy logic system with product inference and the center-average defuzzifier, (11)-(13).
 
-use super::partition::Partition;
+use super::partition::{fire_shoulder_triangle, Partition};
 use super::regressor::Regressor;
 
 /// Most inputs a fuzzy system may have (the rule grid grows as the product of set counts).
@@ -29,6 +29,8 @@ pub struct FuzzySystem {
     // Scratch: firing sets per input, `fired[j][..counts[j]]`.
     fired: Vec<Vec<(usize, f64)>>,
     counts: Vec<usize>,
+    /// The centres of both inputs when there are two, both shoulder-triangle partitions.
+    shoulder2: Option<[Vec<f64>; 2]>,
 }
 
 impl FuzzySystem {
@@ -45,12 +47,17 @@ impl FuzzySystem {
             .map(|p| vec![(0, 0.0); p.sets.len()])
             .collect();
         let counts = vec![0; partitions.len()];
+        let shoulder2 = match partitions.as_slice() {
+            [a, b] => a.centres.clone().zip(b.centres.clone()).map(|(a, b)| [a, b]),
+            _ => None,
+        };
         Self {
             partitions,
             strides,
             rules,
             fired,
             counts,
+            shoulder2,
         }
     }
 
@@ -91,8 +98,30 @@ impl FuzzySystem {
 
     /// Computes the regressor `xi(v)` (12) into `reg`, touching only the rules that fire.
     #[inline]
-    #[allow(clippy::needless_range_loop)] // inputs, partitions and digits share the index j
     pub fn evaluate(&mut self, v: &[f64], reg: &mut Regressor) -> Result<(), NoRuleFires> {
+        if let Some([c0, c1]) = &self.shoulder2 {
+            // Two shoulder-triangle inputs: at most two sets of each fire, on the stack.
+            let (mut a, mut b) = ([(0, 0.0); 2], [(0, 0.0); 2]);
+            let na = fire_shoulder_triangle(c0, v[0], &mut a);
+            let nb = fire_shoulder_triangle(c1, v[1], &mut b);
+            if na == 0 || nb == 0 {
+                let input = usize::from(na != 0);
+                return Err(NoRuleFires {
+                    input,
+                    value: v[input],
+                });
+            }
+            reg.set_product(&a[..na], &b[..nb], self.strides[0]);
+            return Ok(());
+        }
+        self.evaluate_grid(v, reg)
+    }
+
+    /// [`Self::evaluate`] for any partitions: the firing sets of each input, then the product
+    /// over the grid of those sets.
+    #[inline(never)]
+    #[allow(clippy::needless_range_loop)] // inputs, partitions and digits share the index j
+    fn evaluate_grid(&mut self, v: &[f64], reg: &mut Regressor) -> Result<(), NoRuleFires> {
         let q = self.partitions.len();
         for j in 0..q {
             let n = self.partitions[j].fire(v[j], &mut self.fired[j]);
@@ -104,25 +133,17 @@ impl FuzzySystem {
             }
             self.counts[j] = n;
         }
-        reg.clear();
         if q == 2 {
             // The common two-input case without the odometer.
-            let (f0, f1) = (
+            let stride = self.strides[0];
+            reg.set_product(
                 &self.fired[0][..self.counts[0]],
                 &self.fired[1][..self.counts[1]],
+                stride,
             );
-            let stride = self.strides[0];
-            let mut total = 0.0;
-            for &(s0, g0) in f0 {
-                for &(s1, g1) in f1 {
-                    let strength = g0 * g1;
-                    reg.push(s0 * stride + s1, strength);
-                    total += strength;
-                }
-            }
-            reg.normalise(total);
             return Ok(());
         }
+        reg.clear();
         let mut digit = [0usize; MAX_INPUTS];
         let mut total = 0.0;
         loop {

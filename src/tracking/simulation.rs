@@ -8,9 +8,8 @@ use super::reference::Reference;
 use super::summary::{theorem_bound, Metrics, Sample, TrackingSummary};
 use crate::error::ConfigError;
 use crate::fuzzy::NoRuleFires;
-use crate::integrator::Rk4;
-use crate::projection::clamp_into;
-use crate::signals::Signal;
+use crate::integrator::{SparseTailRk4, Touched};
+use crate::signals::{HeldLevel, Signal};
 use crate::sliding_surface::SlidingSurface;
 use crate::trace::Trace;
 
@@ -27,7 +26,9 @@ pub struct Divergence {
 #[derive(Clone, Debug, Default)]
 struct Held {
     out: ControlOutput,
+    /// The adaptation rates, dense, and the entries where they may be non-zero.
     rates: Vec<f64>,
+    moving: Vec<usize>,
 }
 
 /// Everything the right-hand side needs; separate from the integrator and the trace so the
@@ -40,11 +41,16 @@ struct Dynamics {
     controller: Controller,
     surface: SlidingSurface,
     u_max: Option<f64>,
+    /// Rules `m`: the length of `theta_f`, and of `theta_g` when it is adapted.
     m_f: usize,
+    /// Adapted parameter vectors: 0 (ideal law), 1 (`theta_f`) or 2 (`theta_f`, `theta_g`).
+    groups: usize,
     /// `w` and `eta` of the current step, when they are piecewise constant (read once per
     /// step at its midpoint instead of in every stage).
     step_w: Option<f64>,
     step_eta: Option<f64>,
+    held_w: HeldLevel,
+    held_eta: HeldLevel,
 }
 
 /// Offset of `theta_f` in the state vector `[x, x', x_d, x_d', theta_f.., theta_g..]`.
@@ -55,34 +61,47 @@ impl Dynamics {
     #[inline]
     fn begin_step(&mut self, t_mid: f64) {
         self.step_w = match &self.reference {
-            Reference::Model { w, .. } if w.is_piecewise_constant() => Some(w.value(t_mid)),
+            Reference::Model { w, .. } if w.is_piecewise_constant() => {
+                Some(self.held_w.at(w, t_mid))
+            }
             _ => None,
         };
         self.step_eta = self
             .disturbance
             .is_piecewise_constant()
-            .then(|| self.disturbance.value(t_mid));
+            .then(|| self.held_eta.at(&self.disturbance, t_mid));
     }
 
     /// Writes `y'` at stage time `t` (inside the step set up by [`Self::begin_step`]) and
-    /// returns the sample at that instant. With `held`, `u` and the adaptation rates are the
-    /// held ones.
+    /// returns the sample at that instant. The adaptation rates are written and marked in
+    /// `touched` only where they may be non-zero (the rules that fire); the other entries of
+    /// `dy` are left alone. With `held`, `u` and the adaptation rates are the held ones.
     #[inline]
     fn eval(
         &mut self,
         t: f64,
         y: &[f64],
         dy: &mut [f64],
+        touched: &mut Touched,
         held: Option<&Held>,
     ) -> Result<Sample, NoRuleFires> {
         let x = [y[0], y[1]];
+        // The plant's f and g depend on the state alone: issued first, they overlap with the
+        // controller's dependency chain.
+        let (f, g) = (self.plant.f(&x), self.plant.g(&x));
         let w = self.step_w.unwrap_or_else(|| self.reference.input(t));
         let xd = self.reference.desired(t, [y[2], y[3]], w);
         let e = [x[0] - xd[0], x[1] - xd[1]];
         let (head, rates) = dy.split_at_mut(THETA);
         let out = match held {
             Some(h) => {
-                rates.copy_from_slice(&h.rates);
+                for &s in &h.moving {
+                    for g in 0..self.groups {
+                        let i = g * self.m_f + s;
+                        rates[i] = h.rates[i];
+                    }
+                    touched.mark(s);
+                }
                 h.out
             }
             None => {
@@ -95,7 +114,13 @@ impl Dynamics {
                     theta_f: &theta[..self.m_f],
                     theta_g: &theta[self.m_f..],
                 };
-                self.controller.evaluate(&self.plant, &input, df, dg)?
+                let out = self.controller.evaluate(&self.plant, &input, df, dg)?;
+                if let Some(xi) = self.controller.regressor() {
+                    for (i, _) in xi.firing() {
+                        touched.mark(i);
+                    }
+                }
+                out
             }
         };
         let u = match self.u_max {
@@ -104,7 +129,7 @@ impl Dynamics {
         };
         let eta = self.step_eta.unwrap_or_else(|| self.disturbance.value(t));
         head[0] = x[1];
-        head[1] = self.plant.acceleration(&x, u, eta);
+        head[1] = f + g * u + eta; // (9)
         let dr = self.reference.state_derivative(xd);
         head[2] = dr[0];
         head[3] = dr[1];
@@ -114,7 +139,10 @@ impl Dynamics {
             x_dot: x[1],
             x_d: xd[0],
             e: e[0],
-            sigma: self.surface.sigma(&e),
+            sigma: match held {
+                Some(_) => self.surface.sigma(&e),
+                None => out.sigma,
+            },
             u,
             k_s: out.k_s,
             eta,
@@ -127,10 +155,15 @@ impl Dynamics {
         t: f64,
         y: &[f64],
         dy: &mut [f64],
+        scratch: &mut Touched,
         held: &mut Held,
     ) -> Result<(), NoRuleFires> {
-        let s = self.eval(t, y, dy, None)?;
+        dy.fill(0.0);
+        scratch.clear();
+        let s = self.eval(t, y, dy, scratch, None)?;
         held.rates.copy_from_slice(&dy[THETA..]);
+        held.moving.clear();
+        held.moving.extend_from_slice(scratch.indices());
         held.out = ControlOutput {
             u: s.u,
             sigma: s.sigma,
@@ -145,9 +178,11 @@ impl Dynamics {
 pub struct TrackingSim {
     config: TrackingConfig,
     dyn_: Dynamics,
-    rk: Rk4,
+    rk: SparseTailRk4,
     y: Vec<f64>,
+    /// Scratch derivative and marks for evaluations outside a step.
     dy: Vec<f64>,
+    scratch: Touched,
     step: u64,
     total_steps: u64,
     next_record: u64,
@@ -180,6 +215,9 @@ impl TrackingSim {
         let c = &config.controller;
         let surface = SlidingSurface::new(c.s.clone());
         let len = THETA + params[0] + params[1];
+        // theta_f and theta_g share the fuzzy sets, so both are as long as the rule count.
+        debug_assert!(params[1] == 0 || params[1] == params[0]);
+        let groups = usize::from(params[0] > 0) + usize::from(params[1] > 0);
         let mut y = vec![0.0; len];
         y[0] = config.plant.x0[0];
         y[1] = config.plant.x0[1];
@@ -206,11 +244,15 @@ impl TrackingSim {
                 surface,
                 u_max: c.u_max,
                 m_f: params[0],
+                groups,
                 step_w: None,
                 step_eta: None,
+                held_w: HeldLevel::default(),
+                held_eta: HeldLevel::default(),
             },
-            rk: Rk4::new(len),
+            rk: SparseTailRk4::new(THETA, groups, params[0]),
             dy: vec![0.0; len],
+            scratch: Touched::new(params[0]),
             y,
             step: 0,
             total_steps,
@@ -220,6 +262,7 @@ impl TrackingSim {
             held: Held {
                 out: ControlOutput::default(),
                 rates: vec![0.0; params[0] + params[1]],
+                moving: Vec::with_capacity(params[0]),
             },
             bounds: [c.theta_f_bounds, c.theta_g_bounds],
             m: params,
@@ -300,7 +343,9 @@ impl TrackingSim {
         let t = self.time();
         self.dyn_.begin_step(t + 0.5 * self.config.dt);
         let held = self.hold_steps.map(|_| &self.held);
-        self.dyn_.eval(t, &self.y, &mut self.dy, held)
+        self.scratch.clear();
+        self.dyn_
+            .eval(t, &self.y, &mut self.dy, &mut self.scratch, held)
     }
 
     fn bound(&self, t: f64) -> f64 {
@@ -341,10 +386,13 @@ impl TrackingSim {
         if let Some(n) = self.hold_steps {
             if self.step == self.next_sample {
                 self.next_sample += n;
-                if let Err(e) =
-                    self.dyn_
-                        .sample_controller(t0, &self.y, &mut self.dy, &mut self.held)
-                {
+                if let Err(e) = self.dyn_.sample_controller(
+                    t0,
+                    &self.y,
+                    &mut self.dy,
+                    &mut self.scratch,
+                    &mut self.held,
+                ) {
                     self.diverge_no_rule(e);
                     return;
                 }
@@ -354,15 +402,16 @@ impl TrackingSim {
         let mut failure = None;
         let dyn_ = &mut self.dyn_;
         let held = self.hold_steps.map(|_| &self.held);
-        self.rk.step(t0, dt, &mut self.y, |stage, t, y, dy| {
-            match dyn_.eval(t, y, dy, held) {
+        self.rk.step(t0, dt, &mut self.y, |stage, t, y, dy, touched| {
+            match dyn_.eval(t, y, dy, touched, held) {
                 Ok(s) => {
                     if stage == 0 {
                         first = Some(s);
                     }
                 }
                 Err(e) => {
-                    dy.fill(0.0);
+                    // The fuzzy system failed before any rate was written.
+                    dy[..THETA].fill(0.0);
                     failure.get_or_insert(e);
                 }
             }
@@ -380,23 +429,22 @@ impl TrackingSim {
             self.diverge_no_rule(e);
             return;
         }
-        let (m_f, m_g) = (self.m[0], self.m[1]);
-        clamp_into(
-            &mut self.y[THETA..THETA + m_f],
-            self.bounds[0][0],
-            self.bounds[0][1],
-        );
-        clamp_into(
-            &mut self.y[THETA + m_f..THETA + m_f + m_g],
-            self.bounds[1][0],
-            self.bounds[1][1],
-        );
+        // Only the parameters of rules that fired moved; the others stay within bounds.
+        let mut finite = self.y[..THETA].iter().all(|v| v.is_finite());
+        for &s in self.rk.touched() {
+            for (g, &[lo, hi]) in self.bounds[..self.dyn_.groups].iter().enumerate() {
+                let i = self.rk.index(g, s);
+                let v = self.y[i];
+                finite &= v.is_finite();
+                self.y[i] = v.clamp(lo, hi);
+            }
+        }
         let limit = self.config.divergence_limit;
         let bad = if !(self.y[0].is_finite() && self.y[0].abs() <= limit) {
             Some("x")
         } else if !(self.y[1].is_finite() && self.y[1].abs() <= limit) {
             Some("x'")
-        } else if self.y.iter().any(|v| !v.is_finite()) {
+        } else if !finite {
             Some("state")
         } else {
             None

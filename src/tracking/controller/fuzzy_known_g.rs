@@ -55,6 +55,13 @@ impl FuzzyKnownG {
     }
 }
 
+impl FuzzyKnownG {
+    /// The regressor of the last evaluation.
+    pub fn regressor(&self) -> &Regressor {
+        &self.xi
+    }
+}
+
 impl TrackingLaw for FuzzyKnownG {
     #[inline]
     fn evaluate(

@@ -67,6 +67,13 @@ impl FuzzyUnknownG {
     }
 }
 
+impl FuzzyUnknownG {
+    /// The regressor of the last evaluation.
+    pub fn regressor(&self) -> &Regressor {
+        &self.xi
+    }
+}
+
 impl TrackingLaw for FuzzyUnknownG {
     #[inline]
     fn evaluate(

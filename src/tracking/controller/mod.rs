@@ -40,7 +40,9 @@ pub struct ControlOutput {
 
 /// One interface for every tracking controller.
 pub trait TrackingLaw {
-    /// Computes `u`, and writes `theta_f'` and `theta_g'` (as long as the parameter vectors).
+    /// Computes `u`, and writes `theta_f'` and `theta_g'` (as long as the parameter vectors)
+    /// at the entries of the rules that fire (see [`Controller::regressor`]); the other
+    /// entries are zero on entry and are left alone.
     fn evaluate(
         &mut self,
         plant: &Plant,
@@ -71,6 +73,17 @@ impl Controller {
         }
     }
 
+    /// The regressor of the last evaluation, whose firing rules are the entries of `theta_f'`
+    /// and `theta_g'` it wrote; `None` for the ideal law, which adapts nothing.
+    #[inline]
+    pub fn regressor(&self) -> Option<&Regressor> {
+        match self {
+            Controller::Ideal(_) => None,
+            Controller::FuzzyKnownG(c) => Some(c.regressor()),
+            Controller::FuzzyUnknownG(c) => Some(c.regressor()),
+        }
+    }
+
     /// Evaluates the law (static dispatch).
     #[inline]
     pub fn evaluate(
@@ -88,8 +101,8 @@ impl Controller {
     }
 }
 
-/// Writes `Proj_theta(scale * xi)` (14)-(16) into `out`, dense, for the adaptation laws (25)
-/// and (42): zero where no rule fires.
+/// Writes `Proj_theta(scale * xi)` (14)-(16) into `out` for the adaptation laws (25) and
+/// (42), at the rules that fire only: elsewhere the rate is zero, and `out` is left as it is.
 #[inline]
 pub(crate) fn projected_rate(
     xi: &Regressor,
@@ -98,7 +111,6 @@ pub(crate) fn projected_rate(
     bounds: [f64; 2],
     out: &mut [f64],
 ) {
-    out.fill(0.0);
     for (i, w) in xi.firing() {
         out[i] = crate::projection::proj(theta[i], scale * w, bounds[0], bounds[1]);
     }

@@ -1,4 +1,11 @@
 //! Fixed-step classical Runge-Kutta (RK4) integration with preallocated stage buffers.
+//!
+//! [`Rk4`] is the dense scheme; [`SparseTailRk4`] is the same scheme for a state whose tail
+//! (the adaptation parameters) has a derivative that is zero outside a few entries per step.
+
+mod sparse_tail;
+
+pub use sparse_tail::{SparseTailRk4, Touched};
 
 /// Classical fourth-order Runge-Kutta for `y' = f(t, y)` on a state of fixed length.
 ///
