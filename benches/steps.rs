@@ -7,13 +7,19 @@ use std::time::Instant;
 use smclab::lab::LabConfig;
 use smclab::tracking::TrackingSim;
 
+/// Runs per measurement; `SMCLAB_BENCH_RUNS` overrides it (1 for an instruction count).
 const RUNS: usize = 9;
 const TARGET: f64 = 4.0e6;
 
 fn main() {
     let LabConfig::Tracking(config) = smclab::presets::find("example2").unwrap().config;
-    let mut rates = Vec::with_capacity(RUNS);
-    for _ in 0..RUNS {
+    let runs = std::env::var("SMCLAB_BENCH_RUNS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .filter(|&n: &usize| n > 0)
+        .unwrap_or(RUNS);
+    let mut rates = Vec::with_capacity(runs);
+    for _ in 0..runs {
         let mut sim = TrackingSim::new(&config).unwrap();
         let start = Instant::now();
         sim.run();
@@ -23,13 +29,13 @@ fn main() {
         rates.push(steps / secs);
     }
     rates.sort_by(f64::total_cmp);
-    let median = rates[RUNS / 2];
+    let median = rates[runs / 2];
     println!(
-        "example2 native: median {:.3} M steps/s over {RUNS} runs of 500000 steps \
+        "example2 native: median {:.3} M steps/s over {runs} runs of 500000 steps \
          (min {:.3}, max {:.3}); {:.2} x the 4 M steps/s target",
         median / 1e6,
         rates[0] / 1e6,
-        rates[RUNS - 1] / 1e6,
+        rates[runs - 1] / 1e6,
         median / TARGET
     );
 }

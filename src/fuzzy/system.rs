@@ -48,7 +48,11 @@ impl FuzzySystem {
             .collect();
         let counts = vec![0; partitions.len()];
         let shoulder2 = match partitions.as_slice() {
-            [a, b] => a.centres.clone().zip(b.centres.clone()).map(|(a, b)| [a, b]),
+            [a, b] => a
+                .centres
+                .clone()
+                .zip(b.centres.clone())
+                .map(|(a, b)| [a, b]),
             _ => None,
         };
         Self {

@@ -402,20 +402,21 @@ impl TrackingSim {
         let mut failure = None;
         let dyn_ = &mut self.dyn_;
         let held = self.hold_steps.map(|_| &self.held);
-        self.rk.step(t0, dt, &mut self.y, |stage, t, y, dy, touched| {
-            match dyn_.eval(t, y, dy, touched, held) {
-                Ok(s) => {
-                    if stage == 0 {
-                        first = Some(s);
+        self.rk
+            .step(t0, dt, &mut self.y, |stage, t, y, dy, touched| {
+                match dyn_.eval(t, y, dy, touched, held) {
+                    Ok(s) => {
+                        if stage == 0 {
+                            first = Some(s);
+                        }
+                    }
+                    Err(e) => {
+                        // The fuzzy system failed before any rate was written.
+                        dy[..THETA].fill(0.0);
+                        failure.get_or_insert(e);
                     }
                 }
-                Err(e) => {
-                    // The fuzzy system failed before any rate was written.
-                    dy[..THETA].fill(0.0);
-                    failure.get_or_insert(e);
-                }
-            }
-        });
+            });
         if let Some(s) = first {
             self.metrics.on_step(&s, dt);
             if self.step == self.next_record {

@@ -86,8 +86,7 @@ impl TrackingLaw for FuzzyUnknownG {
         self.fuzzy.evaluate(&input.x, &mut self.xi)?;
         let sigma = self.surface.sigma(&input.e);
         let kte = self.surface.k_dot_e(&input.e);
-        let f_hat = self.xi.dot(input.theta_f);
-        let g_hat = self.xi.dot(input.theta_g);
+        let (f_hat, g_hat) = self.xi.dot2(input.theta_f, input.theta_g);
         let u_a = (-f_hat + input.xd_n - kte) / g_hat;
         // (50) with h_f = ||xi|| ||theta_f_bar - theta_f_under||, h_g = ||xi|| ||..|| |u_a|.
         let k_s = self.gain.at(self.xi.norm_sq(), u_a);
