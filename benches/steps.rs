@@ -12,7 +12,9 @@ const RUNS: usize = 9;
 const TARGET: f64 = 4.0e6;
 
 fn main() {
-    let LabConfig::Tracking(config) = smclab::presets::find("example2").unwrap().config;
+    let LabConfig::Tracking(config) = smclab::presets::find("example2").unwrap().config else {
+        unreachable!("example2 is a tracking preset")
+    };
     let runs = std::env::var("SMCLAB_BENCH_RUNS")
         .ok()
         .and_then(|v| v.parse().ok())

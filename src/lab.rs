@@ -3,15 +3,18 @@
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 
+use crate::abs::AbsConfig;
 use crate::error::ConfigError;
 use crate::tracking::TrackingConfig;
 
-/// A run of one of the labs; in JSON the field `"lab"` says which (`"tracking"`).
+/// A run of one of the labs; in JSON the field `"lab"` says which (`"tracking"`, `"abs"`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "lab", rename_all = "snake_case")]
 pub enum LabConfig {
     /// Tracking lab (report section 4).
     Tracking(TrackingConfig),
+    /// ABS lab (report section 3).
+    Abs(AbsConfig),
 }
 
 impl LabConfig {
@@ -30,16 +33,27 @@ impl LabConfig {
             Some(other) => {
                 return Err(ConfigError::new(
                     "lab",
-                    format!("must be a string naming the lab (\"tracking\"), got {other}"),
+                    format!(
+                        "must be a string naming the lab (\"tracking\" or \"abs\"), got {other}"
+                    ),
                 ))
             }
         };
         match lab.as_str() {
             "tracking" => Ok(LabConfig::Tracking(deserialize(value)?)),
+            "abs" => Ok(LabConfig::Abs(deserialize(value)?)),
             other => Err(ConfigError::new(
                 "lab",
-                format!("must be one of \"tracking\", got \"{other}\""),
+                format!("must be one of \"tracking\", \"abs\", got \"{other}\""),
             )),
+        }
+    }
+
+    /// Validates the configuration without running it.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        match self {
+            LabConfig::Tracking(c) => c.build().map(|_| ()),
+            LabConfig::Abs(c) => c.build().map(|_| ()),
         }
     }
 

@@ -7,6 +7,7 @@
 //! deterministic) -> [`trace::Trace`] (columnar, decimated) -> summary metrics.
 #![warn(missing_docs)]
 
+pub mod abs;
 pub mod error;
 pub mod fuzzy;
 pub mod integrator;
@@ -14,6 +15,7 @@ pub mod lab;
 pub mod presets;
 pub mod projection;
 pub mod rng;
+pub mod run;
 pub mod signals;
 pub mod sliding_surface;
 pub mod trace;

@@ -3,24 +3,29 @@
 //! ```text
 //! smclab presets
 //! smclab run <preset | file.json> [--set PATH=VALUE]... [--csv FILE] [--every N] [--config]
+//! smclab abs-table
 //! ```
 
 use std::process::ExitCode;
 
 use serde_json::Value;
 use smclab::lab::{parse_set_value, set_path, LabConfig};
-use smclab::tracking::TrackingSim;
+use smclab::run::LabRun;
 use smclab::{presets, ConfigError};
 
 const USAGE: &str = "usage:
   smclab presets
   smclab run <preset | file.json> [--set PATH=VALUE]... [--csv FILE] [--every N] [--config]
+  smclab abs-table
 
   --set PATH=VALUE  change one field: a dotted path and a JSON value
                     (--set controller.gamma_f=2000 --set reference.levels=[1,-1,0.5])
   --csv FILE        write the trace as CSV
   --every N         record one trace row every N steps (record_every)
-  --config          print the final configuration instead of running it";
+  --config          print the final configuration instead of running it
+
+  abs-table         stopping distance and ratio to ideal of every ABS controller on every
+                    built-in surface from 100 km/h (quarter car, tau 10 ms, T_d 5 ms), JSON";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -37,11 +42,19 @@ fn run(args: &[String]) -> Result<(), String> {
     match args.first().map(String::as_str) {
         Some("presets") => {
             for p in presets::all() {
-                println!("{:<12} {}", p.name, p.description);
+                println!("{:<26} {}", p.name, p.description);
             }
             Ok(())
         }
         Some("run") => run_config(&args[1..]),
+        Some("abs-table") => {
+            let rows = smclab::abs::table::abs_table();
+            println!(
+                "{}",
+                serde_json::to_string_pretty(&rows).map_err(|e| e.to_string())?
+            );
+            Ok(())
+        }
         Some("help") | Some("--help") | Some("-h") => {
             println!("{USAGE}");
             Ok(())
@@ -58,10 +71,8 @@ fn load(source: &str) -> Result<Value, String> {
         let text = std::fs::read_to_string(source).map_err(|e| format!("{source}: {e}"))?;
         return serde_json::from_str(&text).map_err(|e| format!("{source}: not valid JSON: {e}"));
     }
-    let names: Vec<_> = presets::all().iter().map(|p| p.name).collect();
     Err(format!(
-        "`{source}` is neither a preset ({}) nor a JSON file",
-        names.join(", ")
+        "`{source}` is neither a preset (see `smclab presets`) nor a JSON file"
     ))
 }
 
@@ -108,20 +119,15 @@ fn run_config(args: &[String]) -> Result<(), String> {
         );
         return Ok(());
     }
-    match config {
-        LabConfig::Tracking(c) => {
-            let mut sim = TrackingSim::new(&c).map_err(err)?;
-            sim.run();
-            if let Some(path) = csv {
-                let file = std::fs::File::create(&path).map_err(|e| format!("{path}: {e}"))?;
-                sim.trace()
-                    .write_csv(std::io::BufWriter::new(file))
-                    .map_err(|e| format!("{path}: {e}"))?;
-            }
-            let summary = serde_json::to_string(&sim.summary()).map_err(|e| e.to_string())?;
-            println!("{summary}");
-        }
+    let mut sim = LabRun::new(&config).map_err(err)?;
+    sim.run();
+    if let Some(path) = csv {
+        let file = std::fs::File::create(&path).map_err(|e| format!("{path}: {e}"))?;
+        sim.trace()
+            .write_csv(std::io::BufWriter::new(file))
+            .map_err(|e| format!("{path}: {e}"))?;
     }
+    println!("{}", sim.summary());
     Ok(())
 }
 

@@ -2,6 +2,8 @@
 
 use serde::Serialize;
 
+use crate::abs::config::AbsKind;
+use crate::abs::presets as abs;
 use crate::lab::LabConfig;
 use crate::tracking::presets as tracking;
 
@@ -9,32 +11,94 @@ use crate::tracking::presets as tracking;
 #[derive(Clone, Debug, Serialize)]
 pub struct Preset {
     /// Name used on the CLI and in page URLs.
-    pub name: &'static str,
+    pub name: String,
     /// One line: what it shows, with the report's equation numbers.
-    pub description: &'static str,
+    pub description: String,
     /// The configuration.
     pub config: LabConfig,
 }
 
+fn preset(name: impl Into<String>, description: impl Into<String>, config: LabConfig) -> Preset {
+    Preset {
+        name: name.into(),
+        description: description.into(),
+        config,
+    }
+}
+
+/// What each ABS controller is, for the preset descriptions.
+fn abs_description(kind: AbsKind) -> &'static str {
+    match kind {
+        AbsKind::None => "no ABS, the wheels lock",
+        AbsKind::BangBang => "bang-bang slip control at 0.15",
+        AbsKind::RuleBased => "rule-based apply/hold/release (Figure 4)",
+        AbsKind::Fuzzy => "fuzzy ABS on slip error and rate [25]",
+        AbsKind::SlidingMode => "sliding-mode slip control at 0.15 [24], [13]",
+        AbsKind::OptimumSearch => "sliding-mode optimum search, lambda* unknown [3]",
+        AbsKind::SurfaceId => "surface identification around sliding mode",
+    }
+}
+
 /// All presets, in the order the page lists them.
 pub fn all() -> Vec<Preset> {
-    vec![
-        Preset {
-            name: "example1",
-            description: "Tracking lab, report Example 1: controller I (27), (33) on the electric drive (51), g = 100 known, eta = 0",
-            config: LabConfig::Tracking(tracking::example1()),
-        },
-        Preset {
-            name: "example2",
-            description: "Tracking lab, report Example 2: controller II (44), (50), f and g unknown, random disturbance |eta| <= 100",
-            config: LabConfig::Tracking(tracking::example2()),
-        },
-        Preset {
-            name: "pendulum",
-            description: "Tracking lab: controller II (44) on the inverted pendulum, unknown state-dependent g(x), x_d = (pi/30) sin t",
-            config: LabConfig::Tracking(tracking::pendulum()),
-        },
-    ]
+    let mut out = vec![
+        preset(
+            "example1",
+            "Tracking lab, report Example 1: controller I (27), (33) on the electric drive (51), g = 100 known, eta = 0",
+            LabConfig::Tracking(tracking::example1()),
+        ),
+        preset(
+            "example2",
+            "Tracking lab, report Example 2: controller II (44), (50), f and g unknown, random disturbance |eta| <= 100",
+            LabConfig::Tracking(tracking::example2()),
+        ),
+        preset(
+            "pendulum",
+            "Tracking lab: controller II (44) on the inverted pendulum, unknown state-dependent g(x), x_d = (pi/30) sin t",
+            LabConfig::Tracking(tracking::pendulum()),
+        ),
+    ];
+    for two_axle in [false, true] {
+        for (short, surface) in abs::SURFACE_NAMES {
+            for (ctrl, kind) in abs::CONTROLLER_NAMES {
+                let (suffix, form) = if two_axle {
+                    ("-2axle", "two-axle car")
+                } else {
+                    ("", "quarter car")
+                };
+                out.push(preset(
+                    format!("abs-{short}-{ctrl}{suffix}"),
+                    format!(
+                        "ABS lab: {form} from 100 km/h on {}, {}",
+                        surface.replace('_', " "),
+                        abs_description(kind)
+                    ),
+                    LabConfig::Abs(abs::surface_controller(surface, kind, two_axle)),
+                ));
+            }
+        }
+    }
+    out.push(preset(
+        "dry-to-ice",
+        "ABS lab: dry asphalt for 15 m then ice, surface identification moving the target slip",
+        LabConfig::Abs(abs::dry_to_ice(true)),
+    ));
+    out.push(preset(
+        "dry-to-ice-fixed",
+        "ABS lab: dry asphalt for 15 m then ice, sliding mode keeping its target slip 0.15",
+        LabConfig::Abs(abs::dry_to_ice(false)),
+    ));
+    out.push(preset(
+        "mathworks-absbrake",
+        "ABS lab: the MathWorks sldemo_absbrake single wheel in SI units, bang-bang ABS on",
+        LabConfig::Abs(abs::mathworks(true)),
+    ));
+    out.push(preset(
+        "mathworks-absbrake-off",
+        "ABS lab: the MathWorks sldemo_absbrake single wheel, ABS off (the pressure ramps up)",
+        LabConfig::Abs(abs::mathworks(false)),
+    ));
+    out
 }
 
 /// The preset called `name`.

@@ -16,6 +16,7 @@ fn error_of(edits: &[(&str, serde_json::Value)]) -> String {
         Ok(LabConfig::Tracking(c)) => TrackingSim::new(&c)
             .expect_err("must be rejected")
             .to_string(),
+        Ok(other) => panic!("not a tracking config: {other:?}"),
     }
 }
 

@@ -1,6 +1,7 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)]
 
+use smclab::abs::{AbsConfig, AbsSim, AbsSummary};
 use smclab::lab::{set_path, LabConfig};
 use smclab::tracking::{TrackingConfig, TrackingSim, TrackingSummary};
 
@@ -15,7 +16,31 @@ pub fn preset(name: &str, edits: &[(&str, serde_json::Value)]) -> TrackingConfig
     }
     match LabConfig::from_value(v).expect("valid config") {
         LabConfig::Tracking(c) => c,
+        other => panic!("{name} is not a tracking preset: {other:?}"),
     }
+}
+
+/// The ABS preset `name` with `edits` (dotted path, JSON value) applied.
+pub fn abs_preset(name: &str, edits: &[(&str, serde_json::Value)]) -> AbsConfig {
+    let mut v = smclab::presets::find(name)
+        .expect("preset exists")
+        .config
+        .to_value();
+    for (path, value) in edits {
+        set_path(&mut v, path, value.clone()).expect("path exists");
+    }
+    match LabConfig::from_value(v).expect("valid config") {
+        LabConfig::Abs(c) => c,
+        other => panic!("{name} is not an ABS preset: {other:?}"),
+    }
+}
+
+/// Runs an ABS `config` to the stop.
+pub fn run_abs(config: &AbsConfig) -> (AbsSim, AbsSummary) {
+    let mut sim = AbsSim::new(config).expect("valid config");
+    sim.run();
+    let s = sim.summary();
+    (sim, s)
 }
 
 /// Runs `config` to the end.

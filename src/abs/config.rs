@@ -1,0 +1,484 @@
+//! Configuration of an ABS-lab run: one JSON document, every field validated.
+
+use serde::{Deserialize, Serialize};
+
+use super::brake::BrakeParams;
+use super::controller::{
+    AbsController, BangBang, FuzzyAbs, InnerLaw, OptimumSearch, Phase, RuleBased, SlidingModeAbs,
+    SurfaceId, DEFAULT_TABLE,
+};
+use super::friction::{FrictionTable, SURFACES};
+use super::road::{Road, Segment};
+use super::vehicle::{Form, Vehicle};
+use crate::error::{check, ConfigError};
+
+/// A whole braking run.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AbsConfig {
+    /// Initial speed, km/h.
+    pub v0_kmh: f64,
+    /// Integration step, s.
+    pub dt: f64,
+    /// Controller sample period, s (a whole multiple of `dt`).
+    pub controller_period: f64,
+    /// The run gives up (as not stopped) after this time, s.
+    pub t_max: f64,
+    /// Record one trace row every `record_every` steps.
+    pub record_every: usize,
+    /// Below this speed ABS hands back to plain braking, m/s.
+    pub cut_out_speed: f64,
+    /// The car counts as stopped below this speed, m/s.
+    pub stop_speed: f64,
+    /// The vehicle.
+    pub vehicle: VehicleConfig,
+    /// Road segments, by start position.
+    pub road: Vec<SegmentConfig>,
+    /// The brake actuator.
+    pub brake: BrakeConfig,
+    /// The driver's pedal.
+    pub driver: DriverConfig,
+    /// The ABS controller of every wheel unit.
+    pub controller: AbsControllerConfig,
+}
+
+/// Vehicle parameters; the fields a form does not use are kept.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VehicleConfig {
+    /// `quarter_car`, `two_axle` or `mathworks`.
+    pub form: Form,
+    /// Total mass, kg.
+    pub mass: f64,
+    /// Gravity, m/s^2.
+    pub g: f64,
+    /// Rolling radius, m.
+    pub wheel_radius: f64,
+    /// Inertia of one wheel, kg m^2.
+    pub wheel_inertia: f64,
+    /// Centre-of-gravity height, m (two-axle).
+    pub cg_height: f64,
+    /// Wheelbase, m (two-axle).
+    pub wheelbase: f64,
+    /// Front axle to centre of gravity, m (two-axle).
+    pub cg_to_front: f64,
+    /// Drag area `C_d A`, m^2; 0 for none.
+    pub drag_area: f64,
+    /// Air density, kg/m^3.
+    pub air_density: f64,
+    /// Rolling-resistance coefficient; 0 for none.
+    pub rolling_resistance: f64,
+    /// Grade, rise over run, positive uphill.
+    pub grade: f64,
+    /// Tire relaxation length, m: first-order slip dynamics `lambda_t' = (v / L)(lambda -
+    /// lambda_t)`; 0 for none.
+    pub relaxation_length: f64,
+    /// Largest wheel speed, rad/s (the MathWorks example clamps at 1000).
+    pub omega_max: f64,
+}
+
+/// One road segment.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SegmentConfig {
+    /// Start position, m (the first segment starts at 0).
+    pub from_m: f64,
+    /// A built-in surface name, or `table` for `table`.
+    pub surface: String,
+    /// `[slip, mu]` points when `surface` is `table`.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub table: Vec<[f64; 2]>,
+}
+
+/// Brake actuator parameters.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BrakeConfig {
+    /// Transport delay `T_d`, s.
+    pub delay: f64,
+    /// Hydraulic lag `tau`, s.
+    pub lag: f64,
+    /// Largest pressure, bar.
+    pub p_max: f64,
+    /// Brake torque per bar of one wheel, N m/bar: `[front, rear]` (the quarter car uses the
+    /// first).
+    pub gain: [f64; 2],
+    /// Valve apply rate, bar/s (apply mode).
+    pub apply_rate: f64,
+    /// Valve release rate, bar/s (release mode).
+    pub release_rate: f64,
+    /// Largest rise and fall rates of the pressure on the pressure path, bar/s; null for none.
+    pub rate_limit: Option<[f64; 2]>,
+}
+
+/// The driver's pedal: a pressure demand from `t = 0`, reached at once or along a ramp.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DriverConfig {
+    /// Demanded pressure, bar.
+    pub pressure: f64,
+    /// Time to reach it, s (0 for a step).
+    pub ramp_time: f64,
+}
+
+/// Which ABS law.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum AbsKind {
+    /// No ABS.
+    None,
+    /// Bang-bang slip control.
+    BangBang,
+    /// Threshold rules, Figure 4.
+    RuleBased,
+    /// Fuzzy logic.
+    Fuzzy,
+    /// Sliding-mode slip control.
+    SlidingMode,
+    /// Sliding-mode optimum search.
+    OptimumSearch,
+    /// Surface identification around the fuzzy or sliding-mode law.
+    SurfaceId,
+}
+
+/// The inner law of surface identification.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum InnerKind {
+    /// The fuzzy law.
+    Fuzzy,
+    /// The sliding-mode law.
+    SlidingMode,
+}
+
+/// Controller parameters; the fields of the other kinds are kept, so a switch of `kind`
+/// loses no setting.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AbsControllerConfig {
+    /// The law.
+    pub kind: AbsKind,
+    /// Target slip `lambda*` (bang-bang, fuzzy, sliding mode; the start of the others).
+    pub target_slip: f64,
+    /// Rule-based: wheel deceleration `-omega' R` that turns apply to hold, m/s^2.
+    pub decel_threshold: f64,
+    /// Rule-based: wheel re-acceleration that ends a release, m/s^2.
+    pub accel_threshold: f64,
+    /// Rule-based: slip that turns hold to release.
+    pub slip_threshold: f64,
+    /// Fuzzy: slip error of the outer sets.
+    pub fuzzy_error_scale: f64,
+    /// Fuzzy: slip rate of the outer sets, 1/s.
+    pub fuzzy_rate_scale: f64,
+    /// Fuzzy: pressure rate of a table entry of 1, bar/s.
+    pub fuzzy_rate_max: f64,
+    /// Fuzzy: rule table, rows slip error NB..PB, columns slip rate NB..PB, entries in
+    /// [-1, 1] (+ apply, - release).
+    pub fuzzy_table: [[f64; 5]; 5],
+    /// Sliding mode: switching gain `k`, 1/s.
+    pub smc_gain: f64,
+    /// Sliding mode: boundary-layer half width `phi`.
+    pub smc_boundary: f64,
+    /// Optimum search: ramp `rho` of the friction reference, 1/s.
+    pub search_ramp: f64,
+    /// Optimum search: spacing `alpha` of the switching lines.
+    pub search_alpha: f64,
+    /// Optimum search: speed `K` of the target slip, 1/s.
+    pub search_slip_rate: f64,
+    /// Optimum search: range of the target slip.
+    pub search_range: [f64; 2],
+    /// Surface identification: the inner law.
+    pub id_inner: InnerKind,
+    /// Surface identification: forgetting time, s.
+    pub id_forgetting: f64,
+    /// Surface identification: least slip of a sample used.
+    pub id_min_slip: f64,
+}
+
+impl Default for AbsControllerConfig {
+    fn default() -> Self {
+        Self {
+            kind: AbsKind::SlidingMode,
+            target_slip: 0.15,
+            decel_threshold: 40.0,
+            accel_threshold: 10.0,
+            slip_threshold: 0.2,
+            fuzzy_error_scale: 0.2,
+            fuzzy_rate_scale: 5.0,
+            fuzzy_rate_max: 2000.0,
+            fuzzy_table: DEFAULT_TABLE,
+            smc_gain: 12.0,
+            smc_boundary: 0.2,
+            search_ramp: 3.0,
+            search_alpha: 0.02,
+            search_slip_rate: 1.0,
+            search_range: [0.03, 0.6],
+            id_inner: InnerKind::SlidingMode,
+            id_forgetting: 0.2,
+            id_min_slip: 0.02,
+        }
+    }
+}
+
+/// The validated parts of a run.
+#[derive(Clone, Debug)]
+pub struct AbsParts {
+    /// The vehicle.
+    pub vehicle: Vehicle,
+    /// The road.
+    pub road: Road,
+    /// The actuator.
+    pub brake: BrakeParams,
+    /// One controller per wheel unit.
+    pub controllers: Vec<AbsController>,
+    /// Initial speed, m/s.
+    pub v0: f64,
+    /// Integration steps per controller sample.
+    pub hold_steps: usize,
+    /// Delay in integration steps.
+    pub delay_steps: usize,
+}
+
+/// `n = period / dt` when it is a whole number (within 1e-6), for `field`.
+fn whole_multiple(field: &str, period: f64, dt: f64) -> Result<usize, ConfigError> {
+    let n = period / dt;
+    if (n - n.round()).abs() > 1e-6 * n.max(1.0) {
+        return Err(ConfigError::new(
+            field,
+            format!("must be a whole multiple of dt ({dt}), got {period}"),
+        ));
+    }
+    Ok(n.round() as usize)
+}
+
+impl AbsConfig {
+    /// Validates every field and builds the parts of a run.
+    pub fn build(&self) -> Result<AbsParts, ConfigError> {
+        let v0 = check::positive("v0_kmh", self.v0_kmh)? / 3.6;
+        check::within("v0_kmh", self.v0_kmh, 0.0, 400.0)?;
+        check::within("dt", self.dt, 1e-6, 1e-3)?;
+        check::positive("t_max", self.t_max)?;
+        if self.t_max / self.dt > 5.0e7 {
+            return Err(ConfigError::new(
+                "t_max",
+                format!("must need at most 5e7 steps of dt, got {} s", self.t_max),
+            ));
+        }
+        if self.record_every == 0 {
+            return Err(ConfigError::new("record_every", "must be >= 1, got 0"));
+        }
+        check::non_negative("cut_out_speed", self.cut_out_speed)?;
+        check::positive("stop_speed", self.stop_speed)?;
+        check::positive("controller_period", self.controller_period)?;
+        let hold_steps = whole_multiple("controller_period", self.controller_period, self.dt)?;
+        let vehicle = self.vehicle.build()?;
+        let road = build_road(&self.road)?;
+        let b = &self.brake;
+        check::non_negative("brake.delay", b.delay)?;
+        check::within("brake.delay", b.delay, 0.0, 1.0)?;
+        let delay_steps = (b.delay / self.dt).round() as usize;
+        let brake = BrakeParams {
+            delay: b.delay,
+            lag: check::positive("brake.lag", b.lag)?,
+            p_max: check::positive("brake.p_max", b.p_max)?,
+            rate_limit: match b.rate_limit {
+                None => None,
+                Some([rise, fall]) => Some([
+                    check::positive("brake.rate_limit.0", rise)?,
+                    check::positive("brake.rate_limit.1", fall)?,
+                ]),
+            },
+        };
+        check::positive("brake.gain.0", b.gain[0])?;
+        check::positive("brake.gain.1", b.gain[1])?;
+        check::positive("brake.apply_rate", b.apply_rate)?;
+        check::positive("brake.release_rate", b.release_rate)?;
+        check::non_negative("driver.pressure", self.driver.pressure)?;
+        check::non_negative("driver.ramp_time", self.driver.ramp_time)?;
+        let controllers = (0..vehicle.wheels())
+            .map(|_| self.build_controller())
+            .collect::<Result<_, _>>()?;
+        Ok(AbsParts {
+            vehicle,
+            road,
+            brake,
+            controllers,
+            v0,
+            hold_steps,
+            delay_steps,
+        })
+    }
+
+    /// The driver's demand at `t`, bar.
+    pub fn driver_pressure(&self, t: f64) -> f64 {
+        let d = &self.driver;
+        let p = if d.ramp_time > 0.0 {
+            d.pressure * (t / d.ramp_time).clamp(0.0, 1.0)
+        } else {
+            d.pressure
+        };
+        p.min(self.brake.p_max)
+    }
+
+    fn build_controller(&self) -> Result<AbsController, ConfigError> {
+        let c = &self.controller;
+        let f = |name: &str| format!("controller.{name}");
+        let target = check::within(&f("target_slip"), c.target_slip, 0.0, 1.0)?;
+        let b = &self.brake;
+        let sliding = |target: f64| -> Result<SlidingModeAbs, ConfigError> {
+            Ok(SlidingModeAbs {
+                target,
+                target_rate: 0.0,
+                gain: check::positive(&f("smc_gain"), c.smc_gain)?,
+                boundary: check::positive(&f("smc_boundary"), c.smc_boundary)?,
+            })
+        };
+        let fuzzy = || -> Result<FuzzyAbs, ConfigError> {
+            for (i, row) in c.fuzzy_table.iter().enumerate() {
+                for (j, &v) in row.iter().enumerate() {
+                    check::within(&f(&format!("fuzzy_table.{i}.{j}")), v, -1.0, 1.0)?;
+                }
+            }
+            Ok(FuzzyAbs::new(
+                target,
+                check::positive(&f("fuzzy_error_scale"), c.fuzzy_error_scale)?,
+                check::positive(&f("fuzzy_rate_scale"), c.fuzzy_rate_scale)?,
+                check::positive(&f("fuzzy_rate_max"), c.fuzzy_rate_max)?,
+                &c.fuzzy_table,
+            ))
+        };
+        Ok(match c.kind {
+            AbsKind::None => AbsController::None,
+            AbsKind::BangBang => AbsController::BangBang(BangBang {
+                target,
+                apply: b.apply_rate,
+                release: b.release_rate,
+                driver_first: true,
+                released: false,
+            }),
+            AbsKind::RuleBased => AbsController::RuleBased(RuleBased {
+                decel_threshold: check::positive(&f("decel_threshold"), c.decel_threshold)?,
+                accel_threshold: check::positive(&f("accel_threshold"), c.accel_threshold)?,
+                slip_threshold: check::within(&f("slip_threshold"), c.slip_threshold, 0.0, 1.0)?,
+                apply: b.apply_rate,
+                release: b.release_rate,
+                phase: Phase::Apply,
+                released: false,
+            }),
+            AbsKind::Fuzzy => AbsController::Fuzzy(fuzzy()?),
+            AbsKind::SlidingMode => AbsController::SlidingMode(sliding(target)?),
+            AbsKind::OptimumSearch => {
+                let [lo, hi] = check::interval(&f("search_range"), c.search_range)?;
+                check::within(&f("search_range.0"), lo, 0.0, 1.0)?;
+                check::within(&f("search_range.1"), hi, 0.0, 1.0)?;
+                AbsController::OptimumSearch(OptimumSearch::new(
+                    sliding(target.clamp(lo, hi))?,
+                    check::positive(&f("search_ramp"), c.search_ramp)?,
+                    check::positive(&f("search_alpha"), c.search_alpha)?,
+                    check::positive(&f("search_slip_rate"), c.search_slip_rate)?,
+                    [lo, hi],
+                    0.01,
+                ))
+            }
+            AbsKind::SurfaceId => {
+                let inner = match c.id_inner {
+                    InnerKind::Fuzzy => InnerLaw::Fuzzy(Box::new(fuzzy()?)),
+                    InnerKind::SlidingMode => InnerLaw::SlidingMode(sliding(target)?),
+                };
+                AbsController::SurfaceId(Box::new(SurfaceId::new(
+                    inner,
+                    check::positive(&f("id_forgetting"), c.id_forgetting)?,
+                    check::within(&f("id_min_slip"), c.id_min_slip, 0.0, 0.5)?,
+                )))
+            }
+        })
+    }
+}
+
+impl VehicleConfig {
+    fn build(&self) -> Result<Vehicle, ConfigError> {
+        let f = |name: &str| format!("vehicle.{name}");
+        let v = Vehicle {
+            form: self.form,
+            mass: check::positive(&f("mass"), self.mass)?,
+            g: check::positive(&f("g"), self.g)?,
+            wheel_radius: check::positive(&f("wheel_radius"), self.wheel_radius)?,
+            wheel_inertia: check::positive(&f("wheel_inertia"), self.wheel_inertia)?,
+            cg_height: check::non_negative(&f("cg_height"), self.cg_height)?,
+            wheelbase: check::positive(&f("wheelbase"), self.wheelbase)?,
+            cg_to_front: check::positive(&f("cg_to_front"), self.cg_to_front)?,
+            drag_area: check::non_negative(&f("drag_area"), self.drag_area)?,
+            air_density: check::non_negative(&f("air_density"), self.air_density)?,
+            rolling_resistance: check::within(
+                &f("rolling_resistance"),
+                self.rolling_resistance,
+                0.0,
+                0.5,
+            )?,
+            grade: check::within(&f("grade"), self.grade, -1.0, 1.0)?,
+        };
+        if v.cg_to_front >= v.wheelbase {
+            return Err(ConfigError::new(
+                f("cg_to_front"),
+                format!(
+                    "must be < vehicle.wheelbase ({}), got {}",
+                    v.wheelbase, v.cg_to_front
+                ),
+            ));
+        }
+        check::non_negative(&f("relaxation_length"), self.relaxation_length)?;
+        check::positive(&f("omega_max"), self.omega_max)?;
+        Ok(v)
+    }
+}
+
+/// Builds and checks the road: at least one segment, the first at 0, starts increasing.
+fn build_road(segments: &[SegmentConfig]) -> Result<Road, ConfigError> {
+    if segments.is_empty() {
+        return Err(ConfigError::new(
+            "road",
+            "must list at least one segment, got none",
+        ));
+    }
+    let mut out = Vec::with_capacity(segments.len());
+    for (i, s) in segments.iter().enumerate() {
+        let field = format!("road.{i}");
+        let from = check::non_negative(&format!("{field}.from_m"), s.from_m)?;
+        if i == 0 && from != 0.0 {
+            return Err(ConfigError::new(
+                format!("{field}.from_m"),
+                format!("must be 0 for the first segment, got {from}"),
+            ));
+        }
+        if i > 0 && from <= segments[i - 1].from_m {
+            return Err(ConfigError::new(
+                format!("{field}.from_m"),
+                format!(
+                    "must be greater than the previous segment's start ({}), got {from}",
+                    segments[i - 1].from_m
+                ),
+            ));
+        }
+        let table = if s.surface == "table" {
+            FrictionTable::new(&s.table, &format!("{field}.table"))?
+        } else if let Some(k) = SURFACES.iter().position(|b| b.name == s.surface) {
+            FrictionTable::builtin(k)
+        } else {
+            let names: Vec<&str> = SURFACES.iter().map(|b| b.name).collect();
+            return Err(ConfigError::new(
+                format!("{field}.surface"),
+                format!(
+                    "must be one of {} or \"table\", got \"{}\"",
+                    names.join(", "),
+                    s.surface
+                ),
+            ));
+        };
+        out.push(Segment {
+            from_m: from,
+            name: s.surface.clone(),
+            table,
+        });
+    }
+    Ok(Road::new(out))
+}

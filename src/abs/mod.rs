@@ -1,0 +1,18 @@
+//! The ABS lab (report section 3): a braking vehicle on a road of mu-slip tables, brake
+//! hydraulics with transport delay, and ABS controllers from plain rules to sliding mode with
+//! surface identification.
+
+pub mod brake;
+pub mod config;
+pub mod controller;
+pub mod friction;
+pub mod presets;
+pub mod road;
+pub mod simulation;
+pub mod summary;
+pub mod table;
+pub mod vehicle;
+
+pub use config::AbsConfig;
+pub use simulation::AbsSim;
+pub use summary::AbsSummary;

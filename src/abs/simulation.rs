@@ -1,0 +1,444 @@
+//! The ABS-lab simulation: fixed-step RK4 over the vehicle, the wheels, the brake hydraulics
+//! and the tire slip, with the controllers sampled at their own period and their commands
+//! passed through the transport delay. Deterministic for a given configuration.
+
+use super::brake::{self, BrakeParams, Command, DelayLine};
+use super::config::{AbsConfig, AbsParts};
+use super::controller::{AbsController, Measurement};
+use super::road::Road;
+use super::summary::{AbsSummary, WheelMetrics};
+use super::vehicle::{Form, Vehicle};
+use crate::error::ConfigError;
+use crate::integrator::Rk4;
+use crate::trace::Trace;
+
+/// Speed below which slip (8) divides by this instead, m/s: no division by zero as `v -> 0`.
+pub const SLIP_SPEED_FLOOR: f64 = 0.01;
+
+/// Slip (8), `lambda = (v - omega R) / v`, computed safely: the denominator is the larger of
+/// `v`, `omega R` and [`SLIP_SPEED_FLOOR`], and the result is clamped to `[0, 1]` (braking).
+#[inline]
+pub fn slip(v: f64, omega: f64, radius: f64) -> f64 {
+    let wr = omega * radius;
+    let den = v.max(wr).max(SLIP_SPEED_FLOOR);
+    ((v - wr) / den).clamp(0.0, 1.0)
+}
+
+/// State layout: `[x, v]`, then per wheel unit `[omega, P, q, lambda_t]`.
+const GLOBAL: usize = 2;
+const PER_WHEEL: usize = 4;
+
+/// What the right-hand side needs besides the state.
+#[derive(Clone, Debug)]
+struct Model {
+    vehicle: Vehicle,
+    road: Road,
+    brake: BrakeParams,
+    /// Brake torque per bar of each unit (wheels per unit included), N m/bar.
+    gain: [f64; 2],
+    /// Inertia of each unit, kg m^2.
+    inertia: f64,
+    relaxation: f64,
+    omega_max: f64,
+    wheels: usize,
+}
+
+/// One evaluation of the model.
+#[derive(Clone, Copy, Debug, Default)]
+struct Eval {
+    decel: f64,
+    slip: [f64; 2],
+    mu: [f64; 2],
+    omega_dot: [f64; 2],
+    segment: usize,
+}
+
+impl Model {
+    #[allow(clippy::needless_range_loop)] // wheel index into state, commands and results
+    /// Writes `y'` under the delayed commands `applied`, pressures capped at `upper`.
+    fn eval(&self, y: &[f64], dy: &mut [f64], applied: &[Command], upper: f64) -> Eval {
+        let (x, v) = (y[0], y[1].max(0.0));
+        let segment = self.road.index_at(x);
+        let table = &self.road.segments()[segment].table;
+        let r = self.vehicle.wheel_radius;
+        let mut e = Eval {
+            segment,
+            ..Eval::default()
+        };
+        for w in 0..self.wheels {
+            let s = &y[GLOBAL + PER_WHEEL * w..];
+            e.slip[w] = slip(v, s[0], r);
+            let used = if self.relaxation > 0.0 {
+                s[3]
+            } else {
+                e.slip[w]
+            };
+            e.mu[w] = table.mu(used);
+        }
+        let forces = self.vehicle.forces(e.mu, v);
+        e.decel = forces.decel;
+        dy[0] = v;
+        dy[1] = -forces.decel;
+        for w in 0..self.wheels {
+            let base = GLOBAL + PER_WHEEL * w;
+            let (omega, p, q, lt) = (y[base], y[base + 1], y[base + 2], y[base + 3]);
+            // J omega' = F R - T_b; a locked wheel stays locked, and no wheel exceeds omega_max.
+            let mut wd = (forces.tire[w] * r - self.gain[w] * p.max(0.0)) / self.inertia;
+            if (omega <= 0.0 && wd < 0.0) || (omega >= self.omega_max && wd > 0.0) {
+                wd = 0.0;
+            }
+            e.omega_dot[w] = wd;
+            let [dp, dq] = brake::derivative(&self.brake, applied[w], p, q, upper);
+            dy[base] = wd;
+            dy[base + 1] = dp;
+            dy[base + 2] = dq;
+            dy[base + 3] = if self.relaxation > 0.0 {
+                v / self.relaxation * (e.slip[w] - lt)
+            } else {
+                0.0
+            };
+        }
+        e
+    }
+}
+
+/// A braking run in progress.
+#[derive(Clone, Debug)]
+pub struct AbsSim {
+    config: AbsConfig,
+    model: Model,
+    controllers: Vec<AbsController>,
+    delay: Vec<DelayLine>,
+    current: Vec<Command>,
+    applied: Vec<Command>,
+    rk: Rk4,
+    y: Vec<f64>,
+    dy: Vec<f64>,
+    step: u64,
+    max_steps: u64,
+    hold_steps: u64,
+    v0: f64,
+    last: Eval,
+    trace: Trace,
+    metrics: Vec<WheelMetrics>,
+    finished: bool,
+    stopped: bool,
+}
+
+impl AbsSim {
+    /// Validates `config` and sets up the run at `t = 0`.
+    pub fn new(config: &AbsConfig) -> Result<Self, ConfigError> {
+        let AbsParts {
+            vehicle,
+            road,
+            brake,
+            controllers,
+            v0,
+            hold_steps,
+            delay_steps,
+        } = config.build()?;
+        let wheels = vehicle.wheels();
+        let per_unit = vehicle.wheels_per_unit();
+        let model = Model {
+            gain: [
+                config.brake.gain[0] * per_unit,
+                config.brake.gain[1] * per_unit,
+            ],
+            inertia: vehicle.wheel_inertia * per_unit,
+            relaxation: config.vehicle.relaxation_length,
+            omega_max: config.vehicle.omega_max,
+            wheels,
+            vehicle,
+            road,
+            brake,
+        };
+        let len = GLOBAL + PER_WHEEL * wheels;
+        let mut y = vec![0.0; len];
+        y[1] = v0;
+        for w in 0..wheels {
+            y[GLOBAL + PER_WHEEL * w] = (v0 / model.vehicle.wheel_radius).min(model.omega_max);
+        }
+        let mut names: Vec<String> = ["t", "x", "v", "decel", "segment"]
+            .iter()
+            .map(|s| s.to_string())
+            .collect();
+        for n in model.vehicle.wheel_names() {
+            for c in ["omega_r", "slip", "target", "pressure", "mu", "mu_hat"] {
+                names.push(format!("{n}_{c}"));
+            }
+        }
+        let idle = Command::Pressure(0.0);
+        let mut sim = Self {
+            config: config.clone(),
+            controllers,
+            delay: (0..wheels)
+                .map(|_| DelayLine::new(delay_steps, idle))
+                .collect(),
+            current: vec![idle; wheels],
+            applied: vec![idle; wheels],
+            rk: Rk4::new(len),
+            dy: vec![0.0; len],
+            y,
+            step: 0,
+            max_steps: (config.t_max / config.dt).ceil() as u64,
+            hold_steps: hold_steps as u64,
+            v0,
+            last: Eval::default(),
+            trace: Trace::new(names),
+            metrics: vec![WheelMetrics::default(); wheels],
+            finished: false,
+            stopped: false,
+            model,
+        };
+        sim.last = sim.model.eval(&sim.y, &mut sim.dy, &sim.applied, 0.0);
+        Ok(sim)
+    }
+
+    /// The configuration of this run.
+    pub fn config(&self) -> &AbsConfig {
+        &self.config
+    }
+
+    /// Current time, s.
+    pub fn time(&self) -> f64 {
+        self.step as f64 * self.config.dt
+    }
+
+    /// Position `x`, m, and speed `v`, m/s.
+    pub fn position_speed(&self) -> (f64, f64) {
+        (self.y[0], self.y[1])
+    }
+
+    /// True once the car stopped or `t_max` passed.
+    pub fn finished(&self) -> bool {
+        self.finished
+    }
+
+    /// The recorded trace.
+    pub fn trace(&self) -> &Trace {
+        &self.trace
+    }
+
+    /// The road.
+    pub fn road(&self) -> &Road {
+        &self.model.road
+    }
+
+    /// The vehicle.
+    pub fn vehicle(&self) -> &Vehicle {
+        &self.model.vehicle
+    }
+
+    fn abs_active(&self) -> bool {
+        self.y[1] >= self.config.cut_out_speed
+    }
+
+    fn measurement(&self, w: usize, upper: f64) -> Measurement {
+        let base = GLOBAL + PER_WHEEL * w;
+        let (v, omega) = (self.y[1].max(0.0), self.y[base]);
+        let r = self.model.vehicle.wheel_radius;
+        let s = slip(v, omega, r);
+        let v_dot = -self.last.decel;
+        let omega_dot = self.last.omega_dot[w];
+        Measurement {
+            t: self.time(),
+            v,
+            v_dot,
+            omega,
+            omega_dot,
+            slip: s,
+            slip_rate: ((1.0 - s) * v_dot - r * omega_dot) / v.max(SLIP_SPEED_FLOOR),
+            pressure: self.y[base + 1],
+            driver: upper,
+            radius: r,
+            inertia: self.model.inertia,
+            gain: self.model.gain[w],
+            normal_load: self.model.vehicle.normal_loads(self.last.decel)[w],
+            period: self.config.controller_period,
+        }
+    }
+
+    fn target(&self, w: usize) -> f64 {
+        self.controllers[w]
+            .target_slip()
+            .unwrap_or_else(|| self.model.road.segments()[self.last.segment].table.peak().0)
+    }
+
+    fn record(&mut self) {
+        let mut row = vec![
+            self.time(),
+            self.y[0],
+            self.y[1],
+            self.last.decel,
+            self.last.segment as f64,
+        ];
+        for w in 0..self.model.wheels {
+            let base = GLOBAL + PER_WHEEL * w;
+            row.extend([
+                self.y[base] * self.model.vehicle.wheel_radius,
+                self.last.slip[w],
+                self.controllers[w].target_slip().unwrap_or(f64::NAN),
+                self.y[base + 1],
+                self.last.mu[w],
+                self.controllers[w].mu_estimate().unwrap_or(f64::NAN),
+            ]);
+        }
+        self.trace.push_row(row);
+    }
+
+    /// Takes one integration step; does nothing once finished.
+    pub fn step(&mut self) {
+        if self.finished {
+            return;
+        }
+        let dt = self.config.dt;
+        let upper = self.config.driver_pressure(self.time());
+        if self.step % self.hold_steps == 0 {
+            let active = self.abs_active();
+            for w in 0..self.model.wheels {
+                let m = self.measurement(w, upper);
+                self.current[w] = if active {
+                    self.controllers[w].command(&m)
+                } else {
+                    Command::Pressure(upper)
+                };
+            }
+        }
+        for w in 0..self.model.wheels {
+            self.applied[w] = self.delay[w].push(self.current[w]);
+        }
+        let model = &self.model;
+        let applied = &self.applied;
+        let mut first = Eval::default();
+        self.rk
+            .step(self.time(), dt, &mut self.y, |stage, _, y, dy| {
+                let e = model.eval(y, dy, applied, upper);
+                if stage == 0 {
+                    first = e;
+                }
+            });
+        self.last = first;
+        if self.abs_active() {
+            let h = 0.02 * self.model.brake.p_max;
+            for w in 0..self.model.wheels {
+                let peak = self.model.road.segments()[first.segment].table.peak().1;
+                let target = self.target(w);
+                let p = self.y[GLOBAL + PER_WHEEL * w + 1];
+                self.metrics[w].on_step(dt, first.slip[w], first.mu[w], peak, target, p, h);
+            }
+        }
+        if self.step % self.config.record_every as u64 == 0 {
+            self.record();
+        }
+        self.step += 1;
+        // Keep the states in their physical ranges (the exact solutions at the bounds).
+        let upper = self.config.driver_pressure(self.time());
+        for w in 0..self.model.wheels {
+            let base = GLOBAL + PER_WHEEL * w;
+            self.y[base] = self.y[base].clamp(0.0, self.model.omega_max);
+            self.y[base + 1] = self.y[base + 1].clamp(0.0, upper.max(0.0));
+            self.y[base + 3] = self.y[base + 3].clamp(0.0, 1.0);
+        }
+        if !self.y.iter().all(|v| v.is_finite()) {
+            // Cannot happen with validated parameters; stop rather than run on NaN.
+            self.finished = true;
+            return;
+        }
+        if self.y[1] < self.config.stop_speed {
+            self.finished = true;
+            self.stopped = true;
+        } else if self.step >= self.max_steps {
+            self.finished = true;
+        }
+        if self.finished {
+            self.last = self.model.eval(&self.y, &mut self.dy, &self.applied, upper);
+            self.record();
+        }
+    }
+
+    /// Steps until the simulated time has grown by `seconds` (or the run ends).
+    pub fn advance(&mut self, seconds: f64) -> u64 {
+        let n = (seconds.max(0.0) / self.config.dt).round() as u64;
+        let start = self.step;
+        while self.step < start + n && !self.finished {
+            self.step();
+        }
+        self.step - start
+    }
+
+    /// Runs to the stop (or `t_max`).
+    pub fn run(&mut self) {
+        while !self.finished {
+            self.step();
+        }
+    }
+
+    /// The physical-limit distance: every wheel at the peak of the surface under it.
+    pub fn ideal_distance(&self) -> f64 {
+        let v = &self.model.vehicle;
+        let g = match v.form {
+            Form::Mathworks => v.g / 4.0,
+            _ => v.g,
+        };
+        self.model.road.ideal_distance(self.v0, g)
+    }
+
+    /// The summary metrics so far.
+    pub fn summary(&self) -> AbsSummary {
+        let names = self.model.vehicle.wheel_names();
+        let wheels: Vec<_> = self
+            .metrics
+            .iter()
+            .zip(names)
+            .zip(&self.controllers)
+            .map(|((m, n), c)| {
+                let mut s = m.summary(n);
+                s.identified_surface = c.identified().map(str::to_string);
+                s.final_target_slip = c.target_slip();
+                s
+            })
+            .collect();
+        let ideal = self.ideal_distance();
+        let n = wheels.len() as f64;
+        AbsSummary {
+            stopped: self.stopped,
+            stopping_distance_m: self.y[0],
+            stopping_time_s: self.time(),
+            ideal_distance_m: ideal,
+            ratio_to_ideal: self.y[0] / ideal,
+            mean_mu_utilisation: wheels.iter().map(|w| w.mean_mu_utilisation).sum::<f64>() / n,
+            lock_time_s: wheels.iter().filter_map(|w| w.lock_time_s).reduce(f64::max),
+            abs_cycles: wheels.iter().map(|w| w.abs_cycles).max().unwrap_or(0),
+            abs_frequency_hz: wheels
+                .iter()
+                .map(|w| w.abs_frequency_hz)
+                .fold(0.0, f64::max),
+            max_slip_overshoot: wheels
+                .iter()
+                .map(|w| w.max_slip_overshoot)
+                .fold(0.0, f64::max),
+            steps: self.step,
+            wheels,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn slip_is_safe_at_rest_and_clamped() {
+        assert_eq!(slip(20.0, 20.0 / 0.3, 0.3), 0.0);
+        assert!((slip(20.0, 0.8 * 20.0 / 0.3, 0.3) - 0.2).abs() < 1e-12);
+        assert_eq!(slip(20.0, 0.0, 0.3), 1.0);
+        assert_eq!(slip(0.0, 0.0, 0.3), 0.0);
+        assert_eq!(
+            slip(0.0, 1.0, 0.3),
+            0.0,
+            "a spinning wheel at rest is not braking"
+        );
+        assert!(slip(1e-9, 0.0, 0.3) < 1e-6);
+        assert_eq!(slip(5.0, 100.0, 0.3), 0.0);
+    }
+}

@@ -1,0 +1,154 @@
+//! Summary metrics of a braking run, per run and per wheel unit.
+
+use serde::Serialize;
+
+/// Metrics of one wheel unit.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct WheelSummary {
+    /// `wheel`, `front` or `rear`.
+    pub name: String,
+    /// Time average of `mu_used / mu_peak` while ABS is active (above the cut-out speed).
+    pub mean_mu_utilisation: f64,
+    /// Time the wheel spent locked (slip >= 0.99) above the cut-out speed, s; null if never.
+    pub lock_time_s: Option<f64>,
+    /// Pressure release cycles (falls of more than 2 % of `p_max` after a rise).
+    pub abs_cycles: u32,
+    /// Cycles per second of ABS-active braking.
+    pub abs_frequency_hz: f64,
+    /// Largest `lambda - lambda*` above the cut-out speed (the controller's target, or the
+    /// surface's optimum for a law without one).
+    pub max_slip_overshoot: f64,
+    /// The surface identification's final answer, when the law identifies.
+    pub identified_surface: Option<String>,
+    /// The final target slip, when the law has one.
+    pub final_target_slip: Option<f64>,
+}
+
+/// Metrics of a whole run.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct AbsSummary {
+    /// True when the car stopped before `t_max`.
+    pub stopped: bool,
+    /// Distance to the stop (or travelled by `t_max`), m.
+    pub stopping_distance_m: f64,
+    /// Time to the stop (or `t_max`), s.
+    pub stopping_time_s: f64,
+    /// Physical-limit distance with every wheel at the peak of the surface under it, m.
+    pub ideal_distance_m: f64,
+    /// `stopping_distance_m / ideal_distance_m`.
+    pub ratio_to_ideal: f64,
+    /// Mean over the wheel units.
+    pub mean_mu_utilisation: f64,
+    /// Longest lock of any wheel unit, s; null when none locks.
+    pub lock_time_s: Option<f64>,
+    /// Most release cycles of any wheel unit.
+    pub abs_cycles: u32,
+    /// Their frequency, Hz.
+    pub abs_frequency_hz: f64,
+    /// Largest slip overshoot of any wheel unit.
+    pub max_slip_overshoot: f64,
+    /// Integration steps taken.
+    pub steps: u64,
+    /// Per wheel unit.
+    pub wheels: Vec<WheelSummary>,
+}
+
+/// Running metrics of one wheel unit.
+#[derive(Clone, Debug, Default)]
+pub struct WheelMetrics {
+    util_integral: f64,
+    active_time: f64,
+    lock_time: f64,
+    cycles: u32,
+    falling: bool,
+    extreme: f64,
+    max_overshoot: f64,
+}
+
+impl WheelMetrics {
+    /// Accounts for a step of `dt` while ABS is active, at slip `slip` with friction `mu` on a
+    /// surface peaking at `mu_peak`, target `target` and pressure `p` (hysteresis `h` bar).
+    #[allow(clippy::too_many_arguments)]
+    pub fn on_step(
+        &mut self,
+        dt: f64,
+        slip: f64,
+        mu: f64,
+        mu_peak: f64,
+        target: f64,
+        p: f64,
+        h: f64,
+    ) {
+        self.active_time += dt;
+        if mu_peak > 0.0 {
+            self.util_integral += dt * mu / mu_peak;
+        }
+        if slip >= 0.99 {
+            self.lock_time += dt;
+        }
+        self.max_overshoot = self.max_overshoot.max(slip - target);
+        if self.falling {
+            if p < self.extreme {
+                self.extreme = p;
+            } else if p > self.extreme + h {
+                self.falling = false;
+                self.extreme = p;
+            }
+        } else if p > self.extreme {
+            self.extreme = p;
+        } else if p < self.extreme - h {
+            self.cycles += 1;
+            self.falling = true;
+            self.extreme = p;
+        }
+    }
+
+    /// The wheel's summary.
+    pub fn summary(&self, name: &str) -> WheelSummary {
+        let active = self.active_time;
+        WheelSummary {
+            name: name.to_string(),
+            mean_mu_utilisation: if active > 0.0 {
+                self.util_integral / active
+            } else {
+                0.0
+            },
+            lock_time_s: (self.lock_time > 0.0).then_some(self.lock_time),
+            abs_cycles: self.cycles,
+            abs_frequency_hz: if active > 0.0 {
+                self.cycles as f64 / active
+            } else {
+                0.0
+            },
+            max_slip_overshoot: self.max_overshoot,
+            identified_surface: None,
+            final_target_slip: None,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn counts_release_cycles_with_hysteresis() {
+        let mut w = WheelMetrics::default();
+        // Three rises and falls of 20 bar, with 1-bar ripple that must not count.
+        for k in 0..3000 {
+            let phase = (k % 1000) as f64 / 1000.0;
+            let tri = if phase < 0.5 { phase } else { 1.0 - phase };
+            let ripple = if k % 2 == 0 { 0.5 } else { -0.5 };
+            w.on_step(1e-3, 0.1, 0.9, 1.0, 0.15, 60.0 + 40.0 * tri + ripple, 4.0);
+        }
+        let s = w.summary("wheel");
+        assert_eq!(s.abs_cycles, 3);
+        assert!((s.abs_frequency_hz - 1.0).abs() < 1e-9);
+        assert!((s.mean_mu_utilisation - 0.9).abs() < 1e-12);
+        assert_eq!(s.lock_time_s, None);
+        assert_eq!(
+            s.max_slip_overshoot, 0.0,
+            "the slip never passed its target"
+        );
+    }
+}

@@ -1,0 +1,42 @@
+//! The benchmark table of the README: every controller on every built-in surface from
+//! 100 km/h, quarter car, tau = 10 ms, T_d = 5 ms, the controllers not told the surface.
+
+use serde::Serialize;
+
+use super::presets::{base, CONTROLLER_NAMES, SURFACE_NAMES};
+use super::simulation::AbsSim;
+
+/// One cell of the table.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct TableRow {
+    /// Built-in surface name.
+    pub surface: String,
+    /// Controller short name (`smc`, `fuzzy`, ...).
+    pub controller: String,
+    /// Distance to the stop, m.
+    pub stopping_distance_m: f64,
+    /// Physical-limit distance, m.
+    pub ideal_distance_m: f64,
+    /// Their ratio.
+    pub ratio_to_ideal: f64,
+}
+
+/// Runs the whole table (`smclab abs-table`).
+pub fn abs_table() -> Vec<TableRow> {
+    let mut rows = Vec::new();
+    for (_, surface) in SURFACE_NAMES {
+        for (name, kind) in CONTROLLER_NAMES {
+            let mut sim = AbsSim::new(&base(surface, kind)).expect("presets are valid");
+            sim.run();
+            let s = sim.summary();
+            rows.push(TableRow {
+                surface: surface.to_string(),
+                controller: name.to_string(),
+                stopping_distance_m: s.stopping_distance_m,
+                ideal_distance_m: s.ideal_distance_m,
+                ratio_to_ideal: s.ratio_to_ideal,
+            });
+        }
+    }
+    rows
+}

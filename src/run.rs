@@ -1,0 +1,86 @@
+//! A run of any lab behind one interface, so the CLI, the wasm binding and the tests drive
+//! every lab the same way: configuration -> simulation -> trace -> summary.
+
+use serde_json::Value;
+
+use crate::abs::AbsSim;
+use crate::error::ConfigError;
+use crate::lab::LabConfig;
+use crate::trace::Trace;
+use crate::tracking::TrackingSim;
+
+/// A simulation of one of the labs.
+#[derive(Clone, Debug)]
+pub enum LabRun {
+    /// Tracking lab.
+    Tracking(Box<TrackingSim>),
+    /// ABS lab.
+    Abs(Box<AbsSim>),
+}
+
+impl LabRun {
+    /// Validates `config` and sets up the run.
+    pub fn new(config: &LabConfig) -> Result<Self, ConfigError> {
+        Ok(match config {
+            LabConfig::Tracking(c) => LabRun::Tracking(Box::new(TrackingSim::new(c)?)),
+            LabConfig::Abs(c) => LabRun::Abs(Box::new(AbsSim::new(c)?)),
+        })
+    }
+
+    /// Steps until simulated time has grown by `seconds` or the run ends; returns the steps.
+    pub fn advance(&mut self, seconds: f64) -> u64 {
+        match self {
+            LabRun::Tracking(s) => s.advance(seconds),
+            LabRun::Abs(s) => s.advance(seconds),
+        }
+    }
+
+    /// Runs to the end.
+    pub fn run(&mut self) {
+        match self {
+            LabRun::Tracking(s) => s.run(),
+            LabRun::Abs(s) => s.run(),
+        }
+    }
+
+    /// True when the run is over.
+    pub fn finished(&self) -> bool {
+        match self {
+            LabRun::Tracking(s) => s.finished(),
+            LabRun::Abs(s) => s.finished(),
+        }
+    }
+
+    /// Simulated time, s.
+    pub fn time(&self) -> f64 {
+        match self {
+            LabRun::Tracking(s) => s.time(),
+            LabRun::Abs(s) => s.time(),
+        }
+    }
+
+    /// The longest the run can last, s (`t_end`, or the ABS lab's `t_max`).
+    pub fn t_end(&self) -> f64 {
+        match self {
+            LabRun::Tracking(s) => s.config().t_end,
+            LabRun::Abs(s) => s.config().t_max,
+        }
+    }
+
+    /// The recorded trace.
+    pub fn trace(&self) -> &Trace {
+        match self {
+            LabRun::Tracking(s) => s.trace(),
+            LabRun::Abs(s) => s.trace(),
+        }
+    }
+
+    /// The summary metrics as a JSON object.
+    pub fn summary(&self) -> Value {
+        let v = match self {
+            LabRun::Tracking(s) => serde_json::to_value(s.summary()),
+            LabRun::Abs(s) => serde_json::to_value(s.summary()),
+        };
+        v.unwrap_or(Value::Null)
+    }
+}
