@@ -21,7 +21,12 @@ fn presets_one_line_each() {
     assert_eq!(names[..3], ["example1", "example2", "pendulum"]);
     // 7 surfaces x 7 controllers x 2 vehicle forms, the split road twice, MathWorks twice.
     assert_eq!(names.len(), 3 + 98 + 4);
-    for n in ["abs-dry-smc", "abs-snow-id-2axle", "dry-to-ice", "mathworks-absbrake-off"] {
+    for n in [
+        "abs-dry-smc",
+        "abs-snow-id-2axle",
+        "dry-to-ice",
+        "mathworks-absbrake-off",
+    ] {
         assert!(names.contains(&n), "{n} missing");
     }
 }
@@ -34,7 +39,13 @@ fn abs_table_prints_every_surface_and_controller() {
     let rows = rows.as_array().unwrap();
     assert_eq!(rows.len(), 49);
     for r in rows {
-        for k in ["surface", "controller", "stopping_distance_m", "ideal_distance_m", "ratio_to_ideal"] {
+        for k in [
+            "surface",
+            "controller",
+            "stopping_distance_m",
+            "ideal_distance_m",
+            "ratio_to_ideal",
+        ] {
             assert!(r.get(k).is_some(), "{k} missing in {r}");
         }
     }
