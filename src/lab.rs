@@ -10,6 +10,7 @@ use crate::tracking::TrackingConfig;
 /// A run of one of the labs; in JSON the field `"lab"` says which (`"tracking"`, `"abs"`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "lab", rename_all = "snake_case")]
+#[allow(clippy::large_enum_variant)] // made once per run; boxing would only add noise
 pub enum LabConfig {
     /// Tracking lab (report section 4).
     Tracking(TrackingConfig),

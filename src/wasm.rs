@@ -8,8 +8,9 @@ use js_sys::{Float64Array, Object, Reflect};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
+use crate::abs::AbsConfig;
 use crate::lab::LabConfig;
-use crate::tracking::TrackingSim;
+use crate::run::LabRun;
 
 /// Installs a panic hook that writes the panic message to the console, so a bug shows up as
 /// a readable message (the page shows it too) instead of a bare `unreachable`.
@@ -41,16 +42,48 @@ pub fn presets() -> Result<JsValue, JsError> {
 /// Checks a configuration; throws the validation message when it is not valid.
 #[wasm_bindgen]
 pub fn validate(config: JsValue) -> Result<(), JsError> {
-    match parse(config)? {
-        LabConfig::Tracking(c) => c.build().map(|_| ()),
-    }
-    .map_err(|e| JsError::new(&e.to_string()))
+    parse(config)?
+        .validate()
+        .map_err(|e| JsError::new(&e.to_string()))
 }
 
-/// A tracking-lab run, stepped from JS.
+fn parse_abs(config: JsValue) -> Result<AbsConfig, JsError> {
+    match parse(config)? {
+        LabConfig::Abs(c) => Ok(c),
+        _ => Err(JsError::new("lab must be \"abs\" for this function")),
+    }
+}
+
+/// ABS lab: the stopping distance (m, NaN when not stopped) for each brake delay (s).
+#[wasm_bindgen(js_name = absDelaySweep)]
+pub fn abs_delay_sweep(config: JsValue, delays: Vec<f64>) -> Result<Float64Array, JsError> {
+    let c = parse_abs(config)?;
+    crate::abs::sweep::delay_sweep(&c, &delays)
+        .map(|d| copy(&d))
+        .map_err(|e| JsError::new(&e.to_string()))
+}
+
+/// ABS lab: the road's segments with their friction tables and the ideal distance:
+/// `{segments: [{from_m, name, slip, mu, peak_slip, peak_mu}], ideal_distance_m}`.
+#[wasm_bindgen(js_name = absRoad)]
+pub fn abs_road(config: JsValue) -> Result<JsValue, JsError> {
+    let c = parse_abs(config)?;
+    let sim = crate::abs::AbsSim::new(&c).map_err(|e| JsError::new(&e.to_string()))?;
+    #[derive(Serialize)]
+    struct View {
+        segments: Vec<crate::abs::road::SegmentView>,
+        ideal_distance_m: f64,
+    }
+    to_js(&View {
+        segments: sim.road().views(),
+        ideal_distance_m: sim.ideal_distance(),
+    })
+}
+
+/// A run of any lab, stepped from JS.
 #[wasm_bindgen]
 pub struct Simulation {
-    inner: TrackingSim,
+    inner: LabRun,
 }
 
 fn copy(data: &[f64]) -> Float64Array {
@@ -64,11 +97,9 @@ impl Simulation {
     /// Validates `config` (a JS object) and sets up the run; throws on a bad configuration.
     #[wasm_bindgen(constructor)]
     pub fn new(config: JsValue) -> Result<Simulation, JsError> {
-        match parse(config)? {
-            LabConfig::Tracking(c) => TrackingSim::new(&c)
-                .map(|inner| Simulation { inner })
-                .map_err(|e| JsError::new(&e.to_string())),
-        }
+        LabRun::new(&parse(config)?)
+            .map(|inner| Simulation { inner })
+            .map_err(|e| JsError::new(&e.to_string()))
     }
 
     /// Steps until simulated time has grown by `seconds` or the run ends; returns the steps.
@@ -81,7 +112,16 @@ impl Simulation {
         self.inner.run();
     }
 
-    /// True when the run reached `t_end` or diverged.
+    /// The lab of this run (`tracking`, `abs`).
+    pub fn lab(&self) -> String {
+        match &self.inner {
+            LabRun::Tracking(_) => "tracking".into(),
+            LabRun::Abs(_) => "abs".into(),
+        }
+    }
+
+    /// True when the run is over (the tracking lab's `t_end` or divergence, the ABS lab's stop
+    /// or `t_max`).
     pub fn finished(&self) -> bool {
         self.inner.finished()
     }
@@ -94,7 +134,7 @@ impl Simulation {
     /// Final time of the run, s.
     #[wasm_bindgen(js_name = tEnd)]
     pub fn t_end(&self) -> f64 {
-        self.inner.config().t_end
+        self.inner.t_end()
     }
 
     /// Trace column names.
@@ -119,23 +159,44 @@ impl Simulation {
         to_js(&self.inner.summary())
     }
 
+    /// ABS lab: the position (m) and speed (m/s) now, `[x, v]`; empty for other labs.
+    #[wasm_bindgen(js_name = positionSpeed)]
+    pub fn position_speed(&self) -> Float64Array {
+        match &self.inner {
+            LabRun::Abs(s) => {
+                let (x, v) = s.position_speed();
+                copy(&[x, v])
+            }
+            _ => copy(&[]),
+        }
+    }
+
     /// The current `theta_f` and `theta_g`.
     #[wasm_bindgen(js_name = thetaF)]
     pub fn theta_f(&self) -> Float64Array {
-        copy(self.inner.theta_f())
+        match &self.inner {
+            LabRun::Tracking(s) => copy(s.theta_f()),
+            _ => copy(&[]),
+        }
     }
 
     /// The current `theta_g` (empty unless controller II).
     #[wasm_bindgen(js_name = thetaG)]
     pub fn theta_g(&self) -> Float64Array {
-        copy(self.inner.theta_g())
+        match &self.inner {
+            LabRun::Tracking(s) => copy(s.theta_g()),
+            _ => copy(&[]),
+        }
     }
 
     /// The true `f`, `g` and their fuzzy estimates along `x'` at the current `x`:
     /// `{x, xDot, fTrue, fHat, gTrue, gHat}` with `Float64Array` fields.
     #[wasm_bindgen(js_name = learnedCurve)]
     pub fn learned_curve(&mut self, points: usize) -> Result<Object, JsError> {
-        let c = self.inner.learned_curve(points);
+        let LabRun::Tracking(sim) = &mut self.inner else {
+            return Err(JsError::new("learnedCurve is for the tracking lab"));
+        };
+        let c = sim.learned_curve(points);
         let o = Object::new();
         let set = |k: &str, v: JsValue| Reflect::set(&o, &JsValue::from_str(k), &v).map(|_| ());
         let fail = |_| JsError::new("could not build the learned-curve object");

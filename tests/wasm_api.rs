@@ -36,6 +36,29 @@ fn example1_through_wasm_matches_the_native_golden_summary() {
 }
 
 #[wasm_bindgen_test]
+fn abs_preset_through_wasm_matches_the_native_golden_summary() {
+    let mut sim = Simulation::new(config_js("abs-dry-smc", &[])).unwrap();
+    assert_eq!(sim.lab(), "abs");
+    sim.run();
+    assert!(sim.finished());
+    let got: serde_json::Value = serde_wasm_bindgen::from_value(sim.summary().unwrap()).unwrap();
+    let want: serde_json::Value =
+        serde_json::from_str(include_str!("golden/abs-dry-smc.summary.json")).unwrap();
+    let d = max_rel_diff(&got, &want);
+    assert!(d < 1e-9, "relative difference {d}: {got}");
+    let xv = sim.position_speed();
+    assert!((xv.get_index(0) - got["stopping_distance_m"].as_f64().unwrap()).abs() < 1e-12);
+    let e = Simulation::new(config_js(
+        "abs-dry-smc",
+        &[("road.0.surface", "gravel".into())],
+    ))
+    .err()
+    .map(message)
+    .unwrap();
+    assert!(e.starts_with("road.0.surface must be one of"), "{e}");
+}
+
+#[wasm_bindgen_test]
 fn advance_steps_in_real_time_slices_and_columns_copy_out() {
     let mut sim = Simulation::new(config_js("example2", &[("t_end", 0.2.into())])).unwrap();
     let steps = sim.advance(0.05);
@@ -79,7 +102,10 @@ fn presets_are_listed_with_their_configs() {
         .iter()
         .map(|p| p["name"].as_str().unwrap())
         .collect();
-    assert_eq!(names, ["example1", "example2", "pendulum"]);
+    assert_eq!(names[..3], ["example1", "example2", "pendulum"]);
+    assert_eq!(names.len(), 105);
     assert_eq!(list[0]["config"]["lab"], "tracking");
+    let abs = names.iter().position(|n| *n == "abs-dry-smc").unwrap();
+    assert_eq!(list[abs]["config"]["lab"], "abs");
     assert_eq!(list[0]["config"]["controller"]["gamma_f"], 5000.0);
 }

@@ -10,6 +10,7 @@ pub mod presets;
 pub mod road;
 pub mod simulation;
 pub mod summary;
+pub mod sweep;
 pub mod table;
 pub mod vehicle;
 

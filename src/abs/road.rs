@@ -1,7 +1,26 @@
 //! The road: segments along the route, each with its surface, so a stop can run from dry
 //! asphalt onto ice.
 
+use serde::Serialize;
+
 use super::friction::FrictionTable;
+
+/// A segment as the page draws it: where it starts, its name and its table.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SegmentView {
+    /// Start position, m.
+    pub from_m: f64,
+    /// Surface name.
+    pub name: String,
+    /// Slip points of its table.
+    pub slip: Vec<f64>,
+    /// `mu` at those points.
+    pub mu: Vec<f64>,
+    /// Optimum slip.
+    pub peak_slip: f64,
+    /// Peak `mu`.
+    pub peak_mu: f64,
+}
 
 /// One stretch of road from `from_m` on.
 #[derive(Clone, Debug, PartialEq)]
@@ -39,6 +58,25 @@ impl Road {
     #[inline]
     pub fn at(&self, x: f64) -> &Segment {
         &self.segments[self.index_at(x)]
+    }
+
+    /// The segments with their tables, for drawing.
+    pub fn views(&self) -> Vec<SegmentView> {
+        self.segments
+            .iter()
+            .map(|s| {
+                let (slip, mu) = s.table.points().unzip();
+                let (peak_slip, peak_mu) = s.table.peak();
+                SegmentView {
+                    from_m: s.from_m,
+                    name: s.name.clone(),
+                    slip,
+                    mu,
+                    peak_slip,
+                    peak_mu,
+                }
+            })
+            .collect()
     }
 
     /// All segments.

@@ -89,6 +89,9 @@ impl Vehicle {
     }
 
     fn cos_sin_grade(&self) -> (f64, f64) {
+        if self.grade == 0.0 {
+            return (1.0, 0.0);
+        }
         let theta = libm::atan(self.grade);
         (libm::cos(theta), libm::sin(theta))
     }

@@ -57,6 +57,12 @@ pub const GOLDEN_EXAMPLE1: &str = concat!(
     "/tests/golden/example1.summary.json"
 );
 
+/// Path of the golden abs-dry-smc summary.
+pub const GOLDEN_ABS: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/tests/golden/abs-dry-smc.summary.json"
+);
+
 /// Largest relative difference between two summaries' numbers, over every number in them.
 pub fn max_rel_diff(a: &serde_json::Value, b: &serde_json::Value) -> f64 {
     use serde_json::Value::*;
