@@ -4,6 +4,7 @@ import './style.css';
 import init, * as wasm from './pkg/smclab.js';
 import { readState } from './url_state.js';
 import { mountTracking } from './tracking/lab.js';
+import { mountAbs } from './abs/lab.js';
 
 function showFatal(message) {
   const el = document.getElementById('fatal');
@@ -22,7 +23,11 @@ async function boot() {
   const presets = wasm.presets();
   const app = document.getElementById('app');
   app.replaceChildren();
-  mountTracking(app, { wasm, presets, state });
+  for (const tab of document.querySelectorAll('.tab')) {
+    tab.classList.toggle('active', tab.dataset.lab === state.lab);
+  }
+  if (state.lab === 'abs') mountAbs(app, { wasm, presets, state });
+  else mountTracking(app, { wasm, presets, state });
 }
 
 boot();

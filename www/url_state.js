@@ -1,7 +1,7 @@
 // The page state in the URL: `lab`, `preset`, `embed` and one `path=value` per changed
 // parameter, so a copied link reopens the same run.
 
-const RESERVED = new Set(['lab', 'preset', 'embed']);
+const RESERVED = new Set(['lab', 'preset', 'embed', 'lanes']);
 
 /** Parses a query value: JSON when it parses (numbers, lists, null), else the plain string. */
 export function parseValue(text) {
@@ -17,7 +17,8 @@ export function encodeValue(value) {
   return typeof value === 'string' ? value : JSON.stringify(value);
 }
 
-/** Reads `{lab, preset, embed, overrides}` from a query string. */
+/** Reads `{lab, preset, embed, overrides, lanes}` from a query string (`lanes`: the ABS lab's
+ * comparison lanes, or null). */
 export function readState(search) {
   const params = new URLSearchParams(search);
   const overrides = {};
@@ -29,15 +30,17 @@ export function readState(search) {
     preset: params.get('preset'),
     embed: params.get('embed') === '1',
     overrides,
+    lanes: params.has('lanes') ? params.get('lanes').split(',').filter(Boolean) : null,
   };
 }
 
 /** The query string (with its leading `?`) for a state. */
-export function formatState({ lab, preset, embed, overrides }) {
+export function formatState({ lab, preset, embed, overrides, lanes }) {
   const params = new URLSearchParams();
   params.set('lab', lab);
   if (preset) params.set('preset', preset);
   if (embed) params.set('embed', '1');
+  if (lanes) params.set('lanes', lanes);
   for (const [key, value] of Object.entries(overrides)) params.set(key, encodeValue(value));
   return `?${params.toString()}`;
 }

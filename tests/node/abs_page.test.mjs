@@ -1,0 +1,71 @@
+// Browser end-to-end tests of the ABS tab of the built page (dist/).
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { start, open } from './browser.mjs';
+
+let run;
+before(async () => { run = await start(); });
+after(async () => { await run?.close(); });
+
+const roadHash = (page) => page.evaluate(() => document.querySelector('#road').toDataURL());
+const distances = (page) => page.evaluate(() => Object.fromEntries([...document.querySelectorAll('#summary tr[data-key]')]
+  .map((r) => [r.dataset.key, r.querySelector('td.distance').textContent])));
+
+test('the ABS tab loads with every lane stopped and its distance shown', async () => {
+  const { page, errors, foreign } = await open(run.browser, `${run.url}?lab=abs&preset=abs-dry-smc`);
+  assert.deepEqual(errors, []);
+  assert.deepEqual(foreign, []);
+  const d = await distances(page);
+  assert.deepEqual(Object.keys(d), ['none', 'bang_bang', 'fuzzy', 'sliding_mode', 'surface_id']);
+  for (const v of Object.values(d)) assert.match(v, /^\d+(\.\d+)? m$/);
+  // Locked wheels stop far beyond the sliding-mode lane.
+  assert.ok(parseFloat(d.none) > 1.3 * parseFloat(d.sliding_mode), JSON.stringify(d));
+  assert.match(await page.textContent('#status'), /ideal 33\.6 m/);
+  assert.equal(await page.locator('#charts canvas').count() >= 4, true);
+  await page.close();
+});
+
+test('play moves the cars and the lanes fill in their distances as they stop', async () => {
+  const { page, errors } = await open(run.browser, `${run.url}?lab=abs&preset=abs-wet-fuzzy&lanes=none,fuzzy`);
+  await page.click('#reset');
+  await page.waitForTimeout(100);
+  const before = await roadHash(page);
+  assert.deepEqual(await distances(page), { none: '…', fuzzy: '…' });
+  await page.click('#play');
+  await page.waitForTimeout(700);
+  const during = await roadHash(page);
+  assert.notEqual(during, before, 'the cars did not move');
+  // Faster playback to the end: every lane gets its stopping distance.
+  await page.selectOption('#speed', '50');
+  await page.waitForFunction(() => [...document.querySelectorAll('#summary td.distance')].every((c) => c.textContent.endsWith(' m')), null, { timeout: 20000 });
+  const d = await distances(page);
+  assert.ok(parseFloat(d.none) > parseFloat(d.fuzzy), JSON.stringify(d));
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('a lane change, a parameter and a bad entry: URL kept, message beside the field', async () => {
+  const { page } = await open(run.browser, `${run.url}?lab=abs&preset=abs-dry-smc`);
+  const first = await distances(page);
+  await page.fill('.field[data-path="brake.delay"] input', '0.03');
+  await page.press('.field[data-path="brake.delay"] input', 'Enter');
+  await page.waitForFunction((v) => document.querySelector('#summary tr[data-key="sliding_mode"] td.distance').textContent !== v, first.sliding_mode);
+  assert.match(page.url(), /brake\.delay=0\.03/);
+  await page.fill('.field[data-path="brake.lag"] input', '-1');
+  await page.press('.field[data-path="brake.lag"] input', 'Enter');
+  const msg = page.locator('.field[data-path="brake.lag"] .error');
+  await msg.waitFor();
+  assert.equal(await msg.textContent(), 'brake.lag must be > 0, got -1');
+  await page.uncheck('#lanes input[value="bang_bang"]');
+  await page.waitForFunction(() => !document.querySelector('#summary tr[data-key="bang_bang"]'));
+  assert.doesNotMatch(new URL(page.url()).searchParams.get('lanes'), /bang_bang/);
+  await page.close();
+});
+
+test('the delay sweep draws stopping distance against delay', async () => {
+  const { page, errors } = await open(run.browser, `${run.url}?lab=abs&preset=abs-dry-smc&lanes=none,sliding_mode`);
+  await page.click('#sweep');
+  await page.waitForSelector('#sweep-chart canvas', { timeout: 30000 });
+  assert.deepEqual(errors, []);
+  await page.close();
+});

@@ -1,0 +1,66 @@
+// The mu-slip curve of the current surface with the operating point and its recent trail:
+// a plot uPlot does not do (a curve plus a moving point with a fading trail).
+
+export function makeMuSlipView(host) {
+  const box = document.createElement('figure');
+  box.className = 'chart';
+  const title = document.createElement('figcaption');
+  title.className = 'caption';
+  title.textContent = 'μ–slip curve of the current surface, operating point and trail';
+  const canvas = document.createElement('canvas');
+  canvas.id = 'mu-slip';
+  box.append(title, canvas);
+  host.append(box);
+
+  function draw(segment, trail) {
+    const dpr = window.devicePixelRatio || 1;
+    const w = Math.max(260, box.clientWidth - 8 || 400);
+    const h = 170;
+    canvas.width = w * dpr;
+    canvas.height = h * dpr;
+    canvas.style.width = `${w}px`;
+    canvas.style.height = `${h}px`;
+    const g = canvas.getContext('2d');
+    g.setTransform(dpr, 0, 0, dpr, 0, 0);
+    g.clearRect(0, 0, w, h);
+    if (!segment) return;
+    const l = 44, r = w - 10, t = 8, b = h - 26;
+    const muMax = Math.max(0.2, ...segment.mu) * 1.1;
+    const X = (s) => l + (r - l) * s;
+    const Y = (m) => b - ((b - t) * m) / muMax;
+    g.strokeStyle = '#d8dde3';
+    g.fillStyle = '#5b6570';
+    g.font = '11px system-ui, sans-serif';
+    for (let s = 0; s <= 1.0001; s += 0.2) {
+      g.beginPath(); g.moveTo(X(s), t); g.lineTo(X(s), b); g.stroke();
+      g.fillText(s.toFixed(1), X(s) - 8, h - 12);
+    }
+    for (let m = 0; m <= muMax; m += muMax > 0.6 ? 0.2 : 0.05) {
+      g.beginPath(); g.moveTo(l, Y(m)); g.lineTo(r, Y(m)); g.stroke();
+      g.fillText(m.toFixed(2), 6, Y(m) + 4);
+    }
+    g.fillText('slip λ', r - 36, h - 12);
+    g.strokeStyle = '#1b1f24';
+    g.lineWidth = 1.5;
+    g.beginPath();
+    segment.slip.forEach((s, i) => (i ? g.lineTo(X(s), Y(segment.mu[i])) : g.moveTo(X(s), Y(segment.mu[i]))));
+    g.stroke();
+    g.lineWidth = 1;
+    // The optimum.
+    g.strokeStyle = '#2ca02c';
+    g.setLineDash([3, 3]);
+    g.beginPath(); g.moveTo(X(segment.peak_slip), t); g.lineTo(X(segment.peak_slip), b); g.stroke();
+    g.setLineDash([]);
+    // The trail, older points fainter, and the operating point.
+    trail.forEach(([s, m], i) => {
+      g.fillStyle = `rgba(214,39,40,${(0.1 + (0.6 * i) / trail.length).toFixed(3)})`;
+      g.fillRect(X(s) - 1.5, Y(m) - 1.5, 3, 3);
+    });
+    const last = trail[trail.length - 1];
+    if (last) {
+      g.fillStyle = '#d62728';
+      g.beginPath(); g.arc(X(last[0]), Y(last[1]), 5, 0, 2 * Math.PI); g.fill();
+    }
+  }
+  return { canvas, draw };
+}

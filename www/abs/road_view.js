@@ -1,0 +1,113 @@
+// The road view: one lane per controller on the same road, the cars moving in real time,
+// skid marks where a wheel locks, each stopping point marked, and the ideal distance.
+
+const SURFACE_COLOURS = {
+  asphalt_dry: '#8a8f96', asphalt_wet: '#5f7386', concrete_dry: '#b3b1aa', cobblestone_dry: '#9b8672',
+  cobblestone_wet: '#6f6357', snow: '#e8eef4', ice: '#cfe8f7', table: '#a0a8b0',
+};
+
+function niceStep(span) {
+  const raw = span / 8;
+  const p = 10 ** Math.floor(Math.log10(raw));
+  return [1, 2, 5, 10].map((m) => m * p).find((s) => s >= raw);
+}
+
+/** A canvas in `host`; `draw(lanes, road)` with lanes `[{label, colour, x, stop, skids}]`. */
+export function makeRoadView(host) {
+  const canvas = document.createElement('canvas');
+  canvas.id = 'road';
+  canvas.className = 'road';
+  canvas.setAttribute('role', 'img');
+  canvas.setAttribute('aria-label', 'road view: each controller braking in its lane');
+  host.append(canvas);
+  let span = 50;
+
+  function draw(lanes, road) {
+    const dpr = window.devicePixelRatio || 1;
+    const w = Math.max(320, canvas.clientWidth || 800);
+    const laneH = 34;
+    const top = 18;
+    const h = top + laneH * lanes.length + 26;
+    canvas.width = w * dpr;
+    canvas.height = h * dpr;
+    canvas.style.height = `${h}px`;
+    const g = canvas.getContext('2d');
+    g.setTransform(dpr, 0, 0, dpr, 0, 0);
+    g.clearRect(0, 0, w, h);
+    const left = 118;
+    const right = w - 12;
+    // The scale grows to hold the longest stop and the ideal distance, never shrinks in a run.
+    const want = Math.max(road.ideal_distance_m, ...lanes.map((l) => l.stop ?? l.x)) * 1.08;
+    if (want > span || want < span / 3) span = Math.max(10, want);
+    const px = (x) => left + ((right - left) * x) / span;
+    // Road surface segments.
+    road.segments.forEach((s, i) => {
+      const x0 = px(s.from_m);
+      const x1 = i + 1 < road.segments.length ? px(road.segments[i + 1].from_m) : right;
+      g.fillStyle = SURFACE_COLOURS[s.name] ?? '#a0a8b0';
+      g.fillRect(x0, top, Math.max(0, Math.min(x1, right) - x0), laneH * lanes.length);
+      g.fillStyle = '#333';
+      g.font = '11px system-ui, sans-serif';
+      g.fillText(s.name.replace('_', ' '), x0 + 4, top - 5);
+    });
+    // Distance scale.
+    const step = niceStep(span);
+    g.strokeStyle = 'rgba(255,255,255,0.5)';
+    g.fillStyle = '#333';
+    g.font = '11px system-ui, sans-serif';
+    for (let d = 0; d <= span; d += step) {
+      const x = px(d);
+      g.beginPath();
+      g.moveTo(x, top);
+      g.lineTo(x, top + laneH * lanes.length);
+      g.stroke();
+      g.fillText(`${d} m`, x - 8, h - 8);
+    }
+    lanes.forEach((lane, i) => {
+      const y = top + i * laneH;
+      g.fillStyle = '#1b1f24';
+      g.font = '12px system-ui, sans-serif';
+      g.fillText(lane.label, 6, y + laneH / 2 + 4);
+      g.strokeStyle = 'rgba(255,255,255,0.8)';
+      g.setLineDash([8, 8]);
+      g.beginPath();
+      g.moveTo(left, y + laneH);
+      g.lineTo(right, y + laneH);
+      g.stroke();
+      g.setLineDash([]);
+      // Skid marks where the wheel was locked.
+      g.fillStyle = 'rgba(20,20,20,0.75)';
+      for (const [a, b] of lane.skids) g.fillRect(px(a), y + laneH / 2 + 5, Math.max(1, px(b) - px(a)), 3);
+      // The car.
+      const cx = px(lane.x);
+      g.fillStyle = lane.colour;
+      g.fillRect(cx - 16, y + 8, 16, laneH - 16);
+      g.fillStyle = '#222';
+      g.fillRect(cx - 14, y + 5, 4, 3);
+      g.fillRect(cx - 6, y + 5, 4, 3);
+      g.fillRect(cx - 14, y + laneH - 8, 4, 3);
+      g.fillRect(cx - 6, y + laneH - 8, 4, 3);
+      if (lane.stop !== null) {
+        g.fillStyle = lane.colour;
+        g.fillRect(px(lane.stop), y + 3, 2, laneH - 6);
+        g.fillStyle = '#1b1f24';
+        g.font = 'bold 12px system-ui, sans-serif';
+        g.fillText(`${lane.stop.toFixed(1)} m`, Math.min(px(lane.stop) + 5, right - 48), y + 14);
+      }
+    });
+    // The ideal (physical-limit) distance.
+    const xi = px(road.ideal_distance_m);
+    g.strokeStyle = '#b42318';
+    g.setLineDash([4, 3]);
+    g.beginPath();
+    g.moveTo(xi, top - 2);
+    g.lineTo(xi, top + laneH * lanes.length + 2);
+    g.stroke();
+    g.setLineDash([]);
+    g.fillStyle = '#b42318';
+    g.font = '11px system-ui, sans-serif';
+    g.fillText(`ideal ${road.ideal_distance_m.toFixed(1)} m`, Math.min(xi + 4, right - 80), top + laneH * lanes.length + 12);
+  }
+
+  return { canvas, draw, reset() { span = 50; } };
+}
