@@ -6,6 +6,7 @@ use serde_json::Value;
 use crate::abs::AbsConfig;
 use crate::error::ConfigError;
 use crate::tracking::TrackingConfig;
+use crate::vss::VssConfig;
 
 /// A run of one of the labs; in JSON the field `"lab"` says which (`"tracking"`, `"abs"`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -16,6 +17,8 @@ pub enum LabConfig {
     Tracking(TrackingConfig),
     /// ABS lab (report section 3).
     Abs(AbsConfig),
+    /// Discrete VSS lab (report section 2).
+    Vss(VssConfig),
 }
 
 impl LabConfig {
@@ -35,7 +38,7 @@ impl LabConfig {
                 return Err(ConfigError::new(
                     "lab",
                     format!(
-                        "must be a string naming the lab (\"tracking\" or \"abs\"), got {other}"
+                        "must be a string naming the lab (\"tracking\", \"abs\" or \"vss\"), got {other}"
                     ),
                 ))
             }
@@ -43,9 +46,10 @@ impl LabConfig {
         match lab.as_str() {
             "tracking" => Ok(LabConfig::Tracking(deserialize(value)?)),
             "abs" => Ok(LabConfig::Abs(deserialize(value)?)),
+            "vss" => Ok(LabConfig::Vss(deserialize(value)?)),
             other => Err(ConfigError::new(
                 "lab",
-                format!("must be one of \"tracking\", \"abs\", got \"{other}\""),
+                format!("must be one of \"tracking\", \"abs\", \"vss\", got \"{other}\""),
             )),
         }
     }
@@ -55,6 +59,7 @@ impl LabConfig {
         match self {
             LabConfig::Tracking(c) => c.build().map(|_| ()),
             LabConfig::Abs(c) => c.build().map(|_| ()),
+            LabConfig::Vss(c) => c.build().map(|_| ()),
         }
     }
 

@@ -20,6 +20,7 @@ pub mod signals;
 pub mod sliding_surface;
 pub mod trace;
 pub mod tracking;
+pub mod vss;
 
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;

@@ -6,6 +6,7 @@ use crate::abs::config::AbsKind;
 use crate::abs::presets as abs;
 use crate::lab::LabConfig;
 use crate::tracking::presets as tracking;
+use crate::vss::presets as vss;
 
 /// A named configuration.
 #[derive(Clone, Debug, Serialize)]
@@ -98,6 +99,21 @@ pub fn all() -> Vec<Preset> {
         "ABS lab: the MathWorks sldemo_absbrake single wheel, ABS off (the pressure ramps up)",
         LabConfig::Abs(abs::mathworks(false)),
     ));
+    for plant in vss::PLANTS {
+        for (law, kind) in vss::LAWS {
+            let what = match law {
+                "eq" => "the equivalent control (4), one-step reaching",
+                "gao" => "Gao's reaching law, a quasi-sliding band",
+                "sign" => "the continuous design sampled, u_eq - k sgn(sigma)",
+                _ => "the continuous design sampled with a boundary layer",
+            };
+            out.push(preset(
+                format!("vss-{plant}-{law}"),
+                format!("Discrete VSS lab: {} with {what}", vss::plant(plant).0.name),
+                LabConfig::Vss(vss::preset(plant, kind)),
+            ));
+        }
+    }
     out
 }
 

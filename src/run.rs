@@ -8,6 +8,7 @@ use crate::error::ConfigError;
 use crate::lab::LabConfig;
 use crate::trace::Trace;
 use crate::tracking::TrackingSim;
+use crate::vss::VssSim;
 
 /// A simulation of one of the labs.
 #[derive(Clone, Debug)]
@@ -16,6 +17,8 @@ pub enum LabRun {
     Tracking(Box<TrackingSim>),
     /// ABS lab.
     Abs(Box<AbsSim>),
+    /// Discrete VSS lab.
+    Vss(Box<VssSim>),
 }
 
 impl LabRun {
@@ -24,6 +27,7 @@ impl LabRun {
         Ok(match config {
             LabConfig::Tracking(c) => LabRun::Tracking(Box::new(TrackingSim::new(c)?)),
             LabConfig::Abs(c) => LabRun::Abs(Box::new(AbsSim::new(c)?)),
+            LabConfig::Vss(c) => LabRun::Vss(Box::new(VssSim::new(c)?)),
         })
     }
 
@@ -32,6 +36,7 @@ impl LabRun {
         match self {
             LabRun::Tracking(s) => s.advance(seconds),
             LabRun::Abs(s) => s.advance(seconds),
+            LabRun::Vss(s) => s.advance(seconds),
         }
     }
 
@@ -40,6 +45,7 @@ impl LabRun {
         match self {
             LabRun::Tracking(s) => s.run(),
             LabRun::Abs(s) => s.run(),
+            LabRun::Vss(s) => s.run(),
         }
     }
 
@@ -48,6 +54,7 @@ impl LabRun {
         match self {
             LabRun::Tracking(s) => s.finished(),
             LabRun::Abs(s) => s.finished(),
+            LabRun::Vss(s) => s.finished(),
         }
     }
 
@@ -56,6 +63,7 @@ impl LabRun {
         match self {
             LabRun::Tracking(s) => s.time(),
             LabRun::Abs(s) => s.time(),
+            LabRun::Vss(s) => s.time(),
         }
     }
 
@@ -64,6 +72,7 @@ impl LabRun {
         match self {
             LabRun::Tracking(s) => s.config().t_end,
             LabRun::Abs(s) => s.config().t_max,
+            LabRun::Vss(s) => s.config().period * s.config().steps as f64,
         }
     }
 
@@ -72,7 +81,18 @@ impl LabRun {
         match self {
             LabRun::Tracking(s) => s.trace(),
             LabRun::Abs(s) => s.trace(),
+            LabRun::Vss(s) => s.trace(),
         }
+    }
+
+    /// Every trace of the run: the main one first, then any other (the VSS lab's continuous
+    /// runs).
+    pub fn traces(&self) -> Vec<&Trace> {
+        let mut out = vec![self.trace()];
+        if let LabRun::Vss(s) = self {
+            out.extend(s.continuous_trace());
+        }
+        out
     }
 
     /// The summary metrics as a JSON object.
@@ -80,6 +100,7 @@ impl LabRun {
         let v = match self {
             LabRun::Tracking(s) => serde_json::to_value(s.summary()),
             LabRun::Abs(s) => serde_json::to_value(s.summary()),
+            LabRun::Vss(s) => serde_json::to_value(s.summary()),
         };
         v.unwrap_or(Value::Null)
     }

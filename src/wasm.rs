@@ -117,6 +117,7 @@ impl Simulation {
         match &self.inner {
             LabRun::Tracking(_) => "tracking".into(),
             LabRun::Abs(_) => "abs".into(),
+            LabRun::Vss(_) => "vss".into(),
         }
     }
 
@@ -151,6 +152,35 @@ impl Simulation {
     /// range).
     pub fn column(&self, index: usize, from: usize) -> Float64Array {
         let col = self.inner.trace().column(index).unwrap_or(&[]);
+        copy(col.get(from..).unwrap_or(&[]))
+    }
+
+    /// Number of traces (2 for the VSS lab with its continuous runs, else 1).
+    #[wasm_bindgen(js_name = traceCount)]
+    pub fn trace_count(&self) -> usize {
+        self.inner.traces().len()
+    }
+
+    /// Column names of trace `j`.
+    #[wasm_bindgen(js_name = traceColumns)]
+    pub fn trace_columns(&self, j: usize) -> Vec<String> {
+        self.inner
+            .traces()
+            .get(j)
+            .map_or_else(Vec::new, |t| t.names().to_vec())
+    }
+
+    /// Rows of trace `j`.
+    #[wasm_bindgen(js_name = traceRows)]
+    pub fn trace_rows(&self, j: usize) -> usize {
+        self.inner.traces().get(j).map_or(0, |t| t.len())
+    }
+
+    /// Rows `from..` of column `index` of trace `j`, copied (empty when out of range).
+    #[wasm_bindgen(js_name = traceColumn)]
+    pub fn trace_column(&self, j: usize, index: usize, from: usize) -> Float64Array {
+        let traces = self.inner.traces();
+        let col = traces.get(j).and_then(|t| t.column(index)).unwrap_or(&[]);
         copy(col.get(from..).unwrap_or(&[]))
     }
 

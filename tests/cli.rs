@@ -19,9 +19,11 @@ fn presets_one_line_each() {
         .map(|l| l.split_whitespace().next().unwrap())
         .collect();
     assert_eq!(names[..3], ["example1", "example2", "pendulum"]);
-    // 7 surfaces x 7 controllers x 2 vehicle forms, the split road twice, MathWorks twice.
-    assert_eq!(names.len(), 3 + 98 + 4);
+    // 7 surfaces x 7 controllers x 2 vehicle forms, the split road twice, MathWorks twice;
+    // 3 VSS plants x 4 laws.
+    assert_eq!(names.len(), 3 + 98 + 4 + 12);
     for n in [
+        "vss-dc-motor-gao",
         "abs-dry-smc",
         "abs-snow-id-2axle",
         "dry-to-ice",

@@ -26,6 +26,28 @@ fn example1_matches_the_golden_summary() {
 }
 
 #[test]
+fn vss_dc_motor_gao_matches_the_golden_summary() {
+    let smclab::lab::LabConfig::Vss(c) = smclab::presets::find("vss-dc-motor-gao").unwrap().config
+    else {
+        unreachable!()
+    };
+    let mut sim = smclab::vss::VssSim::new(&c).unwrap();
+    sim.run();
+    let got = serde_json::to_value(sim.summary()).unwrap();
+    if std::env::var_os("SMCLAB_BLESS").is_some() {
+        std::fs::write(
+            common::GOLDEN_VSS,
+            serde_json::to_string_pretty(&got).unwrap() + "\n",
+        )
+        .unwrap();
+    }
+    let want: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(common::GOLDEN_VSS).unwrap()).unwrap();
+    let d = max_rel_diff(&got, &want);
+    assert!(d < 1e-9, "relative difference {d}");
+}
+
+#[test]
 fn abs_dry_smc_matches_the_golden_summary() {
     let (_, s) = common::run_abs(&common::abs_preset("abs-dry-smc", &[]));
     let got = serde_json::to_value(&s).unwrap();

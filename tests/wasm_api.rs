@@ -59,6 +59,39 @@ fn abs_preset_through_wasm_matches_the_native_golden_summary() {
 }
 
 #[wasm_bindgen_test]
+fn vss_preset_through_wasm_matches_the_native_run() {
+    let cfg = || config_js("vss-dc-motor-gao", &[]);
+    let mut sim = Simulation::new(cfg()).unwrap();
+    assert_eq!(sim.lab(), "vss");
+    sim.run();
+    let got: serde_json::Value = serde_wasm_bindgen::from_value(sim.summary().unwrap()).unwrap();
+    // The native run's summary, committed by tests/golden_summary.rs.
+    let want: serde_json::Value =
+        serde_json::from_str(include_str!("golden/vss-dc-motor-gao.summary.json")).unwrap();
+    let d = max_rel_diff(&got, &want);
+    assert!(d < 1e-9, "relative difference {d}: {got}");
+    assert_eq!(got["first_crossing_step"], 81);
+    assert_eq!(sim.trace_count(), 2);
+    assert_eq!(sim.trace_columns(1)[0], "t");
+    assert_eq!(sim.trace_rows(0), 401);
+    assert_eq!(
+        sim.trace_column(1, 0, 0).length() as usize,
+        sim.trace_rows(1)
+    );
+    let e = Simulation::new(config_js(
+        "vss-dc-motor-gao",
+        &[("controller.q", 200.0.into())],
+    ))
+    .err()
+    .map(message)
+    .unwrap();
+    assert!(
+        e.starts_with("controller.q must satisfy 1 - q T > 0"),
+        "{e}"
+    );
+}
+
+#[wasm_bindgen_test]
 fn advance_steps_in_real_time_slices_and_columns_copy_out() {
     let mut sim = Simulation::new(config_js("example2", &[("t_end", 0.2.into())])).unwrap();
     let steps = sim.advance(0.05);
@@ -103,7 +136,7 @@ fn presets_are_listed_with_their_configs() {
         .map(|p| p["name"].as_str().unwrap())
         .collect();
     assert_eq!(names[..3], ["example1", "example2", "pendulum"]);
-    assert_eq!(names.len(), 105);
+    assert_eq!(names.len(), 117);
     assert_eq!(list[0]["config"]["lab"], "tracking");
     let abs = names.iter().position(|n| *n == "abs-dry-smc").unwrap();
     assert_eq!(list[abs]["config"]["lab"], "abs");

@@ -63,6 +63,12 @@ pub const GOLDEN_ABS: &str = concat!(
     "/tests/golden/abs-dry-smc.summary.json"
 );
 
+/// Path of the golden vss-dc-motor-gao summary.
+pub const GOLDEN_VSS: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/tests/golden/vss-dc-motor-gao.summary.json"
+);
+
 /// Largest relative difference between two summaries' numbers, over every number in them.
 pub fn max_rel_diff(a: &serde_json::Value, b: &serde_json::Value) -> f64 {
     use serde_json::Value::*;

@@ -1,0 +1,330 @@
+//! Configuration of a discrete VSS run: one JSON document, every field validated.
+
+use serde::{Deserialize, Serialize};
+
+use super::controller::{VssController, VssLaw};
+use super::matrix::{ackermann_surface, mat, vec, zoh, MAX_N};
+use super::plant::LinearPlant;
+use super::switching_surface::SwitchingSurface;
+use crate::error::{check, ConfigError};
+
+/// A whole run of the discrete VSS lab.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VssConfig {
+    /// Sampling period `T`, s.
+    pub period: f64,
+    /// Number of discrete steps.
+    pub steps: usize,
+    /// Seed of the random disturbance.
+    pub seed: u64,
+    /// The plant.
+    pub plant: VssPlantConfig,
+    /// Initial state `x_0`.
+    pub x0: Vec<f64>,
+    /// The switching surface.
+    pub surface: SurfaceConfig,
+    /// The controller.
+    pub controller: VssControllerConfig,
+    /// The disturbance `d_k` of (1).
+    pub disturbance: VssDisturbanceConfig,
+    /// The continuous-time counterpart (6)-(7).
+    pub continuous: ContinuousConfig,
+}
+
+/// `(A, B)`: discrete, or continuous and discretised with a zero-order hold.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VssPlantConfig {
+    /// A name for people.
+    pub name: String,
+    /// `A` (row-major, `n x n`, `n` from 2 to 4).
+    pub a: Vec<Vec<f64>>,
+    /// `B` (`n` entries, one input).
+    pub b: Vec<f64>,
+    /// True when `(A, B)` is already discrete; false for `(A_c, B_c)` discretised at `T`.
+    pub discrete: bool,
+}
+
+/// `S` given, or designed by Ackermann's formula from the poles of the sliding motion.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SurfaceConfig {
+    /// `S` (`n` entries), or null to design it from `sliding_poles`.
+    pub s: Option<Vec<f64>>,
+    /// The `n - 1` poles of the sliding motion, continuous-time (1/s): placed on `(A_c, B_c)`,
+    /// or at `z = e^{p T}` on a discrete plant.
+    pub sliding_poles: Vec<f64>,
+}
+
+/// Which law.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum VssKind {
+    /// `u_eq` (4).
+    Equivalent,
+    /// Gao's reaching law.
+    Gao,
+    /// The continuous design sampled, with `sgn`.
+    SampledSign,
+    /// The continuous design sampled, with `sat` (boundary layer).
+    SampledSat,
+}
+
+/// Controller parameters (all kept when the kind changes).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VssControllerConfig {
+    /// The law.
+    pub kind: VssKind,
+    /// Gao's `q`, 1/s.
+    pub q: f64,
+    /// Gao's `eps`.
+    pub eps: f64,
+    /// Switching gain `k` of the sampled laws.
+    pub k: f64,
+    /// Boundary layer `phi` of `sampled_sat`.
+    pub boundary: f64,
+    /// `|u| <= u_max`, or null.
+    pub u_max: Option<f64>,
+}
+
+/// Which disturbance.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum VssDisturbanceKind {
+    /// `d_k = 0`.
+    None,
+    /// `d_k = amplitude v`.
+    Constant,
+    /// `d_k = amplitude r_k v`, `r_k` uniform in [-1, 1] from the seed.
+    Random,
+}
+
+/// `d_k` along `B` (matched) or along `direction`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VssDisturbanceConfig {
+    /// The kind.
+    pub kind: VssDisturbanceKind,
+    /// Its size.
+    pub amplitude: f64,
+    /// True for `v = B` (in the range of `B`); false for `v = direction`.
+    pub matched: bool,
+    /// `v` when not matched (`n` entries).
+    pub direction: Vec<f64>,
+}
+
+/// The continuous-time runs: `u_eq(t)` alone, and `u_eq(t) - k sgn(sigma)`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ContinuousConfig {
+    /// Run them (needs a continuous plant).
+    pub enabled: bool,
+    /// RK4 steps per sampling period.
+    pub substeps: usize,
+    /// Switching gain `k` of the second run.
+    pub k: f64,
+}
+
+/// The validated parts of a run.
+#[derive(Clone, Debug)]
+pub struct VssParts {
+    /// The plant.
+    pub plant: LinearPlant,
+    /// The controller.
+    pub controller: VssController,
+    /// `x_0`.
+    pub x0: glam::DVec4,
+    /// The disturbance direction times its amplitude (zero for none).
+    pub disturbance: glam::DVec4,
+}
+
+fn check_vector(field: &str, v: &[f64], n: usize) -> Result<(), ConfigError> {
+    if v.len() != n {
+        return Err(ConfigError::new(
+            field,
+            format!(
+                "must have {n} entries (the state dimension), got {}",
+                v.len()
+            ),
+        ));
+    }
+    for (i, &x) in v.iter().enumerate() {
+        check::finite(&format!("{field}.{i}"), x)?;
+    }
+    Ok(())
+}
+
+impl VssConfig {
+    /// The state dimension `n` from `plant.a`.
+    pub fn n(&self) -> usize {
+        self.plant.a.len()
+    }
+
+    /// Validates every field and builds the parts of a run.
+    pub fn build(&self) -> Result<VssParts, ConfigError> {
+        let t = check::positive("period", self.period)?;
+        if self.steps == 0 || self.steps > 1_000_000 {
+            return Err(ConfigError::new(
+                "steps",
+                format!("must be in 1..=1000000, got {}", self.steps),
+            ));
+        }
+        let n = self.n();
+        if !(2..=MAX_N).contains(&n) || self.plant.a.iter().any(|r| r.len() != n) {
+            let shape: Vec<usize> = self.plant.a.iter().map(Vec::len).collect();
+            return Err(ConfigError::new(
+                "plant.a",
+                format!(
+                    "must be a square matrix of size 2 to {MAX_N}, got rows of lengths {shape:?}"
+                ),
+            ));
+        }
+        for (i, row) in self.plant.a.iter().enumerate() {
+            check_vector(&format!("plant.a.{i}"), row, n)?;
+        }
+        check_vector("plant.b", &self.plant.b, n)?;
+        check_vector("x0", &self.x0, n)?;
+        let (ac, bc) = (mat(&self.plant.a), vec(&self.plant.b));
+        let plant = if self.plant.discrete {
+            LinearPlant {
+                n,
+                a: ac,
+                b: bc,
+                continuous: None,
+            }
+        } else {
+            let (a, b) = zoh(ac, bc, t, n);
+            LinearPlant {
+                n,
+                a,
+                b,
+                continuous: Some((ac, bc)),
+            }
+        };
+        let s = match &self.surface.s {
+            Some(s) => {
+                check_vector("surface.s", s, n)?;
+                vec(s)
+            }
+            None => {
+                let p = &self.surface.sliding_poles;
+                if p.len() != n - 1 {
+                    return Err(ConfigError::new(
+                        "surface.sliding_poles",
+                        format!("must list n - 1 = {} poles, got {}", n - 1, p.len()),
+                    ));
+                }
+                for (i, &v) in p.iter().enumerate() {
+                    check::finite(&format!("surface.sliding_poles.{i}"), v)?;
+                }
+                let designed = match plant.continuous {
+                    Some((ac, bc)) => ackermann_surface(ac, bc, n, p),
+                    None => {
+                        let z: Vec<f64> = p.iter().map(|&v| libm::exp(v * t)).collect();
+                        ackermann_surface(plant.a, plant.b, n, &z)
+                    }
+                };
+                designed.ok_or_else(|| {
+                    ConfigError::new(
+                        "surface.sliding_poles",
+                        "cannot be placed: (A, B) is not controllable",
+                    )
+                })?
+            }
+        };
+        let surface = SwitchingSurface { s };
+        let sb = s.dot(plant.b);
+        let scale = s.abs().max_element() * plant.b.abs().max_element();
+        if sb.is_nan() || sb.abs() <= 1e-12 * scale {
+            return Err(ConfigError::new(
+                "surface.s",
+                format!(
+                    "must make S B invertible, got S B = {sb} (S = {:?})",
+                    &s.to_array()[..n]
+                ),
+            ));
+        }
+        let c = &self.controller;
+        let law = match c.kind {
+            VssKind::Equivalent => VssLaw::Equivalent,
+            VssKind::Gao => {
+                let q = check::positive("controller.q", c.q)?;
+                if q * t >= 1.0 {
+                    return Err(ConfigError::new(
+                        "controller.q",
+                        format!("must satisfy 1 - q T > 0 (q < {}), got {q}", 1.0 / t),
+                    ));
+                }
+                VssLaw::Gao {
+                    q,
+                    eps: check::non_negative("controller.eps", c.eps)?,
+                }
+            }
+            VssKind::SampledSign | VssKind::SampledSat => {
+                let Some((ac, bc)) = plant.continuous else {
+                    return Err(ConfigError::new(
+                        "controller.kind",
+                        "must be equivalent or gao on a discrete plant: the sampled laws need the continuous (A_c, B_c)",
+                    ));
+                };
+                let sbc = s.dot(bc);
+                if sbc.abs() <= 1e-12 * s.abs().max_element() * bc.abs().max_element() {
+                    return Err(ConfigError::new(
+                        "surface.s",
+                        format!("must make S B_c invertible, got S B_c = {sbc:e}"),
+                    ));
+                }
+                let _ = ac;
+                VssLaw::Sampled {
+                    k: check::non_negative("controller.k", c.k)?,
+                    boundary: match c.kind {
+                        VssKind::SampledSat => {
+                            Some(check::positive("controller.boundary", c.boundary)?)
+                        }
+                        _ => None,
+                    },
+                }
+            }
+        };
+        let u_max = match c.u_max {
+            Some(m) => Some(check::positive("controller.u_max", m)?),
+            None => None,
+        };
+        let d = &self.disturbance;
+        check::non_negative("disturbance.amplitude", d.amplitude)?;
+        let direction = if d.matched {
+            plant.b
+        } else {
+            check_vector("disturbance.direction", &d.direction, n)?;
+            vec(&d.direction)
+        };
+        let disturbance = match d.kind {
+            VssDisturbanceKind::None => glam::DVec4::ZERO,
+            _ => direction * d.amplitude,
+        };
+        if self.continuous.enabled {
+            if plant.continuous.is_none() {
+                return Err(ConfigError::new(
+                    "continuous.enabled",
+                    "must be false for a discrete plant (no A_c, B_c)",
+                ));
+            }
+            if self.continuous.substeps == 0 || self.continuous.substeps > 10_000 {
+                return Err(ConfigError::new(
+                    "continuous.substeps",
+                    format!("must be in 1..=10000, got {}", self.continuous.substeps),
+                ));
+            }
+            check::non_negative("continuous.k", self.continuous.k)?;
+        }
+        let controller = VssController::new(law, surface, &plant, t, u_max);
+        Ok(VssParts {
+            plant,
+            controller,
+            x0: vec(&self.x0),
+            disturbance,
+        })
+    }
+}

@@ -1,0 +1,13 @@
+//! The discrete VSS lab (report section 2): discrete-time variable structure sliding mode
+//! control, the equivalent control (4) and its limits, against the continuous case (6)-(7).
+
+pub mod config;
+pub mod controller;
+pub mod matrix;
+pub mod plant;
+pub mod presets;
+pub mod simulation;
+pub mod switching_surface;
+
+pub use config::VssConfig;
+pub use simulation::{VssSim, VssSummary};

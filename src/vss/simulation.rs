@@ -1,0 +1,344 @@
+//! The discrete VSS simulation: the discrete law on (1) step by step, and alongside it the
+//! continuous-time counterpart (6)-(7) integrated with RK4 under `u_eq(t)` alone and under
+//! `u_eq(t) - k sgn(sigma)`.
+
+use glam::DVec4;
+use serde::Serialize;
+
+use super::config::{VssConfig, VssDisturbanceKind, VssParts};
+use super::controller::VssController;
+use super::plant::LinearPlant;
+use crate::error::ConfigError;
+use crate::integrator::Rk4;
+use crate::rng::uniform_pm1;
+use crate::trace::Trace;
+
+/// Summary metrics of a run.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct VssSummary {
+    /// `sigma_0`.
+    pub sigma0: f64,
+    /// First `k` with `|sigma_k|` inside the band (Gao's, or the boundary layer of the
+    /// saturation law), zero to round-off (1e-12 `|sigma_0|`), or of the other sign than
+    /// `sigma_0`; null if never.
+    pub reaching_step: Option<usize>,
+    /// First `k >= 1` with `sigma_k sigma_0 <= 0`; null if never.
+    pub first_crossing_step: Option<usize>,
+    /// Largest `|sigma_k|` after reaching.
+    pub band_halfwidth_measured: Option<f64>,
+    /// Gao's `eps T / (1 - qT)`, for that law.
+    pub band_halfwidth_predicted: Option<f64>,
+    /// Half the zig-zag of `u` after reaching: the largest `|u_k - 2 u_{k-1} + u_{k-2}| / 4`
+    /// (a period-2 oscillation of amplitude `a` gives `a`; a smooth `u` gives `O(T^2)`).
+    pub u_chatter_amplitude: Option<f64>,
+    /// Largest `|u_k|`.
+    pub max_abs_u: f64,
+    /// `sigma` at the last step.
+    pub sigma_final: f64,
+    /// Continuous `u_eq(t)` alone: the largest `|sigma(t) - sigma(0)|`; null when not run.
+    pub sigma_drift: Option<f64>,
+    /// Continuous `u_eq(t) - k sgn(sigma)`: the first time `sigma` reaches zero (crosses it,
+    /// or comes within `2 k |S B_c| h` of it, the resolution of RK4 on a relay with step `h`);
+    /// null when not run or never.
+    pub reaching_time_s: Option<f64>,
+    /// The surface `S` in use.
+    pub surface: Vec<f64>,
+    /// `S B` of the discrete plant.
+    pub sb: f64,
+    /// The discrete `A` and `B` in use.
+    pub a_discrete: Vec<Vec<f64>>,
+    /// The discrete `B`.
+    pub b_discrete: Vec<f64>,
+    /// Steps taken.
+    pub steps: usize,
+}
+
+/// A run in progress.
+#[derive(Clone, Debug)]
+pub struct VssSim {
+    config: VssConfig,
+    plant: LinearPlant,
+    controller: VssController,
+    disturbance: DVec4,
+    n: usize,
+    k: usize,
+    x: DVec4,
+    prev_u: [Option<f64>; 2],
+    trace: Trace,
+    continuous: Option<Continuous>,
+    summary: VssSummary,
+    band: Option<f64>,
+}
+
+/// The two continuous runs.
+#[derive(Clone, Debug)]
+struct Continuous {
+    a: glam::DMat4,
+    b: DVec4,
+    rk: Rk4,
+    eq: Vec<f64>,
+    sw: Vec<f64>,
+    k: f64,
+    h: f64,
+    substeps: usize,
+    t: f64,
+    trace: Trace,
+}
+
+/// The right-hand side of (6) under `u_eq(t)` (7), with `- k sgn(sigma)` when `k > 0`.
+fn continuous_rhs(a: &glam::DMat4, b: DVec4, s: DVec4, k: f64, x: &[f64], dx: &mut [f64]) {
+    let xv = super::matrix::vec(x);
+    let sa = DVec4::new(
+        s.dot(a.x_axis),
+        s.dot(a.y_axis),
+        s.dot(a.z_axis),
+        s.dot(a.w_axis),
+    );
+    let sigma = s.dot(xv);
+    let mut u = -sa.dot(xv) / s.dot(b);
+    if k > 0.0 && sigma != 0.0 {
+        u -= k * sigma.signum();
+    }
+    let d = *a * xv + b * u;
+    for (i, v) in dx.iter_mut().enumerate() {
+        *v = d[i];
+    }
+}
+
+impl Continuous {
+    fn record(&mut self, s: DVec4) {
+        let sig = |x: &[f64]| s.dot(super::matrix::vec(x));
+        let row: Vec<f64> = std::iter::once(self.t)
+            .chain(self.eq.iter().copied())
+            .chain(std::iter::once(sig(&self.eq)))
+            .chain(self.sw.iter().copied())
+            .chain(std::iter::once(sig(&self.sw)))
+            .collect();
+        self.trace.push_row(row);
+    }
+}
+
+impl VssSim {
+    /// Validates `config` and sets up the run at `k = 0`.
+    pub fn new(config: &VssConfig) -> Result<Self, ConfigError> {
+        let VssParts {
+            plant,
+            controller,
+            x0,
+            disturbance,
+        } = config.build()?;
+        let n = plant.n;
+        let xs: Vec<String> = (1..=n).map(|i| format!("x{i}")).collect();
+        let mut names: Vec<String> = vec!["k".into(), "t".into()];
+        names.extend(xs.iter().cloned());
+        names.extend(["sigma", "u", "u_eq", "kotta_lo", "kotta_hi", "band"].map(String::from));
+        let continuous = config.continuous.enabled.then(|| {
+            let (a, b) = plant.continuous.expect("validated");
+            let mut cn: Vec<String> = vec!["t".into()];
+            for run in ["eq", "sw"] {
+                cn.extend(xs.iter().map(|x| format!("{run}_{x}")));
+                cn.push(format!("{run}_sigma"));
+            }
+            let x: Vec<f64> = config.x0.clone();
+            let mut c = Continuous {
+                a,
+                b,
+                rk: Rk4::new(n),
+                eq: x.clone(),
+                sw: x,
+                k: config.continuous.k,
+                h: config.period / config.continuous.substeps as f64,
+                substeps: config.continuous.substeps,
+                t: 0.0,
+                trace: Trace::new(cn),
+            };
+            c.record(controller.surface.s);
+            c
+        });
+        let band = controller.reaching_band();
+        let summary = VssSummary {
+            sigma0: controller.surface.sigma(x0),
+            band_halfwidth_predicted: controller.predicted_band(),
+            surface: controller.surface.s.to_array()[..n].to_vec(),
+            sb: controller.sb(),
+            a_discrete: super::matrix::rows(&plant.a, n),
+            b_discrete: plant.b.to_array()[..n].to_vec(),
+            sigma_drift: continuous.as_ref().map(|_| 0.0),
+            ..VssSummary::default()
+        };
+        Ok(Self {
+            config: config.clone(),
+            plant,
+            controller,
+            disturbance,
+            n,
+            k: 0,
+            x: x0,
+            prev_u: [None, None],
+            trace: Trace::new(names),
+            continuous,
+            summary,
+            band,
+        })
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> &VssConfig {
+        &self.config
+    }
+
+    /// Steps taken.
+    pub fn step_index(&self) -> usize {
+        self.k
+    }
+
+    /// Time `k T`, s.
+    pub fn time(&self) -> f64 {
+        self.k as f64 * self.config.period
+    }
+
+    /// True after the last step.
+    pub fn finished(&self) -> bool {
+        self.k >= self.config.steps
+    }
+
+    /// The discrete trace (one row per step `k`, the last row the final state).
+    pub fn trace(&self) -> &Trace {
+        &self.trace
+    }
+
+    /// The continuous trace, when the continuous runs are on.
+    pub fn continuous_trace(&self) -> Option<&Trace> {
+        self.continuous.as_ref().map(|c| &c.trace)
+    }
+
+    /// The controller.
+    pub fn controller(&self) -> &VssController {
+        &self.controller
+    }
+
+    fn disturbance(&self, k: usize) -> DVec4 {
+        match self.config.disturbance.kind {
+            VssDisturbanceKind::None => DVec4::ZERO,
+            VssDisturbanceKind::Constant => self.disturbance,
+            VssDisturbanceKind::Random => {
+                self.disturbance * uniform_pm1(self.config.seed, 7, k as u64)
+            }
+        }
+    }
+
+    fn account(&mut self, k: usize, sigma: f64, u: Option<f64>) {
+        let s = &mut self.summary;
+        let s0 = s.sigma0;
+        if k >= 1 && s.first_crossing_step.is_none() && sigma * s0 <= 0.0 {
+            s.first_crossing_step = Some(k);
+        }
+        let reached = s.reaching_step.is_some();
+        if !reached {
+            let inside = self.band.is_some_and(|b| sigma.abs() <= b);
+            if inside || sigma.abs() <= 1e-12 * s0.abs() || sigma * s0 < 0.0 {
+                s.reaching_step = Some(k);
+            }
+        } else {
+            s.band_halfwidth_measured =
+                Some(s.band_halfwidth_measured.unwrap_or(0.0).max(sigma.abs()));
+        }
+        if let Some(u) = u {
+            s.max_abs_u = s.max_abs_u.max(u.abs());
+            if let ([Some(p1), Some(p2)], Some(r)) = (self.prev_u, s.reaching_step) {
+                if k > r + 2 {
+                    let c = (u - 2.0 * p1 + p2).abs() / 4.0;
+                    s.u_chatter_amplitude = Some(s.u_chatter_amplitude.unwrap_or(0.0).max(c));
+                }
+            }
+            self.prev_u = [Some(u), self.prev_u[0]];
+        }
+        s.sigma_final = sigma;
+    }
+
+    fn record(&mut self, sigma: f64, u: f64, u_eq: f64, kotta: [f64; 2]) {
+        let mut row = vec![self.k as f64, self.time()];
+        row.extend(&self.x.to_array()[..self.n]);
+        row.extend([
+            sigma,
+            u,
+            u_eq,
+            kotta[0],
+            kotta[1],
+            self.band.unwrap_or(f64::NAN),
+        ]);
+        self.trace.push_row(row);
+    }
+
+    /// One discrete step (and the continuous runs over the same period).
+    pub fn step(&mut self) {
+        if self.finished() {
+            return;
+        }
+        let k = self.k;
+        let st = self.controller.step(self.x);
+        self.account(k, st.sigma, Some(st.u));
+        self.record(st.sigma, st.u, st.u_eq, st.kotta);
+        self.x = self.plant.step(self.x, st.u) + self.disturbance(k);
+        self.k += 1;
+        if let Some(c) = self.continuous.as_mut() {
+            let s = self.controller.surface.s;
+            let s0 = self.summary.sigma0;
+            for _ in 0..c.substeps {
+                let (a, b, k) = (c.a, c.b, c.k);
+                c.rk.step(c.t, c.h, &mut c.eq, |_, _, x, dx| {
+                    continuous_rhs(&a, b, s, 0.0, x, dx)
+                });
+                c.rk.step(c.t, c.h, &mut c.sw, |_, _, x, dx| {
+                    continuous_rhs(&a, b, s, k, x, dx)
+                });
+                c.t += c.h;
+                let sig_eq = s.dot(super::matrix::vec(&c.eq));
+                let sig_sw = s.dot(super::matrix::vec(&c.sw));
+                let drift = &mut self.summary.sigma_drift;
+                *drift = Some(drift.unwrap_or(0.0).max((sig_eq - s0).abs()));
+                // RK4 on a relay settles within a few k |S B_c| h of zero without crossing it:
+                // that is zero to the integrator's resolution.
+                let resolution = 2.0 * c.k * s.dot(c.b).abs() * c.h;
+                if self.summary.reaching_time_s.is_none()
+                    && (sig_sw * s0 <= 0.0 || sig_sw.abs() <= resolution.max(1e-9 * s0.abs()))
+                {
+                    self.summary.reaching_time_s = Some(c.t);
+                }
+                c.record(s);
+            }
+        }
+        if self.finished() {
+            let sigma = self.controller.surface.sigma(self.x);
+            self.account(self.k, sigma, None);
+            let ueq = self.controller.equivalent(self.x);
+            let kotta = self.controller.kotta(self.x);
+            self.record(sigma, f64::NAN, ueq, kotta);
+        }
+    }
+
+    /// Steps until time has grown by `seconds` (whole periods) or the run ends.
+    pub fn advance(&mut self, seconds: f64) -> u64 {
+        let n = (seconds.max(0.0) / self.config.period).round() as usize;
+        let start = self.k;
+        while self.k < start + n.max(1) && !self.finished() {
+            self.step();
+        }
+        (self.k - start) as u64
+    }
+
+    /// Runs every step.
+    pub fn run(&mut self) {
+        while !self.finished() {
+            self.step();
+        }
+    }
+
+    /// The summary so far.
+    pub fn summary(&self) -> VssSummary {
+        VssSummary {
+            steps: self.k,
+            ..self.summary.clone()
+        }
+    }
+}

@@ -1,0 +1,248 @@
+//! The discrete VSS lab's claims (issue 4 section 5), each checked on its preset.
+
+use serde_json::json;
+use smclab::lab::{set_path, LabConfig};
+use smclab::vss::{VssConfig, VssSim, VssSummary};
+
+fn config(name: &str, edits: &[(&str, serde_json::Value)]) -> Result<VssConfig, String> {
+    let mut v = smclab::presets::find(name)
+        .expect("preset")
+        .config
+        .to_value();
+    for (p, val) in edits {
+        set_path(&mut v, p, val.clone()).map_err(|e| e.to_string())?;
+    }
+    match LabConfig::from_value(v).map_err(|e| e.to_string())? {
+        LabConfig::Vss(c) => Ok(c),
+        other => panic!("not a VSS preset: {other:?}"),
+    }
+}
+
+fn run(name: &str, edits: &[(&str, serde_json::Value)]) -> (VssSim, VssSummary) {
+    let mut sim = VssSim::new(&config(name, edits).unwrap()).expect("valid");
+    sim.run();
+    let s = sim.summary();
+    (sim, s)
+}
+
+fn column<'a>(sim: &'a VssSim, name: &str) -> &'a [f64] {
+    sim.trace().column_by_name(name).unwrap()
+}
+
+#[test]
+fn equivalent_control_reaches_in_one_step_and_stays_with_a_linear_law() {
+    for plant in smclab::vss::presets::PLANTS {
+        let (sim, s) = run(&format!("vss-{plant}-eq"), &[]);
+        let sigma = column(&sim, "sigma");
+        assert!(sigma[0].abs() > 0.1);
+        assert_eq!(s.reaching_step, Some(1), "{plant}");
+        for (k, v) in sigma.iter().enumerate().skip(1) {
+            assert!(v.abs() < 1e-12 * sigma[0].abs(), "{plant}: sigma_{k} = {v}");
+        }
+        // On the surface u_k = -(S B)^-1 S A x_k is one fixed row times x_k: linear in x.
+        let n = s.surface.len();
+        let xs: Vec<&[f64]> = (1..=n).map(|i| column(&sim, &format!("x{i}"))).collect();
+        let u = column(&sim, "u");
+        let sa: Vec<f64> = (0..n)
+            .map(|j| (0..n).map(|i| s.surface[i] * s.a_discrete[i][j]).sum())
+            .collect();
+        for k in 1..u.len() - 1 {
+            let lin: f64 = -(0..n).map(|j| sa[j] * xs[j][k]).sum::<f64>() / s.sb;
+            assert!(
+                (u[k] - lin).abs() <= 1e-9 * (1.0 + lin.abs()),
+                "{plant} k={k}"
+            );
+        }
+    }
+}
+
+#[test]
+fn gao_band_holds_after_the_first_crossing_and_the_crossing_matches_the_recursion() {
+    for plant in smclab::vss::presets::PLANTS {
+        let (sim, s) = run(&format!("vss-{plant}-gao"), &[]);
+        let (q, eps, t) = (5.0, 1.0, 0.01);
+        let band = eps * t / (1.0 - q * t);
+        assert!((s.band_halfwidth_predicted.unwrap() - band).abs() < 1e-15);
+        let sigma = column(&sim, "sigma");
+        let crossing = (1..sigma.len())
+            .find(|&k| sigma[k] * sigma[0] <= 0.0)
+            .unwrap();
+        for (k, v) in sigma.iter().enumerate().skip(crossing) {
+            assert!(
+                v.abs() <= band * (1.0 + 1e-9),
+                "{plant}: |sigma_{k}| = {v} > {band}"
+            );
+        }
+        // The law's own recursion s_{k+1} = (1 - qT) s_k - eps T sgn(s_k) from sigma_0.
+        let (mut r, mut k) = (sigma[0], 0);
+        while r * sigma[0] > 0.0 {
+            r = (1.0 - q * t) * r - eps * t * r.signum();
+            k += 1;
+        }
+        assert_eq!(crossing, k, "{plant}");
+        assert_eq!(s.first_crossing_step, Some(k));
+        // A period-2 zig-zag settles in the band.
+        let tail = &sigma[sigma.len() - 10..];
+        assert!(
+            tail.windows(2).all(|w| w[0] * w[1] < 0.0),
+            "{plant}: {tail:?}"
+        );
+    }
+}
+
+#[test]
+fn sampled_sign_band_shrinks_in_proportion_to_the_period() {
+    for plant in smclab::vss::presets::PLANTS {
+        let name = format!("vss-{plant}-sign");
+        let band = |t: f64| {
+            let steps = (4.0 / t).round() as usize;
+            let s = run(&name, &[("period", json!(t)), ("steps", json!(steps))]).1;
+            s.band_halfwidth_measured.unwrap()
+        };
+        let (b1, b2) = (band(0.01), band(0.005));
+        let ratio = b1 / b2;
+        assert!(
+            (ratio - 2.0).abs() <= 0.4,
+            "{plant}: band {b1} at T, {b2} at T/2, ratio {ratio}"
+        );
+    }
+}
+
+#[test]
+fn continuous_equivalent_control_never_reaches_and_switching_does() {
+    for plant in smclab::vss::presets::PLANTS {
+        let (sim, s) = run(&format!("vss-{plant}-eq"), &[]);
+        assert!(
+            s.sigma_drift.unwrap() <= 1e-9,
+            "{plant}: drift {}",
+            s.sigma_drift.unwrap()
+        );
+        let c = sim.continuous_trace().unwrap();
+        let eq = c.column_by_name("eq_sigma").unwrap();
+        assert!(eq.iter().all(|v| (v - s.sigma0).abs() <= 1e-9));
+        // sigma' = -k (S B_c) sgn(sigma): zero at |sigma_0| / (k |S B_c|), then held there.
+        let k = sim.config().continuous.k;
+        let sbc = 1.0; // every preset plant has S B_c = 1 by Ackermann's formula
+        let expect = s.sigma0.abs() / (k * sbc);
+        let t_reach = s.reaching_time_s.unwrap();
+        assert!(
+            (t_reach - expect).abs() < 0.01,
+            "{plant}: reached at {t_reach}, expected {expect}"
+        );
+        let t = c.column_by_name("t").unwrap();
+        let sw = c.column_by_name("sw_sigma").unwrap();
+        let h = sim.config().period / sim.config().continuous.substeps as f64;
+        for (ti, v) in t.iter().zip(sw) {
+            if *ti > t_reach {
+                assert!(v.abs() <= 2.0 * k * h, "{plant}: sigma {v} at {ti}");
+            }
+        }
+    }
+}
+
+#[test]
+fn bad_matrices_and_surfaces_give_named_errors() {
+    let cases: &[(&str, &[(&str, serde_json::Value)], &str)] = &[
+        (
+            "vss-double-integrator-eq",
+            &[
+                ("plant.discrete", json!(true)),
+                ("continuous.enabled", json!(false)),
+                ("surface.s", json!([1.0, 0.0])),
+            ],
+            "surface.s must make S B invertible, got S B = 0",
+        ),
+        (
+            "vss-double-integrator-sign",
+            &[("surface.s", json!([1.0, 0.0]))],
+            "surface.s must make S B_c invertible",
+        ),
+        (
+            "vss-double-integrator-eq",
+            &[("plant.discrete", json!(true))],
+            "continuous.enabled must be false",
+        ),
+        (
+            "vss-double-integrator-eq",
+            &[("plant.a", json!([[0.0, 1.0]]))],
+            "plant.a must be a square matrix",
+        ),
+        (
+            "vss-double-integrator-eq",
+            &[("plant.a", json!([[0.0, 1.0], [0.0]]))],
+            "plant.a must be a square matrix",
+        ),
+        (
+            "vss-double-integrator-eq",
+            &[("plant.b", json!([0.0, 1.0, 2.0]))],
+            "plant.b must have 2 entries",
+        ),
+        (
+            "vss-dc-motor-gao",
+            &[("x0", json!([1.0, 0.0]))],
+            "x0 must have 3 entries",
+        ),
+        (
+            "vss-dc-motor-gao",
+            &[("controller.q", json!(200.0))],
+            "controller.q must satisfy 1 - q T > 0",
+        ),
+        (
+            "vss-dc-motor-gao",
+            &[("surface.sliding_poles", json!([-1.0]))],
+            "surface.sliding_poles must list n - 1 = 2 poles",
+        ),
+        (
+            "vss-unstable3-sign",
+            &[("plant.discrete", json!(true))],
+            "controller.kind must be equivalent or gao",
+        ),
+    ];
+    for (name, edits, want) in cases {
+        let got = match config(name, edits) {
+            Err(e) => e,
+            Ok(c) => VssSim::new(&c).expect_err("must be rejected").to_string(),
+        };
+        assert!(got.starts_with(want), "got `{got}`, want `{want}`");
+    }
+    // Non-finite entries, through the JSON path: a string is not a number.
+    let e = config("vss-double-integrator-eq", &[("plant.a.0.1", json!("x"))]).unwrap_err();
+    assert!(e.starts_with("plant.a"), "{e}");
+    let mut c = config("vss-double-integrator-eq", &[]).unwrap();
+    c.plant.a[1][0] = f64::NAN;
+    assert_eq!(
+        VssSim::new(&c).unwrap_err().to_string(),
+        "plant.a.1.0 must be finite, got NaN"
+    );
+}
+
+#[test]
+fn kotta_interval_closes_in_on_u_eq_near_the_surface() {
+    let (sim, _) = run("vss-double-integrator-gao", &[]);
+    let (lo, hi, ueq, sigma) = (
+        column(&sim, "kotta_lo"),
+        column(&sim, "kotta_hi"),
+        column(&sim, "u_eq"),
+        column(&sim, "sigma"),
+    );
+    for k in 0..lo.len() {
+        assert!(lo[k] <= ueq[k] && ueq[k] <= hi[k]);
+    }
+    let width = |k: usize| hi[k] - lo[k];
+    assert!(width(lo.len() - 1) < 0.01 * width(0));
+    // The width is 2 |sigma| / |S B|: proportional to the distance to the surface.
+    assert!((width(0) / width(20) - sigma[0].abs() / sigma[20].abs()).abs() < 1e-9);
+}
+
+#[test]
+fn a_matched_disturbance_keeps_gao_near_the_surface_and_the_limit_bounds_u() {
+    let edits = [
+        ("disturbance.kind", json!("random")),
+        ("disturbance.amplitude", json!(0.001)),
+        ("controller.u_max", json!(5.0)),
+    ];
+    let (_, s) = run("vss-double-integrator-gao", &edits);
+    assert!(s.max_abs_u <= 5.0);
+    assert!(s.reaching_step.is_some());
+    assert!(s.sigma_final.abs() < 0.05, "{}", s.sigma_final);
+}
