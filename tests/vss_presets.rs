@@ -142,7 +142,8 @@ fn continuous_equivalent_control_never_reaches_and_switching_does() {
 
 #[test]
 fn bad_matrices_and_surfaces_give_named_errors() {
-    let cases: &[(&str, &[(&str, serde_json::Value)], &str)] = &[
+    type Case<'a> = (&'a str, &'a [(&'a str, serde_json::Value)], &'a str);
+    let cases: &[Case] = &[
         (
             "vss-double-integrator-eq",
             &[

@@ -5,6 +5,7 @@ import init, * as wasm from './pkg/smclab.js';
 import { readState } from './url_state.js';
 import { mountTracking } from './tracking/lab.js';
 import { mountAbs } from './abs/lab.js';
+import { mountVss } from './vss/lab.js';
 
 function showFatal(message) {
   const el = document.getElementById('fatal');
@@ -27,6 +28,7 @@ async function boot() {
     tab.classList.toggle('active', tab.dataset.lab === state.lab);
   }
   if (state.lab === 'abs') mountAbs(app, { wasm, presets, state });
+  else if (state.lab === 'vss') mountVss(app, { wasm, presets, state });
   else mountTracking(app, { wasm, presets, state });
 }
 

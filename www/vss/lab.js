@@ -1,0 +1,249 @@
+// The discrete VSS lab (report section 2): the laws overlaid in a phase plane with the
+// switching line and the continuous-time runs, sigma_k with its band, u_k with Kotta's bounds.
+import { applyOverrides, fieldOfMessage, withPath } from '../config_edit.js';
+import { buildPanel } from '../params.js';
+import { formatState } from '../url_state.js';
+import { TraceBuffer } from '../trace_buffer.js';
+import { makeChart, PALETTE } from '../charts.js';
+import { LAWS, VSS_FIELDS } from './fields.js';
+import { makePhasePlane } from './phase_plane.js';
+
+const SPEEDS = [0.1, 0.25, 0.5, 1, 2, 5, 10];
+const COLOURS = Object.fromEntries(LAWS.map(([k], i) => [k, PALETTE[i]]));
+const LABELS = Object.fromEntries(LAWS);
+
+function el(tag, props = {}, ...children) {
+  const e = document.createElement(tag);
+  Object.assign(e, props);
+  e.append(...children);
+  return e;
+}
+
+const fmt = (v) => (v === null || v === undefined || Number.isNaN(v) ? '—'
+  : Number.isInteger(v) ? String(v) : Math.abs(v) < 1e-3 && v !== 0 ? v.toExponential(2) : v.toPrecision(4));
+
+export function mountVss(root, { wasm, presets, state }) {
+  const list = presets.filter((p) => p.config.lab === 'vss');
+  let presetName = list.some((p) => p.name === state.preset) ? state.preset : 'vss-double-integrator-gao';
+  let overrides = {};
+  let overlay = (state.lanes ?? LAWS.map(([k]) => k)).filter((k) => LABELS[k]);
+  let config = null;
+  let runs = [];
+  let charts = null;
+  let playing = false;
+  let speed = 1;
+  let lastNow = 0;
+  let pair = [0, 1];
+
+  const presetSelect = el('select', { id: 'preset', title: 'preset' });
+  for (const p of list) presetSelect.append(el('option', { value: p.name, textContent: p.name, title: p.description }));
+  const playBtn = el('button', { id: 'play', type: 'button', textContent: '▶ Play' });
+  const resetBtn = el('button', { id: 'reset', type: 'button', textContent: '⟲ Reset' });
+  const instantBtn = el('button', { id: 'instant', type: 'button', textContent: 'Instant' });
+  const speedSelect = el('select', { id: 'speed', title: 'playback speed, times real time' });
+  for (const s of SPEEDS) speedSelect.append(el('option', { value: String(s), textContent: `×${s}` }));
+  speedSelect.value = '1';
+  const pairSelect = el('select', { id: 'pair', title: 'coordinates of the phase plane' });
+  const status = el('span', { id: 'status', className: 'status' });
+  const toolbar = el('div', { className: 'toolbar' }, el('label', {}, 'Preset ', presetSelect), playBtn, resetBtn,
+    instantBtn, el('label', {}, 'Speed ', speedSelect), el('label', {}, 'Plane ', pairSelect), status);
+  const description = el('p', { id: 'preset-description', className: 'description' });
+  const generalError = el('p', { className: 'general-error', id: 'config-error', role: 'alert' });
+
+  const overlayBox = el('fieldset', { className: 'lanes', id: 'lanes' }, el('legend', { textContent: 'Laws overlaid' }));
+  const boxes = new Map();
+  for (const [kind, label] of LAWS) {
+    const box = el('input', { type: 'checkbox', value: kind, checked: overlay.includes(kind) });
+    box.addEventListener('change', () => {
+      overlay = LAWS.map(([k]) => k).filter((k) => boxes.get(k).checked);
+      writeUrl();
+      restart(!playing);
+    });
+    boxes.set(kind, box);
+    const swatch = el('span', { className: 'swatch' });
+    swatch.style.background = COLOURS[kind];
+    overlayBox.append(el('label', { className: 'lane-choice' }, box, swatch, label));
+  }
+
+  const panelHost = el('aside', { className: 'panel', id: 'params' });
+  const planeHost = el('section', { className: 'charts plane-host' });
+  const chartHost = el('section', { className: 'charts', id: 'charts' });
+  const summaryTable = el('table', { id: 'summary', className: 'summary lanes-summary' });
+  const summaryBox = el('section', { className: 'summary-box' }, el('h2', { textContent: 'Summary' }), summaryTable);
+  root.append(el('div', { className: 'lab vss' }, toolbar, description, generalError,
+    el('div', { className: 'lab-body' }, el('div', { className: 'panel-col' }, overlayBox, panelHost),
+      el('div', { className: 'results' }, planeHost, summaryBox, chartHost))));
+  const panel = buildPanel(panelHost, VSS_FIELDS, onFieldChange);
+  const plane = makePhasePlane(planeHost, onPick);
+
+  function writeUrl() {
+    window.history.replaceState(null, '', formatState({ lab: 'vss', preset: presetName, embed: state.embed, overrides, lanes: overlay.join(',') }));
+  }
+
+  function showError(path, message) {
+    const target = fieldOfMessage(message, panel.paths) ?? path;
+    if (!panel.setError(target, message)) generalError.textContent = message;
+  }
+
+  function accept(candidate, path) {
+    try {
+      wasm.validate(candidate);
+    } catch (e) {
+      showError(path, e.message);
+      return false;
+    }
+    config = candidate;
+    panel.clearErrors();
+    generalError.textContent = '';
+    return true;
+  }
+
+  function onFieldChange(path, value) {
+    const v = path === 'disturbance.matched' ? value === 'true' || value === true : value;
+    if (!accept(withPath(config, path, v), path)) return;
+    overrides[path] = v;
+    writeUrl();
+    restart(!playing);
+    panel.refresh(config);
+  }
+
+  function onPick([a, b]) {
+    const x0 = [...config.x0];
+    x0[pair[0]] = Number(a.toPrecision(4));
+    x0[pair[1]] = Number(b.toPrecision(4));
+    if (!accept(withPath(config, 'x0', x0), 'x0')) return;
+    overrides.x0 = x0;
+    writeUrl();
+    panel.refresh(config);
+    restart(!playing);
+  }
+
+  function buildCharts() {
+    if (charts) for (const c of charts.all) c.destroy();
+    const c = { all: [] };
+    const add = (key, opts) => { c[key] = makeChart(chartHost, opts); c.all.push(c[key]); };
+    add('sigma', { title: 'σ_k = S x_k with the band', xLabel: 'k', yLabel: 'σ', time: false,
+      series: [...runs.map((r) => ({ label: LABELS[r.kind], color: COLOURS[r.kind], width: r.focus ? 2 : 1 })),
+        { label: '+band', color: '#999', dash: [4, 4] }, { label: '−band', color: '#999', dash: [4, 4] }] });
+    add('u', { title: `u_k of ${LABELS[config.controller.kind]}, u_eq (4) and Kotta's bounds`, xLabel: 'k', yLabel: 'u', time: false,
+      series: [{ label: 'u_k', color: COLOURS[config.controller.kind], width: 2 }, { label: 'u_eq', color: '#444', dash: [5, 4] },
+        { label: 'Kotta low', color: '#2ca02c', dash: [2, 3] }, { label: 'Kotta high', color: '#2ca02c', dash: [2, 3] }] });
+    return c;
+  }
+
+  function restart(runToEnd) {
+    for (const r of runs) r.sim.free();
+    const kinds = overlay.includes(config.controller.kind) ? overlay : [...overlay, config.controller.kind];
+    runs = kinds.map((kind) => {
+      const sim = new wasm.Simulation(withPath(config, 'controller.kind', kind));
+      return { kind, sim, buffer: new TraceBuffer(sim.columns()), focus: kind === config.controller.kind };
+    });
+    const n = config.plant.a.length;
+    pairSelect.replaceChildren();
+    for (let i = 0; i < n; i++) for (let j = i + 1; j < n; j++) pairSelect.append(el('option', { value: `${i},${j}`, textContent: `x${i + 1}–x${j + 1}` }));
+    if (pair[1] >= n) pair = [0, 1];
+    pairSelect.value = pair.join(',');
+    pairSelect.disabled = n === 2;
+    charts = buildCharts();
+    if (runToEnd) for (const r of runs) r.sim.run();
+    draw();
+  }
+
+  function continuous(sim) {
+    if (sim.traceCount() < 2) return null;
+    const names = sim.traceColumns(1);
+    return Object.fromEntries(names.map((nm, i) => [nm, sim.traceColumn(1, i, 0)]));
+  }
+
+  function draw() {
+    for (const r of runs) r.buffer.pull(r.sim);
+    const [i, j] = pair;
+    const xi = `x${i + 1}`;
+    const xj = `x${j + 1}`;
+    const focus = runs.find((r) => r.focus);
+    const lines = runs.map((r) => ({ label: LABELS[r.kind], colour: COLOURS[r.kind], xs: r.buffer.get(xi), ys: r.buffer.get(xj), dots: true }));
+    const c = continuous(focus.sim);
+    if (c) {
+      lines.push({ label: 'continuous u_eq(t) alone', colour: '#8c564b', xs: c[`eq_${xi}`], ys: c[`eq_${xj}`], dash: [6, 4] });
+      lines.push({ label: 'continuous u_eq − k sgn σ', colour: '#17becf', xs: c[`sw_${xi}`], ys: c[`sw_${xj}`] });
+    }
+    plane.draw(lines, focus.sim.summary().surface, pair);
+    const k = focus.buffer.get('k');
+    const band = focus.buffer.get('band');
+    const len = Math.min(...runs.map((r) => r.buffer.length));
+    charts.sigma.set([k.subarray(0, len), ...runs.map((r) => r.buffer.get('sigma').subarray(0, len)),
+      band.subarray(0, len), band.subarray(0, len).map((v) => -v)]);
+    const fb = focus.buffer;
+    charts.u.set([fb.get('k'), fb.get('u'), fb.get('u_eq'), fb.get('kotta_lo'), fb.get('kotta_hi')]);
+    renderSummary();
+    const kNow = Math.max(...runs.map((r) => r.buffer.length)) - 1;
+    status.textContent = `k = ${Math.max(0, kNow)} of ${config.steps}${runs.every((r) => r.sim.finished()) ? ' · done' : ''}`;
+    playBtn.textContent = playing ? '⏸ Pause' : '▶ Play';
+  }
+
+  function renderSummary() {
+    const cols = [['reaching_step', 'reaching k'], ['band_halfwidth_measured', 'band (measured)'], ['band_halfwidth_predicted', 'band (Gao)'],
+      ['u_chatter_amplitude', 'u chatter'], ['max_abs_u', 'max |u|'], ['sigma_final', 'σ final']];
+    const head = el('tr', {}, el('th', { textContent: 'law' }), ...cols.map(([, h]) => el('th', { textContent: h })));
+    const rows = runs.map((r) => {
+      const s = r.sim.summary();
+      const row = el('tr', {}, el('th', { textContent: LABELS[r.kind] }), ...cols.map(([key]) => el('td', { className: 'value', textContent: fmt(s[key]) })));
+      row.dataset.key = r.kind;
+      return row;
+    });
+    const s = runs.find((r) => r.focus).sim.summary();
+    const cont = el('tr', { className: 'continuous' }, el('th', { textContent: 'continuous (6)-(7)' }),
+      el('td', { colSpan: cols.length, textContent: `u_eq(t) alone: σ drift ${fmt(s.sigma_drift)} (σ stays at σ(0) = ${fmt(s.sigma0)}); with −k sgn σ: σ reaches 0 at t = ${fmt(s.reaching_time_s)} s` }));
+    cont.dataset.key = 'continuous';
+    summaryTable.replaceChildren(head, ...rows, cont);
+  }
+
+  function frame(nowMs) {
+    if (playing) {
+      const realDt = Math.min((nowMs - lastNow) / 1000, 0.1);
+      lastNow = nowMs;
+      for (const r of runs) if (!r.sim.finished()) r.sim.advance(speed * realDt);
+      if (runs.every((r) => r.sim.finished())) playing = false;
+      draw();
+    }
+    requestAnimationFrame(frame);
+  }
+
+  function play() {
+    if (playing) { playing = false; draw(); return; }
+    if (runs.every((r) => r.sim.finished())) restart(false);
+    playing = true;
+    lastNow = performance.now();
+  }
+
+  function loadPreset(name, keep) {
+    presetName = name;
+    presetSelect.value = name;
+    description.textContent = list.find((p) => p.name === name).description;
+    const base = list.find((p) => p.name === name).config;
+    let candidate = applyOverrides(base, keep);
+    overrides = { ...keep };
+    try {
+      wasm.validate(candidate);
+    } catch (e) {
+      showError('', `The link's settings were not valid, so the preset is shown: ${e.message}`);
+      candidate = base;
+      overrides = {};
+    }
+    config = candidate;
+    panel.refresh(config);
+    writeUrl();
+    restart(true);
+  }
+
+  playBtn.addEventListener('click', play);
+  resetBtn.addEventListener('click', () => { playing = false; restart(false); });
+  instantBtn.addEventListener('click', () => { playing = false; for (const r of runs) r.sim.run(); draw(); });
+  speedSelect.addEventListener('change', () => { speed = Number(speedSelect.value); });
+  pairSelect.addEventListener('change', () => { pair = pairSelect.value.split(',').map(Number); draw(); });
+  presetSelect.addEventListener('change', () => loadPreset(presetSelect.value, {}));
+  window.addEventListener('resize', () => draw());
+
+  loadPreset(presetName, state.overrides);
+  requestAnimationFrame(frame);
+}

@@ -1,0 +1,101 @@
+// The phase plane: a chosen pair of state coordinates, the switching line S x = 0 (the other
+// coordinates at zero), discrete trajectories as dots joined by segments, and the continuous
+// trajectories as curves. A click reports the point under the cursor.
+
+export function makePhasePlane(host, onPick) {
+  const box = document.createElement('figure');
+  box.className = 'chart phase';
+  const caption = document.createElement('figcaption');
+  caption.className = 'caption';
+  const canvas = document.createElement('canvas');
+  canvas.id = 'phase-plane';
+  canvas.title = 'click to set the initial state';
+  box.append(caption, canvas);
+  host.append(box);
+  let view = null; // {toData(px, py)}
+
+  canvas.addEventListener('click', (ev) => {
+    if (!view) return;
+    const r = canvas.getBoundingClientRect();
+    onPick(view.toData(ev.clientX - r.left, ev.clientY - r.top));
+  });
+
+  /** `runs`: [{label, colour, xs, ys, dots, dash}], `s`: surface row, `pair`: [i, j]. */
+  function draw(runs, s, pair) {
+    const [i, j] = pair;
+    caption.textContent = `Phase plane x${i + 1}–x${j + 1} with the switching line S x = 0`;
+    const dpr = window.devicePixelRatio || 1;
+    const w = Math.max(300, box.clientWidth - 8 || 500);
+    const h = 340;
+    canvas.width = w * dpr;
+    canvas.height = h * dpr;
+    canvas.style.width = `${w}px`;
+    canvas.style.height = `${h}px`;
+    const g = canvas.getContext('2d');
+    g.setTransform(dpr, 0, 0, dpr, 0, 0);
+    g.clearRect(0, 0, w, h);
+    let [x0, x1, y0, y1] = [Infinity, -Infinity, Infinity, -Infinity];
+    for (const r of runs) {
+      for (let k = 0; k < r.xs.length; k++) {
+        if (!Number.isFinite(r.xs[k]) || !Number.isFinite(r.ys[k])) continue;
+        x0 = Math.min(x0, r.xs[k]); x1 = Math.max(x1, r.xs[k]);
+        y0 = Math.min(y0, r.ys[k]); y1 = Math.max(y1, r.ys[k]);
+      }
+    }
+    if (!Number.isFinite(x0)) [x0, x1, y0, y1] = [-1, 1, -1, 1];
+    const padX = Math.max((x1 - x0) * 0.12, 0.05);
+    const padY = Math.max((y1 - y0) * 0.12, 0.05);
+    x0 -= padX; x1 += padX; y0 -= padY; y1 += padY;
+    const l = 48, r = w - 10, t = 10, b = h - 30;
+    const X = (v) => l + ((r - l) * (v - x0)) / (x1 - x0);
+    const Y = (v) => b - ((b - t) * (v - y0)) / (y1 - y0);
+    view = { toData: (px, py) => [x0 + ((px - l) * (x1 - x0)) / (r - l), y0 + ((b - py) * (y1 - y0)) / (b - t)] };
+    g.strokeStyle = '#d8dde3';
+    g.strokeRect(l, t, r - l, b - t);
+    g.fillStyle = '#5b6570';
+    g.font = '11px system-ui, sans-serif';
+    g.fillText(x0.toPrecision(3), l, h - 14);
+    g.fillText(x1.toPrecision(3), r - 40, h - 14);
+    g.fillText(y1.toPrecision(3), 4, t + 10);
+    g.fillText(y0.toPrecision(3), 4, b);
+    g.fillText(`x${i + 1}`, (l + r) / 2, h - 14);
+    g.fillText(`x${j + 1}`, 4, (t + b) / 2);
+    // Axes through zero.
+    g.strokeStyle = '#aab2bb';
+    if (x0 < 0 && x1 > 0) { g.beginPath(); g.moveTo(X(0), t); g.lineTo(X(0), b); g.stroke(); }
+    if (y0 < 0 && y1 > 0) { g.beginPath(); g.moveTo(l, Y(0)); g.lineTo(r, Y(0)); g.stroke(); }
+    // The switching line s_i x_i + s_j x_j = 0.
+    g.save();
+    g.beginPath(); g.rect(l, t, r - l, b - t); g.clip();
+    g.strokeStyle = '#1b1f24';
+    g.lineWidth = 2.5;
+    g.beginPath();
+    if (Math.abs(s[j]) > 1e-12) {
+      g.moveTo(X(x0), Y((-s[i] * x0) / s[j]));
+      g.lineTo(X(x1), Y((-s[i] * x1) / s[j]));
+    } else {
+      g.moveTo(X(0), t); g.lineTo(X(0), b);
+    }
+    g.stroke();
+    g.lineWidth = 1;
+    for (const run of runs) {
+      g.strokeStyle = run.colour;
+      g.fillStyle = run.colour;
+      g.setLineDash(run.dash ?? []);
+      g.beginPath();
+      run.xs.forEach((v, k) => (k ? g.lineTo(X(v), Y(run.ys[k])) : g.moveTo(X(v), Y(run.ys[k]))));
+      g.stroke();
+      g.setLineDash([]);
+      if (run.dots) for (let k = 0; k < run.xs.length; k++) g.fillRect(X(run.xs[k]) - 1.5, Y(run.ys[k]) - 1.5, 3, 3);
+    }
+    g.restore();
+    // Legend.
+    runs.forEach((run, k) => {
+      g.fillStyle = run.colour;
+      g.fillRect(r - 190, t + 6 + 14 * k, 10, 3);
+      g.fillStyle = '#1b1f24';
+      g.fillText(run.label, r - 175, t + 10 + 14 * k);
+    });
+  }
+  return { canvas, draw };
+}
