@@ -42,9 +42,10 @@ export function makeChart(host, { title, xLabel = 't [s]', yLabel, series, time 
   return {
     plot,
     el: box,
-    /** Replaces the data; with `window` = [min, max] the x axis shows that range. */
+    /** Replaces the data; with `window` = [min, max] the x axis shows that range. NaN (a
+     * value that does not apply, such as the target slip of no ABS) becomes a gap. */
     set(data, window) {
-      plot.setData(data, true);
+      plot.setData(data.map((col, i) => (i > 0 && col.some(Number.isNaN) ? Array.from(col, (v) => (Number.isNaN(v) ? null : v)) : col)), true);
       if (window) plot.setScale('x', { min: window[0], max: window[1] });
     },
     destroy() {
