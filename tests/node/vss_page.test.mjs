@@ -50,3 +50,21 @@ test('a bad q shows the rule beside the field', async () => {
   assert.match(await msg.textContent(), /controller\.q must satisfy 1 - q T > 0 \(q < 100\), got 500/);
   await page.close();
 });
+
+test('matrices typed in: a 4th-order plant runs, S with S B = 0 is refused with its message', async () => {
+  const { page, errors } = await open(run.browser, `${run.url}?lab=vss&preset=vss-double-integrator-gao`);
+  await page.fill('#matrix-a', '[[0,1,0,0],[0,0,1,0],[0,0,0,1],[0,0,0,0]]');
+  await page.fill('#matrix-b', '[0,0,0,1]');
+  await page.press('#matrix-b', 'Enter');
+  await page.dispatchEvent('#matrix-b', 'change');
+  await page.waitForFunction(() => document.querySelectorAll('#pair option').length === 6);
+  assert.equal(await page.inputValue('.field[data-path="surface.sliding_poles.2"] input'), '-2');
+  assert.equal(await page.textContent('#matrices .error'), '');
+  // As a discrete pair B = e4 and S = e1 give S B = 0 exactly.
+  await page.check('#matrix-discrete');
+  await page.fill('#matrix-s', '[1,0,0,0]');
+  await page.dispatchEvent('#matrix-s', 'change');
+  assert.match(await page.textContent('#matrices .error'), /surface\.s must make S B invertible/);
+  assert.deepEqual(errors, []);
+  await page.close();
+});

@@ -65,13 +65,24 @@ export function mountVss(root, { wasm, presets, state }) {
     overlayBox.append(el('label', { className: 'lane-choice' }, box, swatch, label));
   }
 
+  // Matrices as JSON: A, B (continuous unless "discrete"), and S (empty: from the poles).
+  const matrixInput = (id, title) => el('input', { id, type: 'text', spellcheck: false, title, className: 'json' });
+  const aInput = matrixInput('matrix-a', 'A as rows, e.g. [[0,1],[0,0]]');
+  const bInput = matrixInput('matrix-b', 'B, e.g. [0,1]');
+  const sInput = matrixInput('matrix-s', 'S, e.g. [2,1]; empty to place the sliding poles');
+  const discreteBox = el('input', { id: 'matrix-discrete', type: 'checkbox', title: 'A and B are already discrete' });
+  const matrixError = el('span', { className: 'error', role: 'alert' });
+  const row = (label, input) => el('label', { className: 'field wide' }, el('span', { className: 'name', textContent: label }), input);
+  const matrixBox = el('fieldset', { id: 'matrices' }, el('legend', { textContent: 'Matrices' }),
+    row('A', aInput), row('B', bInput), row('S', sInput),
+    el('label', { className: 'lane-choice' }, discreteBox, 'A, B discrete (no ZOH)'), matrixError);
   const panelHost = el('aside', { className: 'panel', id: 'params' });
   const planeHost = el('section', { className: 'charts plane-host' });
   const chartHost = el('section', { className: 'charts', id: 'charts' });
   const summaryTable = el('table', { id: 'summary', className: 'summary lanes-summary' });
   const summaryBox = el('section', { className: 'summary-box' }, el('h2', { textContent: 'Summary' }), summaryTable);
   root.append(el('div', { className: 'lab vss' }, toolbar, description, generalError,
-    el('div', { className: 'lab-body' }, el('div', { className: 'panel-col' }, overlayBox, panelHost),
+    el('div', { className: 'lab-body' }, el('div', { className: 'panel-col' }, overlayBox, matrixBox, panelHost),
       el('div', { className: 'results' }, planeHost, summaryBox, chartHost))));
   const panel = buildPanel(panelHost, VSS_FIELDS, onFieldChange);
   const plane = makePhasePlane(planeHost, onPick);
@@ -106,6 +117,49 @@ export function mountVss(root, { wasm, presets, state }) {
     restart(!playing);
     panel.refresh(config);
   }
+
+  function showMatrices() {
+    aInput.value = JSON.stringify(config.plant.a);
+    bInput.value = JSON.stringify(config.plant.b);
+    sInput.value = config.surface.s ? JSON.stringify(config.surface.s) : '';
+    discreteBox.checked = config.plant.discrete;
+  }
+
+  function onMatrices() {
+    matrixError.textContent = '';
+    let a; let b; let s;
+    try {
+      a = JSON.parse(aInput.value);
+      b = JSON.parse(bInput.value);
+      s = sInput.value.trim() === '' ? null : JSON.parse(sInput.value);
+    } catch (e) {
+      matrixError.textContent = `not valid JSON: ${e.message}`;
+      return;
+    }
+    const n = Array.isArray(a) ? a.length : 0;
+    let candidate = withPath(withPath(withPath(config, 'plant.a', a), 'plant.b', b), 'surface.s', s);
+    candidate = withPath(candidate, 'plant.discrete', discreteBox.checked);
+    // Keep the other fields' sizes in step with n, so a new size is usable at once.
+    const fit = (v, len, fill) => Array.from({ length: len }, (_, i) => v[i] ?? fill);
+    candidate = withPath(candidate, 'x0', fit(config.x0, n, 0));
+    candidate = withPath(candidate, 'surface.sliding_poles', fit(config.surface.sliding_poles, Math.max(0, n - 1), -2));
+    candidate = withPath(candidate, 'disturbance.direction', fit(config.disturbance.direction, n, 0));
+    if (discreteBox.checked) candidate = withPath(candidate, 'continuous.enabled', false);
+    try {
+      wasm.validate(candidate);
+    } catch (e) {
+      matrixError.textContent = e.message;
+      return;
+    }
+    config = candidate;
+    for (const path of ['plant.a', 'plant.b', 'surface.s', 'plant.discrete', 'x0', 'surface.sliding_poles', 'disturbance.direction', 'continuous.enabled']) {
+      overrides[path] = path.split('.').reduce((o, k) => o[k], config);
+    }
+    writeUrl();
+    panel.refresh(config);
+    restart(!playing);
+  }
+  for (const input of [aInput, bInput, sInput, discreteBox]) input.addEventListener('change', onMatrices);
 
   function onPick([a, b]) {
     const x0 = [...config.x0];
@@ -232,6 +286,7 @@ export function mountVss(root, { wasm, presets, state }) {
     }
     config = candidate;
     panel.refresh(config);
+    showMatrices();
     writeUrl();
     restart(true);
   }
