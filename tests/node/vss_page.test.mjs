@@ -65,6 +65,8 @@ test('matrices typed in: a 4th-order plant runs, S with S B = 0 is refused with 
   await page.fill('#matrix-s', '[1,0,0,0]');
   await page.dispatchEvent('#matrix-s', 'change');
   assert.match(await page.textContent('#matrices .error'), /surface\.s must make S B invertible/);
+  // The sampled laws need (A_c, B_c): left out of the overlay with the reason.
+  assert.match(await page.textContent('#config-error'), /is not overlaid: controller\.kind must be equivalent or gao/);
   assert.deepEqual(errors, []);
   await page.close();
 });

@@ -187,10 +187,18 @@ export function mountAbs(root, { wasm, presets, state }) {
     for (const l of lanes) l.sim.free();
     const kinds = laneKinds.includes(config.controller.kind) ? laneKinds : [...laneKinds, config.controller.kind];
     road = wasm.absRoad(config);
-    lanes = kinds.map((kind) => {
-      const sim = new wasm.Simulation(laneConfig(kind));
-      return { kind, sim, buffer: new TraceBuffer(sim.columns()), skids: [], scanned: 0, focus: kind === config.controller.kind };
+    // A lane whose law rejects the shared settings is left out, with the reason shown.
+    const skipped = [];
+    lanes = kinds.flatMap((kind) => {
+      try {
+        const sim = new wasm.Simulation(laneConfig(kind));
+        return [{ kind, sim, buffer: new TraceBuffer(sim.columns()), skids: [], scanned: 0, focus: kind === config.controller.kind }];
+      } catch (e) {
+        skipped.push(`${LABELS[kind]} lane left out: ${e.message}`);
+        return [];
+      }
     });
+    generalError.textContent = skipped.join(' ');
     roadView.reset();
     charts = buildCharts(lanes[0].buffer.names);
     renderRules();

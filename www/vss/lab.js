@@ -188,10 +188,19 @@ export function mountVss(root, { wasm, presets, state }) {
   function restart(runToEnd) {
     for (const r of runs) r.sim.free();
     const kinds = overlay.includes(config.controller.kind) ? overlay : [...overlay, config.controller.kind];
-    runs = kinds.map((kind) => {
-      const sim = new wasm.Simulation(withPath(config, 'controller.kind', kind));
-      return { kind, sim, buffer: new TraceBuffer(sim.columns()), focus: kind === config.controller.kind };
+    // A law that does not apply to this plant (the sampled ones on a discrete pair) is left
+    // out of the overlay, with the reason shown.
+    const skipped = [];
+    runs = kinds.flatMap((kind) => {
+      try {
+        const sim = new wasm.Simulation(withPath(config, 'controller.kind', kind));
+        return [{ kind, sim, buffer: new TraceBuffer(sim.columns()), focus: kind === config.controller.kind }];
+      } catch (e) {
+        skipped.push(`${LABELS[kind]} is not overlaid: ${e.message}`);
+        return [];
+      }
     });
+    generalError.textContent = skipped.join(' ');
     const n = config.plant.a.length;
     pairSelect.replaceChildren();
     for (let i = 0; i < n; i++) for (let j = i + 1; j < n; j++) pairSelect.append(el('option', { value: `${i},${j}`, textContent: `x${i + 1}–x${j + 1}` }));
