@@ -15,6 +15,7 @@ cargo test --release --target wasm32-unknown-unknown --test wasm_api
 echo "== build the page"
 bash scripts/build-wasm.sh
 npx vite build --logLevel warn
+npx vite build --config vite.offline.config.js --logLevel warn
 
 echo "== node and browser tests (node --test)"
 node --test tests/node/

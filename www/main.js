@@ -2,6 +2,8 @@
 import 'uplot/dist/uPlot.min.css';
 import './style.css';
 import init, * as wasm from './pkg/smclab.js';
+// The module's URL through Vite: a file next to the page, or inlined in the offline build.
+import wasmUrl from './pkg/smclab_bg.wasm?url';
 import { readState } from './url_state.js';
 import { mountTracking } from './tracking/lab.js';
 import { mountAbs } from './abs/lab.js';
@@ -20,7 +22,7 @@ window.addEventListener('unhandledrejection', (ev) => showFatal(`The simulator s
 async function boot() {
   const state = readState(window.location.search);
   document.body.classList.toggle('embed', state.embed);
-  await init();
+  await init({ module_or_path: wasmUrl });
   const presets = wasm.presets();
   const app = document.getElementById('app');
   app.replaceChildren();

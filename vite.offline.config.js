@@ -1,0 +1,16 @@
+import { defineConfig } from 'vite';
+import { viteSingleFile } from 'vite-plugin-singlefile';
+
+// One self-contained HTML file (scripts, styles and the wasm module inlined) for mailing or
+// opening from disk: `npm run build:offline` writes dist-offline/index.html.
+export default defineConfig({
+  base: './',
+  plugins: [viteSingleFile()],
+  build: {
+    outDir: 'dist-offline',
+    emptyOutDir: true,
+    target: 'es2022',
+    reportCompressedSize: false,
+    assetsInlineLimit: 100_000_000,
+  },
+});
