@@ -5,8 +5,8 @@ use smclab::abs::{AbsConfig, AbsSim, AbsSummary};
 use smclab::lab::{set_path, LabConfig};
 use smclab::tracking::{TrackingConfig, TrackingSim, TrackingSummary};
 
-/// The tracking preset `name` with `edits` (dotted path, JSON value) applied.
-pub fn preset(name: &str, edits: &[(&str, serde_json::Value)]) -> TrackingConfig {
+/// The configuration of preset `name` with `edits` (dotted path, JSON value) applied.
+pub fn lab_preset(name: &str, edits: &[(&str, serde_json::Value)]) -> LabConfig {
     let mut v = smclab::presets::find(name)
         .expect("preset exists")
         .config
@@ -14,22 +14,20 @@ pub fn preset(name: &str, edits: &[(&str, serde_json::Value)]) -> TrackingConfig
     for (path, value) in edits {
         set_path(&mut v, path, value.clone()).expect("path exists");
     }
-    match LabConfig::from_value(v).expect("valid config") {
+    LabConfig::from_value(v).expect("valid config")
+}
+
+/// The tracking preset `name` with `edits` applied.
+pub fn preset(name: &str, edits: &[(&str, serde_json::Value)]) -> TrackingConfig {
+    match lab_preset(name, edits) {
         LabConfig::Tracking(c) => c,
         other => panic!("{name} is not a tracking preset: {other:?}"),
     }
 }
 
-/// The ABS preset `name` with `edits` (dotted path, JSON value) applied.
+/// The ABS preset `name` with `edits` applied.
 pub fn abs_preset(name: &str, edits: &[(&str, serde_json::Value)]) -> AbsConfig {
-    let mut v = smclab::presets::find(name)
-        .expect("preset exists")
-        .config
-        .to_value();
-    for (path, value) in edits {
-        set_path(&mut v, path, value.clone()).expect("path exists");
-    }
-    match LabConfig::from_value(v).expect("valid config") {
+    match lab_preset(name, edits) {
         LabConfig::Abs(c) => c,
         other => panic!("{name} is not an ABS preset: {other:?}"),
     }

@@ -1,7 +1,8 @@
 // The ABS lab (report section 3): several controllers braking at once in parallel lanes on
 // the same road, the charted lane's signals, the mu-slip operating point and a delay sweep.
-import { applyOverrides, fieldOfMessage, withPath } from '../config_edit.js';
+import { withPath } from '../config_edit.js';
 import { buildPanel } from '../params.js';
+import { el, fmt, makeChoices, makeToolbar, makeValidation, presetConfig } from '../lab_shell.js';
 import { formatState } from '../url_state.js';
 import { TraceBuffer } from '../trace_buffer.js';
 import { makeChart, PALETTE } from '../charts.js';
@@ -17,16 +18,6 @@ const LABELS = Object.fromEntries(CONTROLLERS);
 const DELAYS_MS = [0, 5, 10, 15, 20, 25, 30, 35, 40, 45, 50];
 const FUZZY_LABELS = ['NB', 'NS', 'ZE', 'PS', 'PB'];
 
-function el(tag, props = {}, ...children) {
-  const e = document.createElement(tag);
-  Object.assign(e, props);
-  e.append(...children);
-  return e;
-}
-
-const fmt = (v, digits = 4) => (v === null || v === undefined || Number.isNaN(v) ? '—'
-  : typeof v !== 'number' ? String(v) : Number.isInteger(v) ? String(v) : v.toPrecision(digits));
-
 export function mountAbs(root, { wasm, presets, state }) {
   const list = presets.filter((p) => p.config.lab === 'abs');
   let presetName = list.some((p) => p.name === state.preset) ? state.preset : 'abs-dry-smc';
@@ -40,36 +31,13 @@ export function mountAbs(root, { wasm, presets, state }) {
   let speed = 1;
   let lastNow = 0;
 
-  // Toolbar.
-  const presetSelect = el('select', { id: 'preset', title: 'preset' });
-  for (const p of list) presetSelect.append(el('option', { value: p.name, textContent: p.name, title: p.description }));
-  const playBtn = el('button', { id: 'play', type: 'button', textContent: '▶ Play' });
-  const resetBtn = el('button', { id: 'reset', type: 'button', textContent: '⟲ Reset' });
-  const instantBtn = el('button', { id: 'instant', type: 'button', textContent: 'Instant' });
-  const speedSelect = el('select', { id: 'speed', title: 'playback speed, times real time' });
-  for (const s of SPEEDS) speedSelect.append(el('option', { value: String(s), textContent: `×${s}` }));
-  speedSelect.value = '1';
-  const status = el('span', { id: 'status', className: 'status' });
-  const toolbar = el('div', { className: 'toolbar' }, el('label', {}, 'Preset ', presetSelect),
-    playBtn, resetBtn, instantBtn, el('label', {}, 'Speed ', speedSelect), status);
-  const description = el('p', { id: 'preset-description', className: 'description' });
-  const generalError = el('p', { className: 'general-error', id: 'config-error', role: 'alert' });
-
-  // Lane picker.
-  const lanePicker = el('fieldset', { className: 'lanes', id: 'lanes' }, el('legend', { textContent: 'Lanes' }));
-  const laneBoxes = new Map();
-  for (const [kind, label] of CONTROLLERS) {
-    const box = el('input', { type: 'checkbox', value: kind, checked: laneKinds.includes(kind) });
-    box.addEventListener('change', () => {
-      laneKinds = CONTROLLERS.map(([k]) => k).filter((k) => laneBoxes.get(k).checked);
-      writeUrl();
-      restart(!playing);
-    });
-    laneBoxes.set(kind, box);
-    const swatch = el('span', { className: 'swatch' });
-    swatch.style.background = LANE_COLOURS[kind];
-    lanePicker.append(el('label', { className: 'lane-choice' }, box, swatch, label));
-  }
+  const { presetSelect, playBtn, resetBtn, instantBtn, speedSelect, status, toolbar, description, generalError } =
+    makeToolbar({ presets: list, speeds: SPEEDS });
+  const choices = makeChoices({
+    legend: 'Lanes', options: CONTROLLERS, colours: LANE_COLOURS, selected: laneKinds,
+    onChange: (kinds) => { laneKinds = kinds; writeUrl(); restart(!playing); },
+  });
+  const lanePicker = choices.box;
 
   // Second road segment (a split road), outside the generic panel.
   const splitSurface = el('select', { id: 'split-surface' });
@@ -101,25 +69,12 @@ export function mountAbs(root, { wasm, presets, state }) {
     window.history.replaceState(null, '', query);
   }
 
-  function showError(path, message) {
-    const target = fieldOfMessage(message, panel.paths) ?? path;
-    if (!panel.setError(target, message)) generalError.textContent = message;
-  }
+  const { showError, clearErrors, check } = makeValidation({ wasm, panel, generalError });
 
-  function clearErrors() {
-    panel.clearErrors();
-    generalError.textContent = '';
-  }
-
+  /** Tries `candidate`; on success it becomes the config. */
   function accept(candidate, path) {
-    try {
-      wasm.validate(candidate);
-    } catch (e) {
-      showError(path, e.message);
-      return false;
-    }
+    if (!check(candidate, path)) return false;
     config = candidate;
-    clearErrors();
     return true;
   }
 
@@ -328,21 +283,11 @@ export function mountAbs(root, { wasm, presets, state }) {
     presetName = name;
     presetSelect.value = name;
     description.textContent = list.find((p) => p.name === name).description;
-    const base = list.find((p) => p.name === name).config;
-    let candidate = applyOverrides(base, keepOverrides);
-    overrides = { ...keepOverrides };
-    try {
-      wasm.validate(candidate);
-    } catch (e) {
-      showError('', `The link's settings were not valid, so the preset is shown: ${e.message}`);
-      candidate = base;
-      overrides = {};
-    }
-    config = candidate;
+    ({ config, overrides } = presetConfig({ wasm, list, name, keep: keepOverrides, showError }));
     splitSurface.value = config.road[1]?.surface ?? '';
     if (config.road[1]) splitFrom.value = String(config.road[1].from_m);
     if (config.controller.kind === 'bang_bang' && name.startsWith('mathworks')) laneKinds = ['none', 'bang_bang'];
-    for (const [k, box] of laneBoxes) box.checked = laneKinds.includes(k);
+    choices.set(laneKinds);
     panel.refresh(config);
     writeUrl();
     restart(true);

@@ -1,5 +1,6 @@
 // The mu-slip curve of the current surface with the operating point and its recent trail:
 // a plot uPlot does not do (a curve plus a moving point with a fading trail).
+import { fitCanvas } from '../canvas.js';
 
 export function makeMuSlipView(host) {
   const box = document.createElement('figure');
@@ -13,16 +14,9 @@ export function makeMuSlipView(host) {
   host.append(box);
 
   function draw(segment, trail) {
-    const dpr = window.devicePixelRatio || 1;
     const w = Math.max(260, box.clientWidth - 8 || 400);
     const h = 170;
-    canvas.width = w * dpr;
-    canvas.height = h * dpr;
-    canvas.style.width = `${w}px`;
-    canvas.style.height = `${h}px`;
-    const g = canvas.getContext('2d');
-    g.setTransform(dpr, 0, 0, dpr, 0, 0);
-    g.clearRect(0, 0, w, h);
+    const g = fitCanvas(canvas, w, h);
     if (!segment) return;
     const l = 44, r = w - 10, t = 8, b = h - 26;
     const muMax = Math.max(0.2, ...segment.mu) * 1.1;

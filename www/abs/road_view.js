@@ -1,5 +1,6 @@
 // The road view: one lane per controller on the same road, the cars moving in real time,
 // skid marks where a wheel locks, each stopping point marked, and the ideal distance.
+import { fitCanvas } from '../canvas.js';
 
 const SURFACE_COLOURS = {
   asphalt_dry: '#8a8f96', asphalt_wet: '#5f7386', concrete_dry: '#b3b1aa', cobblestone_dry: '#9b8672',
@@ -23,17 +24,11 @@ export function makeRoadView(host) {
   let span = 50;
 
   function draw(lanes, road) {
-    const dpr = window.devicePixelRatio || 1;
     const w = Math.max(320, canvas.clientWidth || 800);
     const laneH = 34;
     const top = 18;
     const h = top + laneH * lanes.length + 26;
-    canvas.width = w * dpr;
-    canvas.height = h * dpr;
-    canvas.style.height = `${h}px`;
-    const g = canvas.getContext('2d');
-    g.setTransform(dpr, 0, 0, dpr, 0, 0);
-    g.clearRect(0, 0, w, h);
+    const g = fitCanvas(canvas, w, h, true);
     const left = 118;
     const right = w - 12;
     // The scale grows to hold the longest stop and the ideal distance, never shrinks in a run.

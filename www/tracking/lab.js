@@ -1,6 +1,7 @@
 // The tracking lab (report section 4): parameter panel, real-time player, charts, summary.
-import { applyOverrides, fieldOfMessage, withPath } from '../config_edit.js';
+import { withPath } from '../config_edit.js';
 import { buildPanel } from '../params.js';
+import { el, fmt, makeToolbar, makeValidation, presetConfig } from '../lab_shell.js';
 import { formatState } from '../url_state.js';
 import { TraceBuffer } from '../trace_buffer.js';
 import { makeChart, PALETTE } from '../charts.js';
@@ -23,20 +24,6 @@ const SUMMARY_ROWS = [
   ['steps', 'RK4 steps', ''],
 ];
 
-function fmt(v) {
-  if (v === null || v === undefined) return '—';
-  if (typeof v !== 'number') return String(v);
-  if (Number.isInteger(v)) return String(v);
-  return Math.abs(v) >= 1e4 || (Math.abs(v) < 1e-3 && v !== 0) ? v.toExponential(3) : v.toPrecision(4);
-}
-
-function el(tag, props = {}, ...children) {
-  const e = document.createElement(tag);
-  Object.assign(e, props);
-  e.append(...children);
-  return e;
-}
-
 export function mountTracking(root, { wasm, presets, state }) {
   const list = presets.filter((p) => p.config.lab === 'tracking');
   let presetName = list.some((p) => p.name === state.preset) ? state.preset : list[0].name;
@@ -51,28 +38,12 @@ export function mountTracking(root, { wasm, presets, state }) {
   let effective = 0;
   let lastLearned = 0;
 
-  const presetOf = (name) => list.find((p) => p.name === name).config;
-
-  // Toolbar.
-  const presetSelect = el('select', { id: 'preset', title: 'preset' });
-  for (const p of list) presetSelect.append(el('option', { value: p.name, textContent: p.name, title: p.description }));
-  const playBtn = el('button', { id: 'play', type: 'button', textContent: '▶ Play' });
-  const resetBtn = el('button', { id: 'reset', type: 'button', textContent: '⟲ Reset' });
-  const instantBtn = el('button', { id: 'instant', type: 'button', textContent: 'Instant' });
-  const speedSelect = el('select', { id: 'speed', title: 'playback speed, times real time' });
-  for (const s of SPEEDS) speedSelect.append(el('option', { value: String(s), textContent: `×${s}` }));
-  speedSelect.value = '1';
-  const status = el('span', { id: 'status', className: 'status' });
-  const description = el('p', { id: 'preset-description', className: 'description' });
-  const toolbar = el('div', { className: 'toolbar' },
-    el('label', {}, 'Preset ', presetSelect), playBtn, resetBtn, instantBtn,
-    el('label', {}, 'Speed ', speedSelect), status);
-
+  const { presetSelect, playBtn, resetBtn, instantBtn, speedSelect, status, toolbar, description, generalError } =
+    makeToolbar({ presets: list, speeds: SPEEDS });
   const panelHost = el('aside', { className: 'panel', id: 'params' });
   const chartHost = el('section', { className: 'charts', id: 'charts' });
   const summaryTable = el('table', { id: 'summary', className: 'summary' });
   const summaryBox = el('section', { className: 'summary-box' }, el('h2', { textContent: 'Summary' }), summaryTable);
-  const generalError = el('p', { className: 'general-error', id: 'config-error', role: 'alert' });
   root.append(el('div', { className: 'lab tracking' }, toolbar, description, generalError,
     el('div', { className: 'lab-body' }, panelHost, el('div', { className: 'results' }, chartHost, summaryBox))));
 
@@ -83,26 +54,12 @@ export function mountTracking(root, { wasm, presets, state }) {
     window.history.replaceState(null, '', query);
   }
 
-  function showError(path, message) {
-    const target = fieldOfMessage(message, panel.paths) ?? path;
-    if (!panel.setError(target, message)) generalError.textContent = message;
-  }
-
-  function clearErrors() {
-    panel.clearErrors();
-    generalError.textContent = '';
-  }
+  const { showError, clearErrors, check } = makeValidation({ wasm, panel, generalError });
 
   /** Tries `candidate`; on success it becomes the config. Returns whether it was valid. */
   function accept(candidate, path) {
-    try {
-      wasm.validate(candidate);
-    } catch (e) {
-      showError(path, e.message);
-      return false;
-    }
+    if (!check(candidate, path)) return false;
     config = candidate;
-    clearErrors();
     return true;
   }
 
@@ -229,17 +186,7 @@ export function mountTracking(root, { wasm, presets, state }) {
     presetName = name;
     presetSelect.value = name;
     description.textContent = list.find((p) => p.name === name).description;
-    const base = presetOf(name);
-    let candidate = applyOverrides(base, keepOverrides);
-    overrides = { ...keepOverrides };
-    try {
-      wasm.validate(candidate);
-    } catch (e) {
-      showError('', `The link's settings were not valid, so the preset is shown: ${e.message}`);
-      candidate = base;
-      overrides = {};
-    }
-    config = candidate;
+    ({ config, overrides } = presetConfig({ wasm, list, name, keep: keepOverrides, showError }));
     panel.refresh(config);
     writeUrl();
     restart(true);

@@ -1,7 +1,8 @@
 // The discrete VSS lab (report section 2): the laws overlaid in a phase plane with the
 // switching line and the continuous-time runs, sigma_k with its band, u_k with Kotta's bounds.
-import { applyOverrides, fieldOfMessage, withPath } from '../config_edit.js';
+import { withPath } from '../config_edit.js';
 import { buildPanel } from '../params.js';
+import { el, fmt, makeChoices, makeToolbar, makeValidation, presetConfig } from '../lab_shell.js';
 import { formatState } from '../url_state.js';
 import { TraceBuffer } from '../trace_buffer.js';
 import { makeChart, PALETTE } from '../charts.js';
@@ -11,16 +12,6 @@ import { makePhasePlane } from './phase_plane.js';
 const SPEEDS = [0.1, 0.25, 0.5, 1, 2, 5, 10];
 const COLOURS = Object.fromEntries(LAWS.map(([k], i) => [k, PALETTE[i]]));
 const LABELS = Object.fromEntries(LAWS);
-
-function el(tag, props = {}, ...children) {
-  const e = document.createElement(tag);
-  Object.assign(e, props);
-  e.append(...children);
-  return e;
-}
-
-const fmt = (v) => (v === null || v === undefined || Number.isNaN(v) ? '—'
-  : Number.isInteger(v) ? String(v) : Math.abs(v) < 1e-3 && v !== 0 ? v.toExponential(2) : v.toPrecision(4));
 
 export function mountVss(root, { wasm, presets, state }) {
   const list = presets.filter((p) => p.config.lab === 'vss');
@@ -35,35 +26,14 @@ export function mountVss(root, { wasm, presets, state }) {
   let lastNow = 0;
   let pair = [0, 1];
 
-  const presetSelect = el('select', { id: 'preset', title: 'preset' });
-  for (const p of list) presetSelect.append(el('option', { value: p.name, textContent: p.name, title: p.description }));
-  const playBtn = el('button', { id: 'play', type: 'button', textContent: '▶ Play' });
-  const resetBtn = el('button', { id: 'reset', type: 'button', textContent: '⟲ Reset' });
-  const instantBtn = el('button', { id: 'instant', type: 'button', textContent: 'Instant' });
-  const speedSelect = el('select', { id: 'speed', title: 'playback speed, times real time' });
-  for (const s of SPEEDS) speedSelect.append(el('option', { value: String(s), textContent: `×${s}` }));
-  speedSelect.value = '1';
   const pairSelect = el('select', { id: 'pair', title: 'coordinates of the phase plane' });
-  const status = el('span', { id: 'status', className: 'status' });
-  const toolbar = el('div', { className: 'toolbar' }, el('label', {}, 'Preset ', presetSelect), playBtn, resetBtn,
-    instantBtn, el('label', {}, 'Speed ', speedSelect), el('label', {}, 'Plane ', pairSelect), status);
-  const description = el('p', { id: 'preset-description', className: 'description' });
-  const generalError = el('p', { className: 'general-error', id: 'config-error', role: 'alert' });
-
-  const overlayBox = el('fieldset', { className: 'lanes', id: 'lanes' }, el('legend', { textContent: 'Laws overlaid' }));
-  const boxes = new Map();
-  for (const [kind, label] of LAWS) {
-    const box = el('input', { type: 'checkbox', value: kind, checked: overlay.includes(kind) });
-    box.addEventListener('change', () => {
-      overlay = LAWS.map(([k]) => k).filter((k) => boxes.get(k).checked);
-      writeUrl();
-      restart(!playing);
-    });
-    boxes.set(kind, box);
-    const swatch = el('span', { className: 'swatch' });
-    swatch.style.background = COLOURS[kind];
-    overlayBox.append(el('label', { className: 'lane-choice' }, box, swatch, label));
-  }
+  const { presetSelect, playBtn, resetBtn, instantBtn, speedSelect, status, toolbar, description, generalError } =
+    makeToolbar({ presets: list, speeds: SPEEDS, extra: [el('label', {}, 'Plane ', pairSelect)] });
+  const choices = makeChoices({
+    legend: 'Laws overlaid', options: LAWS, colours: COLOURS, selected: overlay,
+    onChange: (kinds) => { overlay = kinds; writeUrl(); restart(!playing); },
+  });
+  const overlayBox = choices.box;
 
   // Matrices as JSON: A, B (continuous unless "discrete"), and S (empty: from the poles).
   const matrixInput = (id, title) => el('input', { id, type: 'text', spellcheck: false, title, className: 'json' });
@@ -91,21 +61,12 @@ export function mountVss(root, { wasm, presets, state }) {
     window.history.replaceState(null, '', formatState({ lab: 'vss', preset: presetName, embed: state.embed, overrides, lanes: overlay.join(',') }));
   }
 
-  function showError(path, message) {
-    const target = fieldOfMessage(message, panel.paths) ?? path;
-    if (!panel.setError(target, message)) generalError.textContent = message;
-  }
+  const { showError, check } = makeValidation({ wasm, panel, generalError });
 
+  /** Tries `candidate`; on success it becomes the config. */
   function accept(candidate, path) {
-    try {
-      wasm.validate(candidate);
-    } catch (e) {
-      showError(path, e.message);
-      return false;
-    }
+    if (!check(candidate, path)) return false;
     config = candidate;
-    panel.clearErrors();
-    generalError.textContent = '';
     return true;
   }
 
@@ -283,17 +244,7 @@ export function mountVss(root, { wasm, presets, state }) {
     presetName = name;
     presetSelect.value = name;
     description.textContent = list.find((p) => p.name === name).description;
-    const base = list.find((p) => p.name === name).config;
-    let candidate = applyOverrides(base, keep);
-    overrides = { ...keep };
-    try {
-      wasm.validate(candidate);
-    } catch (e) {
-      showError('', `The link's settings were not valid, so the preset is shown: ${e.message}`);
-      candidate = base;
-      overrides = {};
-    }
-    config = candidate;
+    ({ config, overrides } = presetConfig({ wasm, list, name, keep, showError }));
     panel.refresh(config);
     showMatrices();
     writeUrl();

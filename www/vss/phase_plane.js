@@ -1,6 +1,7 @@
 // The phase plane: a chosen pair of state coordinates, the switching line S x = 0 (the other
 // coordinates at zero), discrete trajectories as dots joined by segments, and the continuous
 // trajectories as curves. A click reports the point under the cursor.
+import { fitCanvas } from '../canvas.js';
 
 export function makePhasePlane(host, onPick) {
   const box = document.createElement('figure');
@@ -24,16 +25,9 @@ export function makePhasePlane(host, onPick) {
   function draw(runs, s, pair) {
     const [i, j] = pair;
     caption.textContent = `Phase plane x${i + 1}–x${j + 1} with the switching line S x = 0`;
-    const dpr = window.devicePixelRatio || 1;
     const w = Math.max(300, box.clientWidth - 8 || 500);
     const h = 340;
-    canvas.width = w * dpr;
-    canvas.height = h * dpr;
-    canvas.style.width = `${w}px`;
-    canvas.style.height = `${h}px`;
-    const g = canvas.getContext('2d');
-    g.setTransform(dpr, 0, 0, dpr, 0, 0);
-    g.clearRect(0, 0, w, h);
+    const g = fitCanvas(canvas, w, h);
     let [x0, x1, y0, y1] = [Infinity, -Infinity, Infinity, -Infinity];
     for (const r of runs) {
       for (let k = 0; k < r.xs.length; k++) {
