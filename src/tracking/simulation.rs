@@ -2,7 +2,7 @@
 //! states, deterministic for a given configuration.
 
 use super::config::{TrackingConfig, TrackingParts};
-use super::controller::{ControlInput, ControlOutput, Controller};
+use super::controller::{ControlInput, ControlOutput, Controller, TrackingLaw};
 use super::plant::Plant;
 use super::reference::Reference;
 use super::summary::{theorem_bound, Metrics, Sample, TrackingSummary};
@@ -38,7 +38,6 @@ struct Dynamics {
     plant: Plant,
     reference: Reference,
     disturbance: Signal,
-    controller: Controller,
     surface: SlidingSurface,
     u_max: Option<f64>,
     /// Rules `m`: the length of `theta_f`, and of `theta_g` when it is adapted.
@@ -76,9 +75,11 @@ impl Dynamics {
     /// returns the sample at that instant. The adaptation rates are written and marked in
     /// `touched` only where they may be non-zero (the rules that fire); the other entries of
     /// `dy` are left alone. With `held`, `u` and the adaptation rates are the held ones.
-    #[inline]
-    fn eval(
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn eval<L: TrackingLaw>(
         &mut self,
+        law: &mut L,
         t: f64,
         y: &[f64],
         dy: &mut [f64],
@@ -114,8 +115,8 @@ impl Dynamics {
                     theta_f: &theta[..self.m_f],
                     theta_g: &theta[self.m_f..],
                 };
-                let out = self.controller.evaluate(&self.plant, &input, df, dg)?;
-                if let Some(xi) = self.controller.regressor() {
+                let out = law.evaluate(&self.plant, &input, df, dg)?;
+                if let Some(xi) = law.regressor() {
                     for (i, _) in xi.firing() {
                         touched.mark(i);
                     }
@@ -150,8 +151,9 @@ impl Dynamics {
     }
 
     /// Computes a fresh controller output and rates at the current state, for the hold.
-    fn sample_controller(
+    fn sample_controller<L: TrackingLaw>(
         &mut self,
+        law: &mut L,
         t: f64,
         y: &[f64],
         dy: &mut [f64],
@@ -160,7 +162,7 @@ impl Dynamics {
     ) -> Result<(), NoRuleFires> {
         dy.fill(0.0);
         scratch.clear();
-        let s = self.eval(t, y, dy, scratch, None)?;
+        let s = self.eval(law, t, y, dy, scratch, None)?;
         held.rates.copy_from_slice(&dy[THETA..]);
         held.moving.clear();
         held.moving.extend_from_slice(scratch.indices());
@@ -173,11 +175,73 @@ impl Dynamics {
     }
 }
 
+/// One RK4 step of the closed loop under `law`: keeps the stage-0 sample in `first` and the
+/// first failure in `failure` (zeroing that stage's derivative).
+#[inline]
+#[allow(clippy::too_many_arguments)]
+fn integrate<L: TrackingLaw>(
+    dyn_: &mut Dynamics,
+    law: &mut L,
+    rk: &mut SparseTailRk4,
+    t0: f64,
+    dt: f64,
+    y: &mut [f64],
+    held: Option<&Held>,
+    first: &mut Option<Sample>,
+    failure: &mut Option<NoRuleFires>,
+) {
+    // Two instances, so that the continuous one has no hold test in its stages.
+    match held {
+        Some(h) => rk.step(t0, dt, y, |stage, t, y, dy, touched| {
+            keep(
+                stage,
+                dyn_.eval(law, t, y, dy, touched, Some(h)),
+                dy,
+                first,
+                failure,
+            )
+        }),
+        None => rk.step(t0, dt, y, |stage, t, y, dy, touched| {
+            keep(
+                stage,
+                dyn_.eval(law, t, y, dy, touched, None),
+                dy,
+                first,
+                failure,
+            )
+        }),
+    }
+}
+
+/// Keeps a stage's result: the sample of stage 0, or the first failure (zeroing the head of
+/// that stage's derivative; the fuzzy system failed before any rate was written).
+#[inline(always)]
+fn keep(
+    stage: usize,
+    result: Result<Sample, NoRuleFires>,
+    dy: &mut [f64],
+    first: &mut Option<Sample>,
+    failure: &mut Option<NoRuleFires>,
+) {
+    match result {
+        Ok(s) => {
+            if stage == 0 {
+                *first = Some(s);
+            }
+        }
+        Err(e) => {
+            dy[..THETA].fill(0.0);
+            failure.get_or_insert(e);
+        }
+    }
+}
+
 /// A tracking-lab run in progress.
 #[derive(Clone, Debug)]
 pub struct TrackingSim {
     config: TrackingConfig,
     dyn_: Dynamics,
+    controller: Controller,
     rk: SparseTailRk4,
     y: Vec<f64>,
     /// Scratch derivative and marks for evaluations outside a step.
@@ -236,11 +300,11 @@ impl TrackingSim {
         trace.reserve((total_steps / config.record_every as u64 + 2) as usize);
         let mut sim = Self {
             config: config.clone(),
+            controller,
             dyn_: Dynamics {
                 plant,
                 reference,
                 disturbance,
-                controller,
                 surface,
                 u_max: c.u_max,
                 m_f: params[0],
@@ -331,7 +395,7 @@ impl TrackingSim {
 
     /// The controller.
     pub fn controller_mut(&mut self) -> &mut Controller {
-        &mut self.dyn_.controller
+        &mut self.controller
     }
 
     /// Plant state `[x, x']`.
@@ -344,8 +408,14 @@ impl TrackingSim {
         self.dyn_.begin_step(t + 0.5 * self.config.dt);
         let held = self.hold_steps.map(|_| &self.held);
         self.scratch.clear();
-        self.dyn_
-            .eval(t, &self.y, &mut self.dy, &mut self.scratch, held)
+        self.dyn_.eval(
+            &mut self.controller,
+            t,
+            &self.y,
+            &mut self.dy,
+            &mut self.scratch,
+            held,
+        )
     }
 
     fn bound(&self, t: f64) -> f64 {
@@ -387,6 +457,7 @@ impl TrackingSim {
             if self.step == self.next_sample {
                 self.next_sample += n;
                 if let Err(e) = self.dyn_.sample_controller(
+                    &mut self.controller,
                     t0,
                     &self.y,
                     &mut self.dy,
@@ -400,23 +471,20 @@ impl TrackingSim {
         }
         let mut first = None;
         let mut failure = None;
-        let dyn_ = &mut self.dyn_;
         let held = self.hold_steps.map(|_| &self.held);
-        self.rk
-            .step(t0, dt, &mut self.y, |stage, t, y, dy, touched| {
-                match dyn_.eval(t, y, dy, touched, held) {
-                    Ok(s) => {
-                        if stage == 0 {
-                            first = Some(s);
-                        }
-                    }
-                    Err(e) => {
-                        // The fuzzy system failed before any rate was written.
-                        dy[..THETA].fill(0.0);
-                        failure.get_or_insert(e);
-                    }
-                }
-            });
+        let (dyn_, rk, y) = (&mut self.dyn_, &mut self.rk, &mut self.y);
+        // One match a step, then the law's own type in every stage.
+        match &mut self.controller {
+            Controller::Ideal(c) => {
+                integrate(dyn_, c, rk, t0, dt, y, held, &mut first, &mut failure)
+            }
+            Controller::FuzzyKnownG(c) => {
+                integrate(dyn_, c, rk, t0, dt, y, held, &mut first, &mut failure)
+            }
+            Controller::FuzzyUnknownG(c) => {
+                integrate(dyn_, c, rk, t0, dt, y, held, &mut first, &mut failure)
+            }
+        }
         if let Some(s) = first {
             self.metrics.on_step(&s, dt);
             if self.step == self.next_record {
@@ -513,7 +581,7 @@ impl TrackingSim {
             .map_or([-1.0, 1.0], |i| i.domain);
         let mut c = LearnedCurve::default();
         let (m_f, m_g) = (self.m[0], self.m[1]);
-        let mut fuzzy = self.dyn_.controller.fuzzy_mut();
+        let mut fuzzy = self.controller.fuzzy_mut();
         let mut xi = fuzzy.as_ref().map(|f| f.regressor());
         for i in 0..points {
             let v = lo + (hi - lo) * i as f64 / (points - 1) as f64;

@@ -88,6 +88,11 @@ impl TrackingLaw for FuzzyKnownG {
         );
         Ok(ControlOutput { u, sigma, k_s })
     }
+
+    #[inline]
+    fn regressor(&self) -> Option<&Regressor> {
+        Some(&self.xi)
+    }
 }
 
 #[cfg(test)]

@@ -107,6 +107,11 @@ impl TrackingLaw for FuzzyUnknownG {
         );
         Ok(ControlOutput { u, sigma, k_s })
     }
+
+    #[inline]
+    fn regressor(&self) -> Option<&Regressor> {
+        Some(&self.xi)
+    }
 }
 
 #[cfg(test)]

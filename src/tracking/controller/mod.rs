@@ -50,6 +50,12 @@ pub trait TrackingLaw {
         dtheta_f: &mut [f64],
         dtheta_g: &mut [f64],
     ) -> Result<ControlOutput, NoRuleFires>;
+
+    /// The regressor of the last evaluation, whose firing rules are the entries of `theta_f'`
+    /// and `theta_g'` it wrote; `None` for a law that adapts nothing.
+    fn regressor(&self) -> Option<&Regressor> {
+        None
+    }
 }
 
 /// The controllers, dispatched without a vtable in the inner loop.
@@ -72,21 +78,13 @@ impl Controller {
             Controller::FuzzyUnknownG(c) => Some(&mut c.fuzzy),
         }
     }
+}
 
-    /// The regressor of the last evaluation, whose firing rules are the entries of `theta_f'`
-    /// and `theta_g'` it wrote; `None` for the ideal law, which adapts nothing.
+/// Static dispatch to the law in use; the simulation matches once per step instead and calls
+/// the law's own type.
+impl TrackingLaw for Controller {
     #[inline]
-    pub fn regressor(&self) -> Option<&Regressor> {
-        match self {
-            Controller::Ideal(_) => None,
-            Controller::FuzzyKnownG(c) => Some(c.regressor()),
-            Controller::FuzzyUnknownG(c) => Some(c.regressor()),
-        }
-    }
-
-    /// Evaluates the law (static dispatch).
-    #[inline]
-    pub fn evaluate(
+    fn evaluate(
         &mut self,
         plant: &Plant,
         input: &ControlInput,
@@ -97,6 +95,15 @@ impl Controller {
             Controller::Ideal(c) => c.evaluate(plant, input, dtheta_f, dtheta_g),
             Controller::FuzzyKnownG(c) => c.evaluate(plant, input, dtheta_f, dtheta_g),
             Controller::FuzzyUnknownG(c) => c.evaluate(plant, input, dtheta_f, dtheta_g),
+        }
+    }
+
+    #[inline]
+    fn regressor(&self) -> Option<&Regressor> {
+        match self {
+            Controller::Ideal(_) => None,
+            Controller::FuzzyKnownG(c) => Some(c.regressor()),
+            Controller::FuzzyUnknownG(c) => Some(c.regressor()),
         }
     }
 }
