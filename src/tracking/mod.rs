@@ -3,6 +3,7 @@
 
 pub mod config;
 pub mod controller;
+mod dynamics;
 pub mod plant;
 pub mod presets;
 pub mod reference;
