@@ -263,7 +263,7 @@ impl VssConfig {
                 }
             }
             VssKind::SampledSign | VssKind::SampledSat => {
-                let Some((ac, bc)) = plant.continuous else {
+                let Some((_, bc)) = plant.continuous else {
                     return Err(ConfigError::new(
                         "controller.kind",
                         "must be equivalent or gao on a discrete plant: the sampled laws need the continuous (A_c, B_c)",
@@ -273,10 +273,9 @@ impl VssConfig {
                 if sbc.abs() <= 1e-12 * s.abs().max_element() * bc.abs().max_element() {
                     return Err(ConfigError::new(
                         "surface.s",
-                        format!("must make S B_c invertible, got S B_c = {sbc:e}"),
+                        format!("must make S B_c invertible, got S B_c = {sbc}"),
                     ));
                 }
-                let _ = ac;
                 VssLaw::Sampled {
                     k: check::non_negative("controller.k", c.k)?,
                     boundary: match c.kind {
