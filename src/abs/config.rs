@@ -242,7 +242,7 @@ pub struct AbsParts {
 /// `n = period / dt` when it is a whole number (within 1e-6), for `field`.
 fn whole_multiple(field: &str, period: f64, dt: f64) -> Result<usize, ConfigError> {
     let n = period / dt;
-    if (n - n.round()).abs() > 1e-6 * n.max(1.0) {
+    if n.round() < 1.0 || (n - n.round()).abs() > 1e-6 * n.max(1.0) {
         return Err(ConfigError::new(
             field,
             format!("must be a whole multiple of dt ({dt}), got {period}"),
@@ -423,6 +423,18 @@ impl VehicleConfig {
                 format!(
                     "must be < vehicle.wheelbase ({}), got {}",
                     v.wheelbase, v.cg_to_front
+                ),
+            ));
+        }
+        // With friction up to 2 the load-transfer balance m - (m h / L)(mu_f - mu_r) stays
+        // positive for h < L / 4; a taller car would pitch over before it braked.
+        if v.cg_height >= 0.25 * v.wheelbase {
+            return Err(ConfigError::new(
+                f("cg_height"),
+                format!(
+                    "must be < a quarter of vehicle.wheelbase ({}), got {}",
+                    0.25 * v.wheelbase,
+                    v.cg_height
                 ),
             ));
         }
