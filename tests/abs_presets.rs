@@ -221,6 +221,14 @@ fn bad_tables_and_roads_give_named_errors() {
             &[("vehicle.cg_to_front", json!(3.0))],
             "vehicle.cg_to_front must be < vehicle.wheelbase",
         ),
+        (
+            &[("vehicle.cg_height", json!(1.0))],
+            "vehicle.cg_height must be < a quarter of vehicle.wheelbase",
+        ),
+        (
+            &[("controller_period", json!(1e-12))],
+            "controller_period must be a whole multiple of dt",
+        ),
     ];
     for (edits, want) in cases {
         let mut v = smclab::presets::find("abs-dry-smc")
