@@ -85,6 +85,22 @@ pub mod check {
         }
     }
 
+    /// Most trace rows a run may record (about 0.5 GB of columns at 30 columns).
+    pub const MAX_TRACE_ROWS: f64 = 2.0e6;
+
+    /// `rows` recorded rows must stay under [`MAX_TRACE_ROWS`], so that no setting can
+    /// exhaust the memory of a browser tab.
+    pub fn trace_rows(field: &str, rows: f64) -> Result<(), ConfigError> {
+        if rows <= MAX_TRACE_ROWS {
+            Ok(())
+        } else {
+            Err(ConfigError::new(
+                field,
+                format!("must keep the trace under {MAX_TRACE_ROWS:.0} rows, got {rows:.3e} rows"),
+            ))
+        }
+    }
+
     /// `[lo, hi]` must be finite with `lo < hi`.
     pub fn interval(field: &str, pair: [f64; 2]) -> Result<[f64; 2], ConfigError> {
         let [lo, hi] = pair;

@@ -40,6 +40,20 @@ impl LabRun {
         }
     }
 
+    /// Takes up to `n` integration steps (discrete steps in the VSS lab); returns how many.
+    pub fn steps(&mut self, n: u64) -> u64 {
+        let mut taken = 0;
+        while taken < n && !self.finished() {
+            match self {
+                LabRun::Tracking(s) => s.step(),
+                LabRun::Abs(s) => s.step(),
+                LabRun::Vss(s) => s.step(),
+            }
+            taken += 1;
+        }
+        taken
+    }
+
     /// Runs to the end.
     pub fn run(&mut self) {
         match self {

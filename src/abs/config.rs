@@ -267,6 +267,10 @@ impl AbsConfig {
         if self.record_every == 0 {
             return Err(ConfigError::new("record_every", "must be >= 1, got 0"));
         }
+        check::trace_rows(
+            "record_every",
+            self.t_max / self.dt / self.record_every as f64,
+        )?;
         check::non_negative("cut_out_speed", self.cut_out_speed)?;
         check::positive("stop_speed", self.stop_speed)?;
         check::positive("controller_period", self.controller_period)?;

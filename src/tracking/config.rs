@@ -239,6 +239,7 @@ impl TrackingConfig {
         if self.record_every == 0 {
             return Err(ConfigError::new("record_every", "must be >= 1, got 0"));
         }
+        check::trace_rows("record_every", steps / self.record_every as f64)?;
         check::positive("divergence_limit", self.divergence_limit)?;
         let plant = self.plant.build()?;
         let reference = self.reference.build(self.seed)?;

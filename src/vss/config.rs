@@ -316,6 +316,10 @@ impl VssConfig {
                     format!("must be in 1..=10000, got {}", self.continuous.substeps),
                 ));
             }
+            check::trace_rows(
+                "continuous.substeps",
+                (self.steps * self.continuous.substeps) as f64,
+            )?;
             check::non_negative("continuous.k", self.continuous.k)?;
         }
         let controller = VssController::new(law, surface, &plant, t, u_max);

@@ -1,0 +1,120 @@
+//! No input makes the simulator panic (a panic in wasm kills the page): every numeric field of
+//! one preset per lab set to extreme values is either rejected with a named error or runs.
+
+use serde_json::Value;
+use smclab::lab::LabConfig;
+use smclab::run::LabRun;
+
+const VALUES: [f64; 7] = [0.0, -1.0, 0.5, 1e-9, 1e9, -1e9, 3.0];
+
+/// Dotted paths of every number in `v`.
+fn numeric_paths(v: &Value, prefix: &str, out: &mut Vec<String>) {
+    match v {
+        Value::Number(_) => out.push(prefix.to_string()),
+        Value::Object(m) => {
+            for (k, x) in m {
+                let p = if prefix.is_empty() {
+                    k.clone()
+                } else {
+                    format!("{prefix}.{k}")
+                };
+                numeric_paths(x, &p, out);
+            }
+        }
+        Value::Array(a) => {
+            for (i, x) in a.iter().enumerate() {
+                numeric_paths(x, &format!("{prefix}.{i}"), out);
+            }
+        }
+        _ => {}
+    }
+}
+
+#[test]
+fn a_trace_too_large_for_a_tab_is_refused() {
+    let cases = [
+        (
+            "example1",
+            "dt",
+            2e-7,
+            "record_every must keep the trace under 2000000 rows",
+        ),
+        (
+            "abs-dry-smc",
+            "dt",
+            1e-5,
+            "record_every must keep the trace under",
+        ),
+        (
+            "vss-dc-motor-gao",
+            "continuous.substeps",
+            10000.0,
+            "continuous.substeps must keep the trace under",
+        ),
+    ];
+    for (name, path, value, want) in cases {
+        let mut v = smclab::presets::find(name).unwrap().config.to_value();
+        smclab::lab::set_path(&mut v, path, serde_json::json!(value)).unwrap();
+        if path == "dt" {
+            smclab::lab::set_path(&mut v, "record_every", serde_json::json!(1)).unwrap();
+        }
+        if path == "continuous.substeps" {
+            smclab::lab::set_path(&mut v, path, serde_json::json!(value as u64)).unwrap();
+        }
+        let got = LabConfig::from_value(v)
+            .unwrap()
+            .validate()
+            .unwrap_err()
+            .to_string();
+        assert!(got.starts_with(want), "{name}: {got}");
+    }
+}
+
+#[test]
+fn extreme_values_are_rejected_or_run_without_panicking() {
+    for name in [
+        "example2",
+        "abs-dry-fuzzy-2axle",
+        "dry-to-ice",
+        "vss-unstable3-sat",
+        "mathworks-absbrake",
+    ] {
+        let base = smclab::presets::find(name).unwrap().config.to_value();
+        let mut paths = Vec::new();
+        numeric_paths(&base, "", &mut paths);
+        assert!(paths.len() > 10, "{name}");
+        let (mut rejected, mut ran) = (0, 0);
+        for path in &paths {
+            for &x in &VALUES {
+                let mut v = base.clone();
+                smclab::lab::set_path(&mut v, path, serde_json::json!(x)).unwrap();
+                let outcome = std::panic::catch_unwind(|| match LabConfig::from_value(v) {
+                    Err(e) => {
+                        assert!(!e.to_string().is_empty());
+                        false
+                    }
+                    Ok(c) => match LabRun::new(&c) {
+                        Err(e) => {
+                            assert!(!e.field.is_empty() || !e.message.is_empty());
+                            false
+                        }
+                        Ok(mut run) => {
+                            run.steps(300);
+                            let _ = run.summary();
+                            true
+                        }
+                    },
+                });
+                match outcome {
+                    Ok(true) => ran += 1,
+                    Ok(false) => rejected += 1,
+                    Err(_) => panic!("{name}: {path} = {x} panicked"),
+                }
+            }
+        }
+        assert!(
+            ran > 0 && rejected > 0,
+            "{name}: ran {ran}, rejected {rejected}"
+        );
+    }
+}
