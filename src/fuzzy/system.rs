@@ -101,7 +101,7 @@ impl FuzzySystem {
     }
 
     /// Computes the regressor `xi(v)` (12) into `reg`, touching only the rules that fire.
-    #[inline]
+    #[inline(always)]
     pub fn evaluate(&mut self, v: &[f64], reg: &mut Regressor) -> Result<(), NoRuleFires> {
         if let Some([c0, c1]) = &self.shoulder2 {
             // Two shoulder-triangle inputs: at most two sets of each fire, on the stack.
