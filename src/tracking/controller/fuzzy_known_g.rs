@@ -63,7 +63,7 @@ impl FuzzyKnownG {
 }
 
 impl TrackingLaw for FuzzyKnownG {
-    #[inline]
+    #[inline(always)]
     fn evaluate(
         &mut self,
         plant: &Plant,

@@ -75,7 +75,7 @@ impl FuzzyUnknownG {
 }
 
 impl TrackingLaw for FuzzyUnknownG {
-    #[inline]
+    #[inline(always)]
     fn evaluate(
         &mut self,
         _plant: &Plant,
