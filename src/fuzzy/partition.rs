@@ -125,7 +125,7 @@ impl Partition {
 
 /// [`Partition::fire`] for a shoulder-triangle partition on sorted `c`: at most the two sets
 /// around `v` fire, with the same grades (bit for bit) as the generic membership formulas.
-#[inline]
+#[inline(always)]
 pub(super) fn fire_shoulder_triangle(c: &[f64], v: f64, out: &mut [(usize, f64)]) -> usize {
     let last = c.len() - 1;
     if v.is_nan() {

@@ -39,7 +39,7 @@ impl Regressor {
 
     /// The two-input product rule (12): every pair of firing sets `(s0, g0)` of input 1 and
     /// `(s1, g1)` of input 2 fires rule `s0 stride + s1` with `g0 g1`, normalised.
-    #[inline]
+    #[inline(always)]
     pub(super) fn set_product(&mut self, a: &[(usize, f64)], b: &[(usize, f64)], stride: usize) {
         let n = a.len() * b.len();
         let (idx, w) = (&mut self.idx[..n], &mut self.w[..n]);
@@ -85,7 +85,7 @@ impl Regressor {
 
     /// `(theta_a^T xi, theta_b^T xi)`: two fuzzy systems on the same sets in one pass, each sum
     /// in the order of [`Self::dot`].
-    #[inline]
+    #[inline(always)]
     pub fn dot2(&self, theta_a: &[f64], theta_b: &[f64]) -> (f64, f64) {
         let (theta_a, theta_b) = (&theta_a[..self.rules], &theta_b[..self.rules]);
         let (mut a, mut b) = (0.0, 0.0);
