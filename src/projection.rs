@@ -22,14 +22,6 @@ pub fn proj_vec(theta: &[f64], alpha: &[f64], lower: &[f64], upper: &[f64], out:
     }
 }
 
-/// Clamps every component of `theta` into `[lower, upper]`.
-#[inline]
-pub fn clamp_into(theta: &mut [f64], lower: f64, upper: f64) {
-    for t in theta {
-        *t = t.clamp(lower, upper);
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

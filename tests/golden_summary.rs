@@ -6,60 +6,38 @@
 
 mod common;
 
-use common::{max_rel_diff, preset, run, GOLDEN_EXAMPLE1};
+use common::{max_rel_diff, GOLDEN_EXAMPLE1};
+use smclab::run::LabRun;
+
+/// The summary of preset `name` run through the shared path (config -> run -> summary).
+fn summary_of(name: &str) -> serde_json::Value {
+    let mut run = LabRun::new(&common::lab_preset(name, &[])).unwrap();
+    run.run();
+    run.summary()
+}
+
+/// `got` against the golden file at `path` (rewritten first under `SMCLAB_BLESS`).
+fn assert_golden(path: &str, got: &serde_json::Value) {
+    if std::env::var_os("SMCLAB_BLESS").is_some() {
+        std::fs::write(path, serde_json::to_string_pretty(got).unwrap() + "\n").unwrap();
+    }
+    let want: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let d = max_rel_diff(got, &want);
+    assert!(d < 1e-9, "{path}: relative difference {d}");
+}
 
 #[test]
 fn example1_matches_the_golden_summary() {
-    let (_, s) = run(&preset("example1", &[]));
-    let got = serde_json::to_value(&s).unwrap();
-    if std::env::var_os("SMCLAB_BLESS").is_some() {
-        std::fs::write(
-            GOLDEN_EXAMPLE1,
-            serde_json::to_string_pretty(&got).unwrap() + "\n",
-        )
-        .unwrap();
-    }
-    let want: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(GOLDEN_EXAMPLE1).unwrap()).unwrap();
-    let d = max_rel_diff(&got, &want);
-    assert!(d < 1e-9, "relative difference {d}");
+    assert_golden(GOLDEN_EXAMPLE1, &summary_of("example1"));
 }
 
 #[test]
 fn vss_dc_motor_gao_matches_the_golden_summary() {
-    let smclab::lab::LabConfig::Vss(c) = smclab::presets::find("vss-dc-motor-gao").unwrap().config
-    else {
-        unreachable!()
-    };
-    let mut sim = smclab::vss::VssSim::new(&c).unwrap();
-    sim.run();
-    let got = serde_json::to_value(sim.summary()).unwrap();
-    if std::env::var_os("SMCLAB_BLESS").is_some() {
-        std::fs::write(
-            common::GOLDEN_VSS,
-            serde_json::to_string_pretty(&got).unwrap() + "\n",
-        )
-        .unwrap();
-    }
-    let want: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(common::GOLDEN_VSS).unwrap()).unwrap();
-    let d = max_rel_diff(&got, &want);
-    assert!(d < 1e-9, "relative difference {d}");
+    assert_golden(common::GOLDEN_VSS, &summary_of("vss-dc-motor-gao"));
 }
 
 #[test]
 fn abs_dry_smc_matches_the_golden_summary() {
-    let (_, s) = common::run_abs(&common::abs_preset("abs-dry-smc", &[]));
-    let got = serde_json::to_value(&s).unwrap();
-    if std::env::var_os("SMCLAB_BLESS").is_some() {
-        std::fs::write(
-            common::GOLDEN_ABS,
-            serde_json::to_string_pretty(&got).unwrap() + "\n",
-        )
-        .unwrap();
-    }
-    let want: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(common::GOLDEN_ABS).unwrap()).unwrap();
-    let d = max_rel_diff(&got, &want);
-    assert!(d < 1e-9, "relative difference {d}");
+    assert_golden(common::GOLDEN_ABS, &summary_of("abs-dry-smc"));
 }

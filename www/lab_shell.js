@@ -47,8 +47,9 @@ export function makeChoices({ legend, options, colours, selected, onChange }) {
 }
 
 /** Validation through the wasm module; a message goes beside the field it names, or to the
- * general error line. `check(candidate, path)` is true when the candidate is valid. */
-export function makeValidation({ wasm, panel, generalError }) {
+ * general error line. `check(candidate, path)` is true when the candidate is valid;
+ * `accept(candidate, path)` also hands a valid one to `onAccept`. */
+export function makeValidation({ wasm, panel, generalError, onAccept = () => {} }) {
   function showError(path, message) {
     const target = fieldOfMessage(message, panel.paths) ?? path;
     if (!panel.setError(target, message)) generalError.textContent = message;
@@ -67,7 +68,12 @@ export function makeValidation({ wasm, panel, generalError }) {
     clearErrors();
     return true;
   }
-  return { showError, clearErrors, check };
+  function accept(candidate, path) {
+    if (!check(candidate, path)) return false;
+    onAccept(candidate);
+    return true;
+  }
+  return { showError, clearErrors, check, accept };
 }
 
 /** Preset `name` of `list` with `keep` applied: `{config, overrides}`, or the bare preset

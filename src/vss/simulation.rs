@@ -187,11 +187,6 @@ impl VssSim {
         &self.config
     }
 
-    /// Steps taken.
-    pub fn step_index(&self) -> usize {
-        self.k
-    }
-
     /// Time `k T`, s.
     pub fn time(&self) -> f64 {
         self.k as f64 * self.config.period

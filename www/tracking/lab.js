@@ -54,14 +54,10 @@ export function mountTracking(root, { wasm, presets, state }) {
     window.history.replaceState(null, '', query);
   }
 
-  const { showError, clearErrors, check } = makeValidation({ wasm, panel, generalError });
-
-  /** Tries `candidate`; on success it becomes the config. Returns whether it was valid. */
-  function accept(candidate, path) {
-    if (!check(candidate, path)) return false;
-    config = candidate;
-    return true;
-  }
+  // A valid candidate becomes the config; an invalid one leaves the last valid run on screen.
+  const { showError, clearErrors, accept } = makeValidation({
+    wasm, panel, generalError, onAccept: (c) => { config = c; },
+  });
 
   function onFieldChange(path, value) {
     const candidate = withPath(config, path, value);

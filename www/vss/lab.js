@@ -61,14 +61,10 @@ export function mountVss(root, { wasm, presets, state }) {
     window.history.replaceState(null, '', formatState({ lab: 'vss', preset: presetName, embed: state.embed, overrides, lanes: overlay.join(',') }));
   }
 
-  const { showError, check } = makeValidation({ wasm, panel, generalError });
-
-  /** Tries `candidate`; on success it becomes the config. */
-  function accept(candidate, path) {
-    if (!check(candidate, path)) return false;
-    config = candidate;
-    return true;
-  }
+  // A valid candidate becomes the config; an invalid one leaves the last valid run on screen.
+  const { showError, accept } = makeValidation({
+    wasm, panel, generalError, onAccept: (c) => { config = c; },
+  });
 
   function onFieldChange(path, value) {
     const v = path === 'disturbance.matched' ? value === 'true' || value === true : value;

@@ -33,10 +33,4 @@ impl Plant {
             Plant::InvertedPendulum(p) => p.g(x),
         }
     }
-
-    /// `x'' = f + g u + eta` (9).
-    #[inline]
-    pub fn acceleration(&self, x: &[f64; 2], u: f64, eta: f64) -> f64 {
-        self.f(x) + self.g(x) * u + eta
-    }
 }
