@@ -83,19 +83,6 @@ impl Regressor {
         self.len
     }
 
-    /// `(theta_a^T xi, theta_b^T xi)`: two fuzzy systems on the same sets in one pass, each sum
-    /// in the order of [`Self::dot`].
-    #[inline(always)]
-    pub fn dot2(&self, theta_a: &[f64], theta_b: &[f64]) -> (f64, f64) {
-        let (theta_a, theta_b) = (&theta_a[..self.rules], &theta_b[..self.rules]);
-        let (mut a, mut b) = (0.0, 0.0);
-        for (&i, &w) in self.idx[..self.len].iter().zip(&self.w[..self.len]) {
-            a += theta_a[i] * w;
-            b += theta_b[i] * w;
-        }
-        (a, b)
-    }
-
     /// `theta^T xi`, the output of the fuzzy system (13).
     #[inline]
     pub fn dot(&self, theta: &[f64]) -> f64 {

@@ -43,49 +43,95 @@ impl Touched {
     }
 }
 
+/// The tail of an RK4 stage state, `y + c k` with `k` the previous stage's derivative, read
+/// entry by entry: a right-hand side that reads a few tail entries pays for those alone.
+///
+/// Outside a step ([`SparseTailRk4::at_rest`]) it is `y` itself.
+#[derive(Clone, Copy, Debug)]
+pub struct StageTail<'a> {
+    y: &'a [f64],
+    k: &'a [f64],
+    c: f64,
+}
+
+impl<'a> StageTail<'a> {
+    /// `y + c k`, entry by entry; `y` and `k` have the same length.
+    pub fn new(y: &'a [f64], k: &'a [f64], c: f64) -> Self {
+        assert_eq!(y.len(), k.len(), "stage tail: y and k differ in length");
+        Self { y, k, c }
+    }
+
+    /// Entry `i`: `y_i + c k_i`.
+    #[inline(always)]
+    pub fn at(&self, i: usize) -> f64 {
+        self.y[i] + self.c * self.k[i]
+    }
+
+    /// Number of entries.
+    pub fn len(&self) -> usize {
+        self.y.len()
+    }
+
+    /// True when there are no entries.
+    pub fn is_empty(&self) -> bool {
+        self.y.is_empty()
+    }
+
+    /// The first `mid` entries and the rest.
+    #[inline]
+    pub fn split_at(self, mid: usize) -> (Self, Self) {
+        let (ya, yb) = self.y.split_at(mid);
+        let (ka, kb) = self.k.split_at(mid);
+        let c = self.c;
+        (Self { y: ya, k: ka, c }, Self { y: yb, k: kb, c })
+    }
+}
+
 /// Classical RK4, `y_{k+1} = y_k + dt/6 (k1 + 2 k2 + 2 k3 + k4)`, on a state
-/// `[head.., group 0.., group 1.., ..]` whose first `head` components have a dense derivative
+/// `[head (H).., group 0.., group 1.., ..]` whose first `H` components have a dense derivative
 /// and whose tail is `groups` groups of `slots` entries with a derivative that is zero except
 /// at the slots the right-hand side marks in [`Touched`].
 ///
-/// The right-hand side `f(stage, t, y, dy, touched)` writes every head entry of `dy`, and for
-/// each slot it marks may write that slot of every group; every other tail entry of `dy` is
-/// zero on entry and must stay so. The result is bit for bit that of [`super::Rk4`] with
-/// zeros written in the unmarked entries, at a cost that grows with the marked slots, not
-/// with the tail.
+/// The right-hand side `f(stage, t, head, tail, dhead, dtail, touched)` reads the stage state
+/// as its `head` and its [`StageTail`], writes every entry of `dhead`, and for each slot it
+/// marks may write that slot of every group of `dtail`; every other entry of `dtail` is zero
+/// on entry and must stay so. The result is bit for bit that of [`super::Rk4`] with zeros
+/// written in the unmarked entries, at a cost that grows with the tail entries read and the
+/// marked slots, not with the tail.
 ///
-/// Between steps the caller may change the entries of the slots in [`Self::touched`] (to
-/// clamp them, say); any other change of the tail needs [`Self::resync`].
+/// Between steps the caller may change the tail freely (to clamp it, say): it is read from `y`
+/// at every stage.
 #[derive(Clone, Debug)]
-pub struct SparseTailRk4 {
-    head: usize,
+pub struct SparseTailRk4<const H: usize> {
     groups: usize,
     slots: usize,
-    k: [Vec<f64>; 4],
-    tmp: Vec<f64>,
+    /// Head derivatives of the four stages.
+    kh: [[f64; H]; 4],
+    /// Tail derivatives of the four stages, zero outside the slots marked in this step.
+    kt: [Vec<f64>; 4],
+    /// A zero tail, for stage 0 and [`Self::at_rest`].
+    zeros: Vec<f64>,
     touched: Touched,
-    synced: bool,
 }
 
-impl SparseTailRk4 {
-    /// Buffers for `head` dense components followed by `groups` groups of `slots`.
-    pub fn new(head: usize, groups: usize, slots: usize) -> Self {
-        let len = head + groups * slots;
+impl<const H: usize> SparseTailRk4<H> {
+    /// Buffers for `H` dense components followed by `groups` groups of `slots`.
+    pub fn new(groups: usize, slots: usize) -> Self {
+        let tail = groups * slots;
         Self {
-            head,
             groups,
             slots,
-            k: std::array::from_fn(|_| vec![0.0; len]),
-            tmp: vec![0.0; len],
+            kh: [[0.0; H]; 4],
+            kt: std::array::from_fn(|_| vec![0.0; tail]),
+            zeros: vec![0.0; tail],
             touched: Touched::new(slots),
-            synced: false,
         }
     }
 
     /// The index in the state of `slot` of `group`.
     #[inline]
     pub fn index(&self, group: usize, slot: usize) -> usize {
-        self.head + group * self.slots + slot
+        H + group * self.slots + slot
     }
 
     /// The tail slots the last step moved.
@@ -93,80 +139,101 @@ impl SparseTailRk4 {
         self.touched.indices()
     }
 
-    /// Forgets what the stage buffers know of the tail, after the caller changed it freely.
-    pub fn resync(&mut self) {
-        self.synced = false;
+    /// The tail of `y` as a stage tail, for an evaluation outside a step.
+    pub fn at_rest<'a>(&'a self, y: &'a [f64]) -> StageTail<'a> {
+        StageTail::new(&y[H..], &self.zeros, 0.0)
     }
 
     /// Advances `y` from `t` to `t + dt`; stage 0 is evaluated on `y` itself.
     #[inline]
     pub fn step<F>(&mut self, t: f64, dt: f64, y: &mut [f64], mut f: F)
     where
-        F: FnMut(usize, f64, &[f64], &mut [f64], &mut Touched),
+        F: FnMut(usize, f64, &[f64; H], StageTail, &mut [f64; H], &mut [f64], &mut Touched),
     {
-        self.begin(y);
+        self.begin();
         let half = 0.5 * dt;
-        f(0, t, y, &mut self.k[0], &mut self.touched);
-        self.stage_state(y, 0, half);
-        f(1, t + half, &self.tmp, &mut self.k[1], &mut self.touched);
-        self.stage_state(y, 1, half);
-        f(2, t + half, &self.tmp, &mut self.k[2], &mut self.touched);
-        self.stage_state(y, 2, dt);
-        f(3, t + dt, &self.tmp, &mut self.k[3], &mut self.touched);
+        let (yh, yt) = y.split_at_mut(H);
+        let yh: &mut [f64; H] = yh.try_into().expect("state shorter than its head");
+        let [kh1, kh2, kh3, kh4] = &mut self.kh;
+        let [kt1, kt2, kt3, kt4] = &mut self.kt;
+        let touched = &mut self.touched;
+        let yt0: &[f64] = yt;
+        f(
+            0,
+            t,
+            yh,
+            StageTail::new(yt0, &self.zeros, 0.0),
+            kh1,
+            kt1,
+            touched,
+        );
+        let tmp = stage_head(yh, kh1, half);
+        f(
+            1,
+            t + half,
+            &tmp,
+            StageTail::new(yt0, kt1, half),
+            kh2,
+            kt2,
+            touched,
+        );
+        let tmp = stage_head(yh, kh2, half);
+        f(
+            2,
+            t + half,
+            &tmp,
+            StageTail::new(yt0, kt2, half),
+            kh3,
+            kt3,
+            touched,
+        );
+        let tmp = stage_head(yh, kh3, dt);
+        f(
+            3,
+            t + dt,
+            &tmp,
+            StageTail::new(yt0, kt3, dt),
+            kh4,
+            kt4,
+            touched,
+        );
         let sixth = dt / 6.0;
-        let [k1, k2, k3, k4] = &self.k;
-        let combine = |i: usize| sixth * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
-        for (i, yi) in y[..self.head].iter_mut().enumerate() {
-            *yi += combine(i);
+        for i in 0..H {
+            yh[i] += sixth * (kh1[i] + 2.0 * (kh2[i] + kh3[i]) + kh4[i]);
         }
-        for &s in &self.touched.list {
+        // Equal lengths, so one bounds check covers the five reads.
+        let n = yt.len();
+        let (k1, k2, k3, k4) = (&kt1[..n], &kt2[..n], &kt3[..n], &kt4[..n]);
+        for &s in &touched.list {
             for g in 0..self.groups {
-                let i = self.head + g * self.slots + s;
-                y[i] += combine(i);
+                let i = g * self.slots + s;
+                yt[i] += sixth * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
             }
         }
     }
 
-    /// Restores the invariant of the stage buffers: zero tail derivatives and a stage state
-    /// equal to `y` in the tail.
-    fn begin(&mut self, y: &[f64]) {
-        if !self.synced {
-            self.tmp.copy_from_slice(y);
-            for k in &mut self.k {
-                k.fill(0.0);
-            }
-            self.touched.clear();
-            self.synced = true;
-            return;
-        }
+    /// Restores the invariant of the stage buffers: zero tail derivatives.
+    fn begin(&mut self) {
+        let n = self.zeros.len();
+        let [k1, k2, k3, k4] = &mut self.kt;
+        let (k1, k2, k3, k4) = (&mut k1[..n], &mut k2[..n], &mut k3[..n], &mut k4[..n]);
         for &s in &self.touched.list {
             for g in 0..self.groups {
-                let i = self.head + g * self.slots + s;
-                self.tmp[i] = y[i];
-                for k in &mut self.k {
-                    k[i] = 0.0;
-                }
+                let i = g * self.slots + s;
+                k1[i] = 0.0;
+                k2[i] = 0.0;
+                k3[i] = 0.0;
+                k4[i] = 0.0;
             }
         }
         self.touched.clear();
     }
+}
 
-    /// `tmp = y + c k_stage` on the head and the slots marked so far (a slot marked in an
-    /// earlier stage but not this one gets `y + c 0 = y` back).
-    #[inline]
-    fn stage_state(&mut self, y: &[f64], stage: usize, c: f64) {
-        let k = &self.k[stage];
-        let h = self.head;
-        for ((t, &yi), &ki) in self.tmp[..h].iter_mut().zip(&y[..h]).zip(&k[..h]) {
-            *t = yi + c * ki;
-        }
-        for &s in &self.touched.list {
-            for g in 0..self.groups {
-                let i = h + g * self.slots + s;
-                self.tmp[i] = y[i] + c * k[i];
-            }
-        }
-    }
+/// The head of a stage state, `y + c k`.
+#[inline(always)]
+fn stage_head<const H: usize>(y: &[f64; H], k: &[f64; H], c: f64) -> [f64; H] {
+    std::array::from_fn(|i| y[i] + c * k[i])
 }
 
 #[cfg(test)]
@@ -176,14 +243,21 @@ mod tests {
     use crate::rng::uniform_pm1;
 
     /// A head oscillator driving two tail groups of five slots in which a moving window of
-    /// two slots is active.
-    fn rhs(t: f64, y: &[f64], dy: &mut [f64], mut mark: impl FnMut(usize)) {
-        dy[0] = y[1];
-        dy[1] = -y[0] - 0.1 * y[1];
-        let at = ((y[0] + 1.5) * 5.0 / 3.0).clamp(0.0, 3.0) as usize;
+    /// two slots is active; `tail(i)` reads entry `i` of the tail.
+    fn rhs(
+        t: f64,
+        head: &[f64],
+        tail: impl Fn(usize) -> f64,
+        dhead: &mut [f64],
+        dtail: &mut [f64],
+        mut mark: impl FnMut(usize),
+    ) {
+        dhead[0] = head[1];
+        dhead[1] = -head[0] - 0.1 * head[1];
+        let at = ((head[0] + 1.5) * 5.0 / 3.0).clamp(0.0, 3.0) as usize;
         for s in [at, at + 1] {
-            dy[2 + s] = (t + y[0]) * y[2 + s].cos();
-            dy[7 + s] = y[1] - y[7 + s];
+            dtail[s] = (t + head[0]) * tail(s).cos();
+            dtail[5 + s] = head[1] - tail(5 + s);
             mark(s);
         }
     }
@@ -195,16 +269,17 @@ mod tests {
         y0[0] = 1.2;
         let (mut dense, mut sparse) = (y0.clone(), y0.clone());
         let mut rk = Rk4::new(len);
-        let mut sk = SparseTailRk4::new(2, 2, 5);
+        let mut sk = SparseTailRk4::<2>::new(2, 5);
         let dt = 0.01;
         for n in 0..2000 {
             let t = n as f64 * dt;
             rk.step(t, dt, &mut dense, |_, t, y, dy| {
                 dy.fill(0.0);
-                rhs(t, y, dy, |_| {});
+                let (dh, dt) = dy.split_at_mut(2);
+                rhs(t, &y[..2], |i| y[2 + i], dh, dt, |_| {});
             });
-            sk.step(t, dt, &mut sparse, |_, t, y, dy, touched| {
-                rhs(t, y, dy, |i| touched.mark(i));
+            sk.step(t, dt, &mut sparse, |_, t, head, tail, dh, dt, touched| {
+                rhs(t, head, |i| tail.at(i), dh, dt, |i| touched.mark(i));
             });
             // The caller may clamp what the step touched.
             for &s in sk.touched() {
@@ -224,21 +299,27 @@ mod tests {
     }
 
     #[test]
-    fn resync_picks_up_outside_changes() {
-        let mut sk = SparseTailRk4::new(1, 1, 2);
+    fn sees_outside_changes_of_the_tail() {
+        let mut sk = SparseTailRk4::<1>::new(1, 2);
         let mut y = vec![0.0, 1.0, 2.0];
-        let f = |_: usize, _: f64, y: &[f64], dy: &mut [f64], t: &mut Touched| {
-            dy[0] = 1.0;
-            dy[2] = y[2];
+        let f = |_: usize,
+                 _: f64,
+                 _: &[f64; 1],
+                 tail: StageTail,
+                 dh: &mut [f64; 1],
+                 dt: &mut [f64],
+                 t: &mut Touched| {
+            dh[0] = 1.0;
+            dt[1] = tail.at(1);
             t.mark(1);
         };
         sk.step(0.0, 0.1, &mut y, f);
         y[2] = 10.0;
-        sk.resync();
         sk.step(0.1, 0.1, &mut y, f);
         let growth = 1.0 + 0.1 + 0.01 / 2.0 + 0.001 / 6.0 + 0.0001 / 24.0;
         assert!((y[2] - 10.0 * growth).abs() < 1e-12);
         assert_eq!(y[1], 1.0);
         assert!((y[0] - 0.2).abs() < 1e-15);
+        assert_eq!(sk.at_rest(&y).at(1), y[2]);
     }
 }

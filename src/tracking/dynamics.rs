@@ -1,12 +1,12 @@
 //! The closed loop's right-hand side: plant (9), reference model, disturbance and the law
 //! evaluated at one RK4 stage, and one RK4 step of it.
 
-use super::controller::{ControlInput, ControlOutput, TrackingLaw};
+use super::controller::{AdaptationRates, ControlInput, ControlOutput, TrackingLaw};
 use super::plant::Plant;
 use super::reference::Reference;
 use super::summary::Sample;
 use crate::fuzzy::NoRuleFires;
-use crate::integrator::{SparseTailRk4, Touched};
+use crate::integrator::{SparseTailRk4, StageTail, Touched};
 use crate::signals::{HeldLevel, Signal};
 use crate::sliding_surface::SlidingSurface;
 
@@ -59,18 +59,22 @@ impl Dynamics {
             .then(|| self.held_eta.at(&self.disturbance, t_mid));
     }
 
-    /// Writes `y'` at stage time `t` (inside the step set up by [`Self::begin_step`]) and
-    /// returns the sample at that instant. The adaptation rates are written and marked in
-    /// `touched` only where they may be non-zero (the rules that fire); the other entries of
-    /// `dy` are left alone. With `held`, `u` and the adaptation rates are the held ones.
+    /// Writes the state derivative at stage time `t` (inside the step set up by
+    /// [`Self::begin_step`]) and returns the sample at that instant. The stage state is `y`
+    /// (`[x, x', x_d, x_d']`) with the parameters in `theta`; its derivative is `head`, and
+    /// `rates` (`theta_f'` then `theta_g'`), which is written and marked in `touched` only
+    /// where it may be non-zero (the rules that fire); its other entries are left alone.
+    /// With `held`, `u` and the adaptation rates are the held ones.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
     pub(super) fn eval<L: TrackingLaw>(
         &mut self,
         law: &mut L,
         t: f64,
-        y: &[f64],
-        dy: &mut [f64],
+        y: &[f64; THETA],
+        theta: StageTail,
+        head: &mut [f64; THETA],
+        rates: &mut [f64],
         touched: &mut Touched,
         held: Option<&Held>,
     ) -> Result<Sample, NoRuleFires> {
@@ -81,7 +85,6 @@ impl Dynamics {
         let w = self.step_w.unwrap_or_else(|| self.reference.input(t));
         let xd = self.reference.desired(t, [y[2], y[3]], w);
         let e = [x[0] - xd[0], x[1] - xd[1]];
-        let (head, rates) = dy.split_at_mut(THETA);
         let out = match held {
             Some(h) => {
                 for &s in &h.moving {
@@ -95,21 +98,20 @@ impl Dynamics {
             }
             None => {
                 let (df, dg) = rates.split_at_mut(self.m_f);
-                let theta = &y[THETA..];
+                let (theta_f, theta_g) = theta.split_at(self.m_f);
                 let input = ControlInput {
                     x,
                     e,
                     xd_n: xd[2],
-                    theta_f: &theta[..self.m_f],
-                    theta_g: &theta[self.m_f..],
+                    theta_f,
+                    theta_g,
                 };
-                let out = law.evaluate(&self.plant, &input, df, dg)?;
-                if let Some(xi) = law.regressor() {
-                    for (i, _) in xi.firing() {
-                        touched.mark(i);
-                    }
-                }
-                out
+                let mut rates = AdaptationRates {
+                    theta_f: df,
+                    theta_g: dg,
+                    touched,
+                };
+                law.evaluate(&self.plant, &input, &mut rates)?
             }
         };
         let u = match self.u_max {
@@ -138,20 +140,30 @@ impl Dynamics {
         })
     }
 
-    /// Computes a fresh controller output and rates at the current state, for the hold.
+    /// Computes a fresh controller output and rates at the current state `[head, theta]`, for
+    /// the hold.
+    #[allow(clippy::too_many_arguments)]
     pub(super) fn sample_controller<L: TrackingLaw>(
         &mut self,
         law: &mut L,
         t: f64,
-        y: &[f64],
-        dy: &mut [f64],
+        y: &[f64; THETA],
+        theta: StageTail,
         scratch: &mut Touched,
         held: &mut Held,
     ) -> Result<(), NoRuleFires> {
-        dy.fill(0.0);
+        held.rates.fill(0.0);
         scratch.clear();
-        let s = self.eval(law, t, y, dy, scratch, None)?;
-        held.rates.copy_from_slice(&dy[THETA..]);
+        let s = self.eval(
+            law,
+            t,
+            y,
+            theta,
+            &mut [0.0; THETA],
+            &mut held.rates,
+            scratch,
+            None,
+        )?;
         held.moving.clear();
         held.moving.extend_from_slice(scratch.indices());
         held.out = ControlOutput {
@@ -170,7 +182,7 @@ impl Dynamics {
 pub(super) fn integrate<L: TrackingLaw>(
     dyn_: &mut Dynamics,
     law: &mut L,
-    rk: &mut SparseTailRk4,
+    rk: &mut SparseTailRk4<THETA>,
     t0: f64,
     dt: f64,
     y: &mut [f64],
@@ -178,22 +190,24 @@ pub(super) fn integrate<L: TrackingLaw>(
     first: &mut Option<Sample>,
     failure: &mut Option<NoRuleFires>,
 ) {
-    // Two instances, so that the continuous one has no hold test in its stages.
+    // Two instances, so that the continuous one has no hold test in its stages. The stage
+    // evaluation stays one function called four times: inlined four times it runs slower
+    // (the step no longer fits the processor's decoded-instruction cache).
     match held {
-        Some(h) => rk.step(t0, dt, y, |stage, t, y, dy, touched| {
+        Some(h) => rk.step(t0, dt, y, |stage, t, y, theta, dh, rates, touched| {
             keep(
                 stage,
-                dyn_.eval(law, t, y, dy, touched, Some(h)),
-                dy,
+                dyn_.eval(law, t, y, theta, dh, rates, touched, Some(h)),
+                dh,
                 first,
                 failure,
             )
         }),
-        None => rk.step(t0, dt, y, |stage, t, y, dy, touched| {
+        None => rk.step(t0, dt, y, |stage, t, y, theta, dh, rates, touched| {
             keep(
                 stage,
-                dyn_.eval(law, t, y, dy, touched, None),
-                dy,
+                dyn_.eval(law, t, y, theta, dh, rates, touched, None),
+                dh,
                 first,
                 failure,
             )
@@ -207,7 +221,7 @@ pub(super) fn integrate<L: TrackingLaw>(
 fn keep(
     stage: usize,
     result: Result<Sample, NoRuleFires>,
-    dy: &mut [f64],
+    dy: &mut [f64; THETA],
     first: &mut Option<Sample>,
     failure: &mut Option<NoRuleFires>,
 ) {
@@ -218,7 +232,7 @@ fn keep(
             }
         }
         Err(e) => {
-            dy[..THETA].fill(0.0);
+            *dy = [0.0; THETA];
             failure.get_or_insert(e);
         }
     }

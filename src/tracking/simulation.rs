@@ -28,7 +28,7 @@ pub struct TrackingSim {
     config: TrackingConfig,
     dyn_: Dynamics,
     controller: Controller,
-    rk: SparseTailRk4,
+    rk: SparseTailRk4<THETA>,
     y: Vec<f64>,
     /// Scratch derivative and marks for evaluations outside a step.
     dy: Vec<f64>,
@@ -100,7 +100,7 @@ impl TrackingSim {
                 held_w: HeldLevel::default(),
                 held_eta: HeldLevel::default(),
             },
-            rk: SparseTailRk4::new(THETA, groups, params[0]),
+            rk: SparseTailRk4::new(groups, params[0]),
             dy: vec![0.0; len],
             scratch: Touched::new(params[0]),
             y,
@@ -194,11 +194,14 @@ impl TrackingSim {
         self.dyn_.begin_step(t + 0.5 * self.config.dt);
         let held = self.hold_steps.map(|_| &self.held);
         self.scratch.clear();
+        let (head, rates) = self.dy.split_at_mut(THETA);
         self.dyn_.eval(
             &mut self.controller,
             t,
-            &self.y,
-            &mut self.dy,
+            self.y[..THETA].try_into().expect("the state has its head"),
+            self.rk.at_rest(&self.y),
+            head.try_into().expect("the derivative has its head"),
+            rates,
             &mut self.scratch,
             held,
         )
@@ -245,8 +248,8 @@ impl TrackingSim {
                 if let Err(e) = self.dyn_.sample_controller(
                     &mut self.controller,
                     t0,
-                    &self.y,
-                    &mut self.dy,
+                    self.y[..THETA].try_into().expect("the state has its head"),
+                    self.rk.at_rest(&self.y),
                     &mut self.scratch,
                     &mut self.held,
                 ) {

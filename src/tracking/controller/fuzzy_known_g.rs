@@ -1,7 +1,7 @@
 //! Controller I (27): `f` unknown and approximated by a fuzzy system, `g` known.
 
 use super::gains::KnownGGain;
-use super::{projected_rate, ControlInput, ControlOutput, TrackingLaw};
+use super::{AdaptationRates, ControlInput, ControlOutput, TrackingLaw};
 use crate::fuzzy::{FuzzySystem, NoRuleFires, Regressor};
 use crate::sliding_surface::SlidingSurface;
 use crate::tracking::plant::Plant;
@@ -68,35 +68,34 @@ impl TrackingLaw for FuzzyKnownG {
         &mut self,
         plant: &Plant,
         input: &ControlInput,
-        dtheta_f: &mut [f64],
-        _dtheta_g: &mut [f64],
+        rates: &mut AdaptationRates,
     ) -> Result<ControlOutput, NoRuleFires> {
         self.fuzzy.evaluate(&input.x, &mut self.xi)?;
         let sigma = self.surface.sigma(&input.e);
         let kte = self.surface.k_dot_e(&input.e);
-        let f_hat = self.xi.dot(input.theta_f);
+        let theta = &input.theta_f;
+        // theta_f^T xi (13) and ||xi||^2 in one pass over the firing rules.
+        let (mut f_hat, mut norm_sq) = (0.0, 0.0);
+        for (i, w) in self.xi.firing() {
+            f_hat += theta.at(i) * w;
+            norm_sq += w * w;
+        }
         // (33) with h = ||xi|| ||theta_bar - theta_under||.
-        let k_s = self.gain.at(self.xi.norm_sq());
+        let k_s = self.gain.at(norm_sq);
         let u_s = -k_s * sigma;
         let u = (-f_hat - self.mu * sigma + input.xd_n - kte + u_s) / plant.g(&input.x);
-        projected_rate(
-            &self.xi,
-            self.gamma_f * sigma,
-            input.theta_f,
-            self.bounds_f,
-            dtheta_f,
-        );
+        // (25): theta_f' = Proj(gamma_f sigma xi).
+        let scale = self.gamma_f * sigma;
+        for (i, w) in self.xi.firing() {
+            rates.project_f(i, theta.at(i), scale * w, self.bounds_f);
+        }
         Ok(ControlOutput { u, sigma, k_s })
-    }
-
-    #[inline]
-    fn regressor(&self) -> Option<&Regressor> {
-        Some(&self.xi)
     }
 }
 
 #[cfg(test)]
 mod tests {
+    use super::super::test_support::Bench;
     use super::*;
     use crate::fuzzy::Partition;
     use crate::tracking::plant::ElectricDrive;
@@ -131,15 +130,9 @@ mod tests {
         theta[3] = 8.0;
         theta[4] = -4.0;
         theta[9] = 200.0; // on the upper bound
-        let input = ControlInput {
-            x: [0.0, 2.75],
-            e: [0.001, 0.02],
-            xd_n: 100.0,
-            theta_f: &theta,
-            theta_g: &[],
-        };
-        let mut d = vec![0.0; 12];
-        let out = c.evaluate(&plant, &input, &mut d, &mut []).unwrap();
+        let mut bench = Bench::new(theta, vec![]);
+        let out = bench.evaluate(&mut c, &plant, [0.0, 2.75], [0.001, 0.02], 100.0);
+        let d = &bench.rate_f;
         let sigma = 40.0 * 0.001 + 0.02;
         let f_hat = 0.25 * (8.0 - 4.0 + 200.0);
         let k_s = 2500.0 / 200.0 + (0.5 * 12f64.sqrt() * 400.0).powi(2) / 200.0;

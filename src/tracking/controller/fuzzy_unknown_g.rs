@@ -1,7 +1,7 @@
 //! Controller II (44): `f` and `g` both unknown, each approximated by a fuzzy system.
 
 use super::gains::UnknownGGain;
-use super::{projected_rate, ControlInput, ControlOutput, TrackingLaw};
+use super::{AdaptationRates, ControlInput, ControlOutput, TrackingLaw};
 use crate::fuzzy::{FuzzySystem, NoRuleFires, Regressor};
 use crate::sliding_surface::SlidingSurface;
 use crate::tracking::plant::Plant;
@@ -29,6 +29,8 @@ pub struct FuzzyUnknownG {
     gain: UnknownGGain,
     /// `mu / g_lower` of (44).
     mu_over_g_lower: f64,
+    /// Scratch: `[theta_f, theta_g]` at the firing rules.
+    theta_at: Vec<[f64; 2]>,
 }
 
 impl FuzzyUnknownG {
@@ -59,6 +61,7 @@ impl FuzzyUnknownG {
             gamma,
             bounds_f,
             bounds_g,
+            theta_at: vec![[0.0; 2]; fuzzy.rules()],
             fuzzy,
             xi,
             gain,
@@ -80,42 +83,39 @@ impl TrackingLaw for FuzzyUnknownG {
         &mut self,
         _plant: &Plant,
         input: &ControlInput,
-        dtheta_f: &mut [f64],
-        dtheta_g: &mut [f64],
+        rates: &mut AdaptationRates,
     ) -> Result<ControlOutput, NoRuleFires> {
         self.fuzzy.evaluate(&input.x, &mut self.xi)?;
         let sigma = self.surface.sigma(&input.e);
         let kte = self.surface.k_dot_e(&input.e);
-        let (f_hat, g_hat) = self.xi.dot2(input.theta_f, input.theta_g);
+        let (tf, tg) = (&input.theta_f, &input.theta_g);
+        // theta_f^T xi, theta_g^T xi (13) and ||xi||^2 in one pass over the firing rules.
+        let (mut f_hat, mut g_hat, mut norm_sq) = (0.0, 0.0, 0.0);
+        let n = self.xi.firing_count();
+        let at = &mut self.theta_at[..n];
+        for ((i, w), a) in self.xi.firing().zip(at.iter_mut()) {
+            *a = [tf.at(i), tg.at(i)];
+            f_hat += a[0] * w;
+            g_hat += a[1] * w;
+            norm_sq += w * w;
+        }
         let u_a = (-f_hat + input.xd_n - kte) / g_hat;
         // (50) with h_f = ||xi|| ||theta_f_bar - theta_f_under||, h_g = ||xi|| ||..|| |u_a|.
-        let k_s = self.gain.at(self.xi.norm_sq(), u_a);
+        let k_s = self.gain.at(norm_sq, u_a);
         let u = u_a - self.mu_over_g_lower * sigma - k_s * sigma;
-        projected_rate(
-            &self.xi,
-            self.gamma[0] * sigma,
-            input.theta_f,
-            self.bounds_f,
-            dtheta_f,
-        );
-        projected_rate(
-            &self.xi,
-            self.gamma[1] * sigma * u_a,
-            input.theta_g,
-            self.bounds_g,
-            dtheta_g,
-        );
+        // (48): theta_f' = Proj(gamma_f sigma xi), theta_g' = Proj(gamma_g sigma xi u_a).
+        let (scale_f, scale_g) = (self.gamma[0] * sigma, self.gamma[1] * sigma * u_a);
+        for ((i, w), a) in self.xi.firing().zip(at.iter()) {
+            rates.project_f(i, a[0], scale_f * w, self.bounds_f);
+            rates.project_g(i, a[1], scale_g * w, self.bounds_g);
+        }
         Ok(ControlOutput { u, sigma, k_s })
-    }
-
-    #[inline]
-    fn regressor(&self) -> Option<&Regressor> {
-        Some(&self.xi)
     }
 }
 
 #[cfg(test)]
 mod tests {
+    use super::super::test_support::Bench;
     use super::*;
     use crate::fuzzy::Partition;
     use crate::tracking::plant::ElectricDrive;
@@ -143,17 +143,9 @@ mod tests {
             FuzzySystem::new(vec![x, xd]),
         );
         let plant = Plant::ElectricDrive(ElectricDrive::new(0.1, 10.0));
-        let theta_f = vec![4.0; 12];
-        let theta_g = vec![150.0; 12];
-        let input = ControlInput {
-            x: [0.0, 2.75],
-            e: [0.001, 0.02],
-            xd_n: 100.0,
-            theta_f: &theta_f,
-            theta_g: &theta_g,
-        };
-        let (mut df, mut dg) = (vec![0.0; 12], vec![0.0; 12]);
-        let out = c.evaluate(&plant, &input, &mut df, &mut dg).unwrap();
+        let mut bench = Bench::new(vec![4.0; 12], vec![150.0; 12]);
+        let out = bench.evaluate(&mut c, &plant, [0.0, 2.75], [0.001, 0.02], 100.0);
+        let (df, dg) = (&bench.rate_f, &bench.rate_g);
         let sigma = 0.06;
         let u_a = (-4.0 + 100.0 - 0.8) / 150.0;
         let (hf, hg) = (0.5 * 12f64.sqrt() * 400.0, 0.5 * 12f64.sqrt() * 100.0 * u_a);

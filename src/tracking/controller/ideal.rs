@@ -1,6 +1,6 @@
 //! The ideal law (17), which knows the true `f` and `g`: the baseline the fuzzy laws approach.
 
-use super::{ControlInput, ControlOutput, TrackingLaw};
+use super::{AdaptationRates, ControlInput, ControlOutput, TrackingLaw};
 use crate::fuzzy::NoRuleFires;
 use crate::sliding_surface::SlidingSurface;
 use crate::tracking::plant::Plant;
@@ -21,8 +21,7 @@ impl TrackingLaw for IdealLaw {
         &mut self,
         plant: &Plant,
         input: &ControlInput,
-        _dtheta_f: &mut [f64],
-        _dtheta_g: &mut [f64],
+        _rates: &mut AdaptationRates,
     ) -> Result<ControlOutput, NoRuleFires> {
         let sigma = self.surface.sigma(&input.e);
         let kte = self.surface.k_dot_e(&input.e);
@@ -33,6 +32,7 @@ impl TrackingLaw for IdealLaw {
 
 #[cfg(test)]
 mod tests {
+    use super::super::test_support::Bench;
     use super::*;
     use crate::tracking::plant::ElectricDrive;
 
@@ -43,14 +43,8 @@ mod tests {
             surface: SlidingSurface::new(vec![40.0]),
             mu: 250.0,
         };
-        let input = ControlInput {
-            x: [0.1, 0.2],
-            e: [0.01, -0.1],
-            xd_n: 30.0,
-            theta_f: &[],
-            theta_g: &[],
-        };
-        let out = law.evaluate(&plant, &input, &mut [], &mut []).unwrap();
+        let mut bench = Bench::new(vec![], vec![]);
+        let out = bench.evaluate(&mut law, &plant, [0.1, 0.2], [0.01, -0.1], 30.0);
         let f = -50.0 * 1.0f64.atan();
         let sigma = 40.0 * 0.01 - 0.1;
         let expect = (-f - 250.0 * sigma + 30.0 - 40.0 * -0.1) / 100.0;

@@ -10,7 +10,9 @@ pub use fuzzy_unknown_g::FuzzyUnknownG;
 pub use ideal::IdealLaw;
 
 use super::plant::Plant;
-use crate::fuzzy::{NoRuleFires, Regressor};
+use crate::fuzzy::NoRuleFires;
+use crate::integrator::{StageTail, Touched};
+use crate::projection::proj;
 
 /// What a controller reads at one instant.
 #[derive(Clone, Copy, Debug)]
@@ -21,10 +23,38 @@ pub struct ControlInput<'a> {
     pub e: [f64; 2],
     /// `x_d^(n)`, here `x_d''`.
     pub xd_n: f64,
-    /// Current `theta_f` (empty for the ideal law).
-    pub theta_f: &'a [f64],
+    /// Current `theta_f` (empty for the ideal law), read at the rules that fire.
+    pub theta_f: StageTail<'a>,
     /// Current `theta_g` (empty unless the law adapts `g`).
-    pub theta_g: &'a [f64],
+    pub theta_g: StageTail<'a>,
+}
+
+/// Where a law writes its adaptation rates `theta_f'` and `theta_g'`: at the rules that fire
+/// only, each marked in `touched`. Every other entry is zero on entry and stays so.
+#[derive(Debug)]
+pub struct AdaptationRates<'a> {
+    /// `theta_f'`, as long as `theta_f`.
+    pub theta_f: &'a mut [f64],
+    /// `theta_g'`, as long as `theta_g` (empty unless the law adapts `g`).
+    pub theta_g: &'a mut [f64],
+    /// The rules whose rates were written.
+    pub touched: &'a mut Touched,
+}
+
+impl AdaptationRates<'_> {
+    /// Rule `i` of `theta_f'`: `Proj(alpha)` (14) at `theta_f_i = theta`.
+    #[inline(always)]
+    pub fn project_f(&mut self, i: usize, theta: f64, alpha: f64, bounds: [f64; 2]) {
+        self.theta_f[i] = proj(theta, alpha, bounds[0], bounds[1]);
+        self.touched.mark(i);
+    }
+
+    /// Rule `i` of `theta_g'`: `Proj(alpha)` (14) at `theta_g_i = theta`.
+    #[inline(always)]
+    pub fn project_g(&mut self, i: usize, theta: f64, alpha: f64, bounds: [f64; 2]) {
+        self.theta_g[i] = proj(theta, alpha, bounds[0], bounds[1]);
+        self.touched.mark(i);
+    }
 }
 
 /// What a controller computes at one instant, besides the adaptation rates.
@@ -40,22 +70,13 @@ pub struct ControlOutput {
 
 /// One interface for every tracking controller.
 pub trait TrackingLaw {
-    /// Computes `u`, and writes `theta_f'` and `theta_g'` (as long as the parameter vectors)
-    /// at the entries of the rules that fire (see [`Controller::regressor`]); the other
-    /// entries are zero on entry and are left alone.
+    /// Computes `u`, and writes `theta_f'` and `theta_g'` at the rules that fire.
     fn evaluate(
         &mut self,
         plant: &Plant,
         input: &ControlInput,
-        dtheta_f: &mut [f64],
-        dtheta_g: &mut [f64],
+        rates: &mut AdaptationRates,
     ) -> Result<ControlOutput, NoRuleFires>;
-
-    /// The regressor of the last evaluation, whose firing rules are the entries of `theta_f'`
-    /// and `theta_g'` it wrote; `None` for a law that adapts nothing.
-    fn regressor(&self) -> Option<&Regressor> {
-        None
-    }
 }
 
 /// The controllers, dispatched without a vtable in the inner loop.
@@ -88,37 +109,65 @@ impl TrackingLaw for Controller {
         &mut self,
         plant: &Plant,
         input: &ControlInput,
-        dtheta_f: &mut [f64],
-        dtheta_g: &mut [f64],
+        rates: &mut AdaptationRates,
     ) -> Result<ControlOutput, NoRuleFires> {
         match self {
-            Controller::Ideal(c) => c.evaluate(plant, input, dtheta_f, dtheta_g),
-            Controller::FuzzyKnownG(c) => c.evaluate(plant, input, dtheta_f, dtheta_g),
-            Controller::FuzzyUnknownG(c) => c.evaluate(plant, input, dtheta_f, dtheta_g),
-        }
-    }
-
-    #[inline]
-    fn regressor(&self) -> Option<&Regressor> {
-        match self {
-            Controller::Ideal(_) => None,
-            Controller::FuzzyKnownG(c) => Some(c.regressor()),
-            Controller::FuzzyUnknownG(c) => Some(c.regressor()),
+            Controller::Ideal(c) => c.evaluate(plant, input, rates),
+            Controller::FuzzyKnownG(c) => c.evaluate(plant, input, rates),
+            Controller::FuzzyUnknownG(c) => c.evaluate(plant, input, rates),
         }
     }
 }
 
-/// Writes `Proj_theta(scale * xi)` (14)-(16) into `out` for the adaptation laws (25) and
-/// (42), at the rules that fire only: elsewhere the rate is zero, and `out` is left as it is.
-#[inline]
-pub(crate) fn projected_rate(
-    xi: &Regressor,
-    scale: f64,
-    theta: &[f64],
-    bounds: [f64; 2],
-    out: &mut [f64],
-) {
-    for (i, w) in xi.firing() {
-        out[i] = crate::projection::proj(theta[i], scale * w, bounds[0], bounds[1]);
+#[cfg(test)]
+pub(crate) mod test_support {
+    use super::*;
+
+    /// Parameter vectors and rate buffers for calling a law outside a simulation.
+    pub(crate) struct Bench {
+        pub theta_f: Vec<f64>,
+        pub theta_g: Vec<f64>,
+        zeros: Vec<f64>,
+        pub rate_f: Vec<f64>,
+        pub rate_g: Vec<f64>,
+        pub touched: Touched,
+    }
+
+    impl Bench {
+        pub(crate) fn new(theta_f: Vec<f64>, theta_g: Vec<f64>) -> Self {
+            let n = theta_f.len().max(theta_g.len());
+            Self {
+                rate_f: vec![0.0; theta_f.len()],
+                rate_g: vec![0.0; theta_g.len()],
+                zeros: vec![0.0; n],
+                touched: Touched::new(n),
+                theta_f,
+                theta_g,
+            }
+        }
+
+        /// Evaluates `law` at `x`, `e`, `xd_n` on these parameters.
+        pub(crate) fn evaluate(
+            &mut self,
+            law: &mut impl TrackingLaw,
+            plant: &Plant,
+            x: [f64; 2],
+            e: [f64; 2],
+            xd_n: f64,
+        ) -> ControlOutput {
+            let input = ControlInput {
+                x,
+                e,
+                xd_n,
+                theta_f: StageTail::new(&self.theta_f, &self.zeros[..self.theta_f.len()], 0.0),
+                theta_g: StageTail::new(&self.theta_g, &self.zeros[..self.theta_g.len()], 0.0),
+            };
+            let mut rates = AdaptationRates {
+                theta_f: &mut self.rate_f,
+                theta_g: &mut self.rate_g,
+                touched: &mut self.touched,
+            };
+            law.evaluate(plant, &input, &mut rates).unwrap()
+        }
     }
 }
