@@ -67,7 +67,17 @@ impl Partition {
     #[inline]
     pub fn fire(&self, v: f64, out: &mut [(usize, f64)]) -> usize {
         if let Some(c) = &self.centres {
-            return fire_shoulder_triangle(c, v, out);
+            let Some((i, grades)) = fire_shoulder_triangle(c, v) else {
+                return 0;
+            };
+            let mut n = 0;
+            for (k, g) in grades.into_iter().enumerate() {
+                if g > 0.0 {
+                    out[n] = (i + k, g);
+                    n += 1;
+                }
+            }
+            return n;
         }
         let mut n = 0;
         for (i, set) in self.sets.iter().enumerate() {
@@ -123,40 +133,33 @@ impl Partition {
     }
 }
 
-/// [`Partition::fire`] for a shoulder-triangle partition on sorted `c`: at most the two sets
-/// around `v` fire, with the same grades (bit for bit) as the generic membership formulas.
+/// The firing sets of a shoulder-triangle partition on sorted `c` at `v`: at most the two
+/// sets `i` and `i + 1` around `v` fire, returned as `(i, [grade of i, grade of i + 1])` (one
+/// of the grades is zero at a centre and beyond the outer centres); `None` when `v` is NaN.
+///
+/// Between `c[i]` and `c[i + 1]` the grades are `(c[i + 1] - v) / w` and `(v - c[i]) / w`,
+/// `w = c[i + 1] - c[i]`, computed with one reciprocal of `w`, which depends on `i` alone: the
+/// grades are then a multiplication, not a division, after `v` is known. They agree with the
+/// membership formulas to a rounding.
 #[inline(always)]
-pub(super) fn fire_shoulder_triangle(c: &[f64], v: f64, out: &mut [(usize, f64)]) -> usize {
+pub(super) fn fire_shoulder_triangle(c: &[f64], v: f64) -> Option<(usize, [f64; 2])> {
     let last = c.len() - 1;
     if v.is_nan() {
-        return 0;
+        return None;
     }
     if v <= c[0] {
-        out[0] = (0, 1.0);
-        return 1;
+        return Some((0, [1.0, 0.0]));
     }
     if v >= c[last] {
-        out[0] = (last, 1.0);
-        return 1;
+        return Some((last - 1, [0.0, 1.0]));
     }
-    // c[i] < v < c[i + 1] or v == c[i] for some interior i.
+    // c[i] <= v < c[i + 1] for some i < last.
     let mut i = 0;
     while v >= c[i + 1] {
         i += 1;
     }
-    let width = c[i + 1] - c[i];
-    let down = (c[i + 1] - v) / width;
-    let up = (v - c[i]) / width;
-    let mut n = 0;
-    if down > 0.0 {
-        out[n] = (i, down);
-        n += 1;
-    }
-    if up > 0.0 {
-        out[n] = (i + 1, up);
-        n += 1;
-    }
-    n
+    let inv = 1.0 / (c[i + 1] - c[i]);
+    Some((i, [(c[i + 1] - v) * inv, (v - c[i]) * inv]))
 }
 
 #[cfg(test)]
@@ -187,8 +190,20 @@ mod tests {
         p.validate("f").unwrap();
     }
 
+    /// The same sets fire, with the grades of the formulas to a rounding of the reciprocal.
+    fn assert_same_firing(a: &[(usize, f64)], b: &[(usize, f64)], v: f64) {
+        assert_eq!(a.len(), b.len(), "at {v}");
+        for (x, y) in a.iter().zip(b) {
+            assert_eq!(x.0, y.0, "at {v}");
+            assert!(
+                (x.1 - y.1).abs() <= 2.0 * f64::EPSILON,
+                "at {v}: {x:?} {y:?}"
+            );
+        }
+    }
+
     #[test]
-    fn fast_path_equals_the_generic_formulas_bit_for_bit() {
+    fn fast_path_equals_the_generic_formulas() {
         let fast = xdot();
         let generic = Partition {
             centres: None,
@@ -198,7 +213,7 @@ mod tests {
         for k in 0..=120_000 {
             let v = -30.0 + 0.0005 * k as f64;
             let (na, nb) = (fast.fire(v, &mut a), generic.fire(v, &mut b));
-            assert_eq!(&a[..na], &b[..nb], "at {v}");
+            assert_same_firing(&a[..na], &b[..nb], v);
         }
         for v in [
             -20.0,
@@ -213,6 +228,7 @@ mod tests {
             let (na, nb) = (fast.fire(v, &mut a), generic.fire(v, &mut b));
             assert_eq!(&a[..na], &b[..nb], "at {v}");
         }
+        assert_eq!(fast.fire(f64::NAN, &mut a), 0);
     }
 
     #[test]

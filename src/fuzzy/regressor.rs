@@ -61,6 +61,31 @@ impl Regressor {
         self.len = n;
     }
 
+    /// The two-input product rule (12) on two partitions of unity: sets `i0`, `i0 + 1` of
+    /// input 1 with grades `a`, and `j0`, `j0 + 1` of input 2 with grades `b`. Each input's
+    /// grades sum to one, so the denominator of (12) is one and `xi` is the product itself;
+    /// rules with a zero product do not fire.
+    #[inline(always)]
+    pub(super) fn set_unit_product(
+        &mut self,
+        (i0, a): (usize, [f64; 2]),
+        (j0, b): (usize, [f64; 2]),
+        stride: usize,
+    ) {
+        let mut k = 0;
+        for (di, ga) in a.into_iter().enumerate() {
+            for (dj, gb) in b.into_iter().enumerate() {
+                let strength = ga * gb;
+                if strength > 0.0 {
+                    self.idx[k] = (i0 + di) * stride + j0 + dj;
+                    self.w[k] = strength;
+                    k += 1;
+                }
+            }
+        }
+        self.len = k;
+    }
+
     /// Divides every strength by `total` (the center-average denominator of (11)).
     #[inline]
     pub(super) fn normalise(&mut self, total: f64) {

@@ -104,18 +104,17 @@ impl FuzzySystem {
     #[inline(always)]
     pub fn evaluate(&mut self, v: &[f64], reg: &mut Regressor) -> Result<(), NoRuleFires> {
         if let Some([c0, c1]) = &self.shoulder2 {
-            // Two shoulder-triangle inputs: at most two sets of each fire, on the stack.
-            let (mut a, mut b) = ([(0, 0.0); 2], [(0, 0.0); 2]);
-            let na = fire_shoulder_triangle(c0, v[0], &mut a);
-            let nb = fire_shoulder_triangle(c1, v[1], &mut b);
-            if na == 0 || nb == 0 {
-                let input = usize::from(na != 0);
+            // Two shoulder-triangle inputs: at most two sets of each fire, held in registers.
+            let a = fire_shoulder_triangle(c0, v[0]);
+            let b = fire_shoulder_triangle(c1, v[1]);
+            let (Some(a), Some(b)) = (a, b) else {
+                let input = usize::from(a.is_some());
                 return Err(NoRuleFires {
                     input,
                     value: v[input],
                 });
-            }
-            reg.set_product(&a[..na], &b[..nb], self.strides[0]);
+            };
+            reg.set_unit_product(a, b, self.strides[0]);
             return Ok(());
         }
         self.evaluate_grid(v, reg)

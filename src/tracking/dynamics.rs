@@ -120,7 +120,7 @@ impl Dynamics {
         };
         let eta = self.step_eta.unwrap_or_else(|| self.disturbance.value(t));
         head[0] = x[1];
-        head[1] = f + g * u + eta; // (9)
+        head[1] = (f + eta) + g * u; // (9)
         let dr = self.reference.state_derivative(xd);
         head[2] = dr[0];
         head[3] = dr[1];

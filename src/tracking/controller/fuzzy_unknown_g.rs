@@ -90,7 +90,7 @@ impl TrackingLaw for FuzzyUnknownG {
         let kte = self.surface.k_dot_e(&input.e);
         let (tf, tg) = (&input.theta_f, &input.theta_g);
         // theta_f^T xi, theta_g^T xi (13) and ||xi||^2 in one pass over the firing rules.
-        let (mut f_hat, mut g_hat, mut norm_sq) = (0.0, 0.0, 0.0);
+        let (mut f_hat, mut g_hat, mut norm_sq) = (-0.0, -0.0, -0.0);
         let n = self.xi.firing_count();
         let at = &mut self.theta_at[..n];
         for ((i, w), a) in self.xi.firing().zip(at.iter_mut()) {
@@ -99,10 +99,14 @@ impl TrackingLaw for FuzzyUnknownG {
             g_hat += a[1] * w;
             norm_sq += w * w;
         }
-        let u_a = (-f_hat + input.xd_n - kte) / g_hat;
-        // (50) with h_f = ||xi|| ||theta_f_bar - theta_f_under||, h_g = ||xi|| ||..|| |u_a|.
-        let k_s = self.gain.at(norm_sq, u_a);
-        let u = u_a - self.mu_over_g_lower * sigma - k_s * sigma;
+        // (50) with h_f = ||xi|| ||theta_f_bar - theta_f_under||, h_g = ||xi|| ||..|| |u_a|, as
+        // k_s = p + q u_a^2; so u = u_a - (mu/g_lower + p) sigma - q sigma u_a^2.
+        let [p, q] = self.gain.in_u_a(norm_sq);
+        let (lin, quad) = ((self.mu_over_g_lower + p) * sigma, q * sigma);
+        let u_a = (input.xd_n - kte - f_hat) / g_hat;
+        let ua2 = u_a * u_a;
+        let u = (u_a - lin) - quad * ua2;
+        let k_s = p + q * ua2;
         // (48): theta_f' = Proj(gamma_f sigma xi), theta_g' = Proj(gamma_g sigma xi u_a).
         let (scale_f, scale_g) = (self.gamma[0] * sigma, self.gamma[1] * sigma * u_a);
         for ((i, w), a) in self.xi.firing().zip(at.iter()) {

@@ -103,8 +103,15 @@ impl UnknownGGain {
     /// `k_s` at `||xi||^2 = norm_sq` and `u_a`.
     #[inline]
     pub fn at(&self, norm_sq: f64, u_a: f64) -> f64 {
-        let ua2 = u_a * u_a;
-        self.a + self.b * ua2 + norm_sq * (self.c + self.e * ua2)
+        let [p, q] = self.in_u_a(norm_sq);
+        p + q * (u_a * u_a)
+    }
+
+    /// `[p, q]` with `k_s = p + q u_a^2` at `||xi||^2 = norm_sq`: known before `u_a` is, which
+    /// takes the gain off the longest chain of the control law.
+    #[inline]
+    pub fn in_u_a(&self, norm_sq: f64) -> [f64; 2] {
+        [self.a + self.c * norm_sq, self.b + self.e * norm_sq]
     }
 }
 
