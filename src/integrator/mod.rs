@@ -5,7 +5,7 @@
 
 mod sparse_tail;
 
-pub use sparse_tail::{SparseTailRk4, StageTail, Touched};
+pub use sparse_tail::{SparseTailRk4, StageHead, StageTail, Touched};
 
 /// Classical fourth-order Runge-Kutta for `y' = f(t, y)` on a state of fixed length.
 ///

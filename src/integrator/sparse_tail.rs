@@ -87,6 +87,29 @@ impl<'a> StageTail<'a> {
     }
 }
 
+/// The head of an RK4 stage state, `y + c k` with `k` the previous stage's head derivative,
+/// formed where it is read: the right-hand side computes it itself, so it does not pass
+/// through memory on the way from one stage to the next.
+#[derive(Clone, Copy, Debug)]
+pub struct StageHead<'a, const H: usize> {
+    y: &'a [f64; H],
+    k: &'a [f64; H],
+    c: f64,
+}
+
+impl<'a, const H: usize> StageHead<'a, H> {
+    /// `y + c k`.
+    pub fn new(y: &'a [f64; H], k: &'a [f64; H], c: f64) -> Self {
+        Self { y, k, c }
+    }
+
+    /// The stage state's head, `y_i + c k_i`.
+    #[inline(always)]
+    pub fn get(&self) -> [f64; H] {
+        std::array::from_fn(|i| self.y[i] + self.c * self.k[i])
+    }
+}
+
 /// Classical RK4, `y_{k+1} = y_k + dt/6 (k1 + 2 k2 + 2 k3 + k4)`, on a state
 /// `[head (H).., group 0.., group 1.., ..]` whose first `H` components have a dense derivative
 /// and whose tail is `groups` groups of `slots` entries with a derivative that is zero except
@@ -148,7 +171,7 @@ impl<const H: usize> SparseTailRk4<H> {
     #[inline]
     pub fn step<F>(&mut self, t: f64, dt: f64, y: &mut [f64], mut f: F)
     where
-        F: FnMut(usize, f64, &[f64; H], StageTail, &mut [f64; H], &mut [f64], &mut Touched),
+        F: FnMut(usize, f64, StageHead<H>, StageTail, &mut [f64; H], &mut [f64], &mut Touched),
     {
         self.begin();
         let half = 0.5 * dt;
@@ -157,41 +180,39 @@ impl<const H: usize> SparseTailRk4<H> {
         let [kh1, kh2, kh3, kh4] = &mut self.kh;
         let [kt1, kt2, kt3, kt4] = &mut self.kt;
         let touched = &mut self.touched;
-        let yt0: &[f64] = yt;
+        let (yt0, yh0): (&[f64], &[f64; H]) = (yt, yh);
+        let zero = [0.0; H];
         f(
             0,
             t,
-            yh,
+            StageHead::new(yh0, &zero, 0.0),
             StageTail::new(yt0, &self.zeros, 0.0),
             kh1,
             kt1,
             touched,
         );
-        let tmp = stage_head(yh, kh1, half);
         f(
             1,
             t + half,
-            &tmp,
+            StageHead::new(yh0, kh1, half),
             StageTail::new(yt0, kt1, half),
             kh2,
             kt2,
             touched,
         );
-        let tmp = stage_head(yh, kh2, half);
         f(
             2,
             t + half,
-            &tmp,
+            StageHead::new(yh0, kh2, half),
             StageTail::new(yt0, kt2, half),
             kh3,
             kt3,
             touched,
         );
-        let tmp = stage_head(yh, kh3, dt);
         f(
             3,
             t + dt,
-            &tmp,
+            StageHead::new(yh0, kh3, dt),
             StageTail::new(yt0, kt3, dt),
             kh4,
             kt4,
@@ -228,12 +249,6 @@ impl<const H: usize> SparseTailRk4<H> {
         }
         self.touched.clear();
     }
-}
-
-/// The head of a stage state, `y + c k`.
-#[inline(always)]
-fn stage_head<const H: usize>(y: &[f64; H], k: &[f64; H], c: f64) -> [f64; H] {
-    std::array::from_fn(|i| y[i] + c * k[i])
 }
 
 #[cfg(test)]
@@ -279,7 +294,7 @@ mod tests {
                 rhs(t, &y[..2], |i| y[2 + i], dh, dt, |_| {});
             });
             sk.step(t, dt, &mut sparse, |_, t, head, tail, dh, dt, touched| {
-                rhs(t, head, |i| tail.at(i), dh, dt, |i| touched.mark(i));
+                rhs(t, &head.get(), |i| tail.at(i), dh, dt, |i| touched.mark(i));
             });
             // The caller may clamp what the step touched.
             for &s in sk.touched() {
@@ -304,7 +319,7 @@ mod tests {
         let mut y = vec![0.0, 1.0, 2.0];
         let f = |_: usize,
                  _: f64,
-                 _: &[f64; 1],
+                 _: StageHead<1>,
                  tail: StageTail,
                  dh: &mut [f64; 1],
                  dt: &mut [f64],

@@ -6,7 +6,7 @@ use super::plant::Plant;
 use super::reference::Reference;
 use super::summary::Sample;
 use crate::fuzzy::NoRuleFires;
-use crate::integrator::{SparseTailRk4, StageTail, Touched};
+use crate::integrator::{SparseTailRk4, StageHead, StageTail, Touched};
 use crate::signals::{HeldLevel, Signal};
 use crate::sliding_surface::SlidingSurface;
 
@@ -71,13 +71,14 @@ impl Dynamics {
         &mut self,
         law: &mut L,
         t: f64,
-        y: &[f64; THETA],
+        y: StageHead<THETA>,
         theta: StageTail,
         head: &mut [f64; THETA],
         rates: &mut [f64],
         touched: &mut Touched,
         held: Option<&Held>,
     ) -> Result<Sample, NoRuleFires> {
+        let y = y.get();
         let x = [y[0], y[1]];
         // The plant's f and g depend on the state alone: issued first, they overlap with the
         // controller's dependency chain.
@@ -147,7 +148,7 @@ impl Dynamics {
         &mut self,
         law: &mut L,
         t: f64,
-        y: &[f64; THETA],
+        y: StageHead<THETA>,
         theta: StageTail,
         scratch: &mut Touched,
         held: &mut Held,

@@ -8,7 +8,7 @@ use super::plant::Plant;
 use super::summary::{theorem_bound, Metrics, Sample, TrackingSummary};
 use crate::error::ConfigError;
 use crate::fuzzy::NoRuleFires;
-use crate::integrator::{SparseTailRk4, Touched};
+use crate::integrator::{SparseTailRk4, StageHead, Touched};
 use crate::signals::HeldLevel;
 use crate::sliding_surface::SlidingSurface;
 use crate::trace::Trace;
@@ -198,7 +198,11 @@ impl TrackingSim {
         self.dyn_.eval(
             &mut self.controller,
             t,
-            self.y[..THETA].try_into().expect("the state has its head"),
+            StageHead::new(
+                self.y[..THETA].try_into().expect("the state has its head"),
+                &[0.0; THETA],
+                0.0,
+            ),
             self.rk.at_rest(&self.y),
             head.try_into().expect("the derivative has its head"),
             rates,
@@ -248,7 +252,11 @@ impl TrackingSim {
                 if let Err(e) = self.dyn_.sample_controller(
                     &mut self.controller,
                     t0,
-                    self.y[..THETA].try_into().expect("the state has its head"),
+                    StageHead::new(
+                        self.y[..THETA].try_into().expect("the state has its head"),
+                        &[0.0; THETA],
+                        0.0,
+                    ),
                     self.rk.at_rest(&self.y),
                     &mut self.scratch,
                     &mut self.held,
