@@ -109,9 +109,9 @@ impl TrackingLaw for FuzzyUnknownG {
         let k_s = p + q * ua2;
         // (48): theta_f' = Proj(gamma_f sigma xi), theta_g' = Proj(gamma_g sigma xi u_a).
         let (scale_f, scale_g) = (self.gamma[0] * sigma, self.gamma[1] * sigma * u_a);
-        for ((i, w), a) in self.xi.firing().zip(at.iter()) {
-            rates.project_f(i, a[0], scale_f * w, self.bounds_f);
-            rates.project_g(i, a[1], scale_g * w, self.bounds_g);
+        let bounds = [self.bounds_f, self.bounds_g];
+        for ((i, w), &a) in self.xi.firing().zip(at.iter()) {
+            rates.project_fg(i, a, [scale_f * w, scale_g * w], bounds);
         }
         Ok(ControlOutput { u, sigma, k_s })
     }

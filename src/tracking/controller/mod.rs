@@ -49,10 +49,12 @@ impl AdaptationRates<'_> {
         self.touched.mark(i);
     }
 
-    /// Rule `i` of `theta_g'`: `Proj(alpha)` (14) at `theta_g_i = theta`.
+    /// Rule `i` of `theta_f'` and `theta_g'`: `Proj(alpha)` (14) at `theta = [theta_f_i,
+    /// theta_g_i]` for `alpha = [alpha_f, alpha_g]`.
     #[inline(always)]
-    pub fn project_g(&mut self, i: usize, theta: f64, alpha: f64, bounds: [f64; 2]) {
-        self.theta_g[i] = proj(theta, alpha, bounds[0], bounds[1]);
+    pub fn project_fg(&mut self, i: usize, theta: [f64; 2], alpha: [f64; 2], b: [[f64; 2]; 2]) {
+        self.theta_f[i] = proj(theta[0], alpha[0], b[0][0], b[0][1]);
+        self.theta_g[i] = proj(theta[1], alpha[1], b[1][0], b[1][1]);
         self.touched.mark(i);
     }
 }
