@@ -27,7 +27,7 @@ impl ElectricDrive {
     /// `f(x) = -(5/J) atan(5 x')`: speed-dependent friction.
     #[inline]
     pub fn f(&self, x: &[f64; 2]) -> f64 {
-        -self.five_over_j * libm::atan(5.0 * x[1])
+        -self.five_over_j * super::arctangent::atan(5.0 * x[1])
     }
 
     /// `g = c_T / J`, constant.

@@ -1,5 +1,6 @@
 //! Plants of the form `x^(n) = f(x) + g(x) u + eta` (9), here of order `n = 2`.
 
+mod arctangent;
 mod electric_drive;
 mod inverted_pendulum;
 
