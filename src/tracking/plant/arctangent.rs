@@ -66,13 +66,11 @@ fn q(z: f64) -> f64 {
 #[inline(always)]
 pub fn atan(x: f64) -> f64 {
     let a = x.abs();
-    if !(a < TWO_POW_66) {
-        // |x| >= 2^66 or NaN.
-        return if x.is_nan() {
-            x
-        } else {
-            ATAN_HI[3].copysign(x)
-        };
+    if x.is_nan() {
+        return x;
+    }
+    if a >= TWO_POW_66 {
+        return ATAN_HI[3].copysign(x);
     }
     if a < 0.4375 {
         if a < TWO_POW_MINUS_27 {
