@@ -1,11 +1,12 @@
 //! The regressor `xi` of a fuzzy logic system (13), stored sparsely: only firing rules.
 
+use super::firing::Block2;
+
 /// The normalised firing strengths `xi_l` of the rules that fire, as (rule index, strength)
 /// pairs. The strengths sum to one. `theta^T xi` (13) is [`Regressor::dot`].
 #[derive(Clone, Debug)]
 pub struct Regressor {
-    idx: Vec<usize>,
-    w: Vec<f64>,
+    pairs: Vec<(usize, f64)>,
     len: usize,
     rules: usize,
 }
@@ -14,8 +15,7 @@ impl Regressor {
     /// An empty regressor with room for all `rules` rules.
     pub fn new(rules: usize) -> Self {
         Self {
-            idx: vec![0; rules],
-            w: vec![0.0; rules],
+            pairs: vec![(0, 0.0); rules],
             len: 0,
             rules,
         }
@@ -32,8 +32,7 @@ impl Regressor {
 
     #[inline]
     pub(super) fn push(&mut self, rule: usize, strength: f64) {
-        self.idx[self.len] = rule;
-        self.w[self.len] = strength;
+        self.pairs[self.len] = (rule, strength);
         self.len += 1;
     }
 
@@ -42,45 +41,29 @@ impl Regressor {
     #[inline(always)]
     pub(super) fn set_product(&mut self, a: &[(usize, f64)], b: &[(usize, f64)], stride: usize) {
         let n = a.len() * b.len();
-        let (idx, w) = (&mut self.idx[..n], &mut self.w[..n]);
+        let pairs = &mut self.pairs[..n];
         let mut k = 0;
         let mut total = 0.0;
         for &(s0, g0) in a {
             for &(s1, g1) in b {
                 let strength = g0 * g1;
-                idx[k] = s0 * stride + s1;
-                w[k] = strength;
+                pairs[k] = (s0 * stride + s1, strength);
                 total += strength;
                 k += 1;
             }
         }
-        let inv = 1.0 / total;
-        for x in w {
-            *x *= inv;
-        }
         self.len = n;
+        self.normalise(total);
     }
 
-    /// The two-input product rule (12) on two partitions of unity: sets `i0`, `i0 + 1` of
-    /// input 1 with grades `a`, and `j0`, `j0 + 1` of input 2 with grades `b`. Each input's
-    /// grades sum to one, so the denominator of (12) is one and `xi` is the product itself;
-    /// rules with a zero product do not fire.
-    #[inline(always)]
-    pub(super) fn set_unit_product(
-        &mut self,
-        (i0, a): (usize, [f64; 2]),
-        (j0, b): (usize, [f64; 2]),
-        stride: usize,
-    ) {
+    /// The firing rules of `block`: those with a positive `xi`.
+    #[inline]
+    pub(super) fn set_block(&mut self, block: &Block2) {
         let mut k = 0;
-        for (di, ga) in a.into_iter().enumerate() {
-            for (dj, gb) in b.into_iter().enumerate() {
-                let strength = ga * gb;
-                if strength > 0.0 {
-                    self.idx[k] = (i0 + di) * stride + j0 + dj;
-                    self.w[k] = strength;
-                    k += 1;
-                }
+        for (rule, xi) in block.pairs() {
+            if xi > 0.0 {
+                self.pairs[k] = (rule, xi);
+                k += 1;
             }
         }
         self.len = k;
@@ -90,17 +73,20 @@ impl Regressor {
     #[inline]
     pub(super) fn normalise(&mut self, total: f64) {
         let inv = 1.0 / total;
-        for w in &mut self.w[..self.len] {
-            *w *= inv;
+        for p in &mut self.pairs[..self.len] {
+            p.1 *= inv;
         }
     }
 
     /// The (rule, xi) pairs of the firing rules.
+    #[inline]
+    pub fn pairs(&self) -> &[(usize, f64)] {
+        &self.pairs[..self.len]
+    }
+
+    /// The (rule, xi) pairs of the firing rules, by value.
     pub fn firing(&self) -> impl Iterator<Item = (usize, f64)> + '_ {
-        self.idx[..self.len]
-            .iter()
-            .copied()
-            .zip(self.w[..self.len].iter().copied())
+        self.pairs().iter().copied()
     }
 
     /// Number of firing rules.
@@ -112,7 +98,7 @@ impl Regressor {
     #[inline]
     pub fn dot(&self, theta: &[f64]) -> f64 {
         let mut s = 0.0;
-        for (&i, &w) in self.idx[..self.len].iter().zip(&self.w[..self.len]) {
+        for &(i, w) in self.pairs() {
             s += theta[i] * w;
         }
         s
@@ -128,7 +114,7 @@ impl Regressor {
     #[inline]
     pub fn norm_sq(&self) -> f64 {
         let mut s = 0.0;
-        for &w in &self.w[..self.len] {
+        for &(_, w) in self.pairs() {
             s += w * w;
         }
         s

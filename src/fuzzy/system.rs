@@ -1,6 +1,7 @@
 //! Fuzzy logic system with product inference and the center-average defuzzifier, (11)-(13).
 
 use super::partition::{fire_shoulder_triangle, Partition};
+use super::firing::{Block2, Firing};
 use super::regressor::Regressor;
 
 /// Most inputs a fuzzy system may have (the rule grid grows as the product of set counts).
@@ -101,8 +102,21 @@ impl FuzzySystem {
     }
 
     /// Computes the regressor `xi(v)` (12) into `reg`, touching only the rules that fire.
-    #[inline(always)]
     pub fn evaluate(&mut self, v: &[f64], reg: &mut Regressor) -> Result<(), NoRuleFires> {
+        if let Firing::Block(b) = self.fire(v, reg)? {
+            reg.set_block(&b);
+        }
+        Ok(())
+    }
+
+    /// The rules that fire at `v` with their `xi` (12): the 2 x 2 [`Block2`] for two
+    /// shoulder-triangle inputs (`reg` is left alone), else written into `reg`.
+    #[inline(always)]
+    pub fn fire<'r>(
+        &mut self,
+        v: &[f64],
+        reg: &'r mut Regressor,
+    ) -> Result<Firing<'r>, NoRuleFires> {
         if let Some([c0, c1]) = &self.shoulder2 {
             // Two shoulder-triangle inputs: at most two sets of each fire, held in registers.
             let a = fire_shoulder_triangle(c0, v[0]);
@@ -114,10 +128,10 @@ impl FuzzySystem {
                     value: v[input],
                 });
             };
-            reg.set_unit_product(a, b, self.strides[0]);
-            return Ok(());
+            return Ok(Firing::Block(Block2::new(a, b, self.strides[0])));
         }
-        self.evaluate_grid(v, reg)
+        self.evaluate_grid(v, reg)?;
+        Ok(Firing::Sparse(reg))
     }
 
     /// [`Self::evaluate`] for any partitions: the firing sets of each input, then the product

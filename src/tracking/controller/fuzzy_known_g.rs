@@ -55,13 +55,6 @@ impl FuzzyKnownG {
     }
 }
 
-impl FuzzyKnownG {
-    /// The regressor of the last evaluation.
-    pub fn regressor(&self) -> &Regressor {
-        &self.xi
-    }
-}
-
 impl TrackingLaw for FuzzyKnownG {
     #[inline(always)]
     fn evaluate(

@@ -2,7 +2,7 @@
 
 use super::gains::UnknownGGain;
 use super::{AdaptationRates, ControlInput, ControlOutput, TrackingLaw};
-use crate::fuzzy::{FuzzySystem, NoRuleFires, Regressor};
+use crate::fuzzy::{Firing, FuzzySystem, NoRuleFires, Regressor};
 use crate::sliding_surface::SlidingSurface;
 use crate::tracking::plant::Plant;
 
@@ -70,13 +70,6 @@ impl FuzzyUnknownG {
     }
 }
 
-impl FuzzyUnknownG {
-    /// The regressor of the last evaluation.
-    pub fn regressor(&self) -> &Regressor {
-        &self.xi
-    }
-}
-
 impl TrackingLaw for FuzzyUnknownG {
     #[inline(always)]
     fn evaluate(
@@ -85,15 +78,56 @@ impl TrackingLaw for FuzzyUnknownG {
         input: &ControlInput,
         rates: &mut AdaptationRates,
     ) -> Result<ControlOutput, NoRuleFires> {
-        self.fuzzy.evaluate(&input.x, &mut self.xi)?;
         let sigma = self.surface.sigma(&input.e);
         let kte = self.surface.k_dot_e(&input.e);
+        let Self {
+            fuzzy,
+            xi,
+            theta_at,
+            ..
+        } = self;
+        let law = Law {
+            sigma,
+            // x_d^(n) - k^T e of (42).
+            reference: input.xd_n - kte,
+            gamma: self.gamma,
+            bounds: [self.bounds_f, self.bounds_g],
+            gain: &self.gain,
+            mu_over_g_lower: self.mu_over_g_lower,
+        };
+        Ok(match fuzzy.fire(&input.x, xi)? {
+            Firing::Block(b) => law.at(&b.pairs(), &mut [[0.0; 2]; 4], input, rates),
+            Firing::Sparse(xi) => law.at(xi.pairs(), theta_at, input, rates),
+        })
+    }
+}
+
+/// (44) and (48) at one instant, given `sigma`.
+struct Law<'a> {
+    sigma: f64,
+    reference: f64,
+    gamma: [f64; 2],
+    bounds: [[f64; 2]; 2],
+    gain: &'a UnknownGGain,
+    mu_over_g_lower: f64,
+}
+
+impl Law<'_> {
+    /// The law on the firing rules `xi` (pairs with `xi = 0` write no rate); `theta_at` holds
+    /// room for the parameters at those rules.
+    #[inline(always)]
+    fn at(
+        &self,
+        xi: &[(usize, f64)],
+        theta_at: &mut [[f64; 2]],
+        input: &ControlInput,
+        rates: &mut AdaptationRates,
+    ) -> ControlOutput {
         let (tf, tg) = (&input.theta_f, &input.theta_g);
+        let sigma = self.sigma;
         // theta_f^T xi, theta_g^T xi (13) and ||xi||^2 in one pass over the firing rules.
         let (mut f_hat, mut g_hat, mut norm_sq) = (-0.0, -0.0, -0.0);
-        let n = self.xi.firing_count();
-        let at = &mut self.theta_at[..n];
-        for ((i, w), a) in self.xi.firing().zip(at.iter_mut()) {
+        for (&(i, w), a) in xi.iter().zip(theta_at.iter_mut()) {
             *a = [tf.at(i), tg.at(i)];
             f_hat += a[0] * w;
             g_hat += a[1] * w;
@@ -103,17 +137,18 @@ impl TrackingLaw for FuzzyUnknownG {
         // k_s = p + q u_a^2; so u = u_a - (mu/g_lower + p) sigma - q sigma u_a^2.
         let [p, q] = self.gain.in_u_a(norm_sq);
         let (lin, quad) = ((self.mu_over_g_lower + p) * sigma, q * sigma);
-        let u_a = (input.xd_n - kte - f_hat) / g_hat;
+        let u_a = (self.reference - f_hat) / g_hat;
         let ua2 = u_a * u_a;
         let u = (u_a - lin) - quad * ua2;
         let k_s = p + q * ua2;
         // (48): theta_f' = Proj(gamma_f sigma xi), theta_g' = Proj(gamma_g sigma xi u_a).
         let (scale_f, scale_g) = (self.gamma[0] * sigma, self.gamma[1] * sigma * u_a);
-        let bounds = [self.bounds_f, self.bounds_g];
-        for ((i, w), &a) in self.xi.firing().zip(at.iter()) {
-            rates.project_fg(i, a, [scale_f * w, scale_g * w], bounds);
+        for (&(i, w), &a) in xi.iter().zip(theta_at.iter()) {
+            if w > 0.0 {
+                rates.project_fg(i, a, [scale_f * w, scale_g * w], self.bounds);
+            }
         }
-        Ok(ControlOutput { u, sigma, k_s })
+        ControlOutput { u, sigma, k_s }
     }
 }
 
