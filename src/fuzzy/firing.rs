@@ -43,3 +43,52 @@ pub enum Firing<'a> {
     /// Any other system: the firing rules written into the regressor.
     Sparse(&'a Regressor),
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fuzzy::{FuzzySystem, Partition};
+
+    fn partitions(shoulder: bool) -> Vec<Partition> {
+        let mut x = Partition::shoulder_triangle("x", &[-1.5, 1.5], [-2.0, 2.0], "x").unwrap();
+        let mut xd = Partition::shoulder_triangle(
+            "x'",
+            &[-20.0, -5.0, -0.5, 0.5, 5.0, 20.0],
+            [-30.0, 30.0],
+            "xd",
+        )
+        .unwrap();
+        if !shoulder {
+            x.centres = None;
+            xd.centres = None;
+        }
+        vec![x, xd]
+    }
+
+    #[test]
+    fn the_block_is_the_normalised_product_rule() {
+        let mut fast = FuzzySystem::new(partitions(true));
+        let mut generic = FuzzySystem::new(partitions(false));
+        let (mut a, mut b) = (fast.regressor(), generic.regressor());
+        for i in 0..=80 {
+            for k in 0..=240 {
+                let v = [-2.0 + 0.05 * i as f64, -30.0 + 0.25 * k as f64];
+                let Firing::Block(block) = fast.fire(&v, &mut a).unwrap() else {
+                    panic!("two shoulder-triangle inputs fire as a block");
+                };
+                let Firing::Sparse(xi) = generic.fire(&v, &mut b).unwrap() else {
+                    panic!("explicit sets fire through the regressor");
+                };
+                // The block's positive entries are the generic rules, to a rounding.
+                let firing: Vec<_> = block.pairs().into_iter().filter(|p| p.1 > 0.0).collect();
+                assert_eq!(firing.len(), xi.firing_count(), "at {v:?}");
+                for ((r, w), (rg, wg)) in firing.iter().zip(xi.firing()) {
+                    assert_eq!(*r, rg, "at {v:?}");
+                    assert!((w - wg).abs() < 4.0 * f64::EPSILON, "at {v:?}: {w} {wg}");
+                }
+                let sum: f64 = block.xi.iter().sum();
+                assert!((sum - 1.0).abs() < 4.0 * f64::EPSILON);
+            }
+        }
+    }
+}

@@ -1,7 +1,7 @@
 //! Fuzzy logic system with product inference and the center-average defuzzifier, (11)-(13).
 
-use super::partition::{fire_shoulder_triangle, Partition};
 use super::firing::{Block2, Firing};
+use super::partition::{fire_shoulder_triangle, Partition};
 use super::regressor::Regressor;
 
 /// Most inputs a fuzzy system may have (the rule grid grows as the product of set counts).

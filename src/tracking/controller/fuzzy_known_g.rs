@@ -2,7 +2,7 @@
 
 use super::gains::KnownGGain;
 use super::{AdaptationRates, ControlInput, ControlOutput, TrackingLaw};
-use crate::fuzzy::{FuzzySystem, NoRuleFires, Regressor};
+use crate::fuzzy::{Firing, FuzzySystem, NoRuleFires, Regressor};
 use crate::sliding_surface::SlidingSurface;
 use crate::tracking::plant::Plant;
 
@@ -63,26 +63,35 @@ impl TrackingLaw for FuzzyKnownG {
         input: &ControlInput,
         rates: &mut AdaptationRates,
     ) -> Result<ControlOutput, NoRuleFires> {
-        self.fuzzy.evaluate(&input.x, &mut self.xi)?;
         let sigma = self.surface.sigma(&input.e);
-        let kte = self.surface.k_dot_e(&input.e);
-        let theta = &input.theta_f;
-        // theta_f^T xi (13) and ||xi||^2 in one pass over the firing rules.
-        let (mut f_hat, mut norm_sq) = (0.0, 0.0);
-        for (i, w) in self.xi.firing() {
-            f_hat += theta.at(i) * w;
-            norm_sq += w * w;
-        }
-        // (33) with h = ||xi|| ||theta_bar - theta_under||.
-        let k_s = self.gain.at(norm_sq);
-        let u_s = -k_s * sigma;
-        let u = (-f_hat - self.mu * sigma + input.xd_n - kte + u_s) / plant.g(&input.x);
-        // (25): theta_f' = Proj(gamma_f sigma xi).
-        let scale = self.gamma_f * sigma;
-        for (i, w) in self.xi.firing() {
-            rates.project_f(i, theta.at(i), scale * w, self.bounds_f);
-        }
-        Ok(ControlOutput { u, sigma, k_s })
+        // x_d^(n) - k^T e - mu sigma of (27).
+        let known = input.xd_n - self.surface.k_dot_e(&input.e) - self.mu * sigma;
+        let g = plant.g(&input.x);
+        let (gain, gamma_f, bounds) = (self.gain, self.gamma_f, self.bounds_f);
+        let law = |xi: &[(usize, f64)], rates: &mut AdaptationRates| {
+            let theta = &input.theta_f;
+            // theta_f^T xi (13) and ||xi||^2 in one pass over the firing rules.
+            let (mut f_hat, mut norm_sq) = (-0.0, -0.0);
+            for &(i, w) in xi {
+                f_hat += theta.at(i) * w;
+                norm_sq += w * w;
+            }
+            // (33) with h = ||xi|| ||theta_bar - theta_under||; u_s = -k_s sigma (32).
+            let k_s = gain.at(norm_sq);
+            let u = ((known - k_s * sigma) - f_hat) / g;
+            // (25): theta_f' = Proj(gamma_f sigma xi).
+            let scale = gamma_f * sigma;
+            for &(i, w) in xi {
+                if w > 0.0 {
+                    rates.project_f(i, theta.at(i), scale * w, bounds);
+                }
+            }
+            ControlOutput { u, sigma, k_s }
+        };
+        Ok(match self.fuzzy.fire(&input.x, &mut self.xi)? {
+            Firing::Block(b) => law(&b.pairs(), rates),
+            Firing::Sparse(xi) => law(xi.pairs(), rates),
+        })
     }
 }
 
