@@ -222,31 +222,22 @@ impl<const H: usize> SparseTailRk4<H> {
         for i in 0..H {
             yh[i] += sixth * (kh1[i] + 2.0 * (kh2[i] + kh3[i]) + kh4[i]);
         }
-        // Equal lengths, so one bounds check covers the five reads.
+        // Equal lengths, so one bounds check covers the five entries. The stage derivatives
+        // are zeroed as they are used, which restores the invariant for the next step.
         let n = yt.len();
-        let (k1, k2, k3, k4) = (&kt1[..n], &kt2[..n], &kt3[..n], &kt4[..n]);
+        let (k1, k2, k3, k4) = (&mut kt1[..n], &mut kt2[..n], &mut kt3[..n], &mut kt4[..n]);
         for &s in &touched.list {
             for g in 0..self.groups {
                 let i = g * self.slots + s;
                 yt[i] += sixth * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+                (k1[i], k2[i], k3[i], k4[i]) = (0.0, 0.0, 0.0, 0.0);
             }
         }
     }
 
-    /// Restores the invariant of the stage buffers: zero tail derivatives.
+    /// Starts a step: the tail derivatives are zero (the last step zeroed what it wrote), and
+    /// no slot is marked yet.
     fn begin(&mut self) {
-        let n = self.zeros.len();
-        let [k1, k2, k3, k4] = &mut self.kt;
-        let (k1, k2, k3, k4) = (&mut k1[..n], &mut k2[..n], &mut k3[..n], &mut k4[..n]);
-        for &s in &self.touched.list {
-            for g in 0..self.groups {
-                let i = g * self.slots + s;
-                k1[i] = 0.0;
-                k2[i] = 0.0;
-                k3[i] = 0.0;
-                k4[i] = 0.0;
-            }
-        }
         self.touched.clear();
     }
 }
