@@ -67,16 +67,6 @@ impl<'a> StageTail<'a> {
         self.y[i] + self.c * self.k[i]
     }
 
-    /// Number of entries.
-    pub fn len(&self) -> usize {
-        self.y.len()
-    }
-
-    /// True when there are no entries.
-    pub fn is_empty(&self) -> bool {
-        self.y.is_empty()
-    }
-
     /// The first `mid` entries and the rest.
     #[inline]
     pub fn split_at(self, mid: usize) -> (Self, Self) {
@@ -132,7 +122,8 @@ pub struct SparseTailRk4<const H: usize> {
     kh: [[f64; H]; 4],
     /// Tail derivatives of the four stages, zero outside the slots marked in this step.
     kt: [Vec<f64>; 4],
-    /// A zero tail, for stage 0 and [`Self::at_rest`].
+    /// A zero head and tail, for stage 0 and [`Self::at_rest`].
+    zero_head: [f64; H],
     zeros: Vec<f64>,
     touched: Touched,
 }
@@ -146,6 +137,7 @@ impl<const H: usize> SparseTailRk4<H> {
             slots,
             kh: [[0.0; H]; 4],
             kt: std::array::from_fn(|_| vec![0.0; tail]),
+            zero_head: [0.0; H],
             zeros: vec![0.0; tail],
             touched: Touched::new(slots),
         }
@@ -162,9 +154,14 @@ impl<const H: usize> SparseTailRk4<H> {
         self.touched.indices()
     }
 
-    /// The tail of `y` as a stage tail, for an evaluation outside a step.
-    pub fn at_rest<'a>(&'a self, y: &'a [f64]) -> StageTail<'a> {
-        StageTail::new(&y[H..], &self.zeros, 0.0)
+    /// `y` as a stage state, head and tail, for an evaluation outside a step.
+    pub fn at_rest<'a>(&'a self, y: &'a [f64]) -> (StageHead<'a, H>, StageTail<'a>) {
+        let (head, tail) = y.split_at(H);
+        let head = head.try_into().expect("state shorter than its head");
+        (
+            StageHead::new(head, &self.zero_head, 0.0),
+            StageTail::new(tail, &self.zeros, 0.0),
+        )
     }
 
     /// Advances `y` from `t` to `t + dt`; stage 0 is evaluated on `y` itself.
@@ -181,11 +178,10 @@ impl<const H: usize> SparseTailRk4<H> {
         let [kt1, kt2, kt3, kt4] = &mut self.kt;
         let touched = &mut self.touched;
         let (yt0, yh0): (&[f64], &[f64; H]) = (yt, yh);
-        let zero = [0.0; H];
         f(
             0,
             t,
-            StageHead::new(yh0, &zero, 0.0),
+            StageHead::new(yh0, &self.zero_head, 0.0),
             StageTail::new(yt0, &self.zeros, 0.0),
             kh1,
             kt1,
@@ -326,6 +322,7 @@ mod tests {
         assert!((y[2] - 10.0 * growth).abs() < 1e-12);
         assert_eq!(y[1], 1.0);
         assert!((y[0] - 0.2).abs() < 1e-15);
-        assert_eq!(sk.at_rest(&y).at(1), y[2]);
+        let (head, tail) = sk.at_rest(&y);
+        assert_eq!((head.get(), tail.at(1)), ([y[0]], y[2]));
     }
 }

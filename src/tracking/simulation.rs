@@ -8,7 +8,7 @@ use super::plant::Plant;
 use super::summary::{theorem_bound, Metrics, Sample, TrackingSummary};
 use crate::error::ConfigError;
 use crate::fuzzy::NoRuleFires;
-use crate::integrator::{SparseTailRk4, StageHead, Touched};
+use crate::integrator::{SparseTailRk4, Touched};
 use crate::signals::HeldLevel;
 use crate::sliding_surface::SlidingSurface;
 use crate::trace::Trace;
@@ -195,15 +195,12 @@ impl TrackingSim {
         let held = self.hold_steps.map(|_| &self.held);
         self.scratch.clear();
         let (head, rates) = self.dy.split_at_mut(THETA);
+        let (y_head, theta) = self.rk.at_rest(&self.y);
         self.dyn_.eval(
             &mut self.controller,
             t,
-            StageHead::new(
-                self.y[..THETA].try_into().expect("the state has its head"),
-                &[0.0; THETA],
-                0.0,
-            ),
-            self.rk.at_rest(&self.y),
+            y_head,
+            theta,
             head.try_into().expect("the derivative has its head"),
             rates,
             &mut self.scratch,
@@ -249,15 +246,12 @@ impl TrackingSim {
         if let Some(n) = self.hold_steps {
             if self.step == self.next_sample {
                 self.next_sample += n;
+                let (y_head, theta) = self.rk.at_rest(&self.y);
                 if let Err(e) = self.dyn_.sample_controller(
                     &mut self.controller,
                     t0,
-                    StageHead::new(
-                        self.y[..THETA].try_into().expect("the state has its head"),
-                        &[0.0; THETA],
-                        0.0,
-                    ),
-                    self.rk.at_rest(&self.y),
+                    y_head,
+                    theta,
                     &mut self.scratch,
                     &mut self.held,
                 ) {
