@@ -192,8 +192,8 @@ pub(super) fn integrate<L: TrackingLaw>(
     failure: &mut Option<NoRuleFires>,
 ) {
     // Two instances, so that the continuous one has no hold test in its stages. The stage
-    // evaluation stays one function called four times: inlined four times it runs slower
-    // (the step no longer fits the processor's decoded-instruction cache).
+    // evaluation stays one function called four times: inlined four times it ran slower
+    // (most likely the step then no longer fits the processor's decoded-instruction cache).
     match held {
         Some(h) => rk.step(t0, dt, y, |stage, t, y, theta, dh, rates, touched| {
             keep(
