@@ -71,6 +71,7 @@ impl TrackingLaw for FuzzyKnownG {
         let law = |xi: &[(usize, f64)], rates: &mut AdaptationRates| {
             let theta = &input.theta_f;
             // theta_f^T xi (13) and ||xi||^2 in one pass over the firing rules.
+            // -0.0 is the exact identity of +, so the first addition compiles away.
             let (mut f_hat, mut norm_sq) = (-0.0, -0.0);
             for &(i, w) in xi {
                 f_hat += theta.at(i) * w;

@@ -126,6 +126,7 @@ impl Law<'_> {
         let (tf, tg) = (&input.theta_f, &input.theta_g);
         let sigma = self.sigma;
         // theta_f^T xi, theta_g^T xi (13) and ||xi||^2 in one pass over the firing rules.
+        // -0.0 is the exact identity of +, so the first addition compiles away.
         let (mut f_hat, mut g_hat, mut norm_sq) = (-0.0, -0.0, -0.0);
         for (&(i, w), a) in xi.iter().zip(theta_at.iter_mut()) {
             *a = [tf.at(i), tg.at(i)];
