@@ -49,20 +49,15 @@ mod tests {
     use super::*;
     use crate::fuzzy::{FuzzySystem, Partition};
 
+    /// The Example sets, as shoulder-triangle partitions or as explicit sets.
     fn partitions(shoulder: bool) -> Vec<Partition> {
-        let mut x = Partition::shoulder_triangle("x", &[-1.5, 1.5], [-2.0, 2.0], "x").unwrap();
-        let mut xd = Partition::shoulder_triangle(
-            "x'",
-            &[-20.0, -5.0, -0.5, 0.5, 5.0, 20.0],
-            [-30.0, 30.0],
-            "xd",
-        )
-        .unwrap();
+        let mut p = crate::fuzzy::example_partitions();
         if !shoulder {
-            x.centres = None;
-            xd.centres = None;
+            for input in &mut p {
+                input.centres = None;
+            }
         }
-        vec![x, xd]
+        p
     }
 
     #[test]

@@ -197,20 +197,13 @@ mod tests {
     use crate::fuzzy::membership::Membership;
 
     fn example_system() -> FuzzySystem {
-        let mut x = Partition::shoulder_triangle("x", &[-1.5, 1.5], [-2.0, 2.0], "x").unwrap();
-        x.labels = vec!["N".into(), "P".into()];
-        let mut xd = Partition::shoulder_triangle(
-            "x'",
-            &[-20.0, -5.0, -0.5, 0.5, 5.0, 20.0],
-            [-30.0, 30.0],
-            "xd",
-        )
-        .unwrap();
-        xd.labels = ["LN", "MN", "SN", "SP", "MP", "LP"]
+        let mut p = crate::fuzzy::example_partitions();
+        p[0].labels = vec!["N".into(), "P".into()];
+        p[1].labels = ["LN", "MN", "SN", "SP", "MP", "LP"]
             .iter()
             .map(|s| s.to_string())
             .collect();
-        FuzzySystem::new(vec![x, xd])
+        FuzzySystem::new(p)
     }
 
     #[test]

@@ -100,19 +100,10 @@ impl TrackingLaw for FuzzyKnownG {
 mod tests {
     use super::super::test_support::Bench;
     use super::*;
-    use crate::fuzzy::Partition;
     use crate::tracking::plant::ElectricDrive;
 
     pub(crate) fn example_fuzzy() -> FuzzySystem {
-        let x = Partition::shoulder_triangle("x", &[-1.5, 1.5], [-2.0, 2.0], "x").unwrap();
-        let xd = Partition::shoulder_triangle(
-            "x'",
-            &[-20.0, -5.0, -0.5, 0.5, 5.0, 20.0],
-            [-30.0, 30.0],
-            "xd",
-        )
-        .unwrap();
-        FuzzySystem::new(vec![x, xd])
+        FuzzySystem::new(crate::fuzzy::example_partitions())
     }
 
     #[test]

@@ -157,19 +157,10 @@ impl Law<'_> {
 mod tests {
     use super::super::test_support::Bench;
     use super::*;
-    use crate::fuzzy::Partition;
     use crate::tracking::plant::ElectricDrive;
 
     #[test]
     fn hand_computed_law_and_rates() {
-        let x = Partition::shoulder_triangle("x", &[-1.5, 1.5], [-2.0, 2.0], "x").unwrap();
-        let xd = Partition::shoulder_triangle(
-            "x'",
-            &[-20.0, -5.0, -0.5, 0.5, 5.0, 20.0],
-            [-30.0, 30.0],
-            "xd",
-        )
-        .unwrap();
         let mut c = FuzzyUnknownG::new(
             SlidingSurface::new(vec![40.0]),
             250.0,
@@ -180,7 +171,7 @@ mod tests {
             [50.0, 100.0, 50.0],
             Some((100.0, 50.0)),
             50.0,
-            FuzzySystem::new(vec![x, xd]),
+            FuzzySystem::new(crate::fuzzy::example_partitions()),
         );
         let plant = Plant::ElectricDrive(ElectricDrive::new(0.1, 10.0));
         let mut bench = Bench::new(vec![4.0; 12], vec![150.0; 12]);
