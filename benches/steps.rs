@@ -4,7 +4,7 @@
 
 use std::time::Instant;
 
-use smclab::lab::LabConfig;
+use smclab::shell::config::LabConfig;
 use smclab::tracking::TrackingSim;
 
 /// Runs per measurement; `SMCLAB_BENCH_RUNS` overrides it (1 for an instruction count).
@@ -12,7 +12,8 @@ const RUNS: usize = 9;
 const TARGET: f64 = 4.0e6;
 
 fn main() {
-    let LabConfig::Tracking(config) = smclab::presets::find("example2").unwrap().config else {
+    let LabConfig::Tracking(config) = smclab::shell::presets::find("example2").unwrap().config
+    else {
         unreachable!("example2 is a tracking preset")
     };
     let runs = std::env::var("SMCLAB_BENCH_RUNS")

@@ -14,12 +14,31 @@ pub struct ConfigError {
     pub message: String,
 }
 
+/// Longest message an error keeps, in characters; the rest is cut, so that a huge value
+/// echoed in a message (a 50 MB string) never floods stderr or the page.
+pub const MAX_MESSAGE_CHARS: usize = 300;
+
+/// Longest field path an error keeps, in characters.
+pub const MAX_FIELD_CHARS: usize = 120;
+
+/// `text` cut to at most `max` characters, saying how much was cut.
+pub fn cut(text: String, max: usize) -> String {
+    match text.char_indices().nth(max) {
+        None => text,
+        Some((end, _)) => {
+            let rest = text[end..].chars().count();
+            format!("{}… ({rest} more characters)", &text[..end])
+        }
+    }
+}
+
 impl ConfigError {
-    /// An error for `field` with a message that states the rule and the value found.
+    /// An error for `field` with a message that states the rule and the value found. Both are
+    /// cut to [`MAX_FIELD_CHARS`] and [`MAX_MESSAGE_CHARS`].
     pub fn new(field: impl Into<String>, message: impl Into<String>) -> Self {
         Self {
-            field: field.into(),
-            message: message.into(),
+            field: cut(field.into(), MAX_FIELD_CHARS),
+            message: cut(message.into(), MAX_MESSAGE_CHARS),
         }
     }
 }
@@ -85,18 +104,42 @@ pub mod check {
         }
     }
 
-    /// Most trace rows a run may record (about 0.5 GB of columns at 30 columns).
-    pub const MAX_TRACE_ROWS: f64 = 2.0e6;
+    /// Most bytes the trace columns of one run may take: 256 MiB, counted over every column
+    /// (8 bytes a value), the same natively and in wasm.
+    pub const MAX_TRACE_BYTES: f64 = 256.0 * 1024.0 * 1024.0;
 
-    /// `rows` recorded rows must stay under [`MAX_TRACE_ROWS`], so that no setting can
-    /// exhaust the memory of a browser tab.
-    pub fn trace_rows(field: &str, rows: f64) -> Result<(), ConfigError> {
-        if rows <= MAX_TRACE_ROWS {
+    /// Most integration steps one run may take (the work cap of one CLI or wasm call).
+    pub const MAX_STEPS: f64 = 5.0e7;
+
+    /// `rows` recorded rows of `columns` columns must fit in [`MAX_TRACE_BYTES`], so that no
+    /// setting can exhaust the memory of a browser tab. The arithmetic is in `f64`, so that
+    /// it cannot overflow a 32-bit `usize` in wasm.
+    pub fn trace_memory(field: &str, rows: f64, columns: usize) -> Result<(), ConfigError> {
+        let bytes = rows * columns as f64 * 8.0;
+        if bytes <= MAX_TRACE_BYTES {
             Ok(())
         } else {
             Err(ConfigError::new(
                 field,
-                format!("must keep the trace under {MAX_TRACE_ROWS:.0} rows, got {rows:.3e} rows"),
+                format!(
+                    "must keep the trace within {} MiB, got {rows:.3e} rows of {columns} columns ({:.3e} MiB)",
+                    MAX_TRACE_BYTES / 1048576.0,
+                    bytes / 1048576.0
+                ),
+            ))
+        }
+    }
+
+    /// `steps` (computed in `f64`) must be at most [`MAX_STEPS`].
+    pub fn step_count(field: &str, steps: f64, what: &str) -> Result<(), ConfigError> {
+        if steps <= MAX_STEPS {
+            Ok(())
+        } else {
+            Err(ConfigError::new(
+                field,
+                format!(
+                    "must give at most {MAX_STEPS:.0e} integration steps ({what}), got {steps:.3e}"
+                ),
             ))
         }
     }
@@ -123,6 +166,25 @@ mod tests {
     fn message_names_field_rule_and_value() {
         let e = check::positive("controller.gamma_f", -3.0).unwrap_err();
         assert_eq!(e.to_string(), "controller.gamma_f must be > 0, got -3");
+    }
+
+    #[test]
+    fn long_messages_are_cut() {
+        let e = ConfigError::new("a".repeat(500), format!("got {}", "x".repeat(1_000_000)));
+        assert!(e.field.chars().count() < MAX_FIELD_CHARS + 40);
+        assert!(e.message.chars().count() < MAX_MESSAGE_CHARS + 40);
+        assert!(e.message.ends_with("more characters)"));
+        assert_eq!(cut("short".into(), 10), "short");
+        assert_eq!(cut("ééé".into(), 2), "éé… (1 more characters)");
+    }
+
+    #[test]
+    fn trace_memory_is_counted_over_every_column() {
+        assert!(check::trace_memory("x", 2.0e6, 16).is_ok());
+        let e = check::trace_memory("record_every", 2.0e6, 8202).unwrap_err();
+        assert!(e
+            .to_string()
+            .starts_with("record_every must keep the trace within 256 MiB"));
     }
 
     #[test]

@@ -1,16 +1,18 @@
-//! The WebAssembly binding: a thin wrapper over the Rust core, compiled for `wasm32` only.
+//! The WebAssembly binding: a thin wrapper over the shell, compiled for `wasm32` only.
 //!
-//! Configurations come in as JS objects (through serde-wasm-bindgen, into the same JSON path
-//! the CLI uses), traces go out as `Float64Array` copies, errors are thrown as JS `Error`s with
-//! the validation message. Nothing here panics on bad input.
+//! Configurations come in as JS objects (read with the bounds of [`crate::shell::json_in`]:
+//! nesting, finite numbers), traces go out as `Float64Array` copies, errors are thrown as JS
+//! `Error`s whose message names the field, the value and the rule, with the field's path in
+//! their `field` property. Nothing here panics on bad input.
 
 use js_sys::{Float64Array, Object, Reflect};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-use crate::abs::AbsConfig;
-use crate::lab::LabConfig;
-use crate::run::LabRun;
+use crate::abs::{AbsConfig, AbsSim};
+use crate::error::ConfigError;
+use crate::shell::{json_in, LabConfig, LabRun};
+use crate::tracking::TrackingSim;
 
 /// Installs a panic hook that writes the panic message to the console, so a bug shows up as
 /// a readable message (the page shows it too) instead of a bare `unreachable`.
@@ -21,63 +23,83 @@ pub fn start() {
     }));
 }
 
-fn to_js<T: Serialize>(value: &T) -> Result<JsValue, JsError> {
-    value
-        .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
-        .map_err(|e| JsError::new(&e.to_string()))
+/// A JS `Error` with the message and a `field` property.
+fn error(e: ConfigError) -> JsValue {
+    let js = js_sys::Error::new(&e.to_string());
+    let _ = Reflect::set(&js, &"field".into(), &JsValue::from_str(&e.field));
+    js.into()
 }
 
-fn parse(config: JsValue) -> Result<LabConfig, JsError> {
-    let value: serde_json::Value = serde_wasm_bindgen::from_value(config)
-        .map_err(|e| JsError::new(&format!("configuration is not a plain object: {e}")))?;
-    LabConfig::from_value(value).map_err(|e| JsError::new(&e.to_string()))
+fn plain(message: &str) -> JsValue {
+    js_sys::Error::new(message).into()
+}
+
+fn to_js<T: Serialize>(value: &T) -> Result<JsValue, JsValue> {
+    value
+        .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+        .map_err(|e| plain(&e.to_string()))
+}
+
+fn parse(config: JsValue) -> Result<LabConfig, JsValue> {
+    let value = json_in::read(serde_wasm_bindgen::Deserializer::from(config))
+        .map_err(|e| error(e.or_message("configuration is not a plain object")))?;
+    LabConfig::from_value(value).map_err(error)
 }
 
 /// Every preset as `{name, description, config}`.
 #[wasm_bindgen]
-pub fn presets() -> Result<JsValue, JsError> {
-    to_js(&crate::presets::all())
+pub fn presets() -> Result<JsValue, JsValue> {
+    to_js(&crate::shell::presets::all())
+}
+
+/// The form schema of lab `lab` (`tracking`, `abs`, `vss`), or of every lab when it is
+/// undefined: `{lab, title, fields: [{path, label, unit, kind, min?, max?, options?,
+/// used_when?, group?, help?}]}`.
+#[wasm_bindgen]
+pub fn schema(lab: Option<String>) -> Result<JsValue, JsValue> {
+    match lab {
+        None => to_js(&crate::shell::schema::all()),
+        Some(name) => match crate::shell::schema::lab(&name) {
+            Some(s) => to_js(&s),
+            None => Err(plain(&format!(
+                "lab must be one of tracking, abs, vss, got {}",
+                crate::error::cut(name, 40)
+            ))),
+        },
+    }
 }
 
 /// Checks a configuration; throws the validation message when it is not valid.
 #[wasm_bindgen]
-pub fn validate(config: JsValue) -> Result<(), JsError> {
-    parse(config)?
-        .validate()
-        .map_err(|e| JsError::new(&e.to_string()))
+pub fn validate(config: JsValue) -> Result<(), JsValue> {
+    parse(config)?.validate().map_err(error)
 }
 
-fn parse_abs(config: JsValue) -> Result<AbsConfig, JsError> {
+fn parse_abs(config: JsValue) -> Result<AbsConfig, JsValue> {
     match parse(config)? {
         LabConfig::Abs(c) => Ok(c),
-        _ => Err(JsError::new("lab must be \"abs\" for this function")),
+        _ => Err(plain("lab must be \"abs\" for this function")),
     }
 }
 
-/// ABS lab: the stopping distance (m, NaN when not stopped) for each brake delay (s).
+/// ABS lab: the stopping distance (m, NaN when not stopped) for each brake delay (s). The
+/// work cap: `delays.length * t_max / dt` at most 5e7 integration steps, else an error.
 #[wasm_bindgen(js_name = absDelaySweep)]
-pub fn abs_delay_sweep(config: JsValue, delays: Vec<f64>) -> Result<Float64Array, JsError> {
+pub fn abs_delay_sweep(config: JsValue, delays: Vec<f64>) -> Result<Float64Array, JsValue> {
     let c = parse_abs(config)?;
     crate::abs::sweep::delay_sweep(&c, &delays)
         .map(|d| copy(&d))
-        .map_err(|e| JsError::new(&e.to_string()))
+        .map_err(error)
 }
 
 /// ABS lab: the road's segments with their friction tables and the ideal distance:
 /// `{segments: [{from_m, name, slip, mu, peak_slip, peak_mu}], ideal_distance_m}`.
 #[wasm_bindgen(js_name = absRoad)]
-pub fn abs_road(config: JsValue) -> Result<JsValue, JsError> {
+pub fn abs_road(config: JsValue) -> Result<JsValue, JsValue> {
     let c = parse_abs(config)?;
-    let sim = crate::abs::AbsSim::new(&c).map_err(|e| JsError::new(&e.to_string()))?;
-    #[derive(Serialize)]
-    struct View {
-        segments: Vec<crate::abs::road::SegmentView>,
-        ideal_distance_m: f64,
-    }
-    to_js(&View {
-        segments: sim.road().views(),
-        ideal_distance_m: sim.ideal_distance(),
-    })
+    let model = c.build().map_err(error)?;
+    let sim = AbsSim::from_model(model);
+    to_js(&crate::shell::Lab::info(&sim))
 }
 
 /// A run of any lab, stepped from JS.
@@ -96,10 +118,10 @@ fn copy(data: &[f64]) -> Float64Array {
 impl Simulation {
     /// Validates `config` (a JS object) and sets up the run; throws on a bad configuration.
     #[wasm_bindgen(constructor)]
-    pub fn new(config: JsValue) -> Result<Simulation, JsError> {
+    pub fn new(config: JsValue) -> Result<Simulation, JsValue> {
         LabRun::new(&parse(config)?)
             .map(|inner| Simulation { inner })
-            .map_err(|e| JsError::new(&e.to_string()))
+            .map_err(error)
     }
 
     /// Steps until simulated time has grown by `seconds` or the run ends; returns the steps.
@@ -107,22 +129,22 @@ impl Simulation {
         self.inner.advance(seconds) as f64
     }
 
+    /// Takes up to `n` steps; returns how many (a worker slices a long run with it).
+    pub fn steps(&mut self, n: f64) -> f64 {
+        self.inner.steps(n.max(0.0) as u64) as f64
+    }
+
     /// Runs to the end at once.
     pub fn run(&mut self) {
         self.inner.run();
     }
 
-    /// The lab of this run (`tracking`, `abs`).
+    /// The lab of this run (`tracking`, `abs`, `vss`).
     pub fn lab(&self) -> String {
-        match &self.inner {
-            LabRun::Tracking(_) => "tracking".into(),
-            LabRun::Abs(_) => "abs".into(),
-            LabRun::Vss(_) => "vss".into(),
-        }
+        self.inner.lab().into()
     }
 
-    /// True when the run is over (the tracking lab's `t_end` or divergence, the ABS lab's stop
-    /// or `t_max`).
+    /// True when the run is over.
     pub fn finished(&self) -> bool {
         self.inner.finished()
     }
@@ -184,58 +206,79 @@ impl Simulation {
         copy(col.get(from..).unwrap_or(&[]))
     }
 
-    /// The summary metrics so far, as a plain object.
-    pub fn summary(&self) -> Result<JsValue, JsError> {
+    /// The summary metrics so far, as a plain object, with the run's `outcome` in it.
+    pub fn summary(&self) -> Result<JsValue, JsValue> {
         to_js(&self.inner.summary())
+    }
+
+    /// How the run ended: `{status: "running" | "completed" | "diverged" |
+    /// "stopped_at_limit", at_s?, variable?, limit?}`.
+    pub fn outcome(&self) -> Result<JsValue, JsValue> {
+        to_js(&self.inner.outcome())
+    }
+
+    /// What the page draws beside the trace now (the tracking lab's learned functions, the
+    /// ABS car's position), or null.
+    pub fn snapshot(&mut self) -> Result<JsValue, JsValue> {
+        to_js(&self.inner.snapshot())
+    }
+
+    /// What does not change during the run (the ABS lab's road and ideal distance), or null.
+    pub fn info(&self) -> Result<JsValue, JsValue> {
+        to_js(&self.inner.info())
     }
 
     /// ABS lab: the position (m) and speed (m/s) now, `[x, v]`; empty for other labs.
     #[wasm_bindgen(js_name = positionSpeed)]
     pub fn position_speed(&self) -> Float64Array {
-        match &self.inner {
-            LabRun::Abs(s) => {
+        match self.inner.downcast_ref::<AbsSim>() {
+            Some(s) => {
                 let (x, v) = s.position_speed();
                 copy(&[x, v])
             }
-            _ => copy(&[]),
+            None => copy(&[]),
         }
     }
 
-    /// The current `theta_f` and `theta_g`.
+    /// The current `theta_f` (empty unless a tracking run adapts it).
     #[wasm_bindgen(js_name = thetaF)]
     pub fn theta_f(&self) -> Float64Array {
-        match &self.inner {
-            LabRun::Tracking(s) => copy(s.theta_f()),
-            _ => copy(&[]),
-        }
+        copy(
+            self.inner
+                .downcast_ref::<TrackingSim>()
+                .map_or(&[], |s| s.theta_f()),
+        )
     }
 
     /// The current `theta_g` (empty unless controller II).
     #[wasm_bindgen(js_name = thetaG)]
     pub fn theta_g(&self) -> Float64Array {
-        match &self.inner {
-            LabRun::Tracking(s) => copy(s.theta_g()),
-            _ => copy(&[]),
-        }
+        copy(
+            self.inner
+                .downcast_ref::<TrackingSim>()
+                .map_or(&[], |s| s.theta_g()),
+        )
     }
 
     /// The true `f`, `g` and their fuzzy estimates along `x'` at the current `x`:
     /// `{x, xDot, fTrue, fHat, gTrue, gHat}` with `Float64Array` fields.
     #[wasm_bindgen(js_name = learnedCurve)]
-    pub fn learned_curve(&mut self, points: usize) -> Result<Object, JsError> {
-        let LabRun::Tracking(sim) = &mut self.inner else {
-            return Err(JsError::new("learnedCurve is for the tracking lab"));
+    pub fn learned_curve(&mut self, points: usize) -> Result<Object, JsValue> {
+        let Some(sim) = self.inner.downcast_mut::<TrackingSim>() else {
+            return Err(plain("learnedCurve is for the tracking lab"));
         };
         let c = sim.learned_curve(points);
         let o = Object::new();
-        let set = |k: &str, v: JsValue| Reflect::set(&o, &JsValue::from_str(k), &v).map(|_| ());
-        let fail = |_| JsError::new("could not build the learned-curve object");
-        set("x", JsValue::from_f64(c.x)).map_err(fail)?;
-        set("xDot", copy(&c.x_dot).into()).map_err(fail)?;
-        set("fTrue", copy(&c.f_true).into()).map_err(fail)?;
-        set("fHat", copy(&c.f_hat).into()).map_err(fail)?;
-        set("gTrue", copy(&c.g_true).into()).map_err(fail)?;
-        set("gHat", copy(&c.g_hat).into()).map_err(fail)?;
+        for (k, v) in [
+            ("xDot", &c.x_dot),
+            ("fTrue", &c.f_true),
+            ("fHat", &c.f_hat),
+            ("gTrue", &c.g_true),
+            ("gHat", &c.g_hat),
+        ] {
+            Reflect::set(&o, &JsValue::from_str(k), &copy(v).into())?;
+        }
+        Reflect::set(&o, &"x".into(), &JsValue::from_f64(c.x))?;
         Ok(o)
     }
 }

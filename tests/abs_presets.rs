@@ -5,7 +5,7 @@ mod common;
 use common::{abs_preset, run_abs};
 use serde_json::json;
 use smclab::abs::AbsSim;
-use smclab::lab::LabConfig;
+use smclab::shell::config::LabConfig;
 
 const G: f64 = 9.81;
 
@@ -29,11 +29,11 @@ fn locked_wheels_on_constant_mu_stop_in_v0_squared_over_2_mu_g() {
         for mu in [0.3, 0.8] {
             let (_, s) = run_abs(&abs_preset("abs-dry-none", &constant_mu(mu, form)));
             let expect = v0() * v0() / (2.0 * mu * G);
-            let err = (s.stopping_distance_m - expect).abs() / expect;
+            let err = (s.stopping_distance_m.unwrap() - expect).abs() / expect;
             assert!(
                 s.stopped && err < 0.01,
                 "{form} mu {mu}: {} vs {expect}",
-                s.stopping_distance_m
+                s.stopping_distance_m.unwrap()
             );
             assert!((s.ideal_distance_m - expect).abs() < 1e-9 * expect);
         }
@@ -45,22 +45,22 @@ fn sliding_mode_and_fuzzy_near_ideal_on_dry_without_delay() {
     let locked = run_abs(&abs_preset("abs-dry-none", &[("brake.delay", json!(0.0))])).1;
     // The published locked-wheel distance from 100 km/h on dry asphalt is 51.7 m.
     assert!(
-        (locked.stopping_distance_m - 51.7).abs() < 0.5,
+        (locked.stopping_distance_m.unwrap() - 51.7).abs() < 0.5,
         "{}",
-        locked.stopping_distance_m
+        locked.stopping_distance_m.unwrap()
     );
     for name in ["abs-dry-smc", "abs-dry-fuzzy"] {
         let (_, s) = run_abs(&abs_preset(name, &[("brake.delay", json!(0.0))]));
         assert!(
-            s.ratio_to_ideal < 1.05,
+            s.ratio_to_ideal.unwrap() < 1.05,
             "{name}: ratio {}",
-            s.ratio_to_ideal
+            s.ratio_to_ideal.unwrap()
         );
         assert!(
-            s.stopping_distance_m <= 0.75 * locked.stopping_distance_m,
+            s.stopping_distance_m.unwrap() <= 0.75 * locked.stopping_distance_m.unwrap(),
             "{name}: {} vs locked {}",
-            s.stopping_distance_m,
-            locked.stopping_distance_m
+            s.stopping_distance_m.unwrap(),
+            locked.stopping_distance_m.unwrap()
         );
         assert_eq!(s.lock_time_s, None, "{name} locks a wheel");
     }
@@ -75,10 +75,10 @@ fn every_controller_beats_locked_wheels_with_a_20_ms_delay() {
             let name = format!("abs-{surface}-{c}");
             let (_, s) = run_abs(&abs_preset(&name, &delay));
             assert!(
-                s.stopped && s.stopping_distance_m < locked.stopping_distance_m,
+                s.stopped && s.stopping_distance_m.unwrap() < locked.stopping_distance_m.unwrap(),
                 "{name}: {} vs locked {}",
-                s.stopping_distance_m,
-                locked.stopping_distance_m
+                s.stopping_distance_m.unwrap(),
+                locked.stopping_distance_m.unwrap()
             );
         }
     }
@@ -94,6 +94,7 @@ fn the_delay_costs_distance() {
         ))
         .1
         .stopping_distance_m
+        .unwrap()
     };
     let (d0, d20, d50) = (d(0.0), d(20.0), d(50.0));
     assert!(d0 < d20 && d20 < d50, "{d0} {d20} {d50}");
@@ -119,7 +120,7 @@ fn surface_identification_finds_snow_before_the_stop() {
         .find(|(_, g)| (**g - optimum).abs() <= 0.03)
         .map(|(t, _)| *t);
     assert!(
-        settled.unwrap() < 0.5 * s.stopping_time_s,
+        settled.unwrap() < 0.5 * s.stopping_time_s.unwrap(),
         "settled at {settled:?}"
     );
 }
@@ -145,7 +146,11 @@ fn surface_identification_adapts_on_dry_to_ice() {
     assert_eq!(s.wheels[0].identified_surface.as_deref(), Some("ice"));
     let fixed = run_abs(&abs_preset("dry-to-ice-fixed", &[])).1;
     assert!(s.stopped && fixed.stopped);
-    assert!(s.ratio_to_ideal < 1.05, "{}", s.ratio_to_ideal);
+    assert!(
+        s.ratio_to_ideal.unwrap() < 1.05,
+        "{}",
+        s.ratio_to_ideal.unwrap()
+    );
 }
 
 #[test]
@@ -160,7 +165,9 @@ fn no_nan_at_any_speed() {
             let edits = [("v0_kmh", json!(v)), ("t_max", json!(600.0))];
             let (sim, s) = run_abs(&abs_preset(name, &edits));
             assert!(s.stopped, "{name} from {v} km/h did not stop");
-            assert!(s.stopping_distance_m.is_finite() && s.ratio_to_ideal.is_finite());
+            assert!(
+                s.stopping_distance_m.unwrap().is_finite() && s.ratio_to_ideal.unwrap().is_finite()
+            );
             let trace = sim.trace();
             for (i, n) in trace.names().iter().enumerate() {
                 // target and mu_hat are NaN where a law has none; everything else is finite.
@@ -203,7 +210,7 @@ fn bad_tables_and_roads_give_named_errors() {
         ),
         (
             &[("road", json!([]))],
-            "road must list at least one segment",
+            "road must list 1 to 1000 segments, got 0",
         ),
         (
             &[("brake.lag", json!(-0.01))],
@@ -231,12 +238,12 @@ fn bad_tables_and_roads_give_named_errors() {
         ),
     ];
     for (edits, want) in cases {
-        let mut v = smclab::presets::find("abs-dry-smc")
+        let mut v = smclab::shell::presets::find("abs-dry-smc")
             .unwrap()
             .config
             .to_value();
         for (p, val) in edits.iter() {
-            smclab::lab::set_path(&mut v, p, val.clone()).unwrap();
+            smclab::shell::config::set_path(&mut v, p, val.clone()).unwrap();
         }
         let got = match LabConfig::from_value(v) {
             Err(e) => e.to_string(),
@@ -252,8 +259,8 @@ fn mathworks_abs_on_stops_shorter_and_faster_and_only_off_locks() {
     let (on_sim, on) = run_abs(&abs_preset("mathworks-absbrake", &[]));
     let (off_sim, off) = run_abs(&abs_preset("mathworks-absbrake-off", &[]));
     assert!(on.stopped && off.stopped);
-    assert!(on.stopping_distance_m < off.stopping_distance_m);
-    assert!(on.stopping_time_s < off.stopping_time_s);
+    assert!(on.stopping_distance_m.unwrap() < off.stopping_distance_m.unwrap());
+    assert!(on.stopping_time_s.unwrap() < off.stopping_time_s.unwrap());
     // Locked wheel before the final low-speed phase (above a tenth of v0).
     let v_low = 0.1 * 88.0 * 0.3048;
     let locked_above = |sim: &AbsSim| {
@@ -276,7 +283,7 @@ fn best_controller_within_3_percent_of_ideal_on_every_surface() {
         let best = rows
             .iter()
             .filter(|r| r.surface == surface && r.controller != "none")
-            .map(|r| r.ratio_to_ideal)
+            .map(|r| r.ratio_to_ideal.unwrap())
             .fold(f64::INFINITY, f64::min);
         assert!(best <= 1.03, "{surface}: best ratio {best}");
     }

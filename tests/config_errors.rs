@@ -3,11 +3,14 @@
 mod common;
 
 use serde_json::json;
-use smclab::lab::{set_path, LabConfig};
+use smclab::shell::config::{set_path, LabConfig};
 use smclab::tracking::TrackingSim;
 
 fn error_of(edits: &[(&str, serde_json::Value)]) -> String {
-    let mut v = smclab::presets::find("example2").unwrap().config.to_value();
+    let mut v = smclab::shell::presets::find("example2")
+        .unwrap()
+        .config
+        .to_value();
     for (path, value) in edits {
         set_path(&mut v, path, value.clone()).unwrap();
     }

@@ -7,7 +7,7 @@
 mod common;
 
 use common::{max_rel_diff, GOLDEN_EXAMPLE1};
-use smclab::run::LabRun;
+use smclab::shell::run::LabRun;
 
 /// The summary of preset `name` run through the shared path (config -> run -> summary).
 fn summary_of(name: &str) -> serde_json::Value {

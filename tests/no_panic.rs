@@ -2,8 +2,8 @@
 //! one preset per lab set to extreme values is either rejected with a named error or runs.
 
 use serde_json::Value;
-use smclab::lab::LabConfig;
-use smclab::run::LabRun;
+use smclab::shell::config::LabConfig;
+use smclab::shell::run::LabRun;
 
 const VALUES: [f64; 7] = [0.0, -1.0, 0.5, 1e-9, 1e9, -1e9, 3.0];
 
@@ -37,29 +37,32 @@ fn a_trace_too_large_for_a_tab_is_refused() {
             "example1",
             "dt",
             2e-7,
-            "record_every must keep the trace under 2000000 rows",
+            "record_every must keep the trace within 256 MiB",
         ),
         (
             "abs-dry-smc",
             "dt",
             1e-5,
-            "record_every must keep the trace under",
+            "record_every must keep the trace within 256 MiB",
         ),
         (
             "vss-dc-motor-gao",
             "continuous.substeps",
             10000.0,
-            "continuous.substeps must keep the trace under",
+            "continuous.substeps must keep the trace within 256 MiB",
         ),
     ];
     for (name, path, value, want) in cases {
-        let mut v = smclab::presets::find(name).unwrap().config.to_value();
-        smclab::lab::set_path(&mut v, path, serde_json::json!(value)).unwrap();
+        let mut v = smclab::shell::presets::find(name)
+            .unwrap()
+            .config
+            .to_value();
+        smclab::shell::config::set_path(&mut v, path, serde_json::json!(value)).unwrap();
         if path == "dt" {
-            smclab::lab::set_path(&mut v, "record_every", serde_json::json!(1)).unwrap();
+            smclab::shell::config::set_path(&mut v, "record_every", serde_json::json!(1)).unwrap();
         }
         if path == "continuous.substeps" {
-            smclab::lab::set_path(&mut v, path, serde_json::json!(value as u64)).unwrap();
+            smclab::shell::config::set_path(&mut v, path, serde_json::json!(value as u64)).unwrap();
         }
         let got = LabConfig::from_value(v)
             .unwrap()
@@ -79,7 +82,10 @@ fn extreme_values_are_rejected_or_run_without_panicking() {
         "vss-unstable3-sat",
         "mathworks-absbrake",
     ] {
-        let base = smclab::presets::find(name).unwrap().config.to_value();
+        let base = smclab::shell::presets::find(name)
+            .unwrap()
+            .config
+            .to_value();
         let mut paths = Vec::new();
         numeric_paths(&base, "", &mut paths);
         assert!(paths.len() > 10, "{name}");
@@ -87,7 +93,7 @@ fn extreme_values_are_rejected_or_run_without_panicking() {
         for path in &paths {
             for &x in &VALUES {
                 let mut v = base.clone();
-                smclab::lab::set_path(&mut v, path, serde_json::json!(x)).unwrap();
+                smclab::shell::config::set_path(&mut v, path, serde_json::json!(x)).unwrap();
                 let outcome = std::panic::catch_unwind(|| match LabConfig::from_value(v) {
                     Err(e) => {
                         assert!(!e.to_string().is_empty());

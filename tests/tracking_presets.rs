@@ -11,9 +11,13 @@ fn example1_tracks_within_a_milliradian_inside_the_envelope() {
     let (_, s) = run(&preset("example1", &[]));
     assert_eq!(s.diverged_at_s, None);
     assert_eq!(s.steps, 500_000);
-    assert!(s.max_abs_e_after_0_5s < 1e-3, "{}", s.max_abs_e_after_0_5s);
+    assert!(
+        s.max_abs_e_after_0_5s.unwrap() < 1e-3,
+        "{:?}",
+        s.max_abs_e_after_0_5s
+    );
     assert_eq!(s.envelope_violations, 0);
-    assert!(s.envelope_min_margin > 0.0);
+    assert!(s.envelope_min_margin.unwrap() > 0.0);
     // Adaptation did something, and within its bounds.
     let theta = s.theta_f_final.unwrap();
     assert!(theta.iter().any(|t| t.abs() > 1.0));
@@ -62,7 +66,11 @@ fn example2_tracks_under_disturbance_with_bounded_parameters() {
     let cfg = preset("example2", &[]);
     let (sim, s) = run(&cfg);
     assert_eq!(s.diverged_at_s, None);
-    assert!(s.max_abs_e_after_0_5s < 5e-3, "{}", s.max_abs_e_after_0_5s);
+    assert!(
+        s.max_abs_e_after_0_5s.unwrap() < 5e-3,
+        "{:?}",
+        s.max_abs_e_after_0_5s
+    );
     assert_eq!(s.envelope_violations, 0);
     // The disturbance really is on and reaches its bound's order.
     let eta = sim.trace().column_by_name("eta").unwrap();
@@ -78,7 +86,11 @@ fn pendulum_tracks_the_sine_with_unknown_state_dependent_g() {
     assert_eq!(s.diverged_at_s, None);
     // Starts 3 degrees off; within 2 mrad of (pi/30) sin t after half a second.
     assert!(s.max_abs_e > 0.05);
-    assert!(s.max_abs_e_after_0_5s < 2e-3, "{}", s.max_abs_e_after_0_5s);
+    assert!(
+        s.max_abs_e_after_0_5s.unwrap() < 2e-3,
+        "{:?}",
+        s.max_abs_e_after_0_5s
+    );
     assert_eq!(s.envelope_violations, 0);
     check_controller_two_samples(&sim, &cfg.fuzzy, [-20.0, 20.0], [1.0, 2.0]);
 }
@@ -134,7 +146,11 @@ fn sampling_fast_enough_keeps_tracking() {
         ],
     ));
     assert_eq!(s.diverged_at_s, None);
-    assert!(s.max_abs_e_after_0_5s < 2e-3, "{}", s.max_abs_e_after_0_5s);
+    assert!(
+        s.max_abs_e_after_0_5s.unwrap() < 2e-3,
+        "{:?}",
+        s.max_abs_e_after_0_5s
+    );
 }
 
 #[test]

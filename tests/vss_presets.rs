@@ -1,11 +1,11 @@
 //! The discrete VSS lab's claims (issue 4 section 5), each checked on its preset.
 
 use serde_json::json;
-use smclab::lab::{set_path, LabConfig};
+use smclab::shell::config::{set_path, LabConfig};
 use smclab::vss::{VssConfig, VssSim, VssSummary};
 
 fn config(name: &str, edits: &[(&str, serde_json::Value)]) -> Result<VssConfig, String> {
-    let mut v = smclab::presets::find(name)
+    let mut v = smclab::shell::presets::find(name)
         .expect("preset")
         .config
         .to_value();
@@ -111,7 +111,9 @@ fn sampled_sign_band_shrinks_in_proportion_to_the_period() {
 #[test]
 fn continuous_equivalent_control_never_reaches_and_switching_does() {
     for plant in smclab::vss::presets::PLANTS {
-        let (sim, s) = run(&format!("vss-{plant}-eq"), &[]);
+        let name = format!("vss-{plant}-eq");
+        let cfg = config(&name, &[]).unwrap();
+        let (sim, s) = run(&name, &[]);
         assert!(
             s.sigma_drift.unwrap() <= 1e-9,
             "{plant}: drift {}",
@@ -121,7 +123,7 @@ fn continuous_equivalent_control_never_reaches_and_switching_does() {
         let eq = c.column_by_name("eq_sigma").unwrap();
         assert!(eq.iter().all(|v| (v - s.sigma0).abs() <= 1e-9));
         // sigma' = -k (S B_c) sgn(sigma): zero at |sigma_0| / (k |S B_c|), then held there.
-        let k = sim.config().continuous.k;
+        let k = cfg.continuous.k;
         let sbc = 1.0; // every preset plant has S B_c = 1 by Ackermann's formula
         let expect = s.sigma0.abs() / (k * sbc);
         let t_reach = s.reaching_time_s.unwrap();
@@ -131,7 +133,7 @@ fn continuous_equivalent_control_never_reaches_and_switching_does() {
         );
         let t = c.column_by_name("t").unwrap();
         let sw = c.column_by_name("sw_sigma").unwrap();
-        let h = sim.config().period / sim.config().continuous.substeps as f64;
+        let h = cfg.period / cfg.continuous.substeps as f64;
         for (ti, v) in t.iter().zip(sw) {
             if *ti > t_reach {
                 assert!(v.abs() <= 2.0 * k * h, "{plant}: sigma {v} at {ti}");

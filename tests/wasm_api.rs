@@ -11,9 +11,12 @@ use wasm_bindgen::JsValue;
 use wasm_bindgen_test::wasm_bindgen_test;
 
 fn config_js(name: &str, edits: &[(&str, serde_json::Value)]) -> JsValue {
-    let mut v = smclab::presets::find(name).unwrap().config.to_value();
+    let mut v = smclab::shell::presets::find(name)
+        .unwrap()
+        .config
+        .to_value();
     for (path, value) in edits {
-        smclab::lab::set_path(&mut v, path, value.clone()).unwrap();
+        smclab::shell::config::set_path(&mut v, path, value.clone()).unwrap();
     }
     v.serialize(&serde_wasm_bindgen::Serializer::json_compatible())
         .unwrap()

@@ -17,8 +17,6 @@ pub enum Command {
 /// Actuator parameters.
 #[derive(Clone, Debug, PartialEq)]
 pub struct BrakeParams {
-    /// Transport delay `T_d`, s.
-    pub delay: f64,
     /// Hydraulic lag `tau`, s.
     pub lag: f64,
     /// Largest pressure, bar.
@@ -82,7 +80,6 @@ mod tests {
 
     fn params() -> BrakeParams {
         BrakeParams {
-            delay: 0.005,
             lag: 0.01,
             p_max: 200.0,
             rate_limit: None,

@@ -220,24 +220,77 @@ impl Default for AbsControllerConfig {
     }
 }
 
-/// The validated parts of a run.
+/// The driver's demand as the model reads it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Driver {
+    /// Demanded pressure, bar.
+    pub pressure: f64,
+    /// Time to reach it, s (0 for a step).
+    pub ramp_time: f64,
+    /// The actuator's largest pressure, bar.
+    pub p_max: f64,
+}
+
+impl Driver {
+    /// The driver's demand at `t`, bar, never above `P_max`.
+    pub fn pressure_at(&self, t: f64) -> f64 {
+        let p = if self.ramp_time > 0.0 {
+            self.pressure * (t / self.ramp_time).clamp(0.0, 1.0)
+        } else {
+            self.pressure
+        };
+        p.min(self.p_max)
+    }
+}
+
+/// The complete, validated model of a braking run: everything the simulation reads. Built by
+/// [`AbsConfig::build`]; the simulation never looks at the configuration again.
 #[derive(Clone, Debug)]
-pub struct AbsParts {
+pub struct AbsModel {
     /// The vehicle.
     pub vehicle: Vehicle,
     /// The road.
     pub road: Road,
     /// The actuator.
     pub brake: BrakeParams,
+    /// Brake torque per bar of one wheel, `[front, rear]`, N m/bar.
+    pub brake_gain: [f64; 2],
+    /// The driver's pedal.
+    pub driver: Driver,
     /// One controller per wheel unit.
     pub controllers: Vec<AbsController>,
     /// Initial speed, m/s.
     pub v0: f64,
+    /// Integration step, s.
+    pub dt: f64,
+    /// Controller sample period, s.
+    pub controller_period: f64,
     /// Integration steps per controller sample.
     pub hold_steps: usize,
-    /// Delay in integration steps.
+    /// Transport delay in integration steps (`brake.delay / dt`, a whole number).
     pub delay_steps: usize,
+    /// The run gives up after this time, s.
+    pub t_max: f64,
+    /// Steps per recorded trace row.
+    pub record_every: usize,
+    /// Below this speed ABS hands back to plain braking, m/s.
+    pub cut_out_speed: f64,
+    /// The car counts as stopped below this speed, m/s.
+    pub stop_speed: f64,
+    /// Tire relaxation length, m (0 for none).
+    pub relaxation_length: f64,
+    /// Largest wheel speed, rad/s.
+    pub omega_max: f64,
 }
+
+/// Most road segments.
+pub const MAX_SEGMENTS: usize = 1000;
+
+/// Most points of a user friction table.
+pub const MAX_TABLE_POINTS: usize = 10_000;
+
+/// Trace columns of the run before the wheels, and per wheel unit.
+pub const TRACE_COLUMNS: [usize; 2] = [5, 6];
 
 /// `n = period / dt` when it is a whole number (within 1e-6), for `field`.
 fn whole_multiple(field: &str, period: f64, dt: f64) -> Result<usize, ConfigError> {
@@ -252,37 +305,42 @@ fn whole_multiple(field: &str, period: f64, dt: f64) -> Result<usize, ConfigErro
 }
 
 impl AbsConfig {
-    /// Validates every field and builds the parts of a run.
-    pub fn build(&self) -> Result<AbsParts, ConfigError> {
-        let v0 = check::positive("v0_kmh", self.v0_kmh)? / 3.6;
-        check::within("v0_kmh", self.v0_kmh, 0.0, 400.0)?;
+    /// Validates every field and builds the complete model of the run.
+    pub fn build(&self) -> Result<AbsModel, ConfigError> {
+        let v0 = check::within("v0_kmh", self.v0_kmh, 0.1, 400.0)? / 3.6;
         check::within("dt", self.dt, 1e-6, 1e-3)?;
         check::positive("t_max", self.t_max)?;
-        if self.t_max / self.dt > 5.0e7 {
-            return Err(ConfigError::new(
-                "t_max",
-                format!("must need at most 5e7 steps of dt, got {} s", self.t_max),
-            ));
-        }
+        let steps = self.t_max / self.dt;
+        check::step_count("t_max", steps, "t_max/dt")?;
         if self.record_every == 0 {
             return Err(ConfigError::new("record_every", "must be >= 1, got 0"));
         }
-        check::trace_rows(
+        let wheel_units = if self.vehicle.form == Form::TwoAxle {
+            2
+        } else {
+            1
+        };
+        check::trace_memory(
             "record_every",
-            self.t_max / self.dt / self.record_every as f64,
+            (steps / self.record_every as f64).ceil() + 2.0,
+            TRACE_COLUMNS[0] + TRACE_COLUMNS[1] * wheel_units,
         )?;
         check::non_negative("cut_out_speed", self.cut_out_speed)?;
-        check::positive("stop_speed", self.stop_speed)?;
+        check::within("stop_speed", self.stop_speed, 1e-6, v0)?;
         check::positive("controller_period", self.controller_period)?;
         let hold_steps = whole_multiple("controller_period", self.controller_period, self.dt)?;
         let vehicle = self.vehicle.build()?;
         let road = build_road(&self.road)?;
         let b = &self.brake;
-        check::non_negative("brake.delay", b.delay)?;
         check::within("brake.delay", b.delay, 0.0, 1.0)?;
-        let delay_steps = (b.delay / self.dt).round() as usize;
+        // The delay line holds whole steps: a delay between two steps is refused, never
+        // rounded silently.
+        let delay_steps = if b.delay == 0.0 {
+            0
+        } else {
+            whole_multiple("brake.delay", b.delay, self.dt)?
+        };
         let brake = BrakeParams {
-            delay: b.delay,
             lag: check::positive("brake.lag", b.lag)?,
             p_max: check::positive("brake.p_max", b.p_max)?,
             rate_limit: match b.rate_limit {
@@ -302,26 +360,32 @@ impl AbsConfig {
         let controllers = (0..vehicle.wheels())
             .map(|_| self.build_controller())
             .collect::<Result<_, _>>()?;
-        Ok(AbsParts {
+        let v = &self.vehicle;
+        check::non_negative("vehicle.relaxation_length", v.relaxation_length)?;
+        check::positive("vehicle.omega_max", v.omega_max)?;
+        Ok(AbsModel {
+            driver: Driver {
+                pressure: self.driver.pressure,
+                ramp_time: self.driver.ramp_time,
+                p_max: brake.p_max,
+            },
             vehicle,
             road,
             brake,
+            brake_gain: b.gain,
             controllers,
             v0,
+            dt: self.dt,
+            controller_period: self.controller_period,
             hold_steps,
             delay_steps,
+            t_max: self.t_max,
+            record_every: self.record_every,
+            cut_out_speed: self.cut_out_speed,
+            stop_speed: self.stop_speed,
+            relaxation_length: v.relaxation_length,
+            omega_max: v.omega_max,
         })
-    }
-
-    /// The driver's demand at `t`, bar.
-    pub fn driver_pressure(&self, t: f64) -> f64 {
-        let d = &self.driver;
-        let p = if d.ramp_time > 0.0 {
-            d.pressure * (t / d.ramp_time).clamp(0.0, 1.0)
-        } else {
-            d.pressure
-        };
-        p.min(self.brake.p_max)
     }
 
     fn build_controller(&self) -> Result<AbsController, ConfigError> {
@@ -442,19 +506,32 @@ impl VehicleConfig {
                 ),
             ));
         }
-        check::non_negative(&f("relaxation_length"), self.relaxation_length)?;
-        check::positive(&f("omega_max"), self.omega_max)?;
         Ok(v)
     }
 }
 
 /// Builds and checks the road: at least one segment, the first at 0, starts increasing.
 fn build_road(segments: &[SegmentConfig]) -> Result<Road, ConfigError> {
-    if segments.is_empty() {
+    if segments.is_empty() || segments.len() > MAX_SEGMENTS {
         return Err(ConfigError::new(
             "road",
-            "must list at least one segment, got none",
+            format!(
+                "must list 1 to {MAX_SEGMENTS} segments, got {}",
+                segments.len()
+            ),
         ));
+    }
+    // Counts first, so that a huge table is refused before it is read.
+    for (i, s) in segments.iter().enumerate() {
+        if s.table.len() > MAX_TABLE_POINTS {
+            return Err(ConfigError::new(
+                format!("road.{i}.table"),
+                format!(
+                    "must have at most {MAX_TABLE_POINTS} points, got {}",
+                    s.table.len()
+                ),
+            ));
+        }
     }
     let mut out = Vec::with_capacity(segments.len());
     for (i, s) in segments.iter().enumerate() {

@@ -8,6 +8,7 @@ pub mod controller;
 pub mod friction;
 pub mod presets;
 pub mod road;
+pub mod schema;
 pub mod simulation;
 pub mod summary;
 pub mod sweep;

@@ -3,13 +3,14 @@
 //! passed through the transport delay. Deterministic for a given configuration.
 
 use super::brake::{self, BrakeParams, Command, DelayLine};
-use super::config::{AbsConfig, AbsParts};
+use super::config::{AbsConfig, AbsModel, Driver};
 use super::controller::{AbsController, Measurement};
 use super::road::Road;
-use super::summary::{AbsSummary, WheelMetrics};
+use super::summary::{AbsSummary, WheelMetrics, LOCK_SLIP};
 use super::vehicle::{Form, Vehicle};
 use crate::error::ConfigError;
 use crate::integrator::Rk4;
+use crate::outcome::Outcome;
 use crate::trace::Trace;
 
 /// Speed below which slip (8) divides by this instead, m/s: no division by zero as `v -> 0`.
@@ -102,10 +103,23 @@ impl Model {
     }
 }
 
+/// What the run reads besides the model's right-hand side (from [`AbsModel`]).
+#[derive(Clone, Debug)]
+struct RunSettings {
+    dt: f64,
+    t_max: f64,
+    record_every: u64,
+    cut_out_speed: f64,
+    stop_speed: f64,
+    controller_period: f64,
+    driver: Driver,
+    delay_steps: usize,
+}
+
 /// A braking run in progress.
 #[derive(Clone, Debug)]
 pub struct AbsSim {
-    config: AbsConfig,
+    run: RunSettings,
     model: Model,
     controllers: Vec<AbsController>,
     delay: Vec<DelayLine>,
@@ -123,35 +137,31 @@ pub struct AbsSim {
     metrics: Vec<WheelMetrics>,
     finished: bool,
     stopped: bool,
+    diverged: Option<String>,
 }
 
 impl AbsSim {
     /// Validates `config` and sets up the run at `t = 0`.
     pub fn new(config: &AbsConfig) -> Result<Self, ConfigError> {
-        let AbsParts {
-            vehicle,
-            road,
-            brake,
-            controllers,
-            v0,
-            hold_steps,
-            delay_steps,
-        } = config.build()?;
+        Ok(Self::from_model(config.build()?))
+    }
+
+    /// Sets up the run of a validated model at `t = 0`.
+    pub fn from_model(m: AbsModel) -> Self {
+        let vehicle = m.vehicle;
         let wheels = vehicle.wheels();
         let per_unit = vehicle.wheels_per_unit();
         let model = Model {
-            gain: [
-                config.brake.gain[0] * per_unit,
-                config.brake.gain[1] * per_unit,
-            ],
+            gain: [m.brake_gain[0] * per_unit, m.brake_gain[1] * per_unit],
             inertia: vehicle.wheel_inertia * per_unit,
-            relaxation: config.vehicle.relaxation_length,
-            omega_max: config.vehicle.omega_max,
+            relaxation: m.relaxation_length,
+            omega_max: m.omega_max,
             wheels,
             vehicle,
-            road,
-            brake,
+            road: m.road,
+            brake: m.brake,
         };
+        let v0 = m.v0;
         let len = GLOBAL + PER_WHEEL * wheels;
         let mut y = vec![0.0; len];
         y[1] = v0;
@@ -169,10 +179,19 @@ impl AbsSim {
         }
         let idle = Command::Pressure(0.0);
         let mut sim = Self {
-            config: config.clone(),
-            controllers,
+            run: RunSettings {
+                dt: m.dt,
+                t_max: m.t_max,
+                record_every: m.record_every as u64,
+                cut_out_speed: m.cut_out_speed,
+                stop_speed: m.stop_speed,
+                controller_period: m.controller_period,
+                driver: m.driver,
+                delay_steps: m.delay_steps,
+            },
+            controllers: m.controllers,
             delay: (0..wheels)
-                .map(|_| DelayLine::new(delay_steps, idle))
+                .map(|_| DelayLine::new(m.delay_steps, idle))
                 .collect(),
             current: vec![idle; wheels],
             applied: vec![idle; wheels],
@@ -180,28 +199,58 @@ impl AbsSim {
             dy: vec![0.0; len],
             y,
             step: 0,
-            max_steps: (config.t_max / config.dt).ceil() as u64,
-            hold_steps: hold_steps as u64,
+            max_steps: (m.t_max / m.dt).ceil() as u64,
+            hold_steps: m.hold_steps as u64,
             v0,
             last: Eval::default(),
             trace: Trace::new(names),
             metrics: vec![WheelMetrics::default(); wheels],
             finished: false,
             stopped: false,
+            diverged: None,
             model,
         };
         sim.last = sim.model.eval(&sim.y, &mut sim.dy, &sim.applied, 0.0);
-        Ok(sim)
+        sim
     }
 
-    /// The configuration of this run.
-    pub fn config(&self) -> &AbsConfig {
-        &self.config
+    /// The longest the run can last, s (`t_max`).
+    pub fn t_max(&self) -> f64 {
+        self.run.t_max
+    }
+
+    /// Integration step, s.
+    pub fn dt(&self) -> f64 {
+        self.run.dt
+    }
+
+    /// The transport delay in use, in integration steps.
+    pub fn delay_steps(&self) -> usize {
+        self.run.delay_steps
+    }
+
+    /// How the run ended, or `Running`.
+    pub fn outcome(&self) -> Outcome {
+        if let Some(v) = &self.diverged {
+            Outcome::Diverged {
+                at_s: self.time(),
+                variable: v.clone(),
+            }
+        } else if self.stopped {
+            Outcome::Completed
+        } else if self.finished {
+            Outcome::StoppedAtLimit {
+                at_s: self.time(),
+                limit: "t_max".into(),
+            }
+        } else {
+            Outcome::Running
+        }
     }
 
     /// Current time, s.
     pub fn time(&self) -> f64 {
-        self.step as f64 * self.config.dt
+        self.step as f64 * self.run.dt
     }
 
     /// Position `x`, m, and speed `v`, m/s.
@@ -230,7 +279,7 @@ impl AbsSim {
     }
 
     fn abs_active(&self) -> bool {
-        self.y[1] >= self.config.cut_out_speed
+        self.y[1] >= self.run.cut_out_speed
     }
 
     fn measurement(&self, w: usize, upper: f64) -> Measurement {
@@ -254,7 +303,7 @@ impl AbsSim {
             inertia: self.model.inertia,
             gain: self.model.gain[w],
             normal_load: self.model.vehicle.normal_loads(self.last.decel)[w],
-            period: self.config.controller_period,
+            period: self.run.controller_period,
         }
     }
 
@@ -291,8 +340,8 @@ impl AbsSim {
         if self.finished {
             return;
         }
-        let dt = self.config.dt;
-        let upper = self.config.driver_pressure(self.time());
+        let dt = self.run.dt;
+        let upper = self.run.driver.pressure_at(self.time());
         if self.step % self.hold_steps == 0 {
             let active = self.abs_active();
             for w in 0..self.model.wheels {
@@ -327,24 +376,25 @@ impl AbsSim {
                 self.metrics[w].on_step(dt, first.slip[w], first.mu[w], peak, target, p, h);
             }
         }
-        if self.step % self.config.record_every as u64 == 0 {
+        if self.step % self.run.record_every == 0 {
             self.record();
         }
         self.step += 1;
         // Keep the states in their physical ranges (the exact solutions at the bounds).
-        let upper = self.config.driver_pressure(self.time());
+        let upper = self.run.driver.pressure_at(self.time());
         for w in 0..self.model.wheels {
             let base = GLOBAL + PER_WHEEL * w;
             self.y[base] = self.y[base].clamp(0.0, self.model.omega_max);
             self.y[base + 1] = self.y[base + 1].clamp(0.0, upper.max(0.0));
             self.y[base + 3] = self.y[base + 3].clamp(0.0, 1.0);
         }
-        if !self.y.iter().all(|v| v.is_finite()) {
-            // Cannot happen with validated parameters; stop rather than run on NaN.
+        if let Some(i) = self.y.iter().position(|v| !v.is_finite()) {
+            // Not expected with validated parameters; stop and say so rather than run on NaN.
             self.finished = true;
+            self.diverged = Some(self.state_name(i));
             return;
         }
-        if self.y[1] < self.config.stop_speed {
+        if self.y[1] < self.run.stop_speed {
             self.finished = true;
             self.stopped = true;
         } else if self.step >= self.max_steps {
@@ -356,9 +406,23 @@ impl AbsSim {
         }
     }
 
+    /// The name of state entry `i` (`x`, `v`, `front omega`, ...).
+    fn state_name(&self, i: usize) -> String {
+        const WHEEL: [&str; PER_WHEEL] = ["omega", "pressure", "valve rate", "tire slip"];
+        match i {
+            0 => "x".into(),
+            1 => "v".into(),
+            _ => {
+                let (w, k) = ((i - GLOBAL) / PER_WHEEL, (i - GLOBAL) % PER_WHEEL);
+                let names = self.model.vehicle.wheel_names();
+                format!("{} {}", names.get(w).copied().unwrap_or("wheel"), WHEEL[k])
+            }
+        }
+    }
+
     /// Steps until the simulated time has grown by `seconds` (or the run ends).
     pub fn advance(&mut self, seconds: f64) -> u64 {
-        let n = (seconds.max(0.0) / self.config.dt).round() as u64;
+        let n = (seconds.max(0.0) / self.run.dt).round() as u64;
         let start = self.step;
         while self.step < start + n && !self.finished {
             self.step();
@@ -400,19 +464,29 @@ impl AbsSim {
             .collect();
         let ideal = self.ideal_distance();
         let n = wheels.len() as f64;
+        let stopped = self.stopped.then_some(self.y[0]);
         AbsSummary {
+            outcome: self.outcome(),
             stopped: self.stopped,
-            stopping_distance_m: self.y[0],
-            stopping_time_s: self.time(),
+            distance_m: self.y[0],
+            stopping_distance_m: stopped,
+            stopping_time_s: self.stopped.then(|| self.time()),
             ideal_distance_m: ideal,
-            ratio_to_ideal: self.y[0] / ideal,
-            mean_mu_utilisation: wheels.iter().map(|w| w.mean_mu_utilisation).sum::<f64>() / n,
+            ratio_to_ideal: stopped.map(|d| d / ideal),
+            delay_steps: self.run.delay_steps,
+            lock_slip: LOCK_SLIP,
+            mean_mu_utilisation: wheels
+                .iter()
+                .map(|w| w.mean_mu_utilisation)
+                .sum::<Option<f64>>()
+                .map(|s| s / n),
             lock_time_s: wheels.iter().filter_map(|w| w.lock_time_s).reduce(f64::max),
             abs_cycles: wheels.iter().map(|w| w.abs_cycles).max().unwrap_or(0),
             abs_frequency_hz: wheels
                 .iter()
                 .map(|w| w.abs_frequency_hz)
-                .fold(0.0, f64::max),
+                .reduce(|a, b| Some(a?.max(b?)))
+                .flatten(),
             max_slip_overshoot: wheels
                 .iter()
                 .map(|w| w.max_slip_overshoot)

@@ -2,19 +2,25 @@
 
 use serde::Serialize;
 
+use crate::outcome::Outcome;
+
+/// Slip at and above which a wheel counts as locked.
+pub const LOCK_SLIP: f64 = 0.99;
+
 /// Metrics of one wheel unit.
 #[derive(Clone, Debug, Default, PartialEq, Serialize)]
 pub struct WheelSummary {
     /// `wheel`, `front` or `rear`.
     pub name: String,
-    /// Time average of `mu_used / mu_peak` while ABS is active (above the cut-out speed).
-    pub mean_mu_utilisation: f64,
-    /// Time the wheel spent locked (slip >= 0.99) above the cut-out speed, s; null if never.
+    /// Time average of `mu_used / mu_peak` while ABS is active (above the cut-out speed);
+    /// null before the first active step.
+    pub mean_mu_utilisation: Option<f64>,
+    /// Time the wheel spent locked (slip >= [`LOCK_SLIP`]) above the cut-out speed, s; null if never.
     pub lock_time_s: Option<f64>,
     /// Pressure release cycles (falls of more than 2 % of `p_max` after a rise).
     pub abs_cycles: u32,
-    /// Cycles per second of ABS-active braking.
-    pub abs_frequency_hz: f64,
+    /// Cycles per second of ABS-active braking; null before the first active step.
+    pub abs_frequency_hz: Option<f64>,
     /// Largest `lambda - lambda*` above the cut-out speed (the controller's target, or the
     /// surface's optimum for a law without one).
     pub max_slip_overshoot: f64,
@@ -25,26 +31,34 @@ pub struct WheelSummary {
 }
 
 /// Metrics of a whole run.
-#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct AbsSummary {
+    /// How the run ended: `completed` when the car stopped, `stopped_at_limit` at `t_max`.
+    pub outcome: Outcome,
     /// True when the car stopped before `t_max`.
     pub stopped: bool,
-    /// Distance to the stop (or travelled by `t_max`), m.
-    pub stopping_distance_m: f64,
-    /// Time to the stop (or `t_max`), s.
-    pub stopping_time_s: f64,
+    /// Distance travelled so far, m.
+    pub distance_m: f64,
+    /// Distance to the stop, m; null when the car has not stopped.
+    pub stopping_distance_m: Option<f64>,
+    /// Time to the stop, s; null when the car has not stopped.
+    pub stopping_time_s: Option<f64>,
     /// Physical-limit distance with every wheel at the peak of the surface under it, m.
     pub ideal_distance_m: f64,
-    /// `stopping_distance_m / ideal_distance_m`.
-    pub ratio_to_ideal: f64,
-    /// Mean over the wheel units.
-    pub mean_mu_utilisation: f64,
+    /// `stopping_distance_m / ideal_distance_m`; null when the car has not stopped.
+    pub ratio_to_ideal: Option<f64>,
+    /// The transport delay in integration steps (`brake.delay / dt`, a whole number).
+    pub delay_steps: usize,
+    /// Slip at and above which a wheel counts as locked (for `lock_time_s`).
+    pub lock_slip: f64,
+    /// Mean over the wheel units; null before the first active step.
+    pub mean_mu_utilisation: Option<f64>,
     /// Longest lock of any wheel unit, s; null when none locks.
     pub lock_time_s: Option<f64>,
     /// Most release cycles of any wheel unit.
     pub abs_cycles: u32,
-    /// Their frequency, Hz.
-    pub abs_frequency_hz: f64,
+    /// Their frequency, Hz; null before the first active step.
+    pub abs_frequency_hz: Option<f64>,
     /// Largest slip overshoot of any wheel unit.
     pub max_slip_overshoot: f64,
     /// Integration steps taken.
@@ -83,7 +97,7 @@ impl WheelMetrics {
         if mu_peak > 0.0 {
             self.util_integral += dt * mu / mu_peak;
         }
-        if slip >= 0.99 {
+        if slip >= LOCK_SLIP {
             self.lock_time += dt;
         }
         self.max_overshoot = self.max_overshoot.max(slip - target);
@@ -108,18 +122,10 @@ impl WheelMetrics {
         let active = self.active_time;
         WheelSummary {
             name: name.to_string(),
-            mean_mu_utilisation: if active > 0.0 {
-                self.util_integral / active
-            } else {
-                0.0
-            },
+            mean_mu_utilisation: (active > 0.0).then(|| self.util_integral / active),
             lock_time_s: (self.lock_time > 0.0).then_some(self.lock_time),
             abs_cycles: self.cycles,
-            abs_frequency_hz: if active > 0.0 {
-                self.cycles as f64 / active
-            } else {
-                0.0
-            },
+            abs_frequency_hz: (active > 0.0).then(|| self.cycles as f64 / active),
             max_slip_overshoot: self.max_overshoot,
             identified_surface: None,
             final_target_slip: None,
@@ -143,8 +149,8 @@ mod tests {
         }
         let s = w.summary("wheel");
         assert_eq!(s.abs_cycles, 3);
-        assert!((s.abs_frequency_hz - 1.0).abs() < 1e-9);
-        assert!((s.mean_mu_utilisation - 0.9).abs() < 1e-12);
+        assert!((s.abs_frequency_hz.unwrap() - 1.0).abs() < 1e-9);
+        assert!((s.mean_mu_utilisation.unwrap() - 0.9).abs() < 1e-12);
         assert_eq!(s.lock_time_s, None);
         assert_eq!(
             s.max_slip_overshoot, 0.0,

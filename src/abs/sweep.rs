@@ -3,11 +3,16 @@
 
 use super::config::AbsConfig;
 use super::simulation::AbsSim;
-use crate::error::ConfigError;
+use crate::error::{check, ConfigError};
 
 /// The stopping distance of `config` with each brake delay of `delays` (s); NaN where the
 /// car did not stop by `t_max`.
+///
+/// The work cap of one call: `delays.len() * t_max / dt` must be at most
+/// [`check::MAX_STEPS`] integration steps, or the call is refused before it starts.
 pub fn delay_sweep(config: &AbsConfig, delays: &[f64]) -> Result<Vec<f64>, ConfigError> {
+    let steps = delays.len() as f64 * (config.t_max / config.dt);
+    check::step_count("delays", steps, "delays x t_max/dt")?;
     delays
         .iter()
         .map(|&d| {
@@ -16,11 +21,7 @@ pub fn delay_sweep(config: &AbsConfig, delays: &[f64]) -> Result<Vec<f64>, Confi
             let mut sim = AbsSim::new(&c)?;
             sim.run();
             let s = sim.summary();
-            Ok(if s.stopped {
-                s.stopping_distance_m
-            } else {
-                f64::NAN
-            })
+            Ok(s.stopping_distance_m.unwrap_or(f64::NAN))
         })
         .collect()
 }
@@ -38,5 +39,13 @@ mod tests {
         assert!(d[0] < d[1] && d[1] < d[2], "{d:?}");
         let e = delay_sweep(&c, &[0.0, -0.01]).unwrap_err();
         assert_eq!(e.field, "brake.delay");
+        let mut never = c.clone();
+        never.driver.pressure = 0.0;
+        never.t_max = 5000.0;
+        let e = delay_sweep(&never, &[0.0, 0.01]).unwrap_err();
+        assert_eq!(
+            e.field, "delays",
+            "the work cap refuses the call before it starts"
+        );
     }
 }

@@ -13,12 +13,12 @@ pub struct TableRow {
     pub surface: String,
     /// Controller short name (`smc`, `fuzzy`, ...).
     pub controller: String,
-    /// Distance to the stop, m.
-    pub stopping_distance_m: f64,
+    /// Distance to the stop, m (null if the car did not stop by `t_max`).
+    pub stopping_distance_m: Option<f64>,
     /// Physical-limit distance, m.
     pub ideal_distance_m: f64,
-    /// Their ratio.
-    pub ratio_to_ideal: f64,
+    /// Their ratio (null if the car did not stop).
+    pub ratio_to_ideal: Option<f64>,
 }
 
 /// Runs the whole table (`smclab abs-table`).

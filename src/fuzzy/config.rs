@@ -79,7 +79,33 @@ impl InputConfig {
     }
 }
 
+/// Most rules a fuzzy system may have (the product of its inputs' set counts).
+pub const MAX_RULES: usize = 4096;
+
+/// Most sets one input may have, so that the coverage check of a partition (every point of
+/// the domain fires a set) stays small.
+pub const MAX_SETS: usize = 256;
+
+impl InputConfig {
+    /// Number of sets, read from the configuration before anything is built.
+    pub fn set_count(&self) -> usize {
+        match (&self.centres, &self.sets) {
+            (Some(c), _) => c.len(),
+            (None, Some(s)) => s.len(),
+            (None, None) => 0,
+        }
+    }
+}
+
 impl FuzzyConfig {
+    /// The number of rules, counted from the configuration (saturating), so that a count
+    /// over [`MAX_RULES`] is refused before any partition is built.
+    pub fn rule_count(&self) -> usize {
+        self.inputs
+            .iter()
+            .fold(1usize, |n, i| n.saturating_mul(i.set_count()))
+    }
+
     /// Builds the fuzzy system for a plant of order `order` (one input per state component).
     pub fn build(&self, field: &str, order: usize) -> Result<FuzzySystem, ConfigError> {
         if self.inputs.len() != order || order > MAX_INPUTS {
@@ -91,19 +117,35 @@ impl FuzzyConfig {
                 ),
             ));
         }
+        // Counts first: validation stays linear in the input, however long a list is.
+        for (i, c) in self.inputs.iter().enumerate() {
+            let n = c.set_count();
+            if n > MAX_SETS {
+                let what = if c.centres.is_some() {
+                    "centres"
+                } else {
+                    "sets"
+                };
+                return Err(ConfigError::new(
+                    format!("{field}.inputs.{i}.{what}"),
+                    format!("must list at most {MAX_SETS} sets, got {n}"),
+                ));
+            }
+        }
+        let rules = self.rule_count();
+        if rules > MAX_RULES {
+            let counts: Vec<usize> = self.inputs.iter().map(InputConfig::set_count).collect();
+            return Err(ConfigError::new(
+                format!("{field}.inputs"),
+                format!("must give at most {MAX_RULES} rules in all, got {rules} (sets per input {counts:?})"),
+            ));
+        }
         let parts = self
             .inputs
             .iter()
             .enumerate()
             .map(|(i, c)| c.partition(&format!("{field}.inputs.{i}")))
             .collect::<Result<Vec<_>, _>>()?;
-        let rules: usize = parts.iter().map(|p| p.sets.len()).product();
-        if rules > 4096 {
-            return Err(ConfigError::new(
-                format!("{field}.inputs"),
-                format!("must give at most 4096 rules in all, got {rules}"),
-            ));
-        }
         Ok(FuzzySystem::new(parts))
     }
 }

@@ -1,5 +1,6 @@
 //! Fuzzy logic systems: membership functions, partitions, the rule grid and its regressor.
 
+pub mod block;
 pub mod config;
 pub mod firing;
 pub mod membership;
@@ -7,8 +8,9 @@ pub mod partition;
 pub mod regressor;
 pub mod system;
 
+pub use block::Block2;
 pub use config::{FuzzyConfig, InputConfig};
-pub use firing::{Block2, Firing};
+pub use firing::Firing;
 pub use membership::Membership;
 pub use partition::Partition;
 pub use regressor::Regressor;

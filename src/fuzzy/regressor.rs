@@ -1,6 +1,6 @@
 //! The regressor `xi` of a fuzzy logic system (13), stored sparsely: only firing rules.
 
-use super::firing::Block2;
+use super::block::Block2;
 
 /// The normalised firing strengths `xi_l` of the rules that fire, as (rule index, strength)
 /// pairs. The strengths sum to one. `theta^T xi` (13) is [`Regressor::dot`].

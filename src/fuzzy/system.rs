@@ -1,6 +1,7 @@
 //! Fuzzy logic system with product inference and the center-average defuzzifier, (11)-(13).
 
-use super::firing::{Block2, Firing};
+use super::block::Block2;
+use super::firing::Firing;
 use super::partition::{fire_shoulder_triangle, Partition};
 use super::regressor::Regressor;
 

@@ -7,8 +7,8 @@ use super::plant::{ElectricDrive, InvertedPendulum, Plant};
 use super::reference::Reference;
 use crate::error::{check, ConfigError};
 use crate::fuzzy::FuzzyConfig;
-use crate::signals::Signal;
-use crate::sliding_surface::SlidingSurface;
+use crate::tracking::signals::Signal;
+use crate::tracking::sliding_surface::SlidingSurface;
 
 /// A whole run of the tracking lab.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -199,9 +199,20 @@ pub struct ControllerConfig {
     pub ts: f64,
 }
 
-/// The validated parts a simulation is built from.
+/// The complete, validated model of a run: everything the simulation reads. Built by
+/// [`TrackingConfig::build`]; the simulation never looks at the configuration again.
 #[derive(Clone, Debug)]
-pub struct TrackingParts {
+pub struct TrackingModel {
+    /// Final time `T`, s.
+    pub t_end: f64,
+    /// Integration step, s.
+    pub dt: f64,
+    /// Steps per recorded trace row.
+    pub record_every: usize,
+    /// `|x|` or `|x'|` above this stops the run as diverged.
+    pub divergence_limit: f64,
+    /// Initial plant state `[x(0), x'(0)]`.
+    pub x0: [f64; 2],
     /// The plant.
     pub plant: Plant,
     /// The reference.
@@ -210,17 +221,34 @@ pub struct TrackingParts {
     pub disturbance: Signal,
     /// The controller.
     pub controller: Controller,
-    /// Steps per controller sample (1 in continuous mode, `ts/dt` when sampled).
+    /// The sliding surface `s`.
+    pub surface: SlidingSurface,
+    /// `mu` of the Theorem bound.
+    pub mu: f64,
+    /// Actuator limit, if any.
+    pub u_max: Option<f64>,
+    /// Steps per controller sample (`None` in continuous mode, `ts/dt` when sampled).
     pub hold_steps: Option<usize>,
     /// Number of components of `theta_f` and `theta_g` (0 when unused).
     pub params: [usize; 2],
+    /// Initial value of every component of `theta_f` and of `theta_g`.
+    pub theta0: [f64; 2],
+    /// Bounds of `theta_f` and `theta_g`.
+    pub theta_bounds: [[f64; 2]; 2],
     /// `eps` of the Theorem bound (31)/(49): the sum of the `eps_i` in use.
     pub eps_total: f64,
+    /// Names of the fuzzy inputs (`x`, `x'`), for messages.
+    pub input_names: Vec<String>,
+    /// Domain of the fuzzy input `x'`, where the learned curve is drawn.
+    pub x_dot_domain: [f64; 2],
 }
 
+/// Columns of the tracking trace besides the parameters.
+pub const HEAD_COLUMNS: usize = 10;
+
 impl TrackingConfig {
-    /// Checks every field and builds the plant, signals and controller.
-    pub fn build(&self) -> Result<TrackingParts, ConfigError> {
+    /// Checks every field and builds the complete model of the run.
+    pub fn build(&self) -> Result<TrackingModel, ConfigError> {
         check::positive("t_end", self.t_end)?;
         check::positive("dt", self.dt)?;
         if self.dt > self.t_end {
@@ -230,23 +258,33 @@ impl TrackingConfig {
             ));
         }
         let steps = self.t_end / self.dt;
-        if steps > 5.0e7 {
-            return Err(ConfigError::new(
-                "dt",
-                format!("must give at most 5e7 steps (t_end/dt), got {steps:.3e}"),
-            ));
-        }
+        check::step_count("dt", steps, "t_end/dt")?;
         if self.record_every == 0 {
             return Err(ConfigError::new("record_every", "must be >= 1, got 0"));
         }
-        check::trace_rows("record_every", steps / self.record_every as f64)?;
         check::positive("divergence_limit", self.divergence_limit)?;
-        let plant = self.plant.build()?;
+        // Counts before anything is built: the trace's size over every column.
+        let c = &self.controller;
+        let m = self.fuzzy.rule_count();
+        let params = match c.kind {
+            ControllerKind::Ideal => [0, 0],
+            ControllerKind::FuzzyKnownG => [m, 0],
+            ControllerKind::FuzzyUnknownG => [m, m],
+        };
+        if m <= crate::fuzzy::config::MAX_RULES {
+            check::trace_memory(
+                "record_every",
+                (steps / self.record_every as f64).ceil() + 2.0,
+                HEAD_COLUMNS + params[0] + params[1],
+            )?;
+        }
+        let plant = self.plant.build(self.divergence_limit)?;
         let reference = self.reference.build(self.seed)?;
         let disturbance = self.disturbance.build(self.seed)?;
         let disturbance_on = self.disturbance.kind != DisturbanceKind::None;
         let fuzzy = self.fuzzy.build("fuzzy", 2)?;
-        let c = &self.controller;
+        let input_names = self.fuzzy.inputs.iter().map(|i| i.name.clone()).collect();
+        let x_dot_domain = self.fuzzy.inputs[1].domain;
         let surface = c.surface()?;
         check::positive("controller.mu", c.mu)?;
         if let Some(u_max) = c.u_max {
@@ -266,11 +304,12 @@ impl TrackingConfig {
                 Some(n as usize)
             }
         };
-        let m = fuzzy.rules();
-        let (controller, params, eps_total) = match c.kind {
+        let (controller, eps_total) = match c.kind {
             ControllerKind::Ideal => (
-                Controller::Ideal(IdealLaw { surface, mu: c.mu }),
-                [0, 0],
+                Controller::Ideal(IdealLaw {
+                    surface: surface.clone(),
+                    mu: c.mu,
+                }),
                 0.0,
             ),
             ControllerKind::FuzzyKnownG => {
@@ -287,7 +326,7 @@ impl TrackingConfig {
                 };
                 let eps_total = eps1 + eps2 + dist.map_or(0.0, |d| d.1);
                 let law = FuzzyKnownG::new(
-                    surface,
+                    surface.clone(),
                     c.mu,
                     c.gamma_f,
                     bounds,
@@ -296,7 +335,7 @@ impl TrackingConfig {
                     dist,
                     fuzzy,
                 );
-                (Controller::FuzzyKnownG(law), [m, 0], eps_total)
+                (Controller::FuzzyKnownG(law), eps_total)
             }
             ControllerKind::FuzzyUnknownG => {
                 let bf = c.theta_bounds("theta_f", c.theta_f_bounds, c.theta_f0)?;
@@ -328,7 +367,7 @@ impl TrackingConfig {
                 };
                 let eps_total = eps.iter().sum::<f64>() + dist.map_or(0.0, |d| d.1);
                 let law = FuzzyUnknownG::new(
-                    surface,
+                    surface.clone(),
                     c.mu,
                     [c.gamma_f, c.gamma_g],
                     bf,
@@ -339,25 +378,38 @@ impl TrackingConfig {
                     c.g_lower,
                     fuzzy,
                 );
-                (Controller::FuzzyUnknownG(law), [m, m], eps_total)
+                (Controller::FuzzyUnknownG(law), eps_total)
             }
         };
-        Ok(TrackingParts {
+        Ok(TrackingModel {
+            t_end: self.t_end,
+            dt: self.dt,
+            record_every: self.record_every,
+            divergence_limit: self.divergence_limit,
+            x0: self.plant.x0,
             plant,
             reference,
             disturbance,
             controller,
+            surface,
+            mu: c.mu,
+            u_max: c.u_max,
             hold_steps,
             params,
+            theta0: [c.theta_f0, c.theta_g0],
+            theta_bounds: [c.theta_f_bounds, c.theta_g_bounds],
             eps_total,
+            input_names,
+            x_dot_domain,
         })
     }
 }
 
 impl PlantConfig {
-    fn build(&self) -> Result<Plant, ConfigError> {
-        check::finite("plant.x0.0", self.x0[0])?;
-        check::finite("plant.x0.1", self.x0[1])?;
+    fn build(&self, limit: f64) -> Result<Plant, ConfigError> {
+        // The initial state must lie inside the divergence limit, or the run would stop at once.
+        check::within("plant.x0.0", self.x0[0], -limit, limit)?;
+        check::within("plant.x0.1", self.x0[1], -limit, limit)?;
         Ok(match self.kind {
             PlantKind::ElectricDrive => Plant::ElectricDrive(ElectricDrive::new(
                 check::positive("plant.j", self.j)?,

@@ -7,8 +7,8 @@ use super::reference::Reference;
 use super::summary::Sample;
 use crate::fuzzy::NoRuleFires;
 use crate::integrator::{SparseTailRk4, StageHead, StageTail, Touched};
-use crate::signals::{HeldLevel, Signal};
-use crate::sliding_surface::SlidingSurface;
+use crate::tracking::signals::{HeldLevel, Signal};
+use crate::tracking::sliding_surface::SlidingSurface;
 
 /// Values held between two controller samples in sampled mode.
 #[derive(Clone, Debug, Default)]

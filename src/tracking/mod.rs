@@ -1,13 +1,20 @@
 //! Tracking lab (report section 4): fuzzy adaptive robust tracking controllers on the
 //! electric drive of section 4.4 and an inverted pendulum.
+//!
+//! The pieces of the section that no other lab uses live here too: the projection operator
+//! (14)-(16), the sliding surface of section 4.2.3 and the reference and disturbance signals.
 
 pub mod config;
 pub mod controller;
 mod dynamics;
 pub mod plant;
 pub mod presets;
+pub mod projection;
 pub mod reference;
+pub mod schema;
+pub mod signals;
 pub mod simulation;
+pub mod sliding_surface;
 pub mod summary;
 
 pub use config::TrackingConfig;

@@ -1,6 +1,6 @@
 //! The desired trajectory `x_d(t)` and its derivatives up to `x_d^(n)`, `n = 2`.
 
-use crate::signals::Signal;
+use crate::tracking::signals::Signal;
 
 /// Where `x_d` comes from.
 #[derive(Clone, Debug, PartialEq)]

@@ -1,7 +1,7 @@
 //! The tracking-lab simulation: fixed-step RK4 over plant, reference model and adaptation
 //! states, deterministic for a given configuration.
 
-use super::config::{TrackingConfig, TrackingParts};
+use super::config::{TrackingConfig, TrackingModel};
 use super::controller::{ControlOutput, Controller};
 use super::dynamics::{integrate, Dynamics, Held, THETA};
 use super::plant::Plant;
@@ -9,9 +9,9 @@ use super::summary::{theorem_bound, Metrics, Sample, TrackingSummary};
 use crate::error::ConfigError;
 use crate::fuzzy::NoRuleFires;
 use crate::integrator::{SparseTailRk4, Touched};
-use crate::signals::HeldLevel;
-use crate::sliding_surface::SlidingSurface;
+use crate::outcome::Outcome;
 use crate::trace::Trace;
+use crate::tracking::signals::HeldLevel;
 
 /// Where and why a run stopped early.
 #[derive(Clone, Debug, PartialEq)]
@@ -22,10 +22,21 @@ pub struct Divergence {
     pub variable: String,
 }
 
+/// What the run reads besides the dynamics and the controller (from [`TrackingModel`]).
+#[derive(Clone, Debug)]
+struct RunSettings {
+    t_end: f64,
+    dt: f64,
+    record_every: u64,
+    divergence_limit: f64,
+    input_names: Vec<String>,
+    x_dot_domain: [f64; 2],
+}
+
 /// A tracking-lab run in progress.
 #[derive(Clone, Debug)]
 pub struct TrackingSim {
-    config: TrackingConfig,
+    run: RunSettings,
     dyn_: Dynamics,
     controller: Controller,
     rk: SparseTailRk4<THETA>,
@@ -53,26 +64,41 @@ pub struct TrackingSim {
 impl TrackingSim {
     /// Validates `config` and sets up the run at `t = 0`.
     pub fn new(config: &TrackingConfig) -> Result<Self, ConfigError> {
-        let TrackingParts {
+        Ok(Self::from_model(config.build()?))
+    }
+
+    /// Sets up the run of a validated model at `t = 0`.
+    pub fn from_model(model: TrackingModel) -> Self {
+        let TrackingModel {
+            t_end,
+            dt,
+            record_every,
+            divergence_limit,
+            x0,
             plant,
             reference,
             disturbance,
             controller,
+            surface,
+            mu,
+            u_max,
             hold_steps,
             params,
+            theta0,
+            theta_bounds,
             eps_total,
-        } = config.build()?;
-        let c = &config.controller;
-        let surface = SlidingSurface::new(c.s.clone());
+            input_names,
+            x_dot_domain,
+        } = model;
         let len = THETA + params[0] + params[1];
         // theta_f and theta_g share the fuzzy sets, so both are as long as the rule count.
         debug_assert!(params[1] == 0 || params[1] == params[0]);
         let groups = usize::from(params[0] > 0) + usize::from(params[1] > 0);
         let mut y = vec![0.0; len];
-        y[0] = config.plant.x0[0];
-        y[1] = config.plant.x0[1];
-        y[THETA..THETA + params[0]].fill(c.theta_f0);
-        y[THETA + params[0]..].fill(c.theta_g0);
+        y[0] = x0[0];
+        y[1] = x0[1];
+        y[THETA..THETA + params[0]].fill(theta0[0]);
+        y[THETA + params[0]..].fill(theta0[1]);
         let mut names: Vec<String> = [
             "t", "x", "x_dot", "x_d", "e", "sigma", "u", "k_s", "eta", "bound",
         ]
@@ -81,18 +107,25 @@ impl TrackingSim {
         .collect();
         names.extend((1..=params[0]).map(|i| format!("theta_f{i}")));
         names.extend((1..=params[1]).map(|i| format!("theta_g{i}")));
-        let total_steps = (config.t_end / config.dt).round().max(1.0) as u64;
+        let total_steps = (t_end / dt).round().max(1.0) as u64;
         let mut trace = Trace::new(names);
-        trace.reserve((total_steps / config.record_every as u64 + 2) as usize);
+        trace.reserve((total_steps / record_every as u64 + 2) as usize);
         let mut sim = Self {
-            config: config.clone(),
+            run: RunSettings {
+                t_end,
+                dt,
+                record_every: record_every as u64,
+                divergence_limit,
+                input_names,
+                x_dot_domain,
+            },
             controller,
             dyn_: Dynamics {
                 plant,
                 reference,
                 disturbance,
                 surface,
-                u_max: c.u_max,
+                u_max,
                 m_f: params[0],
                 groups,
                 step_w: None,
@@ -114,9 +147,9 @@ impl TrackingSim {
                 rates: vec![0.0; params[0] + params[1]],
                 moving: Vec::with_capacity(params[0]),
             },
-            bounds: [c.theta_f_bounds, c.theta_g_bounds],
+            bounds: theta_bounds,
             m: params,
-            mu: c.mu,
+            mu,
             eps_total,
             sigma0: 0.0,
             trace,
@@ -131,17 +164,22 @@ impl TrackingSim {
             }
             Err(e) => sim.diverge_no_rule(e),
         }
-        Ok(sim)
+        sim
     }
 
-    /// The configuration of this run.
-    pub fn config(&self) -> &TrackingConfig {
-        &self.config
+    /// Final time `T`, s.
+    pub fn t_end(&self) -> f64 {
+        self.run.t_end
+    }
+
+    /// Integration step, s.
+    pub fn dt(&self) -> f64 {
+        self.run.dt
     }
 
     /// Current time, s.
     pub fn time(&self) -> f64 {
-        self.step as f64 * self.config.dt
+        self.step as f64 * self.run.dt
     }
 
     /// True when the run reached `t_end` or diverged.
@@ -191,7 +229,7 @@ impl TrackingSim {
 
     fn observe(&mut self) -> Result<Sample, NoRuleFires> {
         let t = self.time();
-        self.dyn_.begin_step(t + 0.5 * self.config.dt);
+        self.dyn_.begin_step(t + 0.5 * self.run.dt);
         let held = self.hold_steps.map(|_| &self.held);
         self.scratch.clear();
         let (head, rates) = self.dy.split_at_mut(THETA);
@@ -224,11 +262,10 @@ impl TrackingSim {
 
     fn diverge_no_rule(&mut self, e: NoRuleFires) {
         let name = self
-            .config
-            .fuzzy
-            .inputs
+            .run
+            .input_names
             .get(e.input)
-            .map_or("input".to_string(), |i| i.name.clone());
+            .map_or("input", String::as_str);
         self.diverged = Some(Divergence {
             at_s: self.time(),
             variable: format!("regressor (no rule fires at {name} = {})", e.value),
@@ -240,7 +277,7 @@ impl TrackingSim {
         if self.finished() {
             return;
         }
-        let dt = self.config.dt;
+        let dt = self.run.dt;
         let t0 = self.time();
         self.dyn_.begin_step(t0 + 0.5 * dt);
         if let Some(n) = self.hold_steps {
@@ -279,7 +316,7 @@ impl TrackingSim {
         if let Some(s) = first {
             self.metrics.on_step(&s, dt);
             if self.step == self.next_record {
-                self.next_record += self.config.record_every as u64;
+                self.next_record += self.run.record_every;
                 self.record(&s);
             }
             self.last = s;
@@ -299,7 +336,7 @@ impl TrackingSim {
                 self.y[i] = v.clamp(lo, hi);
             }
         }
-        let limit = self.config.divergence_limit;
+        let limit = self.run.divergence_limit;
         let bad = if !(self.y[0].is_finite() && self.y[0].abs() <= limit) {
             Some("x")
         } else if !(self.y[1].is_finite() && self.y[1].abs() <= limit) {
@@ -332,7 +369,7 @@ impl TrackingSim {
     /// Steps until the simulated time has grown by `seconds` (or the run ends); returns the
     /// number of steps taken.
     pub fn advance(&mut self, seconds: f64) -> u64 {
-        let target = self.step + (seconds.max(0.0) / self.config.dt).round() as u64;
+        let target = self.step + (seconds.max(0.0) / self.run.dt).round() as u64;
         let start = self.step;
         while self.step < target && !self.finished() {
             self.step();
@@ -347,11 +384,25 @@ impl TrackingSim {
         }
     }
 
+    /// How the run ended, or `Running`.
+    pub fn outcome(&self) -> Outcome {
+        match &self.diverged {
+            Some(d) => Outcome::Diverged {
+                at_s: d.at_s,
+                variable: d.variable.clone(),
+            },
+            None if self.step >= self.total_steps => Outcome::Completed,
+            None => Outcome::Running,
+        }
+    }
+
     /// The summary metrics so far.
     pub fn summary(&self) -> TrackingSummary {
         let mut s = self.metrics.summary();
-        s.theta_f_final = (self.m[0] > 0).then(|| self.theta_f().to_vec());
-        s.theta_g_final = (self.m[1] > 0).then(|| self.theta_g().to_vec());
+        let finite = |v: &[f64]| v.iter().all(|x| x.is_finite()).then(|| v.to_vec());
+        s.outcome = self.outcome();
+        s.theta_f_final = (self.m[0] > 0).then(|| finite(self.theta_f())).flatten();
+        s.theta_g_final = (self.m[1] > 0).then(|| finite(self.theta_g())).flatten();
         s.steps = self.step;
         s.sim_time_s = self.time();
         s.diverged_at_s = self.diverged.as_ref().map(|d| d.at_s);
@@ -364,12 +415,7 @@ impl TrackingSim {
     pub fn learned_curve(&mut self, points: usize) -> LearnedCurve {
         let points = points.clamp(2, 2000);
         let x = self.y[0];
-        let [lo, hi] = self
-            .config
-            .fuzzy
-            .inputs
-            .get(1)
-            .map_or([-1.0, 1.0], |i| i.domain);
+        let [lo, hi] = self.run.x_dot_domain;
         let mut c = LearnedCurve::default();
         let (m_f, m_g) = (self.m[0], self.m[1]);
         let mut fuzzy = self.controller.fuzzy_mut();

@@ -1,6 +1,8 @@
 //! Summary metrics of a tracking run, accumulated step by step.
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
+
+use crate::outcome::Outcome;
 
 /// The state of the closed loop at one instant, as the summary and the trace see it.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -29,14 +31,20 @@ pub struct Sample {
 ///
 /// Maxima and the control energy use every integration step; `rms_e` and the envelope
 /// statistics use the recorded samples (every `record_every` steps), as the trace shows them.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+///
+/// A metric the run did not reach is null, never a made-up zero: `max_abs_e_after_0_5s` of a
+/// run that stopped before 0.5 s, the final parameters of a run whose state is not finite.
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct TrackingSummary {
+    /// How the run ended (or `running`).
+    pub outcome: Outcome,
     /// `max |e|` over the run, rad.
     pub max_abs_e: f64,
-    /// `max |e|` for `t >= 0.5 s`, after the first reference level, rad.
-    pub max_abs_e_after_0_5s: f64,
-    /// Root mean square of `e` over the recorded samples, rad.
-    pub rms_e: f64,
+    /// `max |e|` for `t >= 0.5 s`, after the first reference level, rad; null when the run
+    /// did not reach 0.5 s.
+    pub max_abs_e_after_0_5s: Option<f64>,
+    /// Root mean square of `e` over the recorded samples, rad; null before the first.
+    pub rms_e: Option<f64>,
     /// `max |u|` of the applied control.
     pub max_abs_u: f64,
     /// `integral of u^2 dt`.
@@ -45,11 +53,12 @@ pub struct TrackingSummary {
     pub max_abs_sigma: f64,
     /// Recorded samples with `sigma^2` above the Theorem 1/2 bound (31)/(49).
     pub envelope_violations: usize,
-    /// Smallest `bound - sigma^2` over the recorded samples (negative when violated).
-    pub envelope_min_margin: f64,
-    /// Final `theta_f` (null for the ideal law).
+    /// Smallest `bound - sigma^2` over the recorded samples (negative when violated); null
+    /// before the first.
+    pub envelope_min_margin: Option<f64>,
+    /// Final `theta_f` (null for the ideal law, or when a component is not finite).
     pub theta_f_final: Option<Vec<f64>>,
-    /// Final `theta_g` (null unless controller II).
+    /// Final `theta_g` (null unless controller II, or when a component is not finite).
     pub theta_g_final: Option<Vec<f64>>,
     /// Integration steps taken.
     pub steps: u64,
@@ -65,7 +74,7 @@ pub struct TrackingSummary {
 #[derive(Clone, Debug)]
 pub struct Metrics {
     max_abs_e: f64,
-    max_abs_e_after: f64,
+    max_abs_e_after: Option<f64>,
     sum_e2: f64,
     recorded: usize,
     max_abs_u: f64,
@@ -79,7 +88,7 @@ impl Default for Metrics {
     fn default() -> Self {
         Self {
             max_abs_e: 0.0,
-            max_abs_e_after: 0.0,
+            max_abs_e_after: None,
             sum_e2: 0.0,
             recorded: 0,
             max_abs_u: 0.0,
@@ -101,7 +110,7 @@ impl Metrics {
         let ae = s.e.abs();
         self.max_abs_e = self.max_abs_e.max(ae);
         if s.t >= SETTLE_TIME - 1e-12 {
-            self.max_abs_e_after = self.max_abs_e_after.max(ae);
+            self.max_abs_e_after = Some(self.max_abs_e_after.map_or(ae, |m| m.max(ae)));
         }
         self.max_abs_u = self.max_abs_u.max(s.u.abs());
         self.energy += s.u * s.u * dt;
@@ -126,23 +135,17 @@ impl Metrics {
 
     /// The summary fields that come from the metrics; the caller fills in the rest.
     pub fn summary(&self) -> TrackingSummary {
+        let any = self.recorded > 0;
         TrackingSummary {
+            outcome: Outcome::Running,
             max_abs_e: self.max_abs_e,
             max_abs_e_after_0_5s: self.max_abs_e_after,
-            rms_e: if self.recorded > 0 {
-                (self.sum_e2 / self.recorded as f64).sqrt()
-            } else {
-                0.0
-            },
+            rms_e: any.then(|| (self.sum_e2 / self.recorded as f64).sqrt()),
             max_abs_u: self.max_abs_u,
             control_energy: self.energy,
             max_abs_sigma: self.max_abs_sigma,
             envelope_violations: self.violations,
-            envelope_min_margin: if self.recorded > 0 {
-                self.min_margin
-            } else {
-                0.0
-            },
+            envelope_min_margin: any.then_some(self.min_margin),
             theta_f_final: None,
             theta_g_final: None,
             steps: 0,
@@ -172,6 +175,13 @@ mod tests {
     #[test]
     fn accumulates() {
         let mut m = Metrics::default();
+        let empty = m.summary();
+        assert_eq!(
+            empty.max_abs_e_after_0_5s, None,
+            "not reached is null, never 0"
+        );
+        assert_eq!(empty.rms_e, None);
+        assert_eq!(empty.envelope_min_margin, None);
         let s = |t: f64, e: f64, u: f64| Sample {
             t,
             e,
@@ -185,10 +195,10 @@ mod tests {
         m.on_record(&s(0.6, -0.1, -1.0), 0.01);
         let r = m.summary();
         assert_eq!(r.max_abs_e, 0.3);
-        assert_eq!(r.max_abs_e_after_0_5s, 0.1);
+        assert_eq!(r.max_abs_e_after_0_5s, Some(0.1));
         assert!((r.control_energy - 0.5).abs() < 1e-15);
-        assert!((r.rms_e - (0.05f64).sqrt()).abs() < 1e-15);
+        assert!((r.rms_e.unwrap() - (0.05f64).sqrt()).abs() < 1e-15);
         assert_eq!(r.envelope_violations, 1);
-        assert!((r.envelope_min_margin - (0.01 - 0.04)).abs() < 1e-15);
+        assert!((r.envelope_min_margin.unwrap() - (0.01 - 0.04)).abs() < 1e-15);
     }
 }

@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::controller::{VssController, VssLaw};
-use super::matrix::{ackermann_surface, mat, vec, zoh, MAX_N};
+use super::matrix::{ackermann_surface, mat, norm1, vec, zoh, MAX_N, MAX_ZOH_NORM};
 use super::plant::LinearPlant;
 use super::switching_surface::SwitchingSurface;
 use crate::error::{check, ConfigError};
@@ -127,18 +127,36 @@ pub struct ContinuousConfig {
     pub k: f64,
 }
 
-/// The validated parts of a run.
+/// The complete, validated model of a run: everything the simulation reads. Built by
+/// [`VssConfig::build`]; the simulation never looks at the configuration again.
 #[derive(Clone, Debug)]
-pub struct VssParts {
+pub struct VssModel {
+    /// Sampling period `T`, s.
+    pub period: f64,
+    /// Number of discrete steps.
+    pub steps: usize,
+    /// Seed of the random disturbance.
+    pub seed: u64,
     /// The plant.
     pub plant: LinearPlant,
     /// The controller.
     pub controller: VssController,
     /// `x_0`.
     pub x0: glam::DVec4,
+    /// The disturbance's kind.
+    pub disturbance_kind: VssDisturbanceKind,
     /// The disturbance direction times its amplitude (zero for none).
     pub disturbance: glam::DVec4,
+    /// The continuous runs, when on: RK4 steps per period and the switching gain `k`.
+    pub continuous: Option<(usize, f64)>,
 }
+
+/// A run stops as diverged when a state component's magnitude exceeds this (or is not finite).
+pub const DIVERGENCE_LIMIT: f64 = 1e100;
+
+/// Trace columns of the discrete run besides the state, and of the continuous runs besides
+/// their two states.
+pub const TRACE_COLUMNS: [usize; 2] = [8, 3];
 
 fn check_vector(field: &str, v: &[f64], n: usize) -> Result<(), ConfigError> {
     if v.len() != n {
@@ -162,8 +180,8 @@ impl VssConfig {
         self.plant.a.len()
     }
 
-    /// Validates every field and builds the parts of a run.
-    pub fn build(&self) -> Result<VssParts, ConfigError> {
+    /// Validates every field and builds the complete model of the run.
+    pub fn build(&self) -> Result<VssModel, ConfigError> {
         let t = check::positive("period", self.period)?;
         if self.steps == 0 || self.steps > 1_000_000 {
             return Err(ConfigError::new(
@@ -186,7 +204,20 @@ impl VssConfig {
         }
         check_vector("plant.b", &self.plant.b, n)?;
         check_vector("x0", &self.x0, n)?;
+        for (i, &x) in self.x0.iter().enumerate() {
+            check::within(&format!("x0.{i}"), x, -DIVERGENCE_LIMIT, DIVERGENCE_LIMIT)?;
+        }
         let (ac, bc) = (mat(&self.plant.a), vec(&self.plant.b));
+        if !self.plant.discrete && norm1(&ac) * t > MAX_ZOH_NORM {
+            return Err(ConfigError::new(
+                "period",
+                format!(
+                    "must keep ||A||_1 T within {MAX_ZOH_NORM} so that e^(A T) is finite, got ||A||_1 = {}, T = {t}",
+                    norm1(&ac)
+                ),
+            ));
+        }
+        check::trace_memory("steps", self.steps as f64 + 1.0, TRACE_COLUMNS[0] + n)?;
         let plant = if self.plant.discrete {
             LinearPlant {
                 n,
@@ -316,18 +347,28 @@ impl VssConfig {
                     format!("must be in 1..=10000, got {}", self.continuous.substeps),
                 ));
             }
-            check::trace_rows(
+            // In f64: the product overflows a 32-bit usize in wasm.
+            check::trace_memory(
                 "continuous.substeps",
-                (self.steps * self.continuous.substeps) as f64,
+                self.steps as f64 * self.continuous.substeps as f64 + 1.0,
+                TRACE_COLUMNS[1] + 2 * n,
             )?;
             check::non_negative("continuous.k", self.continuous.k)?;
         }
         let controller = VssController::new(law, surface, &plant, t, u_max);
-        Ok(VssParts {
+        Ok(VssModel {
+            period: t,
+            steps: self.steps,
+            seed: self.seed,
             plant,
             controller,
             x0: vec(&self.x0),
+            disturbance_kind: d.kind,
             disturbance,
+            continuous: self
+                .continuous
+                .enabled
+                .then_some((self.continuous.substeps, self.continuous.k)),
         })
     }
 }

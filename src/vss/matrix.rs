@@ -48,16 +48,27 @@ fn identity(n: usize) -> DMat4 {
     DMat4::from_cols_array_2d(&cols)
 }
 
+/// Largest `||A||_1 T` the zero-order hold accepts: `e^{A T}` of a larger one can reach
+/// `e^700`, the end of the `f64` range.
+pub const MAX_ZOH_NORM: f64 = 700.0;
+
+/// The induced 1-norm of `a`: the largest column sum of absolute values.
+pub fn norm1(a: &DMat4) -> f64 {
+    (0..4)
+        .map(|j| a.col(j).abs().element_sum())
+        .fold(0.0, f64::max)
+}
+
 /// Zero-order-hold discretisation of `x' = A x + B u` with period `t`:
 /// `A_d = e^{A T}`, `B_d = (integral_0^T e^{A s} ds) B`, computed by scaling and squaring
 /// (`Phi(2h) = Phi(h)^2`, `Psi(2h) = (I + Phi(h)) Psi(h)`) from a Taylor series on `T / 2^s`.
+///
+/// The caller keeps `||A||_1 T` within [`MAX_ZOH_NORM`] (see [`norm1`]), so the squarings
+/// are at most 11; the count is capped at 64 whatever the input.
 pub fn zoh(a: DMat4, b: DVec4, t: f64, n: usize) -> (DMat4, DVec4) {
-    let norm = (0..4)
-        .map(|j| a.col(j).abs().element_sum())
-        .fold(0.0, f64::max)
-        * t;
+    let norm = norm1(&a) * t;
     let squarings = if norm > 0.5 {
-        (norm / 0.5).log2().ceil() as u32
+        ((norm / 0.5).log2().ceil() as u32).min(64)
     } else {
         0
     };

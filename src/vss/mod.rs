@@ -6,6 +6,7 @@ pub mod controller;
 pub mod matrix;
 pub mod plant;
 pub mod presets;
+pub mod schema;
 pub mod simulation;
 pub mod switching_surface;
 

@@ -5,17 +5,20 @@
 use glam::DVec4;
 use serde::Serialize;
 
-use super::config::{VssConfig, VssDisturbanceKind, VssParts};
+use super::config::{VssConfig, VssDisturbanceKind, VssModel, DIVERGENCE_LIMIT};
 use super::controller::VssController;
 use super::plant::LinearPlant;
 use crate::error::ConfigError;
 use crate::integrator::Rk4;
+use crate::outcome::Outcome;
 use crate::rng::uniform_pm1;
 use crate::trace::Trace;
 
 /// Summary metrics of a run.
-#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct VssSummary {
+    /// How the run ended (or `running`).
+    pub outcome: Outcome,
     /// `sigma_0`.
     pub sigma0: f64,
     /// First `k` with `|sigma_k|` inside the band (Gao's, or the boundary layer of the
@@ -56,7 +59,11 @@ pub struct VssSummary {
 /// A run in progress.
 #[derive(Clone, Debug)]
 pub struct VssSim {
-    config: VssConfig,
+    period: f64,
+    steps: usize,
+    seed: u64,
+    disturbance_kind: VssDisturbanceKind,
+    diverged: Option<Outcome>,
     plant: LinearPlant,
     controller: VssController,
     disturbance: DVec4,
@@ -121,53 +128,75 @@ impl Continuous {
 impl VssSim {
     /// Validates `config` and sets up the run at `k = 0`.
     pub fn new(config: &VssConfig) -> Result<Self, ConfigError> {
-        let VssParts {
+        Ok(Self::from_model(config.build()?))
+    }
+
+    /// Sets up the run of a validated model at `k = 0`.
+    pub fn from_model(m: VssModel) -> Self {
+        let VssModel {
+            period,
+            steps,
+            seed,
             plant,
             controller,
             x0,
+            disturbance_kind,
             disturbance,
-        } = config.build()?;
+            continuous,
+        } = m;
         let n = plant.n;
         let xs: Vec<String> = (1..=n).map(|i| format!("x{i}")).collect();
         let mut names: Vec<String> = vec!["k".into(), "t".into()];
         names.extend(xs.iter().cloned());
         names.extend(["sigma", "u", "u_eq", "kotta_lo", "kotta_hi", "band"].map(String::from));
-        let continuous = config.continuous.enabled.then(|| {
-            let (a, b) = plant.continuous.expect("validated");
+        let continuous = continuous.and_then(|(substeps, k)| {
+            let (a, b) = plant.continuous?;
             let mut cn: Vec<String> = vec!["t".into()];
             for run in ["eq", "sw"] {
                 cn.extend(xs.iter().map(|x| format!("{run}_{x}")));
                 cn.push(format!("{run}_sigma"));
             }
-            let x: Vec<f64> = config.x0.clone();
+            let x: Vec<f64> = x0.to_array()[..n].to_vec();
             let mut c = Continuous {
                 a,
                 b,
                 rk: Rk4::new(n),
                 eq: x.clone(),
                 sw: x,
-                k: config.continuous.k,
-                h: config.period / config.continuous.substeps as f64,
-                substeps: config.continuous.substeps,
+                k,
+                h: period / substeps as f64,
+                substeps,
                 t: 0.0,
                 trace: Trace::new(cn),
             };
             c.record(controller.surface.s);
-            c
+            Some(c)
         });
         let band = controller.reaching_band();
         let summary = VssSummary {
+            outcome: Outcome::Running,
             sigma0: controller.surface.sigma(x0),
+            reaching_step: None,
+            first_crossing_step: None,
+            band_halfwidth_measured: None,
             band_halfwidth_predicted: controller.predicted_band(),
+            u_chatter_amplitude: None,
+            max_abs_u: 0.0,
+            sigma_final: controller.surface.sigma(x0),
+            sigma_drift: continuous.as_ref().map(|_| 0.0),
+            reaching_time_s: None,
             surface: controller.surface.s.to_array()[..n].to_vec(),
             sb: controller.sb(),
             a_discrete: super::matrix::rows(&plant.a, n),
             b_discrete: plant.b.to_array()[..n].to_vec(),
-            sigma_drift: continuous.as_ref().map(|_| 0.0),
-            ..VssSummary::default()
+            steps: 0,
         };
-        Ok(Self {
-            config: config.clone(),
+        Self {
+            period,
+            steps,
+            seed,
+            disturbance_kind,
+            diverged: None,
             plant,
             controller,
             disturbance,
@@ -179,22 +208,36 @@ impl VssSim {
             continuous,
             summary,
             band,
-        })
+        }
     }
 
-    /// The configuration.
-    pub fn config(&self) -> &VssConfig {
-        &self.config
+    /// Sampling period `T`, s.
+    pub fn period(&self) -> f64 {
+        self.period
+    }
+
+    /// Number of discrete steps of the run.
+    pub fn steps(&self) -> usize {
+        self.steps
+    }
+
+    /// How the run ended, or `Running`.
+    pub fn outcome(&self) -> Outcome {
+        match &self.diverged {
+            Some(o) => o.clone(),
+            None if self.k >= self.steps => Outcome::Completed,
+            None => Outcome::Running,
+        }
     }
 
     /// Time `k T`, s.
     pub fn time(&self) -> f64 {
-        self.k as f64 * self.config.period
+        self.k as f64 * self.period
     }
 
     /// True after the last step.
     pub fn finished(&self) -> bool {
-        self.k >= self.config.steps
+        self.k >= self.steps || self.diverged.is_some()
     }
 
     /// The discrete trace (one row per step `k`, the last row the final state).
@@ -213,12 +256,10 @@ impl VssSim {
     }
 
     fn disturbance(&self, k: usize) -> DVec4 {
-        match self.config.disturbance.kind {
+        match self.disturbance_kind {
             VssDisturbanceKind::None => DVec4::ZERO,
             VssDisturbanceKind::Constant => self.disturbance,
-            VssDisturbanceKind::Random => {
-                self.disturbance * uniform_pm1(self.config.seed, 7, k as u64)
-            }
+            VssDisturbanceKind::Random => self.disturbance * uniform_pm1(self.seed, 7, k as u64),
         }
     }
 
@@ -276,6 +317,15 @@ impl VssSim {
         self.record(st.sigma, st.u, st.u_eq, st.kotta);
         self.x = self.plant.step(self.x, st.u) + self.disturbance(k);
         self.k += 1;
+        let bad = |x: &[f64]| {
+            x.iter()
+                .position(|v| !(v.is_finite() && v.abs() <= DIVERGENCE_LIMIT))
+        };
+        if let Some(i) = bad(&self.x.to_array()[..self.n]) {
+            self.diverge(format!("x{}", i + 1));
+            return;
+        }
+        let mut failure = None;
         if let Some(c) = self.continuous.as_mut() {
             let s = self.controller.surface.s;
             let s0 = self.summary.sigma0;
@@ -301,7 +351,17 @@ impl VssSim {
                     self.summary.reaching_time_s = Some(c.t);
                 }
                 c.record(s);
+                failure = bad(&c.eq)
+                    .map(|i| format!("continuous u_eq run x{}", i + 1))
+                    .or_else(|| bad(&c.sw).map(|i| format!("continuous switching run x{}", i + 1)));
+                if failure.is_some() {
+                    break;
+                }
             }
+        }
+        if let Some(v) = failure {
+            self.diverge(v);
+            return;
         }
         if self.finished() {
             let sigma = self.controller.surface.sigma(self.x);
@@ -312,9 +372,19 @@ impl VssSim {
         }
     }
 
+    /// Stops the run as diverged at `variable`, recording the state that left its range.
+    fn diverge(&mut self, variable: String) {
+        self.diverged = Some(Outcome::Diverged {
+            at_s: self.time(),
+            variable,
+        });
+        let sigma = self.controller.surface.sigma(self.x);
+        self.record(sigma, f64::NAN, f64::NAN, [f64::NAN; 2]);
+    }
+
     /// Steps until time has grown by `seconds` (whole periods) or the run ends.
     pub fn advance(&mut self, seconds: f64) -> u64 {
-        let n = (seconds.max(0.0) / self.config.period).round() as usize;
+        let n = (seconds.max(0.0) / self.period).round() as usize;
         let start = self.k;
         while self.k < start + n.max(1) && !self.finished() {
             self.step();
@@ -332,6 +402,7 @@ impl VssSim {
     /// The summary so far.
     pub fn summary(&self) -> VssSummary {
         VssSummary {
+            outcome: self.outcome(),
             steps: self.k,
             ..self.summary.clone()
         }

@@ -2,12 +2,12 @@
 #![allow(dead_code)]
 
 use smclab::abs::{AbsConfig, AbsSim, AbsSummary};
-use smclab::lab::{set_path, LabConfig};
+use smclab::shell::config::{set_path, LabConfig};
 use smclab::tracking::{TrackingConfig, TrackingSim, TrackingSummary};
 
 /// The configuration of preset `name` with `edits` (dotted path, JSON value) applied.
 pub fn lab_preset(name: &str, edits: &[(&str, serde_json::Value)]) -> LabConfig {
-    let mut v = smclab::presets::find(name)
+    let mut v = smclab::shell::presets::find(name)
         .expect("preset exists")
         .config
         .to_value();

@@ -3,8 +3,8 @@
 use super::gains::KnownGGain;
 use super::{AdaptationRates, ControlInput, ControlOutput, TrackingLaw};
 use crate::fuzzy::{Firing, FuzzySystem, NoRuleFires, Regressor};
-use crate::sliding_surface::SlidingSurface;
 use crate::tracking::plant::Plant;
+use crate::tracking::sliding_surface::SlidingSurface;
 
 /// Control law (27) with `u_s = -k_s sigma` (32) and `k_s` from (33); adaptation law (25)
 /// `theta_f' = Proj(gamma_f sigma xi_f)`.

@@ -3,8 +3,8 @@
 use super::gains::UnknownGGain;
 use super::{AdaptationRates, ControlInput, ControlOutput, TrackingLaw};
 use crate::fuzzy::{Firing, FuzzySystem, NoRuleFires, Regressor};
-use crate::sliding_surface::SlidingSurface;
 use crate::tracking::plant::Plant;
+use crate::tracking::sliding_surface::SlidingSurface;
 
 /// Control law (44), i.e. `u = u_a - (1/g_lower) mu sigma + u_s` (47) with `u_a` from (42),
 /// `u_s = -k_s sigma` and `k_s` from (50); adaptation laws `theta_f' = Proj(gamma_f sigma xi_f)`

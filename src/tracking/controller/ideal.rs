@@ -2,8 +2,8 @@
 
 use super::{AdaptationRates, ControlInput, ControlOutput, TrackingLaw};
 use crate::fuzzy::NoRuleFires;
-use crate::sliding_surface::SlidingSurface;
 use crate::tracking::plant::Plant;
+use crate::tracking::sliding_surface::SlidingSurface;
 
 /// `u* = (1/g) (-f - mu sigma + x_d^(n) - k^T e)` (17); with `eta = 0` it gives
 /// `V' = -mu sigma^2` (19).

@@ -12,7 +12,7 @@ pub use ideal::IdealLaw;
 use super::plant::Plant;
 use crate::fuzzy::NoRuleFires;
 use crate::integrator::{StageTail, Touched};
-use crate::projection::proj;
+use crate::tracking::projection::proj;
 
 /// What a controller reads at one instant.
 #[derive(Clone, Copy, Debug)]

@@ -3,10 +3,11 @@
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 
-use crate::abs::AbsConfig;
+use super::lab::Lab;
+use crate::abs::{AbsConfig, AbsSim};
 use crate::error::ConfigError;
-use crate::tracking::TrackingConfig;
-use crate::vss::VssConfig;
+use crate::tracking::{TrackingConfig, TrackingSim};
+use crate::vss::{VssConfig, VssSim};
 
 /// A run of one of the labs; in JSON the field `"lab"` says which (`"tracking"`, `"abs"`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -54,7 +55,25 @@ impl LabConfig {
         }
     }
 
-    /// Validates the configuration without running it.
+    /// The lab's name (`tracking`, `abs`, `vss`).
+    pub fn lab(&self) -> &'static str {
+        match self {
+            LabConfig::Tracking(_) => "tracking",
+            LabConfig::Abs(_) => "abs",
+            LabConfig::Vss(_) => "vss",
+        }
+    }
+
+    /// Validates the configuration into its complete model and sets up the run at `t = 0`.
+    pub fn start(&self) -> Result<Box<dyn Lab>, ConfigError> {
+        Ok(match self {
+            LabConfig::Tracking(c) => Box::new(TrackingSim::from_model(c.build()?)),
+            LabConfig::Abs(c) => Box::new(AbsSim::from_model(c.build()?)),
+            LabConfig::Vss(c) => Box::new(VssSim::from_model(c.build()?)),
+        })
+    }
+
+    /// Validates the configuration without running it (or allocating its trace).
     pub fn validate(&self) -> Result<(), ConfigError> {
         match self {
             LabConfig::Tracking(c) => c.build().map(|_| ()),
@@ -63,11 +82,10 @@ impl LabConfig {
         }
     }
 
-    /// Reads a configuration from JSON text.
+    /// Reads a configuration from JSON text (a leading byte-order mark is skipped; nesting
+    /// and numbers are bounded as [`super::json_in`] says).
     pub fn from_json(text: &str) -> Result<Self, ConfigError> {
-        let value: Value = serde_json::from_str(text)
-            .map_err(|e| ConfigError::new("", format!("is not valid JSON: {e}")))?;
-        Self::from_value(value)
+        Self::from_value(super::json_in::from_text(text)?)
     }
 
     /// The configuration as a JSON value, with its `"lab"` tag.
@@ -76,12 +94,22 @@ impl LabConfig {
     }
 }
 
-/// Deserialises `value` into `T`, turning serde's error into one that names the field path.
+/// Deserialises `value` into `T`, turning serde's error into one that names the field path
+/// in the `--set` syntax (`plant.a.2.0`, `road.0.table`).
 pub fn deserialize<T: serde::de::DeserializeOwned>(value: Value) -> Result<T, ConfigError> {
     serde_path_to_error::deserialize(value).map_err(|e| {
-        let path = e.path().to_string();
-        let path = if path == "." { String::new() } else { path };
-        ConfigError::new(path, format!("is invalid: {}", e.inner()))
+        use serde_path_to_error::Segment;
+        let path: Vec<String> = e
+            .path()
+            .iter()
+            .filter_map(|s| match s {
+                Segment::Seq { index } => Some(index.to_string()),
+                Segment::Map { key } => Some(key.clone()),
+                Segment::Enum { variant } => Some(variant.clone()),
+                Segment::Unknown => None,
+            })
+            .collect();
+        ConfigError::new(path.join("."), format!("is invalid: {}", e.inner()))
     })
 }
 
@@ -137,7 +165,7 @@ pub fn set_path(root: &mut Value, path: &str, new: Value) -> Result<(), ConfigEr
 /// Parses the value of a `--set PATH=VALUE`: JSON when it parses, a string otherwise (so
 /// `--set disturbance.kind=none` works without shell quoting).
 pub fn parse_set_value(text: &str) -> Value {
-    serde_json::from_str(text).unwrap_or_else(|_| Value::String(text.to_string()))
+    super::json_in::from_text(text).unwrap_or_else(|_| Value::String(text.to_string()))
 }
 
 #[cfg(test)]
@@ -163,6 +191,17 @@ mod tests {
         assert_eq!(parse_set_value("[1,-1,0.5]"), json!([1, -1, 0.5]));
         assert_eq!(parse_set_value("\"none\""), json!("none"));
         assert_eq!(parse_set_value("none"), json!("none"));
+    }
+
+    #[test]
+    fn type_errors_name_the_field_in_set_syntax() {
+        let mut v = crate::shell::presets::find("vss-dc-motor-gao")
+            .unwrap()
+            .config
+            .to_value();
+        set_path(&mut v, "plant.a.1.0", json!("x")).unwrap();
+        let e = LabConfig::from_value(v).unwrap_err();
+        assert_eq!(e.field, "plant.a.1.0", "{e}");
     }
 
     #[test]

@@ -4,7 +4,7 @@ use serde::Serialize;
 
 use crate::abs::config::AbsKind;
 use crate::abs::presets as abs;
-use crate::lab::LabConfig;
+use crate::shell::config::LabConfig;
 use crate::tracking::presets as tracking;
 use crate::vss::presets as vss;
 

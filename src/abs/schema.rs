@@ -1,0 +1,286 @@
+//! The ABS lab's form: every configuration field with its label, unit, bounds and the laws
+//! that use it (`smclab schema abs`, wasm `schema()`).
+
+use super::friction::SURFACES;
+use crate::form::{field, is, json, number, Condition, Field, FieldKind, LabSchema};
+
+const STOP: &str = "Stop";
+const BRAKE: &str = "Brake hydraulics";
+const LAW: &str = "Controller (charted lane)";
+const RUN: &str = "Run";
+const VEHICLE: &str = "Vehicle";
+
+/// The ABS laws with their labels, in the order the page lists its lanes.
+pub const CONTROLLERS: &[(&str, &str)] = &[
+    ("none", "no ABS"),
+    ("bang_bang", "bang-bang"),
+    ("rule_based", "rule-based (Fig. 4)"),
+    ("fuzzy", "fuzzy [25]"),
+    ("sliding_mode", "sliding mode [24]"),
+    ("optimum_search", "optimum search [3]"),
+    ("surface_id", "surface identification"),
+];
+
+/// In use by a law of `kinds`, or by surface identification around one of them.
+fn used_by(f: Field, kinds: &[&str]) -> Field {
+    let mut f = f.when(vec![is("controller.kind", kinds)]);
+    let inner: Vec<&str> = kinds
+        .iter()
+        .copied()
+        .filter(|k| matches!(*k, "fuzzy" | "sliding_mode"))
+        .collect();
+    if !inner.is_empty() {
+        f = f.when(vec![
+            is("controller.kind", &["surface_id"]),
+            is("controller.id_inner", &inner),
+        ]);
+    }
+    f
+}
+
+fn identification() -> Vec<Condition> {
+    vec![is("controller.kind", &["surface_id"])]
+}
+
+/// The surface options: the built-in tables and a table of one's own.
+fn surfaces() -> Vec<(&'static str, &'static str)> {
+    let mut out: Vec<_> = SURFACES.iter().map(|s| (s.name, s.label)).collect();
+    out.push(("table", "own table (JSON)"));
+    out
+}
+
+/// The ABS lab's schema.
+pub fn schema() -> LabSchema {
+    let (s, b, l, r, v) = (STOP, BRAKE, LAW, RUN, VEHICLE);
+    let form = |name: &str| vec![is("vehicle.form", &[name])];
+    let two_axle = || form("two_axle");
+    let fields = vec![
+        number("v0_kmh", "v_0")
+            .unit("km/h")
+            .within(0.1, 400.0)
+            .group(s)
+            .help("initial speed"),
+        field("road.0.surface", "surface", FieldKind::Select)
+            .options(&surfaces())
+            .group(s)
+            .help("the mu-slip table of the first road segment (Figure 2)"),
+        json("road", "road").help("road segments [{from_m, surface, table?}] by start position"),
+        json("road.0.table", "own table")
+            .help("[slip, mu] points of the first segment when its surface is \"table\""),
+        field("vehicle.form", "vehicle", FieldKind::Select)
+            .options(&[
+                ("quarter_car", "quarter car"),
+                ("two_axle", "two-axle"),
+                ("mathworks", "MathWorks wheel"),
+            ])
+            .group(s),
+        number("driver.pressure", "pedal")
+            .unit("bar")
+            .non_negative()
+            .group(s)
+            .help("the driver's pressure demand"),
+        number("driver.ramp_time", "ramp")
+            .unit("s")
+            .non_negative()
+            .group(s)
+            .help("time to reach the demand; 0 for a step"),
+        number("brake.delay", "T_d")
+            .unit("s")
+            .within(0.0, 1.0)
+            .group(b)
+            .help("transport delay of the hydraulics and pad travel, a whole number of dt"),
+        number("brake.lag", "τ")
+            .unit("s")
+            .positive()
+            .group(b)
+            .help("first-order lag"),
+        number("brake.p_max", "P_max")
+            .unit("bar")
+            .positive()
+            .group(b),
+        used_by(
+            number("brake.apply_rate", "apply").unit("bar/s").positive(),
+            &["bang_bang", "rule_based"],
+        )
+        .group(b),
+        used_by(
+            number("brake.release_rate", "release")
+                .unit("bar/s")
+                .positive(),
+            &["bang_bang", "rule_based"],
+        )
+        .group(b),
+        json("brake.gain", "K_b").help("brake torque per bar of one wheel, [front, rear], N m/bar"),
+        json("brake.rate_limit", "rate limits")
+            .help("[rise, fall] of the pressure, bar/s, or null"),
+        field("controller.kind", "law", FieldKind::Select)
+            .options(CONTROLLERS)
+            .group(l),
+        field("controller.id_inner", "inner", FieldKind::Select)
+            .options(&[("sliding_mode", "sliding mode"), ("fuzzy", "fuzzy")])
+            .when(identification())
+            .group(l),
+        used_by(
+            number("controller.target_slip", "λ*").within(0.0, 1.0),
+            &[
+                "bang_bang",
+                "fuzzy",
+                "sliding_mode",
+                "surface_id",
+                "optimum_search",
+            ],
+        )
+        .group(l)
+        .help("target slip (the start for search and identification)"),
+        used_by(
+            number("controller.smc_gain", "k").unit("1/s").positive(),
+            &["sliding_mode", "optimum_search"],
+        )
+        .group(l),
+        used_by(
+            number("controller.smc_boundary", "φ").positive(),
+            &["sliding_mode", "optimum_search"],
+        )
+        .group(l)
+        .help("boundary layer"),
+        used_by(
+            number("controller.fuzzy_error_scale", "e scale").positive(),
+            &["fuzzy"],
+        )
+        .group(l),
+        used_by(
+            number("controller.fuzzy_rate_scale", "ė scale")
+                .unit("1/s")
+                .positive(),
+            &["fuzzy"],
+        )
+        .group(l),
+        used_by(
+            number("controller.fuzzy_rate_max", "Ṗ max")
+                .unit("bar/s")
+                .positive(),
+            &["fuzzy"],
+        )
+        .group(l),
+        used_by(json("controller.fuzzy_table", "rule table"), &["fuzzy"])
+            .help("5 x 5 entries in [-1, 1]: rows slip error NB..PB, columns slip rate NB..PB"),
+        used_by(
+            number("controller.decel_threshold", "−ω̇R >")
+                .unit("m/s²")
+                .positive(),
+            &["rule_based"],
+        )
+        .group(l),
+        used_by(
+            number("controller.accel_threshold", "ω̇R >")
+                .unit("m/s²")
+                .positive(),
+            &["rule_based"],
+        )
+        .group(l),
+        used_by(
+            number("controller.slip_threshold", "λ >").within(0.0, 1.0),
+            &["rule_based"],
+        )
+        .group(l),
+        used_by(
+            number("controller.search_ramp", "ρ").unit("1/s").positive(),
+            &["optimum_search"],
+        )
+        .group(l),
+        used_by(
+            number("controller.search_alpha", "α").positive(),
+            &["optimum_search"],
+        )
+        .group(l),
+        used_by(
+            number("controller.search_slip_rate", "K")
+                .unit("1/s")
+                .positive(),
+            &["optimum_search"],
+        )
+        .group(l),
+        used_by(
+            json("controller.search_range", "search range"),
+            &["optimum_search"],
+        ),
+        number("controller.id_forgetting", "forget")
+            .unit("s")
+            .positive()
+            .when(identification())
+            .group(l),
+        number("controller.id_min_slip", "least slip")
+            .within(0.0, 0.5)
+            .when(identification()),
+        number("cut_out_speed", "cut-out")
+            .unit("m/s")
+            .non_negative()
+            .group(r),
+        number("vehicle.relaxation_length", "relax. len.")
+            .unit("m")
+            .non_negative()
+            .group(r)
+            .help("tire relaxation length: first-order slip dynamics; 0 for none"),
+        number("controller_period", "T_s")
+            .unit("s")
+            .positive()
+            .group(r)
+            .help("controller sample period, a whole multiple of dt"),
+        number("dt", "dt").unit("s").within(1e-6, 1e-3).group(r),
+        number("t_max", "t_max")
+            .unit("s")
+            .positive()
+            .help("the run gives up (as stopped at a limit) after this time"),
+        field("record_every", "record every", FieldKind::Integer).within(1.0, 1e9),
+        number("stop_speed", "stop speed").unit("m/s").positive(),
+        number("vehicle.mass", "m").unit("kg").positive().group(v),
+        number("vehicle.g", "g").unit("m/s²").positive(),
+        number("vehicle.wheel_radius", "R")
+            .unit("m")
+            .positive()
+            .group(v),
+        number("vehicle.wheel_inertia", "J_w")
+            .unit("kg m²")
+            .positive()
+            .group(v),
+        number("vehicle.cg_height", "h")
+            .unit("m")
+            .non_negative()
+            .when(two_axle())
+            .group(v)
+            .help("centre-of-gravity height, below a quarter of the wheelbase"),
+        number("vehicle.wheelbase", "L")
+            .unit("m")
+            .positive()
+            .when(two_axle())
+            .group(v),
+        number("vehicle.cg_to_front", "a")
+            .unit("m")
+            .positive()
+            .when(two_axle())
+            .group(v)
+            .help("front axle to the centre of gravity, below the wheelbase"),
+        number("vehicle.drag_area", "C_d A")
+            .unit("m²")
+            .non_negative()
+            .group(v),
+        number("vehicle.air_density", "ρ_air")
+            .unit("kg/m³")
+            .non_negative(),
+        number("vehicle.rolling_resistance", "f_r")
+            .within(0.0, 0.5)
+            .group(v),
+        number("vehicle.grade", "grade")
+            .within(-1.0, 1.0)
+            .group(v)
+            .help("rise over run, positive uphill"),
+        number("vehicle.omega_max", "ω_max")
+            .unit("rad/s")
+            .positive(),
+    ];
+    LabSchema {
+        lab: "abs",
+        title: "ABS lab",
+        fields,
+    }
+}

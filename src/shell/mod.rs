@@ -1,0 +1,14 @@
+//! The shell over the labs: one configuration type that names its lab, the [`Lab`] trait
+//! that every simulation implements, the preset registry, the form schema and the bounded
+//! JSON reader. The CLI and the wasm binding use this module and nothing below it directly.
+
+pub mod config;
+pub mod json_in;
+pub mod lab;
+pub mod presets;
+pub mod run;
+pub mod schema;
+
+pub use config::LabConfig;
+pub use lab::Lab;
+pub use run::LabRun;

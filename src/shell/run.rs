@@ -1,0 +1,126 @@
+//! A run of any lab behind one interface, so the CLI, the wasm binding and the tests drive
+//! every lab the same way: configuration -> simulation -> trace -> summary.
+
+use serde_json::Value;
+
+use super::config::LabConfig;
+use super::lab::Lab;
+use crate::error::ConfigError;
+use crate::outcome::Outcome;
+use crate::trace::Trace;
+
+/// A simulation of one of the labs.
+pub struct LabRun {
+    inner: Box<dyn Lab>,
+}
+
+impl std::fmt::Debug for LabRun {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("LabRun")
+            .field("lab", &self.inner.name())
+            .field("time", &self.inner.time())
+            .finish()
+    }
+}
+
+impl LabRun {
+    /// Validates `config` and sets up the run.
+    pub fn new(config: &LabConfig) -> Result<Self, ConfigError> {
+        Ok(Self {
+            inner: config.start()?,
+        })
+    }
+
+    /// The lab (`tracking`, `abs`, `vss`).
+    pub fn lab(&self) -> &'static str {
+        self.inner.name()
+    }
+
+    /// The simulation, for lab-specific accessors (`downcast_ref::<AbsSim>()`).
+    pub fn sim(&self) -> &dyn Lab {
+        self.inner.as_ref()
+    }
+
+    /// The simulation, mutable.
+    pub fn sim_mut(&mut self) -> &mut dyn Lab {
+        self.inner.as_mut()
+    }
+
+    /// The simulation as `T`, when it is one.
+    pub fn downcast_ref<T: 'static>(&self) -> Option<&T> {
+        self.inner.as_any().downcast_ref()
+    }
+
+    /// The simulation as `T`, mutable, when it is one.
+    pub fn downcast_mut<T: 'static>(&mut self) -> Option<&mut T> {
+        self.inner.as_any_mut().downcast_mut()
+    }
+
+    /// Steps until simulated time has grown by `seconds` or the run ends; returns the steps.
+    pub fn advance(&mut self, seconds: f64) -> u64 {
+        self.inner.advance(seconds)
+    }
+
+    /// Takes up to `n` steps; returns how many.
+    pub fn steps(&mut self, n: u64) -> u64 {
+        let mut taken = 0;
+        while taken < n && !self.inner.finished() {
+            self.inner.step();
+            taken += 1;
+        }
+        taken
+    }
+
+    /// Runs to the end.
+    pub fn run(&mut self) {
+        while !self.inner.finished() {
+            self.inner.step();
+        }
+    }
+
+    /// True when the run is over.
+    pub fn finished(&self) -> bool {
+        self.inner.finished()
+    }
+
+    /// Simulated time, s.
+    pub fn time(&self) -> f64 {
+        self.inner.time()
+    }
+
+    /// The longest the run can last, s (`t_end`, the ABS lab's `t_max`, `steps T`).
+    pub fn t_end(&self) -> f64 {
+        self.inner.t_end()
+    }
+
+    /// The main trace.
+    pub fn trace(&self) -> &Trace {
+        self.inner.traces()[0]
+    }
+
+    /// Every trace of the run: the main one first, then any other (the VSS lab's continuous
+    /// runs).
+    pub fn traces(&self) -> Vec<&Trace> {
+        self.inner.traces()
+    }
+
+    /// How the run ended, or `Running`.
+    pub fn outcome(&self) -> Outcome {
+        self.inner.outcome()
+    }
+
+    /// The summary metrics as a JSON object.
+    pub fn summary(&self) -> Value {
+        self.inner.summary()
+    }
+
+    /// The page's view of this instant (see [`Lab::snapshot`]).
+    pub fn snapshot(&mut self) -> Value {
+        self.inner.snapshot()
+    }
+
+    /// What does not change during the run (see [`Lab::info`]).
+    pub fn info(&self) -> Value {
+        self.inner.info()
+    }
+}

@@ -1,0 +1,267 @@
+//! The tracking lab's form: every configuration field with its label, unit, bounds and the
+//! laws that use it (`smclab schema tracking`, wasm `schema()`).
+
+use crate::form::{field, is, json, number, Field, FieldKind, LabSchema};
+
+const CONTROLLER: &str = "Controller";
+const DISTURBANCE: &str = "Disturbance η";
+const RUN: &str = "Reference and run";
+const PLANT: &str = "Plant";
+
+const FUZZY: &[&str] = &["fuzzy_known_g", "fuzzy_unknown_g"];
+const UNKNOWN_G: &[&str] = &["fuzzy_unknown_g"];
+const DISTURBED: &[&str] = &["random", "sine"];
+
+fn law(kinds: &[&str]) -> Vec<crate::form::Condition> {
+    vec![is("controller.kind", kinds)]
+}
+
+/// The controller's fields.
+fn controller() -> Vec<Field> {
+    let g = CONTROLLER;
+    vec![
+        field("controller.kind", "law", FieldKind::Select)
+            .options(&[
+                ("ideal", "Ideal law (17): true f, g"),
+                ("fuzzy_known_g", "Controller I (27): f unknown"),
+                ("fuzzy_unknown_g", "Controller II (44): f, g unknown"),
+            ])
+            .group(g),
+        number("controller.mu", "μ")
+            .unit("1/s")
+            .positive()
+            .group(g)
+            .help("mu > 0 of (17), (27), (44)"),
+        number("controller.s.0", "s_1")
+            .unit("1/s")
+            .positive()
+            .group(g)
+            .help("the sliding surface s = [s_1 1] of section 4.2.3"),
+        json("controller.s", "s").help("[s_1, ..., s_(n-1)] of the surface s = [s_1 ... 1]"),
+        number("controller.gamma_f", "γ_f")
+            .positive()
+            .when(law(FUZZY))
+            .group(g)
+            .help("adaptation gain of (25)"),
+        number("controller.gamma_g", "γ_g")
+            .positive()
+            .when(law(UNKNOWN_G))
+            .group(g)
+            .help("adaptation gain of theta_g, (48)"),
+        number("controller.theta_f_bounds.0", "θ_f lower")
+            .when(law(FUZZY))
+            .group(g)
+            .help("lower bound of every component of theta_f (22)"),
+        number("controller.theta_f_bounds.1", "θ_f upper")
+            .when(law(FUZZY))
+            .group(g)
+            .help("upper bound of every component of theta_f (22)"),
+        json("controller.theta_f_bounds", "θ_f bounds"),
+        number("controller.theta_f0", "θ_f(0)")
+            .when(law(FUZZY))
+            .group(g)
+            .help("initial value of every component of theta_f"),
+        number("controller.theta_g_bounds.0", "θ_g lower")
+            .positive()
+            .when(law(UNKNOWN_G))
+            .group(g)
+            .help("lower bound of theta_g (41), > 0 so that theta_g^T xi > 0"),
+        number("controller.theta_g_bounds.1", "θ_g upper")
+            .when(law(UNKNOWN_G))
+            .group(g),
+        json("controller.theta_g_bounds", "θ_g bounds"),
+        number("controller.theta_g0", "θ_g(0)")
+            .when(law(UNKNOWN_G))
+            .group(g),
+        number("controller.d_f", "d_f")
+            .non_negative()
+            .when(law(FUZZY))
+            .group(g)
+            .help("approximation error bound (21)"),
+        number("controller.d_g", "d_g")
+            .non_negative()
+            .when(law(UNKNOWN_G))
+            .group(g)
+            .help("approximation error bound (40)"),
+        number("controller.g_lower", "g lower")
+            .positive()
+            .when(law(UNKNOWN_G))
+            .group(g)
+            .help("lower bound of g in (44) and (50)"),
+        number("controller.eps1", "ε_1")
+            .positive()
+            .when(law(FUZZY))
+            .group(g)
+            .help("share of eps in k_s (33)/(50)"),
+        number("controller.eps2", "ε_2")
+            .positive()
+            .when(law(FUZZY))
+            .group(g),
+        number("controller.eps3", "ε_3")
+            .positive()
+            .when(law(UNKNOWN_G))
+            .when(vec![
+                is("controller.kind", FUZZY),
+                is("disturbance.kind", DISTURBED),
+            ])
+            .group(g)
+            .help(
+                "controller I: the disturbance term of (33); controller II: the h_g term of (50)",
+            ),
+        number("controller.eps4", "ε_4")
+            .positive()
+            .when(vec![
+                is("controller.kind", UNKNOWN_G),
+                is("disturbance.kind", DISTURBED),
+            ])
+            .group(g)
+            .help("the disturbance term of (50)"),
+        number("controller.d", "d")
+            .non_negative()
+            .when(vec![
+                is("controller.kind", FUZZY),
+                is("disturbance.kind", DISTURBED),
+            ])
+            .group(g)
+            .help("disturbance bound (10) used in k_s"),
+        field("controller.u_max", "u_max", FieldKind::Optional)
+            .positive()
+            .group(g)
+            .help("actuator limit |u| <= u_max; empty for none"),
+        field("controller.mode", "mode", FieldKind::Select)
+            .options(&[("continuous", "continuous"), ("sampled", "sampled (ZOH)")])
+            .group(g),
+        number("controller.ts", "T_s")
+            .unit("s")
+            .positive()
+            .when(vec![is("controller.mode", &["sampled"])])
+            .group(g)
+            .help("sampling period, a whole multiple of dt"),
+    ]
+}
+
+/// The tracking lab's schema.
+pub fn schema() -> LabSchema {
+    let mut fields = controller();
+    let (d, r, p) = (DISTURBANCE, RUN, PLANT);
+    fields.extend([
+        field("disturbance.kind", "η", FieldKind::Select)
+            .options(&[
+                ("none", "off"),
+                ("random", "random, held"),
+                ("sine", "sine"),
+            ])
+            .group(d)
+            .help("the disturbance eta of (9), |eta| <= d (10)"),
+        number("disturbance.amplitude", "amplitude")
+            .unit("rad/s²")
+            .when(vec![is("disturbance.kind", DISTURBED)])
+            .group(d),
+        number("disturbance.period", "hold")
+            .unit("s")
+            .positive()
+            .when(vec![is("disturbance.kind", &["random"])])
+            .group(d),
+        number("disturbance.omega", "ω")
+            .unit("rad/s")
+            .when(vec![is("disturbance.kind", &["sine"])])
+            .group(d),
+        field("reference.kind", "x_d", FieldKind::Select)
+            .options(&[
+                ("levels", "levels → 400/(s²+40s+400)"),
+                ("step", "step → model"),
+                ("sine", "sine"),
+            ])
+            .group(r),
+        number("reference.amplitude", "amplitude")
+            .unit("rad")
+            .group(r),
+        number("reference.period", "period")
+            .unit("s")
+            .positive()
+            .when(vec![is("reference.kind", &["levels"])])
+            .group(r),
+        json("reference.levels", "levels")
+            .help("given levels of w(t), repeated; empty for random levels from the seed"),
+        number("reference.step_time", "step at")
+            .unit("s")
+            .non_negative()
+            .when(vec![is("reference.kind", &["step"])]),
+        number("reference.omega", "ω")
+            .unit("rad/s")
+            .when(vec![is("reference.kind", &["sine"])])
+            .group(r),
+        number("reference.model_wn", "ω_n")
+            .unit("rad/s")
+            .positive()
+            .when(vec![is("reference.kind", &["levels", "step"])])
+            .help("natural frequency of the reference model"),
+        number("reference.model_zeta", "ζ")
+            .positive()
+            .when(vec![is("reference.kind", &["levels", "step"])])
+            .help("damping ratio of the reference model"),
+        field("seed", "seed", FieldKind::Integer)
+            .non_negative()
+            .group(r)
+            .help("seed of the random levels and the random disturbance"),
+        number("t_end", "T").unit("s").positive().group(r),
+        number("dt", "dt")
+            .unit("s")
+            .positive()
+            .group(r)
+            .help("RK4 step"),
+        field("record_every", "record every", FieldKind::Integer)
+            .within(1.0, 1e9)
+            .help("steps per trace row"),
+        number("divergence_limit", "divergence limit")
+            .positive()
+            .help("|x| or |x'| above this stops the run as diverged"),
+        field("plant.kind", "plant", FieldKind::Select)
+            .options(&[
+                ("electric_drive", "electric drive (51)"),
+                ("inverted_pendulum", "inverted pendulum"),
+            ])
+            .group(p),
+        number("plant.j", "J")
+            .unit("kg m²")
+            .positive()
+            .when(vec![is("plant.kind", &["electric_drive"])])
+            .group(p),
+        number("plant.c_t", "c_T")
+            .unit("N m/A")
+            .positive()
+            .when(vec![is("plant.kind", &["electric_drive"])])
+            .group(p),
+        number("plant.cart_mass", "cart mass")
+            .unit("kg")
+            .positive()
+            .when(vec![is("plant.kind", &["inverted_pendulum"])])
+            .group(p),
+        number("plant.pole_mass", "pole mass")
+            .unit("kg")
+            .positive()
+            .when(vec![is("plant.kind", &["inverted_pendulum"])])
+            .group(p),
+        number("plant.half_length", "half length")
+            .unit("m")
+            .positive()
+            .when(vec![is("plant.kind", &["inverted_pendulum"])])
+            .group(p),
+        number("plant.gravity", "g")
+            .unit("m/s²")
+            .non_negative()
+            .when(vec![is("plant.kind", &["inverted_pendulum"])])
+            .group(p),
+        number("plant.x0.0", "x(0)").unit("rad").group(p),
+        number("plant.x0.1", "x′(0)").unit("rad/s").group(p),
+        json("plant.x0", "x(0)"),
+        json("fuzzy", "fuzzy sets").help(
+            "the inputs' fuzzy sets (Figure 5): centres of shoulder triangles or explicit sets",
+        ),
+    ]);
+    LabSchema {
+        lab: "tracking",
+        title: "Tracking lab",
+        fields,
+    }
+}
