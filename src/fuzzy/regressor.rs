@@ -104,13 +104,7 @@ impl Regressor {
         s
     }
 
-    /// The Euclidean norm `||xi||`; at most one, since the strengths sum to one.
-    #[inline]
-    pub fn norm(&self) -> f64 {
-        self.norm_sq().sqrt()
-    }
-
-    /// `||xi||^2`.
+    /// `||xi||^2`; at most one, since the strengths sum to one.
     #[inline]
     pub fn norm_sq(&self) -> f64 {
         let mut s = 0.0;
@@ -118,13 +112,5 @@ impl Regressor {
             s += w * w;
         }
         s
-    }
-
-    /// Writes `scale * xi` into the dense vector `out` (zero where no rule fires).
-    pub fn write_dense(&self, scale: f64, out: &mut [f64]) {
-        out.fill(0.0);
-        for (i, w) in self.firing() {
-            out[i] = scale * w;
-        }
     }
 }

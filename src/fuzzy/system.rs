@@ -216,6 +216,15 @@ mod tests {
         assert_eq!(fs.rule_label(6), "P & LN");
     }
 
+    /// The regressor as a dense vector over every rule.
+    fn dense(reg: &Regressor) -> Vec<f64> {
+        let mut out = vec![0.0; reg.rules()];
+        for (i, w) in reg.firing() {
+            out[i] = w;
+        }
+        out
+    }
+
     #[test]
     fn xi_sums_to_one_on_the_domain() {
         let mut fs = example_system();
@@ -227,7 +236,8 @@ mod tests {
                 let s: f64 = reg.firing().map(|(_, w)| w).sum();
                 assert!((s - 1.0).abs() < 1e-12);
                 assert!(reg.firing_count() <= 4);
-                assert!(reg.norm() <= 1.0 + 1e-12 && reg.norm() >= 0.5 - 1e-12);
+                let norm = reg.norm_sq().sqrt();
+                assert!((0.5 - 1e-12..=1.0 + 1e-12).contains(&norm));
             }
         }
     }
@@ -238,8 +248,7 @@ mod tests {
         let mut fs = example_system();
         let mut reg = fs.regressor();
         fs.evaluate(&[0.0, 2.75], &mut reg).unwrap();
-        let mut dense = vec![0.0; 12];
-        reg.write_dense(1.0, &mut dense);
+        let dense = dense(&reg);
         let mut expect = vec![0.0; 12];
         for l in [3, 4, 9, 10] {
             expect[l] = 0.25;
@@ -247,7 +256,7 @@ mod tests {
         assert_eq!(dense, expect);
         let theta: Vec<f64> = (0..12).map(|i| i as f64).collect();
         assert!((reg.dot(&theta) - (3.0 + 4.0 + 9.0 + 10.0) / 4.0).abs() < 1e-12);
-        assert!((reg.norm() - 0.5).abs() < 1e-12);
+        assert!((reg.norm_sq() - 0.25).abs() < 1e-12);
     }
 
     #[test]
@@ -278,8 +287,7 @@ mod tests {
         let mut reg = fs.regressor();
         let v = [0.3, 0.2];
         fs.evaluate(&v, &mut reg).unwrap();
-        let mut dense = vec![0.0; 6];
-        reg.write_dense(1.0, &mut dense);
+        let dense = dense(&reg);
         let mut raw = Vec::new();
         for sa in &a.sets {
             for sb in &b.sets {

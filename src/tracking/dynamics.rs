@@ -1,7 +1,9 @@
 //! The closed loop's right-hand side: plant (9), reference model, disturbance and the law
 //! evaluated at one RK4 stage, and one RK4 step of it.
 
-use super::controller::{AdaptationRates, ControlInput, ControlOutput, TrackingLaw};
+use super::controller::{
+    AdaptationRates, ControlInput, ControlOutput, Params, RuleMarks, TrackingLaw,
+};
 use super::plant::Plant;
 use super::reference::Reference;
 use super::summary::Sample;
@@ -173,6 +175,22 @@ impl Dynamics {
             k_s: s.k_s,
         };
         Ok(())
+    }
+}
+
+/// The laws read the RK4 stage parameters `y + c k` at the firing rules only.
+impl Params for StageTail<'_> {
+    #[inline(always)]
+    fn at(&self, i: usize) -> f64 {
+        StageTail::at(self, i)
+    }
+}
+
+/// The laws mark the rules they wrote rates for; the sparse RK4 updates only those.
+impl RuleMarks for Touched {
+    #[inline(always)]
+    fn mark(&mut self, i: usize) {
+        Touched::mark(self, i)
     }
 }
 

@@ -1,7 +1,7 @@
 //! Controller I (27): `f` unknown and approximated by a fuzzy system, `g` known.
 
 use super::gains::KnownGGain;
-use super::{AdaptationRates, ControlInput, ControlOutput, TrackingLaw};
+use super::{AdaptationRates, ControlInput, ControlOutput, Params, RuleMarks, TrackingLaw};
 use crate::fuzzy::{Firing, FuzzySystem, NoRuleFires, Regressor};
 use crate::tracking::plant::Plant;
 use crate::tracking::sliding_surface::SlidingSurface;
@@ -57,18 +57,18 @@ impl FuzzyKnownG {
 
 impl TrackingLaw for FuzzyKnownG {
     #[inline(always)]
-    fn evaluate(
+    fn evaluate<P: Params, M: RuleMarks>(
         &mut self,
         plant: &Plant,
-        input: &ControlInput,
-        rates: &mut AdaptationRates,
+        input: &ControlInput<P>,
+        rates: &mut AdaptationRates<M>,
     ) -> Result<ControlOutput, NoRuleFires> {
         let sigma = self.surface.sigma(&input.e);
         // x_d^(n) - k^T e - mu sigma of (27).
         let known = input.xd_n - self.surface.k_dot_e(&input.e) - self.mu * sigma;
         let g = plant.g(&input.x);
         let (gain, gamma_f, bounds) = (self.gain, self.gamma_f, self.bounds_f);
-        let law = |xi: &[(usize, f64)], rates: &mut AdaptationRates| {
+        let law = |xi: &[(usize, f64)], rates: &mut AdaptationRates<M>| {
             let theta = &input.theta_f;
             // theta_f^T xi (13) and ||xi||^2 in one pass over the firing rules.
             // -0.0 is the exact identity of +, so the first addition compiles away.

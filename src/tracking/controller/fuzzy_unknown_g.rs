@@ -1,7 +1,7 @@
 //! Controller II (44): `f` and `g` both unknown, each approximated by a fuzzy system.
 
 use super::gains::UnknownGGain;
-use super::{AdaptationRates, ControlInput, ControlOutput, TrackingLaw};
+use super::{AdaptationRates, ControlInput, ControlOutput, Params, RuleMarks, TrackingLaw};
 use crate::fuzzy::{Firing, FuzzySystem, NoRuleFires, Regressor};
 use crate::tracking::plant::Plant;
 use crate::tracking::sliding_surface::SlidingSurface;
@@ -72,11 +72,11 @@ impl FuzzyUnknownG {
 
 impl TrackingLaw for FuzzyUnknownG {
     #[inline(always)]
-    fn evaluate(
+    fn evaluate<P: Params, M: RuleMarks>(
         &mut self,
         _plant: &Plant,
-        input: &ControlInput,
-        rates: &mut AdaptationRates,
+        input: &ControlInput<P>,
+        rates: &mut AdaptationRates<M>,
     ) -> Result<ControlOutput, NoRuleFires> {
         let sigma = self.surface.sigma(&input.e);
         let kte = self.surface.k_dot_e(&input.e);
@@ -116,12 +116,12 @@ impl Law<'_> {
     /// The law on the firing rules `xi` (pairs with `xi = 0` write no rate); `theta_at` holds
     /// room for the parameters at those rules.
     #[inline(always)]
-    fn at(
+    fn at<P: Params, M: RuleMarks>(
         &self,
         xi: &[(usize, f64)],
         theta_at: &mut [[f64; 2]],
-        input: &ControlInput,
-        rates: &mut AdaptationRates,
+        input: &ControlInput<P>,
+        rates: &mut AdaptationRates<M>,
     ) -> ControlOutput {
         let (tf, tg) = (&input.theta_f, &input.theta_g);
         let sigma = self.sigma;

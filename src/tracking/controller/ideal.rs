@@ -1,6 +1,6 @@
 //! The ideal law (17), which knows the true `f` and `g`: the baseline the fuzzy laws approach.
 
-use super::{AdaptationRates, ControlInput, ControlOutput, TrackingLaw};
+use super::{AdaptationRates, ControlInput, ControlOutput, Params, RuleMarks, TrackingLaw};
 use crate::fuzzy::NoRuleFires;
 use crate::tracking::plant::Plant;
 use crate::tracking::sliding_surface::SlidingSurface;
@@ -17,11 +17,11 @@ pub struct IdealLaw {
 
 impl TrackingLaw for IdealLaw {
     #[inline]
-    fn evaluate(
+    fn evaluate<P: Params, M: RuleMarks>(
         &mut self,
         plant: &Plant,
-        input: &ControlInput,
-        _rates: &mut AdaptationRates,
+        input: &ControlInput<P>,
+        _rates: &mut AdaptationRates<M>,
     ) -> Result<ControlOutput, NoRuleFires> {
         let sigma = self.surface.sigma(&input.e);
         let kte = self.surface.k_dot_e(&input.e);

@@ -4,6 +4,7 @@ mod fuzzy_known_g;
 mod fuzzy_unknown_g;
 pub mod gains;
 mod ideal;
+pub mod textbook;
 
 pub use fuzzy_known_g::FuzzyKnownG;
 pub use fuzzy_unknown_g::FuzzyUnknownG;
@@ -11,12 +12,39 @@ pub use ideal::IdealLaw;
 
 use super::plant::Plant;
 use crate::fuzzy::NoRuleFires;
-use crate::integrator::{StageTail, Touched};
 use crate::tracking::projection::proj;
+
+/// Read access to a parameter vector `theta`, one rule at a time: the laws read `theta_i`
+/// only at the rules that fire. A plain slice is one; the simulation passes the RK4 stage
+/// state `y + c k` without forming it.
+pub trait Params {
+    /// `theta_i`.
+    fn at(&self, i: usize) -> f64;
+}
+
+impl Params for &[f64] {
+    #[inline(always)]
+    fn at(&self, i: usize) -> f64 {
+        self[i]
+    }
+}
+
+/// Where a law notes the rules whose rates it wrote, so that the integrator updates only
+/// those.
+pub trait RuleMarks {
+    /// Rule `i`'s rates were written.
+    fn mark(&mut self, i: usize);
+}
+
+/// Marks nothing: for callers that read the dense rates.
+impl RuleMarks for () {
+    #[inline(always)]
+    fn mark(&mut self, _: usize) {}
+}
 
 /// What a controller reads at one instant.
 #[derive(Clone, Copy, Debug)]
-pub struct ControlInput<'a> {
+pub struct ControlInput<P: Params> {
     /// Plant state `[x, x']`.
     pub x: [f64; 2],
     /// Tracking error `e = x - x_d`, `[e, e']`.
@@ -24,24 +52,24 @@ pub struct ControlInput<'a> {
     /// `x_d^(n)`, here `x_d''`.
     pub xd_n: f64,
     /// Current `theta_f` (empty for the ideal law), read at the rules that fire.
-    pub theta_f: StageTail<'a>,
+    pub theta_f: P,
     /// Current `theta_g` (empty unless the law adapts `g`).
-    pub theta_g: StageTail<'a>,
+    pub theta_g: P,
 }
 
 /// Where a law writes its adaptation rates `theta_f'` and `theta_g'`: at the rules that fire
 /// only, each marked in `touched`. Every other entry is zero on entry and stays so.
 #[derive(Debug)]
-pub struct AdaptationRates<'a> {
+pub struct AdaptationRates<'a, M: RuleMarks> {
     /// `theta_f'`, as long as `theta_f`.
     pub theta_f: &'a mut [f64],
     /// `theta_g'`, as long as `theta_g` (empty unless the law adapts `g`).
     pub theta_g: &'a mut [f64],
     /// The rules whose rates were written.
-    pub touched: &'a mut Touched,
+    pub touched: &'a mut M,
 }
 
-impl AdaptationRates<'_> {
+impl<M: RuleMarks> AdaptationRates<'_, M> {
     /// Rule `i` of `theta_f'`: `Proj(alpha)` (14) at `theta_f_i = theta`.
     #[inline(always)]
     pub fn project_f(&mut self, i: usize, theta: f64, alpha: f64, bounds: [f64; 2]) {
@@ -73,11 +101,11 @@ pub struct ControlOutput {
 /// One interface for every tracking controller.
 pub trait TrackingLaw {
     /// Computes `u`, and writes `theta_f'` and `theta_g'` at the rules that fire.
-    fn evaluate(
+    fn evaluate<P: Params, M: RuleMarks>(
         &mut self,
         plant: &Plant,
-        input: &ControlInput,
-        rates: &mut AdaptationRates,
+        input: &ControlInput<P>,
+        rates: &mut AdaptationRates<M>,
     ) -> Result<ControlOutput, NoRuleFires>;
 }
 
@@ -107,11 +135,11 @@ impl Controller {
 /// the law's own type.
 impl TrackingLaw for Controller {
     #[inline]
-    fn evaluate(
+    fn evaluate<P: Params, M: RuleMarks>(
         &mut self,
         plant: &Plant,
-        input: &ControlInput,
-        rates: &mut AdaptationRates,
+        input: &ControlInput<P>,
+        rates: &mut AdaptationRates<M>,
     ) -> Result<ControlOutput, NoRuleFires> {
         match self {
             Controller::Ideal(c) => c.evaluate(plant, input, rates),
@@ -129,20 +157,15 @@ pub(crate) mod test_support {
     pub(crate) struct Bench {
         pub theta_f: Vec<f64>,
         pub theta_g: Vec<f64>,
-        zeros: Vec<f64>,
         pub rate_f: Vec<f64>,
         pub rate_g: Vec<f64>,
-        pub touched: Touched,
     }
 
     impl Bench {
         pub(crate) fn new(theta_f: Vec<f64>, theta_g: Vec<f64>) -> Self {
-            let n = theta_f.len().max(theta_g.len());
             Self {
                 rate_f: vec![0.0; theta_f.len()],
                 rate_g: vec![0.0; theta_g.len()],
-                zeros: vec![0.0; n],
-                touched: Touched::new(n),
                 theta_f,
                 theta_g,
             }
@@ -161,13 +184,13 @@ pub(crate) mod test_support {
                 x,
                 e,
                 xd_n,
-                theta_f: StageTail::new(&self.theta_f, &self.zeros[..self.theta_f.len()], 0.0),
-                theta_g: StageTail::new(&self.theta_g, &self.zeros[..self.theta_g.len()], 0.0),
+                theta_f: self.theta_f.as_slice(),
+                theta_g: self.theta_g.as_slice(),
             };
             let mut rates = AdaptationRates {
                 theta_f: &mut self.rate_f,
                 theta_g: &mut self.rate_g,
-                touched: &mut self.touched,
+                touched: &mut (),
             };
             law.evaluate(plant, &input, &mut rates).unwrap()
         }
