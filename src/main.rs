@@ -5,235 +5,249 @@
 //! diverged; 4 the run stopped at a limit (the ABS lab's `t_max` before the car stopped).
 //! Output into a closed pipe (`smclab presets | head -1`) ends quietly with 0.
 
-use std::io::Write;
-use std::process::ExitCode;
+// The CLI is native only; the wasm build of the crate's tests compiles this to nothing.
+#[cfg(target_arch = "wasm32")]
+fn main() {}
 
-use clap::{Parser, Subcommand};
-use serde_json::Value;
-use smclab::error::cut;
-use smclab::shell::config::{parse_set_value, set_path, LabConfig};
-use smclab::shell::{json_in, presets, schema, LabRun};
-
-/// Fuzzy-neural sliding mode control of uncertain systems: run the labs' presets and
-/// configurations, print summaries, traces and form schemas.
-#[derive(Parser)]
-#[command(name = "smclab", version, about, long_about = None)]
-#[command(after_help = "Exit codes: 0 completed, 2 bad input, 3 diverged, 4 stopped at a limit.")]
-struct Cli {
-    #[command(subcommand)]
-    command: Command,
+#[cfg(not(target_arch = "wasm32"))]
+fn main() -> std::process::ExitCode {
+    cli::main()
 }
 
-#[derive(Subcommand)]
-enum Command {
-    /// List the presets: name and one-line description (JSON with --json).
-    Presets {
-        /// Only the presets of this lab (tracking, abs, vss).
-        #[arg(long)]
-        lab: Option<String>,
-        /// Print `[{name, lab, description}]` as JSON.
-        #[arg(long)]
-        json: bool,
-    },
-    /// Run a preset or a JSON configuration and print its summary as one JSON object.
-    Run {
-        /// A preset name (see `smclab presets`) or a JSON file.
-        source: String,
-        /// Change one field: a dotted path and a JSON value (a value that is not JSON is a
-        /// string): --set controller.gamma_f=2000 --set reference.levels=[1,-1,0.5].
-        #[arg(long = "set", value_name = "PATH=VALUE")]
-        set: Vec<String>,
-        /// Write the trace as CSV to FILE (opened before the run starts).
-        #[arg(long, value_name = "FILE")]
-        csv: Option<String>,
-        /// Record one trace row every N steps (the field record_every).
-        #[arg(long, value_name = "N")]
-        every: Option<u64>,
-        /// Print the final, validated configuration instead of running it.
-        #[arg(long)]
-        config: bool,
-    },
-    /// Print the form schema of one lab or of all: every field's path, label, unit, bounds,
-    /// options and the settings that use it, as JSON.
-    Schema {
-        /// tracking, abs or vss; all labs when absent.
-        lab: Option<String>,
-    },
-    /// Stopping distance and ratio to ideal of every ABS controller on every built-in surface
-    /// from 100 km/h (quarter car, tau 10 ms, T_d 5 ms), as JSON.
-    AbsTable,
-}
+#[cfg(not(target_arch = "wasm32"))]
+mod cli {
+    use std::io::Write;
+    use std::process::ExitCode;
 
-/// A failure: its message and exit code.
-struct Failure(String, u8);
+    use clap::{Parser, Subcommand};
+    use serde_json::Value;
+    use smclab::error::cut;
+    use smclab::shell::config::{parse_set_value, set_path, LabConfig};
+    use smclab::shell::{json_in, presets, schema, LabRun};
 
-impl From<smclab::ConfigError> for Failure {
-    fn from(e: smclab::ConfigError) -> Self {
-        Failure(e.to_string(), 2)
+    /// Fuzzy-neural sliding mode control of uncertain systems: run the labs' presets and
+    /// configurations, print summaries, traces and form schemas.
+    #[derive(Parser)]
+    #[command(name = "smclab", version, about, long_about = None)]
+    #[command(
+        after_help = "Exit codes: 0 completed, 2 bad input, 3 diverged, 4 stopped at a limit."
+    )]
+    struct Cli {
+        #[command(subcommand)]
+        command: Command,
     }
-}
 
-/// Writing to stdout failed; a closed pipe is not an error of ours.
-struct Closed;
-
-fn main() -> ExitCode {
-    let cli = Cli::parse();
-    match run(cli.command) {
-        Ok(code) => ExitCode::from(code),
-        Err(Failure(msg, code)) => {
-            let _ = writeln!(std::io::stderr(), "smclab: {}", cut(msg, 2000));
-            ExitCode::from(code)
-        }
-    }
-}
-
-/// Prints `text` and a newline; `Err(Closed)` when stdout is a closed pipe.
-fn out(text: &str) -> Result<(), Closed> {
-    let mut stdout = std::io::stdout().lock();
-    writeln!(stdout, "{text}")
-        .and_then(|_| stdout.flush())
-        .map_err(|_| Closed)
-}
-
-fn json_text<T: serde::Serialize>(value: &T) -> String {
-    serde_json::to_string_pretty(value).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
-}
-
-fn run(command: Command) -> Result<u8, Failure> {
-    let printed = match command {
-        Command::Presets { lab, json } => {
-            let list: Vec<_> = presets::all()
-                .into_iter()
-                .filter(|p| lab.as_deref().is_none_or(|l| p.config.lab() == l))
-                .collect();
-            if let Some(l) = &lab {
-                if schema::lab(l).is_none() {
-                    return Err(Failure(
-                        format!(
-                            "--lab must be one of tracking, abs, vss, got `{}`",
-                            cut(l.clone(), 40)
-                        ),
-                        2,
-                    ));
-                }
-            }
-            if json {
-                let rows: Vec<Value> = list
-                    .iter()
-                    .map(|p| serde_json::json!({"name": p.name, "lab": p.config.lab(), "description": p.description}))
-                    .collect();
-                out(&json_text(&rows))
-            } else {
-                list.iter()
-                    .try_for_each(|p| out(&format!("{:<26} {}", p.name, p.description)))
-            }
-        }
-        Command::Schema { lab } => match lab {
-            None => out(&json_text(&schema::all())),
-            Some(name) => match schema::lab(&name) {
-                Some(s) => out(&json_text(&s)),
-                None => {
-                    return Err(Failure(
-                        format!(
-                            "the lab must be one of tracking, abs, vss, got `{}`",
-                            cut(name, 40)
-                        ),
-                        2,
-                    ))
-                }
-            },
+    #[derive(Subcommand)]
+    enum Command {
+        /// List the presets: name and one-line description (JSON with --json).
+        Presets {
+            /// Only the presets of this lab (tracking, abs, vss).
+            #[arg(long)]
+            lab: Option<String>,
+            /// Print `[{name, lab, description}]` as JSON.
+            #[arg(long)]
+            json: bool,
         },
-        Command::AbsTable => out(&json_text(&smclab::abs::table::abs_table())),
-        Command::Run {
-            source,
-            set,
-            csv,
-            every,
-            config,
-        } => return run_config(&source, &set, csv.as_deref(), every, config),
-    };
-    // A closed pipe (`| head -1`) ends the listing quietly, with 0.
-    let (Ok(()) | Err(Closed)) = printed;
-    Ok(0)
-}
+        /// Run a preset or a JSON configuration and print its summary as one JSON object.
+        Run {
+            /// A preset name (see `smclab presets`) or a JSON file.
+            source: String,
+            /// Change one field: a dotted path and a JSON value (a value that is not JSON is a
+            /// string): --set controller.gamma_f=2000 --set reference.levels=[1,-1,0.5].
+            #[arg(long = "set", value_name = "PATH=VALUE")]
+            set: Vec<String>,
+            /// Write the trace as CSV to FILE (opened before the run starts).
+            #[arg(long, value_name = "FILE")]
+            csv: Option<String>,
+            /// Record one trace row every N steps (the field record_every).
+            #[arg(long, value_name = "N")]
+            every: Option<u64>,
+            /// Print the final, validated configuration instead of running it.
+            #[arg(long)]
+            config: bool,
+        },
+        /// Print the form schema of one lab or of all: every field's path, label, unit, bounds,
+        /// options and the settings that use it, as JSON.
+        Schema {
+            /// tracking, abs or vss; all labs when absent.
+            lab: Option<String>,
+        },
+        /// Stopping distance and ratio to ideal of every ABS controller on every built-in surface
+        /// from 100 km/h (quarter car, tau 10 ms, T_d 5 ms), as JSON.
+        AbsTable,
+    }
 
-fn load(source: &str) -> Result<Value, Failure> {
-    if let Some(p) = presets::find(source) {
-        return Ok(p.config.to_value());
-    }
-    let shown = cut(source.to_string(), 80);
-    if source.ends_with(".json") || std::path::Path::new(source).exists() {
-        let bytes = std::fs::read(source).map_err(|e| Failure(format!("{shown}: {e}"), 2))?;
-        let text = String::from_utf8(bytes)
-            .map_err(|e| Failure(format!("{shown}: not UTF-8 text: {e}"), 2))?;
-        return json_in::from_text(&text).map_err(|e| Failure(format!("{shown}: {e}"), 2));
-    }
-    Err(Failure(
-        format!("`{shown}` is neither a preset (see `smclab presets`) nor a JSON file"),
-        2,
-    ))
-}
+    /// A failure: its message and exit code.
+    struct Failure(String, u8);
 
-fn run_config(
-    source: &str,
-    set: &[String],
-    csv: Option<&str>,
-    every: Option<u64>,
-    print_config: bool,
-) -> Result<u8, Failure> {
-    let mut value = load(source)?;
-    for kv in set {
-        let (path, text) = kv.split_once('=').ok_or_else(|| {
-            Failure(
-                format!("--set takes PATH=VALUE, got `{}`", cut(kv.clone(), 80)),
-                2,
-            )
-        })?;
-        set_path(&mut value, path, parse_set_value(text))?;
+    impl From<smclab::ConfigError> for Failure {
+        fn from(e: smclab::ConfigError) -> Self {
+            Failure(e.to_string(), 2)
+        }
     }
-    if let Some(n) = every {
-        set_path(&mut value, "record_every", n.into())?;
-    }
-    let config = LabConfig::from_value(value)?;
-    // Validated before anything is printed or opened: an invalid configuration exits 2.
-    config.validate()?;
-    if print_config {
-        let _ = out(&json_text(&config));
-        return Ok(0);
-    }
-    // The CSV file is opened before the run, so a bad path fails at once.
-    let file = match csv {
-        Some(path) => Some(
-            std::fs::File::create(path)
-                .map_err(|e| Failure(format!("--csv {}: {e}", cut(path.to_string(), 80)), 2))?,
-        ),
-        None => None,
-    };
-    let mut sim = LabRun::new(&config)?;
-    sim.run();
-    if let (Some(file), Some(path)) = (file, csv) {
-        sim.trace()
-            .write_csv(std::io::BufWriter::new(file))
-            .map_err(|e| Failure(format!("--csv {path}: {e}"), 2))?;
-    }
-    let _ = out(&sim.summary().to_string());
-    let outcome = sim.outcome();
-    if let smclab::outcome::Outcome::Diverged { at_s, variable } = &outcome {
-        let _ = writeln!(
-            std::io::stderr(),
-            "smclab: the run diverged at t = {at_s} s ({variable})"
-        );
-    }
-    Ok(outcome.exit_code())
-}
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use clap::CommandFactory;
+    /// Writing to stdout failed; a closed pipe is not an error of ours.
+    struct Closed;
 
-    #[test]
-    fn the_command_line_is_well_formed() {
-        Cli::command().debug_assert();
+    pub fn main() -> ExitCode {
+        let cli = Cli::parse();
+        match run(cli.command) {
+            Ok(code) => ExitCode::from(code),
+            Err(Failure(msg, code)) => {
+                let _ = writeln!(std::io::stderr(), "smclab: {}", cut(msg, 2000));
+                ExitCode::from(code)
+            }
+        }
+    }
+
+    /// Prints `text` and a newline; `Err(Closed)` when stdout is a closed pipe.
+    fn out(text: &str) -> Result<(), Closed> {
+        let mut stdout = std::io::stdout().lock();
+        writeln!(stdout, "{text}")
+            .and_then(|_| stdout.flush())
+            .map_err(|_| Closed)
+    }
+
+    fn json_text<T: serde::Serialize>(value: &T) -> String {
+        serde_json::to_string_pretty(value).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
+    }
+
+    fn run(command: Command) -> Result<u8, Failure> {
+        let printed = match command {
+            Command::Presets { lab, json } => {
+                let list: Vec<_> = presets::all()
+                    .into_iter()
+                    .filter(|p| lab.as_deref().is_none_or(|l| p.config.lab() == l))
+                    .collect();
+                if let Some(l) = &lab {
+                    if schema::lab(l).is_none() {
+                        return Err(Failure(
+                            format!(
+                                "--lab must be one of tracking, abs, vss, got `{}`",
+                                cut(l.clone(), 40)
+                            ),
+                            2,
+                        ));
+                    }
+                }
+                if json {
+                    let rows: Vec<Value> = list
+                        .iter()
+                        .map(|p| serde_json::json!({"name": p.name, "lab": p.config.lab(), "description": p.description}))
+                        .collect();
+                    out(&json_text(&rows))
+                } else {
+                    list.iter()
+                        .try_for_each(|p| out(&format!("{:<26} {}", p.name, p.description)))
+                }
+            }
+            Command::Schema { lab } => match lab {
+                None => out(&json_text(&schema::all())),
+                Some(name) => match schema::lab(&name) {
+                    Some(s) => out(&json_text(&s)),
+                    None => {
+                        return Err(Failure(
+                            format!(
+                                "the lab must be one of tracking, abs, vss, got `{}`",
+                                cut(name, 40)
+                            ),
+                            2,
+                        ))
+                    }
+                },
+            },
+            Command::AbsTable => out(&json_text(&smclab::abs::table::abs_table())),
+            Command::Run {
+                source,
+                set,
+                csv,
+                every,
+                config,
+            } => return run_config(&source, &set, csv.as_deref(), every, config),
+        };
+        // A closed pipe (`| head -1`) ends the listing quietly, with 0.
+        let (Ok(()) | Err(Closed)) = printed;
+        Ok(0)
+    }
+
+    fn load(source: &str) -> Result<Value, Failure> {
+        if let Some(p) = presets::find(source) {
+            return Ok(p.config.to_value());
+        }
+        let shown = cut(source.to_string(), 80);
+        if source.ends_with(".json") || std::path::Path::new(source).exists() {
+            let bytes = std::fs::read(source).map_err(|e| Failure(format!("{shown}: {e}"), 2))?;
+            let text = String::from_utf8(bytes)
+                .map_err(|e| Failure(format!("{shown}: not UTF-8 text: {e}"), 2))?;
+            return json_in::from_text(&text).map_err(|e| Failure(format!("{shown}: {e}"), 2));
+        }
+        Err(Failure(
+            format!("`{shown}` is neither a preset (see `smclab presets`) nor a JSON file"),
+            2,
+        ))
+    }
+
+    fn run_config(
+        source: &str,
+        set: &[String],
+        csv: Option<&str>,
+        every: Option<u64>,
+        print_config: bool,
+    ) -> Result<u8, Failure> {
+        let mut value = load(source)?;
+        for kv in set {
+            let (path, text) = kv.split_once('=').ok_or_else(|| {
+                Failure(
+                    format!("--set takes PATH=VALUE, got `{}`", cut(kv.clone(), 80)),
+                    2,
+                )
+            })?;
+            set_path(&mut value, path, parse_set_value(text))?;
+        }
+        if let Some(n) = every {
+            set_path(&mut value, "record_every", n.into())?;
+        }
+        let config = LabConfig::from_value(value)?;
+        // Validated before anything is printed or opened: an invalid configuration exits 2.
+        config.validate()?;
+        if print_config {
+            let _ = out(&json_text(&config));
+            return Ok(0);
+        }
+        // The CSV file is opened before the run, so a bad path fails at once.
+        let file = match csv {
+            Some(path) => Some(
+                std::fs::File::create(path)
+                    .map_err(|e| Failure(format!("--csv {}: {e}", cut(path.to_string(), 80)), 2))?,
+            ),
+            None => None,
+        };
+        let mut sim = LabRun::new(&config)?;
+        sim.run();
+        if let (Some(file), Some(path)) = (file, csv) {
+            sim.trace()
+                .write_csv(std::io::BufWriter::new(file))
+                .map_err(|e| Failure(format!("--csv {path}: {e}"), 2))?;
+        }
+        let _ = out(&sim.summary().to_string());
+        let outcome = sim.outcome();
+        if let smclab::outcome::Outcome::Diverged { at_s, variable } = &outcome {
+            let _ = writeln!(
+                std::io::stderr(),
+                "smclab: the run diverged at t = {at_s} s ({variable})"
+            );
+        }
+        Ok(outcome.exit_code())
+    }
+
+    #[cfg(test)]
+    mod tests {
+        use super::*;
+        use clap::CommandFactory;
+
+        #[test]
+        fn the_command_line_is_well_formed() {
+            Cli::command().debug_assert();
+        }
     }
 }

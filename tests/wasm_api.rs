@@ -6,7 +6,7 @@ mod common;
 
 use common::max_rel_diff;
 use serde::Serialize;
-use smclab::wasm::{presets, validate, Simulation};
+use smclab::wasm::{abs_delay_sweep, presets, schema, validate, Simulation};
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::wasm_bindgen_test;
 
@@ -22,8 +22,16 @@ fn config_js(name: &str, edits: &[(&str, serde_json::Value)]) -> JsValue {
         .unwrap()
 }
 
-fn message(e: wasm_bindgen::JsError) -> String {
-    js_sys::Error::from(JsValue::from(e)).message().into()
+fn message(e: JsValue) -> String {
+    js_sys::Error::from(e).message().into()
+}
+
+/// The `field` property of a thrown error.
+fn field(e: &JsValue) -> String {
+    js_sys::Reflect::get(e, &"field".into())
+        .ok()
+        .and_then(|v| v.as_string())
+        .unwrap_or_default()
 }
 
 #[wasm_bindgen_test]
@@ -144,4 +152,202 @@ fn presets_are_listed_with_their_configs() {
     let abs = names.iter().position(|n| *n == "abs-dry-smc").unwrap();
     assert_eq!(list[abs]["config"]["lab"], "abs");
     assert_eq!(list[0]["config"]["controller"]["gamma_f"], 5000.0);
+}
+
+/// Issue 9, item 2: a configuration nested 6,000 arrays deep (in an unknown field) gives a
+/// named error, and the module stays usable.
+#[wasm_bindgen_test]
+fn deep_nesting_is_a_named_error_and_the_module_survives() {
+    for depth in [5_000, 6_000, 50_000] {
+        let text = format!(
+            "{{\"lab\": \"vss\", \"extra\": {}1{}}}",
+            "[".repeat(depth),
+            "]".repeat(depth)
+        );
+        let deep = js_sys::JSON::parse(&text).unwrap();
+        let e = Simulation::new(deep).err().expect("refused");
+        assert!(field(&e).starts_with("extra.0.0"), "{}", field(&e));
+        assert!(message(e).contains("nested deeper than 64 levels"));
+    }
+    let mut sim = Simulation::new(config_js("vss-dc-motor-gao", &[])).unwrap();
+    sim.run();
+    assert!(sim.finished());
+}
+
+/// Issue 9, items 3 and 4: the size caps are computed in f64 and are the same in wasm as
+/// natively (the same messages as tests/audit.rs).
+#[wasm_bindgen_test]
+fn size_caps_are_identical_in_wasm() {
+    let e = validate(config_js(
+        "vss-dc-motor-gao",
+        &[
+            ("steps", 429_497.into()),
+            ("continuous.substeps", 10_000.into()),
+        ],
+    ))
+    .expect_err("refused");
+    assert_eq!(field(&e), "continuous.substeps");
+    assert_eq!(
+        message(e),
+        "continuous.substeps must keep the trace within 256 MiB, got 4.295e9 rows of 9 columns (2.949e5 MiB)"
+    );
+    let e = validate(config_js(
+        "example1",
+        &[("dt", 2e-7.into()), ("record_every", 1.into())],
+    ))
+    .expect_err("refused");
+    assert_eq!(field(&e), "record_every");
+    assert!(message(e).contains("5.000e7 rows of 22 columns"));
+}
+
+/// Issue 9, item 10: JS NaN is refused by name; it never means "no limit".
+#[wasm_bindgen_test]
+fn nan_is_refused_by_name() {
+    let cfg = config_js("example1", &[]);
+    let controller = js_sys::Reflect::get(&cfg, &"controller".into()).unwrap();
+    js_sys::Reflect::set(&controller, &"u_max".into(), &JsValue::from_f64(f64::NAN)).unwrap();
+    let e = validate(cfg).expect_err("refused");
+    assert_eq!(field(&e), "controller.u_max");
+    assert_eq!(
+        message(e),
+        "controller.u_max must be a finite number, got NaN"
+    );
+    let cfg = config_js("abs-dry-smc", &[]);
+    let brake = js_sys::Reflect::get(&cfg, &"brake".into()).unwrap();
+    let limits = js_sys::Array::of2(&JsValue::from_f64(f64::NAN), &JsValue::from_f64(100.0));
+    js_sys::Reflect::set(&brake, &"rate_limit".into(), &limits).unwrap();
+    let e = validate(cfg).expect_err("refused");
+    assert_eq!(field(&e), "brake.rate_limit.0");
+}
+
+/// Issue 9, item 8: the delay sweep of a car that never stops is refused by the work cap.
+#[wasm_bindgen_test]
+fn the_delay_sweep_has_a_work_cap() {
+    let cfg = config_js(
+        "abs-dry-smc",
+        &[("driver.pressure", 0.0.into()), ("t_max", 5000.0.into())],
+    );
+    let e = abs_delay_sweep(cfg, vec![0.0, 0.01]).expect_err("refused");
+    assert_eq!(field(&e), "delays");
+}
+
+/// The form schema comes from Rust, with the lock threshold in the ABS summary.
+#[wasm_bindgen_test]
+fn schema_and_summary_facts_come_from_rust() {
+    let all: serde_json::Value = serde_wasm_bindgen::from_value(schema(None).unwrap()).unwrap();
+    let labs: Vec<&str> = all
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s["lab"].as_str().unwrap())
+        .collect();
+    assert_eq!(labs, ["tracking", "abs", "vss"]);
+    let abs: serde_json::Value =
+        serde_wasm_bindgen::from_value(schema(Some("abs".into())).unwrap()).unwrap();
+    let kind = abs["fields"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|f| f["path"] == "controller.kind")
+        .unwrap();
+    assert_eq!(kind["options"].as_array().unwrap().len(), 7);
+    assert!(schema(Some("nope".into())).is_err());
+    let mut sim = Simulation::new(config_js("abs-dry-smc", &[])).unwrap();
+    sim.run();
+    let s: serde_json::Value = serde_wasm_bindgen::from_value(sim.summary().unwrap()).unwrap();
+    assert_eq!(s["lock_slip"], 0.99);
+    assert_eq!(s["outcome"]["status"], "completed");
+}
+
+/// The property of tests/properties.rs through the wasm API, on a fixed seed: random edits
+/// of presets (numbers scaled, NaN, infinities, deep lists, long strings, wrong types) give a
+/// named error or a run that steps, summarises and copies its trace out. A trap would end
+/// the test with a RuntimeError.
+#[wasm_bindgen_test]
+fn random_edits_never_trap_the_module() {
+    use smclab::rng::uniform_pm1;
+    const CASES: u64 = 300;
+    let names = [
+        "example2",
+        "pendulum",
+        "abs-dry-fuzzy-2axle",
+        "dry-to-ice",
+        "vss-unstable3-sat",
+    ];
+    let (mut ran, mut refused) = (0, 0);
+    for k in 0..CASES {
+        let r = |s: u64| 0.5 * (uniform_pm1(99, s, k) + 1.0);
+        let name = names[(r(1) * names.len() as f64) as usize % names.len()];
+        let base = smclab::shell::presets::find(name)
+            .unwrap()
+            .config
+            .to_value();
+        let mut paths = Vec::new();
+        numeric_paths(&base, "", &mut paths);
+        let path = &paths[(r(2) * paths.len() as f64) as usize % paths.len()];
+        let cfg = config_js(name, &[]);
+        let wild: JsValue = match (r(3) * 8.0) as u32 {
+            0 => JsValue::from_f64(f64::NAN),
+            1 => JsValue::from_f64(f64::INFINITY),
+            2 => JsValue::from_str(&"z".repeat(100_000)),
+            3 => {
+                js_sys::JSON::parse(&format!("{}1{}", "[".repeat(3000), "]".repeat(3000))).unwrap()
+            }
+            4 => JsValue::UNDEFINED,
+            _ => {
+                let old = smclab::form::value_at(&base, path)
+                    .unwrap()
+                    .as_f64()
+                    .unwrap();
+                JsValue::from_f64(old * (0.25 + 3.75 * r(4)))
+            }
+        };
+        set_js(&cfg, path, wild);
+        match Simulation::new(cfg) {
+            Err(e) => {
+                assert!(!message(e).is_empty());
+                refused += 1;
+            }
+            Ok(mut sim) => {
+                sim.steps(2000.0);
+                assert!(sim.summary().is_ok());
+                assert!(sim.snapshot().is_ok());
+                let _ = sim.trace_column(0, 0, 0);
+                ran += 1;
+            }
+        }
+    }
+    assert!(ran > 20 && refused > 20, "ran {ran}, refused {refused}");
+}
+
+/// Dotted paths of every number in `v`.
+fn numeric_paths(v: &serde_json::Value, prefix: &str, out: &mut Vec<String>) {
+    let join = |k: String| {
+        if prefix.is_empty() {
+            k
+        } else {
+            format!("{prefix}.{k}")
+        }
+    };
+    match v {
+        serde_json::Value::Number(_) => out.push(prefix.to_string()),
+        serde_json::Value::Object(m) => m
+            .iter()
+            .for_each(|(k, x)| numeric_paths(x, &join(k.clone()), out)),
+        serde_json::Value::Array(a) => a
+            .iter()
+            .enumerate()
+            .for_each(|(i, x)| numeric_paths(x, &join(i.to_string()), out)),
+        _ => {}
+    }
+}
+
+/// Sets dotted `path` of the JS object `root` to `value`.
+fn set_js(root: &JsValue, path: &str, value: JsValue) {
+    let keys: Vec<&str> = path.split('.').collect();
+    let mut node = root.clone();
+    for k in &keys[..keys.len() - 1] {
+        node = js_sys::Reflect::get(&node, &JsValue::from_str(k)).unwrap();
+    }
+    js_sys::Reflect::set(&node, &JsValue::from_str(keys[keys.len() - 1]), &value).unwrap();
 }
