@@ -5,6 +5,7 @@ import { viteSingleFile } from 'vite-plugin-singlefile';
 // opening from disk: `npm run build:offline` writes dist-offline/index.html.
 export default defineConfig({
   base: './',
+  // The inline script's CSP hash is added by scripts/csp-offline.mjs after the build.
   plugins: [viteSingleFile()],
   build: {
     outDir: 'dist-offline',

@@ -16,6 +16,7 @@ echo "== build the page"
 bash scripts/build-wasm.sh
 npx vite build --logLevel warn
 npx vite build --config vite.offline.config.js --logLevel warn
+node scripts/csp-offline.mjs
 
 echo "== node and browser tests (node --test)"
 node --test tests/node/

@@ -160,6 +160,12 @@ impl Simulation {
         self.inner.t_end()
     }
 
+    /// The simulated time one step covers, s (`dt`; the VSS lab's sampling period).
+    #[wasm_bindgen(js_name = stepSeconds)]
+    pub fn step_seconds(&self) -> f64 {
+        self.inner.step_seconds()
+    }
+
     /// Trace column names.
     pub fn columns(&self) -> Vec<String> {
         self.inner.trace().names().to_vec()

@@ -1,18 +1,38 @@
 // Reading and writing fields of a configuration object by dotted path (`controller.s.0`).
-// This edits configurations only; every model lives in the wasm module.
+// This edits configurations only; every model lives in the wasm module. Paths are data from
+// links and forms, so the keys that reach an object's prototype are refused everywhere.
+
+/** Keys that would reach `Object.prototype` through a plain object. */
+export const FORBIDDEN_KEYS = new Set(['__proto__', 'constructor', 'prototype']);
+
+/** The keys of dotted `path`; throws on an empty key or a forbidden one. */
+export function keysOf(path) {
+  const keys = String(path).split('.');
+  for (const k of keys) {
+    if (k === '' || FORBIDDEN_KEYS.has(k)) throw new Error(`"${String(path).slice(0, 80)}" is not a field path`);
+  }
+  return keys;
+}
+
+const own = (node, key) => node != null && typeof node === 'object' && Object.hasOwn(node, key);
 
 /** The value at `path`, or undefined. */
 export function getPath(obj, path) {
-  return path.split('.').reduce((node, key) => (node == null ? undefined : node[key]), obj);
+  let node = obj;
+  for (const key of keysOf(path)) {
+    if (!own(node, key)) return undefined;
+    node = node[key];
+  }
+  return node;
 }
 
-/** A deep copy of `obj` with `path` set to `value`. */
+/** A deep copy of `obj` with `path` set to `value` (missing groups are created). */
 export function withPath(obj, path, value) {
+  const keys = keysOf(path);
   const copy = structuredClone(obj);
-  const keys = path.split('.');
   let node = copy;
   for (const key of keys.slice(0, -1)) {
-    if (node[key] == null || typeof node[key] !== 'object') node[key] = {};
+    if (!own(node, key) || node[key] === null || typeof node[key] !== 'object') node[key] = {};
     node = node[key];
   }
   node[keys[keys.length - 1]] = value;

@@ -1,13 +1,19 @@
-// Entry point: loads the wasm module, reads the URL state and mounts the chosen lab.
+// Entry point: compiles the wasm module once, starts the simulation worker with it, reads the
+// lab from the URL and mounts that lab's page. Everything that simulates runs in the worker.
 import 'uplot/dist/uPlot.min.css';
 import './style.css';
-import init, * as wasm from './pkg/smclab.js';
 // The module's URL through Vite: a file next to the page, or inlined in the offline build.
 import wasmUrl from './pkg/smclab_bg.wasm?url';
+// The worker as a Blob URL in both builds, so the single offline file carries it too.
+import SimWorker from './engine/worker.js?worker&inline';
+import { createEngine } from './engine/client.js';
+import { mountLab } from './lab_page.js';
 import { readState } from './url_state.js';
-import { mountTracking } from './tracking/lab.js';
-import { mountAbs } from './abs/lab.js';
-import { mountVss } from './vss/lab.js';
+import { trackingLab } from './tracking/lab.js';
+import { absLab } from './abs/lab.js';
+import { vssLab } from './vss/lab.js';
+
+const LABS = { tracking: trackingLab, abs: absLab, vss: vssLab };
 
 function showFatal(message) {
   const el = document.getElementById('fatal');
@@ -15,23 +21,20 @@ function showFatal(message) {
   el.hidden = false;
 }
 
-// A panic in wasm surfaces as a RuntimeError; show it rather than leave a frozen page.
-window.addEventListener('error', (ev) => showFatal(`The simulator stopped: ${ev.message}. Reload the page to start again.`));
-window.addEventListener('unhandledrejection', (ev) => showFatal(`The simulator stopped: ${ev.reason}`));
+window.addEventListener('error', (ev) => showFatal(`The page stopped: ${ev.message}. Reload the page to start again.`));
+window.addEventListener('unhandledrejection', (ev) => showFatal(`The page stopped: ${ev.reason}`));
 
 async function boot() {
-  const state = readState(window.location.search);
-  document.body.classList.toggle('embed', state.embed);
-  await init({ module_or_path: wasmUrl });
-  const presets = wasm.presets();
+  const { lab, embed } = readState(window.location.search);
+  document.body.classList.toggle('embed', embed);
+  for (const tab of document.querySelectorAll('.tab')) tab.classList.toggle('active', tab.dataset.lab === lab);
+  const bytes = await (await fetch(wasmUrl)).arrayBuffer();
+  const module = await WebAssembly.compile(bytes);
+  const engine = createEngine({ module, createWorker: () => new SimWorker({ name: 'smclab' }) });
+  const { presets, schema } = await engine.ready;
   const app = document.getElementById('app');
   app.replaceChildren();
-  for (const tab of document.querySelectorAll('.tab')) {
-    tab.classList.toggle('active', tab.dataset.lab === state.lab);
-  }
-  if (state.lab === 'abs') mountAbs(app, { wasm, presets, state });
-  else if (state.lab === 'vss') mountVss(app, { wasm, presets, state });
-  else mountTracking(app, { wasm, presets, state });
+  window.smclab = { controller: mountLab(app, { lab: LABS[lab], engine, presets, schema }), engine };
 }
 
-boot();
+boot().catch((e) => showFatal(`The simulator could not start: ${e.message ?? e}`));

@@ -1,5 +1,5 @@
-// Growable copies of a simulation's trace columns, filled from the wasm handle once per
-// frame. Views handed to charts are `subarray`s of JS-owned memory, never of wasm memory.
+// Growable copies of a simulation's trace columns, filled from the worker's chunks. Views
+// handed to charts are `subarray`s of these, never of wasm memory.
 
 export class TraceBuffer {
   constructor(names) {
@@ -9,22 +9,23 @@ export class TraceBuffer {
     this.cols = names.map(() => new Float64Array(1024));
   }
 
-  /** Copies the rows the simulation recorded since the last call; returns how many. */
-  pull(sim) {
-    const from = this.length;
-    const rows = sim.rows();
-    if (rows <= from) return 0;
-    const need = rows;
-    for (let i = 0; i < this.cols.length; i++) {
-      if (this.cols[i].length < need) {
-        const bigger = new Float64Array(Math.max(need, this.cols[i].length * 2));
-        bigger.set(this.cols[i].subarray(0, from));
+  /** Appends the rows `from..rows` of a chunk (`columns`: name -> Float64Array). */
+  append({ from, rows, columns }) {
+    if (rows <= this.length || from > this.length) return 0;
+    const skip = this.length - from;
+    for (let i = 0; i < this.names.length; i++) {
+      const add = columns[this.names[i]];
+      if (!add) continue;
+      if (this.cols[i].length < rows) {
+        const bigger = new Float64Array(Math.max(rows, this.cols[i].length * 2));
+        bigger.set(this.cols[i].subarray(0, this.length));
         this.cols[i] = bigger;
       }
-      this.cols[i].set(sim.column(i, from), from);
+      this.cols[i].set(add.subarray(skip), this.length);
     }
+    const added = rows - this.length;
     this.length = rows;
-    return rows - from;
+    return added;
   }
 
   has(name) {

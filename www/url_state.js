@@ -1,7 +1,19 @@
-// The page state in the URL: `lab`, `preset`, `embed` and one `path=value` per changed
-// parameter, so a copied link reopens the same run.
+// The page state in the URL: `lab`, `preset`, `embed`, `lanes` and one `path=value` per
+// changed parameter, so a copied link reopens the same run. A link is data from anywhere:
+// only paths the lab's schema knows are applied, prototype keys are refused anywhere in a
+// path, and keys, values and their number are capped.
+
+import { FORBIDDEN_KEYS } from './config_edit.js';
 
 const RESERVED = new Set(['lab', 'preset', 'embed', 'lanes']);
+export const LABS = ['tracking', 'abs', 'vss'];
+
+/** Longest value a link may carry for one field, characters. */
+export const MAX_VALUE_CHARS = 4000;
+/** Longest key, characters. */
+export const MAX_KEY_CHARS = 120;
+/** Most field settings one link may carry. */
+export const MAX_PARAMS = 200;
 
 /** Parses a query value: JSON when it parses (numbers, lists, null), else the plain string. */
 export function parseValue(text) {
@@ -17,20 +29,43 @@ export function encodeValue(value) {
   return typeof value === 'string' ? value : JSON.stringify(value);
 }
 
-/** Reads `{lab, preset, embed, overrides, lanes}` from a query string (`lanes`: the ABS lab's
- * comparison lanes, or null). */
-export function readState(search) {
+/** True when `path` is a field of `fields` (the schema's), or lies inside one of its JSON
+ * fields (`road.1.surface` inside `road`); never when a key reaches a prototype. */
+export function knownPath(path, fields) {
+  const keys = path.split('.');
+  if (keys.some((k) => k === '' || FORBIDDEN_KEYS.has(k))) return false;
+  return fields.some((f) => f.path === path || (f.kind === 'json' && path.startsWith(`${f.path}.`)));
+}
+
+/** Reads `{lab, preset, embed, overrides, lanes, refused}` from a query string. With
+ * `fieldsOf(lab)` (the schema's fields), unknown paths are left out and listed in `refused`. */
+export function readState(search, fieldsOf = null) {
   const params = new URLSearchParams(search);
+  const lab = LABS.includes(params.get('lab')) ? params.get('lab') : 'tracking';
+  const fields = fieldsOf ? fieldsOf(lab) : null;
   const overrides = {};
+  const refused = [];
+  let count = 0;
   for (const [key, value] of params) {
-    if (!RESERVED.has(key)) overrides[key] = parseValue(value);
+    if (RESERVED.has(key)) continue;
+    const shown = key.slice(0, 40);
+    if (key.length > MAX_KEY_CHARS || value.length > MAX_VALUE_CHARS || ++count > MAX_PARAMS) {
+      refused.push(`${shown} (too long or too many)`);
+    } else if (fields ? !knownPath(key, fields) : key.split('.').some((k) => FORBIDDEN_KEYS.has(k))) {
+      refused.push(shown);
+    } else {
+      overrides[key] = parseValue(value);
+    }
   }
+  const preset = params.get('preset');
+  const lanes = params.get('lanes');
   return {
-    lab: params.get('lab') ?? 'tracking',
-    preset: params.get('preset'),
+    lab,
+    preset: preset && preset.length <= 80 ? preset : null,
     embed: params.get('embed') === '1',
     overrides,
-    lanes: params.has('lanes') ? params.get('lanes').split(',').filter(Boolean) : null,
+    lanes: lanes !== null && lanes.length <= 400 ? lanes.split(',').filter(Boolean) : null,
+    refused,
   };
 }
 

@@ -23,6 +23,9 @@ pub trait Lab: Any {
     fn time(&self) -> f64;
     /// The longest the run can last, s.
     fn t_end(&self) -> f64;
+    /// The simulated time one [`Lab::step`] covers, s (the integration step; the VSS lab's
+    /// sampling period).
+    fn step_seconds(&self) -> f64;
     /// Steps until simulated time has grown by `seconds` or the run ends; returns the steps.
     fn advance(&mut self, seconds: f64) -> u64;
     /// Every trace of the run, the main one first.
@@ -65,6 +68,9 @@ impl Lab for TrackingSim {
     }
     fn t_end(&self) -> f64 {
         TrackingSim::t_end(self)
+    }
+    fn step_seconds(&self) -> f64 {
+        self.dt()
     }
     fn advance(&mut self, seconds: f64) -> u64 {
         TrackingSim::advance(self, seconds)
@@ -119,6 +125,9 @@ impl Lab for AbsSim {
     fn t_end(&self) -> f64 {
         self.t_max()
     }
+    fn step_seconds(&self) -> f64 {
+        self.dt()
+    }
     fn advance(&mut self, seconds: f64) -> u64 {
         AbsSim::advance(self, seconds)
     }
@@ -164,6 +173,9 @@ impl Lab for VssSim {
     }
     fn t_end(&self) -> f64 {
         self.period() * self.steps() as f64
+    }
+    fn step_seconds(&self) -> f64 {
+        self.period()
     }
     fn advance(&mut self, seconds: f64) -> u64 {
         VssSim::advance(self, seconds)

@@ -93,6 +93,11 @@ impl LabRun {
         self.inner.t_end()
     }
 
+    /// The simulated time one step covers, s.
+    pub fn step_seconds(&self) -> f64 {
+        self.inner.step_seconds()
+    }
+
     /// The main trace.
     pub fn trace(&self) -> &Trace {
         self.inner.traces()[0]

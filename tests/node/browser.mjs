@@ -26,9 +26,15 @@ export async function start(prefix = '/') {
   };
 }
 
-/** Opens `url` in a new page and records console errors and requests to other origins. */
-export async function open(browser, url, viewport = { width: 1400, height: 1000 }) {
+/** Opens `url` in a new page, records console errors, Content-Security-Policy violations and
+ * requests to other origins, and waits until the runs on screen are done (`until: 'done'`),
+ * or only until the page shows a summary (`until: 'summary'`). */
+export async function open(browser, url, viewport = { width: 1400, height: 1000 }, { until = 'done' } = {}) {
   const page = await browser.newPage({ viewport });
+  await page.addInitScript(() => {
+    window.__csp = [];
+    document.addEventListener('securitypolicyviolation', (e) => window.__csp.push(`${e.violatedDirective} ${e.blockedURI}`));
+  });
   const errors = [];
   const foreign = [];
   const origin = new URL(url).origin;
@@ -40,7 +46,18 @@ export async function open(browser, url, viewport = { width: 1400, height: 1000 
   });
   await page.goto(url);
   await page.waitForSelector('#summary td.value');
+  if (until === 'done') await waitDone(page);
   return { page, errors, foreign };
+}
+
+/** Waits until the runs on screen have all ended. */
+export async function waitDone(page, timeout = 60000) {
+  await page.waitForSelector('.lab[data-run="done"]', { timeout });
+}
+
+/** The Content-Security-Policy violations the page reported. */
+export async function cspViolations(page) {
+  return page.evaluate(() => window.__csp);
 }
 
 /** A hash of every chart canvas's pixels, to tell whether the charts changed. */

@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import { existsSync } from 'node:fs';
 import { pathToFileURL } from 'node:url';
 import { chromium } from 'playwright-core';
-import { CHROMIUM, FLAGS } from './browser.mjs';
+import { CHROMIUM, FLAGS, waitDone } from './browser.mjs';
 
 const FILE = 'dist-offline/index.html';
 
@@ -23,9 +23,20 @@ test('the offline HTML file runs every lab from disk', { skip: !existsSync(FILE)
       const outside = [];
       page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
       page.on('pageerror', (e) => errors.push(String(e)));
-      page.on('request', (r) => { if (!r.url().startsWith(base.split('?')[0]) && !r.url().startsWith('data:')) outside.push(r.url()); });
+      page.on('request', (r) => { if (!r.url().startsWith(base.split('?')[0]) && !r.url().startsWith('data:') && !r.url().startsWith('blob:')) outside.push(r.url()); });
+      await page.addInitScript(() => {
+        window.__csp = [];
+        document.addEventListener('securitypolicyviolation', (e) => window.__csp.push(e.violatedDirective));
+      });
       await page.goto(base + query);
       await page.waitForSelector('#summary td.value');
+      await waitDone(page);
+      // The file's policy allows its one script by hash, and nothing is refused.
+      const policy = await page.getAttribute('meta[http-equiv="Content-Security-Policy"]', 'content');
+      assert.match(policy, /script-src 'sha256-[^']+' 'wasm-unsafe-eval'/);
+      assert.doesNotMatch(policy, /'unsafe-eval'/);
+      assert.doesNotMatch(policy.match(/script-src[^;]*/)[0], /'unsafe-inline'/);
+      assert.deepEqual(await page.evaluate(() => window.__csp), []);
       assert.match(await page.textContent('#status'), check);
       assert.deepEqual(errors, []);
       assert.deepEqual(outside, []);

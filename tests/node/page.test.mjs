@@ -1,7 +1,7 @@
 // Browser end-to-end tests of the built page (dist/) in Debian's Chromium.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { start, open, canvasHash, summary } from './browser.mjs';
+import { start, open, canvasHash, summary, waitDone } from './browser.mjs';
 
 let run;
 before(async () => { run = await start(); });
@@ -41,6 +41,7 @@ test('changing gamma_f re-runs at once and changes the summary; the URL keeps it
   await page.fill(`${field('controller.gamma_f')} input`, '500');
   await page.press(`${field('controller.gamma_f')} input`, 'Enter');
   await page.waitForFunction((v) => document.querySelector('#summary tr[data-key="rms_e"] td.value').textContent !== v, first.rms_e);
+  await waitDone(page);
   const second = await summary(page);
   assert.notEqual(second.rms_e, first.rms_e);
   assert.equal(second.steps, '500000');

@@ -10,10 +10,10 @@ test('URL state round-trips lab, preset, embed and typed overrides', () => {
     overrides: { 'controller.gamma_f': 2000, 'disturbance.kind': 'none', 'reference.levels': [1, -1, 0.5], 'controller.u_max': null },
   };
   const back = readState(formatState(state));
-  assert.deepEqual(back, { ...state, lanes: null });
-  assert.deepEqual(readState(''), { lab: 'tracking', preset: null, embed: false, overrides: {}, lanes: null });
+  assert.deepEqual(back, { ...state, lanes: null, refused: [] });
+  assert.deepEqual(readState(''), { lab: 'tracking', preset: null, embed: false, overrides: {}, lanes: null, refused: [] });
   const abs = { lab: 'abs', preset: 'abs-dry-smc', embed: false, overrides: { 'brake.delay': 0.02 }, lanes: 'none,fuzzy' };
-  assert.deepEqual(readState(formatState(abs)), { ...abs, lanes: ['none', 'fuzzy'] });
+  assert.deepEqual(readState(formatState(abs)), { ...abs, lanes: ['none', 'fuzzy'], refused: [] });
   assert.equal(parseValue('none'), 'none');
   assert.equal(parseValue('1e-5'), 1e-5);
 });

@@ -53,20 +53,27 @@ test('a bad q shows the rule beside the field', async () => {
 
 test('matrices typed in: a 4th-order plant runs, S with S B = 0 is refused with its message', async () => {
   const { page, errors } = await open(run.browser, `${run.url}?lab=vss&preset=vss-double-integrator-gao`);
-  await page.fill('#matrix-a', '[[0,1,0,0],[0,0,1,0],[0,0,0,1],[0,0,0,0]]');
-  await page.fill('#matrix-b', '[0,0,0,1]');
-  await page.press('#matrix-b', 'Enter');
-  await page.dispatchEvent('#matrix-b', 'change');
+  const input = (path) => `.field[data-path="${path}"] input, .field[data-path="${path}"] select`;
+  const enter = async (path, text) => {
+    await page.fill(input(path), text);
+    await page.dispatchEvent(input(path), 'change');
+  };
+  // A then B, one field at a time: the refused A (B has the old size) is kept as the draft.
+  await enter('plant.a', '[[0,1,0,0],[0,0,1,0],[0,0,0,1],[0,0,0,0]]');
+  await page.locator('.field[data-path="plant.b"] .error').waitFor();
+  await enter('plant.b', '[0,0,0,1]');
   await page.waitForFunction(() => document.querySelectorAll('#pair option').length === 6);
   assert.equal(await page.inputValue('.field[data-path="surface.sliding_poles.2"] input'), '-2');
-  assert.equal(await page.textContent('#matrices .error'), '');
+  assert.equal(await page.textContent('.field[data-path="plant.b"] .error'), '');
   // As a discrete pair B = e4 and S = e1 give S B = 0 exactly.
-  await page.check('#matrix-discrete');
-  await page.fill('#matrix-s', '[1,0,0,0]');
-  await page.dispatchEvent('#matrix-s', 'change');
-  assert.match(await page.textContent('#matrices .error'), /surface\.s must make S B invertible/);
+  await page.selectOption('.field[data-path="plant.discrete"] select', 'true');
+  await page.waitForFunction(() => new URL(location.href).searchParams.get('plant.discrete') === 'true');
   // The sampled laws need (A_c, B_c): left out of the overlay with the reason.
-  assert.match(await page.textContent('#config-error'), /is not overlaid: controller\.kind must be equivalent or gao/);
+  await page.waitForFunction(() => /left out: controller\.kind must be equivalent or gao/.test(document.querySelector('#config-error').textContent));
+  await enter('surface.s', '[1,0,0,0]');
+  const msg = page.locator('.field[data-path="surface.s"] .error');
+  await msg.waitFor();
+  assert.match(await msg.textContent(), /surface\.s must make S B invertible/);
   assert.deepEqual(errors, []);
   await page.close();
 });

@@ -1,0 +1,170 @@
+// The main thread's side of the simulation workers: jobs, their messages, and a watchdog
+// that terminates and restarts a worker that stops answering, so no link, preset or
+// parameter can freeze the tab. The page has one worker per channel ('main' for the runs,
+// 'sweep' for the ABS delay sweep), each with its own instance of the one compiled module.
+
+/** How long a worker may stay silent while it owes an answer, ms. */
+export const ANSWER_BUDGET_MS = 4000;
+
+/**
+ * `createWorker()` makes a Worker; `module` is the compiled WebAssembly.Module each worker
+ * instantiates. `clock` and `timer` are for tests.
+ */
+export function createEngine({ createWorker, module, budgetMs = ANSWER_BUDGET_MS, clock = () => performance.now(), timer = globalThis }) {
+  let nextJob = 1;
+  const channels = new Map();
+  let readyResolve;
+  let readyReject;
+  const ready = new Promise((ok, fail) => { readyResolve = ok; readyReject = fail; });
+
+  function channel(name) {
+    if (channels.has(name)) return channels.get(name);
+    const ch = { name, worker: null, jobs: new Map(), owed: 0, heard: clock(), restarts: 0 };
+    spawn(ch);
+    channels.set(name, ch);
+    return ch;
+  }
+
+  function spawn(ch) {
+    ch.worker = createWorker();
+    ch.worker.onmessage = ({ data }) => receive(ch, data);
+    ch.worker.onerror = (ev) => fail(ch, `the simulation worker stopped: ${ev.message ?? ev}`);
+    ch.heard = clock();
+    ch.owed = 1; // the answer to init
+    ch.worker.postMessage({ type: 'init', module });
+  }
+
+  function receive(ch, msg) {
+    ch.heard = clock();
+    if (msg.type === 'ready') {
+      ch.owed = Math.max(0, ch.owed - 1);
+      if (ch.name === 'main') readyResolve({ presets: msg.presets, schema: msg.schema });
+      return;
+    }
+    const job = ch.jobs.get(msg.job);
+    if (!job) return; // a message of a job cancelled or replaced
+    job.handle(msg);
+  }
+
+  /** The worker of `ch` did not answer (or died): terminate it, start a fresh one, and tell
+   * every job that was waiting. */
+  function fail(ch, message) {
+    ch.worker.terminate();
+    ch.restarts += 1;
+    const waiting = [...ch.jobs.values()];
+    ch.jobs.clear();
+    spawn(ch);
+    if (ch.name === 'main' && ch.restarts > 3) readyReject(new Error(message));
+    for (const job of waiting) job.fail(message);
+  }
+
+  const watch = timer.setInterval(() => {
+    for (const ch of channels.values()) {
+      const owing = ch.owed > 0 || [...ch.jobs.values()].some((j) => j.owed());
+      if (owing && clock() - ch.heard > budgetMs) {
+        fail(ch, `the simulation did not answer within ${(budgetMs / 1000).toFixed(0)} s, so it was stopped and the simulator restarted`);
+      }
+    }
+  }, 250);
+
+  function job(ch, hooks) {
+    const id = nextJob++;
+    const j = {
+      id,
+      waiting: true, // an answer is owed
+      done: false,
+      owed() { return this.waiting && !this.done; },
+      handle(msg) {
+        this.waiting = false;
+        hooks.handle(msg, this);
+      },
+      fail(message) {
+        this.done = true;
+        hooks.failed?.(message);
+      },
+      finish() {
+        this.done = true;
+        ch.jobs.delete(id);
+      },
+      cancel() {
+        if (this.done) return;
+        this.finish();
+        ch.worker.postMessage({ type: 'cancel', job: id });
+      },
+    };
+    ch.jobs.set(id, j);
+    ch.heard = clock();
+    return j;
+  }
+
+  /**
+   * Runs `runs` ([{key, config}]); the first is the charted one. `play`: the runs wait at
+   * t = 0 for `advance(seconds)`; else they run to their end in streamed chunks.
+   * Hooks: `chunk(msg)`, `rejected({message, field})` (the first config is invalid; the job
+   * in flight goes on), `failed(message)`.
+   */
+  function run(runs, { play = false, chunk, rejected, failed }) {
+    const ch = channel('main');
+    const j = job(ch, {
+      handle(msg, self) {
+        if (msg.type === 'chunk') {
+          // Streaming: more chunks come until done; while playing, one per advance.
+          self.waiting = !msg.done && !play;
+          if (msg.done) self.finish();
+          chunk(msg);
+        } else if (msg.type === 'rejected') {
+          self.finish();
+          rejected(msg);
+        } else if (msg.type === 'failed') {
+          self.finish();
+          failed?.(msg.message);
+        }
+      },
+      failed,
+    });
+    ch.worker.postMessage({ type: 'run', job: j.id, runs, play });
+    return {
+      id: j.id,
+      cancel: () => j.cancel(),
+      get done() { return j.done; },
+      /** Play: advance every run by `seconds`; false while the last advance is unanswered. */
+      advance(seconds) {
+        if (j.done || j.waiting) return false;
+        j.waiting = true;
+        ch.heard = clock();
+        ch.worker.postMessage({ type: 'advance', job: j.id, seconds });
+        return true;
+      },
+    };
+  }
+
+  /** ABS: stopping distance against brake delay, on its own worker. Hooks: `progress(msg)`
+   * with `{values, progress, done}`, `failed(message)`. */
+  function sweep(config, delays, { progress, failed }) {
+    const ch = channel('sweep');
+    const j = job(ch, {
+      handle(msg, self) {
+        self.waiting = !msg.done;
+        if (msg.type === 'failed') {
+          self.finish();
+          failed(msg.message);
+          return;
+        }
+        if (msg.done) self.finish();
+        progress(msg);
+      },
+      failed,
+    });
+    ch.worker.postMessage({ type: 'sweep', job: j.id, config, delays });
+    return { cancel: () => j.cancel() };
+  }
+
+  function close() {
+    timer.clearInterval(watch);
+    for (const ch of channels.values()) ch.worker.terminate();
+    channels.clear();
+  }
+
+  channel('main');
+  return { ready, run, sweep, close, restarts: () => [...channels.values()].reduce((n, c) => n + c.restarts, 0) };
+}

@@ -1,0 +1,206 @@
+// The simulation worker: every run of the page happens here, on the same wasm module as the
+// CLI's core, so the main thread only renders. Work is cut into slices of a few milliseconds;
+// between slices the worker reads its messages, so a new job replaces the one in flight (the
+// latest edit wins) and a cancel stops it at once.
+//
+// Messages in:  {type: 'init', module}                       (a compiled WebAssembly.Module)
+//               {type: 'run', job, runs: [{key, config}], play}
+//               {type: 'advance', job, seconds}              (play: advance every run)
+//               {type: 'sweep', job, config, delays}         (ABS: distance against T_d)
+//               {type: 'cancel', job}
+// Messages out: {type: 'ready', presets, schema}
+//               {type: 'rejected', job, message, field}       (the first run's config is invalid;
+//                                                              the job in flight goes on)
+//               {type: 'chunk', job, parts: [...], skipped, done, progress}
+//               {type: 'sweep', job, values, progress, done}
+//               {type: 'failed', job, message}
+import { initSync, presets, schema, Simulation } from '../pkg/smclab.js';
+
+const SLICE_MS = 12; // work per slice before the worker reads its messages again
+const MAX_FIRST_STEPS = 200;
+
+let current = null; // {job, runs, play, pending}
+
+/** Yields to the event loop (a macrotask), so queued messages are handled. */
+const channel = new MessageChannel();
+const waiting = [];
+channel.port1.onmessage = () => waiting.shift()?.();
+function yieldNow() {
+  return new Promise((ok) => { waiting.push(ok); channel.port2.postMessage(0); });
+}
+
+function errorOf(e) {
+  return { message: String(e?.message ?? e), field: e?.field ?? '' };
+}
+
+/** The rows of every trace of `run` recorded since the last chunk, as transferable columns. */
+function partOf(run, transfer) {
+  const { sim } = run;
+  const traces = [];
+  for (let j = 0; j < sim.traceCount(); j++) {
+    const names = run.names[j] ??= sim.traceColumns(j);
+    const from = run.sent[j] ?? 0;
+    const rows = sim.traceRows(j);
+    const columns = {};
+    if (rows > from) {
+      names.forEach((n, i) => {
+        const col = sim.traceColumn(j, i, from);
+        columns[n] = col;
+        transfer.push(col.buffer);
+      });
+    }
+    run.sent[j] = rows;
+    traces.push({ names, from, rows, columns });
+  }
+  return {
+    key: run.key,
+    traces,
+    summary: sim.summary(),
+    snapshot: sim.snapshot(),
+    info: run.infoSent ? undefined : (run.infoSent = true, sim.info()),
+    time: sim.time(),
+    tEnd: sim.tEnd(),
+    finished: sim.finished(),
+  };
+}
+
+function post(job, extra = {}) {
+  const transfer = [];
+  const parts = job.runs.map((r) => partOf(r, transfer));
+  const progress = Math.min(...job.runs.map((r) => (r.sim.finished() ? 1 : r.sim.time() / r.sim.tEnd())));
+  self.postMessage({ type: 'chunk', job: job.job, parts, skipped: job.skipped, progress, done: job.runs.every((r) => r.sim.finished()), ...extra }, transfer);
+}
+
+function free(job) {
+  for (const r of job?.runs ?? []) r.sim.free();
+}
+
+/** Steps the unfinished runs of `job` in turn for about `budget` ms; with `seconds` (play),
+ * each run is owed that much simulated time and takes at most what it is owed. Returns true
+ * when every run did all it was asked. */
+function slice(job, budget, seconds) {
+  const start = performance.now();
+  if (seconds !== undefined) for (const r of job.runs) r.owed = Math.min(r.owed + seconds / r.dt, 1e12);
+  const share = budget / (4 * Math.max(1, job.runs.length));
+  for (;;) {
+    let busy = false;
+    for (const r of job.runs) {
+      if (r.sim.finished()) continue;
+      const want = seconds === undefined ? r.batch : Math.min(r.batch, Math.floor(r.owed));
+      if (want < 1) continue;
+      if (performance.now() - start >= budget) {
+        // Out of time: what is still owed is dropped (the page shows the speed reached).
+        for (const q of job.runs) q.owed = Math.min(q.owed, 1);
+        return false;
+      }
+      const t0 = performance.now();
+      const taken = r.sim.steps(want);
+      r.owed -= seconds === undefined ? 0 : taken;
+      const took = performance.now() - t0;
+      // Grow the batch while it takes well under its share of the slice.
+      if (took < share / 2) r.batch = Math.min(r.batch * 2, 1 << 22);
+      else if (took > share * 2) r.batch = Math.max(1, r.batch >> 1);
+      busy = true;
+    }
+    if (!busy) return true;
+  }
+}
+
+async function runToEnd(job) {
+  post(job);
+  while (current === job && !job.runs.every((r) => r.sim.finished())) {
+    slice(job, SLICE_MS);
+    if (current !== job) return;
+    post(job);
+    await yieldNow();
+  }
+  if (current === job && job.runs.length === 0) post(job);
+}
+
+function start(msg) {
+  const runs = [];
+  const skipped = [];
+  for (const [i, { key, config }] of msg.runs.entries()) {
+    try {
+      const sim = new Simulation(config);
+      runs.push({ key, sim, names: [], sent: [], batch: MAX_FIRST_STEPS, dt: sim.stepSeconds(), owed: 0, infoSent: false });
+    } catch (e) {
+      if (i === 0) {
+        // The charted run's config is invalid: say so and leave the job in flight alone.
+        for (const r of runs) r.sim.free();
+        self.postMessage({ type: 'rejected', job: msg.job, ...errorOf(e) });
+        return;
+      }
+      skipped.push({ key, ...errorOf(e) });
+    }
+  }
+  free(current);
+  current = { job: msg.job, runs, skipped, play: !!msg.play };
+  if (current.play) post(current);
+  else runToEnd(current);
+}
+
+async function sweep(msg) {
+  const job = { job: msg.job, runs: [], sweep: true };
+  free(current);
+  current = job;
+  const values = [];
+  for (const [k, d] of msg.delays.entries()) {
+    let sim;
+    try {
+      sim = new Simulation({ ...msg.config, brake: { ...msg.config.brake, delay: d } });
+    } catch (e) {
+      self.postMessage({ type: 'failed', job: msg.job, ...errorOf(e) });
+      current = null;
+      return;
+    }
+    const run = { sim, batch: MAX_FIRST_STEPS, dt: sim.stepSeconds(), owed: 0 };
+    job.runs = [run];
+    while (!sim.finished()) {
+      slice(job, SLICE_MS);
+      const progress = (k + Math.min(1, sim.time() / sim.tEnd())) / msg.delays.length;
+      self.postMessage({ type: 'sweep', job: msg.job, values, progress, done: false });
+      await yieldNow();
+      if (current !== job) { sim.free(); return; }
+    }
+    const s = sim.summary();
+    values.push(s.stopping_distance_m ?? NaN);
+    sim.free();
+    job.runs = [];
+  }
+  self.postMessage({ type: 'sweep', job: msg.job, values, progress: 1, done: true });
+  current = null;
+}
+
+self.onmessage = ({ data: msg }) => {
+  try {
+    switch (msg.type) {
+      case 'init':
+        initSync({ module: msg.module });
+        self.postMessage({ type: 'ready', presets: presets(), schema: schema() });
+        break;
+      case 'run':
+        start(msg);
+        break;
+      case 'advance':
+        if (current?.job === msg.job && current.play) {
+          slice(current, SLICE_MS, msg.seconds);
+          post(current);
+        }
+        break;
+      case 'sweep':
+        sweep(msg);
+        break;
+      case 'cancel':
+        if (current?.job === msg.job) {
+          if (!current.sweep) free(current);
+          current = null;
+        }
+        break;
+      default:
+        break;
+    }
+  } catch (e) {
+    self.postMessage({ type: 'failed', job: msg.job, ...errorOf(e) });
+  }
+};

@@ -1,0 +1,141 @@
+// The parameter panel, built from the lab's schema (wasm `schema()`): one labelled input per
+// field of a panel group, with its unit, shown only where the settings use it, and an error
+// line that shows the validation message beside the field it names.
+import { getPath } from './config_edit.js';
+
+/** `document.createElement(tag)` with `props` assigned and `children` appended. */
+export function el(tag, props = {}, ...children) {
+  const e = document.createElement(tag);
+  Object.assign(e, props);
+  e.append(...children);
+  return e;
+}
+
+/** A label with `_x` / `_{xy}` subscripts (`γ_f`, `u_max`) as text and <sub> nodes. */
+export function labelNodes(text) {
+  const out = [];
+  const re = /_(\{[^}]*\}|[A-Za-z0-9*]+)/g;
+  let last = 0;
+  for (let m = re.exec(text); m; m = re.exec(text)) {
+    out.push(document.createTextNode(text.slice(last, m.index)));
+    out.push(el('sub', { textContent: m[1].replace(/^\{|\}$/g, '') }));
+    last = m.index + m[0].length;
+  }
+  out.push(document.createTextNode(text.slice(last)));
+  return out;
+}
+
+/** True when `field` is in use in `config` (any list of its conditions holds in full). */
+export function inUse(field, config) {
+  const when = field.used_when ?? [];
+  return when.length === 0 || when.some((all) => all.every((c) => {
+    const v = getPath(config, c.path);
+    return c.min_len !== undefined ? Array.isArray(v) && v.length >= c.min_len : (c.one_of ?? []).some((o) => o === v);
+  }));
+}
+
+/** The value typed into `input` for `field`, or `{error}`. */
+export function parseEntry(field, text) {
+  const t = text.trim();
+  switch (field.kind) {
+    case 'select':
+    case 'text':
+      return { value: text };
+    case 'bool':
+      return { value: text === 'true' };
+    case 'json':
+      try {
+        return { value: JSON.parse(t) };
+      } catch (e) {
+        return { error: `${field.path} is not valid JSON: ${e.message}` };
+      }
+    default: {
+      if (field.kind === 'optional' && t === '') return { value: null };
+      const v = Number(t);
+      if (t === '' || !Number.isFinite(v)) return { error: `${field.path} must be a number, got "${text.slice(0, 40)}"` };
+      if (field.kind === 'integer' && !Number.isInteger(v)) return { error: `${field.path} must be a whole number, got ${t}` };
+      return { value: v };
+    }
+  }
+}
+
+function shown(field, value) {
+  if (value === null || value === undefined) return field.kind === 'json' ? 'null' : '';
+  if (field.kind === 'json') return JSON.stringify(value);
+  return String(value);
+}
+
+/** Builds the panel in `container` from `fields`; `onChange(path, value)` gets every entry. */
+export function buildPanel(container, fields, onChange) {
+  const rows = new Map();
+  const groups = new Map();
+  for (const f of fields.filter((x) => x.group)) {
+    if (!groups.has(f.group)) {
+      const fs = el('fieldset', {}, el('legend', { textContent: f.group }));
+      groups.set(f.group, fs);
+      container.append(fs);
+    }
+    let input;
+    if (f.kind === 'select' || f.kind === 'bool') {
+      input = el('select');
+      for (const o of f.options ?? []) input.append(el('option', { value: String(o.value), textContent: o.label }));
+    } else {
+      input = el('input', { type: 'text', spellcheck: false });
+      if (f.kind === 'json') input.className = 'json';
+      else input.inputMode = 'decimal';
+      if (f.kind === 'optional') input.placeholder = 'none';
+      if (f.min !== undefined) input.dataset.min = String(f.min);
+      if (f.max !== undefined) input.dataset.max = String(f.max);
+    }
+    input.name = f.path;
+    const name = el('span', { className: 'name' }, ...labelNodes(f.label));
+    const error = el('span', { className: 'error' });
+    error.setAttribute('role', 'alert');
+    const row = el('label', { className: f.kind === 'json' ? 'field wide' : 'field', title: f.help ?? '' },
+      name, input, el('span', { className: 'unit', textContent: f.unit ?? '' }), error);
+    row.dataset.path = f.path;
+    groups.get(f.group).append(row);
+    let timer = null;
+    const commit = () => {
+      clearTimeout(timer);
+      const parsed = parseEntry(f, input.value);
+      if (parsed.error) setError(f.path, parsed.error);
+      else onChange(f.path, parsed.value);
+    };
+    input.addEventListener('change', commit);
+    if (input.tagName === 'INPUT' && f.kind !== 'json') {
+      input.addEventListener('input', () => {
+        clearTimeout(timer);
+        timer = setTimeout(commit, 350);
+      });
+    }
+    rows.set(f.path, { field: f, row, input, error });
+  }
+
+  function setError(path, message) {
+    const r = rows.get(path);
+    if (!r || r.row.hidden) return false;
+    r.error.textContent = message;
+    r.row.classList.add('invalid');
+    return true;
+  }
+
+  function clearErrors() {
+    for (const r of rows.values()) {
+      r.error.textContent = '';
+      r.row.classList.remove('invalid');
+    }
+  }
+
+  /** Shows the values of `config`, except in fields that hold an invalid entry or the focus. */
+  function refresh(config) {
+    for (const { field, row, input } of rows.values()) {
+      row.hidden = !inUse(field, config);
+      if (row.classList.contains('invalid') || document.activeElement === input) continue;
+      input.value = shown(field, getPath(config, field.path));
+    }
+    for (const fs of groups.values()) fs.hidden = [...fs.querySelectorAll('.field')].every((r) => r.hidden);
+  }
+
+  return { setError, clearErrors, refresh, paths: [...rows.keys()] };
+}

@@ -1,0 +1,280 @@
+// The lab controller: one state object for what every lab shares (the preset, the overrides,
+// the lanes, validation beside the field, play / pause / reset / speed, the URL) and the edit
+// -> validate -> run cycle through the simulation engine. A lab only declares its runs and
+// its views. No DOM here: the page passes a `view` of callbacks, so node tests drive it.
+
+import { applyOverrides, withPath } from './config_edit.js';
+import { formatState, readState } from './url_state.js';
+import { TraceBuffer } from './trace_buffer.js';
+
+/** A run that takes longer than this shows a progress bar, ms. */
+export const PROGRESS_AFTER_MS = 500;
+
+/**
+ * `lab`: `{name, defaultPreset, runs(config, state) -> [{key, config}], adjust?(candidate,
+ * path, value), onPreset?(name, state)}`; the first run is the charted one.
+ * `engine`: the worker client (`run`, `sweep`). `presets`, `schema`: from the wasm module.
+ * `location`: `{search(), replace(query)}`. `view`: `{config(c), error(path, msg) -> bool,
+ * clearErrors(), general(text), status(state), progress(fraction | null), reset(state),
+ * render(state)}`. `clock()`: ms.
+ */
+export function createLabController({ lab, engine, presets, schema, location, view, clock = () => performance.now() }) {
+  const list = presets.filter((p) => p.config.lab === lab.name);
+  const fields = schema.find((s) => s.lab === lab.name)?.fields ?? [];
+  const link = readState(location.search(), (name) => schema.find((s) => s.lab === name)?.fields ?? []);
+  const state = {
+    lab: lab.name,
+    embed: link.embed,
+    preset: list.some((p) => p.name === link.preset) ? link.preset : lab.defaultPreset,
+    overrides: {},
+    config: null,
+    lanes: link.lanes,
+    speed: 1,
+    playing: false,
+    play: false, // the runs on screen wait for advance() (true) or run to their end (false)
+    runs: [],
+    skipped: [],
+    running: false,
+    startedAt: 0,
+    progress: null,
+    effective: 0,
+    message: '',
+    pending: [], // jobs sent, not yet answered: [{job, config, overrides, path}]
+    draft: null, // the settings of the last refused edit, which the next edit builds on
+    job: null,
+  };
+  let owed = 0;
+  let lastFrame = null;
+  let lastSim = 0;
+
+  const presetOf = (name) => list.find((p) => p.name === name);
+
+  function writeUrl() {
+    location.replace(formatState({
+      lab: state.lab,
+      preset: state.preset,
+      embed: state.embed,
+      overrides: state.overrides,
+      lanes: state.lanes ? state.lanes.join(',') : null,
+    }));
+  }
+
+  function say(text) {
+    state.message = text;
+    view.general([text, ...state.skipped.map((s) => s.text)].filter(Boolean).join(' '));
+  }
+
+  /** Applies a chunk of the job on screen. */
+  function apply(msg) {
+    for (const part of msg.parts) {
+      let run = state.runs.find((r) => r.key === part.key);
+      if (!run) {
+        run = { key: part.key, buffers: part.traces.map((t) => new TraceBuffer(t.names)), info: null };
+        state.runs.push(run);
+      }
+      part.traces.forEach((t, j) => run.buffers[j].append(t));
+      run.summary = part.summary;
+      run.snapshot = part.snapshot;
+      if (part.info !== undefined) run.info = part.info;
+      run.time = part.time;
+      run.tEnd = part.tEnd;
+      run.finished = part.finished;
+    }
+    state.progress = msg.progress;
+    if (msg.done) {
+      state.running = false;
+      if (state.playing) state.playing = false;
+    }
+    view.progress(state.running && clock() - state.startedAt > PROGRESS_AFTER_MS ? state.progress : null);
+    view.render(state);
+    view.status(state);
+  }
+
+  /** Sends `config` as a new job; it replaces the runs on screen once the worker accepts it. */
+  function submit(config, { overrides = state.overrides, path = '', play = state.play, onReject = null, andPlay = false } = {}) {
+    const entry = { config, overrides, path, play, andPlay };
+    const job = engine.run(lab.runs(config, state), {
+      play,
+      chunk: (msg) => {
+        const i = state.pending.indexOf(entry);
+        if (i >= 0) commit(entry, i, msg);
+        else if (state.job === job) apply(msg);
+      },
+      rejected: ({ message, field }) => {
+        const i = state.pending.indexOf(entry);
+        if (i >= 0) state.pending.splice(i, 1);
+        // Like a form: the refused entry stays, so that a change that needs two fields (A
+        // and B of a new size) can be made one field at a time.
+        if (!onReject && state.pending.length === 0) state.draft = entry;
+        if (onReject) onReject(message);
+        else if (!view.error(field || path, message)) say(message);
+        view.config(newest().config);
+      },
+      failed: (message) => {
+        const i = state.pending.indexOf(entry);
+        if (i >= 0) state.pending.splice(i, 1);
+        if (state.job === job || i >= 0) {
+          state.running = false;
+          state.playing = false;
+          view.progress(null);
+          say(`The run stopped: ${message}.`);
+          view.status(state);
+        }
+      },
+    });
+    entry.job = job;
+    state.pending.push(entry);
+    return job;
+  }
+
+  /** The newest settings: those of the last job sent, the refused draft, or those on
+   * screen. */
+  function newest() {
+    return state.pending[state.pending.length - 1] ?? state.draft ?? state;
+  }
+
+  function commit(entry, index, msg) {
+    // Older pending jobs are superseded by this one; newer ones may still replace it.
+    for (const old of state.pending.splice(0, index + 1)) if (old !== entry) old.job.cancel();
+    if (state.job && state.job !== entry.job) state.job.cancel();
+    state.job = entry.job;
+    state.draft = null;
+    state.config = entry.config;
+    state.overrides = entry.overrides;
+    state.play = entry.play;
+    state.playing = entry.andPlay || (state.playing && entry.play);
+    state.running = !entry.play;
+    state.startedAt = clock();
+    state.runs = [];
+    state.skipped = (msg.skipped ?? []).map((s) => ({ key: s.key, text: `${lab.label?.(s.key) ?? s.key} left out: ${s.message}` }));
+    owed = 0;
+    lastSim = 0;
+    view.clearErrors();
+    say('');
+    writeUrl();
+    view.config(state.config);
+    view.reset(state);
+    apply(msg);
+  }
+
+  /** A change of field `path` to `value` (from the panel, a canvas, a lab control). */
+  function edit(path, value) {
+    const base = newest();
+    let candidate;
+    try {
+      candidate = withPath(base.config, path, value);
+    } catch (e) {
+      view.error(path, e.message);
+      return;
+    }
+    if (lab.adjust) candidate = lab.adjust(candidate, path, value, base.config);
+    const overrides = { ...base.overrides, [path]: value };
+    // Fields the lab adjusted along with the edit are kept in the link too.
+    for (const p of lab.adjusted?.(path) ?? []) overrides[p] = getAt(candidate, p);
+    submit(candidate, { overrides, path, play: state.playing, andPlay: state.playing });
+  }
+
+  function getAt(obj, path) {
+    return path.split('.').reduce((n, k) => (n == null ? undefined : n[k]), obj);
+  }
+
+  function loadPreset(name, keep = {}) {
+    const p = presetOf(name) ?? presetOf(lab.defaultPreset) ?? list[0];
+    state.preset = p.name;
+    state.draft = null;
+    lab.onPreset?.(p.name, state);
+    state.playing = false;
+    let candidate;
+    try {
+      candidate = applyOverrides(p.config, keep);
+    } catch (e) {
+      candidate = p.config;
+      say(`The link's settings were not valid, so the preset is shown: ${e.message}`);
+    }
+    submit(candidate, {
+      overrides: { ...keep },
+      play: false,
+      onReject: (message) => {
+        say(`The link's settings were not valid, so the preset is shown: ${message}`);
+        submit(p.config, { overrides: {}, play: false });
+      },
+    });
+  }
+
+  /** Play or pause. Playing starts over from t = 0 when the runs on screen have ended. */
+  function play() {
+    if (state.playing) {
+      state.playing = false;
+      view.status(state);
+      return;
+    }
+    const ended = !state.play || state.runs.every((r) => r.finished);
+    if (ended) {
+      submit(state.config, { play: true, andPlay: true });
+    } else {
+      state.playing = true;
+      lastFrame = null;
+      view.status(state);
+    }
+  }
+
+  function reset() {
+    state.playing = false;
+    submit(state.config, { play: true });
+  }
+
+  function instant() {
+    state.playing = false;
+    submit(state.config, { play: false });
+  }
+
+  function cancel() {
+    if (!state.job || !state.running) return;
+    state.job.cancel();
+    state.running = false;
+    view.progress(null);
+    const t = Math.max(0, ...state.runs.map((r) => r.time ?? 0));
+    say(`Cancelled at t = ${t.toFixed(3)} s.`);
+    view.status(state);
+  }
+
+  function setSpeed(speed) {
+    state.speed = speed;
+  }
+
+  /** New lanes re-run the last valid settings (a refused draft stays as it is). */
+  function setLanes(lanes) {
+    state.lanes = lanes;
+    const valid = state.pending[state.pending.length - 1] ?? state;
+    submit(valid.config, { overrides: valid.overrides });
+  }
+
+  /** Called once per animation frame: asks the worker for the next slice of a played run. */
+  function frame(now) {
+    if (state.playing && state.job && state.play) {
+      if (lastFrame !== null) owed += (state.speed * Math.min(now - lastFrame, 100)) / 1000;
+      lastFrame = now;
+      if (owed > 0 && state.job.advance(owed)) {
+        const t = Math.max(0, ...state.runs.map((r) => r.time ?? 0));
+        if (lastSim > 0 || t > 0) {
+          const rate = (t - lastSim) / Math.max(owed, 1e-9);
+          state.effective = 0.9 * state.effective + 0.1 * rate * state.speed;
+        }
+        lastSim = t;
+        owed = 0;
+      }
+    } else {
+      lastFrame = null;
+    }
+    if (state.running) view.progress(clock() - state.startedAt > PROGRESS_AFTER_MS ? state.progress : null);
+  }
+
+  function start() {
+    if (link.refused.length) say(`Ignored link settings the ${lab.name} lab does not have: ${link.refused.join(', ')}.`);
+    const message = state.message;
+    loadPreset(state.preset, link.overrides);
+    if (message) say(message);
+  }
+
+  return { state, fields, edit, loadPreset, play, reset, instant, cancel, setSpeed, setLanes, frame, start, presets: list };
+}

@@ -1,0 +1,147 @@
+// The page of one lab: the toolbar, the lane choices, the schema-built panel, the progress
+// bar, the status line and the error line, wired to the lab controller; the lab itself only
+// adds its views. Rendering happens once per animation frame, after the controller's frame.
+import { fieldOfMessage } from './config_edit.js';
+import { buildPanel, el } from './form.js';
+import { createLabController } from './lab_controller.js';
+import { PALETTE } from './charts.js';
+
+/** A number for the summary tables: integers as they are, others to `digits` figures. */
+export function fmt(v, digits = 4) {
+  if (v === null || v === undefined || Number.isNaN(v)) return '—';
+  if (typeof v !== 'number') return String(v);
+  if (Number.isInteger(v)) return String(v);
+  return Math.abs(v) >= 1e4 || (Math.abs(v) < 1e-3 && v !== 0) ? v.toExponential(3) : v.toPrecision(digits);
+}
+
+/** Checkboxes with colour swatches (the ABS lanes, the VSS overlays); `onChange(kinds)`. */
+function makeChoices({ legend, options, colours, selected, onChange }) {
+  const box = el('fieldset', { className: 'lanes', id: 'lanes' }, el('legend', { textContent: legend }));
+  const boxes = new Map();
+  const chosen = () => options.map((o) => o.value).filter((k) => boxes.get(k).checked);
+  for (const o of options) {
+    const input = el('input', { type: 'checkbox', value: o.value, checked: selected.includes(o.value) });
+    input.addEventListener('change', () => onChange(chosen()));
+    boxes.set(o.value, input);
+    const swatch = el('span', { className: 'swatch' });
+    swatch.style.background = colours[o.value];
+    box.append(el('label', { className: 'lane-choice' }, input, swatch, o.label));
+  }
+  return { box, set(kinds) { for (const [k, input] of boxes) input.checked = kinds.includes(k); } };
+}
+
+/**
+ * Mounts `lab` in `root`. The lab declares `{name, defaultPreset, speeds, choices?: {legend,
+ * field, defaults}, runs, adjust?, onPreset?, mount(ctx) -> {render(state), reset(state),
+ * status?(state)}}`; `ctx` has `{results, side, controller, engine, fields, options, colours}`.
+ */
+export function mountLab(root, { lab, engine, presets, schema }) {
+  const toolbarButton = (id, text) => el('button', { id, type: 'button', textContent: text });
+  const presetSelect = el('select', { id: 'preset', title: 'preset' });
+  const playBtn = toolbarButton('play', '▶ Play');
+  const resetBtn = toolbarButton('reset', '⟲ Reset');
+  const instantBtn = toolbarButton('instant', 'Instant');
+  const speedSelect = el('select', { id: 'speed', title: 'playback speed, times real time' });
+  for (const s of lab.speeds) speedSelect.append(el('option', { value: String(s), textContent: `×${s}` }));
+  speedSelect.value = '1';
+  const status = el('span', { id: 'status', className: 'status' });
+  const bar = el('progress', { id: 'progress', max: 1, value: 0 });
+  const cancelBtn = toolbarButton('cancel', 'Cancel');
+  const progressBox = el('span', { className: 'progress-box', hidden: true }, bar, cancelBtn);
+  const extra = el('span', { className: 'toolbar-extra' });
+  const toolbar = el('div', { className: 'toolbar' }, el('label', {}, 'Preset ', presetSelect), playBtn, resetBtn,
+    instantBtn, el('label', {}, 'Speed ', speedSelect), extra, status, progressBox);
+  const description = el('p', { id: 'preset-description', className: 'description' });
+  const generalError = el('p', { className: 'general-error', id: 'config-error', role: 'alert' });
+  const side = el('div', { className: 'panel-col' });
+  const panelHost = el('aside', { className: 'panel', id: 'params' });
+  const results = el('div', { className: 'results' });
+  const labRoot = el('div', { className: `lab ${lab.name}` }, toolbar, description, generalError,
+    el('div', { className: 'lab-body' }, side, results));
+  root.append(labRoot);
+
+  const fields = schema.find((s) => s.lab === lab.name).fields;
+  const choiceField = lab.choices && fields.find((f) => f.path === lab.choices.field);
+  const options = choiceField?.options ?? [];
+  const colours = Object.fromEntries(options.map((o, i) => [o.value, PALETTE[i % PALETTE.length]]));
+  let dirty = true;
+  let viewState = null;
+
+  let controller = null;
+  let panel = null;
+  let choices = null;
+  const view = {
+    config(config) {
+      panel.refresh(config);
+      presetSelect.value = controller.state.preset;
+      description.textContent = controller.presets.find((p) => p.name === controller.state.preset)?.description ?? '';
+      choices?.set(controller.state.lanes ?? lab.choices.defaults);
+      views.config?.(config);
+    },
+    error(path, message) {
+      const target = fieldOfMessage(message, panel.paths) ?? path;
+      if (panel.setError(target, message)) return true;
+      return views.error?.(target, message) ?? false;
+    },
+    clearErrors() {
+      panel.clearErrors();
+      views.clearErrors?.();
+    },
+    general(text) { generalError.textContent = text; },
+    status() { dirty = true; },
+    progress(fraction) {
+      progressBox.hidden = fraction === null;
+      if (fraction !== null) bar.value = fraction;
+    },
+    reset(state) { views.reset(state); dirty = true; },
+    render(state) { viewState = state; dirty = true; },
+  };
+
+  controller = createLabController({
+    lab,
+    engine,
+    presets,
+    schema,
+    view,
+    location: { search: () => window.location.search, replace: (q) => window.history.replaceState(null, '', q) },
+  });
+  for (const p of controller.presets) presetSelect.append(el('option', { value: p.name, textContent: p.name, title: p.description }));
+  if (lab.choices) {
+    choices = makeChoices({
+      legend: lab.choices.legend,
+      options,
+      colours,
+      selected: controller.state.lanes ?? lab.choices.defaults,
+      onChange: (kinds) => controller.setLanes(kinds),
+    });
+    side.append(choices.box);
+  }
+  side.append(panelHost);
+  panel = buildPanel(panelHost, fields, (path, value) => controller.edit(path, value));
+  const views = lab.mount({ results, side, panelHost, extra, controller, engine, fields, options, colours });
+
+  playBtn.addEventListener('click', () => controller.play());
+  resetBtn.addEventListener('click', () => controller.reset());
+  instantBtn.addEventListener('click', () => controller.instant());
+  cancelBtn.addEventListener('click', () => controller.cancel());
+  speedSelect.addEventListener('change', () => controller.setSpeed(Number(speedSelect.value)));
+  presetSelect.addEventListener('change', () => { view.clearErrors(); controller.loadPreset(presetSelect.value); });
+  window.addEventListener('resize', () => { dirty = true; });
+
+  function frame(now) {
+    controller.frame(now);
+    if (dirty && viewState) {
+      dirty = false;
+      views.render(viewState);
+      const s = controller.state;
+      status.textContent = views.status(s) + (s.playing ? ` · running at ×${s.effective.toPrecision(2)}` : '');
+      playBtn.textContent = s.playing ? '⏸ Pause' : '▶ Play';
+      // For tests and embedding pages: what the runs on screen are doing.
+      labRoot.dataset.run = s.running ? 'running' : s.playing ? 'playing' : s.runs.length && s.runs.every((r) => r.finished) ? 'done' : 'ready';
+    }
+    requestAnimationFrame(frame);
+  }
+  controller.start();
+  requestAnimationFrame(frame);
+  return controller;
+}
