@@ -21,7 +21,7 @@ export const PROGRESS_AFTER_MS = 500;
 export function createLabController({ lab, engine, presets, schema, location, view, clock = () => performance.now() }) {
   const list = presets.filter((p) => p.config.lab === lab.name);
   const fields = schema.find((s) => s.lab === lab.name)?.fields ?? [];
-  const link = readState(location.search(), (name) => schema.find((s) => s.lab === name)?.fields ?? []);
+  const link = readState(location.search(), fields);
   const state = {
     lab: lab.name,
     embed: link.embed,
@@ -91,8 +91,8 @@ export function createLabController({ lab, engine, presets, schema, location, vi
   }
 
   /** Sends `config` as a new job; it replaces the runs on screen once the worker accepts it. */
-  function submit(config, { overrides = state.overrides, path = '', play = state.play, onReject = null, andPlay = false } = {}) {
-    const entry = { config, overrides, path, play, andPlay };
+  function submit(config, { overrides = state.overrides, path = '', play = state.play, onReject = null, andPlay = false, note = '' } = {}) {
+    const entry = { config, overrides, path, play, andPlay, note };
     const job = engine.run(lab.runs(config, state), {
       play,
       chunk: (msg) => {
@@ -150,7 +150,7 @@ export function createLabController({ lab, engine, presets, schema, location, vi
     owed = 0;
     lastSim = 0;
     view.clearErrors();
-    say('');
+    say(entry.note);
     writeUrl();
     view.config(state.config);
     view.reset(state);
@@ -178,26 +178,26 @@ export function createLabController({ lab, engine, presets, schema, location, vi
     return path.split('.').reduce((n, k) => (n == null ? undefined : n[k]), obj);
   }
 
-  function loadPreset(name, keep = {}) {
+  /** Loads preset `name` with the link's `keep` overrides; `note` is shown once it runs. */
+  function loadPreset(name, keep = {}, note = '') {
     const p = presetOf(name) ?? presetOf(lab.defaultPreset) ?? list[0];
     state.preset = p.name;
     state.draft = null;
     lab.onPreset?.(p.name, state);
     state.playing = false;
+    const refused = (message) => [note, `The link's settings were not valid, so the preset is shown: ${message}`].filter(Boolean).join(' ');
     let candidate;
     try {
       candidate = applyOverrides(p.config, keep);
     } catch (e) {
-      candidate = p.config;
-      say(`The link's settings were not valid, so the preset is shown: ${e.message}`);
+      submit(p.config, { overrides: {}, play: false, note: refused(e.message) });
+      return;
     }
     submit(candidate, {
       overrides: { ...keep },
       play: false,
-      onReject: (message) => {
-        say(`The link's settings were not valid, so the preset is shown: ${message}`);
-        submit(p.config, { overrides: {}, play: false });
-      },
+      note,
+      onReject: (message) => submit(p.config, { overrides: {}, play: false, note: refused(message) }),
     });
   }
 
@@ -270,10 +270,8 @@ export function createLabController({ lab, engine, presets, schema, location, vi
   }
 
   function start() {
-    if (link.refused.length) say(`Ignored link settings the ${lab.name} lab does not have: ${link.refused.join(', ')}.`);
-    const message = state.message;
-    loadPreset(state.preset, link.overrides);
-    if (message) say(message);
+    const note = link.refused.length ? `Ignored link settings the ${lab.name} lab does not have: ${link.refused.join(', ')}.` : '';
+    loadPreset(state.preset, link.overrides, note);
   }
 
   return { state, fields, edit, loadPreset, play, reset, instant, cancel, setSpeed, setLanes, frame, start, presets: list };

@@ -38,11 +38,11 @@ export function knownPath(path, fields) {
 }
 
 /** Reads `{lab, preset, embed, overrides, lanes, refused}` from a query string. With
- * `fieldsOf(lab)` (the schema's fields), unknown paths are left out and listed in `refused`. */
-export function readState(search, fieldsOf = null) {
+ * `fields` (the schema's fields of the lab on the page), paths it does not know are left
+ * out and listed in `refused`. */
+export function readState(search, fields = null) {
   const params = new URLSearchParams(search);
   const lab = LABS.includes(params.get('lab')) ? params.get('lab') : 'tracking';
-  const fields = fieldsOf ? fieldsOf(lab) : null;
   const overrides = {};
   const refused = [];
   let count = 0;

@@ -28,6 +28,22 @@ pub trait Lab: Any {
     fn step_seconds(&self) -> f64;
     /// Steps until simulated time has grown by `seconds` or the run ends; returns the steps.
     fn advance(&mut self, seconds: f64) -> u64;
+    /// Up to `n` steps; returns how many. A default method is compiled for each lab, so the
+    /// loop calls the lab's own `step` directly, with one virtual call per batch.
+    fn steps(&mut self, n: u64) -> u64 {
+        let mut taken = 0;
+        while taken < n && !self.finished() {
+            self.step();
+            taken += 1;
+        }
+        taken
+    }
+    /// Runs to the end (one virtual call for the whole run, as [`Lab::steps`]).
+    fn run(&mut self) {
+        while !self.finished() {
+            self.step();
+        }
+    }
     /// Every trace of the run, the main one first.
     fn traces(&self) -> Vec<&Trace>;
     /// How the run ended, or `Running`.

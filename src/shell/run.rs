@@ -63,19 +63,12 @@ impl LabRun {
 
     /// Takes up to `n` steps; returns how many.
     pub fn steps(&mut self, n: u64) -> u64 {
-        let mut taken = 0;
-        while taken < n && !self.inner.finished() {
-            self.inner.step();
-            taken += 1;
-        }
-        taken
+        self.inner.steps(n)
     }
 
     /// Runs to the end.
     pub fn run(&mut self) {
-        while !self.inner.finished() {
-            self.inner.step();
-        }
+        self.inner.run()
     }
 
     /// True when the run is over.

@@ -113,7 +113,7 @@ impl Default for HeldLevel {
 
 impl HeldLevel {
     /// `signal.value(t)`, for times that do not decrease between calls.
-    #[inline]
+    #[inline(always)]
     pub fn at(&mut self, signal: &Signal, t: f64) -> f64 {
         if t >= self.until {
             self.value = signal.value(t);

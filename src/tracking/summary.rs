@@ -74,7 +74,9 @@ pub struct TrackingSummary {
 #[derive(Clone, Debug)]
 pub struct Metrics {
     max_abs_e: f64,
-    max_abs_e_after: Option<f64>,
+    max_abs_e_after: f64,
+    /// True once a step at or after [`SETTLE_TIME`] was taken.
+    settled: bool,
     sum_e2: f64,
     recorded: usize,
     max_abs_u: f64,
@@ -88,7 +90,8 @@ impl Default for Metrics {
     fn default() -> Self {
         Self {
             max_abs_e: 0.0,
-            max_abs_e_after: None,
+            max_abs_e_after: 0.0,
+            settled: false,
             sum_e2: 0.0,
             recorded: 0,
             max_abs_u: 0.0,
@@ -110,7 +113,8 @@ impl Metrics {
         let ae = s.e.abs();
         self.max_abs_e = self.max_abs_e.max(ae);
         if s.t >= SETTLE_TIME - 1e-12 {
-            self.max_abs_e_after = Some(self.max_abs_e_after.map_or(ae, |m| m.max(ae)));
+            self.max_abs_e_after = self.max_abs_e_after.max(ae);
+            self.settled = true;
         }
         self.max_abs_u = self.max_abs_u.max(s.u.abs());
         self.energy += s.u * s.u * dt;
@@ -139,7 +143,7 @@ impl Metrics {
         TrackingSummary {
             outcome: Outcome::Running,
             max_abs_e: self.max_abs_e,
-            max_abs_e_after_0_5s: self.max_abs_e_after,
+            max_abs_e_after_0_5s: self.settled.then_some(self.max_abs_e_after),
             rms_e: any.then(|| (self.sum_e2 / self.recorded as f64).sqrt()),
             max_abs_u: self.max_abs_u,
             control_energy: self.energy,

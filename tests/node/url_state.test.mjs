@@ -34,3 +34,23 @@ test('a validation message is matched to the field it names', () => {
   assert.equal(fieldOfMessage('controller.theta_f_bounds must be [lower, upper]', paths), null);
   assert.equal(fieldOfMessage('controller.theta_f_bounds.1 is invalid', paths), 'controller.theta_f_bounds.1');
 });
+
+test('links are data: prototype keys, unknown paths and oversized values are refused', async () => {
+  const { knownPath, MAX_VALUE_CHARS } = await import('../../www/url_state.js');
+  const fields = [{ path: 'controller.gamma_f', kind: 'number' }, { path: 'road', kind: 'json' }];
+  const s = readState(`?lab=abs&controller.gamma_f=2&road.1.surface=ice&__proto__.polluted=1&road.constructor.x=1&a.prototype=2&x=${'9'.repeat(MAX_VALUE_CHARS + 1)}`, fields);
+  assert.deepEqual(s.overrides, { 'controller.gamma_f': 2, 'road.1.surface': 'ice' });
+  assert.equal(s.refused.length, 4);
+  assert.equal({}.polluted, undefined);
+  assert.equal(knownPath('road.__proto__', fields), false);
+  assert.equal(readState('?lab=<script>').lab, 'tracking');
+});
+
+test('paths with prototype keys are refused when read or written', () => {
+  for (const bad of ['__proto__.polluted', 'a.constructor.prototype.x', 'prototype', 'a..b']) {
+    assert.throws(() => withPath({}, bad, 1), /is not a field path/);
+    assert.throws(() => getPath({}, bad), /is not a field path/);
+  }
+  assert.equal({}.polluted, undefined);
+  assert.equal(getPath({ a: 1 }, 'toString'), undefined, 'inherited members are not fields');
+});
