@@ -155,7 +155,7 @@ fn sampling_fast_enough_keeps_tracking() {
 
 #[test]
 fn actuator_limit_below_the_model_inverse_peak_degrades_tracking() {
-    // REFERENCES.md: the model-inverse control peaks near |u| = 12.4 on a jump of 3.
+    // docs/references.md: the model-inverse control peaks near |u| = 12.4 on a jump of 3.
     let (_, free) = run(&preset(
         "example1",
         &[("reference.levels", json!([1.5, -1.5]))],

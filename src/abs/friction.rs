@@ -10,7 +10,7 @@ pub fn burckhardt(c: [f64; 3], slip: f64) -> f64 {
 }
 
 /// A built-in surface: its name in configurations, its label and its Burckhardt coefficients
-/// (REFERENCES.md section 3).
+/// (docs/references.md, ABS lab).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Surface {
     /// Name in configurations and in the data file (`asphalt_dry`).
@@ -211,7 +211,7 @@ mod tests {
 
     #[test]
     fn peaks_match_the_published_figures() {
-        // lambda*, mu peak and mu at lambda = 1 from REFERENCES.md section 3.
+        // lambda*, mu peak and mu at lambda = 1 from docs/references.md (ABS lab).
         let published = [
             (0.170, 1.170, 0.760),
             (0.131, 0.801, 0.510),

@@ -136,7 +136,7 @@ mod tests {
         let g = 9.81;
         let v0: f64 = 100.0 / 3.6;
         let one = Road::new(vec![seg(0.0, 1.17)]);
-        // REFERENCES.md: 33.6 m on dry asphalt from 100 km/h.
+        // docs/references.md: 33.6 m on dry asphalt from 100 km/h.
         assert!((one.ideal_distance(v0, g) - 33.6).abs() < 0.05);
         let split = Road::new(vec![seg(0.0, 1.0), seg(10.0, 0.05)]);
         let v2_at_10 = v0 * v0 - 2.0 * 1.0 * g * 10.0;

@@ -16,7 +16,7 @@ use crate::tracking::sliding_surface::SlidingSurface;
 pub struct TrackingConfig {
     /// Final time `T`, s.
     pub t_end: f64,
-    /// Integration step, s (`2e-5` is safe for the report's gains; see REFERENCES.md).
+    /// Integration step, s (`2e-5` is safe for the report's gains; see docs/references.md).
     pub dt: f64,
     /// Record one trace row every `record_every` steps (the summary's maxima use every step).
     pub record_every: usize,

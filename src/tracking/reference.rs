@@ -96,7 +96,7 @@ mod tests {
 
     #[test]
     fn jump_of_three_peaks_as_references_say() {
-        // REFERENCES.md: a jump of 3 gives max |x_d'| = 22.07 and max |x_d''| = 1200.
+        // docs/references.md: a jump of 3 gives max |x_d'| = 22.07 and max |x_d''| = 1200.
         let r = Reference::Model {
             wn: 20.0,
             zeta: 1.0,
