@@ -1,34 +1,12 @@
 //! No input makes the simulator panic (a panic in wasm kills the page): every numeric field of
 //! one preset per lab set to extreme values is either rejected with a named error or runs.
 
-use serde_json::Value;
+mod common;
+
 use smclab::shell::config::LabConfig;
 use smclab::shell::run::LabRun;
 
 const VALUES: [f64; 7] = [0.0, -1.0, 0.5, 1e-9, 1e9, -1e9, 3.0];
-
-/// Dotted paths of every number in `v`.
-fn numeric_paths(v: &Value, prefix: &str, out: &mut Vec<String>) {
-    match v {
-        Value::Number(_) => out.push(prefix.to_string()),
-        Value::Object(m) => {
-            for (k, x) in m {
-                let p = if prefix.is_empty() {
-                    k.clone()
-                } else {
-                    format!("{prefix}.{k}")
-                };
-                numeric_paths(x, &p, out);
-            }
-        }
-        Value::Array(a) => {
-            for (i, x) in a.iter().enumerate() {
-                numeric_paths(x, &format!("{prefix}.{i}"), out);
-            }
-        }
-        _ => {}
-    }
-}
 
 #[test]
 fn a_trace_too_large_for_a_tab_is_refused() {
@@ -82,12 +60,7 @@ fn extreme_values_are_rejected_or_run_without_panicking() {
         "vss-unstable3-sat",
         "mathworks-absbrake",
     ] {
-        let base = smclab::shell::presets::find(name)
-            .unwrap()
-            .config
-            .to_value();
-        let mut paths = Vec::new();
-        numeric_paths(&base, "", &mut paths);
+        let (base, paths) = common::preset_numbers(name);
         assert!(paths.len() > 10, "{name}");
         let (mut rejected, mut ran) = (0, 0);
         for path in &paths {

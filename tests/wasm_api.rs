@@ -278,12 +278,7 @@ fn random_edits_never_trap_the_module() {
     for k in 0..CASES {
         let r = |s: u64| 0.5 * (uniform_pm1(99, s, k) + 1.0);
         let name = names[(r(1) * names.len() as f64) as usize % names.len()];
-        let base = smclab::shell::presets::find(name)
-            .unwrap()
-            .config
-            .to_value();
-        let mut paths = Vec::new();
-        numeric_paths(&base, "", &mut paths);
+        let (base, paths) = common::preset_numbers(name);
         let path = &paths[(r(2) * paths.len() as f64) as usize % paths.len()];
         let cfg = config_js(name, &[]);
         let wild: JsValue = match (r(3) * 8.0) as u32 {
@@ -318,28 +313,6 @@ fn random_edits_never_trap_the_module() {
         }
     }
     assert!(ran > 20 && refused > 20, "ran {ran}, refused {refused}");
-}
-
-/// Dotted paths of every number in `v`.
-fn numeric_paths(v: &serde_json::Value, prefix: &str, out: &mut Vec<String>) {
-    let join = |k: String| {
-        if prefix.is_empty() {
-            k
-        } else {
-            format!("{prefix}.{k}")
-        }
-    };
-    match v {
-        serde_json::Value::Number(_) => out.push(prefix.to_string()),
-        serde_json::Value::Object(m) => m
-            .iter()
-            .for_each(|(k, x)| numeric_paths(x, &join(k.clone()), out)),
-        serde_json::Value::Array(a) => a
-            .iter()
-            .enumerate()
-            .for_each(|(i, x)| numeric_paths(x, &join(i.to_string()), out)),
-        _ => {}
-    }
 }
 
 /// Sets dotted `path` of the JS object `root` to `value`.

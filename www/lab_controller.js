@@ -3,7 +3,7 @@
 // -> validate -> run cycle through the simulation engine. A lab only declares its runs and
 // its views. No DOM here: the page passes a `view` of callbacks, so node tests drive it.
 
-import { applyOverrides, withPath } from './config_edit.js';
+import { applyOverrides, getPath, withPath } from './config_edit.js';
 import { formatState, readState } from './url_state.js';
 import { TraceBuffer } from './trace_buffer.js';
 
@@ -11,8 +11,20 @@ import { TraceBuffer } from './trace_buffer.js';
 export const PROGRESS_AFTER_MS = 500;
 
 /**
- * `lab`: `{name, defaultPreset, runs(config, state) -> [{key, config}], adjust?(candidate,
- * path, value), onPreset?(name, state)}`; the first run is the charted one.
+ * The runs of `config`: with `choices` (the ABS lanes, the VSS overlays), one run for each
+ * chosen value of the field `choices.field`, the configured one first (the charted run);
+ * else the configuration alone.
+ */
+export function runsOf(config, lanes, choices) {
+  if (!choices) return [{ key: 'run', config }];
+  const focus = getPath(config, choices.field);
+  const chosen = lanes ?? choices.defaults;
+  return [focus, ...chosen.filter((k) => k !== focus)].map((key) => ({ key, config: withPath(config, choices.field, key) }));
+}
+
+/**
+ * `lab`: `{name, defaultPreset, choices?: {legend, field, defaults}, adjust?(candidate, path,
+ * value), adjusted?(path), onPreset?(name, state)}`; the first run is the charted one.
  * `engine`: the worker client (`run`, `sweep`). `presets`, `schema`: from the wasm module.
  * `location`: `{search(), replace(query)}`. `view`: `{config(c), error(path, msg) -> bool,
  * clearErrors(), general(text), status(state), progress(fraction | null), reset(state),
@@ -21,6 +33,8 @@ export const PROGRESS_AFTER_MS = 500;
 export function createLabController({ lab, engine, presets, schema, location, view, clock = () => performance.now() }) {
   const list = presets.filter((p) => p.config.lab === lab.name);
   const fields = schema.find((s) => s.lab === lab.name)?.fields ?? [];
+  const choiceOptions = fields.find((f) => f.path === lab.choices?.field)?.options ?? [];
+  const labelOf = (key) => choiceOptions.find((o) => o.value === key)?.label ?? key;
   const link = readState(location.search(), fields);
   const state = {
     lab: lab.name,
@@ -93,7 +107,7 @@ export function createLabController({ lab, engine, presets, schema, location, vi
   /** Sends `config` as a new job; it replaces the runs on screen once the worker accepts it. */
   function submit(config, { overrides = state.overrides, path = '', play = state.play, onReject = null, andPlay = false, note = '' } = {}) {
     const entry = { config, overrides, path, play, andPlay, note };
-    const job = engine.run(lab.runs(config, state), {
+    const job = engine.run(runsOf(config, state.lanes, lab.choices), {
       play,
       chunk: (msg) => {
         const i = state.pending.indexOf(entry);
@@ -146,7 +160,7 @@ export function createLabController({ lab, engine, presets, schema, location, vi
     state.running = !entry.play;
     state.startedAt = clock();
     state.runs = [];
-    state.skipped = (msg.skipped ?? []).map((s) => ({ key: s.key, text: `${lab.label?.(s.key) ?? s.key} left out: ${s.message}` }));
+    state.skipped = (msg.skipped ?? []).map((s) => ({ key: s.key, text: `${labelOf(s.key)} left out: ${s.message}` }));
     owed = 0;
     lastSim = 0;
     view.clearErrors();
@@ -170,12 +184,8 @@ export function createLabController({ lab, engine, presets, schema, location, vi
     if (lab.adjust) candidate = lab.adjust(candidate, path, value, base.config);
     const overrides = { ...base.overrides, [path]: value };
     // Fields the lab adjusted along with the edit are kept in the link too.
-    for (const p of lab.adjusted?.(path) ?? []) overrides[p] = getAt(candidate, p);
+    for (const p of lab.adjusted?.(path) ?? []) overrides[p] = getPath(candidate, p);
     submit(candidate, { overrides, path, play: state.playing, andPlay: state.playing });
-  }
-
-  function getAt(obj, path) {
-    return path.split('.').reduce((n, k) => (n == null ? undefined : n[k]), obj);
   }
 
   /** Loads preset `name` with the link's `keep` overrides; `note` is shown once it runs. */
@@ -274,5 +284,8 @@ export function createLabController({ lab, engine, presets, schema, location, vi
     loadPreset(state.preset, link.overrides, note);
   }
 
-  return { state, fields, edit, loadPreset, play, reset, instant, cancel, setSpeed, setLanes, frame, start, presets: list };
+  /** The runs of the settings on screen (the lanes of a sweep). */
+  const runs = () => runsOf(state.config, state.lanes, lab.choices);
+
+  return { state, fields, edit, loadPreset, play, reset, instant, cancel, setSpeed, setLanes, frame, start, runs, presets: list };
 }

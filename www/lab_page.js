@@ -32,8 +32,9 @@ function makeChoices({ legend, options, colours, selected, onChange }) {
 
 /**
  * Mounts `lab` in `root`. The lab declares `{name, defaultPreset, speeds, choices?: {legend,
- * field, defaults}, runs, adjust?, onPreset?, mount(ctx) -> {render(state), reset(state),
- * status?(state)}}`; `ctx` has `{results, side, controller, engine, fields, options, colours}`.
+ * field, defaults}, adjust?, onPreset?, mount(ctx) -> {render(state), reset(state),
+ * status(state), config?, error?, clearErrors?}}`; `ctx` has `{results, side, extra,
+ * controller, engine, fields, options, colours}`.
  */
 export function mountLab(root, { lab, engine, presets, schema }) {
   const toolbarButton = (id, text) => el('button', { id, type: 'button', textContent: text });

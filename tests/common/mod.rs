@@ -92,3 +92,37 @@ pub fn max_rel_diff(a: &serde_json::Value, b: &serde_json::Value) -> f64 {
         _ => f64::INFINITY,
     }
 }
+
+/// Dotted paths of every number in `v`.
+pub fn numeric_paths(v: &serde_json::Value, prefix: &str, out: &mut Vec<String>) {
+    use serde_json::Value;
+    let join = |k: String| {
+        if prefix.is_empty() {
+            k
+        } else {
+            format!("{prefix}.{k}")
+        }
+    };
+    match v {
+        Value::Number(_) => out.push(prefix.to_string()),
+        Value::Object(m) => m
+            .iter()
+            .for_each(|(k, x)| numeric_paths(x, &join(k.clone()), out)),
+        Value::Array(a) => a
+            .iter()
+            .enumerate()
+            .for_each(|(i, x)| numeric_paths(x, &join(i.to_string()), out)),
+        _ => {}
+    }
+}
+
+/// Preset `name` as JSON, with the dotted paths of every number in it.
+pub fn preset_numbers(name: &str) -> (serde_json::Value, Vec<String>) {
+    let v = smclab::shell::presets::find(name)
+        .expect("preset exists")
+        .config
+        .to_value();
+    let mut paths = Vec::new();
+    numeric_paths(&v, "", &mut paths);
+    (v, paths)
+}

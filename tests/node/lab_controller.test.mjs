@@ -71,7 +71,7 @@ function setup(search = '?lab=demo', lab = {}) {
     render: () => { log.renders += 1; },
   };
   const c = createLabController({
-    lab: { name: 'demo', defaultPreset: 'one', runs: (config) => [{ key: 'main', config }], ...lab },
+    lab: { name: 'demo', defaultPreset: 'one', ...lab },
     engine,
     presets: PRESETS,
     schema: SCHEMA,
@@ -200,11 +200,12 @@ test('a failed worker is reported and the run is no longer shown as running', ()
   assert.match(log.general.at(-1), /did not answer within 4 s/);
 });
 
-test('lanes re-run the last valid settings and are kept in the URL', () => {
-  const lab = { runs: (config, state) => (state.lanes ?? ['a']).map((k) => ({ key: k, config })) };
-  const { c, engine, log } = setup('?lab=demo&lanes=a,b', lab);
+test('lanes: the charted value first, then the chosen ones; kept in the URL', () => {
+  const lab = { choices: { legend: 'Lanes', field: 'mode', defaults: ['a'] } };
+  const { c, engine, log } = setup('?lab=demo&lanes=a,b&preset=two', lab);
   c.start();
-  assert.deepEqual(engine.jobs[0].runs.map((r) => r.key), ['a', 'b']);
+  assert.deepEqual(engine.jobs[0].runs.map((r) => r.key), ['b', 'a'], 'preset two charts mode b');
+  assert.deepEqual(engine.jobs[0].runs.map((r) => r.config.mode), ['b', 'a']);
   chunk(engine.jobs[0]);
   c.setLanes(['b']);
   chunk(engine.jobs[1]);

@@ -13,22 +13,11 @@ const DELAYS_MS = [0, 5, 10, 15, 20, 25, 30, 35, 40, 45, 50];
 const FUZZY_LABELS = ['NB', 'NS', 'ZE', 'PS', 'PB'];
 const DEFAULT_TABLE = [[0, 0], [0.15, 0.9], [1, 0.7]];
 
-/** The lanes to run: the charted law first, then the chosen others. */
-function lanesOf(config, state, defaults) {
-  const chosen = state.lanes ?? defaults;
-  const focus = config.controller.kind;
-  return [focus, ...chosen.filter((k) => k !== focus)];
-}
-
 export const absLab = {
   name: 'abs',
   defaultPreset: 'abs-dry-smc',
   speeds: [0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50],
   choices: { legend: 'Lanes', field: 'controller.kind', defaults: ['none', 'bang_bang', 'fuzzy', 'sliding_mode', 'surface_id'] },
-
-  runs(config, state) {
-    return lanesOf(config, state, absLab.choices.defaults).map((kind) => ({ key: kind, config: withPath(config, 'controller.kind', kind) }));
-  },
 
   /** A road surface of one's own starts from a small table. */
   adjust(candidate, path, value) {
@@ -45,7 +34,6 @@ export const absLab = {
 
   mount({ results, side, controller, engine, options, colours }) {
     const label = Object.fromEntries(options.map((o) => [o.value, o.label]));
-    absLab.label = (key) => label[key] ?? key;
 
     // Second road segment (a split road): a lab control over the `road` field.
     const splitSurface = el('select', { id: 'split-surface' });
@@ -180,7 +168,7 @@ export const absLab = {
       const series = [];
       const data = [Float64Array.from(DELAYS_MS)];
       const notes = [];
-      for (const lane of absLab.runs(controller.state.config, controller.state)) {
+      for (const lane of controller.runs()) {
         const result = await sweepLane(lane, delays);
         if (result === undefined) break;
         if (result.failed) {
@@ -203,7 +191,7 @@ export const absLab = {
       config(config) {
         splitSurface.value = config.road[1]?.surface ?? '';
         if (config.road[1]) splitFrom.value = String(config.road[1].from_m);
-        renderRules(config, lanesOf(config, controller.state, absLab.choices.defaults));
+        renderRules(config, controller.runs().map((r) => r.key));
       },
       error(path, message) {
         if (path !== 'road' && !path.startsWith('road.1')) return false;

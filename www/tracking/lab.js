@@ -23,7 +23,6 @@ export const trackingLab = {
   name: 'tracking',
   defaultPreset: 'example1',
   speeds: [0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50, 100],
-  runs: (config) => [{ key: 'run', config }],
 
   mount({ results }) {
     const chartHost = el('section', { className: 'charts', id: 'charts' });

@@ -10,22 +10,11 @@ import { makePhasePlane } from './phase_plane.js';
 const MATRIX_PATHS = ['plant.a', 'plant.b', 'surface.s', 'plant.discrete'];
 const SIZED = ['x0', 'surface.sliding_poles', 'disturbance.direction', 'continuous.enabled'];
 
-/** The overlaid laws: the charted one first, then the chosen others. */
-function lawsOf(config, state, defaults) {
-  const chosen = state.lanes ?? defaults;
-  const focus = config.controller.kind;
-  return [focus, ...chosen.filter((k) => k !== focus)];
-}
-
 export const vssLab = {
   name: 'vss',
   defaultPreset: 'vss-double-integrator-gao',
   speeds: [0.1, 0.25, 0.5, 1, 2, 5, 10],
   choices: { legend: 'Laws overlaid', field: 'controller.kind', defaults: ['equivalent', 'gao', 'sampled_sign', 'sampled_sat'] },
-
-  runs(config, state) {
-    return lawsOf(config, state, vssLab.choices.defaults).map((kind) => ({ key: kind, config: withPath(config, 'controller.kind', kind) }));
-  },
 
   /** A new A, B or S keeps the other fields' sizes in step with n, so it is usable at once. */
   adjust(candidate, path) {
@@ -42,7 +31,6 @@ export const vssLab = {
 
   mount({ results, extra, controller, colours, options }) {
     const label = Object.fromEntries(options.map((o) => [o.value, o.label]));
-    vssLab.label = (key) => label[key] ?? key;
     const pairSelect = el('select', { id: 'pair', title: 'coordinates of the phase plane' });
     extra.append(el('label', {}, 'Plane ', pairSelect));
     const planeHost = el('section', { className: 'charts plane-host' });
