@@ -156,3 +156,43 @@ fn config_file_round_trip() {
     assert!(a.status.success());
     assert_eq!(a.stdout, b.stdout);
 }
+
+#[test]
+fn every_subcommand_has_help() {
+    for sub in ["presets", "run", "schema", "abs-table"] {
+        let out = smclab(&[sub, "--help"]);
+        assert!(out.status.success(), "{sub} --help");
+        let text = String::from_utf8(out.stdout).unwrap();
+        assert!(
+            text.contains(&format!("Usage: smclab {sub}")),
+            "{sub}: {text}"
+        );
+    }
+    let out = smclab(&["--help"]);
+    assert!(String::from_utf8(out.stdout)
+        .unwrap()
+        .contains("Exit codes: 0 completed, 2 bad input, 3 diverged, 4 stopped at a limit"));
+    let out = smclab(&["frobnicate"]);
+    assert_eq!(out.status.code(), Some(2), "a usage error exits 2");
+}
+
+#[test]
+fn schema_lists_every_lab_or_one() {
+    let out = smclab(&["schema"]);
+    assert!(out.status.success());
+    let all: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(all.as_array().unwrap().len(), 3);
+    let out = smclab(&["schema", "vss"]);
+    let vss: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let q = vss["fields"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|f| f["path"] == "controller.q")
+        .unwrap();
+    assert_eq!(q["used_when"][0][0]["one_of"][0], "gao");
+    assert_eq!(smclab(&["schema", "nope"]).status.code(), Some(2));
+    let out = smclab(&["presets", "--lab", "vss", "--json"]);
+    let list: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(list.as_array().unwrap().len(), 12);
+}
