@@ -3,6 +3,8 @@ import { defineConfig } from 'vite';
 // Relative asset URLs (`base: './'`) so dist/ works under any sub-path of any static server.
 export default defineConfig({
   base: './',
+  // The simulation worker is a module worker (ES imports), inlined as a Blob URL.
+  worker: { format: 'es' },
   build: {
     outDir: 'dist',
     emptyOutDir: true,

@@ -5,6 +5,9 @@ import { viteSingleFile } from 'vite-plugin-singlefile';
 // opening from disk: `npm run build:offline` writes dist-offline/index.html.
 export default defineConfig({
   base: './',
+  // From file:// (an opaque origin) Chromium does not start a module worker from a Blob URL,
+  // so the offline file bundles the same worker as a classic script (measured here).
+  worker: { format: 'iife' },
   // The inline script's CSP hash is added by scripts/csp-offline.mjs after the build.
   plugins: [viteSingleFile()],
   build: {

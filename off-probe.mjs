@@ -1,0 +1,11 @@
+import { chromium } from 'playwright-core';
+import { pathToFileURL } from 'node:url';
+import { CHROMIUM, FLAGS } from './tests/node/browser.mjs';
+const b = await chromium.launch({ executablePath: CHROMIUM, args: FLAGS });
+const p = await b.newPage();
+p.on('console', (m) => console.log('console', m.type(), m.text().slice(0, 300)));
+p.on('pageerror', (e) => console.log('pageerror', String(e).slice(0,300)));
+await p.goto(pathToFileURL('/work/main/dist-offline/index.html').href + '?lab=vss');
+await p.waitForTimeout(3000);
+console.log(await p.textContent('#status').catch(()=>'no status'), await p.textContent('#fatal'));
+await b.close();
