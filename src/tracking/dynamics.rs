@@ -47,7 +47,7 @@ pub(super) const THETA: usize = 4;
 
 impl Dynamics {
     /// Reads the piecewise-constant inputs for the step whose midpoint is `t_mid`.
-    #[inline]
+    #[inline(always)]
     pub(super) fn begin_step(&mut self, t_mid: f64) {
         self.step_w = match &self.reference {
             Reference::Model { w, .. } if w.is_piecewise_constant() => {

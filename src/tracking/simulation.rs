@@ -260,6 +260,9 @@ impl TrackingSim {
             .push_row(head.into_iter().chain(self.y[THETA..].iter().copied()));
     }
 
+    // The failure paths are cold and kept out of the step's body, which stays small.
+    #[cold]
+    #[inline(never)]
     fn diverge_no_rule(&mut self, e: NoRuleFires) {
         let name = self
             .run
@@ -347,10 +350,7 @@ impl TrackingSim {
             None
         };
         if let Some(v) = bad {
-            self.diverged = Some(Divergence {
-                at_s: self.time(),
-                variable: v.to_string(),
-            });
+            self.diverge(v);
             return;
         }
         if self.step == self.total_steps {
@@ -358,7 +358,18 @@ impl TrackingSim {
         }
     }
 
+    #[cold]
+    #[inline(never)]
+    fn diverge(&mut self, variable: &str) {
+        self.diverged = Some(Divergence {
+            at_s: self.time(),
+            variable: variable.to_string(),
+        });
+    }
+
     /// Records the final state as the last trace row (the steps record their start states).
+    #[cold]
+    #[inline(never)]
     fn finish(&mut self) {
         if let Ok(s) = self.observe() {
             self.record(&s);
