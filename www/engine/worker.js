@@ -19,7 +19,7 @@ import { initSync, presets, schema, Simulation } from '../pkg/smclab.js';
 const SLICE_MS = 12; // work per slice before the worker reads its messages again
 const MAX_FIRST_STEPS = 200;
 
-let current = null; // {job, runs, play, pending}
+let current = null; // the job in flight: {job, runs, skipped, play} or a sweep
 
 /** Yields to the event loop (a macrotask), so queued messages are handled. */
 const channel = new MessageChannel();
@@ -64,11 +64,11 @@ function partOf(run, transfer) {
   };
 }
 
-function post(job, extra = {}) {
+function post(job) {
   const transfer = [];
   const parts = job.runs.map((r) => partOf(r, transfer));
   const progress = Math.min(...job.runs.map((r) => (r.sim.finished() ? 1 : r.sim.time() / r.sim.tEnd())));
-  self.postMessage({ type: 'chunk', job: job.job, parts, skipped: job.skipped, progress, done: job.runs.every((r) => r.sim.finished()), ...extra }, transfer);
+  self.postMessage({ type: 'chunk', job: job.job, parts, skipped: job.skipped, progress, done: job.runs.every((r) => r.sim.finished()) }, transfer);
 }
 
 function free(job) {
@@ -114,7 +114,6 @@ async function runToEnd(job) {
     post(job);
     await yieldNow();
   }
-  if (current === job && job.runs.length === 0) post(job);
 }
 
 function start(msg) {
