@@ -26,12 +26,12 @@ impl Regressor {
         self.rules
     }
 
-    pub(super) fn clear(&mut self) {
+    pub(crate) fn clear(&mut self) {
         self.len = 0;
     }
 
     #[inline]
-    pub(super) fn push(&mut self, rule: usize, strength: f64) {
+    pub(crate) fn push(&mut self, rule: usize, strength: f64) {
         self.pairs[self.len] = (rule, strength);
         self.len += 1;
     }
@@ -71,7 +71,7 @@ impl Regressor {
 
     /// Divides every strength by `total` (the center-average denominator of (11)).
     #[inline]
-    pub(super) fn normalise(&mut self, total: f64) {
+    pub(crate) fn normalise(&mut self, total: f64) {
         let inv = 1.0 / total;
         for p in &mut self.pairs[..self.len] {
             p.1 *= inv;

@@ -58,6 +58,21 @@ pub fn all() -> Vec<Preset> {
             "Tracking lab: controller II (44) on the inverted pendulum, unknown state-dependent g(x), x_d = (pi/30) sin t",
             LabConfig::Tracking(tracking::pendulum()),
         ),
+        preset(
+            "example1-rbf",
+            "Tracking lab: Example 1 with a 12-unit Gaussian RBF network in place of the fuzzy system, same projection (14)-(16) and laws (25), (27)",
+            LabConfig::Tracking(tracking::example1_rbf()),
+        ),
+        preset(
+            "example2-rbf",
+            "Tracking lab: Example 2 with a 12-unit Gaussian RBF network for f and g, controller II (44), (48)",
+            LabConfig::Tracking(tracking::example2_rbf()),
+        ),
+        preset(
+            "example2-self-organising",
+            "Tracking lab: Example 2 with a self-organising RBF network that adds a unit where the state is far from every centre and |e| is large",
+            LabConfig::Tracking(tracking::example2_self_organising()),
+        ),
     ];
     for two_axle in [false, true] {
         for (short, surface) in abs::SURFACE_NAMES {

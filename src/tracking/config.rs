@@ -7,6 +7,7 @@ use super::plant::{ElectricDrive, InvertedPendulum, Plant};
 use super::reference::Reference;
 use crate::error::{check, ConfigError};
 use crate::fuzzy::FuzzyConfig;
+use crate::tracking::approximator::ApproximatorConfig;
 use crate::tracking::signals::Signal;
 use crate::tracking::sliding_surface::SlidingSurface;
 
@@ -30,8 +31,12 @@ pub struct TrackingConfig {
     pub reference: ReferenceConfig,
     /// The disturbance `eta` (10).
     pub disturbance: DisturbanceConfig,
-    /// Fuzzy sets of the approximators (shared by `theta_f` and `theta_g`).
+    /// Fuzzy sets of the approximators (shared by `theta_f` and `theta_g`); their domains
+    /// are the operating region that an RBF grid spans.
     pub fuzzy: FuzzyConfig,
+    /// The approximator `theta^T xi`: the fuzzy system on `fuzzy`, or a network.
+    #[serde(default)]
+    pub approximator: ApproximatorConfig,
     /// The controller.
     pub controller: ControllerConfig,
 }
@@ -241,6 +246,8 @@ pub struct TrackingModel {
     pub input_names: Vec<String>,
     /// Domain of the fuzzy input `x'`, where the learned curve is drawn.
     pub x_dot_domain: [f64; 2],
+    /// True when the approximator is a self-organising network (its units are traced).
+    pub grows: bool,
 }
 
 /// Columns of the tracking trace besides the parameters.
@@ -265,13 +272,16 @@ impl TrackingConfig {
         check::positive("divergence_limit", self.divergence_limit)?;
         // Counts before anything is built: the trace's size over every column.
         let c = &self.controller;
-        let m = self.fuzzy.rule_count();
+        let m = self
+            .approximator
+            .capacity()
+            .unwrap_or_else(|| self.fuzzy.rule_count());
         let params = match c.kind {
             ControllerKind::Ideal => [0, 0],
             ControllerKind::FuzzyKnownG => [m, 0],
             ControllerKind::FuzzyUnknownG => [m, m],
         };
-        if m <= crate::fuzzy::config::MAX_RULES {
+        if m <= crate::fuzzy::config::MAX_RULES.max(crate::tracking::approximator::MAX_UNITS) {
             check::trace_memory(
                 "record_every",
                 (steps / self.record_every as f64).ceil() + 2.0,
@@ -282,7 +292,13 @@ impl TrackingConfig {
         let reference = self.reference.build(self.seed)?;
         let disturbance = self.disturbance.build(self.seed)?;
         let disturbance_on = self.disturbance.kind != DisturbanceKind::None;
-        let fuzzy = self.fuzzy.build("fuzzy", 2)?;
+        let system = self.fuzzy.build("fuzzy", 2)?;
+        let fuzzy = self.approximator.build(
+            &self.fuzzy,
+            system,
+            self.plant.x0,
+            c.kind == ControllerKind::FuzzyUnknownG,
+        )?;
         let input_names = self.fuzzy.inputs.iter().map(|i| i.name.clone()).collect();
         let x_dot_domain = self.fuzzy.inputs[1].domain;
         let surface = c.surface()?;
@@ -401,6 +417,10 @@ impl TrackingConfig {
             eps_total,
             input_names,
             x_dot_domain,
+            grows: matches!(
+                self.approximator.kind,
+                crate::tracking::approximator::ApproximatorKind::SelfOrganising
+            ),
         })
     }
 }

@@ -4,6 +4,7 @@
 //! The pieces of the section that no other lab uses live here too: the projection operator
 //! (14)-(16), the sliding surface of section 4.2.3 and the reference and disturbance signals.
 
+pub mod approximator;
 pub mod config;
 pub mod controller;
 mod dynamics;

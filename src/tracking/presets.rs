@@ -1,5 +1,6 @@
 //! Tracking-lab presets with the report's numbers (section 4.4, Examples 1 and 2).
 
+use super::approximator::{ApproximatorConfig, ApproximatorKind};
 use super::config::*;
 use crate::fuzzy::{FuzzyConfig, InputConfig};
 
@@ -66,6 +67,7 @@ pub fn example1() -> TrackingConfig {
             omega: 10.0,
         },
         fuzzy: figure5_sets(),
+        approximator: Default::default(),
         controller: ControllerConfig {
             kind: ControllerKind::FuzzyKnownG,
             mu: 250.0,
@@ -155,6 +157,44 @@ pub fn pendulum() -> TrackingConfig {
         eps4: 1.0,
         g_lower: 1.0,
         ..c.controller
+    };
+    c
+}
+
+/// `base` with a normalised Gaussian RBF network on a 3 x 4 grid over the fuzzy domains
+/// (x at -2, 0, 2; x' at -30, -10, 10, 30): twelve units, as many as Example 1's rules,
+/// widths one grid spacing.
+fn with_rbf(mut c: TrackingConfig) -> TrackingConfig {
+    c.approximator = ApproximatorConfig {
+        kind: ApproximatorKind::Rbf,
+        grid: vec![3, 4],
+        ..ApproximatorConfig::default()
+    };
+    c
+}
+
+/// Example 1 with the fuzzy system replaced by a 12-unit RBF network.
+pub fn example1_rbf() -> TrackingConfig {
+    with_rbf(example1())
+}
+
+/// Example 2 with the fuzzy system replaced by a 12-unit RBF network.
+pub fn example2_rbf() -> TrackingConfig {
+    with_rbf(example2())
+}
+
+/// Example 2 with a self-organising RBF network: one unit at the initial state, a new one
+/// where the state is more than one width (1 rad, 10 rad/s) from every centre while
+/// |e| > 1e-4 rad, at most 24.
+pub fn example2_self_organising() -> TrackingConfig {
+    let mut c = example2();
+    c.approximator = ApproximatorConfig {
+        kind: ApproximatorKind::SelfOrganising,
+        widths: vec![1.0, 10.0],
+        max_units: 24,
+        grow_distance: 1.0,
+        grow_error: 1e-4,
+        ..ApproximatorConfig::default()
     };
     c
 }

@@ -7,6 +7,7 @@ const CONTROLLER: &str = "Controller";
 const DISTURBANCE: &str = "Disturbance η";
 const RUN: &str = "Reference and run";
 const PLANT: &str = "Plant";
+const APPROX: &str = "Approximator θᵀξ";
 
 const FUZZY: &[&str] = &["fuzzy_known_g", "fuzzy_unknown_g"];
 const UNKNOWN_G: &[&str] = &["fuzzy_unknown_g"];
@@ -140,6 +141,57 @@ fn controller() -> Vec<Field> {
     ]
 }
 
+/// The approximator's fields.
+fn approximator() -> Vec<Field> {
+    let a = APPROX;
+    let net = || vec![is("approximator.kind", &["rbf", "self_organising"])];
+    let grows = || vec![is("approximator.kind", &["self_organising"])];
+    vec![
+        field("approximator.kind", "θᵀξ", FieldKind::Select)
+            .options(&[
+                ("fuzzy", "fuzzy system (11)-(13)"),
+                ("rbf", "Gaussian RBF network"),
+                ("self_organising", "self-organising RBF"),
+            ])
+            .when(law(FUZZY))
+            .group(a)
+            .help("the approximator of f (and g) in controllers I and II"),
+        field("approximator.grid.0", "units x", FieldKind::Integer)
+            .within(1.0, 1024.0)
+            .when(vec![is("approximator.kind", &["rbf"])])
+            .group(a)
+            .help("RBF units along x on a grid over the fuzzy domain; an empty grid uses the centres"),
+        field("approximator.grid.1", "units x′", FieldKind::Integer)
+            .within(1.0, 1024.0)
+            .when(vec![is("approximator.kind", &["rbf"])])
+            .group(a),
+        json("approximator.grid", "grid").help("RBF units per input on a grid over the fuzzy domains; [] for the centres"),
+        json("approximator.centres", "centres").help("RBF centres [x, x'] when the grid is empty; a self-organising network's first units ([] for one at x(0))"),
+        json("approximator.widths", "widths").help("Gaussian widths, one per input; [] for the grid spacing"),
+        field("approximator.normalised", "ξ", FieldKind::Bool)
+            .bool_labels("normalised (sums to 1)", "raw Gaussians")
+            .when(net())
+            .group(a)
+            .help("controller II needs it normalised, so that theta_g^T xi > 0"),
+        field("approximator.max_units", "max units", FieldKind::Integer)
+            .within(1.0, 1024.0)
+            .when(grows())
+            .group(a),
+        number("approximator.grow_distance", "distance")
+            .unit("widths")
+            .positive()
+            .when(grows())
+            .group(a)
+            .help("a unit is added where the nearest centre is farther than this ..."),
+        number("approximator.grow_error", "|e| >")
+            .unit("rad")
+            .non_negative()
+            .when(grows())
+            .group(a)
+            .help("... and the tracking error exceeds this"),
+    ]
+}
+
 /// The tracking lab's schema.
 pub fn schema() -> LabSchema {
     let mut fields = controller();
@@ -259,6 +311,7 @@ pub fn schema() -> LabSchema {
             "the inputs' fuzzy sets (Figure 5): centres of shoulder triangles or explicit sets",
         ),
     ]);
+    fields.extend(approximator());
     LabSchema {
         lab: "tracking",
         title: "Tracking lab",

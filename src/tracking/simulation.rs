@@ -31,6 +31,7 @@ struct RunSettings {
     divergence_limit: f64,
     input_names: Vec<String>,
     x_dot_domain: [f64; 2],
+    grows: bool,
 }
 
 /// A tracking-lab run in progress.
@@ -59,6 +60,10 @@ pub struct TrackingSim {
     metrics: Metrics,
     last: Sample,
     diverged: Option<Divergence>,
+    /// Scratch regressor for estimates outside a step (learned curves, a new unit's start).
+    xi: Option<crate::fuzzy::Regressor>,
+    /// Times at which a self-organising network added a unit, s.
+    added: Vec<f64>,
 }
 
 impl TrackingSim {
@@ -89,6 +94,7 @@ impl TrackingSim {
             eps_total,
             input_names,
             x_dot_domain,
+            grows,
         } = model;
         let len = THETA + params[0] + params[1];
         // theta_f and theta_g share the fuzzy sets, so both are as long as the rule count.
@@ -105,6 +111,9 @@ impl TrackingSim {
         .iter()
         .map(|s| s.to_string())
         .collect();
+        if grows {
+            names.push("units".to_string());
+        }
         names.extend((1..=params[0]).map(|i| format!("theta_f{i}")));
         names.extend((1..=params[1]).map(|i| format!("theta_g{i}")));
         let total_steps = (t_end / dt).round().max(1.0) as u64;
@@ -118,7 +127,10 @@ impl TrackingSim {
                 divergence_limit,
                 input_names,
                 x_dot_domain,
+                grows,
             },
+            xi: controller.approximator().map(|a| a.regressor()),
+            added: Vec::new(),
             controller,
             dyn_: Dynamics {
                 plant,
@@ -256,8 +268,12 @@ impl TrackingSim {
         let head = [
             s.t, s.x, s.x_dot, s.x_d, s.e, s.sigma, s.u, s.k_s, s.eta, bound,
         ];
-        self.trace
-            .push_row(head.into_iter().chain(self.y[THETA..].iter().copied()));
+        let units = self.run.grows.then(|| self.units() as f64);
+        self.trace.push_row(
+            head.into_iter()
+                .chain(units)
+                .chain(self.y[THETA..].iter().copied()),
+        );
     }
 
     // The failure paths are cold and kept out of the step's body, which stays small.
@@ -353,9 +369,87 @@ impl TrackingSim {
             self.diverge(v);
             return;
         }
+        if self.run.grows {
+            self.grow();
+        }
         if self.step == self.total_steps {
             self.finish();
         }
+    }
+
+    /// Structure learning: a self-organising network may add a unit at the current state,
+    /// its parameters starting at the current estimates there (within their bounds).
+    fn grow(&mut self) {
+        let x = [self.y[0], self.y[1]];
+        let e = self.last.e;
+        let Some(approx) = self.controller.approximator_mut() else {
+            return;
+        };
+        if !approx.wants_unit(&x, e) {
+            return;
+        }
+        let from = approx.units();
+        let start = self.estimates(&x);
+        let Some(approx) = self.controller.approximator_mut() else {
+            return;
+        };
+        let Some(i) = approx.add_unit(&x) else {
+            return;
+        };
+        for (g, value) in start.into_iter().enumerate().take(self.dyn_.groups) {
+            let [lo, hi] = self.bounds[g];
+            // An estimate that does not exist (no unit reached x) starts the unit mid-bounds.
+            let v = if value.is_finite() {
+                value
+            } else {
+                0.5 * (lo + hi)
+            };
+            self.y[THETA + g * self.m[0] + i] = v.clamp(lo, hi);
+        }
+        self.controller.units_changed(from, from + 1);
+        self.added.push(self.time());
+    }
+
+    /// `[theta_f^T xi(x), theta_g^T xi(x)]` with the current parameters (NaN where there is
+    /// no estimate).
+    fn estimates(&mut self, x: &[f64; 2]) -> [f64; 2] {
+        let (m_f, m_g) = (self.m[0], self.m[1]);
+        let (Some(approx), Some(reg)) = (self.controller.approximator_mut(), self.xi.as_mut())
+        else {
+            return [f64::NAN; 2];
+        };
+        if approx.evaluate(x, reg).is_err() {
+            return [f64::NAN; 2];
+        }
+        let theta = &self.y[THETA..];
+        let f = if m_f > 0 {
+            reg.dot(&theta[..m_f])
+        } else {
+            f64::NAN
+        };
+        let g = if m_g > 0 {
+            reg.dot(&theta[m_f..])
+        } else {
+            f64::NAN
+        };
+        [f, g]
+    }
+
+    /// Units (or rules) of the approximator in use; 0 for the ideal law.
+    pub fn units(&self) -> usize {
+        self.controller.approximator().map_or(0, |a| a.units())
+    }
+
+    /// The centres of a network's units (empty for the fuzzy system).
+    pub fn centres(&self) -> Vec<Vec<f64>> {
+        self.controller
+            .approximator()
+            .map_or_else(Vec::new, |a| a.centres())
+    }
+
+    /// Times at which a self-organising network added a unit, s.
+    pub fn units_added_at(&self) -> &[f64] {
+        &self.added
     }
 
     #[cold]
@@ -418,37 +512,24 @@ impl TrackingSim {
         s.sim_time_s = self.time();
         s.diverged_at_s = self.diverged.as_ref().map(|d| d.at_s);
         s.diverged_variable = self.diverged.as_ref().map(|d| d.variable.clone());
+        s.units_final = self.run.grows.then(|| self.units());
         s
     }
 
-    /// The true `f` and `g` against the fuzzy estimates `theta_f^T xi` and `theta_g^T xi`
-    /// along `x'` (over its fuzzy domain) at the current `x`, on `points` points.
+    /// The true `f` and `g` against the estimates `theta_f^T xi` and `theta_g^T xi` along `x'`
+    /// (over the domain of the input `x'`) at the current `x`, on `points` points.
     pub fn learned_curve(&mut self, points: usize) -> LearnedCurve {
         let points = points.clamp(2, 2000);
         let x = self.y[0];
         let [lo, hi] = self.run.x_dot_domain;
         let mut c = LearnedCurve::default();
-        let (m_f, m_g) = (self.m[0], self.m[1]);
-        let mut fuzzy = self.controller.fuzzy_mut();
-        let mut xi = fuzzy.as_ref().map(|f| f.regressor());
         for i in 0..points {
             let v = lo + (hi - lo) * i as f64 / (points - 1) as f64;
             let s = [x, v];
             c.x_dot.push(v);
             c.f_true.push(self.dyn_.plant.f(&s));
             c.g_true.push(self.dyn_.plant.g(&s));
-            let (mut f_hat, mut g_hat) = (f64::NAN, f64::NAN);
-            if let (Some(fs), Some(reg)) = (fuzzy.as_deref_mut(), xi.as_mut()) {
-                if fs.evaluate(&s, reg).is_ok() {
-                    let theta = &self.y[THETA..];
-                    if m_f > 0 {
-                        f_hat = reg.dot(&theta[..m_f]);
-                    }
-                    if m_g > 0 {
-                        g_hat = reg.dot(&theta[m_f..]);
-                    }
-                }
-            }
+            let [f_hat, g_hat] = self.estimates(&s);
             c.f_hat.push(f_hat);
             c.g_hat.push(g_hat);
         }

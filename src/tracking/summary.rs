@@ -64,6 +64,8 @@ pub struct TrackingSummary {
     pub steps: u64,
     /// Simulated time reached, s.
     pub sim_time_s: f64,
+    /// Units of a self-organising network at the end (null for the other approximators).
+    pub units_final: Option<usize>,
     /// Time at which the run diverged, s; null when it did not.
     pub diverged_at_s: Option<f64>,
     /// What diverged (`x`, `x'`, `regressor`, ...); null when the run did not diverge.
@@ -154,6 +156,7 @@ impl Metrics {
             theta_g_final: None,
             steps: 0,
             sim_time_s: 0.0,
+            units_final: None,
             diverged_at_s: None,
             diverged_variable: None,
         }

@@ -2,7 +2,8 @@
 
 use super::gains::KnownGGain;
 use super::{AdaptationRates, ControlInput, ControlOutput, Params, RuleMarks, TrackingLaw};
-use crate::fuzzy::{Firing, FuzzySystem, NoRuleFires, Regressor};
+use crate::fuzzy::{Firing, NoRuleFires, Regressor};
+use crate::tracking::approximator::Approximator;
 use crate::tracking::plant::Plant;
 use crate::tracking::sliding_surface::SlidingSurface;
 
@@ -18,8 +19,8 @@ pub struct FuzzyKnownG {
     pub gamma_f: f64,
     /// Bounds `[theta_under, theta_bar]` of every component of `theta_f`.
     pub bounds_f: [f64; 2],
-    /// The fuzzy system for `f`.
-    pub fuzzy: FuzzySystem,
+    /// The approximator of `f` (the fuzzy system, or a network).
+    pub approx: Approximator,
     xi: Regressor,
     /// (33) folded from `d_f`, `eps1`, `eps2` and, with a disturbance, `(d, eps3)`.
     gain: KnownGGain,
@@ -37,21 +38,29 @@ impl FuzzyKnownG {
         d_f: f64,
         eps: [f64; 2],
         disturbance: Option<(f64, f64)>,
-        fuzzy: FuzzySystem,
+        approx: Approximator,
     ) -> Self {
-        let xi = fuzzy.regressor();
+        let xi = approx.regressor();
         // ||theta_bar - theta_under|| over all m components.
-        let width = (fuzzy.rules() as f64).sqrt() * (bounds_f[1] - bounds_f[0]);
+        let width = (approx.units() as f64).sqrt() * (bounds_f[1] - bounds_f[0]);
         let gain = KnownGGain::new(d_f, eps, width, disturbance);
         Self {
             surface,
             mu,
             gamma_f,
             bounds_f,
-            fuzzy,
+            approx,
             xi,
             gain,
         }
+    }
+}
+
+impl FuzzyKnownG {
+    /// A self-organising network has grown from `from` to `to` units: `||theta_bar -
+    /// theta_under||` of (33)/(50) grows with it, so k_s is refolded.
+    pub fn units_changed(&mut self, from: usize, to: usize) {
+        self.gain = self.gain.with_width_scaled(to as f64 / from.max(1) as f64);
     }
 }
 
@@ -89,7 +98,7 @@ impl TrackingLaw for FuzzyKnownG {
             }
             ControlOutput { u, sigma, k_s }
         };
-        Ok(match self.fuzzy.fire(&input.x, &mut self.xi)? {
+        Ok(match self.approx.fire(&input.x, &mut self.xi)? {
             Firing::Block(b) => law(&b.pairs(), rates),
             Firing::Sparse(xi) => law(xi.pairs(), rates),
         })
@@ -102,8 +111,10 @@ mod tests {
     use super::*;
     use crate::tracking::plant::ElectricDrive;
 
-    pub(crate) fn example_fuzzy() -> FuzzySystem {
-        FuzzySystem::new(crate::fuzzy::example_partitions())
+    pub(crate) fn example_fuzzy() -> Approximator {
+        Approximator::Fuzzy(crate::fuzzy::FuzzySystem::new(
+            crate::fuzzy::example_partitions(),
+        ))
     }
 
     #[test]

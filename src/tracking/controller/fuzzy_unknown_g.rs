@@ -2,7 +2,8 @@
 
 use super::gains::UnknownGGain;
 use super::{AdaptationRates, ControlInput, ControlOutput, Params, RuleMarks, TrackingLaw};
-use crate::fuzzy::{Firing, FuzzySystem, NoRuleFires, Regressor};
+use crate::fuzzy::{Firing, NoRuleFires, Regressor};
+use crate::tracking::approximator::Approximator;
 use crate::tracking::plant::Plant;
 use crate::tracking::sliding_surface::SlidingSurface;
 
@@ -22,8 +23,8 @@ pub struct FuzzyUnknownG {
     pub bounds_f: [f64; 2],
     /// Bounds of every component of `theta_g`; the lower one is positive.
     pub bounds_g: [f64; 2],
-    /// The fuzzy system for `f` and `g`.
-    pub fuzzy: FuzzySystem,
+    /// The approximator of `f` and `g` (the fuzzy system, or a network).
+    pub approx: Approximator,
     xi: Regressor,
     /// (50) folded from `d_f`, `d_g`, `eps1..eps3`, `g_lower` and `(d, eps4)`.
     gain: UnknownGGain,
@@ -47,10 +48,10 @@ impl FuzzyUnknownG {
         eps: [f64; 3],
         disturbance: Option<(f64, f64)>,
         g_lower: f64,
-        fuzzy: FuzzySystem,
+        approx: Approximator,
     ) -> Self {
-        let xi = fuzzy.regressor();
-        let root_m = (fuzzy.rules() as f64).sqrt();
+        let xi = approx.regressor();
+        let root_m = (approx.units() as f64).sqrt();
         let widths = [
             root_m * (bounds_f[1] - bounds_f[0]),
             root_m * (bounds_g[1] - bounds_g[0]),
@@ -61,12 +62,20 @@ impl FuzzyUnknownG {
             gamma,
             bounds_f,
             bounds_g,
-            theta_at: vec![[0.0; 2]; fuzzy.rules()],
-            fuzzy,
+            theta_at: vec![[0.0; 2]; approx.capacity()],
+            approx,
             xi,
             gain,
             mu_over_g_lower: mu / g_lower,
         }
+    }
+}
+
+impl FuzzyUnknownG {
+    /// A self-organising network has grown from `from` to `to` units: `||theta_bar -
+    /// theta_under||` of (33)/(50) grows with it, so k_s is refolded.
+    pub fn units_changed(&mut self, from: usize, to: usize) {
+        self.gain = self.gain.with_width_scaled(to as f64 / from.max(1) as f64);
     }
 }
 
@@ -81,7 +90,7 @@ impl TrackingLaw for FuzzyUnknownG {
         let sigma = self.surface.sigma(&input.e);
         let kte = self.surface.k_dot_e(&input.e);
         let Self {
-            fuzzy,
+            approx,
             xi,
             theta_at,
             ..
@@ -95,7 +104,7 @@ impl TrackingLaw for FuzzyUnknownG {
             gain: &self.gain,
             mu_over_g_lower: self.mu_over_g_lower,
         };
-        Ok(match fuzzy.fire(&input.x, xi)? {
+        Ok(match approx.fire(&input.x, xi)? {
             Firing::Block(b) => law.at(&b.pairs(), &mut [[0.0; 2]; 4], input, rates),
             Firing::Sparse(xi) => law.at(xi.pairs(), theta_at, input, rates),
         })
@@ -171,7 +180,9 @@ mod tests {
             [50.0, 100.0, 50.0],
             Some((100.0, 50.0)),
             50.0,
-            FuzzySystem::new(crate::fuzzy::example_partitions()),
+            Approximator::Fuzzy(crate::fuzzy::FuzzySystem::new(
+                crate::fuzzy::example_partitions(),
+            )),
         );
         let plant = Plant::ElectricDrive(ElectricDrive::new(0.1, 10.0));
         let mut bench = Bench::new(vec![4.0; 12], vec![150.0; 12]);

@@ -69,6 +69,14 @@ impl KnownGGain {
     pub fn at(&self, norm_sq: f64) -> f64 {
         self.a + self.c * norm_sq
     }
+
+    /// The gain with `width^2` multiplied by `ratio` (more units under the same bounds).
+    pub fn with_width_scaled(self, ratio: f64) -> Self {
+        Self {
+            c: self.c * ratio,
+            ..self
+        }
+    }
 }
 
 /// (50) with its constants folded:
@@ -105,6 +113,15 @@ impl UnknownGGain {
     pub fn at(&self, norm_sq: f64, u_a: f64) -> f64 {
         let [p, q] = self.in_u_a(norm_sq);
         p + q * (u_a * u_a)
+    }
+
+    /// The gain with both `widths^2` multiplied by `ratio` (more units under the same bounds).
+    pub fn with_width_scaled(self, ratio: f64) -> Self {
+        Self {
+            c: self.c * ratio,
+            e: self.e * ratio,
+            ..self
+        }
     }
 
     /// `[p, q]` with `k_s = p + q u_a^2` at `||xi||^2 = norm_sq`: known before `u_a` is, which

@@ -121,12 +121,30 @@ pub enum Controller {
 }
 
 impl Controller {
-    /// The fuzzy system of the law, if it has one.
-    pub fn fuzzy_mut(&mut self) -> Option<&mut crate::fuzzy::FuzzySystem> {
+    /// The approximator of the law, if it has one.
+    pub fn approximator_mut(&mut self) -> Option<&mut crate::tracking::approximator::Approximator> {
         match self {
             Controller::Ideal(_) => None,
-            Controller::FuzzyKnownG(c) => Some(&mut c.fuzzy),
-            Controller::FuzzyUnknownG(c) => Some(&mut c.fuzzy),
+            Controller::FuzzyKnownG(c) => Some(&mut c.approx),
+            Controller::FuzzyUnknownG(c) => Some(&mut c.approx),
+        }
+    }
+
+    /// The approximator of the law, if it has one.
+    pub fn approximator(&self) -> Option<&crate::tracking::approximator::Approximator> {
+        match self {
+            Controller::Ideal(_) => None,
+            Controller::FuzzyKnownG(c) => Some(&c.approx),
+            Controller::FuzzyUnknownG(c) => Some(&c.approx),
+        }
+    }
+
+    /// A self-organising network grew from `from` to `to` units: the law refolds k_s.
+    pub fn units_changed(&mut self, from: usize, to: usize) {
+        match self {
+            Controller::Ideal(_) => {}
+            Controller::FuzzyKnownG(c) => c.units_changed(from, to),
+            Controller::FuzzyUnknownG(c) => c.units_changed(from, to),
         }
     }
 }

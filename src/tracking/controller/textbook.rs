@@ -169,6 +169,7 @@ mod tests {
     use super::*;
     use crate::fuzzy::{FuzzySystem, Membership};
     use crate::rng::uniform_pm1;
+    use crate::tracking::approximator::Approximator;
     use crate::tracking::plant::{ElectricDrive, Plant};
 
     /// A uniform value in `[lo, hi]` for draw `k` of stream `s`.
@@ -233,7 +234,7 @@ mod tests {
                     design.d_f,
                     design.eps,
                     design.disturbance,
-                    fuzzy,
+                    Approximator::Fuzzy(fuzzy),
                 );
                 // Parameters inside the bounds, some exactly on one (where Proj may stop).
                 let theta: Vec<f64> = (0..m as u64)
@@ -316,7 +317,7 @@ mod tests {
                     design.eps,
                     design.disturbance,
                     design.g_lower,
-                    fuzzy,
+                    Approximator::Fuzzy(fuzzy),
                 );
                 let pick = |b: [f64; 2], s: u64, i: u64| match (k + i) % 4 {
                     0 => b[0],

@@ -1,0 +1,300 @@
+//! A radial basis function network `theta^T xi(x)` with Gaussian units, the neural
+//! counterpart of the fuzzy system (11)-(13): `xi_i = exp(-||(x - c_i) / w||^2 / 2)`, divided by
+//! their sum when normalised (then `xi` sums to one, as the fuzzy regressor (12) does).
+//! Sanner and Slotine, "Gaussian networks for direct adaptive control", IEEE Trans. Neural
+//! Networks 3(6), 1992, use such units with a sliding-mode robust term and the same Lyapunov
+//! argument.
+
+use crate::fuzzy::{NoRuleFires, Regressor};
+
+/// Where the units sit.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Layout {
+    /// The full grid of the given coordinates per input (the first input varies slowest,
+    /// like the fuzzy rule grid). Each Gaussian is the product of one factor per input, so a
+    /// grid evaluates `sum n_j` exponentials instead of `prod n_j`.
+    Grid(Vec<Vec<f64>>),
+    /// Units at the given centres, `centres[i]` one per input; at most `capacity` of them
+    /// (a growing network adds centres up to it).
+    Centres {
+        /// The centres in use.
+        centres: Vec<Vec<f64>>,
+        /// Most units (the parameter vectors are this long).
+        capacity: usize,
+    },
+}
+
+/// A Gaussian RBF network.
+#[derive(Clone, Debug)]
+pub struct RbfNetwork {
+    layout: Layout,
+    /// `1 / w_j` per input.
+    inv_width: Vec<f64>,
+    normalised: bool,
+    /// Scratch: the per-input factors of a grid.
+    factors: Vec<Vec<f64>>,
+}
+
+impl RbfNetwork {
+    /// The network on `layout` with Gaussian widths `widths` (one per input, > 0).
+    pub fn new(layout: Layout, widths: &[f64], normalised: bool) -> Self {
+        let factors = match &layout {
+            Layout::Grid(axes) => axes.iter().map(|a| vec![0.0; a.len()]).collect(),
+            Layout::Centres { .. } => Vec::new(),
+        };
+        Self {
+            layout,
+            inv_width: widths.iter().map(|w| 1.0 / w).collect(),
+            normalised,
+            factors,
+        }
+    }
+
+    /// The units the parameter vectors have room for (a grid's size, a growing network's cap).
+    pub fn capacity(&self) -> usize {
+        match &self.layout {
+            Layout::Grid(axes) => axes.iter().map(Vec::len).product(),
+            Layout::Centres { capacity, .. } => *capacity,
+        }
+    }
+
+    /// The units in use.
+    pub fn units(&self) -> usize {
+        match &self.layout {
+            Layout::Grid(_) => self.capacity(),
+            Layout::Centres { centres, .. } => centres.len(),
+        }
+    }
+
+    /// The centre of unit `i`.
+    pub fn centre(&self, i: usize) -> Vec<f64> {
+        match &self.layout {
+            Layout::Grid(axes) => {
+                let mut rest = i;
+                let mut c = vec![0.0; axes.len()];
+                for j in (0..axes.len()).rev() {
+                    c[j] = axes[j][rest % axes[j].len()];
+                    rest /= axes[j].len();
+                }
+                c
+            }
+            Layout::Centres { centres, .. } => centres[i].clone(),
+        }
+    }
+
+    /// The widths `w_j`.
+    pub fn widths(&self) -> Vec<f64> {
+        self.inv_width.iter().map(|v| 1.0 / v).collect()
+    }
+
+    /// True when `xi` is divided by its sum.
+    pub fn normalised(&self) -> bool {
+        self.normalised
+    }
+
+    /// A regressor buffer sized for this network.
+    pub fn regressor(&self) -> Regressor {
+        Regressor::new(self.capacity())
+    }
+
+    /// The smallest distance from `v` to a centre, in widths: `min_i ||(v - c_i) / w||`
+    /// (infinite with no unit).
+    pub fn nearest(&self, v: &[f64]) -> f64 {
+        let d2 = match &self.layout {
+            Layout::Centres { centres, .. } => centres
+                .iter()
+                .map(|c| self.scaled_sq(v, c))
+                .fold(f64::INFINITY, f64::min),
+            Layout::Grid(_) => (0..self.units())
+                .map(|i| self.scaled_sq(v, &self.centre(i)))
+                .fold(f64::INFINITY, f64::min),
+        };
+        d2.sqrt()
+    }
+
+    fn scaled_sq(&self, v: &[f64], c: &[f64]) -> f64 {
+        v.iter()
+            .zip(c)
+            .zip(&self.inv_width)
+            .map(|((x, c), k)| {
+                let d = (x - c) * k;
+                d * d
+            })
+            .sum()
+    }
+
+    /// Adds a unit at `centre`; returns its index, or None when the network is full (or a
+    /// grid).
+    pub fn add(&mut self, centre: &[f64]) -> Option<usize> {
+        match &mut self.layout {
+            Layout::Centres { centres, capacity } if centres.len() < *capacity => {
+                centres.push(centre.to_vec());
+                Some(centres.len() - 1)
+            }
+            _ => None,
+        }
+    }
+
+    /// Writes `xi(v)` into `reg`: every unit with a positive activation, normalised when the
+    /// network is. An error when a normalised network has no unit within reach of `v` (every
+    /// activation underflows to zero), as a fuzzy system with no rule firing.
+    #[inline]
+    pub fn fire(&mut self, v: &[f64], reg: &mut Regressor) -> Result<(), NoRuleFires> {
+        reg.clear();
+        let mut total = 0.0;
+        match &self.layout {
+            Layout::Grid(axes) => {
+                for (j, axis) in axes.iter().enumerate() {
+                    for (f, c) in self.factors[j].iter_mut().zip(axis) {
+                        let d = (v[j] - c) * self.inv_width[j];
+                        *f = libm::exp(-0.5 * d * d);
+                    }
+                }
+                if let [a, b] = self.factors.as_slice() {
+                    let stride = b.len();
+                    for (i, fa) in a.iter().enumerate() {
+                        for (k, fb) in b.iter().enumerate() {
+                            let g = fa * fb;
+                            if g > 0.0 {
+                                reg.push(i * stride + k, g);
+                                total += g;
+                            }
+                        }
+                    }
+                } else {
+                    for unit in 0..self.capacity() {
+                        let mut rest = unit;
+                        let mut g = 1.0;
+                        for j in (0..axes.len()).rev() {
+                            g *= self.factors[j][rest % axes[j].len()];
+                            rest /= axes[j].len();
+                        }
+                        if g > 0.0 {
+                            reg.push(unit, g);
+                            total += g;
+                        }
+                    }
+                }
+            }
+            Layout::Centres { centres, .. } => {
+                for (i, c) in centres.iter().enumerate() {
+                    let g = libm::exp(-0.5 * self.scaled_sq(v, c));
+                    if g > 0.0 {
+                        reg.push(i, g);
+                        total += g;
+                    }
+                }
+            }
+        }
+        if self.normalised {
+            if total <= 0.0 {
+                return Err(NoRuleFires {
+                    input: 0,
+                    value: v[0],
+                });
+            }
+            reg.normalise(total);
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The plain formula: every unit's Gaussian, then the division by the sum.
+    fn dense(net: &RbfNetwork, v: &[f64]) -> Vec<f64> {
+        let w = net.widths();
+        let raw: Vec<f64> = (0..net.capacity())
+            .map(|i| {
+                if i >= net.units() {
+                    return 0.0;
+                }
+                let c = net.centre(i);
+                let d2: f64 = (0..v.len()).map(|j| ((v[j] - c[j]) / w[j]).powi(2)).sum();
+                (-d2 / 2.0).exp()
+            })
+            .collect();
+        let total: f64 = raw.iter().sum();
+        if net.normalised() {
+            raw.iter().map(|r| r / total).collect()
+        } else {
+            raw
+        }
+    }
+
+    fn as_dense(reg: &Regressor) -> Vec<f64> {
+        let mut out = vec![0.0; reg.rules()];
+        for (i, w) in reg.firing() {
+            out[i] = w;
+        }
+        out
+    }
+
+    #[test]
+    fn grid_and_centres_match_the_plain_gaussian_formula() {
+        let axes = vec![vec![-1.5, 0.0, 1.5], vec![-20.0, -5.0, 5.0, 20.0]];
+        for normalised in [true, false] {
+            let mut grid = RbfNetwork::new(Layout::Grid(axes.clone()), &[1.0, 8.0], normalised);
+            let centres: Vec<Vec<f64>> = (0..12).map(|i| grid.centre(i)).collect();
+            assert_eq!(
+                centres[5],
+                vec![0.0, -5.0],
+                "the first input varies slowest"
+            );
+            let mut free = RbfNetwork::new(
+                Layout::Centres {
+                    centres,
+                    capacity: 16,
+                },
+                &[1.0, 8.0],
+                normalised,
+            );
+            let (mut a, mut b) = (grid.regressor(), free.regressor());
+            for k in 0..400 {
+                let v = [
+                    -2.0 + 4.0 * (k % 20) as f64 / 19.0,
+                    -30.0 + 60.0 * (k / 20) as f64 / 19.0,
+                ];
+                grid.fire(&v, &mut a).unwrap();
+                free.fire(&v, &mut b).unwrap();
+                for (x, y) in as_dense(&a).iter().zip(dense(&grid, &v)) {
+                    // exp(a) exp(b) against exp(a + b): a few roundings apart.
+                    assert!((x - y).abs() <= 1e-13 * y.abs(), "grid at {v:?}: {x} {y}");
+                }
+                let db = as_dense(&b);
+                for (x, y) in db.iter().zip(dense(&free, &v)) {
+                    assert!(
+                        (x - y).abs() <= 1e-13 * y.abs(),
+                        "centres at {v:?}: {x} {y}"
+                    );
+                }
+                if normalised {
+                    assert!((db.iter().sum::<f64>() - 1.0).abs() < 1e-12);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_network_grows_to_its_cap_and_measures_distance_in_widths() {
+        let mut net = RbfNetwork::new(
+            Layout::Centres {
+                centres: vec![vec![0.0, 0.0]],
+                capacity: 2,
+            },
+            &[0.5, 2.0],
+            true,
+        );
+        assert!((net.nearest(&[1.0, 2.0]) - 5f64.sqrt()).abs() < 1e-12);
+        assert!((net.nearest(&[1.0, 0.0]) - 2.0).abs() < 1e-12);
+        assert_eq!(net.add(&[1.0, 0.0]), Some(1));
+        assert_eq!(net.add(&[2.0, 0.0]), None, "full");
+        assert_eq!(net.units(), 2);
+        assert_eq!(net.nearest(&[1.0, 0.0]), 0.0);
+        // Far from every unit a normalised network fires nothing: an error, not a NaN.
+        let mut reg = net.regressor();
+        assert!(net.fire(&[1e6, 0.0], &mut reg).is_err());
+    }
+}
