@@ -412,7 +412,7 @@ impl TrackingSim {
 
     /// `[theta_f^T xi(x), theta_g^T xi(x)]` with the current parameters (NaN where there is
     /// no estimate).
-    fn estimates(&mut self, x: &[f64; 2]) -> [f64; 2] {
+    pub fn estimates(&mut self, x: &[f64; 2]) -> [f64; 2] {
         let (m_f, m_g) = (self.m[0], self.m[1]);
         let (Some(approx), Some(reg)) = (self.controller.approximator_mut(), self.xi.as_mut())
         else {

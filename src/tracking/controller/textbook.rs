@@ -31,6 +31,31 @@ pub fn regressor(partitions: &[Partition], v: &[f64]) -> Option<Vec<f64>> {
     (denominator > 0.0).then(|| numerators.iter().map(|n| n / denominator).collect())
 }
 
+/// The dense regressor of a Gaussian RBF network: `xi_i = exp(-sum_j ((v_j - c_ij) / w_j)^2 /
+/// 2)` for every unit `i` (at `centres[i]`), divided by the sum when `normalised`. `None` when a
+/// normalised network has no activation at all.
+pub fn rbf_regressor(
+    centres: &[Vec<f64>],
+    widths: &[f64],
+    normalised: bool,
+    v: &[f64],
+) -> Option<Vec<f64>> {
+    let raw: Vec<f64> = centres
+        .iter()
+        .map(|c| {
+            let d2: f64 = (0..v.len())
+                .map(|j| ((v[j] - c[j]) / widths[j]).powi(2))
+                .sum();
+            (-d2 / 2.0).exp()
+        })
+        .collect();
+    let total: f64 = raw.iter().sum();
+    if !normalised {
+        return Some(raw);
+    }
+    (total > 0.0).then(|| raw.iter().map(|r| r / total).collect())
+}
+
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
@@ -177,6 +202,57 @@ mod tests {
         lo + (hi - lo) * 0.5 * (uniform_pm1(2024, s, k) + 1.0)
     }
 
+    /// An approximator and its textbook regressor.
+    enum Basis {
+        Fuzzy(Vec<Partition>),
+        Rbf(crate::neural::RbfNetwork),
+    }
+
+    impl Basis {
+        fn approximator(&self) -> Approximator {
+            match self {
+                Basis::Fuzzy(p) => Approximator::Fuzzy(FuzzySystem::new(p.clone())),
+                Basis::Rbf(n) => Approximator::Rbf(n.clone()),
+            }
+        }
+
+        /// The dense `xi` as the report (12) or the Gaussian formula writes it.
+        fn dense(&self, x: &[f64]) -> Option<Vec<f64>> {
+            match self {
+                Basis::Fuzzy(p) => regressor(p, x),
+                Basis::Rbf(n) => {
+                    let centres: Vec<Vec<f64>> = (0..n.units()).map(|i| n.centre(i)).collect();
+                    rbf_regressor(&centres, &n.widths(), n.normalised(), x)
+                }
+            }
+        }
+    }
+
+    /// The fuzzy systems below, and two RBF networks: a normalised 3 x 4 grid, and raw
+    /// Gaussians at seven given centres.
+    fn bases() -> Vec<Basis> {
+        use crate::neural::{Layout, RbfNetwork};
+        let mut out: Vec<Basis> = systems().into_iter().map(Basis::Fuzzy).collect();
+        let axes = vec![vec![-2.0, 0.0, 2.0], vec![-30.0, -10.0, 10.0, 30.0]];
+        out.push(Basis::Rbf(RbfNetwork::new(
+            Layout::Grid(axes),
+            &[2.0, 20.0],
+            true,
+        )));
+        let centres: Vec<Vec<f64>> = (0..7)
+            .map(|i| vec![-1.5 + 0.5 * i as f64, -30.0 + 10.0 * i as f64])
+            .collect();
+        out.push(Basis::Rbf(RbfNetwork::new(
+            Layout::Centres {
+                centres,
+                capacity: 7,
+            },
+            &[1.0, 15.0],
+            false,
+        )));
+        out
+    }
+
     /// The Example sets as shoulder triangles (the fast 2 x 2 block), or as the same sets
     /// given explicitly (the general sparse path).
     fn systems() -> [Vec<Partition>; 3] {
@@ -211,7 +287,7 @@ mod tests {
     fn the_fast_controller_i_is_its_textbook_twin() {
         let plant = Plant::ElectricDrive(ElectricDrive::new(0.1, 10.0));
         let mut compared = 0;
-        for partitions in systems() {
+        for basis in bases() {
             for k in 0..2500u64 {
                 let lo = draw(1, k, -300.0, 0.0);
                 let design = DesignI {
@@ -224,8 +300,8 @@ mod tests {
                     disturbance: (k % 2 == 0)
                         .then(|| (draw(9, k, 0.0, 200.0), draw(10, k, 1.0, 100.0))),
                 };
-                let fuzzy = FuzzySystem::new(partitions.clone());
-                let m = fuzzy.rules();
+                let approx = basis.approximator();
+                let m = approx.capacity();
                 let mut fast = FuzzyKnownG::new(
                     design.surface.clone(),
                     design.mu,
@@ -234,7 +310,7 @@ mod tests {
                     design.d_f,
                     design.eps,
                     design.disturbance,
-                    Approximator::Fuzzy(fuzzy),
+                    approx,
                 );
                 // Parameters inside the bounds, some exactly on one (where Proj may stop).
                 let theta: Vec<f64> = (0..m as u64)
@@ -247,7 +323,7 @@ mod tests {
                 let x = [draw(12, k, -2.5, 2.5), draw(13, k, -35.0, 35.0)];
                 let e = [draw(14, k, -0.1, 0.1), draw(15, k, -3.0, 3.0)];
                 let xd_n = draw(16, k, -1500.0, 1500.0);
-                let Some(xi) = regressor(&partitions, &x) else {
+                let Some(xi) = basis.dense(&x) else {
                     continue;
                 };
                 let (want, rates) = controller_i(&design, plant.g(&x), &xi, &e, xd_n, &theta);
@@ -276,14 +352,14 @@ mod tests {
                 compared += 1;
             }
         }
-        assert!(compared > 7000, "{compared}");
+        assert!(compared > 12_000, "{compared}");
     }
 
     #[test]
     fn the_fast_controller_ii_is_its_textbook_twin() {
         let plant = Plant::ElectricDrive(ElectricDrive::new(0.1, 10.0));
         let mut compared = 0;
-        for partitions in systems() {
+        for basis in bases() {
             for k in 0..2500u64 {
                 let lo_f = draw(21, k, -300.0, 0.0);
                 let lo_g = draw(22, k, 1.0, 100.0);
@@ -305,8 +381,8 @@ mod tests {
                         .then(|| (draw(34, k, 0.0, 200.0), draw(35, k, 1.0, 100.0))),
                     g_lower: draw(36, k, 1.0, lo_g),
                 };
-                let fuzzy = FuzzySystem::new(partitions.clone());
-                let m = fuzzy.rules();
+                let approx = basis.approximator();
+                let m = approx.capacity();
                 let mut fast = FuzzyUnknownG::new(
                     design.surface.clone(),
                     design.mu,
@@ -317,7 +393,7 @@ mod tests {
                     design.eps,
                     design.disturbance,
                     design.g_lower,
-                    Approximator::Fuzzy(fuzzy),
+                    approx,
                 );
                 let pick = |b: [f64; 2], s: u64, i: u64| match (k + i) % 4 {
                     0 => b[0],
@@ -333,7 +409,7 @@ mod tests {
                 let x = [draw(39, k, -2.5, 2.5), draw(40, k, -35.0, 35.0)];
                 let e = [draw(41, k, -0.1, 0.1), draw(42, k, -3.0, 3.0)];
                 let xd_n = draw(43, k, -1500.0, 1500.0);
-                let Some(xi) = regressor(&partitions, &x) else {
+                let Some(xi) = basis.dense(&x) else {
                     continue;
                 };
                 let (want, rf, rg) = controller_ii(&design, &xi, &e, xd_n, &theta_f, &theta_g);
@@ -363,7 +439,7 @@ mod tests {
                 compared += 1;
             }
         }
-        assert!(compared > 7000, "{compared}");
+        assert!(compared > 12_000, "{compared}");
     }
 
     #[test]
