@@ -25,9 +25,11 @@ fn config() -> Config {
     }
 }
 
-const PRESETS: [&str; 8] = [
+const PRESETS: [&str; 10] = [
     "example1",
     "example2",
+    "example1-rbf",
+    "example2-self-organising",
     "pendulum",
     "abs-dry-fuzzy-2axle",
     "abs-snow-id",

@@ -269,6 +269,7 @@ fn random_edits_never_trap_the_module() {
     const CASES: u64 = 300;
     let names = [
         "example2",
+        "example2-self-organising",
         "pendulum",
         "abs-dry-fuzzy-2axle",
         "dry-to-ice",

@@ -105,11 +105,17 @@ impl Lab for TrackingSim {
             return Value::Null;
         }
         let c = self.learned_curve(121);
+        let [x, x_dot] = self.state();
         serde_json::json!({
+            "state": [x, x_dot],
             "learned": {
                 "x": c.x, "x_dot": c.x_dot, "f_true": c.f_true, "f_hat": finite(c.f_hat),
                 "g_true": c.g_true, "g_hat": finite(c.g_hat),
-            }
+            },
+            // A network's units (none for the fuzzy system) and when a growing one added them.
+            "centres": self.centres(),
+            "widths": self.widths(),
+            "added_at": self.units_added_at(),
         })
     }
     fn as_any(&self) -> &dyn Any {

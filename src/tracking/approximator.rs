@@ -132,6 +132,14 @@ impl Approximator {
         }
     }
 
+    /// A network's Gaussian widths (none for the fuzzy system).
+    pub fn widths(&self) -> Option<Vec<f64>> {
+        match self {
+            Approximator::Fuzzy(_) => None,
+            Approximator::Rbf(n) | Approximator::SelfOrganising(n, _) => Some(n.widths()),
+        }
+    }
+
     /// True when a self-organising network's rule wants a unit at `x` for error `e`.
     pub fn wants_unit(&self, x: &[f64], e: f64) -> bool {
         match self {

@@ -447,6 +447,11 @@ impl TrackingSim {
             .map_or_else(Vec::new, |a| a.centres())
     }
 
+    /// A network's Gaussian widths (none for the fuzzy system and the ideal law).
+    pub fn widths(&self) -> Option<Vec<f64>> {
+        self.controller.approximator().and_then(|a| a.widths())
+    }
+
     /// Times at which a self-organising network added a unit, s.
     pub fn units_added_at(&self) -> &[f64] {
         &self.added

@@ -89,3 +89,19 @@ test('the static build works under a sub-path', async () => {
     await sub.close();
   }
 });
+
+test('approximators side by side: the units plane, the growth chart and one summary column each', async () => {
+  const { page, errors } = await open(run.browser, `${run.url}?lab=tracking&preset=example2-self-organising&lanes=fuzzy,rbf`);
+  const heads = await page.$$eval('#summary tr.runs th', (ths) => ths.map((t) => t.textContent));
+  assert.deepEqual(heads, ['', 'self-organising RBF', 'fuzzy system (11)-(13)', 'Gaussian RBF network', '']);
+  const units = await page.$$eval('#summary tr[data-key="units_final"] td.value', (tds) => tds.map((t) => t.textContent));
+  assert.ok(Number(units[0]) > 1, `units ${units}`);
+  assert.deepEqual(units.slice(1), ['—', '—'], 'only the growing network has a unit count');
+  assert.match(await page.textContent('#charts figcaption'), /self-organising RBF: \d+ units, the last added at t = \d+\.\d\d s/);
+  assert.equal(await page.locator('#units').count(), 1);
+  // Unchecking a compared approximator drops its column.
+  await page.uncheck('#lanes input[value="rbf"]');
+  await page.waitForFunction(() => document.querySelectorAll('#summary tr.runs th').length === 4);
+  assert.deepEqual(errors, []);
+  await page.close();
+});

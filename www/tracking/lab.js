@@ -3,8 +3,11 @@
 import { el } from '../form.js';
 import { fmt } from '../lab_page.js';
 import { makeChart, PALETTE } from '../charts.js';
+import { makeUnitsView } from './units_view.js';
 
 const WINDOW_S = 2; // seconds of history shown while playing
+const TRAIL_ROWS = 300; // recorded rows of the state's trail in the units view
+const NEW_UNIT_S = 0.25; // a unit added this recently (simulated time) is ringed
 
 const SUMMARY_ROWS = [
   ['max_abs_e_after_0_5s', 'max |e|, t ≥ 0.5 s', 'rad'],
@@ -16,24 +19,36 @@ const SUMMARY_ROWS = [
   ['envelope_violations', 'envelope violations (31)/(49)', 'samples'],
   ['envelope_min_margin', 'min envelope margin', ''],
   ['diverged_at_s', 'diverged at', 's'],
+  ['units_final', 'units at the end', ''],
   ['steps', 'RK4 steps', ''],
 ];
+
+/** The fuzzy rule grid's centres, for the units view (a network's come from the run). */
+function ruleCentres(config) {
+  const [a, b] = config.fuzzy.inputs.map((i) => i.centres ?? []);
+  return a.flatMap((x) => b.map((y) => [x, y]));
+}
 
 export const trackingLab = {
   name: 'tracking',
   defaultPreset: 'example1',
   speeds: [0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50, 100],
+  // Other approximators on the same reference and seed, side by side with the charted one.
+  choices: { legend: 'Approximators compared', field: 'approximator.kind', defaults: [] },
 
-  mount({ results }) {
+  mount({ results, options, colours }) {
+    const label = Object.fromEntries(options.map((o) => [o.value, o.label]));
     const chartHost = el('section', { className: 'charts', id: 'charts' });
     const summaryTable = el('table', { id: 'summary', className: 'summary' });
     results.append(chartHost, el('section', { className: 'summary-box' }, el('h2', { textContent: 'Summary' }), summaryTable));
     let charts = null;
     let names = null;
 
-    function build(columns) {
+    function build(columns, runs) {
       if (charts) for (const c of charts.all) c.destroy();
-      names = columns.join(',');
+      charts?.units?.el.remove();
+      names = `${columns.join(',')}|${runs.map((r) => r.key).join(',')}`;
+      const others = runs.slice(1);
       const thetaF = columns.filter((n) => n.startsWith('theta_f'));
       const thetaG = columns.filter((n) => n.startsWith('theta_g'));
       const c = { all: [], thetaFNames: thetaF, thetaGNames: thetaG };
@@ -45,22 +60,54 @@ export const trackingLab = {
         series: [{ label: 'σ' }, { label: '+bound', color: '#999', dash: [4, 4] }, { label: '−bound', color: '#999', dash: [4, 4] }] });
       if (thetaF.length) add('thetaF', { title: 'Adaptation parameters θ_f (25)', yLabel: 'θ_f', series: thetaF.map((n, i) => ({ label: n.replace('theta_f', 'θ'), color: PALETTE[i % 12] })) });
       if (thetaG.length) add('thetaG', { title: 'Adaptation parameters θ_g', yLabel: 'θ_g', series: thetaG.map((n, i) => ({ label: n.replace('theta_g', 'θ'), color: PALETTE[i % 12] })) });
+      // The learned functions of the charted run, and of each compared one.
+      const hat = (sym, colour) => [{ label: `${sym} ${label[runs[0].key] ?? ''}`, color: colour, width: 2 },
+        ...others.map((r) => ({ label: `${sym} ${label[r.key]}`, color: colours[r.key], dash: [5, 3] }))];
       if (thetaF.length) add('learnF', { title: 'Learned f along x′: true f vs θ_fᵀξ', xLabel: 'x′ [rad/s]', yLabel: 'f', time: false,
-        series: [{ label: 'true f', color: '#444' }, { label: 'θ_fᵀξ', color: '#1f77b4', width: 2 }] });
+        series: [{ label: 'true f', color: '#444' }, ...hat('θ_fᵀξ', '#1f77b4')] });
       if (thetaG.length) add('learnG', { title: 'Learned g along x′: true g vs θ_gᵀξ', xLabel: 'x′ [rad/s]', yLabel: 'g', time: false,
-        series: [{ label: 'true g', color: '#444' }, { label: 'θ_gᵀξ', color: '#2ca02c', width: 2 }] });
+        series: [{ label: 'true g', color: '#444' }, ...hat('θ_gᵀξ', '#2ca02c')] });
+      if (columns.includes('units')) add('units', { title: 'Units of the self-organising network', yLabel: 'units', series: [{ label: 'units', color: '#d62728', width: 2 }] });
+      if (thetaF.length) c.plane = makeUnitsView(chartHost);
       charts = c;
     }
 
-    function renderSummary(s) {
-      const values = { ...s, diverged_at_s: s.outcome?.status === 'diverged' ? s.outcome.at_s : null };
-      summaryTable.replaceChildren(...SUMMARY_ROWS.map(([key, label, unit]) => {
-        const row = el('tr', {}, el('th', { textContent: label }),
-          el('td', { textContent: fmt(values[key]), className: 'value' }), el('td', { textContent: unit, className: 'unit' }));
+    function drawPlane(state, run) {
+      const snap = run.snapshot;
+      if (!charts.plane || !snap) return;
+      const b = run.buffers[0];
+      const n = b.length;
+      const from = Math.max(0, n - TRAIL_ROWS);
+      const network = snap.centres.length > 0;
+      const recent = snap.added_at.filter((t) => t > run.time - NEW_UNIT_S).length;
+      const last = snap.added_at[snap.added_at.length - 1];
+      const kind = label[state.config.approximator?.kind] ?? 'fuzzy system';
+      charts.plane.draw({
+        title: network
+          ? `${kind}: ${snap.centres.length} units${last === undefined ? '' : `, the last added at t = ${last.toFixed(2)} s`}`
+          : `fuzzy system: ${ruleCentres(state.config).length} rules (the sets' centres)`,
+        domains: state.config.fuzzy.inputs.map((i) => i.domain),
+        centres: network ? snap.centres : ruleCentres(state.config),
+        widths: snap.widths,
+        trail: { xs: b.get('x').subarray(from), ys: b.get('x_dot').subarray(from) },
+        state: snap.state,
+        newest: recent,
+      });
+    }
+
+    /** One value column per run, the charted one first. */
+    function renderSummary(runs) {
+      const values = runs.map(({ summary: s }) => ({ ...s, diverged_at_s: s.outcome?.status === 'diverged' ? s.outcome.at_s : null }));
+      const head = runs.length > 1
+        ? [el('tr', { className: 'runs' }, el('th'), ...runs.map((r) => el('th', { textContent: label[r.key] })), el('th'))]
+        : [];
+      summaryTable.replaceChildren(...head, ...SUMMARY_ROWS.map(([key, name, unit]) => {
+        const row = el('tr', {}, el('th', { textContent: name }),
+          ...values.map((v) => el('td', { textContent: fmt(v[key]), className: 'value' })), el('td', { textContent: unit, className: 'unit' }));
         row.dataset.key = key;
         return row;
       }));
-      summaryTable.classList.toggle('diverged', s.outcome?.status === 'diverged');
+      summaryTable.classList.toggle('diverged', runs[0].summary.outcome?.status === 'diverged');
     }
 
     return {
@@ -69,7 +116,7 @@ export const trackingLab = {
         const run = state.runs[0];
         if (!run) return;
         const b = run.buffers[0];
-        if (b.names.join(',') !== names) build(b.names);
+        if (`${b.names.join(',')}|${state.runs.map((r) => r.key).join(',')}` !== names) build(b.names, state.runs);
         const t = b.get('t');
         const now = run.time;
         const window = state.playing ? [Math.max(0, now - WINDOW_S), Math.max(WINDOW_S, now)] : null;
@@ -81,14 +128,18 @@ export const trackingLab = {
         charts.sigma.set([t, b.get('sigma'), upper, lower], window);
         if (charts.thetaF) charts.thetaF.set([t, ...charts.thetaFNames.map((n) => b.get(n))], window);
         if (charts.thetaG) charts.thetaG.set([t, ...charts.thetaGNames.map((n) => b.get(n))], window);
+        if (charts.units) charts.units.set([t, b.get('units')], window);
         const learned = run.snapshot?.learned;
         if (learned && charts.learnF) {
-          const nan = (v) => Float64Array.from(v, (x) => (x === null ? NaN : x));
-          charts.learnF.set([learned.x_dot, learned.f_true, nan(learned.f_hat)]);
+          const nan = (v) => Float64Array.from(v ?? [], (x) => (x === null ? NaN : x));
+          // The compared runs' curves along the same x′ (each at its own state's x).
+          const others = state.runs.slice(1).map((r) => r.snapshot?.learned ?? {});
+          charts.learnF.set([learned.x_dot, learned.f_true, nan(learned.f_hat), ...others.map((o) => nan(o.f_hat))]);
           charts.learnF.plot.setTitle?.(`Learned f along x′ at x = ${learned.x.toFixed(3)}: true f vs θ_fᵀξ`);
-          if (charts.learnG) charts.learnG.set([learned.x_dot, learned.g_true, nan(learned.g_hat)]);
+          if (charts.learnG) charts.learnG.set([learned.x_dot, learned.g_true, nan(learned.g_hat), ...others.map((o) => nan(o.g_hat))]);
         }
-        renderSummary(run.summary);
+        drawPlane(state, run);
+        renderSummary(state.runs);
       },
       status(state) {
         const run = state.runs[0];
