@@ -142,7 +142,7 @@ impl Partition {
 /// grades are then a multiplication, not a division, after `v` is known. They agree with the
 /// membership formulas to a rounding.
 #[inline(always)]
-pub(super) fn fire_shoulder_triangle(c: &[f64], v: f64) -> Option<(usize, [f64; 2])> {
+pub fn fire_shoulder_triangle(c: &[f64], v: f64) -> Option<(usize, [f64; 2])> {
     let last = c.len() - 1;
     if v.is_nan() {
         return None;

@@ -73,6 +73,26 @@ pub fn all() -> Vec<Preset> {
             "Tracking lab: Example 2 with a self-organising RBF network that adds a unit where the state is far from every centre and |e| is large",
             LabConfig::Tracking(tracking::example2_self_organising()),
         ),
+        preset(
+            "convergence-rich",
+            "Tracking lab: Example 1 on a persistently exciting reference (three sines): theta_f converges towards the best fit theta*",
+            LabConfig::Tracking(tracking::convergence_rich()),
+        ),
+        preset(
+            "convergence-poor",
+            "Tracking lab: Example 1 on a slow sine: good tracking, but theta_f stays far from theta*",
+            LabConfig::Tracking(tracking::convergence_poor()),
+        ),
+        preset(
+            "theorem-ii",
+            "Tracking lab, Theorem 1(ii): f exactly theta_true^T xi, eta = 0, so e -> 0",
+            LabConfig::Tracking(tracking::theorem_ii()),
+        ),
+        preset(
+            "envelope-tight",
+            "Tracking lab: Example 1 from 0.5 rad off with large eps1, eps2: sigma decays at mu and the bound (31) is nearly tight",
+            LabConfig::Tracking(tracking::envelope_tight()),
+        ),
     ];
     for two_axle in [false, true] {
         for (short, surface) in abs::SURFACE_NAMES {

@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::controller::{Controller, FuzzyKnownG, FuzzyUnknownG, IdealLaw};
-use super::plant::{ElectricDrive, InvertedPendulum, Plant};
+use super::plant::{ElectricDrive, FuzzyBasis, InvertedPendulum, Plant};
 use super::reference::Reference;
 use crate::error::{check, ConfigError};
 use crate::fuzzy::FuzzyConfig;
@@ -49,6 +49,8 @@ pub enum PlantKind {
     ElectricDrive,
     /// The inverted pendulum on a cart.
     InvertedPendulum,
+    /// `f = theta_true^T xi(x)` on the fuzzy sets, constant `g` (Theorems 1(ii), 2(ii)).
+    FuzzyBasis,
 }
 
 /// The plant and its initial state. Fields of the other plant kind are kept but unused, so a
@@ -72,6 +74,16 @@ pub struct PlantConfig {
     pub gravity: f64,
     /// Initial state `[x(0), x'(0)]`.
     pub x0: [f64; 2],
+    /// Fuzzy-basis plant: `theta_true`, one value per rule of `fuzzy`.
+    #[serde(default)]
+    pub basis_theta: Vec<f64>,
+    /// Fuzzy-basis plant: the constant `g`.
+    #[serde(default = "default_basis_g")]
+    pub basis_g: f64,
+}
+
+fn default_basis_g() -> f64 {
+    100.0
 }
 
 /// Which reference.
@@ -84,6 +96,8 @@ pub enum ReferenceKind {
     Step,
     /// `x_d = amplitude sin(omega t)`.
     Sine,
+    /// `x_d = sum of A_i sin(omega_i t)` over `sines`: a persistently exciting reference.
+    Sines,
 }
 
 /// The desired trajectory.
@@ -103,6 +117,9 @@ pub struct ReferenceConfig {
     pub step_time: f64,
     /// Sine: angular frequency, rad/s.
     pub omega: f64,
+    /// Sines: `[A_i, omega_i]` pairs (rad, rad/s).
+    #[serde(default)]
+    pub sines: Vec<[f64; 2]>,
     /// Reference model natural frequency, rad/s (20 for `400/(s^2+40s+400)`).
     pub model_wn: f64,
     /// Reference model damping ratio (1 for `400/(s^2+40s+400)`).
@@ -248,6 +265,8 @@ pub struct TrackingModel {
     pub x_dot_domain: [f64; 2],
     /// True when the approximator is a self-organising network (its units are traced).
     pub grows: bool,
+    /// The operating region: the fuzzy inputs' domains (where `theta*` is fitted).
+    pub domains: [[f64; 2]; 2],
 }
 
 /// Columns of the tracking trace besides the parameters.
@@ -288,7 +307,7 @@ impl TrackingConfig {
                 HEAD_COLUMNS + params[0] + params[1],
             )?;
         }
-        let plant = self.plant.build(self.divergence_limit)?;
+        let plant = self.plant.build(self.divergence_limit, &self.fuzzy)?;
         let reference = self.reference.build(self.seed)?;
         let disturbance = self.disturbance.build(self.seed)?;
         let disturbance_on = self.disturbance.kind != DisturbanceKind::None;
@@ -417,6 +436,7 @@ impl TrackingConfig {
             eps_total,
             input_names,
             x_dot_domain,
+            domains: [self.fuzzy.inputs[0].domain, self.fuzzy.inputs[1].domain],
             grows: matches!(
                 self.approximator.kind,
                 crate::tracking::approximator::ApproximatorKind::SelfOrganising
@@ -426,7 +446,7 @@ impl TrackingConfig {
 }
 
 impl PlantConfig {
-    fn build(&self, limit: f64) -> Result<Plant, ConfigError> {
+    fn build(&self, limit: f64, fuzzy: &FuzzyConfig) -> Result<Plant, ConfigError> {
         // The initial state must lie inside the divergence limit, or the run would stop at once.
         check::within("plant.x0.0", self.x0[0], -limit, limit)?;
         check::within("plant.x0.1", self.x0[1], -limit, limit)?;
@@ -441,6 +461,38 @@ impl PlantConfig {
                 half_length: check::positive("plant.half_length", self.half_length)?,
                 gravity: check::non_negative("plant.gravity", self.gravity)?,
             }),
+            PlantKind::FuzzyBasis => {
+                let partitions = fuzzy
+                    .inputs
+                    .iter()
+                    .enumerate()
+                    .map(|(i, c)| c.partition(&format!("fuzzy.inputs.{i}")))
+                    .collect::<Result<Vec<_>, _>>()?;
+                if partitions.len() != 2 || partitions.iter().any(|p| p.centres.is_none()) {
+                    return Err(ConfigError::new(
+                        "plant.kind",
+                        "must not be fuzzy_basis unless fuzzy has two inputs of shoulder-triangle centres",
+                    ));
+                }
+                let rules: usize = partitions.iter().map(|p| p.sets.len()).product();
+                if self.basis_theta.len() != rules {
+                    return Err(ConfigError::new(
+                        "plant.basis_theta",
+                        format!(
+                            "must have one value per fuzzy rule ({rules}), got {}",
+                            self.basis_theta.len()
+                        ),
+                    ));
+                }
+                for (i, v) in self.basis_theta.iter().enumerate() {
+                    check::finite(&format!("plant.basis_theta.{i}"), *v)?;
+                }
+                Plant::FuzzyBasis(FuzzyBasis::new(
+                    &partitions,
+                    self.basis_theta.clone(),
+                    check::positive("plant.basis_g", self.basis_g)?,
+                ))
+            }
         })
     }
 }
@@ -477,6 +529,22 @@ impl ReferenceConfig {
                 amplitude: self.amplitude,
                 omega: check::finite("reference.omega", self.omega)?,
             }),
+            ReferenceKind::Sines => {
+                if self.sines.is_empty() || self.sines.len() > 64 {
+                    return Err(ConfigError::new(
+                        "reference.sines",
+                        format!(
+                            "must list 1 to 64 [amplitude, omega] pairs, got {}",
+                            self.sines.len()
+                        ),
+                    ));
+                }
+                for (i, [a, w]) in self.sines.iter().enumerate() {
+                    check::finite(&format!("reference.sines.{i}.0"), *a)?;
+                    check::within(&format!("reference.sines.{i}.1"), *w, -1e4, 1e4)?;
+                }
+                Ok(Reference::Sines(self.sines.clone()))
+            }
         }
     }
 }

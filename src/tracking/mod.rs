@@ -5,6 +5,7 @@
 //! (14)-(16), the sliding surface of section 4.2.3 and the reference and disturbance signals.
 
 pub mod approximator;
+pub mod best_fit;
 pub mod config;
 pub mod controller;
 mod dynamics;

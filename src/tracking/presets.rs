@@ -49,6 +49,8 @@ pub fn example1() -> TrackingConfig {
             half_length: 0.5,
             gravity: 9.8,
             x0: [0.0, 0.0],
+            basis_theta: Vec::new(),
+            basis_g: 100.0,
         },
         reference: ReferenceConfig {
             kind: ReferenceKind::Levels,
@@ -57,6 +59,7 @@ pub fn example1() -> TrackingConfig {
             levels: Vec::new(),
             step_time: 0.0,
             omega: 1.0,
+            sines: Vec::new(),
             model_wn: 20.0,
             model_zeta: 1.0,
         },
@@ -196,5 +199,58 @@ pub fn example2_self_organising() -> TrackingConfig {
         grow_error: 1e-4,
         ..ApproximatorConfig::default()
     };
+    c
+}
+
+/// A persistently exciting reference: `x_d = sin(1.3 t) + 0.8 sin(13 t) + 0.4 sin(29 t)`, which
+/// visits every rule of the Figure 5 sets (|x'| up to about 23 rad/s).
+fn rich_reference(c: &mut TrackingConfig) {
+    c.reference.kind = ReferenceKind::Sines;
+    c.reference.sines = vec![[1.0, 1.3], [0.8, 13.0], [0.4, 29.0]];
+}
+
+/// Example 1 for 20 s on the persistently exciting reference: `theta_f` converges towards
+/// `theta*`.
+pub fn convergence_rich() -> TrackingConfig {
+    let mut c = example1();
+    c.t_end = 20.0;
+    rich_reference(&mut c);
+    c
+}
+
+/// Example 1 for 20 s on a slow sine (`0.5 sin(0.3 t)`): tracking is good but only the rules
+/// near `x' = 0` are excited, and `theta_f` stays far from `theta*`.
+pub fn convergence_poor() -> TrackingConfig {
+    let mut c = example1();
+    c.t_end = 20.0;
+    c.reference.kind = ReferenceKind::Sines;
+    c.reference.sines = vec![[0.5, 0.3]];
+    c
+}
+
+/// Theorem 1(ii): a plant whose `f` is exactly `theta_true^T xi` on the Figure 5 sets (the
+/// drive's friction curve at the set centres, 10 higher for N and 10 lower for P), `g = 100`,
+/// `eta = 0`, the exciting reference and `gamma_f = 5e4`: `e -> 0`.
+pub fn theorem_ii() -> TrackingConfig {
+    let mut c = convergence_rich();
+    c.plant.kind = PlantKind::FuzzyBasis;
+    c.plant.basis_theta = vec![
+        87.9, 86.0, 69.5, -49.5, -66.0, -67.9, 67.9, 66.0, 49.5, -69.5, -86.0, -87.9,
+    ];
+    c.plant.basis_g = 100.0;
+    c.controller.gamma_f = 5e4;
+    c
+}
+
+/// Example 1 from 0.5 rad off the reference, with eps1 = eps2 = 1000 so that k_s is small and
+/// sigma decays at mu, like the first term of the bound (31): the envelope is nearly tight
+/// through the transient.
+pub fn envelope_tight() -> TrackingConfig {
+    let mut c = example1();
+    c.t_end = 2.0;
+    c.plant.x0 = [0.5, 0.0];
+    c.controller.eps1 = 1000.0;
+    c.controller.eps2 = 1000.0;
+    c.record_every = 5;
     c
 }

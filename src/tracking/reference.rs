@@ -23,6 +23,9 @@ pub enum Reference {
         /// Angular frequency, rad/s.
         omega: f64,
     },
+    /// `x_d = sum_i A_i sin(omega_i t)`: several frequencies, a persistently exciting
+    /// reference; exact derivatives.
+    Sines(Vec<[f64; 2]>),
 }
 
 impl Reference {
@@ -31,13 +34,23 @@ impl Reference {
     pub fn input(&self, t: f64) -> f64 {
         match self {
             Reference::Model { w, .. } => w.value(t),
-            Reference::Sine { .. } => 0.0,
+            Reference::Sine { .. } | Reference::Sines(_) => 0.0,
         }
     }
 
     /// `[x_d, x_d', x_d'']` at time `t` from the model state `r = [x_d, x_d']` and input `w`.
     #[inline]
     pub fn desired(&self, t: f64, r: [f64; 2], w: f64) -> [f64; 3] {
+        if let Reference::Sines(terms) = self {
+            let mut out = [0.0; 3];
+            for &[a, omega] in terms {
+                let (s, c) = (libm::sin(omega * t), libm::cos(omega * t));
+                out[0] += a * s;
+                out[1] += a * omega * c;
+                out[2] -= a * omega * omega * s;
+            }
+            return out;
+        }
         match *self {
             Reference::Model { wn, zeta, .. } => {
                 [r[0], r[1], wn * wn * (w - r[0]) - 2.0 * zeta * wn * r[1]]
@@ -50,6 +63,7 @@ impl Reference {
                     -amplitude * omega * omega * s,
                 ]
             }
+            Reference::Sines(_) => unreachable!("handled above"),
         }
     }
 
@@ -58,7 +72,7 @@ impl Reference {
     pub fn state_derivative(&self, xd: [f64; 3]) -> [f64; 2] {
         match self {
             Reference::Model { .. } => [xd[1], xd[2]],
-            Reference::Sine { .. } => [0.0, 0.0],
+            Reference::Sine { .. } | Reference::Sines(_) => [0.0, 0.0],
         }
     }
 }

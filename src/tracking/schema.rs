@@ -223,6 +223,7 @@ pub fn schema() -> LabSchema {
                 ("levels", "levels → 400/(s²+40s+400)"),
                 ("step", "step → model"),
                 ("sine", "sine"),
+                ("sines", "sum of sines (exciting)"),
             ])
             .group(r),
         number("reference.amplitude", "amplitude")
@@ -272,6 +273,7 @@ pub fn schema() -> LabSchema {
             .options(&[
                 ("electric_drive", "electric drive (51)"),
                 ("inverted_pendulum", "inverted pendulum"),
+                ("fuzzy_basis", "f = θ_trueᵀξ (Theorem (ii))"),
             ])
             .group(p),
         number("plant.j", "J")
@@ -307,6 +309,14 @@ pub fn schema() -> LabSchema {
         number("plant.x0.0", "x(0)").unit("rad").group(p),
         number("plant.x0.1", "x′(0)").unit("rad/s").group(p),
         json("plant.x0", "x(0)"),
+        json("plant.basis_theta", "θ_true")
+            .help("fuzzy_basis plant: f = theta_true^T xi on the fuzzy sets, one value per rule"),
+        number("plant.basis_g", "g")
+            .positive()
+            .when(vec![is("plant.kind", &["fuzzy_basis"])])
+            .group(p)
+            .help("fuzzy_basis plant: the constant g"),
+        json("reference.sines", "sines").help("[amplitude, omega] pairs of the sum of sines"),
         json("fuzzy", "fuzzy sets").help(
             "the inputs' fuzzy sets (Figure 5): centres of shoulder triangles or explicit sets",
         ),

@@ -32,6 +32,7 @@ struct RunSettings {
     input_names: Vec<String>,
     x_dot_domain: [f64; 2],
     grows: bool,
+    domains: [[f64; 2]; 2],
 }
 
 /// A tracking-lab run in progress.
@@ -64,6 +65,10 @@ pub struct TrackingSim {
     xi: Option<crate::fuzzy::Regressor>,
     /// Times at which a self-organising network added a unit, s.
     added: Vec<f64>,
+    /// `[theta_f*, theta_g*]` over the units in use (see [`crate::tracking::best_fit`]).
+    theta_star: Option<[Vec<f64>; 2]>,
+    /// `||theta(0) - theta*||`.
+    param_error_initial: Option<f64>,
 }
 
 impl TrackingSim {
@@ -95,6 +100,7 @@ impl TrackingSim {
             input_names,
             x_dot_domain,
             grows,
+            domains,
         } = model;
         let len = THETA + params[0] + params[1];
         // theta_f and theta_g share the fuzzy sets, so both are as long as the rule count.
@@ -111,6 +117,14 @@ impl TrackingSim {
         .iter()
         .map(|s| s.to_string())
         .collect();
+        let mut controller = controller;
+        let theta_star = match controller.approximator_mut() {
+            Some(a) => crate::tracking::best_fit::best_fit(a, &plant, domains, theta_bounds),
+            None => None,
+        };
+        if theta_star.is_some() {
+            names.push("param_error".to_string());
+        }
         if grows {
             names.push("units".to_string());
         }
@@ -128,9 +142,12 @@ impl TrackingSim {
                 input_names,
                 x_dot_domain,
                 grows,
+                domains,
             },
             xi: controller.approximator().map(|a| a.regressor()),
             added: Vec::new(),
+            theta_star,
+            param_error_initial: None,
             controller,
             dyn_: Dynamics {
                 plant,
@@ -176,7 +193,30 @@ impl TrackingSim {
             }
             Err(e) => sim.diverge_no_rule(e),
         }
+        sim.param_error_initial = sim.param_error();
         sim
+    }
+
+    /// `||theta - theta*||` over the units in use (`theta_f` and `theta_g` together); None
+    /// when `theta*` is not known (the ideal law, more than 256 units).
+    pub fn param_error(&self) -> Option<f64> {
+        let star = self.theta_star.as_ref()?;
+        let units = star[0].len();
+        let mut sum = 0.0;
+        for (g, star) in star.iter().enumerate().take(self.dyn_.groups) {
+            let theta = &self.y[THETA + g * self.m[0]..][..units];
+            sum += theta
+                .iter()
+                .zip(star)
+                .map(|(t, s)| (t - s) * (t - s))
+                .sum::<f64>();
+        }
+        Some(sum.sqrt())
+    }
+
+    /// `[theta_f*, theta_g*]` over the units in use, when known.
+    pub fn theta_star(&self) -> Option<&[Vec<f64>; 2]> {
+        self.theta_star.as_ref()
     }
 
     /// Final time `T`, s.
@@ -269,8 +309,10 @@ impl TrackingSim {
             s.t, s.x, s.x_dot, s.x_d, s.e, s.sigma, s.u, s.k_s, s.eta, bound,
         ];
         let units = self.run.grows.then(|| self.units() as f64);
+        let param_error = self.param_error();
         self.trace.push_row(
             head.into_iter()
+                .chain(param_error)
                 .chain(units)
                 .chain(self.y[THETA..].iter().copied()),
         );
@@ -408,6 +450,14 @@ impl TrackingSim {
         }
         self.controller.units_changed(from, from + 1);
         self.added.push(self.time());
+        // theta* over the new set of units.
+        if self.theta_star.is_some() {
+            let domains = self.run.domains;
+            if let Some(a) = self.controller.approximator_mut() {
+                self.theta_star =
+                    crate::tracking::best_fit::best_fit(a, &self.dyn_.plant, domains, self.bounds);
+            }
+        }
     }
 
     /// `[theta_f^T xi(x), theta_g^T xi(x)]` with the current parameters (NaN where there is
@@ -518,6 +568,8 @@ impl TrackingSim {
         s.diverged_at_s = self.diverged.as_ref().map(|d| d.at_s);
         s.diverged_variable = self.diverged.as_ref().map(|d| d.variable.clone());
         s.units_final = self.run.grows.then(|| self.units());
+        s.param_error_initial = self.param_error_initial;
+        s.param_error_final = self.param_error();
         s
     }
 

@@ -56,6 +56,11 @@ pub struct TrackingSummary {
     /// Smallest `bound - sigma^2` over the recorded samples (negative when violated); null
     /// before the first.
     pub envelope_min_margin: Option<f64>,
+    /// Largest `sigma^2 / bound` over the recorded samples: how close the run comes to the
+    /// Theorem envelope (1 touches it); null before the first.
+    pub envelope_peak_ratio: Option<f64>,
+    /// Largest robust gain `k_s` of (33)/(50) over the run (0 for the ideal law).
+    pub max_k_s: f64,
     /// Final `theta_f` (null for the ideal law, or when a component is not finite).
     pub theta_f_final: Option<Vec<f64>>,
     /// Final `theta_g` (null unless controller II, or when a component is not finite).
@@ -66,6 +71,11 @@ pub struct TrackingSummary {
     pub sim_time_s: f64,
     /// Units of a self-organising network at the end (null for the other approximators).
     pub units_final: Option<usize>,
+    /// `||theta(0) - theta*||`, with `theta*` the least-squares best fit of `f` (and `g`) on the
+    /// operating region (null for the ideal law or when it is not computed).
+    pub param_error_initial: Option<f64>,
+    /// `||theta - theta*||` at the end (the best fit over the units then in use).
+    pub param_error_final: Option<f64>,
     /// Time at which the run diverged, s; null when it did not.
     pub diverged_at_s: Option<f64>,
     /// What diverged (`x`, `x'`, `regressor`, ...); null when the run did not diverge.
@@ -86,6 +96,8 @@ pub struct Metrics {
     max_abs_sigma: f64,
     violations: usize,
     min_margin: f64,
+    peak_ratio: f64,
+    max_k_s: f64,
 }
 
 impl Default for Metrics {
@@ -101,6 +113,8 @@ impl Default for Metrics {
             max_abs_sigma: 0.0,
             violations: 0,
             min_margin: f64::INFINITY,
+            peak_ratio: 0.0,
+            max_k_s: 0.0,
         }
     }
 }
@@ -121,6 +135,7 @@ impl Metrics {
         self.max_abs_u = self.max_abs_u.max(s.u.abs());
         self.energy += s.u * s.u * dt;
         self.max_abs_sigma = self.max_abs_sigma.max(s.sigma.abs());
+        self.max_k_s = self.max_k_s.max(s.k_s);
     }
 
     /// Accounts for one recorded sample, with the Theorem bound on `sigma^2` at that time.
@@ -132,6 +147,7 @@ impl Metrics {
             self.violations += 1;
         }
         self.min_margin = self.min_margin.min(margin);
+        self.peak_ratio = self.peak_ratio.max(s.sigma * s.sigma / bound);
     }
 
     /// Number of recorded samples so far.
@@ -152,11 +168,15 @@ impl Metrics {
             max_abs_sigma: self.max_abs_sigma,
             envelope_violations: self.violations,
             envelope_min_margin: any.then_some(self.min_margin),
+            envelope_peak_ratio: any.then_some(self.peak_ratio),
+            max_k_s: self.max_k_s,
             theta_f_final: None,
             theta_g_final: None,
             steps: 0,
             sim_time_s: 0.0,
             units_final: None,
+            param_error_initial: None,
+            param_error_final: None,
             diverged_at_s: None,
             diverged_variable: None,
         }
@@ -207,5 +227,7 @@ mod tests {
         assert!((r.rms_e.unwrap() - (0.05f64).sqrt()).abs() < 1e-15);
         assert_eq!(r.envelope_violations, 1);
         assert!((r.envelope_min_margin.unwrap() - (0.01 - 0.04)).abs() < 1e-15);
+        // sigma^2 / bound: 0.36 / 1 and 0.04 / 0.01.
+        assert!((r.envelope_peak_ratio.unwrap() - 4.0).abs() < 1e-12);
     }
 }

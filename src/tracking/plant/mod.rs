@@ -2,9 +2,11 @@
 
 mod arctangent;
 mod electric_drive;
+mod fuzzy_basis;
 mod inverted_pendulum;
 
 pub use electric_drive::ElectricDrive;
+pub use fuzzy_basis::FuzzyBasis;
 pub use inverted_pendulum::InvertedPendulum;
 
 /// A second-order plant (9): `x'' = f(x, x') + g(x, x') u + eta`.
@@ -14,6 +16,8 @@ pub enum Plant {
     ElectricDrive(ElectricDrive),
     /// The inverted pendulum, with a state-dependent `g`.
     InvertedPendulum(InvertedPendulum),
+    /// A drift that is exactly a fuzzy system (Theorems 1(ii), 2(ii)).
+    FuzzyBasis(FuzzyBasis),
 }
 
 impl Plant {
@@ -23,6 +27,7 @@ impl Plant {
         match self {
             Plant::ElectricDrive(p) => p.f(x),
             Plant::InvertedPendulum(p) => p.f(x),
+            Plant::FuzzyBasis(p) => p.f(x),
         }
     }
 
@@ -32,6 +37,7 @@ impl Plant {
         match self {
             Plant::ElectricDrive(p) => p.g(x),
             Plant::InvertedPendulum(p) => p.g(x),
+            Plant::FuzzyBasis(p) => p.g(),
         }
     }
 }
