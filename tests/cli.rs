@@ -113,7 +113,7 @@ fn csv_trace_has_a_header_and_every_nth_row() {
     std::fs::remove_file(&path).ok();
     let mut lines = text.lines();
     let header = lines.next().unwrap();
-    assert!(header.starts_with("t,x,x_dot,x_d,e,sigma,u,k_s,eta,bound,theta_f1"));
+    assert!(header.starts_with("t,x,x_dot,x_d,e,sigma,u,k_s,eta,bound,param_error,theta_f1"));
     assert!(header.ends_with("theta_g12"));
     // 5000 steps, every 500th recorded: rows at steps 0, 500, ..., 4500, plus the final state.
     assert_eq!(lines.count(), 11);
