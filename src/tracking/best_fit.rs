@@ -59,6 +59,12 @@ pub fn best_fit(
     }
     let l = cholesky(&a, m)?;
     let fit = |b: &[f64], [lo, hi]: [f64; 2]| {
+        // The bounds of a group the law does not use are not validated: no box then.
+        let (lo, hi) = if lo <= hi {
+            (lo, hi)
+        } else {
+            (f64::NEG_INFINITY, f64::INFINITY)
+        };
         let mut x: Vec<f64> = solve(&l, m, b)
             .into_iter()
             .map(|v| v.clamp(lo, hi))
