@@ -66,6 +66,22 @@ mod cli {
             #[arg(long)]
             config: bool,
         },
+        /// Run a preset or a JSON configuration once per factor, with the fields of --scale
+        /// multiplied by it, and print `[{factor, summary}]` as JSON (the epsilons' trade-off:
+        /// --scale controller.eps1,controller.eps2 --factors 0.25,0.5,1,2,4).
+        Sweep {
+            /// A preset name or a JSON file.
+            source: String,
+            /// Fields to scale together, comma separated.
+            #[arg(long, value_delimiter = ',', required = true)]
+            scale: Vec<String>,
+            /// The factors, comma separated.
+            #[arg(long, value_delimiter = ',', required = true)]
+            factors: Vec<f64>,
+            /// Change one field first, as for `run`.
+            #[arg(long = "set", value_name = "PATH=VALUE")]
+            set: Vec<String>,
+        },
         /// Print the form schema of one lab or of all: every field's path, label, unit, bounds,
         /// options and the settings that use it, as JSON.
         Schema {
@@ -157,6 +173,20 @@ mod cli {
                 },
             },
             Command::AbsTable => out(&json_text(&smclab::abs::table::abs_table())),
+            Command::Sweep {
+                source,
+                scale,
+                factors,
+                set,
+            } => {
+                let mut value = load(&source)?;
+                apply_sets(&mut value, &set)?;
+                let rows: Vec<Value> = smclab::shell::sweep::scale_sweep(&value, &scale, &factors)?
+                .into_iter()
+                .map(|(factor, summary)| serde_json::json!({"factor": factor, "summary": summary}))
+                .collect();
+                out(&json_text(&rows))
+            }
             Command::Run {
                 source,
                 set,
@@ -187,6 +217,20 @@ mod cli {
         ))
     }
 
+    /// Applies each `PATH=VALUE` of `--set`.
+    fn apply_sets(value: &mut Value, set: &[String]) -> Result<(), Failure> {
+        for kv in set {
+            let (path, text) = kv.split_once('=').ok_or_else(|| {
+                Failure(
+                    format!("--set takes PATH=VALUE, got `{}`", cut(kv.clone(), 80)),
+                    2,
+                )
+            })?;
+            set_path(value, path, parse_set_value(text))?;
+        }
+        Ok(())
+    }
+
     fn run_config(
         source: &str,
         set: &[String],
@@ -195,15 +239,7 @@ mod cli {
         print_config: bool,
     ) -> Result<u8, Failure> {
         let mut value = load(source)?;
-        for kv in set {
-            let (path, text) = kv.split_once('=').ok_or_else(|| {
-                Failure(
-                    format!("--set takes PATH=VALUE, got `{}`", cut(kv.clone(), 80)),
-                    2,
-                )
-            })?;
-            set_path(&mut value, path, parse_set_value(text))?;
-        }
+        apply_sets(&mut value, set)?;
         if let Some(n) = every {
             set_path(&mut value, "record_every", n.into())?;
         }

@@ -159,7 +159,7 @@ fn config_file_round_trip() {
 
 #[test]
 fn every_subcommand_has_help() {
-    for sub in ["presets", "run", "schema", "abs-table"] {
+    for sub in ["presets", "run", "schema", "abs-table", "sweep"] {
         let out = smclab(&[sub, "--help"]);
         assert!(out.status.success(), "{sub} --help");
         let text = String::from_utf8(out.stdout).unwrap();
@@ -195,4 +195,38 @@ fn schema_lists_every_lab_or_one() {
     let out = smclab(&["presets", "--lab", "vss", "--json"]);
     let list: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(list.as_array().unwrap().len(), 12);
+}
+
+#[test]
+fn the_eps_sweep_trades_error_for_gain() {
+    let out = smclab(&[
+        "sweep",
+        "example1",
+        "--scale",
+        "controller.eps1,controller.eps2",
+        "--factors",
+        "0.25,1,4",
+        "--set",
+        "t_end=1",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let rows: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let get = |i: usize, k: &str| rows[i]["summary"][k].as_f64().unwrap();
+    assert_eq!(rows.as_array().unwrap().len(), 3);
+    assert!(get(0, "max_abs_e_after_0_5s") < get(1, "max_abs_e_after_0_5s"));
+    assert!(get(1, "max_abs_e_after_0_5s") < get(2, "max_abs_e_after_0_5s"));
+    assert!(get(0, "max_k_s") > get(1, "max_k_s") && get(1, "max_k_s") > get(2, "max_k_s"));
+    let bad = smclab(&[
+        "sweep",
+        "example1",
+        "--scale",
+        "controller.eps1",
+        "--factors",
+        "-1",
+    ]);
+    assert_eq!(bad.status.code(), Some(2));
 }

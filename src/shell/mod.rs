@@ -8,6 +8,7 @@ pub mod lab;
 pub mod presets;
 pub mod run;
 pub mod schema;
+pub mod sweep;
 
 pub use config::LabConfig;
 pub use lab::Lab;

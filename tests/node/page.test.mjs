@@ -105,3 +105,13 @@ test('approximators side by side: the units plane, the growth chart and one summ
   assert.deepEqual(errors, []);
   await page.close();
 });
+
+test('the epsilon sweep draws the error falling and the gain rising as eps shrinks', async () => {
+  const { page, errors } = await open(run.browser, `${run.url}?lab=tracking&preset=example1&t_end=1`);
+  await page.click('#sweep');
+  await page.waitForSelector('#sweep-chart canvas', { timeout: 60000 });
+  assert.equal(await page.locator('#sweep-chart .chart').count(), 2);
+  assert.equal(await page.textContent('#sweep'), 'Sweep ε ×¼ … ×4');
+  assert.deepEqual(errors, []);
+  await page.close();
+});

@@ -6,6 +6,7 @@ import { withPath } from '../config_edit.js';
 import { el } from '../form.js';
 import { fmt } from '../lab_page.js';
 import { makeChart, PALETTE } from '../charts.js';
+import { makeSweepRunner } from '../sweep.js';
 import { makeRoadView } from './road_view.js';
 import { makeMuSlipView } from './mu_slip_view.js';
 
@@ -140,46 +141,33 @@ export const absLab = {
       summaryTable.replaceChildren(head, ...rows);
     }
 
-    let sweeping = null; // {cancel} while a sweep runs
-    const idle = 'Sweep delay 0–50 ms';
-
-    /** The distances of one lane over `delays`: an array, `{failed}`, or undefined when
-     * cancelled. */
-    function sweepLane(lane, delays) {
-      return new Promise((done) => {
-        const job = engine.sweep(lane.config, delays, {
-          progress: (msg) => {
-            sweepBtn.textContent = `Sweeping ${label[lane.key]}… ${Math.round(100 * msg.progress)} % (click to cancel)`;
-            if (msg.done) done(msg.values);
-          },
-          failed: (message) => done({ failed: message }),
-        });
-        sweeping = { cancel() { job.cancel(); done(undefined); } };
-      });
-    }
+    const sweeper = makeSweepRunner(engine, sweepBtn, 'Sweep delay 0–50 ms');
 
     async function sweep() {
-      if (sweeping) {
-        sweeping.cancel();
+      if (sweeper.busy()) {
+        sweeper.cancel();
         return;
       }
       sweepHost.replaceChildren();
       const delays = DELAYS_MS.map((d) => d / 1000);
+      const lanes = controller.runs();
+      const results = await sweeper.run(lanes.map((lane) => ({
+        label: label[lane.key],
+        key: lane.key,
+        configs: delays.map((d) => withPath(lane.config, 'brake.delay', d)),
+      })));
+      if (!results) return;
       const series = [];
       const data = [Float64Array.from(DELAYS_MS)];
       const notes = [];
-      for (const lane of controller.runs()) {
-        const result = await sweepLane(lane, delays);
-        if (result === undefined) break;
-        if (result.failed) {
-          notes.push(`${label[lane.key]}: ${result.failed}`);
-          continue;
+      results.forEach((r, i) => {
+        if (r.failed) {
+          notes.push(`${r.label}: ${r.failed}`);
+          return;
         }
-        data.push(Float64Array.from(result));
-        series.push({ label: label[lane.key], color: colours[lane.key], width: 2 });
-      }
-      sweeping = null;
-      sweepBtn.textContent = idle;
+        data.push(Float64Array.from(r.summaries, (s) => s.stopping_distance_m ?? NaN));
+        series.push({ label: r.label, color: colours[lanes[i].key], width: 2 });
+      });
       if (notes.length) sweepHost.append(el('p', { className: 'general-error', textContent: notes.join(' ') }));
       if (!series.length) return;
       const chart = makeChart(sweepHost, { title: 'Stopping distance against transport delay T_d', xLabel: 'T_d [ms]', yLabel: 'm', series, time: false, height: 230 });

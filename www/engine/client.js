@@ -138,9 +138,9 @@ export function createEngine({ createWorker, module, budgetMs = ANSWER_BUDGET_MS
     };
   }
 
-  /** ABS: stopping distance against brake delay, on its own worker. Hooks: `progress(msg)`
-   * with `{values, progress, done}`, `failed(message)`. */
-  function sweep(config, delays, { progress, failed }) {
+  /** A sweep: each of `configs` run to its end on a worker of its own. Hooks:
+   * `progress(msg)` with `{summaries, progress, done}`, `failed(message)`. */
+  function sweep(configs, { progress, failed }) {
     const ch = channel('sweep');
     const j = job(ch, {
       handle(msg, self) {
@@ -155,7 +155,7 @@ export function createEngine({ createWorker, module, budgetMs = ANSWER_BUDGET_MS
       },
       failed,
     });
-    ch.worker.postMessage({ type: 'sweep', job: j.id, config, delays });
+    ch.worker.postMessage({ type: 'sweep', job: j.id, configs });
     return { cancel: () => j.cancel() };
   }
 

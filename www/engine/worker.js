@@ -6,13 +6,13 @@
 // Messages in:  {type: 'init', module}                       (a compiled WebAssembly.Module)
 //               {type: 'run', job, runs: [{key, config}], play}
 //               {type: 'advance', job, seconds}              (play: advance every run)
-//               {type: 'sweep', job, config, delays}         (ABS: distance against T_d)
+//               {type: 'sweep', job, configs}                (a sweep: each config run to its end)
 //               {type: 'cancel', job}
 // Messages out: {type: 'ready', presets, schema}
 //               {type: 'rejected', job, message, field}       (the first run's config is invalid;
 //                                                              the job in flight goes on)
 //               {type: 'chunk', job, parts: [...], skipped, done, progress}
-//               {type: 'sweep', job, values, progress, done}
+//               {type: 'sweep', job, summaries, progress, done}
 //               {type: 'failed', job, message}
 import { initSync, presets, schema, Simulation } from '../pkg/smclab.js';
 
@@ -139,35 +139,33 @@ function start(msg) {
   else runToEnd(current);
 }
 
+/** Runs each config of a sweep to its end, in slices, and answers with their summaries. */
 async function sweep(msg) {
   const job = { job: msg.job, runs: [], sweep: true };
-  free(current);
   current = job;
-  const values = [];
-  for (const [k, d] of msg.delays.entries()) {
+  const summaries = [];
+  for (const [k, config] of msg.configs.entries()) {
     let sim;
     try {
-      sim = new Simulation({ ...msg.config, brake: { ...msg.config.brake, delay: d } });
+      sim = new Simulation(config);
     } catch (e) {
       self.postMessage({ type: 'failed', job: msg.job, ...errorOf(e) });
       current = null;
       return;
     }
-    const run = { sim, batch: MAX_FIRST_STEPS, dt: sim.stepSeconds(), owed: 0 };
-    job.runs = [run];
+    job.runs = [{ sim, batch: MAX_FIRST_STEPS, dt: sim.stepSeconds(), owed: 0 }];
     while (!sim.finished()) {
       slice(job, SLICE_MS);
-      const progress = (k + Math.min(1, sim.time() / sim.tEnd())) / msg.delays.length;
-      self.postMessage({ type: 'sweep', job: msg.job, values, progress, done: false });
+      const progress = (k + Math.min(1, sim.time() / sim.tEnd())) / msg.configs.length;
+      self.postMessage({ type: 'sweep', job: msg.job, summaries, progress, done: false });
       await yieldNow();
       if (current !== job) { sim.free(); return; }
     }
-    const s = sim.summary();
-    values.push(s.stopping_distance_m ?? NaN);
+    summaries.push(sim.summary());
     sim.free();
     job.runs = [];
   }
-  self.postMessage({ type: 'sweep', job: msg.job, values, progress: 1, done: true });
+  self.postMessage({ type: 'sweep', job: msg.job, summaries, progress: 1, done: true });
   current = null;
 }
 

@@ -3,11 +3,15 @@
 import { el } from '../form.js';
 import { fmt } from '../lab_page.js';
 import { makeChart, PALETTE } from '../charts.js';
+import { makeSweepRunner } from '../sweep.js';
+import { withPath } from '../config_edit.js';
 import { makeUnitsView } from './units_view.js';
 
 const WINDOW_S = 2; // seconds of history shown while playing
 const TRAIL_ROWS = 300; // recorded rows of the state's trail in the units view
 const NEW_UNIT_S = 0.25; // a unit added this recently (simulated time) is ringed
+const EPS_FACTORS = [0.25, 0.5, 1, 2, 4];
+const EPS_PATHS = ['controller.eps1', 'controller.eps2', 'controller.eps3', 'controller.eps4'];
 
 const SUMMARY_ROWS = [
   ['max_abs_e_after_0_5s', 'max |e|, t ≥ 0.5 s', 'rad'],
@@ -36,11 +40,39 @@ export const trackingLab = {
   // Other approximators on the same reference and seed, side by side with the charted one.
   choices: { legend: 'Approximators compared', field: 'approximator.kind', defaults: [] },
 
-  mount({ results, options, colours }) {
+  mount({ results, options, colours, controller, engine }) {
     const label = Object.fromEntries(options.map((o) => [o.value, o.label]));
     const chartHost = el('section', { className: 'charts', id: 'charts' });
     const summaryTable = el('table', { id: 'summary', className: 'summary' });
-    results.append(chartHost, el('section', { className: 'summary-box' }, el('h2', { textContent: 'Summary' }), summaryTable));
+    const sweepBtn = el('button', { id: 'sweep', type: 'button' });
+    const sweepHost = el('section', { className: 'charts sweep', id: 'sweep-chart' });
+    results.append(chartHost, el('section', { className: 'summary-box' }, el('h2', { textContent: 'Summary' }), summaryTable),
+      el('div', { className: 'toolbar' }, sweepBtn), sweepHost);
+
+    // The epsilons' trade-off (33)/(50): every eps_i scaled together, the error against the gain.
+    const sweeper = makeSweepRunner(engine, sweepBtn, 'Sweep ε ×¼ … ×4');
+    sweepBtn.addEventListener('click', async () => {
+      if (sweeper.busy()) {
+        sweeper.cancel();
+        return;
+      }
+      const base = controller.state.config;
+      const configs = EPS_FACTORS.map((f) => EPS_PATHS.reduce((c, p) => withPath(c, p, base.controller[p.split('.')[1]] * f), base));
+      const results = await sweeper.run([{ label: 'ε', configs }]);
+      if (!results) return;
+      sweepHost.replaceChildren();
+      const [r] = results;
+      if (r.failed) {
+        sweepHost.append(el('p', { className: 'general-error', textContent: r.failed }));
+        return;
+      }
+      const x = Float64Array.from(EPS_FACTORS);
+      const pick = (key) => Float64Array.from(r.summaries, (s) => s[key] ?? NaN);
+      makeChart(sweepHost, { title: 'max |e| for t ≥ 0.5 s against the ε scale', xLabel: 'ε / ε (set)', yLabel: 'rad', time: false, height: 200,
+        series: [{ label: 'max |e|', color: '#1f77b4', width: 2 }] }).set([x, pick('max_abs_e_after_0_5s')]);
+      makeChart(sweepHost, { title: 'max k_s (33)/(50) against the ε scale', xLabel: 'ε / ε (set)', yLabel: 'k_s', time: false, height: 200,
+        series: [{ label: 'max k_s', color: '#d62728', width: 2 }] }).set([x, pick('max_k_s')]);
+    });
     let charts = null;
     let names = null;
 
