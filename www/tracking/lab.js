@@ -23,6 +23,10 @@ const SUMMARY_ROWS = [
   ['envelope_violations', 'envelope violations (31)/(49)', 'samples'],
   ['envelope_min_margin', 'min envelope margin', ''],
   ['diverged_at_s', 'diverged at', 's'],
+  ['envelope_peak_ratio', 'peak σ² / bound', ''],
+  ['param_error_initial', '‖θ − θ*‖ at t = 0', ''],
+  ['param_error_final', '‖θ − θ*‖ at the end', ''],
+  ['max_k_s', 'max k_s', ''],
   ['units_final', 'units at the end', ''],
   ['steps', 'RK4 steps', ''],
 ];
@@ -99,6 +103,7 @@ export const trackingLab = {
         series: [{ label: 'true f', color: '#444' }, ...hat('θ_fᵀξ', '#1f77b4')] });
       if (thetaG.length) add('learnG', { title: 'Learned g along x′: true g vs θ_gᵀξ', xLabel: 'x′ [rad/s]', yLabel: 'g', time: false,
         series: [{ label: 'true g', color: '#444' }, ...hat('θ_gᵀξ', '#2ca02c')] });
+      if (columns.includes('param_error')) add('paramError', { title: '‖θ − θ*‖: distance to the best fit θ* on the operating region', yLabel: '‖θ − θ*‖', series: [{ label: '‖θ − θ*‖', color: '#9467bd', width: 2 }] });
       if (columns.includes('units')) add('units', { title: 'Units of the self-organising network', yLabel: 'units', series: [{ label: 'units', color: '#d62728', width: 2 }] });
       if (thetaF.length) c.plane = makeUnitsView(chartHost);
       charts = c;
@@ -161,6 +166,7 @@ export const trackingLab = {
         if (charts.thetaF) charts.thetaF.set([t, ...charts.thetaFNames.map((n) => b.get(n))], window);
         if (charts.thetaG) charts.thetaG.set([t, ...charts.thetaGNames.map((n) => b.get(n))], window);
         if (charts.units) charts.units.set([t, b.get('units')], window);
+        if (charts.paramError) charts.paramError.set([t, b.get('param_error')], window);
         const learned = run.snapshot?.learned;
         if (learned && charts.learnF) {
           const nan = (v) => Float64Array.from(v ?? [], (x) => (x === null ? NaN : x));
