@@ -93,6 +93,21 @@ pub fn all() -> Vec<Preset> {
             "Tracking lab: Example 1 from 0.5 rad off with large eps1, eps2: sigma decays at mu and the bound (31) is nearly tight",
             LabConfig::Tracking(tracking::envelope_tight()),
         ),
+        preset(
+            "example1-limited-off",
+            "Tracking lab: Example 1 with |u| <= 6 (report section 6), the laws as written: the parameters wind up towards their bounds",
+            LabConfig::Tracking(tracking::example1_limited_off()),
+        ),
+        preset(
+            "example1-limited-freeze",
+            "Tracking lab: Example 1 with |u| <= 6, adaptation frozen while the command is beyond the limit",
+            LabConfig::Tracking(tracking::example1_limited_freeze()),
+        ),
+        preset(
+            "example1-limited-modified",
+            "Tracking lab: Example 1 with |u| <= 6, adaptation on the modified sliding variable sigma - chi",
+            LabConfig::Tracking(tracking::example1_limited_modified()),
+        ),
     ];
     for two_axle in [false, true] {
         for (short, surface) in abs::SURFACE_NAMES {

@@ -2,6 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::controller::anti_windup::{AntiWindup, Limit};
 use super::controller::{Controller, FuzzyKnownG, FuzzyUnknownG, IdealLaw};
 use super::plant::{ElectricDrive, FuzzyBasis, InvertedPendulum, Plant};
 use super::reference::Reference;
@@ -215,6 +216,10 @@ pub struct ControllerConfig {
     pub g_lower: f64,
     /// Actuator limit: `|u| <= u_max`; `null` for none.
     pub u_max: Option<f64>,
+    /// What the adaptation does under the limit: `off`, `freeze` or `modified` (report
+    /// section 6).
+    #[serde(default)]
+    pub anti_windup: AntiWindup,
     /// Continuous or sampled.
     pub mode: ControlMode,
     /// Sampling period (sampled mode), s: a whole number of `dt`.
@@ -267,6 +272,8 @@ pub struct TrackingModel {
     pub grows: bool,
     /// The operating region: the fuzzy inputs' domains (where `theta*` is fitted).
     pub domains: [[f64; 2]; 2],
+    /// True when the adaptation uses the modified sliding variable (its `chi` is integrated).
+    pub modified_sigma: bool,
 }
 
 /// Columns of the tracking trace besides the parameters.
@@ -416,7 +423,11 @@ impl TrackingConfig {
                 (Controller::FuzzyUnknownG(law), eps_total)
             }
         };
+        let limit = Limit::new(c.u_max, c.anti_windup);
+        let mut controller = controller;
+        controller.set_limit(limit);
         Ok(TrackingModel {
+            modified_sigma: matches!(limit, Some(l) if l.mode == AntiWindup::Modified),
             t_end: self.t_end,
             dt: self.dt,
             record_every: self.record_every,

@@ -40,6 +40,8 @@ pub(super) struct Dynamics {
     pub(super) step_eta: Option<f64>,
     pub(super) held_w: HeldLevel,
     pub(super) held_eta: HeldLevel,
+    /// The saturation's part of `sigma` (the modified sliding variable), held over a step.
+    pub(super) chi: f64,
 }
 
 /// Offset of `theta_f` in the state vector `[x, x', x_d, x_d', theta_f.., theta_g..]`.
@@ -108,6 +110,7 @@ impl Dynamics {
                     xd_n: xd[2],
                     theta_f,
                     theta_g,
+                    chi: self.chi,
                 };
                 let mut rates = AdaptationRates {
                     theta_f: df,
@@ -140,6 +143,8 @@ impl Dynamics {
             u,
             k_s: out.k_s,
             eta,
+            u_cmd: out.u,
+            g_hat: out.g_hat,
         })
     }
 
@@ -170,9 +175,10 @@ impl Dynamics {
         held.moving.clear();
         held.moving.extend_from_slice(scratch.indices());
         held.out = ControlOutput {
-            u: s.u,
+            u: s.u_cmd,
             sigma: s.sigma,
             k_s: s.k_s,
+            g_hat: s.g_hat,
         };
         Ok(())
     }

@@ -2,6 +2,7 @@
 
 use super::approximator::{ApproximatorConfig, ApproximatorKind};
 use super::config::*;
+use super::controller::anti_windup::AntiWindup;
 use crate::fuzzy::{FuzzyConfig, InputConfig};
 
 fn labels(names: &[&str]) -> Option<Vec<String>> {
@@ -90,6 +91,7 @@ pub fn example1() -> TrackingConfig {
             eps4: 50.0,
             g_lower: 50.0,
             u_max: None,
+            anti_windup: Default::default(),
             mode: ControlMode::Continuous,
             ts: 1e-3,
         },
@@ -253,4 +255,28 @@ pub fn envelope_tight() -> TrackingConfig {
     c.controller.eps2 = 1000.0;
     c.record_every = 5;
     c
+}
+
+/// Example 1 with the actuator limited to |u| <= 6, half the model-inverse peak of about 12.4
+/// after each reference step, and the adaptation's protection `mode`.
+fn limited(mode: AntiWindup) -> TrackingConfig {
+    let mut c = example1();
+    c.controller.u_max = Some(6.0);
+    c.controller.anti_windup = mode;
+    c
+}
+
+/// Example 1 limited to |u| <= 6 with the laws as written: the parameters wind up.
+pub fn example1_limited_off() -> TrackingConfig {
+    limited(AntiWindup::Off)
+}
+
+/// Example 1 limited to |u| <= 6, adaptation frozen while saturated.
+pub fn example1_limited_freeze() -> TrackingConfig {
+    limited(AntiWindup::Freeze)
+}
+
+/// Example 1 limited to |u| <= 6, adaptation on the modified sliding variable.
+pub fn example1_limited_modified() -> TrackingConfig {
+    limited(AntiWindup::Modified)
 }

@@ -129,6 +129,15 @@ fn controller() -> Vec<Field> {
             .positive()
             .group(g)
             .help("actuator limit |u| <= u_max; empty for none"),
+        field("controller.anti_windup", "under u_max", FieldKind::Select)
+            .options(&[
+                ("off", "adapt as written"),
+                ("freeze", "freeze adaptation"),
+                ("modified", "modified σ − χ"),
+            ])
+            .when(law(FUZZY))
+            .group(g)
+            .help("what the adaptation does while the actuator limit is active (report section 6)"),
         field("controller.mode", "mode", FieldKind::Select)
             .options(&[("continuous", "continuous"), ("sampled", "sampled (ZOH)")])
             .group(g),

@@ -33,6 +33,7 @@ struct RunSettings {
     x_dot_domain: [f64; 2],
     grows: bool,
     domains: [[f64; 2]; 2],
+    modified_sigma: bool,
 }
 
 /// A tracking-lab run in progress.
@@ -101,6 +102,7 @@ impl TrackingSim {
             x_dot_domain,
             grows,
             domains,
+            modified_sigma,
         } = model;
         let len = THETA + params[0] + params[1];
         // theta_f and theta_g share the fuzzy sets, so both are as long as the rule count.
@@ -143,6 +145,7 @@ impl TrackingSim {
                 x_dot_domain,
                 grows,
                 domains,
+                modified_sigma,
             },
             xi: controller.approximator().map(|a| a.regressor()),
             added: Vec::new(),
@@ -161,6 +164,7 @@ impl TrackingSim {
                 step_eta: None,
                 held_w: HeldLevel::default(),
                 held_eta: HeldLevel::default(),
+                chi: 0.0,
             },
             rk: SparseTailRk4::new(groups, params[0]),
             dy: vec![0.0; len],
@@ -375,6 +379,16 @@ impl TrackingSim {
             }
         }
         if let Some(s) = first {
+            if self.run.modified_sigma {
+                // chi' = -(mu + k_s) chi + g_hat (u_applied - u_commanded), held over the step.
+                self.dyn_.chi = crate::tracking::controller::anti_windup::chi_step(
+                    self.dyn_.chi,
+                    self.mu + s.k_s,
+                    dt,
+                    s.g_hat,
+                    s.u - s.u_cmd,
+                );
+            }
             self.metrics.on_step(&s, dt);
             if self.step == self.next_record {
                 self.next_record += self.run.record_every;

@@ -25,6 +25,10 @@ pub struct Sample {
     pub k_s: f64,
     /// Disturbance `eta`.
     pub eta: f64,
+    /// The law's command before the actuator limit.
+    pub u_cmd: f64,
+    /// The law's value of `g` (known, or `theta_g^T xi`).
+    pub g_hat: f64,
 }
 
 /// The summary a run reports: one JSON object on the CLI, a JS object from the wasm API.

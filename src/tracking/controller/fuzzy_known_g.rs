@@ -1,5 +1,6 @@
 //! Controller I (27): `f` unknown and approximated by a fuzzy system, `g` known.
 
+use super::anti_windup::Limit;
 use super::gains::KnownGGain;
 use super::{AdaptationRates, ControlInput, ControlOutput, Params, RuleMarks, TrackingLaw};
 use crate::fuzzy::{Firing, NoRuleFires, Regressor};
@@ -24,6 +25,8 @@ pub struct FuzzyKnownG {
     xi: Regressor,
     /// (33) folded from `d_f`, `eps1`, `eps2` and, with a disturbance, `(d, eps3)`.
     gain: KnownGGain,
+    /// The actuator limit and its protection, when both are set.
+    pub limit: Option<Limit>,
 }
 
 impl FuzzyKnownG {
@@ -52,6 +55,7 @@ impl FuzzyKnownG {
             approx,
             xi,
             gain,
+            limit: None,
         }
     }
 }
@@ -76,7 +80,7 @@ impl TrackingLaw for FuzzyKnownG {
         // x_d^(n) - k^T e - mu sigma of (27).
         let known = input.xd_n - self.surface.k_dot_e(&input.e) - self.mu * sigma;
         let g = plant.g(&input.x);
-        let (gain, gamma_f, bounds) = (self.gain, self.gamma_f, self.bounds_f);
+        let (gain, gamma_f, bounds, limit) = (self.gain, self.gamma_f, self.bounds_f, self.limit);
         let law = |xi: &[(usize, f64)], rates: &mut AdaptationRates<M>| {
             let theta = &input.theta_f;
             // theta_f^T xi (13) and ||xi||^2 in one pass over the firing rules.
@@ -89,14 +93,23 @@ impl TrackingLaw for FuzzyKnownG {
             // (33) with h = ||xi|| ||theta_bar - theta_under||; u_s = -k_s sigma (32).
             let k_s = gain.at(norm_sq);
             let u = ((known - k_s * sigma) - f_hat) / g;
-            // (25): theta_f' = Proj(gamma_f sigma xi).
-            let scale = gamma_f * sigma;
+            // (25): theta_f' = Proj(gamma_f sigma xi), with sigma protected under a limit.
+            let sigma_a = match limit {
+                None => sigma,
+                Some(l) => l.adaptation_sigma(sigma, u, input.chi),
+            };
+            let scale = gamma_f * sigma_a;
             for &(i, w) in xi {
                 if w > 0.0 {
                     rates.project_f(i, theta.at(i), scale * w, bounds);
                 }
             }
-            ControlOutput { u, sigma, k_s }
+            ControlOutput {
+                u,
+                sigma,
+                k_s,
+                g_hat: g,
+            }
         };
         Ok(match self.approx.fire(&input.x, &mut self.xi)? {
             Firing::Block(b) => law(&b.pairs(), rates),

@@ -1,5 +1,6 @@
 //! Controller II (44): `f` and `g` both unknown, each approximated by a fuzzy system.
 
+use super::anti_windup::Limit;
 use super::gains::UnknownGGain;
 use super::{AdaptationRates, ControlInput, ControlOutput, Params, RuleMarks, TrackingLaw};
 use crate::fuzzy::{Firing, NoRuleFires, Regressor};
@@ -32,6 +33,8 @@ pub struct FuzzyUnknownG {
     mu_over_g_lower: f64,
     /// Scratch: `[theta_f, theta_g]` at the firing rules.
     theta_at: Vec<[f64; 2]>,
+    /// The actuator limit and its protection, when both are set.
+    pub limit: Option<Limit>,
 }
 
 impl FuzzyUnknownG {
@@ -67,6 +70,7 @@ impl FuzzyUnknownG {
             xi,
             gain,
             mu_over_g_lower: mu / g_lower,
+            limit: None,
         }
     }
 }
@@ -103,6 +107,7 @@ impl TrackingLaw for FuzzyUnknownG {
             bounds: [self.bounds_f, self.bounds_g],
             gain: &self.gain,
             mu_over_g_lower: self.mu_over_g_lower,
+            limit: self.limit,
         };
         Ok(match approx.fire(&input.x, xi)? {
             Firing::Block(b) => law.at(&b.pairs(), &mut [[0.0; 2]; 4], input, rates),
@@ -119,6 +124,7 @@ struct Law<'a> {
     bounds: [[f64; 2]; 2],
     gain: &'a UnknownGGain,
     mu_over_g_lower: f64,
+    limit: Option<Limit>,
 }
 
 impl Law<'_> {
@@ -151,14 +157,24 @@ impl Law<'_> {
         let ua2 = u_a * u_a;
         let u = (u_a - lin) - quad * ua2;
         let k_s = p + q * ua2;
-        // (48): theta_f' = Proj(gamma_f sigma xi), theta_g' = Proj(gamma_g sigma xi u_a).
-        let (scale_f, scale_g) = (self.gamma[0] * sigma, self.gamma[1] * sigma * u_a);
+        // (48): theta_f' = Proj(gamma_f sigma xi), theta_g' = Proj(gamma_g sigma xi u_a), with
+        // sigma protected under a limit.
+        let sigma_a = match self.limit {
+            None => sigma,
+            Some(l) => l.adaptation_sigma(sigma, u, input.chi),
+        };
+        let (scale_f, scale_g) = (self.gamma[0] * sigma_a, self.gamma[1] * sigma_a * u_a);
         for (&(i, w), &a) in xi.iter().zip(theta_at.iter()) {
             if w > 0.0 {
                 rates.project_fg(i, a, [scale_f * w, scale_g * w], self.bounds);
             }
         }
-        ControlOutput { u, sigma, k_s }
+        ControlOutput {
+            u,
+            sigma,
+            k_s,
+            g_hat,
+        }
     }
 }
 

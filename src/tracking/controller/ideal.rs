@@ -25,8 +25,14 @@ impl TrackingLaw for IdealLaw {
     ) -> Result<ControlOutput, NoRuleFires> {
         let sigma = self.surface.sigma(&input.e);
         let kte = self.surface.k_dot_e(&input.e);
-        let u = (-plant.f(&input.x) - self.mu * sigma + input.xd_n - kte) / plant.g(&input.x);
-        Ok(ControlOutput { u, sigma, k_s: 0.0 })
+        let g = plant.g(&input.x);
+        let u = (-plant.f(&input.x) - self.mu * sigma + input.xd_n - kte) / g;
+        Ok(ControlOutput {
+            u,
+            sigma,
+            k_s: 0.0,
+            g_hat: g,
+        })
     }
 }
 

@@ -1,5 +1,6 @@
 //! Tracking controllers: the ideal law (17), controller I (27) and controller II (44).
 
+pub mod anti_windup;
 mod fuzzy_known_g;
 mod fuzzy_unknown_g;
 pub mod gains;
@@ -55,6 +56,9 @@ pub struct ControlInput<P: Params> {
     pub theta_f: P,
     /// Current `theta_g` (empty unless the law adapts `g`).
     pub theta_g: P,
+    /// The part of `sigma` caused by the actuator limit (the modified sliding variable's
+    /// `chi`; zero unless that protection is on).
+    pub chi: f64,
 }
 
 /// Where a law writes its adaptation rates `theta_f'` and `theta_g'`: at the rules that fire
@@ -96,6 +100,8 @@ pub struct ControlOutput {
     pub sigma: f64,
     /// Robust gain `k_s` in use (zero for the ideal law).
     pub k_s: f64,
+    /// The law's value of `g`: the known `g` (the ideal law, controller I) or `theta_g^T xi`.
+    pub g_hat: f64,
 }
 
 /// One interface for every tracking controller.
@@ -139,6 +145,15 @@ impl Controller {
         }
     }
 
+    /// The actuator limit and its protection, for the adaptation laws.
+    pub fn set_limit(&mut self, limit: Option<anti_windup::Limit>) {
+        match self {
+            Controller::Ideal(_) => {}
+            Controller::FuzzyKnownG(c) => c.limit = limit,
+            Controller::FuzzyUnknownG(c) => c.limit = limit,
+        }
+    }
+
     /// A self-organising network grew from `from` to `to` units: the law refolds k_s.
     pub fn units_changed(&mut self, from: usize, to: usize) {
         match self {
@@ -177,6 +192,8 @@ pub(crate) mod test_support {
         pub theta_g: Vec<f64>,
         pub rate_f: Vec<f64>,
         pub rate_g: Vec<f64>,
+        /// `chi` of the modified sliding variable.
+        pub chi: f64,
     }
 
     impl Bench {
@@ -186,6 +203,7 @@ pub(crate) mod test_support {
                 rate_g: vec![0.0; theta_g.len()],
                 theta_f,
                 theta_g,
+                chi: 0.0,
             }
         }
 
@@ -204,6 +222,7 @@ pub(crate) mod test_support {
                 xd_n,
                 theta_f: self.theta_f.as_slice(),
                 theta_g: self.theta_g.as_slice(),
+                chi: self.chi,
             };
             let mut rates = AdaptationRates {
                 theta_f: &mut self.rate_f,

@@ -4,6 +4,7 @@
 //! `fuzzy_known_g.rs` and `fuzzy_unknown_g.rs` give the same `u`, `k_s` and adaptation
 //! rates on thousands of random states and designs.
 
+use super::anti_windup::AntiWindup;
 use super::gains::{k_s_known_g, k_s_unknown_g, UnknownGTerms};
 use super::ControlOutput;
 use crate::fuzzy::Partition;
@@ -81,6 +82,18 @@ pub struct DesignI {
     pub eps: [f64; 2],
     /// `(d, eps3)` when the disturbance term of (33) is in use.
     pub disturbance: Option<(f64, f64)>,
+    /// `(u_max, protection)` under an actuator limit.
+    pub limit: Option<(f64, AntiWindup)>,
+}
+
+/// The `sigma` of the adaptation laws under an actuator limit (report section 6): frozen while
+/// the command `u` is beyond `u_max`, or the modified sliding variable `sigma - chi`.
+pub fn adaptation_sigma(limit: Option<(f64, AntiWindup)>, sigma: f64, u: f64, chi: f64) -> f64 {
+    match limit {
+        Some((u_max, AntiWindup::Freeze)) if u.abs() > u_max => 0.0,
+        Some((_, AntiWindup::Modified)) => sigma - chi,
+        _ => sigma,
+    }
 }
 
 /// Controller I at one instant: control law (27) with `u_s = -k_s sigma` (32) and `k_s` from
@@ -92,6 +105,7 @@ pub fn controller_i(
     e: &[f64; 2],
     xd_n: f64,
     theta_f: &[f64],
+    chi: f64,
 ) -> (ControlOutput, Vec<f64>) {
     let m = xi.len();
     let sigma = d.surface.sigma(e);
@@ -104,7 +118,8 @@ pub fn controller_i(
     let f_hat = dot(theta_f, xi); // theta_f^T xi_f (13)
     let u = (1.0 / g) * (-f_hat - d.mu * sigma + xd_n - k_dot_e + u_s); // (27)
                                                                         // (25): theta_f' = Proj(gamma_f sigma xi_f), with Proj of (14)-(16).
-    let alpha: Vec<f64> = xi.iter().map(|x| d.gamma_f * sigma * x).collect();
+    let sigma_a = adaptation_sigma(d.limit, sigma, u, chi);
+    let alpha: Vec<f64> = xi.iter().map(|x| d.gamma_f * sigma_a * x).collect();
     let mut rates = vec![0.0; m];
     proj_vec(
         theta_f,
@@ -113,7 +128,15 @@ pub fn controller_i(
         &vec![d.bounds[1]; m],
         &mut rates,
     );
-    (ControlOutput { u, sigma, k_s }, rates)
+    (
+        ControlOutput {
+            u,
+            sigma,
+            k_s,
+            g_hat: g,
+        },
+        rates,
+    )
 }
 
 /// The design of controller II, as the report states it.
@@ -135,6 +158,8 @@ pub struct DesignII {
     pub disturbance: Option<(f64, f64)>,
     /// `g_lower` of (44) and (50).
     pub g_lower: f64,
+    /// `(u_max, protection)` under an actuator limit.
+    pub limit: Option<(f64, AntiWindup)>,
 }
 
 /// Controller II at one instant: `u_a` (42), control law (44) = (47) with `u_s = -k_s sigma`
@@ -147,6 +172,7 @@ pub fn controller_ii(
     xd_n: f64,
     theta_f: &[f64],
     theta_g: &[f64],
+    chi: f64,
 ) -> (ControlOutput, Vec<f64>, Vec<f64>) {
     let m = xi.len();
     let sigma = d.surface.sigma(e);
@@ -174,21 +200,32 @@ pub fn controller_ii(
         proj_vec(theta, &alpha, &vec![b[0]; m], &vec![b[1]; m], &mut out);
         out
     };
+    let sigma_a = adaptation_sigma(d.limit, sigma, u, chi);
     let rates_f = project(
         theta_f,
-        xi.iter().map(|x| d.gamma[0] * sigma * x).collect(),
+        xi.iter().map(|x| d.gamma[0] * sigma_a * x).collect(),
         d.bounds[0],
     );
     let rates_g = project(
         theta_g,
-        xi.iter().map(|x| d.gamma[1] * sigma * x * u_a).collect(),
+        xi.iter().map(|x| d.gamma[1] * sigma_a * x * u_a).collect(),
         d.bounds[1],
     );
-    (ControlOutput { u, sigma, k_s }, rates_f, rates_g)
+    (
+        ControlOutput {
+            u,
+            sigma,
+            k_s,
+            g_hat,
+        },
+        rates_f,
+        rates_g,
+    )
 }
 
 #[cfg(test)]
 mod tests {
+    use super::super::anti_windup::Limit;
     use super::super::test_support::Bench;
     use super::super::{FuzzyKnownG, FuzzyUnknownG};
     use super::*;
@@ -278,6 +315,16 @@ mod tests {
         [shoulder, explicit, wide]
     }
 
+    /// No limit, freeze or the modified variable, in turn, with `u_max` at half or twice `|u|`.
+    fn limit_of(k: u64, u: f64) -> Option<(f64, AntiWindup)> {
+        let u_max = if k % 2 == 0 { 0.5 } else { 2.0 } * u.abs().max(1e-3);
+        match k % 3 {
+            0 => None,
+            1 => Some((u_max, AntiWindup::Freeze)),
+            _ => Some((u_max, AntiWindup::Modified)),
+        }
+    }
+
     /// Relative closeness, scaled by the sizes of the terms that were summed.
     fn close(a: f64, b: f64, scale: f64) -> bool {
         (a - b).abs() <= 1e-12 * scale.max(1.0)
@@ -299,6 +346,7 @@ mod tests {
                     eps: [draw(7, k, 1.0, 100.0), draw(8, k, 1.0, 100.0)],
                     disturbance: (k % 2 == 0)
                         .then(|| (draw(9, k, 0.0, 200.0), draw(10, k, 1.0, 100.0))),
+                    limit: None,
                 };
                 let approx = basis.approximator();
                 let m = approx.capacity();
@@ -326,8 +374,18 @@ mod tests {
                 let Some(xi) = basis.dense(&x) else {
                     continue;
                 };
-                let (want, rates) = controller_i(&design, plant.g(&x), &xi, &e, xd_n, &theta);
+                // A third of the cases under each actuator protection, with the limit well
+                // below or above the command (never at it, where rounding could decide).
+                let chi = draw(17, k, -0.5, 0.5);
+                let (free, _) = controller_i(&design, plant.g(&x), &xi, &e, xd_n, &theta, chi);
+                let design = DesignI {
+                    limit: limit_of(k, free.u),
+                    ..design
+                };
+                fast.limit = design.limit.and_then(|(u, m)| Limit::new(Some(u), m));
+                let (want, rates) = controller_i(&design, plant.g(&x), &xi, &e, xd_n, &theta, chi);
                 let mut bench = Bench::new(theta.clone(), Vec::new());
+                bench.chi = chi;
                 let got = bench.evaluate(&mut fast, &plant, x, e, xd_n);
                 let scale = want.k_s * want.sigma.abs() + xd_n.abs() + 200.0;
                 assert!(close(got.sigma, want.sigma, 1.0), "sigma at {k}");
@@ -380,6 +438,7 @@ mod tests {
                     disturbance: (k % 2 == 1)
                         .then(|| (draw(34, k, 0.0, 200.0), draw(35, k, 1.0, 100.0))),
                     g_lower: draw(36, k, 1.0, lo_g),
+                    limit: None,
                 };
                 let approx = basis.approximator();
                 let m = approx.capacity();
@@ -412,8 +471,16 @@ mod tests {
                 let Some(xi) = basis.dense(&x) else {
                     continue;
                 };
-                let (want, rf, rg) = controller_ii(&design, &xi, &e, xd_n, &theta_f, &theta_g);
+                let chi = draw(44, k, -0.5, 0.5);
+                let (free, ..) = controller_ii(&design, &xi, &e, xd_n, &theta_f, &theta_g, chi);
+                let design = DesignII {
+                    limit: limit_of(k, free.u),
+                    ..design
+                };
+                fast.limit = design.limit.and_then(|(u, m)| Limit::new(Some(u), m));
+                let (want, rf, rg) = controller_ii(&design, &xi, &e, xd_n, &theta_f, &theta_g, chi);
                 let mut bench = Bench::new(theta_f.clone(), theta_g.clone());
+                bench.chi = chi;
                 let got = bench.evaluate(&mut fast, &plant, x, e, xd_n);
                 let u_a = want.u + (design.mu / design.g_lower + want.k_s) * want.sigma;
                 let scale = (want.k_s * want.sigma).abs() + u_a.abs() + design.mu / design.g_lower;
