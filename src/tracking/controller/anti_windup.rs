@@ -58,6 +58,31 @@ impl Limit {
     }
 }
 
+/// How the adaptation laws read `sigma`: as the report writes it, or protected under a limit.
+/// A law is compiled once for each, so the unlimited laws carry no test of the limit.
+pub trait AdaptationSigma: Copy {
+    /// The `sigma` of the adaptation laws at command `u`, with the saturation's part `chi`.
+    fn of(&self, sigma: f64, u: f64, chi: f64) -> f64;
+}
+
+/// No actuator limit (or no protection): `sigma` itself.
+#[derive(Clone, Copy, Debug)]
+pub struct Unlimited;
+
+impl AdaptationSigma for Unlimited {
+    #[inline(always)]
+    fn of(&self, sigma: f64, _u: f64, _chi: f64) -> f64 {
+        sigma
+    }
+}
+
+impl AdaptationSigma for Limit {
+    #[inline(always)]
+    fn of(&self, sigma: f64, u: f64, chi: f64) -> f64 {
+        self.adaptation_sigma(sigma, u, chi)
+    }
+}
+
 /// `chi` one step `dt` on, with `chi' = -rate chi + g_hat du`, `rate = mu + k_s` and `du =
 /// u_applied - u_commanded` held over the step (its exact solution then).
 pub fn chi_step(chi: f64, rate: f64, dt: f64, g_hat: f64, du: f64) -> f64 {

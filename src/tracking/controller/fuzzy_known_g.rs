@@ -1,6 +1,6 @@
 //! Controller I (27): `f` unknown and approximated by a fuzzy system, `g` known.
 
-use super::anti_windup::Limit;
+use super::anti_windup::{AdaptationSigma, Limit, Unlimited};
 use super::gains::KnownGGain;
 use super::{AdaptationRates, ControlInput, ControlOutput, Params, RuleMarks, TrackingLaw};
 use crate::fuzzy::{Firing, NoRuleFires, Regressor};
@@ -76,11 +76,28 @@ impl TrackingLaw for FuzzyKnownG {
         input: &ControlInput<P>,
         rates: &mut AdaptationRates<M>,
     ) -> Result<ControlOutput, NoRuleFires> {
+        match self.limit {
+            None => self.evaluate_with(plant, input, rates, Unlimited),
+            Some(l) => self.evaluate_with(plant, input, rates, l),
+        }
+    }
+}
+
+impl FuzzyKnownG {
+    /// The law with the adaptation's `sigma` read through `adapt`.
+    #[inline(always)]
+    fn evaluate_with<P: Params, M: RuleMarks, A: AdaptationSigma>(
+        &mut self,
+        plant: &Plant,
+        input: &ControlInput<P>,
+        rates: &mut AdaptationRates<M>,
+        adapt: A,
+    ) -> Result<ControlOutput, NoRuleFires> {
         let sigma = self.surface.sigma(&input.e);
         // x_d^(n) - k^T e - mu sigma of (27).
         let known = input.xd_n - self.surface.k_dot_e(&input.e) - self.mu * sigma;
         let g = plant.g(&input.x);
-        let (gain, gamma_f, bounds, limit) = (self.gain, self.gamma_f, self.bounds_f, self.limit);
+        let (gain, gamma_f, bounds) = (self.gain, self.gamma_f, self.bounds_f);
         let law = |xi: &[(usize, f64)], rates: &mut AdaptationRates<M>| {
             let theta = &input.theta_f;
             // theta_f^T xi (13) and ||xi||^2 in one pass over the firing rules.
@@ -94,11 +111,7 @@ impl TrackingLaw for FuzzyKnownG {
             let k_s = gain.at(norm_sq);
             let u = ((known - k_s * sigma) - f_hat) / g;
             // (25): theta_f' = Proj(gamma_f sigma xi), with sigma protected under a limit.
-            let sigma_a = match limit {
-                None => sigma,
-                Some(l) => l.adaptation_sigma(sigma, u, input.chi),
-            };
-            let scale = gamma_f * sigma_a;
+            let scale = gamma_f * adapt.of(sigma, u, input.chi);
             for &(i, w) in xi {
                 if w > 0.0 {
                     rates.project_f(i, theta.at(i), scale * w, bounds);

@@ -1,6 +1,6 @@
 //! Controller II (44): `f` and `g` both unknown, each approximated by a fuzzy system.
 
-use super::anti_windup::Limit;
+use super::anti_windup::{AdaptationSigma, Limit, Unlimited};
 use super::gains::UnknownGGain;
 use super::{AdaptationRates, ControlInput, ControlOutput, Params, RuleMarks, TrackingLaw};
 use crate::fuzzy::{Firing, NoRuleFires, Regressor};
@@ -91,6 +91,22 @@ impl TrackingLaw for FuzzyUnknownG {
         input: &ControlInput<P>,
         rates: &mut AdaptationRates<M>,
     ) -> Result<ControlOutput, NoRuleFires> {
+        match self.limit {
+            None => self.evaluate_with(input, rates, Unlimited),
+            Some(l) => self.evaluate_with(input, rates, l),
+        }
+    }
+}
+
+impl FuzzyUnknownG {
+    /// The law with the adaptation's `sigma` read through `adapt`.
+    #[inline(always)]
+    fn evaluate_with<P: Params, M: RuleMarks, A: AdaptationSigma>(
+        &mut self,
+        input: &ControlInput<P>,
+        rates: &mut AdaptationRates<M>,
+        adapt: A,
+    ) -> Result<ControlOutput, NoRuleFires> {
         let sigma = self.surface.sigma(&input.e);
         let kte = self.surface.k_dot_e(&input.e);
         let Self {
@@ -107,7 +123,7 @@ impl TrackingLaw for FuzzyUnknownG {
             bounds: [self.bounds_f, self.bounds_g],
             gain: &self.gain,
             mu_over_g_lower: self.mu_over_g_lower,
-            limit: self.limit,
+            adapt,
         };
         Ok(match approx.fire(&input.x, xi)? {
             Firing::Block(b) => law.at(&b.pairs(), &mut [[0.0; 2]; 4], input, rates),
@@ -117,17 +133,17 @@ impl TrackingLaw for FuzzyUnknownG {
 }
 
 /// (44) and (48) at one instant, given `sigma`.
-struct Law<'a> {
+struct Law<'a, A: AdaptationSigma> {
     sigma: f64,
     reference: f64,
     gamma: [f64; 2],
     bounds: [[f64; 2]; 2],
     gain: &'a UnknownGGain,
     mu_over_g_lower: f64,
-    limit: Option<Limit>,
+    adapt: A,
 }
 
-impl Law<'_> {
+impl<A: AdaptationSigma> Law<'_, A> {
     /// The law on the firing rules `xi` (pairs with `xi = 0` write no rate); `theta_at` holds
     /// room for the parameters at those rules.
     #[inline(always)]
@@ -159,10 +175,7 @@ impl Law<'_> {
         let k_s = p + q * ua2;
         // (48): theta_f' = Proj(gamma_f sigma xi), theta_g' = Proj(gamma_g sigma xi u_a), with
         // sigma protected under a limit.
-        let sigma_a = match self.limit {
-            None => sigma,
-            Some(l) => l.adaptation_sigma(sigma, u, input.chi),
-        };
+        let sigma_a = self.adapt.of(sigma, u, input.chi);
         let (scale_f, scale_g) = (self.gamma[0] * sigma_a, self.gamma[1] * sigma_a * u_a);
         for (&(i, w), &a) in xi.iter().zip(theta_at.iter()) {
             if w > 0.0 {

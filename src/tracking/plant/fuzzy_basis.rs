@@ -26,7 +26,9 @@ impl FuzzyBasis {
         }
     }
 
-    /// `f(x) = theta_true^T xi(x)` (12)-(13), on the 2 x 2 block of firing rules.
+    /// `f(x) = theta_true^T xi(x)` (12)-(13), on the 2 x 2 block of firing rules. Out of
+    /// line, so that the other plants' `f` stays small enough to inline.
+    #[inline(never)]
     pub fn f(&self, x: &[f64; 2]) -> f64 {
         let (Some((i, a)), Some((j, b))) = (
             fire_shoulder_triangle(&self.centres[0], x[0]),

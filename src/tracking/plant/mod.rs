@@ -21,8 +21,9 @@ pub enum Plant {
 }
 
 impl Plant {
-    /// The drift term `f(x)` of (9).
-    #[inline]
+    /// The drift term `f(x)` of (9). Inlined into the RK4 stage: the electric drive's `f` is
+    /// on the stage's critical path.
+    #[inline(always)]
     pub fn f(&self, x: &[f64; 2]) -> f64 {
         match self {
             Plant::ElectricDrive(p) => p.f(x),
