@@ -10,21 +10,38 @@ import { TraceBuffer } from './trace_buffer.js';
 /** A run that takes longer than this shows a progress bar, ms. */
 export const PROGRESS_AFTER_MS = 500;
 
-/**
- * The runs of `config`: with `choices` (the ABS lanes, the VSS overlays), one run for each
- * chosen value of the field `choices.field`, the configured one first (the charted run);
- * else the configuration alone.
- */
-export function runsOf(config, lanes, choices) {
-  if (!choices) return [{ key: 'run', config }];
-  const focus = getPath(config, choices.field);
-  const chosen = lanes ?? choices.defaults;
-  return [focus, ...chosen.filter((k) => k !== focus)].map((key) => ({ key, config: withPath(config, choices.field, key) }));
+/** A lab's choice groups as a list (a lab may declare one group or several). */
+export function choiceGroups(lab) {
+  return [lab.choices ?? []].flat();
 }
 
 /**
- * `lab`: `{name, defaultPreset, choices?: {legend, field, defaults}, adjust?(candidate, path,
- * value), adjusted?(path), onPreset?(name, state)}`; the first run is the charted one.
+ * The runs of `config`: the configuration itself first (the charted run, keyed by its value of
+ * the field being compared), then one run for each chosen value of each group (the ABS lanes,
+ * the VSS overlays, the compared approximators), that field set to it. `optionsOf(field)`
+ * lists a field's values, to tell which group a chosen value belongs to.
+ */
+export function runsOf(config, lanes, groups, optionsOf = () => null) {
+  if (!groups.length) return [{ key: 'run', config }];
+  const chosen = lanes ?? groups.flatMap((g) => g.defaults);
+  // The charted run is keyed in the group being compared (the first with a chosen value).
+  const compared = groups.find((g) => chosen.some((v) => optionsOf(g.field)?.includes(v))) ?? groups[0];
+  const runs = [{ key: getPath(config, compared.field), config }];
+  for (const g of groups) {
+    const own = optionsOf(g.field);
+    const here = getPath(config, g.field);
+    for (const v of chosen) {
+      if (v === here || (own && !own.includes(v)) || runs.some((r) => r.key === v)) continue;
+      runs.push({ key: v, config: withPath(config, g.field, v) });
+    }
+  }
+  return runs;
+}
+
+/**
+ * `lab`: `{name, defaultPreset, choices?: {legend, field, defaults} or a list of them,
+ * adjust?(candidate, path, value), adjusted?(path), onPreset?(name, state)}`; the first run
+ * is the charted one.
  * `engine`: the worker client (`run`, `sweep`). `presets`, `schema`: from the wasm module.
  * `location`: `{search(), replace(query)}`. `view`: `{config(c), error(path, msg) -> bool,
  * clearErrors(), general(text), status(state), progress(fraction | null), reset(state),
@@ -33,7 +50,9 @@ export function runsOf(config, lanes, choices) {
 export function createLabController({ lab, engine, presets, schema, location, view, clock = () => performance.now() }) {
   const list = presets.filter((p) => p.config.lab === lab.name);
   const fields = schema.find((s) => s.lab === lab.name)?.fields ?? [];
-  const choiceOptions = fields.find((f) => f.path === lab.choices?.field)?.options ?? [];
+  const groups = choiceGroups(lab);
+  const optionsOf = (field) => fields.find((f) => f.path === field)?.options?.map((o) => o.value) ?? null;
+  const choiceOptions = groups.flatMap((g) => fields.find((f) => f.path === g.field)?.options ?? []);
   const labelOf = (key) => choiceOptions.find((o) => o.value === key)?.label ?? key;
   const link = readState(location.search(), fields);
   const state = {
@@ -107,7 +126,7 @@ export function createLabController({ lab, engine, presets, schema, location, vi
   /** Sends `config` as a new job; it replaces the runs on screen once the worker accepts it. */
   function submit(config, { overrides = state.overrides, path = '', play = state.play, onReject = null, andPlay = false, note = '' } = {}) {
     const entry = { config, overrides, path, play, andPlay, note };
-    const job = engine.run(runsOf(config, state.lanes, lab.choices), {
+    const job = engine.run(runsOf(config, state.lanes, groups, optionsOf), {
       play,
       chunk: (msg) => {
         const i = state.pending.indexOf(entry);
@@ -285,7 +304,7 @@ export function createLabController({ lab, engine, presets, schema, location, vi
   }
 
   /** The runs of the settings on screen (the lanes of a sweep). */
-  const runs = () => runsOf(state.config, state.lanes, lab.choices);
+  const runs = () => runsOf(state.config, state.lanes, groups, optionsOf);
 
   return { state, fields, edit, loadPreset, play, reset, instant, cancel, setSpeed, setLanes, frame, start, runs, presets: list };
 }

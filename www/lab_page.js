@@ -3,7 +3,7 @@
 // adds its views. Rendering happens once per animation frame, after the controller's frame.
 import { fieldOfMessage } from './config_edit.js';
 import { buildPanel, el } from './form.js';
-import { createLabController } from './lab_controller.js';
+import { choiceGroups, createLabController } from './lab_controller.js';
 import { PALETTE } from './charts.js';
 
 /** A number for the summary tables: integers as they are, others to `digits` figures. */
@@ -16,7 +16,7 @@ export function fmt(v, digits = 4) {
 
 /** Checkboxes with colour swatches (the ABS lanes, the VSS overlays); `onChange(kinds)`. */
 function makeChoices({ legend, options, colours, selected, onChange }) {
-  const box = el('fieldset', { className: 'lanes', id: 'lanes' }, el('legend', { textContent: legend }));
+  const box = el('fieldset', { className: 'lanes lane-group' }, el('legend', { textContent: legend }));
   const boxes = new Map();
   const chosen = () => options.map((o) => o.value).filter((k) => boxes.get(k).checked);
   for (const o of options) {
@@ -27,7 +27,7 @@ function makeChoices({ legend, options, colours, selected, onChange }) {
     swatch.style.background = colours[o.value];
     box.append(el('label', { className: 'lane-choice' }, input, swatch, o.label));
   }
-  return { box, set(kinds) { for (const [k, input] of boxes) input.checked = kinds.includes(k); } };
+  return { box, chosen, set(kinds) { for (const [k, input] of boxes) input.checked = kinds.includes(k); } };
 }
 
 /**
@@ -62,21 +62,22 @@ export function mountLab(root, { lab, engine, presets, schema }) {
   root.append(labRoot);
 
   const fields = schema.find((s) => s.lab === lab.name).fields;
-  const choiceField = lab.choices && fields.find((f) => f.path === lab.choices.field);
-  const options = choiceField?.options ?? [];
+  const groups = choiceGroups(lab);
+  const optionsOfGroup = (g) => fields.find((f) => f.path === g.field)?.options ?? [];
+  const options = groups.flatMap(optionsOfGroup);
   const colours = Object.fromEntries(options.map((o, i) => [o.value, PALETTE[i % PALETTE.length]]));
   let dirty = true;
   let viewState = null;
 
   let controller = null;
   let panel = null;
-  let choices = null;
+  let choices = [];
   const view = {
     config(config) {
       panel.refresh(config);
       presetSelect.value = controller.state.preset;
       description.textContent = controller.presets.find((p) => p.name === controller.state.preset)?.description ?? '';
-      choices?.set(controller.state.lanes ?? lab.choices.defaults);
+      for (const c of choices) c.set(controller.state.lanes ?? groups.flatMap((g) => g.defaults));
       views.config?.(config);
     },
     error(path, message) {
@@ -107,16 +108,16 @@ export function mountLab(root, { lab, engine, presets, schema }) {
     location: { search: () => window.location.search, replace: (q) => window.history.replaceState(null, '', q) },
   });
   for (const p of controller.presets) presetSelect.append(el('option', { value: p.name, textContent: p.name, title: p.description }));
-  if (lab.choices) {
-    choices = makeChoices({
-      legend: lab.choices.legend,
-      options,
-      colours,
-      selected: controller.state.lanes ?? lab.choices.defaults,
-      onChange: (kinds) => controller.setLanes(kinds),
-    });
-    side.append(choices.box);
-  }
+  // One box per group; together they give the lanes (each value names its own group).
+  const chosenAll = () => choices.flatMap((c) => c.chosen());
+  choices = groups.map((g) => makeChoices({
+    legend: g.legend,
+    options: optionsOfGroup(g),
+    colours,
+    selected: controller.state.lanes ?? groups.flatMap((x) => x.defaults),
+    onChange: () => controller.setLanes(chosenAll()),
+  }));
+  for (const c of choices) side.append(c.box);
   side.append(panelHost);
   panel = buildPanel(panelHost, fields, (path, value) => controller.edit(path, value));
   const views = lab.mount({ results, side, panelHost, extra, controller, engine, fields, options, colours });

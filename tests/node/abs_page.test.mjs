@@ -56,7 +56,7 @@ test('a lane change, a parameter and a bad entry: URL kept, message beside the f
   const msg = page.locator('.field[data-path="brake.lag"] .error');
   await msg.waitFor();
   assert.equal(await msg.textContent(), 'brake.lag must be > 0, got -1');
-  await page.uncheck('#lanes input[value="bang_bang"]');
+  await page.uncheck('.lane-group input[value="bang_bang"]');
   await page.waitForFunction(() => !document.querySelector('#summary tr[data-key="bang_bang"]'));
   assert.doesNotMatch(new URL(page.url()).searchParams.get('lanes'), /bang_bang/);
   await page.close();

@@ -100,7 +100,7 @@ test('approximators side by side: the units plane, the growth chart and one summ
   assert.match(await page.textContent('#charts figcaption'), /self-organising RBF: \d+ units, the last added at t = \d+\.\d\d s/);
   assert.equal(await page.locator('#units').count(), 1);
   // Unchecking a compared approximator drops its column.
-  await page.uncheck('#lanes input[value="rbf"]');
+  await page.uncheck('.lane-group input[value="rbf"]');
   await page.waitForFunction(() => document.querySelectorAll('#summary tr.runs th').length === 4);
   assert.deepEqual(errors, []);
   await page.close();
@@ -112,6 +112,15 @@ test('the epsilon sweep draws the error falling and the gain rising as eps shrin
   await page.waitForSelector('#sweep-chart canvas', { timeout: 60000 });
   assert.equal(await page.locator('#sweep-chart .chart').count(), 2);
   assert.equal(await page.textContent('#sweep'), 'Sweep ε ×¼ … ×4');
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('a limited preset compares the three protections side by side', async () => {
+  const { page, errors } = await open(run.browser, `${run.url}?lab=tracking&preset=example1-limited-freeze`);
+  const heads = await page.$$eval('#summary tr.runs th', (ths) => ths.map((t) => t.textContent));
+  assert.deepEqual(heads, ['', 'freeze adaptation', 'adapt as written', 'modified σ − χ', '']);
+  assert.match(page.url(), /lanes=off%2Cfreeze%2Cmodified|lanes=off,freeze,modified/);
   assert.deepEqual(errors, []);
   await page.close();
 });

@@ -41,8 +41,18 @@ export const trackingLab = {
   name: 'tracking',
   defaultPreset: 'example1',
   speeds: [0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50, 100],
-  // Other approximators on the same reference and seed, side by side with the charted one.
-  choices: { legend: 'Approximators compared', field: 'approximator.kind', defaults: [] },
+  // Other approximators, or other protections under an actuator limit, on the same reference
+  // and seed, side by side with the charted run.
+  choices: [
+    { legend: 'Approximators compared', field: 'approximator.kind', defaults: [] },
+    { legend: 'Protections under u_max compared', field: 'controller.anti_windup', defaults: [] },
+  ],
+  // The limited presets compare the three protections; the others drop those lanes.
+  onPreset(name, state) {
+    const protections = ['off', 'freeze', 'modified'];
+    if (name.startsWith('example1-limited')) state.lanes = protections;
+    else if (state.lanes) state.lanes = state.lanes.filter((k) => !protections.includes(k));
+  },
 
   mount({ results, options, colours, controller, engine }) {
     const label = Object.fromEntries(options.map((o) => [o.value, o.label]));
@@ -90,7 +100,8 @@ export const trackingLab = {
       const c = { all: [], thetaFNames: thetaF, thetaGNames: thetaG };
       const add = (key, opts) => { c[key] = makeChart(chartHost, opts); c.all.push(c[key]); };
       add('x', { title: 'Output x and reference x_d', yLabel: 'rad', series: [{ label: 'x' }, { label: 'x_d', color: '#d62728', dash: [6, 4] }] });
-      add('e', { title: 'Tracking error e = x − x_d', yLabel: 'rad', series: [{ label: 'e' }] });
+      add('e', { title: 'Tracking error e = x − x_d', yLabel: 'rad',
+        series: [{ label: `e ${others.length ? label[runs[0].key] ?? '' : ''}` }, ...others.map((r) => ({ label: `e ${label[r.key]}`, color: colours[r.key], dash: [5, 3] }))] });
       add('u', { title: 'Control u', yLabel: 'u', series: [{ label: 'u' }] });
       add('sigma', { title: 'σ and the Theorem bound ±√(e^(−2μt)σ(0)² + ε/μ)', yLabel: 'σ',
         series: [{ label: 'σ' }, { label: '+bound', color: '#999', dash: [4, 4] }, { label: '−bound', color: '#999', dash: [4, 4] }] });
@@ -160,7 +171,9 @@ export const trackingLab = {
         const upper = b.get('bound').map(Math.sqrt);
         const lower = upper.map((v) => -v);
         charts.x.set([t, b.get('x'), b.get('x_d')], window);
-        charts.e.set([t, b.get('e')], window);
+        // A compared run's error, on the charted run's times (the same step and decimation).
+        const alike = (r, name) => { const v = r.buffers[0].get(name); return v.length >= t.length ? v.subarray(0, t.length) : Float64Array.from(t, (_, i) => (i < v.length ? v[i] : NaN)); };
+        charts.e.set([t, b.get('e'), ...state.runs.slice(1).map((r) => alike(r, 'e'))], window);
         charts.u.set([t, b.get('u')], window);
         charts.sigma.set([t, b.get('sigma'), upper, lower], window);
         if (charts.thetaF) charts.thetaF.set([t, ...charts.thetaFNames.map((n) => b.get(n))], window);
