@@ -108,6 +108,16 @@ pub fn all() -> Vec<Preset> {
             "Tracking lab: Example 1 with |u| <= 6, adaptation on the modified sliding variable sigma - chi",
             LabConfig::Tracking(tracking::example1_limited_modified()),
         ),
+        preset(
+            "example1-estimated",
+            "Tracking lab: Example 1 measuring only the position (a noisy 1e-4 rad encoder at 10 kHz), x' from Levant's differentiator",
+            LabConfig::Tracking(tracking::example1_estimated()),
+        ),
+        preset(
+            "example2-estimated",
+            "Tracking lab: Example 2 measuring only the position, x' from Levant's differentiator",
+            LabConfig::Tracking(tracking::example2_estimated()),
+        ),
     ];
     for two_axle in [false, true] {
         for (short, surface) in abs::SURFACE_NAMES {

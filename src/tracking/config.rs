@@ -9,6 +9,7 @@ use super::reference::Reference;
 use crate::error::{check, ConfigError};
 use crate::fuzzy::FuzzyConfig;
 use crate::tracking::approximator::ApproximatorConfig;
+use crate::tracking::estimation::{Estimation, MeasurementConfig};
 use crate::tracking::signals::Signal;
 use crate::tracking::sliding_surface::SlidingSurface;
 
@@ -38,6 +39,10 @@ pub struct TrackingConfig {
     /// The approximator `theta^T xi`: the fuzzy system on `fuzzy`, or a network.
     #[serde(default)]
     pub approximator: ApproximatorConfig,
+    /// What the controllers see: the state, or the position through a sensor and a
+    /// sliding-mode estimator.
+    #[serde(default)]
+    pub measurement: MeasurementConfig,
     /// The controller.
     pub controller: ControllerConfig,
 }
@@ -274,6 +279,9 @@ pub struct TrackingModel {
     pub domains: [[f64; 2]; 2],
     /// True when the adaptation uses the modified sliding variable (its `chi` is integrated).
     pub modified_sigma: bool,
+    /// The sensor and estimator when the controllers see only the position (never for the
+    /// ideal law, which keeps the truth as the baseline).
+    pub estimation: Option<Estimation>,
 }
 
 /// Columns of the tracking trace besides the parameters.
@@ -426,7 +434,12 @@ impl TrackingConfig {
         let limit = Limit::new(c.u_max, c.anti_windup);
         let mut controller = controller;
         controller.set_limit(limit);
+        let estimation = match c.kind {
+            ControllerKind::Ideal => None,
+            _ => self.measurement.build(self.dt, self.seed)?,
+        };
         Ok(TrackingModel {
+            estimation,
             modified_sigma: matches!(limit, Some(l) if l.mode == AntiWindup::Modified),
             t_end: self.t_end,
             dt: self.dt,

@@ -42,6 +42,9 @@ pub(super) struct Dynamics {
     pub(super) held_eta: HeldLevel,
     /// The saturation's part of `sigma` (the modified sliding variable), held over a step.
     pub(super) chi: f64,
+    /// `[x, x']` as the estimator gives it, when the controllers see only the position; held
+    /// over a step.
+    pub(super) estimate: Option<[f64; 2]>,
 }
 
 /// Offset of `theta_f` in the state vector `[x, x', x_d, x_d', theta_f.., theta_g..]`.
@@ -90,6 +93,11 @@ impl Dynamics {
         let w = self.step_w.unwrap_or_else(|| self.reference.input(t));
         let xd = self.reference.desired(t, [y[2], y[3]], w);
         let e = [x[0] - xd[0], x[1] - xd[1]];
+        // What the controller sees: the state, or the estimate (the plant moves on the truth).
+        let (xc, ec) = match self.estimate {
+            None => (x, e),
+            Some(z) => (z, [z[0] - xd[0], z[1] - xd[1]]),
+        };
         let out = match held {
             Some(h) => {
                 for &s in &h.moving {
@@ -105,8 +113,8 @@ impl Dynamics {
                 let (df, dg) = rates.split_at_mut(self.m_f);
                 let (theta_f, theta_g) = theta.split_at(self.m_f);
                 let input = ControlInput {
-                    x,
-                    e,
+                    x: xc,
+                    e: ec,
                     xd_n: xd[2],
                     theta_f,
                     theta_g,

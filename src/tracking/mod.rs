@@ -9,6 +9,7 @@ pub mod best_fit;
 pub mod config;
 pub mod controller;
 mod dynamics;
+pub mod estimation;
 pub mod plant;
 pub mod presets;
 pub mod projection;

@@ -72,6 +72,7 @@ pub fn example1() -> TrackingConfig {
         },
         fuzzy: figure5_sets(),
         approximator: Default::default(),
+        measurement: Default::default(),
         controller: ControllerConfig {
             kind: ControllerKind::FuzzyKnownG,
             mu: 250.0,
@@ -279,4 +280,37 @@ pub fn example1_limited_freeze() -> TrackingConfig {
 /// Example 1 limited to |u| <= 6, adaptation on the modified sliding variable.
 pub fn example1_limited_modified() -> TrackingConfig {
     limited(AntiWindup::Modified)
+}
+
+/// `c` measuring only the position: a 10 kHz encoder of 1e-4 rad with white noise of 1e-5
+/// rad, Levant's differentiator with `L = 2000` (above the reference's |x''| of 1200), and
+/// the epsilons ten times larger, so that `k_s` leaves the loop's bandwidth below the
+/// estimator's.
+fn estimated(mut c: TrackingConfig) -> TrackingConfig {
+    use super::estimation::{EstimatorKind, MeasurementConfig, MeasurementKind};
+    c.measurement = MeasurementConfig {
+        kind: MeasurementKind::Position,
+        estimator: EstimatorKind::Differentiator,
+        period: 1e-4,
+        resolution: 1e-4,
+        noise: 1e-5,
+        gain: 2000.0,
+        settle_time: 0.5,
+    };
+    let k = &mut c.controller;
+    k.eps1 *= 10.0;
+    k.eps2 *= 10.0;
+    k.eps3 *= 10.0;
+    k.eps4 *= 10.0;
+    c
+}
+
+/// Example 1 with the position measured by a noisy encoder and `x'` from the differentiator.
+pub fn example1_estimated() -> TrackingConfig {
+    estimated(example1())
+}
+
+/// Example 2 with the position measured by a noisy encoder and `x'` from the differentiator.
+pub fn example2_estimated() -> TrackingConfig {
+    estimated(example2())
 }

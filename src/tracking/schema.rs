@@ -8,6 +8,7 @@ const DISTURBANCE: &str = "Disturbance η";
 const RUN: &str = "Reference and run";
 const PLANT: &str = "Plant";
 const APPROX: &str = "Approximator θᵀξ";
+const SENSE: &str = "Measurement";
 
 const FUZZY: &[&str] = &["fuzzy_known_g", "fuzzy_unknown_g"];
 const UNKNOWN_G: &[&str] = &["fuzzy_unknown_g"];
@@ -201,6 +202,57 @@ fn approximator() -> Vec<Field> {
     ]
 }
 
+/// The measurement's fields.
+fn measurement() -> Vec<Field> {
+    let m = SENSE;
+    let sensed = || vec![is("measurement.kind", &["position"])];
+    vec![
+        field("measurement.kind", "sees", FieldKind::Select)
+            .options(&[
+                ("state", "the state x, x′"),
+                ("position", "position only (sensor)"),
+            ])
+            .when(law(FUZZY))
+            .group(m)
+            .help("what the controllers see; the ideal law always sees the state"),
+        field("measurement.estimator", "x′ from", FieldKind::Select)
+            .options(&[
+                ("differentiator", "Levant's differentiator"),
+                ("observer", "sliding-mode observer"),
+            ])
+            .when(sensed())
+            .group(m),
+        number("measurement.period", "period")
+            .unit("s")
+            .positive()
+            .when(sensed())
+            .group(m)
+            .help("sensor period, a whole multiple of dt"),
+        number("measurement.resolution", "resolution")
+            .unit("rad")
+            .non_negative()
+            .when(sensed())
+            .group(m)
+            .help("encoder resolution; 0 for none"),
+        number("measurement.noise", "noise σ")
+            .unit("rad")
+            .non_negative()
+            .when(sensed())
+            .group(m)
+            .help("standard deviation of the white noise"),
+        number("measurement.gain", "L")
+            .positive()
+            .when(sensed())
+            .group(m)
+            .help("bound on |x''| (differentiator) or on the unknown |f + eta| (observer)"),
+        number("measurement.settle_time", "settle")
+            .unit("s")
+            .non_negative()
+            .when(sensed())
+            .help("max_abs_estimation_error counts from here"),
+    ]
+}
+
 /// The tracking lab's schema.
 pub fn schema() -> LabSchema {
     let mut fields = controller();
@@ -331,6 +383,7 @@ pub fn schema() -> LabSchema {
         ),
     ]);
     fields.extend(approximator());
+    fields.extend(measurement());
     LabSchema {
         lab: "tracking",
         title: "Tracking lab",

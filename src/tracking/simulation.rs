@@ -11,6 +11,7 @@ use crate::fuzzy::NoRuleFires;
 use crate::integrator::{SparseTailRk4, Touched};
 use crate::outcome::Outcome;
 use crate::trace::Trace;
+use crate::tracking::estimation::{Estimation, EstimatorKind, SlidingEstimator};
 use crate::tracking::signals::HeldLevel;
 
 /// Where and why a run stopped early.
@@ -70,6 +71,12 @@ pub struct TrackingSim {
     theta_star: Option<[Vec<f64>; 2]>,
     /// `||theta(0) - theta*||`.
     param_error_initial: Option<f64>,
+    /// The sensor, the estimator and its state, when the controllers see only the position.
+    estimation: Option<(Estimation, SlidingEstimator)>,
+    /// The latest sensor reading.
+    reading: f64,
+    /// Largest `|x'_hat - x'|` from the settling time on.
+    max_estimation_error: Option<f64>,
 }
 
 impl TrackingSim {
@@ -103,6 +110,7 @@ impl TrackingSim {
             grows,
             domains,
             modified_sigma,
+            estimation,
         } = model;
         let len = THETA + params[0] + params[1];
         // theta_f and theta_g share the fuzzy sets, so both are as long as the rule count.
@@ -126,6 +134,9 @@ impl TrackingSim {
         };
         if theta_star.is_some() {
             names.push("param_error".to_string());
+        }
+        if estimation.is_some() {
+            names.extend(["y", "x_hat", "x_dot_hat"].map(String::from));
         }
         if grows {
             names.push("units".to_string());
@@ -151,6 +162,12 @@ impl TrackingSim {
             added: Vec::new(),
             theta_star,
             param_error_initial: None,
+            reading: x0[0],
+            max_estimation_error: None,
+            estimation: estimation.map(|e| {
+                let est = SlidingEstimator::new(e.sensor.read(x0[0], 0), 0.0, e.gain);
+                (e, est)
+            }),
             controller,
             dyn_: Dynamics {
                 plant,
@@ -165,6 +182,7 @@ impl TrackingSim {
                 held_w: HeldLevel::default(),
                 held_eta: HeldLevel::default(),
                 chi: 0.0,
+                estimate: None,
             },
             rk: SparseTailRk4::new(groups, params[0]),
             dy: vec![0.0; len],
@@ -198,7 +216,30 @@ impl TrackingSim {
             Err(e) => sim.diverge_no_rule(e),
         }
         sim.param_error_initial = sim.param_error();
+        if let Some((_, est)) = &sim.estimation {
+            sim.reading = est.z0;
+            sim.dyn_.estimate = Some([est.z0, est.z1]);
+        }
         sim
+    }
+
+    /// The sensor's next reading and the estimator's step, at the sensor's period: the
+    /// controllers then see `[z0, z1]` instead of the state.
+    fn estimate(&mut self) {
+        let Some((e, est)) = self.estimation.as_mut() else {
+            return;
+        };
+        if self.step == 0 || self.step % e.sensor.period_steps != 0 {
+            return;
+        }
+        let y = e.sensor.read(self.y[0], self.step / e.sensor.period_steps);
+        let known = match e.estimator {
+            EstimatorKind::Differentiator => 0.0,
+            EstimatorKind::Observer => self.last.g_hat * self.last.u,
+        };
+        est.step(y, e.tau, known);
+        self.reading = y;
+        self.dyn_.estimate = Some([est.z0, est.z1]);
     }
 
     /// `||theta - theta*||` over the units in use (`theta_f` and `theta_g` together); None
@@ -314,9 +355,16 @@ impl TrackingSim {
         ];
         let units = self.run.grows.then(|| self.units() as f64);
         let param_error = self.param_error();
+        let estimate = self
+            .estimation
+            .as_ref()
+            .map(|(_, est)| [self.reading, est.z0, est.z1])
+            .into_iter()
+            .flatten();
         self.trace.push_row(
             head.into_iter()
                 .chain(param_error)
+                .chain(estimate)
                 .chain(units)
                 .chain(self.y[THETA..].iter().copied()),
         );
@@ -344,6 +392,9 @@ impl TrackingSim {
         }
         let dt = self.run.dt;
         let t0 = self.time();
+        if self.estimation.is_some() {
+            self.estimate();
+        }
         self.dyn_.begin_step(t0 + 0.5 * dt);
         if let Some(n) = self.hold_steps {
             if self.step == self.next_sample {
@@ -390,6 +441,13 @@ impl TrackingSim {
                 );
             }
             self.metrics.on_step(&s, dt);
+            if let Some((e, est)) = &self.estimation {
+                if s.t >= e.settle_time {
+                    let err = (est.z1 - s.x_dot).abs();
+                    self.max_estimation_error =
+                        Some(self.max_estimation_error.map_or(err, |m: f64| m.max(err)));
+                }
+            }
             if self.step == self.next_record {
                 self.next_record += self.run.record_every;
                 self.record(&s);
@@ -584,6 +642,7 @@ impl TrackingSim {
         s.units_final = self.run.grows.then(|| self.units());
         s.param_error_initial = self.param_error_initial;
         s.param_error_final = self.param_error();
+        s.max_abs_estimation_error = self.max_estimation_error;
         s
     }
 

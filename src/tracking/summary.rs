@@ -80,6 +80,9 @@ pub struct TrackingSummary {
     pub param_error_initial: Option<f64>,
     /// `||theta - theta*||` at the end (the best fit over the units then in use).
     pub param_error_final: Option<f64>,
+    /// Largest `|x'_hat - x'|` of the estimator from `measurement.settle_time` on (null when
+    /// the controllers see the state).
+    pub max_abs_estimation_error: Option<f64>,
     /// Time at which the run diverged, s; null when it did not.
     pub diverged_at_s: Option<f64>,
     /// What diverged (`x`, `x'`, `regressor`, ...); null when the run did not diverge.
@@ -181,6 +184,7 @@ impl Metrics {
             units_final: None,
             param_error_initial: None,
             param_error_final: None,
+            max_abs_estimation_error: None,
             diverged_at_s: None,
             diverged_variable: None,
         }

@@ -124,3 +124,13 @@ test('a limited preset compares the three protections side by side', async () =>
   assert.deepEqual(errors, []);
   await page.close();
 });
+
+test('an estimated preset charts the estimate against the truth and its error', async () => {
+  const { page, errors } = await open(run.browser, `${run.url}?lab=tracking&preset=example1-estimated`);
+  const titles = await page.$$eval('#charts .u-title', (ts) => ts.map((t) => t.textContent));
+  assert.ok(titles.some((t) => t.startsWith('x′ and its sliding-mode estimate')), titles.join(' | '));
+  assert.ok(titles.includes('Estimation error x̂′ − x′'));
+  assert.match(await page.textContent('#summary tr[data-key="max_abs_estimation_error"] td.value'), /^\d/);
+  assert.deepEqual(errors, []);
+  await page.close();
+});

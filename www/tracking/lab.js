@@ -27,6 +27,7 @@ const SUMMARY_ROWS = [
   ['param_error_initial', '‖θ − θ*‖ at t = 0', ''],
   ['param_error_final', '‖θ − θ*‖ at the end', ''],
   ['max_k_s', 'max k_s', ''],
+  ['max_abs_estimation_error', 'max |x̂′ − x′| after settling', 'rad/s'],
   ['units_final', 'units at the end', ''],
   ['steps', 'RK4 steps', ''],
 ];
@@ -114,6 +115,11 @@ export const trackingLab = {
         series: [{ label: 'true f', color: '#444' }, ...hat('θ_fᵀξ', '#1f77b4')] });
       if (thetaG.length) add('learnG', { title: 'Learned g along x′: true g vs θ_gᵀξ', xLabel: 'x′ [rad/s]', yLabel: 'g', time: false,
         series: [{ label: 'true g', color: '#444' }, ...hat('θ_gᵀξ', '#2ca02c')] });
+      if (columns.includes('x_dot_hat')) {
+        add('estimate', { title: 'x′ and its sliding-mode estimate x̂′ (only x is measured)', yLabel: 'rad/s',
+          series: [{ label: 'x′', color: '#444' }, { label: 'x̂′', color: '#d62728', dash: [4, 3] }] });
+        add('estError', { title: 'Estimation error x̂′ − x′', yLabel: 'rad/s', series: [{ label: 'x̂′ − x′', color: '#d62728' }] });
+      }
       if (columns.includes('param_error')) add('paramError', { title: '‖θ − θ*‖: distance to the best fit θ* on the operating region', yLabel: '‖θ − θ*‖', series: [{ label: '‖θ − θ*‖', color: '#9467bd', width: 2 }] });
       if (columns.includes('units')) add('units', { title: 'Units of the self-organising network', yLabel: 'units', series: [{ label: 'units', color: '#d62728', width: 2 }] });
       if (thetaF.length) c.plane = makeUnitsView(chartHost);
@@ -180,6 +186,12 @@ export const trackingLab = {
         if (charts.thetaG) charts.thetaG.set([t, ...charts.thetaGNames.map((n) => b.get(n))], window);
         if (charts.units) charts.units.set([t, b.get('units')], window);
         if (charts.paramError) charts.paramError.set([t, b.get('param_error')], window);
+        if (charts.estimate) {
+          const xd = b.get('x_dot');
+          const xh = b.get('x_dot_hat');
+          charts.estimate.set([t, xd, xh], window);
+          charts.estError.set([t, xh.map((v, i) => v - xd[i])], window);
+        }
         const learned = run.snapshot?.learned;
         if (learned && charts.learnF) {
           const nan = (v) => Float64Array.from(v ?? [], (x) => (x === null ? NaN : x));
