@@ -67,3 +67,24 @@ fn the_limit_is_respected_and_a_protection_without_a_limit_changes_nothing() {
     ));
     assert_eq!(plain.max_abs_e, unused.max_abs_e);
 }
+
+#[test]
+fn on_the_pendulum_the_protections_lower_the_error_after_the_start() {
+    // The pendulum's start asks for |u| up to 84; limited to 4, the laws as written wind up
+    // during the first transient and track worse afterwards.
+    let at = |mode: &str| {
+        let (_, s) = run(&preset(
+            "pendulum",
+            &[
+                ("controller.u_max", serde_json::json!(4.0)),
+                ("controller.anti_windup", serde_json::json!(mode)),
+            ],
+        ));
+        s.max_abs_e_after_0_5s.unwrap()
+    };
+    let (off, freeze, modified) = (at("off"), at("freeze"), at("modified"));
+    assert!(
+        freeze < 0.5 * off && modified < 0.5 * off,
+        "off {off}, freeze {freeze}, modified {modified}"
+    );
+}
