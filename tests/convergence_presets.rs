@@ -111,3 +111,74 @@ fn smaller_epsilons_give_a_smaller_error_and_a_larger_gain() {
         "{small_k} {mid_k} {big_k}"
     );
 }
+
+#[test]
+fn new_fields_give_named_errors() {
+    let cases: &[(&str, &str, serde_json::Value, &str)] = &[
+        (
+            "convergence-rich",
+            "reference.sines",
+            json!([]),
+            "reference.sines must list 1 to 64 [amplitude, omega] pairs, got 0",
+        ),
+        (
+            "convergence-rich",
+            "reference.sines",
+            json!([[1.0, 1e9]]),
+            "reference.sines.0.1 must be in [-10000, 10000], got 1000000000",
+        ),
+        (
+            "convergence-rich",
+            "reference.sines",
+            json!([[1.0]]),
+            "reference.sines.0 is invalid",
+        ),
+        (
+            "theorem-ii",
+            "plant.basis_theta",
+            json!([1.0, 2.0]),
+            "plant.basis_theta must have one value per fuzzy rule (12), got 2",
+        ),
+        (
+            "theorem-ii",
+            "plant.basis_g",
+            json!(-1.0),
+            "plant.basis_g must be > 0, got -1",
+        ),
+        (
+            "example1-limited-freeze",
+            "controller.anti_windup",
+            json!("clamp"),
+            "controller.anti_windup is invalid: unknown variant",
+        ),
+    ];
+    for (name, path, value, want) in cases {
+        let mut v = smclab::shell::presets::find(name)
+            .unwrap()
+            .config
+            .to_value();
+        smclab::shell::config::set_path(&mut v, path, value.clone()).unwrap();
+        let e = smclab::LabConfig::from_value(v)
+            .and_then(|c| c.validate())
+            .unwrap_err();
+        assert!(e.to_string().starts_with(want), "{path}: got `{e}`");
+    }
+    // The fuzzy-basis plant needs shoulder-triangle sets.
+    let mut v = smclab::shell::presets::find("theorem-ii")
+        .unwrap()
+        .config
+        .to_value();
+    v["fuzzy"]["inputs"][0]
+        .as_object_mut()
+        .unwrap()
+        .remove("centres");
+    v["fuzzy"]["inputs"][0]["sets"] = json!([{"triangle": [-3.0, 0.0, 3.0]}]);
+    v["fuzzy"]["inputs"][0]
+        .as_object_mut()
+        .unwrap()
+        .remove("labels");
+    let e = smclab::LabConfig::from_value(v)
+        .and_then(|c| c.validate())
+        .unwrap_err();
+    assert_eq!(e.field, "plant.kind", "{e}");
+}

@@ -25,11 +25,14 @@ fn config() -> Config {
     }
 }
 
-const PRESETS: [&str; 10] = [
+const PRESETS: [&str; 13] = [
     "example1",
     "example2",
     "example1-rbf",
     "example2-self-organising",
+    "example1-estimated",
+    "example1-limited-modified",
+    "theorem-ii",
     "pendulum",
     "abs-dry-fuzzy-2axle",
     "abs-snow-id",

@@ -270,6 +270,8 @@ fn random_edits_never_trap_the_module() {
     let names = [
         "example2",
         "example2-self-organising",
+        "example2-estimated",
+        "example1-limited-modified",
         "pendulum",
         "abs-dry-fuzzy-2axle",
         "dry-to-ice",
