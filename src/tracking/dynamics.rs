@@ -210,7 +210,7 @@ impl RuleMarks for Touched {
 
 /// One RK4 step of the closed loop under `law`: keeps the stage-0 sample in `first` and the
 /// first failure in `failure` (zeroing that stage's derivative).
-#[inline]
+#[inline(never)]
 #[allow(clippy::too_many_arguments)]
 pub(super) fn integrate<L: TrackingLaw>(
     dyn_: &mut Dynamics,

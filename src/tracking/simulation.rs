@@ -2,7 +2,8 @@
 //! states, deterministic for a given configuration.
 
 use super::config::{TrackingConfig, TrackingModel};
-use super::controller::{ControlOutput, Controller};
+use super::controller::anti_windup::Unlimited;
+use super::controller::{Adapted, ControlOutput, Controller};
 use super::dynamics::{integrate, Dynamics, Held, THETA};
 use super::plant::Plant;
 use super::summary::{theorem_bound, Metrics, Sample, TrackingSummary};
@@ -422,12 +423,27 @@ impl TrackingSim {
             Controller::Ideal(c) => {
                 integrate(dyn_, c, rk, t0, dt, y, held, &mut first, &mut failure)
             }
-            Controller::FuzzyKnownG(c) => {
-                integrate(dyn_, c, rk, t0, dt, y, held, &mut first, &mut failure)
-            }
-            Controller::FuzzyUnknownG(c) => {
-                integrate(dyn_, c, rk, t0, dt, y, held, &mut first, &mut failure)
-            }
+            // And once a step the adaptation's reading of sigma: each stage runs one version.
+            Controller::FuzzyKnownG(c) => match c.limit {
+                None => {
+                    let law = &mut Adapted { law: c, adapt: Unlimited };
+                    integrate(dyn_, law, rk, t0, dt, y, held, &mut first, &mut failure)
+                }
+                Some(l) => {
+                    let law = &mut Adapted { law: c, adapt: l };
+                    integrate(dyn_, law, rk, t0, dt, y, held, &mut first, &mut failure)
+                }
+            },
+            Controller::FuzzyUnknownG(c) => match c.limit {
+                None => {
+                    let law = &mut Adapted { law: c, adapt: Unlimited };
+                    integrate(dyn_, law, rk, t0, dt, y, held, &mut first, &mut failure)
+                }
+                Some(l) => {
+                    let law = &mut Adapted { law: c, adapt: l };
+                    integrate(dyn_, law, rk, t0, dt, y, held, &mut first, &mut failure)
+                }
+            },
         }
         if let Some(s) = first {
             if self.run.modified_sigma {

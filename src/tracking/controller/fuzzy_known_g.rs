@@ -2,7 +2,9 @@
 
 use super::anti_windup::{AdaptationSigma, Limit, Unlimited};
 use super::gains::KnownGGain;
-use super::{AdaptationRates, ControlInput, ControlOutput, Params, RuleMarks, TrackingLaw};
+use super::{
+    AdaptationRates, AdaptiveLaw, ControlInput, ControlOutput, Params, RuleMarks, TrackingLaw,
+};
 use crate::fuzzy::{Firing, NoRuleFires, Regressor};
 use crate::tracking::approximator::Approximator;
 use crate::tracking::plant::Plant;
@@ -83,8 +85,7 @@ impl TrackingLaw for FuzzyKnownG {
     }
 }
 
-impl FuzzyKnownG {
-    /// The law with the adaptation's `sigma` read through `adapt`.
+impl AdaptiveLaw for FuzzyKnownG {
     #[inline(always)]
     fn evaluate_with<P: Params, M: RuleMarks, A: AdaptationSigma>(
         &mut self,

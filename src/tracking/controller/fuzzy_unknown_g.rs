@@ -2,7 +2,9 @@
 
 use super::anti_windup::{AdaptationSigma, Limit, Unlimited};
 use super::gains::UnknownGGain;
-use super::{AdaptationRates, ControlInput, ControlOutput, Params, RuleMarks, TrackingLaw};
+use super::{
+    AdaptationRates, AdaptiveLaw, ControlInput, ControlOutput, Params, RuleMarks, TrackingLaw,
+};
 use crate::fuzzy::{Firing, NoRuleFires, Regressor};
 use crate::tracking::approximator::Approximator;
 use crate::tracking::plant::Plant;
@@ -92,17 +94,17 @@ impl TrackingLaw for FuzzyUnknownG {
         rates: &mut AdaptationRates<M>,
     ) -> Result<ControlOutput, NoRuleFires> {
         match self.limit {
-            None => self.evaluate_with(input, rates, Unlimited),
-            Some(l) => self.evaluate_with(input, rates, l),
+            None => self.evaluate_with(_plant, input, rates, Unlimited),
+            Some(l) => self.evaluate_with(_plant, input, rates, l),
         }
     }
 }
 
-impl FuzzyUnknownG {
-    /// The law with the adaptation's `sigma` read through `adapt`.
+impl AdaptiveLaw for FuzzyUnknownG {
     #[inline(always)]
     fn evaluate_with<P: Params, M: RuleMarks, A: AdaptationSigma>(
         &mut self,
+        _plant: &Plant,
         input: &ControlInput<P>,
         rates: &mut AdaptationRates<M>,
         adapt: A,

@@ -115,6 +115,40 @@ pub trait TrackingLaw {
     ) -> Result<ControlOutput, NoRuleFires>;
 }
 
+/// A law whose adaptation reads `sigma` through an [`anti_windup::AdaptationSigma`]: the
+/// simulation picks the reading once per step, so each stage runs one compiled version of the
+/// law (with the limit, or without a test of it).
+pub trait AdaptiveLaw {
+    /// The law with the adaptation's `sigma` read through `adapt`.
+    fn evaluate_with<P: Params, M: RuleMarks, A: anti_windup::AdaptationSigma>(
+        &mut self,
+        plant: &Plant,
+        input: &ControlInput<P>,
+        rates: &mut AdaptationRates<M>,
+        adapt: A,
+    ) -> Result<ControlOutput, NoRuleFires>;
+}
+
+/// A law with its adaptation's reading of `sigma` fixed for a step.
+pub struct Adapted<'a, L, A> {
+    /// The law.
+    pub law: &'a mut L,
+    /// How its adaptation reads `sigma`.
+    pub adapt: A,
+}
+
+impl<L: AdaptiveLaw, A: anti_windup::AdaptationSigma> TrackingLaw for Adapted<'_, L, A> {
+    #[inline(always)]
+    fn evaluate<P: Params, M: RuleMarks>(
+        &mut self,
+        plant: &Plant,
+        input: &ControlInput<P>,
+        rates: &mut AdaptationRates<M>,
+    ) -> Result<ControlOutput, NoRuleFires> {
+        self.law.evaluate_with(plant, input, rates, self.adapt)
+    }
+}
+
 /// The controllers, dispatched without a vtable in the inner loop.
 #[derive(Clone, Debug)]
 pub enum Controller {
