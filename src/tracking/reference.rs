@@ -28,6 +28,20 @@ pub enum Reference {
     Sines(Vec<[f64; 2]>),
 }
 
+/// `[x_d, x_d', x_d'']` of a sum of sines, out of line so that the reference model's
+/// `desired` stays small enough to inline into the RK4 stage.
+#[inline(never)]
+fn sines(terms: &[[f64; 2]], t: f64) -> [f64; 3] {
+    let mut out = [0.0; 3];
+    for &[a, omega] in terms {
+        let (s, c) = (libm::sin(omega * t), libm::cos(omega * t));
+        out[0] += a * s;
+        out[1] += a * omega * c;
+        out[2] -= a * omega * omega * s;
+    }
+    out
+}
+
 impl Reference {
     /// The input `w(t)` of the model (zero for a sine).
     #[inline]
@@ -41,16 +55,6 @@ impl Reference {
     /// `[x_d, x_d', x_d'']` at time `t` from the model state `r = [x_d, x_d']` and input `w`.
     #[inline]
     pub fn desired(&self, t: f64, r: [f64; 2], w: f64) -> [f64; 3] {
-        if let Reference::Sines(terms) = self {
-            let mut out = [0.0; 3];
-            for &[a, omega] in terms {
-                let (s, c) = (libm::sin(omega * t), libm::cos(omega * t));
-                out[0] += a * s;
-                out[1] += a * omega * c;
-                out[2] -= a * omega * omega * s;
-            }
-            return out;
-        }
         match *self {
             Reference::Model { wn, zeta, .. } => {
                 [r[0], r[1], wn * wn * (w - r[0]) - 2.0 * zeta * wn * r[1]]
@@ -63,7 +67,7 @@ impl Reference {
                     -amplitude * omega * omega * s,
                 ]
             }
-            Reference::Sines(_) => unreachable!("handled above"),
+            Reference::Sines(ref terms) => sines(terms, t),
         }
     }
 

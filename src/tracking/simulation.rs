@@ -426,7 +426,10 @@ impl TrackingSim {
             // And once a step the adaptation's reading of sigma: each stage runs one version.
             Controller::FuzzyKnownG(c) => match c.limit {
                 None => {
-                    let law = &mut Adapted { law: c, adapt: Unlimited };
+                    let law = &mut Adapted {
+                        law: c,
+                        adapt: Unlimited,
+                    };
                     integrate(dyn_, law, rk, t0, dt, y, held, &mut first, &mut failure)
                 }
                 Some(l) => {
@@ -436,7 +439,10 @@ impl TrackingSim {
             },
             Controller::FuzzyUnknownG(c) => match c.limit {
                 None => {
-                    let law = &mut Adapted { law: c, adapt: Unlimited };
+                    let law = &mut Adapted {
+                        law: c,
+                        adapt: Unlimited,
+                    };
                     integrate(dyn_, law, rk, t0, dt, y, held, &mut first, &mut failure)
                 }
                 Some(l) => {
