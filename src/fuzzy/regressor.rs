@@ -9,6 +9,8 @@ pub struct Regressor {
     pairs: Vec<(usize, f64)>,
     len: usize,
     rules: usize,
+    /// Room for a dense `xi`, one entry a rule, zeros included.
+    dense: Vec<f64>,
 }
 
 impl Regressor {
@@ -18,6 +20,7 @@ impl Regressor {
             pairs: vec![(0, 0.0); rules],
             len: 0,
             rules,
+            dense: vec![0.0; rules],
         }
     }
 
@@ -56,6 +59,39 @@ impl Regressor {
         self.normalise(total);
     }
 
+    /// The dense buffer, to be written whole.
+    #[inline]
+    pub(crate) fn dense_mut(&mut self) -> &mut [f64] {
+        &mut self.dense
+    }
+
+    /// The dense buffer as last written.
+    #[inline]
+    pub(crate) fn dense(&self) -> &[f64] {
+        &self.dense
+    }
+
+    /// The dense buffer written from the firing rules: `xi_i` at each, zero elsewhere.
+    pub(crate) fn scatter(&mut self) -> &[f64] {
+        self.dense.fill(0.0);
+        for &(i, w) in &self.pairs[..self.len] {
+            self.dense[i] = w;
+        }
+        &self.dense
+    }
+
+    /// The pairs of the dense buffer's positive entries.
+    pub(crate) fn set_from_dense(&mut self) {
+        let mut k = 0;
+        for (i, &w) in self.dense.iter().enumerate() {
+            if w > 0.0 {
+                self.pairs[k] = (i, w);
+                k += 1;
+            }
+        }
+        self.len = k;
+    }
+
     /// The firing rules of `block`: those with a positive `xi`.
     #[inline]
     pub(super) fn set_block(&mut self, block: &Block2) {
@@ -85,7 +121,7 @@ impl Regressor {
     }
 
     /// The (rule, xi) pairs of the firing rules, by value.
-    pub fn firing(&self) -> impl Iterator<Item = (usize, f64)> + '_ {
+    pub fn firing(&self) -> impl Iterator<Item = (usize, f64)> + Clone + '_ {
         self.pairs().iter().copied()
     }
 

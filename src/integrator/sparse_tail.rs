@@ -27,6 +27,16 @@ impl Touched {
         }
     }
 
+    /// Marks slots `0..n`, at the cost of one test once every slot is marked.
+    #[inline]
+    pub fn mark_first(&mut self, n: usize) {
+        if self.list.len() < self.mark.len() {
+            for i in 0..n {
+                self.mark(i);
+            }
+        }
+    }
+
     /// The marked slots, in the order they were first marked.
     #[inline]
     pub fn indices(&self) -> &[usize] {
@@ -65,6 +75,15 @@ impl<'a> StageTail<'a> {
     #[inline(always)]
     pub fn at(&self, i: usize) -> f64 {
         self.y[i] + self.c * self.k[i]
+    }
+
+    /// Entries `0..out.len()` into `out`, in one loop over the three slices.
+    #[inline(always)]
+    pub fn gather(&self, out: &mut [f64]) {
+        let n = out.len();
+        for ((o, &y), &k) in out.iter_mut().zip(&self.y[..n]).zip(&self.k[..n]) {
+            *o = y + self.c * k;
+        }
     }
 
     /// The first `mid` entries and the rest.
@@ -164,9 +183,11 @@ impl<const H: usize> SparseTailRk4<H> {
         )
     }
 
-    /// Advances `y` from `t` to `t + dt`; stage 0 is evaluated on `y` itself.
+    /// Advances `y` from `t` to `t + dt`; stage 0 is evaluated on `y` itself. With `dense`
+    /// the right-hand side marks every slot at every stage, and the whole tail is updated in
+    /// one loop (pass a constant: the caller's compiled step then holds one of the two).
     #[inline]
-    pub fn step<F>(&mut self, t: f64, dt: f64, y: &mut [f64], mut f: F)
+    pub fn step<F>(&mut self, t: f64, dt: f64, y: &mut [f64], dense: bool, mut f: F)
     where
         F: FnMut(usize, f64, StageHead<H>, StageTail, &mut [f64; H], &mut [f64], &mut Touched),
     {
@@ -222,6 +243,14 @@ impl<const H: usize> SparseTailRk4<H> {
         // are zeroed as they are used, which restores the invariant for the next step.
         let n = yt.len();
         let (k1, k2, k3, k4) = (&mut kt1[..n], &mut kt2[..n], &mut kt3[..n], &mut kt4[..n]);
+        if dense {
+            // Every slot moved (a dense regressor): the plain update of the whole tail.
+            for i in 0..n {
+                yt[i] += sixth * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+                (k1[i], k2[i], k3[i], k4[i]) = (0.0, 0.0, 0.0, 0.0);
+            }
+            return;
+        }
         for &s in &touched.list {
             for g in 0..self.groups {
                 let i = g * self.slots + s;
@@ -266,6 +295,17 @@ mod tests {
 
     #[test]
     fn matches_the_dense_scheme_bit_for_bit() {
+        matches_rk4(false);
+    }
+
+    #[test]
+    fn its_whole_tail_update_matches_the_dense_scheme_bit_for_bit() {
+        matches_rk4(true);
+    }
+
+    /// The sparse scheme against [`Rk4`]; with `whole`, the right-hand side marks every slot
+    /// and the step updates the whole tail.
+    fn matches_rk4(whole: bool) {
         let len = 12;
         let mut y0: Vec<f64> = (0..len).map(|i| uniform_pm1(3, 0, i as u64)).collect();
         y0[0] = 1.2;
@@ -280,9 +320,18 @@ mod tests {
                 let (dh, dt) = dy.split_at_mut(2);
                 rhs(t, &y[..2], |i| y[2 + i], dh, dt, |_| {});
             });
-            sk.step(t, dt, &mut sparse, |_, t, head, tail, dh, dt, touched| {
-                rhs(t, &head.get(), |i| tail.at(i), dh, dt, |i| touched.mark(i));
-            });
+            sk.step(
+                t,
+                dt,
+                &mut sparse,
+                whole,
+                |_, t, head, tail, dh, dt, touched| {
+                    if whole {
+                        touched.mark_first(5);
+                    }
+                    rhs(t, &head.get(), |i| tail.at(i), dh, dt, |i| touched.mark(i));
+                },
+            );
             // The caller may clamp what the step touched.
             for &s in sk.touched() {
                 for g in 0..2 {
@@ -293,7 +342,7 @@ mod tests {
             for v in &mut dense[2..] {
                 *v = v.clamp(-2.0, 2.0);
             }
-            assert!(sk.touched().len() <= 4);
+            assert!(sk.touched().len() <= if whole { 5 } else { 4 });
         }
         assert_eq!(dense, sparse);
         let moved = (2..len).filter(|&i| sparse[i] != y0[i]).count();
@@ -315,9 +364,9 @@ mod tests {
             dt[1] = tail.at(1);
             t.mark(1);
         };
-        sk.step(0.0, 0.1, &mut y, f);
+        sk.step(0.0, 0.1, &mut y, false, f);
         y[2] = 10.0;
-        sk.step(0.1, 0.1, &mut y, f);
+        sk.step(0.1, 0.1, &mut y, false, f);
         let growth = 1.0 + 0.1 + 0.01 / 2.0 + 0.001 / 6.0 + 0.0001 / 24.0;
         assert!((y[2] - 10.0 * growth).abs() < 1e-12);
         assert_eq!(y[1], 1.0);

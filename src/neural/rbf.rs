@@ -58,6 +58,11 @@ impl RbfNetwork {
         }
     }
 
+    /// True for a grid of `inputs` inputs.
+    pub fn is_grid_of(&self, inputs: usize) -> bool {
+        matches!(&self.layout, Layout::Grid(axes) if axes.len() == inputs)
+    }
+
     /// The units in use.
     pub fn units(&self) -> usize {
         match &self.layout {
@@ -135,11 +140,49 @@ impl RbfNetwork {
         }
     }
 
+    /// A two-input grid writes `xi(v)` of every unit, in order, into `out` (as long as the
+    /// grid) and returns true; any other network writes nothing and returns false. The errors
+    /// are those of [`Self::fire`].
+    #[inline]
+    pub fn fire_dense(&mut self, v: &[f64], out: &mut [f64]) -> Result<bool, NoRuleFires> {
+        let (Layout::Grid(axes), [fa, fb]) = (&self.layout, self.factors.as_mut_slice()) else {
+            return Ok(false);
+        };
+        // The units are the outer product of the two axes' factors, and the normalising sum
+        // is the product of the axes' sums, so each axis is normalised on its own:
+        // xi_(i nb + j) = (a_i / sum a) (b_j / sum b).
+        let sa = axis_factors(v[0], &axes[0], self.inv_width[0], fa);
+        let sb = axis_factors(v[1], &axes[1], self.inv_width[1], fb);
+        if self.normalised {
+            if sa <= 0.0 || sb <= 0.0 {
+                let input = usize::from(sa > 0.0);
+                return Err(NoRuleFires {
+                    input,
+                    value: v[input],
+                });
+            }
+            scale(fa, 1.0 / sa);
+            scale(fb, 1.0 / sb);
+        }
+        for (row, &a) in out.chunks_exact_mut(fb.len()).zip(fa.iter()) {
+            for (x, &b) in row.iter_mut().zip(fb.iter()) {
+                *x = a * b;
+            }
+        }
+        Ok(true)
+    }
+
     /// Writes `xi(v)` into `reg`: every unit with a positive activation, normalised when the
     /// network is. An error when a normalised network has no unit within reach of `v` (every
     /// activation underflows to zero), as a fuzzy system with no rule firing.
-    #[inline]
+    ///
+    /// Out of line: the fuzzy system's stage holds a call to it rather than its body.
+    #[inline(never)]
     pub fn fire(&mut self, v: &[f64], reg: &mut Regressor) -> Result<(), NoRuleFires> {
+        if self.fire_dense(v, reg.dense_mut())? {
+            reg.set_from_dense();
+            return Ok(());
+        }
         reg.clear();
         let mut total = 0.0;
         match &self.layout {
@@ -150,29 +193,16 @@ impl RbfNetwork {
                         *f = libm::exp(-0.5 * d * d);
                     }
                 }
-                if let [a, b] = self.factors.as_slice() {
-                    let stride = b.len();
-                    for (i, fa) in a.iter().enumerate() {
-                        for (k, fb) in b.iter().enumerate() {
-                            let g = fa * fb;
-                            if g > 0.0 {
-                                reg.push(i * stride + k, g);
-                                total += g;
-                            }
-                        }
+                for unit in 0..self.capacity() {
+                    let mut rest = unit;
+                    let mut g = 1.0;
+                    for j in (0..axes.len()).rev() {
+                        g *= self.factors[j][rest % axes[j].len()];
+                        rest /= axes[j].len();
                     }
-                } else {
-                    for unit in 0..self.capacity() {
-                        let mut rest = unit;
-                        let mut g = 1.0;
-                        for j in (0..axes.len()).rev() {
-                            g *= self.factors[j][rest % axes[j].len()];
-                            rest /= axes[j].len();
-                        }
-                        if g > 0.0 {
-                            reg.push(unit, g);
-                            total += g;
-                        }
+                    if g > 0.0 {
+                        reg.push(unit, g);
+                        total += g;
                     }
                 }
             }
@@ -196,6 +226,71 @@ impl RbfNetwork {
             reg.normalise(total);
         }
         Ok(())
+    }
+}
+
+/// The Gaussian factors `exp(-((v - c) / w)^2 / 2)` of one grid axis, written into `out`; returns
+/// their sum.
+#[inline(always)]
+fn axis_factors(v: f64, centres: &[f64], inv_w: f64, out: &mut [f64]) -> f64 {
+    let mut sum = 0.0;
+    for (f, c) in out.iter_mut().zip(centres) {
+        let d = (v - c) * inv_w;
+        *f = exp_neg(-0.5 * d * d);
+        sum += *f;
+    }
+    sum
+}
+
+/// `2^(j/64)` for `j = 0..64`: `exp(j ln 2 / 64)` by its Taylor series to the 24th power,
+/// summed from the smallest term up (within an eps of the rounded value; a test checks it
+/// against `exp2`).
+const EXP2_TABLE: [f64; 64] = {
+    let mut t = [1.0; 64];
+    let mut j = 1;
+    while j < 64 {
+        let x = j as f64 * std::f64::consts::LN_2 / 64.0;
+        // Horner from the 24th term down: 1 + x (1 + x/2 (1 + x/3 (...))).
+        let mut p = 1.0;
+        let mut n = 24;
+        while n > 0 {
+            p = 1.0 + x / n as f64 * p;
+            n -= 1;
+        }
+        t[j] = p;
+        j += 1;
+    }
+    t
+};
+
+/// `exp(x)` for `x <= 0`, inline and without branches, so a loop of Gaussians keeps its
+/// values in registers: `x = (64 e + j) ln 2 / 64 + r` with `|r| <= ln 2 / 128`, and
+/// `exp(x) = 2^e 2^(j/64) exp(r)`, `2^(j/64)` from [`EXP2_TABLE`] and `exp(r)` by its Taylor
+/// series to `r^5` (truncation below 4e-17): within 3 eps relative of `exp` (2 measured).
+/// `x` below -708 is taken as -708 (a result under 1e-307 where `exp` gives less).
+#[inline(always)]
+fn exp_neg(x: f64) -> f64 {
+    // ln 2 / 64 in two parts (Cody and Waite): HI has 32 significant bits, so k HI is exact
+    // for the |k| < 2^17 that occur, and LO is the rest.
+    const HI: f64 = 0.010_830_424_693_267_56;
+    const LO: f64 = 2.981_585_826_985_293_3e-12;
+    // Adding 1.5 * 2^52 rounds to an integer held in the low bits (no rounding instruction).
+    const SHIFT: f64 = 6_755_399_441_055_744.0;
+    let x = x.max(-708.0);
+    let shifted = x * (64.0 / std::f64::consts::LN_2) + SHIFT;
+    let k = shifted.to_bits() as i32;
+    let kd = shifted - SHIFT;
+    let r = (x - kd * HI) - kd * LO;
+    let r2 = r * r;
+    let p = (1.0 + r) + r2 * ((0.5 + r * (1.0 / 6.0)) + r2 * (1.0 / 24.0 + r * (1.0 / 120.0)));
+    let two_e = f64::from_bits(((i64::from(k >> 6) + 1023) as u64) << 52);
+    EXP2_TABLE[(k & 63) as usize] * p * two_e
+}
+
+#[inline(always)]
+fn scale(values: &mut [f64], by: f64) {
+    for x in values {
+        *x *= by;
     }
 }
 
@@ -230,6 +325,28 @@ mod tests {
             out[i] = w;
         }
         out
+    }
+
+    #[test]
+    fn the_inline_exponential_is_within_three_eps_of_libm() {
+        for (j, t) in EXP2_TABLE.iter().enumerate() {
+            let exact = libm::exp2(j as f64 / 64.0);
+            assert!((t - exact).abs() <= f64::EPSILON * exact, "2^({j}/64): {t} {exact}");
+        }
+        let mut worst = 0.0f64;
+        for k in 0..200_000u64 {
+            // Dense near zero, where the Gaussians live, and across the whole range.
+            let x = if k % 2 == 0 {
+                -0.5 * (k as f64 / 20_000.0).powi(2)
+            } else {
+                -708.0 * (k as f64 / 200_000.0)
+            };
+            let (a, b) = (exp_neg(x), libm::exp(x));
+            worst = worst.max((a - b).abs() / (b * f64::EPSILON));
+        }
+        assert!(worst <= 3.0, "worst error {worst} eps (2 measured)");
+        assert_eq!(exp_neg(0.0), 1.0);
+        assert!(exp_neg(-800.0) > 0.0 && exp_neg(-800.0) < 1e-307);
     }
 
     #[test]

@@ -114,6 +114,30 @@ impl Approximator {
         }
     }
 
+    /// True when the regressor of every unit is active at once (a Gaussian grid of two
+    /// inputs), so the laws do better to run over all of it ([`Self::fire_all`]).
+    pub fn dense(&self) -> bool {
+        matches!(self, Approximator::Rbf(n) if n.is_grid_of(2))
+    }
+
+    /// The regressor at `x` as a dense vector over every rule or unit (zeros included): a
+    /// two-input Gaussian grid writes it directly, any other approximator scatters its firing
+    /// rules.
+    #[inline(always)]
+    pub fn fire_all<'r>(
+        &mut self,
+        x: &[f64],
+        reg: &'r mut Regressor,
+    ) -> Result<&'r [f64], NoRuleFires> {
+        if let Approximator::Rbf(n) = self {
+            if n.fire_dense(x, reg.dense_mut())? {
+                return Ok(reg.dense());
+            }
+        }
+        self.evaluate(x, reg)?;
+        Ok(reg.scatter())
+    }
+
     /// `xi(x)` written into `reg`.
     pub fn evaluate(&mut self, x: &[f64], reg: &mut Regressor) -> Result<(), NoRuleFires> {
         match self {

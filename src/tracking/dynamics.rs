@@ -198,6 +198,11 @@ impl Params for StageTail<'_> {
     fn at(&self, i: usize) -> f64 {
         StageTail::at(self, i)
     }
+
+    #[inline(always)]
+    fn gather(&self, out: &mut [f64]) {
+        StageTail::gather(self, out)
+    }
 }
 
 /// The laws mark the rules they wrote rates for; the sparse RK4 updates only those.
@@ -205,6 +210,11 @@ impl RuleMarks for Touched {
     #[inline(always)]
     fn mark(&mut self, i: usize) {
         Touched::mark(self, i)
+    }
+
+    #[inline(always)]
+    fn mark_first(&mut self, n: usize) {
+        Touched::mark_first(self, n)
     }
 }
 
@@ -227,24 +237,36 @@ pub(super) fn integrate<L: TrackingLaw>(
     // evaluation stays one function called four times: inlined four times it ran slower
     // (most likely the step then no longer fits the processor's decoded-instruction cache).
     match held {
-        Some(h) => rk.step(t0, dt, y, |stage, t, y, theta, dh, rates, touched| {
-            keep(
-                stage,
-                dyn_.eval(law, t, y, theta, dh, rates, touched, Some(h)),
-                dh,
-                first,
-                failure,
-            )
-        }),
-        None => rk.step(t0, dt, y, |stage, t, y, theta, dh, rates, touched| {
-            keep(
-                stage,
-                dyn_.eval(law, t, y, theta, dh, rates, touched, None),
-                dh,
-                first,
-                failure,
-            )
-        }),
+        Some(h) => rk.step(
+            t0,
+            dt,
+            y,
+            L::DENSE,
+            |stage, t, y, theta, dh, rates, touched| {
+                keep(
+                    stage,
+                    dyn_.eval(law, t, y, theta, dh, rates, touched, Some(h)),
+                    dh,
+                    first,
+                    failure,
+                )
+            },
+        ),
+        None => rk.step(
+            t0,
+            dt,
+            y,
+            L::DENSE,
+            |stage, t, y, theta, dh, rates, touched| {
+                keep(
+                    stage,
+                    dyn_.eval(law, t, y, theta, dh, rates, touched, None),
+                    dh,
+                    first,
+                    failure,
+                )
+            },
+        ),
     }
 }
 

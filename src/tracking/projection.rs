@@ -15,6 +15,18 @@ pub fn proj(theta: f64, alpha: f64, lower: f64, upper: f64) -> f64 {
     }
 }
 
+/// [`proj`] in branch-free form: the four comparisons are made with `&` and `|` rather than
+/// `&&` and `||`, and the result is `alpha` with its bits masked, so a loop over a dense
+/// regressor vectorises. The same value as `proj` for every input but a NaN `alpha` or
+/// `theta` (the simulation stops at the first non-finite state).
+#[inline(always)]
+pub fn proj_select(theta: f64, alpha: f64, lower: f64, upper: f64) -> f64 {
+    let outward = (theta <= lower) & (alpha < 0.0) | (theta >= upper) & (alpha > 0.0);
+    // All ones to keep alpha, all zeros to give +0.0.
+    let keep = u64::from(outward).wrapping_sub(1);
+    f64::from_bits(alpha.to_bits() & keep)
+}
+
 /// Vector form (16), component by component, with per-component bounds.
 pub fn proj_vec(theta: &[f64], alpha: &[f64], lower: &[f64], upper: &[f64], out: &mut [f64]) {
     for i in 0..theta.len() {
@@ -34,6 +46,28 @@ mod tests {
         assert_eq!(proj(200.0, 5.0, -200.0, 200.0), 0.0);
         assert_eq!(proj(200.0, -5.0, -200.0, 200.0), -5.0);
         assert_eq!(proj(0.0, 7.0, -200.0, 200.0), 7.0);
+    }
+
+    #[test]
+    fn the_select_form_agrees_with_the_textbook_form() {
+        for k in 0..20_000u64 {
+            // theta on, inside and outside the bounds; alpha of either sign and zero.
+            let theta = match k % 4 {
+                0 => -1.0,
+                1 => 2.0,
+                _ => 3.0 * uniform_pm1(7, 0, k),
+            };
+            let alpha = if k % 5 == 0 {
+                0.0
+            } else {
+                uniform_pm1(7, 1, k)
+            };
+            let (a, b) = (
+                proj(theta, alpha, -1.0, 2.0),
+                proj_select(theta, alpha, -1.0, 2.0),
+            );
+            assert_eq!(a.to_bits(), b.to_bits(), "theta {theta}, alpha {alpha}");
+        }
     }
 
     #[test]

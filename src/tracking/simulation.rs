@@ -15,6 +15,48 @@ use crate::trace::Trace;
 use crate::tracking::estimation::{Estimation, EstimatorKind, SlidingEstimator};
 use crate::tracking::signals::HeldLevel;
 
+/// One RK4 step of the adaptive law `c` with its adaptation reading sigma through `adapt`,
+/// compiled once over the dense regressor and once over the sparse one.
+macro_rules! adapted {
+    ($c:expr, $adapt:expr, $dense:expr, $rk:expr, $t0:expr, $dt:expr, $y:expr, $held:expr,
+     $first:expr, $failure:expr) => {{
+        let (dyn_, rk, y) = $rk;
+        if $dense {
+            let law = &mut Adapted::<_, _, true> {
+                law: $c,
+                adapt: $adapt,
+            };
+            integrate(
+                dyn_,
+                law,
+                rk,
+                $t0,
+                $dt,
+                y,
+                $held,
+                &mut $first,
+                &mut $failure,
+            )
+        } else {
+            let law = &mut Adapted::<_, _, false> {
+                law: $c,
+                adapt: $adapt,
+            };
+            integrate(
+                dyn_,
+                law,
+                rk,
+                $t0,
+                $dt,
+                y,
+                $held,
+                &mut $first,
+                &mut $failure,
+            )
+        }
+    }};
+}
+
 /// Where and why a run stopped early.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Divergence {
@@ -423,33 +465,48 @@ impl TrackingSim {
             Controller::Ideal(c) => {
                 integrate(dyn_, c, rk, t0, dt, y, held, &mut first, &mut failure)
             }
-            // And once a step the adaptation's reading of sigma: each stage runs one version.
-            Controller::FuzzyKnownG(c) => match c.limit {
-                None => {
-                    let law = &mut Adapted {
-                        law: c,
-                        adapt: Unlimited,
-                    };
-                    integrate(dyn_, law, rk, t0, dt, y, held, &mut first, &mut failure)
+            // And once a step the adaptation's reading of sigma and the choice of the dense
+            // regressor: each stage runs one version.
+            Controller::FuzzyKnownG(c) => {
+                let dense = c.approx.dense();
+                match c.limit {
+                    None => adapted!(
+                        c,
+                        Unlimited,
+                        dense,
+                        (dyn_, rk, y),
+                        t0,
+                        dt,
+                        y,
+                        held,
+                        first,
+                        failure
+                    ),
+                    Some(l) => {
+                        adapted!(c, l, dense, (dyn_, rk, y), t0, dt, y, held, first, failure)
+                    }
                 }
-                Some(l) => {
-                    let law = &mut Adapted { law: c, adapt: l };
-                    integrate(dyn_, law, rk, t0, dt, y, held, &mut first, &mut failure)
+            }
+            Controller::FuzzyUnknownG(c) => {
+                let dense = c.approx.dense();
+                match c.limit {
+                    None => adapted!(
+                        c,
+                        Unlimited,
+                        dense,
+                        (dyn_, rk, y),
+                        t0,
+                        dt,
+                        y,
+                        held,
+                        first,
+                        failure
+                    ),
+                    Some(l) => {
+                        adapted!(c, l, dense, (dyn_, rk, y), t0, dt, y, held, first, failure)
+                    }
                 }
-            },
-            Controller::FuzzyUnknownG(c) => match c.limit {
-                None => {
-                    let law = &mut Adapted {
-                        law: c,
-                        adapt: Unlimited,
-                    };
-                    integrate(dyn_, law, rk, t0, dt, y, held, &mut first, &mut failure)
-                }
-                Some(l) => {
-                    let law = &mut Adapted { law: c, adapt: l };
-                    integrate(dyn_, law, rk, t0, dt, y, held, &mut first, &mut failure)
-                }
-            },
+            }
         }
         if let Some(s) = first {
             if self.run.modified_sigma {

@@ -25,6 +25,8 @@ pub struct FuzzyKnownG {
     /// The approximator of `f` (the fuzzy system, or a network).
     pub approx: Approximator,
     xi: Regressor,
+    /// Scratch: `theta_f` whole, for a dense regressor.
+    dense_theta: Vec<f64>,
     /// (33) folded from `d_f`, `eps1`, `eps2` and, with a disturbance, `(d, eps3)`.
     gain: KnownGGain,
     /// The actuator limit and its protection, when both are set.
@@ -54,6 +56,7 @@ impl FuzzyKnownG {
             mu,
             gamma_f,
             bounds_f,
+            dense_theta: vec![0.0; approx.capacity()],
             approx,
             xi,
             gain,
@@ -79,15 +82,15 @@ impl TrackingLaw for FuzzyKnownG {
         rates: &mut AdaptationRates<M>,
     ) -> Result<ControlOutput, NoRuleFires> {
         match self.limit {
-            None => self.evaluate_with(plant, input, rates, Unlimited),
-            Some(l) => self.evaluate_with(plant, input, rates, l),
+            None => self.evaluate_with::<false, P, M, _>(plant, input, rates, Unlimited),
+            Some(l) => self.evaluate_with::<false, P, M, _>(plant, input, rates, l),
         }
     }
 }
 
 impl AdaptiveLaw for FuzzyKnownG {
     #[inline(always)]
-    fn evaluate_with<P: Params, M: RuleMarks, A: AdaptationSigma>(
+    fn evaluate_with<const DENSE: bool, P: Params, M: RuleMarks, A: AdaptationSigma>(
         &mut self,
         plant: &Plant,
         input: &ControlInput<P>,
@@ -125,6 +128,23 @@ impl AdaptiveLaw for FuzzyKnownG {
                 g_hat: g,
             }
         };
+        if DENSE {
+            // The same law in loops without indexing: every rule, in order.
+            let xi = self.approx.fire_all(&input.x, &mut self.xi)?;
+            let theta = &mut self.dense_theta[..xi.len()];
+            input.theta_f.gather(theta);
+            let ([f_hat], norm_sq) = super::dense::dots(xi, [theta]);
+            let k_s = gain.at(norm_sq);
+            let u = ((known - k_s * sigma) - f_hat) / g;
+            let scale = gamma_f * adapt.of(sigma, u, input.chi);
+            rates.project_f_dense(theta, scale, xi, bounds);
+            return Ok(ControlOutput {
+                u,
+                sigma,
+                k_s,
+                g_hat: g,
+            });
+        }
         Ok(match self.approx.fire(&input.x, &mut self.xi)? {
             Firing::Block(b) => law(&b.pairs(), rates),
             Firing::Sparse(xi) => law(xi.pairs(), rates),

@@ -35,6 +35,8 @@ pub struct FuzzyUnknownG {
     mu_over_g_lower: f64,
     /// Scratch: `[theta_f, theta_g]` at the firing rules.
     theta_at: Vec<[f64; 2]>,
+    /// Scratch: `theta_f` and `theta_g` whole, for a dense regressor.
+    dense_theta: [Vec<f64>; 2],
     /// The actuator limit and its protection, when both are set.
     pub limit: Option<Limit>,
 }
@@ -68,6 +70,7 @@ impl FuzzyUnknownG {
             bounds_f,
             bounds_g,
             theta_at: vec![[0.0; 2]; approx.capacity()],
+            dense_theta: [vec![0.0; approx.capacity()], vec![0.0; approx.capacity()]],
             approx,
             xi,
             gain,
@@ -94,15 +97,15 @@ impl TrackingLaw for FuzzyUnknownG {
         rates: &mut AdaptationRates<M>,
     ) -> Result<ControlOutput, NoRuleFires> {
         match self.limit {
-            None => self.evaluate_with(_plant, input, rates, Unlimited),
-            Some(l) => self.evaluate_with(_plant, input, rates, l),
+            None => self.evaluate_with::<false, P, M, _>(_plant, input, rates, Unlimited),
+            Some(l) => self.evaluate_with::<false, P, M, _>(_plant, input, rates, l),
         }
     }
 }
 
 impl AdaptiveLaw for FuzzyUnknownG {
     #[inline(always)]
-    fn evaluate_with<P: Params, M: RuleMarks, A: AdaptationSigma>(
+    fn evaluate_with<const DENSE: bool, P: Params, M: RuleMarks, A: AdaptationSigma>(
         &mut self,
         _plant: &Plant,
         input: &ControlInput<P>,
@@ -115,6 +118,7 @@ impl AdaptiveLaw for FuzzyUnknownG {
             approx,
             xi,
             theta_at,
+            dense_theta,
             ..
         } = self;
         let law = Law {
@@ -127,6 +131,10 @@ impl AdaptiveLaw for FuzzyUnknownG {
             mu_over_g_lower: self.mu_over_g_lower,
             adapt,
         };
+        if DENSE {
+            let xi = approx.fire_all(&input.x, xi)?;
+            return Ok(law.dense(xi, dense_theta, input, rates));
+        }
         Ok(match approx.fire(&input.x, xi)? {
             Firing::Block(b) => law.at(&b.pairs(), &mut [[0.0; 2]; 4], input, rates),
             Firing::Sparse(xi) => law.at(xi.pairs(), theta_at, input, rates),
@@ -157,7 +165,6 @@ impl<A: AdaptationSigma> Law<'_, A> {
         rates: &mut AdaptationRates<M>,
     ) -> ControlOutput {
         let (tf, tg) = (&input.theta_f, &input.theta_g);
-        let sigma = self.sigma;
         // theta_f^T xi, theta_g^T xi (13) and ||xi||^2 in one pass over the firing rules.
         // -0.0 is the exact identity of +, so the first addition compiles away.
         let (mut f_hat, mut g_hat, mut norm_sq) = (-0.0, -0.0, -0.0);
@@ -167,6 +174,42 @@ impl<A: AdaptationSigma> Law<'_, A> {
             g_hat += a[1] * w;
             norm_sq += w * w;
         }
+        let (out, [scale_f, scale_g]) = self.output(f_hat, g_hat, norm_sq, input.chi);
+        for (&(i, w), &a) in xi.iter().zip(theta_at.iter()) {
+            if w > 0.0 {
+                rates.project_fg(i, a, [scale_f * w, scale_g * w], self.bounds);
+            }
+        }
+        out
+    }
+
+    /// The law on a dense regressor `xi` (every rule, in order); `theta` holds room for
+    /// `theta_f` and `theta_g` whole. The same values as [`Self::at`] on `xi`'s positive
+    /// entries, in loops without indexing.
+    #[inline(always)]
+    fn dense<P: Params, M: RuleMarks>(
+        &self,
+        xi: &[f64],
+        theta: &mut [Vec<f64>; 2],
+        input: &ControlInput<P>,
+        rates: &mut AdaptationRates<M>,
+    ) -> ControlOutput {
+        let [tf, tg] = theta;
+        let (tf, tg) = (&mut tf[..xi.len()], &mut tg[..xi.len()]);
+        input.theta_f.gather(tf);
+        input.theta_g.gather(tg);
+        // theta_f^T xi, theta_g^T xi (13) and ||xi||^2.
+        let ([f_hat, g_hat], norm_sq) = super::dense::dots(xi, [tf, tg]);
+        let (out, scale) = self.output(f_hat, g_hat, norm_sq, input.chi);
+        rates.project_fg_dense([tf, tg], scale, xi, self.bounds);
+        out
+    }
+
+    /// (44) from `theta_f^T xi`, `theta_g^T xi` and `||xi||^2`, with the scales of (48)'s
+    /// rates, `[gamma_f sigma, gamma_g sigma u_a]` (sigma protected under a limit).
+    #[inline(always)]
+    fn output(&self, f_hat: f64, g_hat: f64, norm_sq: f64, chi: f64) -> (ControlOutput, [f64; 2]) {
+        let sigma = self.sigma;
         // (50) with h_f = ||xi|| ||theta_f_bar - theta_f_under||, h_g = ||xi|| ||..|| |u_a|, as
         // k_s = p + q u_a^2; so u = u_a - (mu/g_lower + p) sigma - q sigma u_a^2.
         let [p, q] = self.gain.in_u_a(norm_sq);
@@ -177,19 +220,15 @@ impl<A: AdaptationSigma> Law<'_, A> {
         let k_s = p + q * ua2;
         // (48): theta_f' = Proj(gamma_f sigma xi), theta_g' = Proj(gamma_g sigma xi u_a), with
         // sigma protected under a limit.
-        let sigma_a = self.adapt.of(sigma, u, input.chi);
-        let (scale_f, scale_g) = (self.gamma[0] * sigma_a, self.gamma[1] * sigma_a * u_a);
-        for (&(i, w), &a) in xi.iter().zip(theta_at.iter()) {
-            if w > 0.0 {
-                rates.project_fg(i, a, [scale_f * w, scale_g * w], self.bounds);
-            }
-        }
-        ControlOutput {
+        let sigma_a = self.adapt.of(sigma, u, chi);
+        let scale = [self.gamma[0] * sigma_a, self.gamma[1] * sigma_a * u_a];
+        let out = ControlOutput {
             u,
             sigma,
             k_s,
             g_hat,
-        }
+        };
+        (out, scale)
     }
 }
 

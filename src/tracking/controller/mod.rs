@@ -1,6 +1,7 @@
 //! Tracking controllers: the ideal law (17), controller I (27) and controller II (44).
 
 pub mod anti_windup;
+mod dense;
 mod fuzzy_known_g;
 mod fuzzy_unknown_g;
 pub mod gains;
@@ -21,6 +22,14 @@ use crate::tracking::projection::proj;
 pub trait Params {
     /// `theta_i`.
     fn at(&self, i: usize) -> f64;
+
+    /// `theta_0 .. theta_(n-1)` into `out` of length `n`: a dense regressor reads them all.
+    #[inline(always)]
+    fn gather(&self, out: &mut [f64]) {
+        for (i, o) in out.iter_mut().enumerate() {
+            *o = self.at(i);
+        }
+    }
 }
 
 impl Params for &[f64] {
@@ -35,6 +44,14 @@ impl Params for &[f64] {
 pub trait RuleMarks {
     /// Rule `i`'s rates were written.
     fn mark(&mut self, i: usize);
+
+    /// Rules `0..n` are all written (a dense regressor).
+    #[inline(always)]
+    fn mark_first(&mut self, n: usize) {
+        for i in 0..n {
+            self.mark(i);
+        }
+    }
 }
 
 /// Marks nothing: for callers that read the dense rates.
@@ -89,6 +106,29 @@ impl<M: RuleMarks> AdaptationRates<'_, M> {
         self.theta_g[i] = proj(theta[1], alpha[1], b[1][0], b[1][1]);
         self.touched.mark(i);
     }
+
+    /// Every rule `i < xi.len()` of `theta_f'`: `Proj(scale xi_i)` (14) at `theta[i]`, for a
+    /// dense regressor `xi`; the same values as [`Self::project_f`] rule by rule.
+    #[inline(always)]
+    pub fn project_f_dense(&mut self, theta: &[f64], scale: f64, xi: &[f64], b: [f64; 2]) {
+        self.touched.mark_first(xi.len());
+        dense::project(&mut self.theta_f[..xi.len()], theta, scale, xi, b);
+    }
+
+    /// Every rule `i < xi.len()` of `theta_f'` and `theta_g'`: `Proj(scale_f xi_i)` and
+    /// `Proj(scale_g xi_i)` (14) at `theta_f[i]`, `theta_g[i]`, for a dense regressor `xi`.
+    #[inline(always)]
+    pub fn project_fg_dense(
+        &mut self,
+        theta: [&[f64]; 2],
+        scale: [f64; 2],
+        xi: &[f64],
+        b: [[f64; 2]; 2],
+    ) {
+        self.touched.mark_first(xi.len());
+        dense::project(&mut self.theta_f[..xi.len()], theta[0], scale[0], xi, b[0]);
+        dense::project(&mut self.theta_g[..xi.len()], theta[1], scale[1], xi, b[1]);
+    }
 }
 
 /// What a controller computes at one instant, besides the adaptation rates.
@@ -106,6 +146,11 @@ pub struct ControlOutput {
 
 /// One interface for every tracking controller.
 pub trait TrackingLaw {
+    /// True when the law runs over the dense regressor of every unit
+    /// ([`crate::tracking::approximator::Approximator::fire_all`]) and writes every rate: the
+    /// integrator then updates the whole parameter tail.
+    const DENSE: bool = false;
+
     /// Computes `u`, and writes `theta_f'` and `theta_g'` at the rules that fire.
     fn evaluate<P: Params, M: RuleMarks>(
         &mut self,
@@ -119,8 +164,9 @@ pub trait TrackingLaw {
 /// simulation picks the reading once per step, so each stage runs one compiled version of the
 /// law (with the limit, or without a test of it).
 pub trait AdaptiveLaw {
-    /// The law with the adaptation's `sigma` read through `adapt`.
-    fn evaluate_with<P: Params, M: RuleMarks, A: anti_windup::AdaptationSigma>(
+    /// The law with the adaptation's `sigma` read through `adapt`; with `DENSE`, over the
+    /// dense regressor (the same values, in loops over every unit).
+    fn evaluate_with<const DENSE: bool, P: Params, M: RuleMarks, A: anti_windup::AdaptationSigma>(
         &mut self,
         plant: &Plant,
         input: &ControlInput<P>,
@@ -129,15 +175,21 @@ pub trait AdaptiveLaw {
     ) -> Result<ControlOutput, NoRuleFires>;
 }
 
-/// A law with its adaptation's reading of `sigma` fixed for a step.
-pub struct Adapted<'a, L, A> {
+/// A law with its adaptation's reading of `sigma` fixed for a step, and with `DENSE` its
+/// choice of the dense regressor: each combination is its own compiled stage, so the fuzzy
+/// system's stage carries no code of the networks'.
+pub struct Adapted<'a, L, A, const DENSE: bool> {
     /// The law.
     pub law: &'a mut L,
     /// How its adaptation reads `sigma`.
     pub adapt: A,
 }
 
-impl<L: AdaptiveLaw, A: anti_windup::AdaptationSigma> TrackingLaw for Adapted<'_, L, A> {
+impl<L: AdaptiveLaw, A: anti_windup::AdaptationSigma, const DENSE: bool> TrackingLaw
+    for Adapted<'_, L, A, DENSE>
+{
+    const DENSE: bool = DENSE;
+
     #[inline(always)]
     fn evaluate<P: Params, M: RuleMarks>(
         &mut self,
@@ -145,7 +197,8 @@ impl<L: AdaptiveLaw, A: anti_windup::AdaptationSigma> TrackingLaw for Adapted<'_
         input: &ControlInput<P>,
         rates: &mut AdaptationRates<M>,
     ) -> Result<ControlOutput, NoRuleFires> {
-        self.law.evaluate_with(plant, input, rates, self.adapt)
+        self.law
+            .evaluate_with::<DENSE, P, M, A>(plant, input, rates, self.adapt)
     }
 }
 
