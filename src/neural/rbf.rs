@@ -331,7 +331,10 @@ mod tests {
     fn the_inline_exponential_is_within_three_eps_of_libm() {
         for (j, t) in EXP2_TABLE.iter().enumerate() {
             let exact = libm::exp2(j as f64 / 64.0);
-            assert!((t - exact).abs() <= f64::EPSILON * exact, "2^({j}/64): {t} {exact}");
+            assert!(
+                (t - exact).abs() <= f64::EPSILON * exact,
+                "2^({j}/64): {t} {exact}"
+            );
         }
         let mut worst = 0.0f64;
         for k in 0..200_000u64 {

@@ -239,6 +239,53 @@ mod tests {
         lo + (hi - lo) * 0.5 * (uniform_pm1(2024, s, k) + 1.0)
     }
 
+    /// The same law over the dense regressor (the simulation's stage for an RBF grid):
+    /// returns its output and rates, which must agree with the sparse stage's.
+    fn dense_stage<L: super::super::AdaptiveLaw>(
+        law: &mut L,
+        limit: Option<Limit>,
+        mut bench: Bench,
+        plant: &Plant,
+        (x, e, xd_n): ([f64; 2], [f64; 2], f64),
+    ) -> (ControlOutput, Bench) {
+        use super::super::anti_windup::Unlimited;
+        use super::super::Adapted;
+        let out = match limit {
+            None => bench.evaluate(
+                &mut Adapted::<_, _, true> {
+                    law,
+                    adapt: Unlimited,
+                },
+                plant,
+                x,
+                e,
+                xd_n,
+            ),
+            Some(l) => bench.evaluate(
+                &mut Adapted::<_, _, true> { law, adapt: l },
+                plant,
+                x,
+                e,
+                xd_n,
+            ),
+        };
+        (out, bench)
+    }
+
+    /// The dense stage's output and rates against the sparse stage's, to round-off.
+    fn assert_dense_agrees(sparse: (&ControlOutput, &Bench), dense: (&ControlOutput, &Bench)) {
+        let near = |a: f64, b: f64| (a - b).abs() <= 1e-12 * (1.0 + a.abs().max(b.abs()));
+        let (s, d) = (sparse.0, dense.0);
+        assert!(
+            near(s.u, d.u) && near(s.k_s, d.k_s) && near(s.g_hat, d.g_hat),
+            "{s:?} {d:?}"
+        );
+        let rates = |b: &Bench| [b.rate_f.clone(), b.rate_g.clone()].concat();
+        for (a, b) in rates(sparse.1).iter().zip(rates(dense.1)) {
+            assert!(near(*a, b), "rate {a} against {b}");
+        }
+    }
+
     /// An approximator and its textbook regressor.
     enum Basis {
         Fuzzy(Vec<Partition>),
@@ -387,6 +434,11 @@ mod tests {
                 let mut bench = Bench::new(theta.clone(), Vec::new());
                 bench.chi = chi;
                 let got = bench.evaluate(&mut fast, &plant, x, e, xd_n);
+                let mut twin = Bench::new(theta.clone(), Vec::new());
+                twin.chi = chi;
+                let limit = fast.limit;
+                let (dense, twin) = dense_stage(&mut fast, limit, twin, &plant, (x, e, xd_n));
+                assert_dense_agrees((&got, &bench), (&dense, &twin));
                 let scale = want.k_s * want.sigma.abs() + xd_n.abs() + 200.0;
                 assert!(close(got.sigma, want.sigma, 1.0), "sigma at {k}");
                 assert!(
@@ -482,6 +534,11 @@ mod tests {
                 let mut bench = Bench::new(theta_f.clone(), theta_g.clone());
                 bench.chi = chi;
                 let got = bench.evaluate(&mut fast, &plant, x, e, xd_n);
+                let mut twin = Bench::new(theta_f.clone(), theta_g.clone());
+                twin.chi = chi;
+                let limit = fast.limit;
+                let (dense, twin) = dense_stage(&mut fast, limit, twin, &plant, (x, e, xd_n));
+                assert_dense_agrees((&got, &bench), (&dense, &twin));
                 let u_a = want.u + (design.mu / design.g_lower + want.k_s) * want.sigma;
                 let scale = (want.k_s * want.sigma).abs() + u_a.abs() + design.mu / design.g_lower;
                 assert!(close(got.sigma, want.sigma, 1.0), "sigma at {k}");
