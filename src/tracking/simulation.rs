@@ -15,48 +15,6 @@ use crate::trace::Trace;
 use crate::tracking::estimation::{Estimation, EstimatorKind, SlidingEstimator};
 use crate::tracking::signals::HeldLevel;
 
-/// One RK4 step of the adaptive law `c` with its adaptation reading sigma through `adapt`,
-/// compiled once over the dense regressor and once over the sparse one.
-macro_rules! adapted {
-    ($c:expr, $adapt:expr, $dense:expr, $rk:expr, $t0:expr, $dt:expr, $y:expr, $held:expr,
-     $first:expr, $failure:expr) => {{
-        let (dyn_, rk, y) = $rk;
-        if $dense {
-            let law = &mut Adapted::<_, _, true> {
-                law: $c,
-                adapt: $adapt,
-            };
-            integrate(
-                dyn_,
-                law,
-                rk,
-                $t0,
-                $dt,
-                y,
-                $held,
-                &mut $first,
-                &mut $failure,
-            )
-        } else {
-            let law = &mut Adapted::<_, _, false> {
-                law: $c,
-                adapt: $adapt,
-            };
-            integrate(
-                dyn_,
-                law,
-                rk,
-                $t0,
-                $dt,
-                y,
-                $held,
-                &mut $first,
-                &mut $failure,
-            )
-        }
-    }};
-}
-
 /// Where and why a run stopped early.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Divergence {
@@ -460,6 +418,29 @@ impl TrackingSim {
         let mut failure = None;
         let held = self.hold_steps.map(|_| &self.held);
         let (dyn_, rk, y) = (&mut self.dyn_, &mut self.rk, &mut self.y);
+        // One RK4 step of the adaptive law `c` with its adaptation reading sigma through
+        // `adapt`, over the dense regressor or the sparse one: four compiled stages a law.
+        macro_rules! stage {
+            ($c:expr, $adapt:expr, $dense:literal) => {{
+                let law = &mut Adapted::<_, _, $dense> {
+                    law: $c,
+                    adapt: $adapt,
+                };
+                integrate(dyn_, law, rk, t0, dt, y, held, &mut first, &mut failure)
+            }};
+        }
+        macro_rules! adaptive {
+            ($c:expr) => {{
+                let c = $c;
+                let dense = c.approx.dense();
+                match c.limit {
+                    None if dense => stage!(c, Unlimited, true),
+                    None => stage!(c, Unlimited, false),
+                    Some(l) if dense => stage!(c, l, true),
+                    Some(l) => stage!(c, l, false),
+                }
+            }};
+        }
         // One match a step, then the law's own type in every stage.
         match &mut self.controller {
             Controller::Ideal(c) => {
@@ -467,46 +448,8 @@ impl TrackingSim {
             }
             // And once a step the adaptation's reading of sigma and the choice of the dense
             // regressor: each stage runs one version.
-            Controller::FuzzyKnownG(c) => {
-                let dense = c.approx.dense();
-                match c.limit {
-                    None => adapted!(
-                        c,
-                        Unlimited,
-                        dense,
-                        (dyn_, rk, y),
-                        t0,
-                        dt,
-                        y,
-                        held,
-                        first,
-                        failure
-                    ),
-                    Some(l) => {
-                        adapted!(c, l, dense, (dyn_, rk, y), t0, dt, y, held, first, failure)
-                    }
-                }
-            }
-            Controller::FuzzyUnknownG(c) => {
-                let dense = c.approx.dense();
-                match c.limit {
-                    None => adapted!(
-                        c,
-                        Unlimited,
-                        dense,
-                        (dyn_, rk, y),
-                        t0,
-                        dt,
-                        y,
-                        held,
-                        first,
-                        failure
-                    ),
-                    Some(l) => {
-                        adapted!(c, l, dense, (dyn_, rk, y), t0, dt, y, held, first, failure)
-                    }
-                }
-            }
+            Controller::FuzzyKnownG(c) => adaptive!(c),
+            Controller::FuzzyUnknownG(c) => adaptive!(c),
         }
         if let Some(s) = first {
             if self.run.modified_sigma {
