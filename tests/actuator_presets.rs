@@ -68,23 +68,73 @@ fn the_limit_is_respected_and_a_protection_without_a_limit_changes_nothing() {
     assert_eq!(plain.max_abs_e, unused.max_abs_e);
 }
 
+/// Recorded rows in which some theta component is within 1 % of its bound, and the number of
+/// times a component arrives at a bound (a row near it after one that was not): chattering on
+/// a bound shows as many arrivals.
+fn bound_contacts(sim: &smclab::tracking::TrackingSim, f: [f64; 2], g: [f64; 2]) -> [usize; 2] {
+    let tr = sim.trace();
+    let (mut rows, mut arrivals) = (0, 0);
+    for (i, name) in tr.names().iter().enumerate() {
+        let [lo, hi] = match name {
+            n if n.starts_with("theta_f") => f,
+            n if n.starts_with("theta_g") => g,
+            _ => continue,
+        };
+        let tol = 0.01 * (hi - lo);
+        let near: Vec<bool> = tr
+            .column(i)
+            .unwrap()
+            .iter()
+            .map(|v| *v <= lo + tol || *v >= hi - tol)
+            .collect();
+        rows += near.iter().filter(|n| **n).count();
+        arrivals += near.windows(2).filter(|w| w[1] && !w[0]).count();
+    }
+    [rows, arrivals]
+}
+
 #[test]
-fn on_the_pendulum_the_protections_lower_the_error_after_the_start() {
-    // The pendulum's start asks for |u| up to 84; limited to 4, the laws as written wind up
-    // during the first transient and track worse afterwards.
-    let at = |mode: &str| {
-        let (_, s) = run(&preset(
-            "pendulum",
-            &[
-                ("controller.u_max", serde_json::json!(4.0)),
-                ("controller.anti_windup", serde_json::json!(mode)),
-            ],
-        ));
-        s.max_abs_e_after_0_5s.unwrap()
-    };
-    let (off, freeze, modified) = (at("off"), at("freeze"), at("modified"));
+fn on_the_limited_pendulum_the_protections_lower_the_error_and_stay_off_the_bounds() {
+    // The premise: unlimited, the pendulum's start asks for far more than the limit of 4.
+    let (_, free) = run(&preset("pendulum", &[]));
     assert!(
-        freeze < 0.5 * off && modified < 0.5 * off,
-        "off {off}, freeze {freeze}, modified {modified}"
+        free.max_abs_u > 20.0,
+        "the unlimited start asks for {}",
+        free.max_abs_u
     );
+    let bounds = ([-20.0, 20.0], [1.0, 2.0]);
+    let (off_sim, off) = run(&preset("pendulum-limited-off", &[]));
+    let [off_rows, _] = bound_contacts(&off_sim, bounds.0, bounds.1);
+    // As written, some component sits on a bound in most recorded rows.
+    let rows = off_sim.trace().len();
+    assert!(
+        off_rows > rows / 2,
+        "as written the parameters wind up: {off_rows} of {rows}"
+    );
+    for name in ["pendulum-limited-freeze", "pendulum-limited-modified"] {
+        let (sim, s) = run(&preset(name, &[]));
+        assert!(sim
+            .trace()
+            .column_by_name("u")
+            .unwrap()
+            .iter()
+            .all(|u| u.abs() <= 4.0));
+        // The first half second is the initial error and the saturated transient, the same
+        // in every lane; after it the protected parameters track better.
+        let (e, e_off) = (
+            s.max_abs_e_after_0_5s.unwrap(),
+            off.max_abs_e_after_0_5s.unwrap(),
+        );
+        assert!(
+            e < 0.5 * e_off,
+            "{name}: max |e| after 0.5 s {e} against {e_off}"
+        );
+        assert!(s.rms_e.unwrap() < 1.05 * off.rms_e.unwrap(), "{name}");
+        assert_eq!(
+            bound_contacts(&sim, bounds.0, bounds.1),
+            [0, 0],
+            "{name}: every theta stays off its bounds, so none chatters at them"
+        );
+        assert_eq!(s.outcome, smclab::outcome::Outcome::Completed);
+    }
 }

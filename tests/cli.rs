@@ -19,9 +19,10 @@ fn presets_one_line_each() {
         .map(|l| l.split_whitespace().next().unwrap())
         .collect();
     assert_eq!(names[..3], ["example1", "example2", "pendulum"]);
-    // 7 surfaces x 7 controllers x 2 vehicle forms, the split road twice, MathWorks twice;
+    // The three first, the tracking lab's 15 further presets; 7 surfaces x 7 controllers x 2
+    // vehicle forms, the split road twice, MathWorks twice;
     // 3 VSS plants x 4 laws.
-    assert_eq!(names.len(), 3 + 12 + 98 + 4 + 12);
+    assert_eq!(names.len(), 3 + 15 + 98 + 4 + 12);
     for n in [
         "vss-dc-motor-gao",
         "abs-dry-smc",

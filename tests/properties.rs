@@ -25,13 +25,14 @@ fn config() -> Config {
     }
 }
 
-const PRESETS: [&str; 13] = [
+const PRESETS: [&str; 14] = [
     "example1",
     "example2",
     "example1-rbf",
     "example2-self-organising",
     "example1-estimated",
     "example1-limited-modified",
+    "pendulum-limited-freeze",
     "theorem-ii",
     "pendulum",
     "abs-dry-fuzzy-2axle",

@@ -147,7 +147,7 @@ fn presets_are_listed_with_their_configs() {
         .map(|p| p["name"].as_str().unwrap())
         .collect();
     assert_eq!(names[..3], ["example1", "example2", "pendulum"]);
-    assert_eq!(names.len(), 129);
+    assert_eq!(names.len(), 132);
     assert_eq!(list[0]["config"]["lab"], "tracking");
     let abs = names.iter().position(|n| *n == "abs-dry-smc").unwrap();
     assert_eq!(list[abs]["config"]["lab"], "abs");

@@ -109,6 +109,21 @@ pub fn all() -> Vec<Preset> {
             LabConfig::Tracking(tracking::example1_limited_modified()),
         ),
         preset(
+            "pendulum-limited-off",
+            "Tracking lab: the pendulum with |u| <= 4 against the 84 its start asks for, the laws as written: the parameters wind up during the transient and track worse after it",
+            LabConfig::Tracking(tracking::pendulum_limited_off()),
+        ),
+        preset(
+            "pendulum-limited-freeze",
+            "Tracking lab: the pendulum with |u| <= 4, adaptation frozen while saturated: the error after the transient falls to about a quarter",
+            LabConfig::Tracking(tracking::pendulum_limited_freeze()),
+        ),
+        preset(
+            "pendulum-limited-modified",
+            "Tracking lab: the pendulum with |u| <= 4, adaptation on the modified sliding variable sigma - chi: the error after the transient falls by more than half",
+            LabConfig::Tracking(tracking::pendulum_limited_modified()),
+        ),
+        preset(
             "example1-estimated",
             "Tracking lab: Example 1 measuring only the position (a noisy 1e-4 rad encoder at 10 kHz), x' from Levant's differentiator",
             LabConfig::Tracking(tracking::example1_estimated()),

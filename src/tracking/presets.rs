@@ -282,6 +282,31 @@ pub fn example1_limited_modified() -> TrackingConfig {
     limited(AntiWindup::Modified)
 }
 
+/// The pendulum limited to |u| <= 4 (its start asks for about 84) with the adaptation's
+/// protection `mode`: one long saturated transient, then tracking within the authority, where
+/// the parameters the transient wound up decide the error.
+fn pendulum_limited(mode: AntiWindup) -> TrackingConfig {
+    let mut c = pendulum();
+    c.controller.u_max = Some(4.0);
+    c.controller.anti_windup = mode;
+    c
+}
+
+/// The pendulum limited to |u| <= 4 with the laws as written: the parameters wind up.
+pub fn pendulum_limited_off() -> TrackingConfig {
+    pendulum_limited(AntiWindup::Off)
+}
+
+/// The pendulum limited to |u| <= 4, adaptation frozen while saturated.
+pub fn pendulum_limited_freeze() -> TrackingConfig {
+    pendulum_limited(AntiWindup::Freeze)
+}
+
+/// The pendulum limited to |u| <= 4, adaptation on the modified sliding variable.
+pub fn pendulum_limited_modified() -> TrackingConfig {
+    pendulum_limited(AntiWindup::Modified)
+}
+
 /// `c` measuring only the position: a 10 kHz encoder of 1e-4 rad with white noise of 1e-5
 /// rad, Levant's differentiator with `L = 2000` (above the reference's |x''| of 1200), and
 /// the epsilons ten times larger, so that `k_s` leaves the loop's bandwidth below the

@@ -123,6 +123,11 @@ test('a limited preset compares the three protections side by side', async () =>
   assert.match(page.url(), /lanes=off%2Cfreeze%2Cmodified|lanes=off,freeze,modified/);
   assert.deepEqual(errors, []);
   await page.close();
+  const pendulum = await open(run.browser, `${run.url}?lab=tracking&preset=pendulum-limited-off`);
+  const lanes = await pendulum.page.$$eval('#summary tr.runs th', (ths) => ths.map((t) => t.textContent));
+  assert.deepEqual(lanes, ['', 'adapt as written', 'freeze adaptation', 'modified σ − χ', '']);
+  assert.deepEqual(pendulum.errors, []);
+  await pendulum.page.close();
 });
 
 test('an estimated preset charts the estimate against the truth and its error', async () => {

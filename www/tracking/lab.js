@@ -51,7 +51,7 @@ export const trackingLab = {
   // The limited presets compare the three protections; the others drop those lanes.
   onPreset(name, state) {
     const protections = ['off', 'freeze', 'modified'];
-    if (name.startsWith('example1-limited')) state.lanes = protections;
+    if (/-limited-/.test(name)) state.lanes = protections;
     else if (state.lanes) state.lanes = state.lanes.filter((k) => !protections.includes(k));
   },
 
