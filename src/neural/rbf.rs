@@ -140,34 +140,49 @@ impl RbfNetwork {
         }
     }
 
-    /// A two-input grid writes `xi(v)` of every unit, in order, into `out` (as long as the
-    /// grid) and returns true; any other network writes nothing and returns false. The errors
-    /// are those of [`Self::fire`].
+    /// A two-input grid writes its units' Gaussians `g(v)` before normalisation, in order, into
+    /// `out` (as long as the grid) and returns `Some(k)`, `xi = k g`: `k = 1 / sum g` when
+    /// normalised, else 1. Any other network writes nothing and returns None. The errors are
+    /// those of [`Self::fire`].
+    ///
+    /// Leaving the division to the caller takes it off the path from `v` to `theta^T xi`:
+    /// `theta^T xi = k (theta^T g)`, and `k` is formed while the sums run.
     #[inline]
-    pub fn fire_dense(&mut self, v: &[f64], out: &mut [f64]) -> Result<bool, NoRuleFires> {
+    pub fn fire_raw(&mut self, v: &[f64], out: &mut [f64]) -> Result<Option<f64>, NoRuleFires> {
         let (Layout::Grid(axes), [fa, fb]) = (&self.layout, self.factors.as_mut_slice()) else {
-            return Ok(false);
+            return Ok(None);
         };
-        // The units are the outer product of the two axes' factors, and the normalising sum
-        // is the product of the axes' sums, so each axis is normalised on its own:
-        // xi_(i nb + j) = (a_i / sum a) (b_j / sum b).
+        // The units are the outer product of the two axes' factors, and their sum is the
+        // product of the axes' sums: g_(i nb + j) = a_i b_j, sum g = (sum a) (sum b).
         let sa = axis_factors(v[0], &axes[0], self.inv_width[0], fa);
         let sb = axis_factors(v[1], &axes[1], self.inv_width[1], fb);
-        if self.normalised {
-            if sa <= 0.0 || sb <= 0.0 {
-                let input = usize::from(sa > 0.0);
-                return Err(NoRuleFires {
-                    input,
-                    value: v[input],
-                });
-            }
-            scale(fa, 1.0 / sa);
-            scale(fb, 1.0 / sb);
-        }
         for (row, &a) in out.chunks_exact_mut(fb.len()).zip(fa.iter()) {
             for (x, &b) in row.iter_mut().zip(fb.iter()) {
                 *x = a * b;
             }
+        }
+        if !self.normalised {
+            return Ok(Some(1.0));
+        }
+        if sa <= 0.0 || sb <= 0.0 {
+            let input = usize::from(sa > 0.0);
+            return Err(NoRuleFires {
+                input,
+                value: v[input],
+            });
+        }
+        Ok(Some(1.0 / (sa * sb)))
+    }
+
+    /// [`Self::fire_raw`] with the normalisation applied: `xi(v)` of every unit into `out`,
+    /// and true; false for a network other than a two-input grid.
+    #[inline]
+    pub fn fire_dense(&mut self, v: &[f64], out: &mut [f64]) -> Result<bool, NoRuleFires> {
+        let Some(k) = self.fire_raw(v, out)? else {
+            return Ok(false);
+        };
+        if k != 1.0 {
+            scale(out, k);
         }
         Ok(true)
     }

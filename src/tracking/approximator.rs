@@ -120,22 +120,23 @@ impl Approximator {
         matches!(self, Approximator::Rbf(n) if n.is_grid_of(2))
     }
 
-    /// The regressor at `x` as a dense vector over every rule or unit (zeros included): a
-    /// two-input Gaussian grid writes it directly, any other approximator scatters its firing
-    /// rules.
+    /// The regressor at `x` as a dense vector over every rule or unit (zeros included), as
+    /// `(g, k)` with `xi = k g`: a two-input Gaussian grid writes its Gaussians and their
+    /// normalisation ([`RbfNetwork::fire_raw`]), any other approximator scatters its firing
+    /// rules with `k = 1`.
     #[inline(always)]
     pub fn fire_all<'r>(
         &mut self,
         x: &[f64],
         reg: &'r mut Regressor,
-    ) -> Result<&'r [f64], NoRuleFires> {
+    ) -> Result<(&'r [f64], f64), NoRuleFires> {
         if let Approximator::Rbf(n) = self {
-            if n.fire_dense(x, reg.dense_mut())? {
-                return Ok(reg.dense());
+            if let Some(k) = n.fire_raw(x, reg.dense_mut())? {
+                return Ok((reg.dense(), k));
             }
         }
         self.evaluate(x, reg)?;
-        Ok(reg.scatter())
+        Ok((reg.scatter(), 1.0))
     }
 
     /// `xi(x)` written into `reg`.

@@ -130,14 +130,16 @@ impl AdaptiveLaw for FuzzyKnownG {
         };
         if DENSE {
             // The same law in loops without indexing: every rule, in order.
-            let xi = self.approx.fire_all(&input.x, &mut self.xi)?;
-            let theta = &mut self.dense_theta[..xi.len()];
+            // xi = k h: the sums run on h and are scaled by k once.
+            let (h, k) = self.approx.fire_all(&input.x, &mut self.xi)?;
+            let theta = &mut self.dense_theta[..h.len()];
             input.theta_f.gather(theta);
-            let ([f_hat], norm_sq) = super::dense::dots(xi, [theta]);
+            let ([f], norm) = super::dense::dots(h, [theta]);
+            let (f_hat, norm_sq) = (k * f, (k * k) * norm);
             let k_s = gain.at(norm_sq);
             let u = ((known - k_s * sigma) - f_hat) / g;
             let scale = gamma_f * adapt.of(sigma, u, input.chi);
-            rates.project_f_dense(theta, scale, xi, bounds);
+            rates.project_f_dense(theta, scale * k, h, bounds);
             return Ok(ControlOutput {
                 u,
                 sigma,

@@ -132,8 +132,8 @@ impl AdaptiveLaw for FuzzyUnknownG {
             adapt,
         };
         if DENSE {
-            let xi = approx.fire_all(&input.x, xi)?;
-            return Ok(law.dense(xi, dense_theta, input, rates));
+            let (g, k) = approx.fire_all(&input.x, xi)?;
+            return Ok(law.dense(g, k, dense_theta, input, rates));
         }
         Ok(match approx.fire(&input.x, xi)? {
             Firing::Block(b) => law.at(&b.pairs(), &mut [[0.0; 2]; 4], input, rates),
@@ -183,25 +183,27 @@ impl<A: AdaptationSigma> Law<'_, A> {
         out
     }
 
-    /// The law on a dense regressor `xi` (every rule, in order); `theta` holds room for
+    /// The law on a dense regressor `xi = k g` (every rule, in order); `theta` holds room for
     /// `theta_f` and `theta_g` whole. The same values as [`Self::at`] on `xi`'s positive
-    /// entries, in loops without indexing.
+    /// entries to round-off, in loops without indexing; the sums run on `g` and are scaled by
+    /// `k` once.
     #[inline(always)]
     fn dense<P: Params, M: RuleMarks>(
         &self,
-        xi: &[f64],
+        g: &[f64],
+        k: f64,
         theta: &mut [Vec<f64>; 2],
         input: &ControlInput<P>,
         rates: &mut AdaptationRates<M>,
     ) -> ControlOutput {
         let [tf, tg] = theta;
-        let (tf, tg) = (&mut tf[..xi.len()], &mut tg[..xi.len()]);
+        let (tf, tg) = (&mut tf[..g.len()], &mut tg[..g.len()]);
         input.theta_f.gather(tf);
         input.theta_g.gather(tg);
-        // theta_f^T xi, theta_g^T xi (13) and ||xi||^2.
-        let ([f_hat, g_hat], norm_sq) = super::dense::dots(xi, [tf, tg]);
-        let (out, scale) = self.output(f_hat, g_hat, norm_sq, input.chi);
-        rates.project_fg_dense([tf, tg], scale, xi, self.bounds);
+        // theta_f^T xi, theta_g^T xi (13) and ||xi||^2, as k times the sums on g.
+        let ([f, gg], norm) = super::dense::dots(g, [tf, tg]);
+        let (out, [scale_f, scale_g]) = self.output(k * f, k * gg, (k * k) * norm, input.chi);
+        rates.project_fg_dense([tf, tg], [scale_f * k, scale_g * k], g, self.bounds);
         out
     }
 
