@@ -20,8 +20,12 @@ fn constant_mu(mu: f64, form: &str) -> Vec<(&'static str, serde_json::Value)> {
         ("road.0.table", json!([[0.0, mu], [1.0, mu]])),
         ("vehicle.form", json!(form)),
         ("brake.delay", json!(0.0)),
+        ("stop_speed", json!(STOP)),
     ]
 }
+
+/// The speed at which a run counts as stopped, m/s.
+const STOP: f64 = 0.05;
 
 #[test]
 fn locked_wheels_on_constant_mu_stop_in_v0_squared_over_2_mu_g() {
@@ -35,7 +39,9 @@ fn locked_wheels_on_constant_mu_stop_in_v0_squared_over_2_mu_g() {
                 "{form} mu {mu}: {} vs {expect}",
                 s.stopping_distance_m.unwrap()
             );
-            assert!((s.ideal_distance_m - expect).abs() < 1e-9 * expect);
+            // The ideal runs to the same stop speed.
+            let ideal = (v0() * v0() - STOP * STOP) / (2.0 * mu * G);
+            assert!((s.ideal_distance_m - ideal).abs() < 1e-9 * ideal);
         }
     }
 }

@@ -84,25 +84,56 @@ impl Road {
         &self.segments
     }
 
-    /// The physical-limit stopping distance from `v0` with every wheel at the peak of the
-    /// surface under it, deceleration `mu_peak(x) g`: on each segment `v^2` falls linearly
-    /// with distance, `d(v^2)/dx = -2 mu_peak g`. Infinite when some segment has no grip.
-    pub fn ideal_distance(&self, v0: f64, g: f64) -> f64 {
+    /// The physical-limit stopping distance from `v0` down to `v_stop`, with every wheel at
+    /// the peak of the surface under it and the deceleration at speed `v` on a surface of peak
+    /// `mu` equal to `a + b v^2`, `[a, b] = decel(mu)` (the vehicle's grip, rolling resistance
+    /// and grade in `a`, its drag in `b >= 0`).
+    ///
+    /// On each segment `d(v^2)/dx = -2 (a + b v^2)`, solved exactly:
+    /// `v^2(x) = (v_s^2 + a/b) exp(-2 b (x - x_s)) - a/b`, or `v_s^2 - 2 a (x - x_s)` without
+    /// drag. Infinite when the car never slows to `v_stop` (no grip, or downhill beyond it).
+    pub fn ideal_distance(&self, v0: f64, v_stop: f64, decel: impl Fn(f64) -> [f64; 2]) -> f64 {
+        let target = v_stop * v_stop;
         let mut v2 = v0 * v0;
         for (i, s) in self.segments.iter().enumerate() {
-            let decel = s.table.peak().1 * g;
+            let [a, b] = decel(s.table.peak().1);
             let end = self.segments.get(i + 1).map_or(f64::INFINITY, |n| n.from_m);
-            let needed = if decel > 0.0 {
-                v2 / (2.0 * decel)
-            } else {
-                f64::INFINITY
-            };
-            if s.from_m + needed <= end {
-                return s.from_m + needed;
+            if let Some(dx) = distance_to(v2, target, a, b) {
+                if s.from_m + dx <= end {
+                    return s.from_m + dx;
+                }
             }
-            v2 -= 2.0 * decel * (end - s.from_m);
+            if end.is_infinite() {
+                break;
+            }
+            v2 = speed_sq_after(v2, a, b, end - s.from_m);
         }
         f64::INFINITY
+    }
+}
+
+/// The distance over which `v^2` falls from `v2` to `target` under `d(v^2)/dx = -2 (a + b v^2)`,
+/// or None when it never gets there.
+fn distance_to(v2: f64, target: f64, a: f64, b: f64) -> Option<f64> {
+    if v2 <= target {
+        return Some(0.0);
+    }
+    if b > 0.0 {
+        // ln((v2 + a/b) / (target + a/b)) / (2 b), through ln_1p for a small b.
+        let c = a / b;
+        (target + c > 0.0).then(|| libm::log1p((v2 - target) / (target + c)) / (2.0 * b))
+    } else {
+        (a > 0.0).then(|| (v2 - target) / (2.0 * a))
+    }
+}
+
+/// `v^2` after `dx` from `v2` under `d(v^2)/dx = -2 (a + b v^2)`.
+fn speed_sq_after(v2: f64, a: f64, b: f64, dx: f64) -> f64 {
+    if b > 0.0 {
+        let c = a / b;
+        (v2 + c) * libm::exp(-2.0 * b * dx) - c
+    } else {
+        v2 - 2.0 * a * dx
     }
 }
 
@@ -135,15 +166,41 @@ mod tests {
     fn ideal_distance_one_surface_and_a_change() {
         let g = 9.81;
         let v0: f64 = 100.0 / 3.6;
+        let grip = |mu: f64| [mu * g, 0.0];
         let one = Road::new(vec![seg(0.0, 1.17)]);
         // docs/references.md: 33.6 m on dry asphalt from 100 km/h.
-        assert!((one.ideal_distance(v0, g) - 33.6).abs() < 0.05);
+        assert!((one.ideal_distance(v0, 0.0, grip) - 33.6).abs() < 0.05);
         let split = Road::new(vec![seg(0.0, 1.0), seg(10.0, 0.05)]);
         let v2_at_10 = v0 * v0 - 2.0 * 1.0 * g * 10.0;
         let expect = 10.0 + v2_at_10 / (2.0 * 0.05 * g);
-        assert!((split.ideal_distance(v0, g) - expect).abs() < 1e-9);
+        assert!((split.ideal_distance(v0, 0.0, grip) - expect).abs() < 1e-9);
         // The change lies beyond the stop: only the first surface counts.
         let late = Road::new(vec![seg(0.0, 1.0), seg(100.0, 0.05)]);
-        assert!((late.ideal_distance(v0, g) - v0 * v0 / (2.0 * g)).abs() < 1e-9);
+        let d = late.ideal_distance(v0, 0.0, grip);
+        assert!((d - v0 * v0 / (2.0 * g)).abs() < 1e-9);
+        // Down to a stop speed: that much less.
+        let d1 = late.ideal_distance(v0, 1.0, grip);
+        assert!((d - d1 - 1.0 / (2.0 * g)).abs() < 1e-9);
+        // No grip on a downhill: never.
+        assert!(one.ideal_distance(v0, 0.0, |_| [-0.1, 0.0]).is_infinite());
+    }
+
+    #[test]
+    fn ideal_distance_with_drag_matches_a_fine_integration() {
+        let road = Road::new(vec![seg(0.0, 0.9), seg(15.0, 0.2)]);
+        let decel = |mu: f64| [mu * 9.81 + 0.15, 4e-4];
+        let (v0, v_stop) = (40.0, 0.05);
+        let exact = road.ideal_distance(v0, v_stop, decel);
+        // Midpoint steps in x on d(v^2)/dx = -2 (a + b v^2).
+        let (mut x, mut v2, h) = (0.0, v0 * v0, 1e-4);
+        while v2 > v_stop * v_stop {
+            let [a, b] = decel(road.at(x).table.peak().1);
+            let mid = v2 - h * (a + b * v2);
+            v2 -= 2.0 * h * (a + b * mid);
+            x += h;
+        }
+        assert!((x - exact).abs() < 2e-3, "{x} against {exact}");
+        // Drag shortens the stop.
+        assert!(exact < road.ideal_distance(v0, v_stop, |mu| [mu * 9.81 + 0.15, 0.0]));
     }
 }

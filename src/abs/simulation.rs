@@ -7,7 +7,7 @@ use super::config::{AbsConfig, AbsModel, Driver};
 use super::controller::{AbsController, Measurement};
 use super::road::Road;
 use super::summary::{AbsSummary, WheelMetrics, LOCK_SLIP};
-use super::vehicle::{Form, Vehicle};
+use super::vehicle::Vehicle;
 use crate::error::ConfigError;
 use crate::integrator::Rk4;
 use crate::outcome::Outcome;
@@ -437,14 +437,20 @@ impl AbsSim {
         }
     }
 
-    /// The physical-limit distance: every wheel at the peak of the surface under it.
+    /// The physical-limit distance to `stop_speed`: every wheel at the peak of the surface
+    /// under it from the first instant, with the same drag, rolling resistance and grade as the
+    /// run. The run's tire forces never exceed the peak friction of their loads, so no run
+    /// stops shorter.
     pub fn ideal_distance(&self) -> f64 {
         let v = &self.model.vehicle;
-        let g = match v.form {
-            Form::Mathworks => v.g / 4.0,
-            _ => v.g,
+        // The vehicle's deceleration with every wheel at mu is a + b v^2 (drag is quadratic).
+        let decel = |mu: f64| {
+            let a = v.forces([mu, mu], 0.0).decel;
+            [a, (v.forces([mu, mu], 1.0).decel - a).max(0.0)]
         };
-        self.model.road.ideal_distance(self.v0, g)
+        self.model
+            .road
+            .ideal_distance(self.v0, self.run.stop_speed, decel)
     }
 
     /// The summary metrics so far.
