@@ -291,7 +291,7 @@ fn exp_neg(x: f64) -> f64 {
     const LO: f64 = 2.981_585_826_985_293_3e-12;
     // Adding 1.5 * 2^52 rounds to an integer held in the low bits (no rounding instruction).
     const SHIFT: f64 = 6_755_399_441_055_744.0;
-    let x = x.max(-708.0);
+    let x = if x < -708.0 { -708.0 } else { x };
     let shifted = x * (64.0 / std::f64::consts::LN_2) + SHIFT;
     let k = shifted.to_bits() as i32;
     let kd = shifted - SHIFT;
