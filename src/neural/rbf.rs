@@ -147,7 +147,7 @@ impl RbfNetwork {
     ///
     /// Leaving the division to the caller takes it off the path from `v` to `theta^T xi`:
     /// `theta^T xi = k (theta^T g)`, and `k` is formed while the sums run.
-    #[inline]
+    #[inline(always)]
     pub fn fire_raw(&mut self, v: &[f64], out: &mut [f64]) -> Result<Option<f64>, NoRuleFires> {
         let (Layout::Grid(axes), [fa, fb]) = (&self.layout, self.factors.as_mut_slice()) else {
             return Ok(None);
