@@ -258,53 +258,43 @@ pub fn envelope_tight() -> TrackingConfig {
     c
 }
 
-/// Example 1 with the actuator limited to |u| <= 6, half the model-inverse peak of about 12.4
-/// after each reference step, and the adaptation's protection `mode`.
-fn limited(mode: AntiWindup) -> TrackingConfig {
-    let mut c = example1();
-    c.controller.u_max = Some(6.0);
+/// `c` with the actuator limited to `|u| <= u_max` and the adaptation's protection `mode`.
+fn limited(mut c: TrackingConfig, u_max: f64, mode: AntiWindup) -> TrackingConfig {
+    c.controller.u_max = Some(u_max);
     c.controller.anti_windup = mode;
     c
 }
 
-/// Example 1 limited to |u| <= 6 with the laws as written: the parameters wind up.
+/// Example 1 limited to |u| <= 6 (half the model-inverse peak of about 12.4 after each
+/// reference step) with the laws as written: the parameters wind up.
 pub fn example1_limited_off() -> TrackingConfig {
-    limited(AntiWindup::Off)
+    limited(example1(), 6.0, AntiWindup::Off)
 }
 
 /// Example 1 limited to |u| <= 6, adaptation frozen while saturated.
 pub fn example1_limited_freeze() -> TrackingConfig {
-    limited(AntiWindup::Freeze)
+    limited(example1(), 6.0, AntiWindup::Freeze)
 }
 
 /// Example 1 limited to |u| <= 6, adaptation on the modified sliding variable.
 pub fn example1_limited_modified() -> TrackingConfig {
-    limited(AntiWindup::Modified)
+    limited(example1(), 6.0, AntiWindup::Modified)
 }
 
-/// The pendulum limited to |u| <= 4 (its start asks for about 84) with the adaptation's
-/// protection `mode`: one long saturated transient, then tracking within the authority, where
-/// the parameters the transient wound up decide the error.
-fn pendulum_limited(mode: AntiWindup) -> TrackingConfig {
-    let mut c = pendulum();
-    c.controller.u_max = Some(4.0);
-    c.controller.anti_windup = mode;
-    c
-}
-
-/// The pendulum limited to |u| <= 4 with the laws as written: the parameters wind up.
+/// The pendulum limited to |u| <= 4 (its start asks for about 84) with the laws as written:
+/// one long saturated transient winds the parameters up, and they decide the error after it.
 pub fn pendulum_limited_off() -> TrackingConfig {
-    pendulum_limited(AntiWindup::Off)
+    limited(pendulum(), 4.0, AntiWindup::Off)
 }
 
 /// The pendulum limited to |u| <= 4, adaptation frozen while saturated.
 pub fn pendulum_limited_freeze() -> TrackingConfig {
-    pendulum_limited(AntiWindup::Freeze)
+    limited(pendulum(), 4.0, AntiWindup::Freeze)
 }
 
 /// The pendulum limited to |u| <= 4, adaptation on the modified sliding variable.
 pub fn pendulum_limited_modified() -> TrackingConfig {
-    pendulum_limited(AntiWindup::Modified)
+    limited(pendulum(), 4.0, AntiWindup::Modified)
 }
 
 /// `c` measuring only the position: a 10 kHz encoder of 1e-4 rad with white noise of 1e-5
