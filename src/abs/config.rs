@@ -151,6 +151,16 @@ pub enum InnerKind {
     SlidingMode,
 }
 
+/// How surface identification names the road.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum IdMethod {
+    /// The best match among the seven built-in surfaces.
+    Catalogue,
+    /// An online fit of the Burckhardt curve (any road), with a dither of the target slip.
+    Fit,
+}
+
 /// Controller parameters; the fields of the other kinds are kept, so a switch of `kind`
 /// loses no setting.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -193,6 +203,27 @@ pub struct AbsControllerConfig {
     pub id_forgetting: f64,
     /// Surface identification: least slip of a sample used.
     pub id_min_slip: f64,
+    /// Surface identification: the catalogue match or the curve fit.
+    #[serde(default = "default_id_method")]
+    pub id_method: IdMethod,
+    /// Surface identification by fit: amplitude of the target slip's dither.
+    #[serde(default = "default_id_dither")]
+    pub id_dither: f64,
+    /// Surface identification by fit: frequency of the dither, Hz.
+    #[serde(default = "default_id_dither_hz")]
+    pub id_dither_hz: f64,
+}
+
+fn default_id_method() -> IdMethod {
+    IdMethod::Catalogue
+}
+
+fn default_id_dither() -> f64 {
+    0.03
+}
+
+fn default_id_dither_hz() -> f64 {
+    4.0
 }
 
 impl Default for AbsControllerConfig {
@@ -216,6 +247,9 @@ impl Default for AbsControllerConfig {
             id_inner: InnerKind::SlidingMode,
             id_forgetting: 0.2,
             id_min_slip: 0.02,
+            id_method: default_id_method(),
+            id_dither: default_id_dither(),
+            id_dither_hz: default_id_dither_hz(),
         }
     }
 }
@@ -453,11 +487,18 @@ impl AbsConfig {
                     InnerKind::Fuzzy => InnerLaw::Fuzzy(Box::new(fuzzy()?)),
                     InnerKind::SlidingMode => InnerLaw::SlidingMode(sliding(target)?),
                 };
-                AbsController::SurfaceId(Box::new(SurfaceId::new(
+                let mut id = SurfaceId::new(
                     inner,
                     check::positive(&f("id_forgetting"), c.id_forgetting)?,
                     check::within(&f("id_min_slip"), c.id_min_slip, 0.0, 0.5)?,
-                )))
+                );
+                if c.id_method == IdMethod::Fit {
+                    id = id.with_fit(
+                        check::within(&f("id_dither"), c.id_dither, 0.0, 0.2)?,
+                        check::within(&f("id_dither_hz"), c.id_dither_hz, 0.01, 100.0)?,
+                    );
+                }
+                AbsController::SurfaceId(Box::new(id))
             }
         })
     }

@@ -5,6 +5,7 @@
 pub mod brake;
 pub mod config;
 pub mod controller;
+pub mod curve_fit;
 pub mod friction;
 pub mod presets;
 pub mod road;

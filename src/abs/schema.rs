@@ -42,6 +42,13 @@ fn identification() -> Vec<Condition> {
     vec![is("controller.kind", &["surface_id"])]
 }
 
+fn fitting() -> Vec<Condition> {
+    vec![
+        is("controller.kind", &["surface_id"]),
+        is("controller.id_method", &["fit"]),
+    ]
+}
+
 /// The surface options: the built-in tables and a table of one's own.
 fn surfaces() -> Vec<(&'static str, &'static str)> {
     let mut out: Vec<_> = SURFACES.iter().map(|s| (s.name, s.label)).collect();
@@ -212,6 +219,21 @@ pub fn schema() -> LabSchema {
         number("controller.id_min_slip", "least slip")
             .within(0.0, 0.5)
             .when(identification()),
+        field("controller.id_method", "identify by", FieldKind::Select)
+            .options(&[
+                ("catalogue", "the 7 built-in surfaces"),
+                ("fit", "Burckhardt fit (any road)"),
+            ])
+            .when(identification())
+            .group(l),
+        number("controller.id_dither", "dither")
+            .within(0.0, 0.2)
+            .help("amplitude of the target slip's dither while fitting")
+            .when(fitting()),
+        number("controller.id_dither_hz", "dither f")
+            .unit("Hz")
+            .within(0.01, 100.0)
+            .when(fitting()),
         number("cut_out_speed", "cut-out")
             .unit("m/s")
             .non_negative()

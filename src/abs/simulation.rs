@@ -465,6 +465,9 @@ impl AbsSim {
                 let mut s = m.summary(n);
                 s.identified_surface = c.identified().map(str::to_string);
                 s.final_target_slip = c.target_slip();
+                let fitted = c.fitted();
+                s.fitted_curve = fitted.map(|f| f.coefficients);
+                s.fitted_optimum_slip = fitted.map(|f| f.optimum_slip);
                 s
             })
             .collect();

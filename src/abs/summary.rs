@@ -28,6 +28,10 @@ pub struct WheelSummary {
     pub identified_surface: Option<String>,
     /// The final target slip, when the law has one.
     pub final_target_slip: Option<f64>,
+    /// The Burckhardt coefficients `[c1, c2, c3]` the identification fitted, when it fits.
+    pub fitted_curve: Option<[f64; 3]>,
+    /// The optimum slip of the fitted curve, when it fits.
+    pub fitted_optimum_slip: Option<f64>,
 }
 
 /// Metrics of a whole run.
@@ -129,6 +133,8 @@ impl WheelMetrics {
             max_slip_overshoot: self.max_overshoot,
             identified_surface: None,
             final_target_slip: None,
+            fitted_curve: None,
+            fitted_optimum_slip: None,
         }
     }
 }

@@ -134,6 +134,14 @@ impl AbsController {
         }
     }
 
+    /// The curve fitted so far, when the controller fits one.
+    pub fn fitted(&self) -> Option<crate::abs::curve_fit::FittedCurve> {
+        match self {
+            AbsController::SurfaceId(c) => c.fitted(),
+            _ => None,
+        }
+    }
+
     /// The surface identified, when the controller identifies one.
     pub fn identified(&self) -> Option<&'static str> {
         match self {

@@ -6,7 +6,21 @@ use super::fuzzy::FuzzyAbs;
 use super::sliding_mode::SlidingModeAbs;
 use super::{AbsLaw, Measurement};
 use crate::abs::brake::Command;
+use crate::abs::curve_fit::{CurveFit, FittedCurve};
 use crate::abs::friction::{FrictionTable, SURFACES};
+
+/// The fit method: the Burckhardt curve fitted online, the target slip at its optimum with a
+/// dither, so that the samples straddle the peak.
+#[derive(Clone, Debug)]
+struct FitMethod {
+    curve: CurveFit,
+    /// Amplitude of the dither, in slip.
+    dither: f64,
+    /// Its frequency, Hz.
+    hz: f64,
+    /// The target before the first fit.
+    start: f64,
+}
 
 /// The slip law whose target the identification sets.
 #[derive(Clone, Debug)]
@@ -35,6 +49,7 @@ pub struct SurfaceId {
     samples: usize,
     best: Option<usize>,
     mu: Option<f64>,
+    fit: Option<FitMethod>,
 }
 
 impl SurfaceId {
@@ -52,7 +67,61 @@ impl SurfaceId {
             samples: 0,
             best: None,
             mu: None,
+            fit: None,
         }
+    }
+
+    /// The fit method instead of the catalogue: the target slip follows the optimum of the
+    /// Burckhardt curve fitted so far (within `[0.03, 0.6]`), plus `dither sin(2 pi hz t)`.
+    pub fn with_fit(mut self, dither: f64, hz: f64) -> Self {
+        self.fit = Some(FitMethod {
+            curve: CurveFit::new([0.03, 0.6]),
+            dither,
+            hz,
+            start: self.target(),
+        });
+        self
+    }
+
+    /// The curve fitted so far (fit method only).
+    pub fn fitted(&self) -> Option<FittedCurve> {
+        self.fit.as_ref().and_then(|f| f.curve.best())
+    }
+
+    fn target(&self) -> f64 {
+        match &self.inner {
+            InnerLaw::Fuzzy(f) => f.target,
+            InnerLaw::SlidingMode(s) => s.target,
+        }
+    }
+
+    fn set_target(&mut self, target: f64) {
+        match &mut self.inner {
+            InnerLaw::Fuzzy(f) => f.target = target,
+            InnerLaw::SlidingMode(s) => s.target = target,
+        }
+    }
+
+    /// The fit method's sample: the curve updated, the target moved.
+    fn observe_fit(&mut self, m: &Measurement) {
+        let usable = m.slip >= self.min_slip && m.slip <= 0.95 && m.v >= 1.0;
+        let beta = libm::exp(-m.period / self.forgetting);
+        let Some(fit) = self.fit.as_mut() else {
+            return;
+        };
+        if usable {
+            let mu = m.mu_estimate();
+            self.mu = Some(mu);
+            fit.curve.update(m.slip, mu, beta);
+        }
+        // The first 20 samples only explore around the starting target.
+        let centre = match fit.curve.best() {
+            Some(c) if fit.curve.samples() >= 20 => c.optimum_slip,
+            _ => fit.start,
+        };
+        let wave = libm::sin(2.0 * std::f64::consts::PI * fit.hz * m.t);
+        let target = (centre + fit.dither * wave).clamp(0.02, 0.95);
+        self.set_target(target);
     }
 
     /// The surface identified so far.
@@ -65,8 +134,12 @@ impl SurfaceId {
         self.mu
     }
 
-    /// Takes in one sample; returns the identified surface's index.
+    /// Takes in one sample; returns the identified surface's index (catalogue method).
     pub fn observe(&mut self, m: &Measurement) -> Option<usize> {
+        if self.fit.is_some() {
+            self.observe_fit(m);
+            return None;
+        }
         if m.slip < self.min_slip || m.slip > 0.95 || m.v < 1.0 {
             return self.best;
         }
@@ -94,11 +167,7 @@ impl SurfaceId {
         };
         if switch {
             self.best = Some(k);
-            let target = self.candidates[k].peak().0;
-            match &mut self.inner {
-                InnerLaw::Fuzzy(f) => f.target = target,
-                InnerLaw::SlidingMode(s) => s.target = target,
-            }
+            self.set_target(self.candidates[k].peak().0);
         }
         self.best
     }
@@ -126,6 +195,31 @@ mod tests {
     use super::super::test_support::wheel;
     use super::*;
     use crate::abs::friction::burckhardt;
+
+    #[test]
+    fn the_fit_method_steers_to_an_off_catalogue_optimum() {
+        // The road outside the catalogue: optimum slip 0.275.
+        let c = [0.9, 12.0, 0.4];
+        let inner = SlidingModeAbs {
+            target: 0.15,
+            target_rate: 0.0,
+            gain: 40.0,
+            boundary: 0.05,
+        };
+        let mut id = SurfaceId::new(InnerLaw::SlidingMode(inner), 0.2, 0.02).with_fit(0.05, 4.0);
+        let mut m = wheel(20.0, 0.15);
+        m.omega_dot = 0.0;
+        // The wheel follows the target exactly: the slip is where the law last aimed.
+        for k in 0..3000 {
+            m.t = k as f64 * 1e-3;
+            m.slip = id.target_slip().unwrap();
+            m.pressure = burckhardt(c, m.slip) * m.normal_load * m.radius / m.gain;
+            assert_eq!(id.observe(&m), None);
+        }
+        let fitted = id.fitted().unwrap();
+        assert!((fitted.optimum_slip - 0.275).abs() < 0.03, "{fitted:?}");
+        assert_eq!(id.identified(), None);
+    }
 
     #[test]
     fn identifies_each_surface_from_a_slip_sweep() {

@@ -1,0 +1,111 @@
+//! Surface identification on any road (issue 11, part 2): the Burckhardt curve fitted online
+//! steers the target slip to the fitted optimum, on roads outside the seven built-in surfaces
+//! as well as on them. These runs use the ideal sensors of today's lab; realistic sensors are
+//! the issue's part 1.
+
+mod common;
+
+use common::{abs_preset, run_abs};
+use serde_json::{json, Value};
+use smclab::abs::friction::burckhardt;
+use smclab::shell::config::{set_path, LabConfig};
+
+/// The road as a table of the Burckhardt curve `c` on the built-in slip grid.
+fn road_of(c: [f64; 3]) -> Value {
+    let grid = smclab::abs::friction::builtin_grid();
+    json!(grid
+        .iter()
+        .map(|&s| [s, burckhardt(c, s)])
+        .collect::<Vec<_>>())
+}
+
+/// Surface identification by `method` on the road `c`: the ratio to ideal and the fitted
+/// optimum.
+fn run_on(c: [f64; 3], method: &str) -> (f64, Option<f64>) {
+    let config = abs_preset(
+        "abs-dry-smc",
+        &[
+            ("controller.kind", json!("surface_id")),
+            ("controller.id_method", json!(method)),
+            ("road.0.surface", json!("table")),
+            ("road.0.table", road_of(c)),
+        ],
+    );
+    let (_, s) = run_abs(&config);
+    (s.ratio_to_ideal.unwrap(), s.wheels[0].fitted_optimum_slip)
+}
+
+#[test]
+fn the_fit_stops_within_3_percent_on_roads_outside_the_catalogue() {
+    // Optimum slips 0.082, 0.184, 0.275 (the issue's road), 0.381 and 0.476.
+    for c in [
+        [1.0, 55.0, 0.6],
+        [0.6, 20.0, 0.3],
+        [0.9, 12.0, 0.4],
+        [1.2, 9.0, 0.35],
+        [1.0, 7.0, 0.25],
+    ] {
+        let optimum = smclab::abs::curve_fit::optimum(c, [0.0, 1.0]);
+        let (ratio, fitted) = run_on(c, "fit");
+        assert!(ratio < 1.03, "{c:?}: {ratio} x ideal");
+        let fitted = fitted.expect("a fitted optimum");
+        assert!(
+            (fitted - optimum).abs() < 0.01,
+            "{c:?}: fitted {fitted}, true {optimum}"
+        );
+    }
+    // On the issue's road the catalogue match picks wet asphalt and loses 12.8 %.
+    let (catalogue, none) = run_on([0.9, 12.0, 0.4], "catalogue");
+    assert!(catalogue > 1.1 && none.is_none(), "{catalogue}");
+}
+
+#[test]
+fn the_fit_stays_within_3_percent_on_the_built_in_surfaces() {
+    for surface in [
+        "asphalt_dry",
+        "asphalt_wet",
+        "cobblestone_dry",
+        "snow",
+        "ice",
+    ] {
+        let config = abs_preset(
+            "abs-dry-smc",
+            &[
+                ("controller.kind", json!("surface_id")),
+                ("controller.id_method", json!("fit")),
+                ("road.0.surface", json!(surface)),
+            ],
+        );
+        let (_, s) = run_abs(&config);
+        let ratio = s.ratio_to_ideal.unwrap();
+        assert!(ratio < 1.03, "{surface}: {ratio}");
+        assert!(s.wheels[0].fitted_curve.is_some());
+    }
+}
+
+#[test]
+fn the_fit_settings_have_named_errors() {
+    let refuse = |path: &str, value: Value| {
+        let mut v = smclab::shell::presets::find("abs-dry-smc")
+            .unwrap()
+            .config
+            .to_value();
+        set_path(&mut v, "controller.kind", json!("surface_id")).unwrap();
+        set_path(&mut v, "controller.id_method", json!("fit")).unwrap();
+        set_path(&mut v, path, value).unwrap();
+        LabConfig::from_value(v)
+            .and_then(|c| c.validate())
+            .expect_err("must be refused")
+            .to_string()
+    };
+    assert_eq!(
+        refuse("controller.id_dither", json!(0.5)),
+        "controller.id_dither must be in [0, 0.2], got 0.5"
+    );
+    assert_eq!(
+        refuse("controller.id_dither_hz", json!(0)),
+        "controller.id_dither_hz must be in [0.01, 100], got 0"
+    );
+    assert!(refuse("controller.id_method", json!("guess"))
+        .starts_with("controller.id_method is invalid: unknown variant `guess`"));
+}
