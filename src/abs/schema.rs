@@ -229,11 +229,13 @@ pub fn schema() -> LabSchema {
         number("controller.id_dither", "dither")
             .within(0.0, 0.2)
             .help("amplitude of the target slip's dither while fitting")
-            .when(fitting()),
+            .when(fitting())
+            .group(l),
         number("controller.id_dither_hz", "dither f")
             .unit("Hz")
             .within(0.01, 100.0)
-            .when(fitting()),
+            .when(fitting())
+            .group(l),
         number("cut_out_speed", "cut-out")
             .unit("m/s")
             .non_negative()

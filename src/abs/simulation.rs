@@ -453,6 +453,12 @@ impl AbsSim {
             .ideal_distance(self.v0, self.run.stop_speed, decel)
     }
 
+    /// The Burckhardt curve each wheel's identification has fitted so far (None for a law
+    /// that does not fit).
+    pub fn fitted_curves(&self) -> Vec<Option<crate::abs::curve_fit::FittedCurve>> {
+        self.controllers.iter().map(|c| c.fitted()).collect()
+    }
+
     /// The summary metrics so far.
     pub fn summary(&self) -> AbsSummary {
         let names = self.model.vehicle.wheel_names();

@@ -164,7 +164,29 @@ impl Lab for AbsSim {
     }
     fn snapshot(&mut self) -> Value {
         let (x, v) = self.position_speed();
-        serde_json::json!({ "x": x, "v": v })
+        // Per wheel, the fitted friction curve on the built-in slip grid, for the page to draw
+        // over the true one (null for a law that does not fit).
+        let fitted: Vec<Value> = self
+            .fitted_curves()
+            .into_iter()
+            .map(|f| match f {
+                Some(f) => {
+                    let slip = crate::abs::friction::builtin_grid();
+                    let mu: Vec<f64> = slip
+                        .iter()
+                        .map(|&s| crate::abs::friction::burckhardt(f.coefficients, s))
+                        .collect();
+                    serde_json::json!({
+                        "slip": slip,
+                        "mu": mu,
+                        "coefficients": f.coefficients,
+                        "optimum_slip": f.optimum_slip,
+                    })
+                }
+                None => Value::Null,
+            })
+            .collect();
+        serde_json::json!({ "x": x, "v": v, "fitted": fitted })
     }
     fn info(&self) -> Value {
         serde_json::json!({

@@ -69,3 +69,19 @@ test('the delay sweep draws stopping distance against delay', async () => {
   assert.deepEqual(errors, []);
   await page.close();
 });
+
+test('identification by fit draws the fitted curve over the true one', async () => {
+  const base = `${run.url}?lab=abs&preset=abs-dry-smc&controller.kind=surface_id&lanes=surface_id`;
+  const curve = (page) => page.evaluate(() => document.querySelector('#mu-slip').toDataURL());
+  const catalogue = await open(run.browser, base);
+  const without = await curve(catalogue.page);
+  assert.deepEqual(catalogue.errors, []);
+  await catalogue.page.close();
+  const { page, errors } = await open(run.browser, `${base}&controller.id_method=fit`);
+  assert.equal(await page.locator('.field[data-path="controller.id_method"] select').inputValue(), 'fit');
+  assert.equal(await page.locator('.field[data-path="controller.id_dither"] input').count(), 1);
+  assert.notEqual(await curve(page), without, 'no fitted curve drawn');
+  assert.match(await page.textContent('#mu-slip-caption, figure:has(#mu-slip) figcaption'), /fitted curve/);
+  assert.deepEqual(errors, []);
+  await page.close();
+});

@@ -219,7 +219,7 @@ export const absLab = {
         const mu = b.get(`${w0}_mu`);
         const trail = [];
         for (let i = Math.max(0, n - 150); i < n; i++) trail.push([slip[i], mu[i]]);
-        charts.mu.draw(info.segments[seg] ?? info.segments[0], trail);
+        charts.mu.draw(info.segments[seg] ?? info.segments[0], trail, focus.snapshot?.fitted?.[0] ?? null);
         renderSummary(runs);
       },
       status(state) {

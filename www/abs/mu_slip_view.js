@@ -7,13 +7,14 @@ export function makeMuSlipView(host) {
   box.className = 'chart';
   const title = document.createElement('figcaption');
   title.className = 'caption';
-  title.textContent = 'μ–slip curve of the current surface, operating point and trail';
+  title.textContent = 'μ–slip curve of the current surface, operating point and trail (dashed blue: the fitted curve)';
   const canvas = document.createElement('canvas');
   canvas.id = 'mu-slip';
   box.append(title, canvas);
   host.append(box);
 
-  function draw(segment, trail) {
+  /** `fitted`: the identification's fitted curve `{slip, mu, optimum_slip}` from Rust, or null. */
+  function draw(segment, trail, fitted) {
     const w = Math.max(260, box.clientWidth - 8 || 400);
     const h = 170;
     const g = fitCanvas(canvas, w, h);
@@ -45,6 +46,23 @@ export function makeMuSlipView(host) {
     g.setLineDash([3, 3]);
     g.beginPath(); g.moveTo(X(segment.peak_slip), t); g.lineTo(X(segment.peak_slip), b); g.stroke();
     g.setLineDash([]);
+    if (fitted) {
+      // The curve the identification has fitted so far, and its optimum.
+      g.strokeStyle = '#1f77b4';
+      g.lineWidth = 1.5;
+      g.setLineDash([6, 3]);
+      g.beginPath();
+      fitted.slip.forEach((s, i) => {
+        const y = Y(Math.max(0, Math.min(muMax, fitted.mu[i])));
+        return i ? g.lineTo(X(s), y) : g.moveTo(X(s), y);
+      });
+      g.stroke();
+      g.lineWidth = 1;
+      g.beginPath(); g.moveTo(X(fitted.optimum_slip), t); g.lineTo(X(fitted.optimum_slip), b); g.stroke();
+      g.setLineDash([]);
+      g.fillStyle = '#1f77b4';
+      g.fillText(`fitted λ* = ${fitted.optimum_slip.toFixed(3)}`, X(fitted.optimum_slip) + 4, t + 12);
+    }
     // The trail, older points fainter, and the operating point.
     trail.forEach(([s, m], i) => {
       g.fillStyle = `rgba(214,39,40,${(0.1 + (0.6 * i) / trail.length).toFixed(3)})`;
