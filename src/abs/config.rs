@@ -212,6 +212,10 @@ pub struct AbsControllerConfig {
     /// Surface identification by fit: frequency of the dither, Hz.
     #[serde(default = "default_id_dither_hz")]
     pub id_dither_hz: f64,
+    /// Delay compensation: the law sees the wheel predicted over the transport delay
+    /// ([`crate::abs::predictor`]).
+    #[serde(default)]
+    pub predictor: bool,
 }
 
 fn default_id_method() -> IdMethod {
@@ -250,6 +254,7 @@ impl Default for AbsControllerConfig {
             id_method: default_id_method(),
             id_dither: default_id_dither(),
             id_dither_hz: default_id_dither_hz(),
+            predictor: false,
         }
     }
 }
@@ -315,6 +320,8 @@ pub struct AbsModel {
     pub relaxation_length: f64,
     /// Largest wheel speed, rad/s.
     pub omega_max: f64,
+    /// The laws see the wheel predicted over the transport delay.
+    pub predictor: bool,
 }
 
 /// Most road segments.
@@ -419,7 +426,28 @@ impl AbsConfig {
             stop_speed: self.stop_speed,
             relaxation_length: v.relaxation_length,
             omega_max: v.omega_max,
+            predictor: self.predictor()?,
         })
+    }
+
+    /// The predictor setting, for the laws that command a pressure (the valve laws' rate
+    /// commands are not predicted yet).
+    fn predictor(&self) -> Result<bool, ConfigError> {
+        let c = &self.controller;
+        let pressure_law = match c.kind {
+            AbsKind::SlidingMode | AbsKind::OptimumSearch => true,
+            AbsKind::SurfaceId => c.id_inner == InnerKind::SlidingMode,
+            _ => false,
+        };
+        if c.predictor && !pressure_law {
+            return Err(ConfigError::new(
+                "controller.predictor",
+                "is for the laws that command a pressure: sliding_mode, optimum_search, and \
+                 surface_id with the sliding-mode inner law"
+                    .to_string(),
+            ));
+        }
+        Ok(c.predictor)
     }
 
     fn build_controller(&self) -> Result<AbsController, ConfigError> {

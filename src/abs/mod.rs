@@ -7,6 +7,7 @@ pub mod config;
 pub mod controller;
 pub mod curve_fit;
 pub mod friction;
+pub mod predictor;
 pub mod presets;
 pub mod road;
 pub mod schema;

@@ -219,6 +219,18 @@ pub fn schema() -> LabSchema {
         number("controller.id_min_slip", "least slip")
             .within(0.0, 0.5)
             .when(identification()),
+        field("controller.predictor", "predict T_d", FieldKind::Bool)
+            .bool_labels("on", "off")
+            .help("the law sees the wheel predicted over the transport delay")
+            .when(vec![is(
+                "controller.kind",
+                &["sliding_mode", "optimum_search"],
+            )])
+            .when(vec![
+                is("controller.kind", &["surface_id"]),
+                is("controller.id_inner", &["sliding_mode"]),
+            ])
+            .group(l),
         field("controller.id_method", "identify by", FieldKind::Select)
             .options(&[
                 ("catalogue", "the 7 built-in surfaces"),

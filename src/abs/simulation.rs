@@ -5,6 +5,7 @@
 use super::brake::{self, BrakeParams, Command, DelayLine};
 use super::config::{AbsConfig, AbsModel, Driver};
 use super::controller::{AbsController, Measurement};
+use super::predictor::Predictor;
 use super::road::Road;
 use super::summary::{AbsSummary, WheelMetrics, LOCK_SLIP};
 use super::vehicle::Vehicle;
@@ -123,6 +124,8 @@ pub struct AbsSim {
     model: Model,
     controllers: Vec<AbsController>,
     delay: Vec<DelayLine>,
+    /// Per wheel, the prediction over the delay in front of its law, when in use.
+    predictors: Vec<Option<Predictor>>,
     current: Vec<Command>,
     applied: Vec<Command>,
     rk: Rk4,
@@ -150,6 +153,7 @@ impl AbsSim {
     pub fn from_model(m: AbsModel) -> Self {
         let vehicle = m.vehicle;
         let wheels = vehicle.wheels();
+        let lag = m.brake.lag;
         let per_unit = vehicle.wheels_per_unit();
         let model = Model {
             gain: [m.brake_gain[0] * per_unit, m.brake_gain[1] * per_unit],
@@ -192,6 +196,13 @@ impl AbsSim {
             controllers: m.controllers,
             delay: (0..wheels)
                 .map(|_| DelayLine::new(m.delay_steps, idle))
+                .collect(),
+            predictors: (0..wheels)
+                .map(|_| {
+                    let delay = m.delay_steps as f64 * m.dt;
+                    m.predictor
+                        .then(|| Predictor::new(delay, m.controller_period, lag, 0.0))
+                })
                 .collect(),
             current: vec![idle; wheels],
             applied: vec![idle; wheels],
@@ -345,12 +356,19 @@ impl AbsSim {
         if self.step % self.hold_steps == 0 {
             let active = self.abs_active();
             for w in 0..self.model.wheels {
-                let m = self.measurement(w, upper);
+                let mut m = self.measurement(w, upper);
+                if let Some(p) = &self.predictors[w] {
+                    m = p.predict(&m);
+                }
                 self.current[w] = if active {
                     self.controllers[w].command(&m)
                 } else {
                     Command::Pressure(upper)
                 };
+                if let (Some(p), Command::Pressure(x)) = (&mut self.predictors[w], self.current[w])
+                {
+                    p.push(x);
+                }
             }
         }
         for w in 0..self.model.wheels {

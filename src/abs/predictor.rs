@@ -1,0 +1,129 @@
+//! Delay compensation (issue 11, part 3): a model-based prediction of the wheel over the
+//! transport delay `T_d`, in front of the slip laws, in the manner of a Smith predictor. A
+//! command issued now acts `T_d` later, so the law is given the wheel as it will be then.
+//!
+//! The commands of the last `T_d` are still in flight and known to the controller. Over the
+//! next `T_d` the pressure follows the brake's lag `tau` towards them. The wheel obeys
+//! `J omega' = F R - K_b P`, with the tire force `F` and the vehicle's deceleration held at
+//! their measured values. The prediction runs one controller period at a time, with the lag's
+//! exact solution for a held target.
+
+use std::collections::VecDeque;
+
+use super::controller::Measurement;
+
+/// The prediction's state: the commanded pressures still in flight, oldest first.
+#[derive(Clone, Debug)]
+pub struct Predictor {
+    /// Commands in flight: `T_d / period` of them.
+    in_flight: VecDeque<f64>,
+    len: usize,
+    /// `exp(-period / tau)`.
+    decay: f64,
+    /// Mean over a period of the lag's approach, `tau / period (1 - decay)`.
+    mean: f64,
+}
+
+impl Predictor {
+    /// A prediction over `delay` for a controller of sample `period` and a brake of lag `lag`;
+    /// the in-flight commands start at `initial`.
+    pub fn new(delay: f64, period: f64, lag: f64, initial: f64) -> Self {
+        let len = (delay / period).round() as usize;
+        let decay = libm::exp(-period / lag);
+        Self {
+            in_flight: std::iter::repeat_n(initial, len).collect(),
+            len,
+            decay,
+            mean: lag / period * (1.0 - decay),
+        }
+    }
+
+    /// The measurement `m` carried `T_d` ahead: wheel speed, slip, slip rate, pressure and
+    /// vehicle speed as they will be when a command issued now takes effect.
+    pub fn predict(&self, m: &Measurement) -> Measurement {
+        let h = m.period;
+        let force = m.tire_force();
+        let (mut p, mut omega, mut v) = (m.pressure, m.omega, m.v);
+        for &target in &self.in_flight {
+            let target = target.clamp(0.0, m.driver);
+            // Over a period P(s) = target + (P - target) exp(-s / tau): its mean and its end.
+            let p_mean = target + (p - target) * self.mean;
+            omega += h * (force * m.radius - m.gain * p_mean) / m.inertia;
+            v = (v + h * m.v_dot).max(0.0);
+            p = target + (p - target) * self.decay;
+        }
+        let omega = omega.max(0.0);
+        let omega_dot = (force * m.radius - m.gain * p) / m.inertia;
+        let slip = if v > 0.0 {
+            (1.0 - omega * m.radius / v).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        Measurement {
+            v,
+            omega,
+            omega_dot,
+            slip,
+            slip_rate: ((1.0 - slip) * m.v_dot - m.radius * omega_dot) / v.max(0.1),
+            pressure: p,
+            ..*m
+        }
+    }
+
+    /// Notes the pressure just commanded (it joins the commands in flight).
+    pub fn push(&mut self, pressure: f64) {
+        if self.len == 0 {
+            return;
+        }
+        self.in_flight.push_back(pressure);
+        self.in_flight.pop_front();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::controller::test_support::wheel;
+    use super::*;
+
+    #[test]
+    fn with_no_delay_the_measurement_is_unchanged() {
+        let p = Predictor::new(0.0, 1e-3, 0.01, 0.0);
+        let m = wheel(20.0, 0.1);
+        let q = p.predict(&m);
+        assert_eq!(q.omega, m.omega);
+        assert_eq!(q.pressure, m.pressure);
+        assert!((q.slip - m.slip).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_pressure_follows_the_lag_and_the_wheel_its_balance() {
+        // 20 ms of commands at 80 bar from a measured 20 bar, lag 10 ms: the exact lag gives
+        // P = 80 - 60 exp(-2). The wheel integrates F R - K_b P with F held.
+        let (delay, period, lag) = (0.02, 1e-3, 0.01);
+        let mut p = Predictor::new(delay, period, lag, 0.0);
+        for _ in 0..20 {
+            p.push(80.0);
+        }
+        let mut m = wheel(20.0, 0.1);
+        m.pressure = 20.0;
+        m.driver = 150.0;
+        let q = p.predict(&m);
+        let want_p = 80.0 - 60.0 * (-2.0f64).exp();
+        assert!(
+            (q.pressure - want_p).abs() < 1e-9,
+            "{} {want_p}",
+            q.pressure
+        );
+        // The integral of P over 20 ms: 80 T - 60 tau (1 - exp(-2)).
+        let int_p = 80.0 * delay - 60.0 * lag * (1.0 - (-2.0f64).exp());
+        let f = m.tire_force();
+        let want_omega = m.omega + (f * m.radius * delay - m.gain * int_p) / m.inertia;
+        assert!((q.omega - want_omega).abs() < 1e-9 * want_omega.abs().max(1.0));
+        assert!((q.v - (m.v + m.v_dot * delay)).abs() < 1e-12);
+        // The predicted tire force is the measured one: the law's equivalent control is kept.
+        assert!((q.tire_force() - f).abs() < 1e-9 * f.abs());
+        // Commands above the driver's demand are limited to it, as the brake limits them.
+        m.driver = 50.0;
+        assert!(p.predict(&m).pressure < 50.0);
+    }
+}
