@@ -1,7 +1,6 @@
 //! Delay compensation (issue 11, part 3, first step): the sliding-mode law fed the wheel
 //! predicted over the transport delay. At T_d = 50 ms it recovers most of what the delay costs
-//! on wet asphalt and snow; at 5 ms it changes little. Dry asphalt does not gain yet (see
-//! docs/abs-lab.md).
+//! on wet asphalt and snow, and some of it on dry asphalt; at 5 ms it changes little.
 
 mod common;
 
@@ -23,7 +22,7 @@ fn ratio(surface: &str, delay: f64, predictor: bool) -> f64 {
 
 #[test]
 fn the_prediction_recovers_most_of_a_50_ms_delay_on_wet_asphalt_and_snow() {
-    for (surface, with_at_most) in [("asphalt_wet", 1.08), ("snow", 1.05)] {
+    for (surface, with_at_most) in [("asphalt_dry", 1.11), ("asphalt_wet", 1.08), ("snow", 1.05)] {
         let (without, with) = (ratio(surface, 0.05, false), ratio(surface, 0.05, true));
         assert!(without > 1.1, "{surface}: {without} without");
         assert!(with < with_at_most, "{surface}: {with} with the predictor");

@@ -4,9 +4,10 @@
 //!
 //! The commands of the last `T_d` are still in flight and known to the controller. Over the
 //! next `T_d` the pressure follows the brake's lag `tau` towards them. The wheel obeys
-//! `J omega' = F R - K_b P`, with the tire force `F` and the vehicle's deceleration held at
-//! their measured values. The prediction runs one controller period at a time, with the lag's
-//! exact solution for a held target.
+//! `J omega' = F R - K_b P`. The tire force moves with the predicted slip along the local slope
+//! `dF/dlambda`, which is estimated from successive samples and low-pass filtered; the
+//! vehicle's deceleration is held at its measured value. The prediction runs one controller
+//! period at a time, with the lag's exact solution for a held target.
 
 use std::collections::VecDeque;
 
@@ -22,6 +23,9 @@ pub struct Predictor {
     decay: f64,
     /// Mean over a period of the lag's approach, `tau / period (1 - decay)`.
     mean: f64,
+    /// The last (slip, tire force) seen, and the filtered slope dF/dlambda.
+    last: Option<(f64, f64)>,
+    slope: f64,
 }
 
 impl Predictor {
@@ -35,14 +39,26 @@ impl Predictor {
             len,
             decay,
             mean: lag / period * (1.0 - decay),
+            last: None,
+            slope: 0.0,
         }
     }
 
-    /// The measurement `m` carried `T_d` ahead: wheel speed, slip, slip rate, pressure and
-    /// vehicle speed as they will be when a command issued now takes effect.
-    pub fn predict(&self, m: &Measurement) -> Measurement {
+    /// The measurement `m` carried `T_d` ahead: wheel speed, slip, slip rate, pressure, tire
+    /// force and vehicle speed as they will be when a command issued now takes effect. Each
+    /// call also updates the slope estimate from `m`.
+    pub fn predict(&mut self, m: &Measurement) -> Measurement {
         let h = m.period;
-        let force = m.tire_force();
+        let force0 = m.tire_force();
+        if let Some((l0, f0)) = self.last {
+            let dl = m.slip - l0;
+            if dl.abs() > 1e-4 {
+                let s = (force0 - f0) / dl;
+                self.slope += 0.2 * (s - self.slope);
+            }
+        }
+        self.last = Some((m.slip, force0));
+        let mut force = force0;
         let (mut p, mut omega, mut v) = (m.pressure, m.omega, m.v);
         for &target in &self.in_flight {
             let target = target.clamp(0.0, m.driver);
@@ -51,6 +67,12 @@ impl Predictor {
             omega += h * (force * m.radius - m.gain * p_mean) / m.inertia;
             v = (v + h * m.v_dot).max(0.0);
             p = target + (p - target) * self.decay;
+            let slip = if v > 0.0 {
+                1.0 - omega * m.radius / v
+            } else {
+                0.0
+            };
+            force = force0 + self.slope * (slip - m.slip);
         }
         let omega = omega.max(0.0);
         let omega_dot = (force * m.radius - m.gain * p) / m.inertia;
@@ -87,12 +109,38 @@ mod tests {
 
     #[test]
     fn with_no_delay_the_measurement_is_unchanged() {
-        let p = Predictor::new(0.0, 1e-3, 0.01, 0.0);
+        let mut p = Predictor::new(0.0, 1e-3, 0.01, 0.0);
         let m = wheel(20.0, 0.1);
         let q = p.predict(&m);
         assert_eq!(q.omega, m.omega);
         assert_eq!(q.pressure, m.pressure);
         assert!((q.slip - m.slip).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_tire_force_follows_the_estimated_slope() {
+        // Samples along F = 4000 + 20000 lambda: the slope is learnt, and a predicted rise of
+        // the slip raises the predicted force by slope times the rise.
+        let mut p = Predictor::new(0.02, 1e-3, 0.01, 0.0);
+        let mut m = wheel(20.0, 0.1);
+        m.omega_dot = 0.0;
+        for k in 0..200 {
+            m.slip = 0.05 + 0.001 * (k % 50) as f64;
+            m.omega = (1.0 - m.slip) * m.v / m.radius;
+            m.pressure = (4000.0 + 20000.0 * m.slip) * m.radius / m.gain;
+            let q = p.predict(&m);
+            // A little more pressure than the balance in flight: the slip rises a little.
+            p.push(1.05 * m.pressure);
+            if k > 150 {
+                let rise = q.slip - m.slip;
+                let want = m.tire_force() + 20000.0 * rise;
+                assert!(
+                    (q.tire_force() - want).abs() < 0.02 * want,
+                    "{} {want}",
+                    q.tire_force()
+                );
+            }
+        }
     }
 
     #[test]
@@ -120,7 +168,7 @@ mod tests {
         let want_omega = m.omega + (f * m.radius * delay - m.gain * int_p) / m.inertia;
         assert!((q.omega - want_omega).abs() < 1e-9 * want_omega.abs().max(1.0));
         assert!((q.v - (m.v + m.v_dot * delay)).abs() < 1e-12);
-        // The predicted tire force is the measured one: the law's equivalent control is kept.
+        // No slope estimated yet (one sample): the predicted tire force is the measured one.
         assert!((q.tire_force() - f).abs() < 1e-9 * f.abs());
         // Commands above the driver's demand are limited to it, as the brake limits them.
         m.driver = 50.0;

@@ -357,7 +357,7 @@ impl AbsSim {
             let active = self.abs_active();
             for w in 0..self.model.wheels {
                 let mut m = self.measurement(w, upper);
-                if let Some(p) = &self.predictors[w] {
+                if let Some(p) = &mut self.predictors[w] {
                     m = p.predict(&m);
                 }
                 self.current[w] = if active {
