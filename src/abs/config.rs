@@ -3,10 +3,8 @@
 use serde::{Deserialize, Serialize};
 
 use super::brake::BrakeParams;
-use super::controller::{
-    AbsController, BangBang, FuzzyAbs, InnerLaw, OptimumSearch, Phase, RuleBased, SlidingModeAbs,
-    SurfaceId, DEFAULT_TABLE,
-};
+use super::controller::AbsController;
+pub use super::controller_config::{AbsControllerConfig, AbsKind, IdMethod, InnerKind};
 use super::friction::{FrictionTable, SURFACES};
 use super::road::{Road, Segment};
 use super::vehicle::{Form, Vehicle};
@@ -119,144 +117,6 @@ pub struct DriverConfig {
     pub pressure: f64,
     /// Time to reach it, s (0 for a step).
     pub ramp_time: f64,
-}
-
-/// Which ABS law.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum AbsKind {
-    /// No ABS.
-    None,
-    /// Bang-bang slip control.
-    BangBang,
-    /// Threshold rules, Figure 4.
-    RuleBased,
-    /// Fuzzy logic.
-    Fuzzy,
-    /// Sliding-mode slip control.
-    SlidingMode,
-    /// Sliding-mode optimum search.
-    OptimumSearch,
-    /// Surface identification around the fuzzy or sliding-mode law.
-    SurfaceId,
-}
-
-/// The inner law of surface identification.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum InnerKind {
-    /// The fuzzy law.
-    Fuzzy,
-    /// The sliding-mode law.
-    SlidingMode,
-}
-
-/// How surface identification names the road.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum IdMethod {
-    /// The best match among the seven built-in surfaces.
-    Catalogue,
-    /// An online fit of the Burckhardt curve (any road), with a dither of the target slip.
-    Fit,
-}
-
-/// Controller parameters; the fields of the other kinds are kept, so a switch of `kind`
-/// loses no setting.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct AbsControllerConfig {
-    /// The law.
-    pub kind: AbsKind,
-    /// Target slip `lambda*` (bang-bang, fuzzy, sliding mode; the start of the others).
-    pub target_slip: f64,
-    /// Rule-based: wheel deceleration `-omega' R` that turns apply to hold, m/s^2.
-    pub decel_threshold: f64,
-    /// Rule-based: wheel re-acceleration that ends a release, m/s^2.
-    pub accel_threshold: f64,
-    /// Rule-based: slip that turns hold to release.
-    pub slip_threshold: f64,
-    /// Fuzzy: slip error of the outer sets.
-    pub fuzzy_error_scale: f64,
-    /// Fuzzy: slip rate of the outer sets, 1/s.
-    pub fuzzy_rate_scale: f64,
-    /// Fuzzy: pressure rate of a table entry of 1, bar/s.
-    pub fuzzy_rate_max: f64,
-    /// Fuzzy: rule table, rows slip error NB..PB, columns slip rate NB..PB, entries in
-    /// [-1, 1] (+ apply, - release).
-    pub fuzzy_table: [[f64; 5]; 5],
-    /// Sliding mode: switching gain `k`, 1/s.
-    pub smc_gain: f64,
-    /// Sliding mode: boundary-layer half width `phi`.
-    pub smc_boundary: f64,
-    /// Optimum search: ramp `rho` of the friction reference, 1/s.
-    pub search_ramp: f64,
-    /// Optimum search: spacing `alpha` of the switching lines.
-    pub search_alpha: f64,
-    /// Optimum search: speed `K` of the target slip, 1/s.
-    pub search_slip_rate: f64,
-    /// Optimum search: range of the target slip.
-    pub search_range: [f64; 2],
-    /// Surface identification: the inner law.
-    pub id_inner: InnerKind,
-    /// Surface identification: forgetting time, s.
-    pub id_forgetting: f64,
-    /// Surface identification: least slip of a sample used.
-    pub id_min_slip: f64,
-    /// Surface identification: the catalogue match or the curve fit.
-    #[serde(default = "default_id_method")]
-    pub id_method: IdMethod,
-    /// Surface identification by fit: amplitude of the target slip's dither.
-    #[serde(default = "default_id_dither")]
-    pub id_dither: f64,
-    /// Surface identification by fit: frequency of the dither, Hz.
-    #[serde(default = "default_id_dither_hz")]
-    pub id_dither_hz: f64,
-    /// Delay compensation: the law sees the wheel predicted over the transport delay
-    /// ([`crate::abs::predictor`]).
-    #[serde(default)]
-    pub predictor: bool,
-}
-
-fn default_id_method() -> IdMethod {
-    IdMethod::Catalogue
-}
-
-fn default_id_dither() -> f64 {
-    0.03
-}
-
-fn default_id_dither_hz() -> f64 {
-    4.0
-}
-
-impl Default for AbsControllerConfig {
-    fn default() -> Self {
-        Self {
-            kind: AbsKind::SlidingMode,
-            target_slip: 0.15,
-            decel_threshold: 40.0,
-            accel_threshold: 10.0,
-            slip_threshold: 0.2,
-            fuzzy_error_scale: 0.2,
-            fuzzy_rate_scale: 5.0,
-            fuzzy_rate_max: 2000.0,
-            fuzzy_table: DEFAULT_TABLE,
-            smc_gain: 12.0,
-            smc_boundary: 0.2,
-            search_ramp: 1.0,
-            search_alpha: 0.1,
-            search_slip_rate: 1.0,
-            search_range: [0.03, 0.6],
-            id_inner: InnerKind::SlidingMode,
-            id_forgetting: 0.2,
-            id_min_slip: 0.02,
-            id_method: default_id_method(),
-            id_dither: default_id_dither(),
-            id_dither_hz: default_id_dither_hz(),
-            predictor: false,
-        }
-    }
 }
 
 /// The driver's demand as the model reads it.
@@ -399,7 +259,7 @@ impl AbsConfig {
         check::non_negative("driver.pressure", self.driver.pressure)?;
         check::non_negative("driver.ramp_time", self.driver.ramp_time)?;
         let controllers = (0..vehicle.wheels())
-            .map(|_| self.build_controller())
+            .map(|_| self.controller.build(&self.brake))
             .collect::<Result<_, _>>()?;
         let v = &self.vehicle;
         check::non_negative("vehicle.relaxation_length", v.relaxation_length)?;
@@ -426,108 +286,7 @@ impl AbsConfig {
             stop_speed: self.stop_speed,
             relaxation_length: v.relaxation_length,
             omega_max: v.omega_max,
-            predictor: self.predictor()?,
-        })
-    }
-
-    /// The predictor setting, for the laws that command a pressure (the valve laws' rate
-    /// commands are not predicted yet).
-    fn predictor(&self) -> Result<bool, ConfigError> {
-        let c = &self.controller;
-        let pressure_law = match c.kind {
-            AbsKind::SlidingMode | AbsKind::OptimumSearch => true,
-            AbsKind::SurfaceId => c.id_inner == InnerKind::SlidingMode,
-            _ => false,
-        };
-        if c.predictor && !pressure_law {
-            return Err(ConfigError::new(
-                "controller.predictor",
-                "is for the laws that command a pressure: sliding_mode, optimum_search, and \
-                 surface_id with the sliding-mode inner law"
-                    .to_string(),
-            ));
-        }
-        Ok(c.predictor)
-    }
-
-    fn build_controller(&self) -> Result<AbsController, ConfigError> {
-        let c = &self.controller;
-        let f = |name: &str| format!("controller.{name}");
-        let target = check::within(&f("target_slip"), c.target_slip, 0.0, 1.0)?;
-        let b = &self.brake;
-        let sliding = |target: f64| -> Result<SlidingModeAbs, ConfigError> {
-            Ok(SlidingModeAbs {
-                target,
-                target_rate: 0.0,
-                gain: check::positive(&f("smc_gain"), c.smc_gain)?,
-                boundary: check::positive(&f("smc_boundary"), c.smc_boundary)?,
-            })
-        };
-        let fuzzy = || -> Result<FuzzyAbs, ConfigError> {
-            for (i, row) in c.fuzzy_table.iter().enumerate() {
-                for (j, &v) in row.iter().enumerate() {
-                    check::within(&f(&format!("fuzzy_table.{i}.{j}")), v, -1.0, 1.0)?;
-                }
-            }
-            Ok(FuzzyAbs::new(
-                target,
-                check::positive(&f("fuzzy_error_scale"), c.fuzzy_error_scale)?,
-                check::positive(&f("fuzzy_rate_scale"), c.fuzzy_rate_scale)?,
-                check::positive(&f("fuzzy_rate_max"), c.fuzzy_rate_max)?,
-                &c.fuzzy_table,
-            ))
-        };
-        Ok(match c.kind {
-            AbsKind::None => AbsController::None,
-            AbsKind::BangBang => AbsController::BangBang(BangBang {
-                target,
-                apply: b.apply_rate,
-                release: b.release_rate,
-                driver_first: true,
-                released: false,
-            }),
-            AbsKind::RuleBased => AbsController::RuleBased(RuleBased {
-                decel_threshold: check::positive(&f("decel_threshold"), c.decel_threshold)?,
-                accel_threshold: check::positive(&f("accel_threshold"), c.accel_threshold)?,
-                slip_threshold: check::within(&f("slip_threshold"), c.slip_threshold, 0.0, 1.0)?,
-                apply: b.apply_rate,
-                release: b.release_rate,
-                phase: Phase::Apply,
-                released: false,
-            }),
-            AbsKind::Fuzzy => AbsController::Fuzzy(fuzzy()?),
-            AbsKind::SlidingMode => AbsController::SlidingMode(sliding(target)?),
-            AbsKind::OptimumSearch => {
-                let [lo, hi] = check::interval(&f("search_range"), c.search_range)?;
-                check::within(&f("search_range.0"), lo, 0.0, 1.0)?;
-                check::within(&f("search_range.1"), hi, 0.0, 1.0)?;
-                AbsController::OptimumSearch(OptimumSearch::new(
-                    sliding(target.clamp(lo, hi))?,
-                    check::positive(&f("search_ramp"), c.search_ramp)?,
-                    check::positive(&f("search_alpha"), c.search_alpha)?,
-                    check::positive(&f("search_slip_rate"), c.search_slip_rate)?,
-                    [lo, hi],
-                    0.01,
-                ))
-            }
-            AbsKind::SurfaceId => {
-                let inner = match c.id_inner {
-                    InnerKind::Fuzzy => InnerLaw::Fuzzy(Box::new(fuzzy()?)),
-                    InnerKind::SlidingMode => InnerLaw::SlidingMode(sliding(target)?),
-                };
-                let mut id = SurfaceId::new(
-                    inner,
-                    check::positive(&f("id_forgetting"), c.id_forgetting)?,
-                    check::within(&f("id_min_slip"), c.id_min_slip, 0.0, 0.5)?,
-                );
-                if c.id_method == IdMethod::Fit {
-                    id = id.with_fit(
-                        check::within(&f("id_dither"), c.id_dither, 0.0, 0.2)?,
-                        check::within(&f("id_dither_hz"), c.id_dither_hz, 0.01, 100.0)?,
-                    );
-                }
-                AbsController::SurfaceId(Box::new(id))
-            }
+            predictor: self.controller.predictor()?,
         })
     }
 }

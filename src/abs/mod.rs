@@ -5,6 +5,7 @@
 pub mod brake;
 pub mod config;
 pub mod controller;
+pub mod controller_config;
 pub mod curve_fit;
 pub mod friction;
 pub mod predictor;
