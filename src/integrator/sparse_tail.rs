@@ -7,6 +7,10 @@
 pub struct Touched {
     list: Vec<usize>,
     mark: Vec<bool>,
+    /// Every slot, in order: the list once all are marked at once.
+    every: Vec<usize>,
+    /// True when [`Self::mark_first`] marked every slot (the marks are not kept then).
+    all: bool,
 }
 
 impl Touched {
@@ -15,6 +19,8 @@ impl Touched {
         Self {
             list: Vec::with_capacity(len),
             mark: vec![false; len],
+            every: (0..len).collect(),
+            all: false,
         }
     }
 
@@ -27,25 +33,36 @@ impl Touched {
         }
     }
 
-    /// Marks slots `0..n`, at the cost of one test once every slot is marked.
+    /// Marks slots `0..n`: with every slot and nothing marked yet, one flag (a dense
+    /// regressor marks them all at every stage).
     #[inline]
     pub fn mark_first(&mut self, n: usize) {
-        if self.list.len() < self.mark.len() {
-            for i in 0..n {
-                self.mark(i);
-            }
+        if self.all {
+            return;
+        }
+        if n == self.mark.len() && self.list.is_empty() {
+            self.all = true;
+            return;
+        }
+        for i in 0..n {
+            self.mark(i);
         }
     }
 
     /// The marked slots, in the order they were first marked.
     #[inline]
     pub fn indices(&self) -> &[usize] {
-        &self.list
+        if self.all {
+            &self.every
+        } else {
+            &self.list
+        }
     }
 
     /// Unmarks every entry.
     #[inline]
     pub fn clear(&mut self) {
+        self.all = false;
         for &i in &self.list {
             self.mark[i] = false;
         }
@@ -145,6 +162,9 @@ pub struct SparseTailRk4<const H: usize> {
     zero_head: [f64; H],
     zeros: Vec<f64>,
     touched: Touched,
+    /// True after a dense step: the tail derivatives hold its values, and a sparse step
+    /// zeroes them before it starts.
+    stale: bool,
 }
 
 impl<const H: usize> SparseTailRk4<H> {
@@ -159,6 +179,7 @@ impl<const H: usize> SparseTailRk4<H> {
             zero_head: [0.0; H],
             zeros: vec![0.0; tail],
             touched: Touched::new(slots),
+            stale: false,
         }
     }
 
@@ -184,14 +205,16 @@ impl<const H: usize> SparseTailRk4<H> {
     }
 
     /// Advances `y` from `t` to `t + dt`; stage 0 is evaluated on `y` itself. With `dense`
-    /// the right-hand side marks every slot at every stage, and the whole tail is updated in
-    /// one loop (pass a constant: the caller's compiled step then holds one of the two).
+    /// the right-hand side marks every slot and writes the whole tail derivative at every
+    /// stage, and the whole tail is updated in one loop, its derivatives left as they are (the
+    /// next dense step overwrites them, a sparse one zeroes them first). Pass a constant: the
+    /// caller's compiled step then holds one of the two.
     #[inline]
     pub fn step<F>(&mut self, t: f64, dt: f64, y: &mut [f64], dense: bool, mut f: F)
     where
         F: FnMut(usize, f64, StageHead<H>, StageTail, &mut [f64; H], &mut [f64], &mut Touched),
     {
-        self.begin();
+        self.begin(dense);
         let half = 0.5 * dt;
         let (yh, yt) = y.split_at_mut(H);
         let yh: &mut [f64; H] = yh.try_into().expect("state shorter than its head");
@@ -247,8 +270,8 @@ impl<const H: usize> SparseTailRk4<H> {
             // Every slot moved (a dense regressor): the plain update of the whole tail.
             for i in 0..n {
                 yt[i] += sixth * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
-                (k1[i], k2[i], k3[i], k4[i]) = (0.0, 0.0, 0.0, 0.0);
             }
+            self.stale = true;
             return;
         }
         for &s in &touched.list {
@@ -260,10 +283,16 @@ impl<const H: usize> SparseTailRk4<H> {
         }
     }
 
-    /// Starts a step: the tail derivatives are zero (the last step zeroed what it wrote), and
-    /// no slot is marked yet.
-    fn begin(&mut self) {
+    /// Starts a step: no slot is marked yet, and for a sparse step the tail derivatives are
+    /// zero (the last sparse step zeroed what it wrote; after a dense one, all are zeroed).
+    fn begin(&mut self, dense: bool) {
         self.touched.clear();
+        if !dense && self.stale {
+            for k in &mut self.kt {
+                k.fill(0.0);
+            }
+            self.stale = false;
+        }
     }
 }
 
@@ -295,17 +324,43 @@ mod tests {
 
     #[test]
     fn matches_the_dense_scheme_bit_for_bit() {
-        matches_rk4(false);
+        matches_rk4(|_| false);
     }
 
     #[test]
     fn its_whole_tail_update_matches_the_dense_scheme_bit_for_bit() {
-        matches_rk4(true);
+        matches_rk4(|_| true);
     }
 
-    /// The sparse scheme against [`Rk4`]; with `whole`, the right-hand side marks every slot
-    /// and the step updates the whole tail.
-    fn matches_rk4(whole: bool) {
+    #[test]
+    fn marking_every_slot_at_once_lists_each_once() {
+        let mut t = Touched::new(4);
+        t.mark_first(4);
+        t.mark(2);
+        t.mark_first(4);
+        assert_eq!(t.indices(), &[0, 1, 2, 3]);
+        t.clear();
+        assert!(t.indices().is_empty());
+        t.mark(2);
+        t.mark_first(4);
+        assert_eq!(t.indices(), &[2, 0, 1, 3]);
+        t.clear();
+        t.mark_first(2);
+        assert_eq!(t.indices(), &[0, 1]);
+        t.clear();
+        t.mark(3);
+        assert_eq!(t.indices(), &[3]);
+    }
+
+    #[test]
+    fn whole_and_sparse_steps_mix_bit_for_bit() {
+        // A sparse step after a whole one must not see the derivatives the whole one left.
+        matches_rk4(|n| n % 3 == 0);
+    }
+
+    /// The sparse scheme against [`Rk4`]; on the steps `n` with `whole(n)`, the right-hand
+    /// side marks and writes every slot and the step updates the whole tail.
+    fn matches_rk4(whole_at: fn(usize) -> bool) {
         let len = 12;
         let mut y0: Vec<f64> = (0..len).map(|i| uniform_pm1(3, 0, i as u64)).collect();
         y0[0] = 1.2;
@@ -315,6 +370,7 @@ mod tests {
         let dt = 0.01;
         for n in 0..2000 {
             let t = n as f64 * dt;
+            let whole = whole_at(n);
             rk.step(t, dt, &mut dense, |_, t, y, dy| {
                 dy.fill(0.0);
                 let (dh, dt) = dy.split_at_mut(2);
@@ -328,6 +384,7 @@ mod tests {
                 |_, t, head, tail, dh, dt, touched| {
                     if whole {
                         touched.mark_first(5);
+                        dt.fill(0.0);
                     }
                     rhs(t, &head.get(), |i| tail.at(i), dh, dt, |i| touched.mark(i));
                 },

@@ -243,13 +243,8 @@ pub(super) fn integrate<L: TrackingLaw>(
             y,
             L::DENSE,
             |stage, t, y, theta, dh, rates, touched| {
-                keep(
-                    stage,
-                    dyn_.eval(law, t, y, theta, dh, rates, touched, Some(h)),
-                    dh,
-                    first,
-                    failure,
-                )
+                let result = dyn_.eval(law, t, y, theta, dh, rates, touched, Some(h));
+                keep(stage, result, dh, rates, first, failure)
             },
         ),
         None => rk.step(
@@ -258,25 +253,22 @@ pub(super) fn integrate<L: TrackingLaw>(
             y,
             L::DENSE,
             |stage, t, y, theta, dh, rates, touched| {
-                keep(
-                    stage,
-                    dyn_.eval(law, t, y, theta, dh, rates, touched, None),
-                    dh,
-                    first,
-                    failure,
-                )
+                let result = dyn_.eval(law, t, y, theta, dh, rates, touched, None);
+                keep(stage, result, dh, rates, first, failure)
             },
         ),
     }
 }
 
-/// Keeps a stage's result: the sample of stage 0, or the first failure (zeroing the head of
-/// that stage's derivative; the fuzzy system failed before any rate was written).
+/// Keeps a stage's result: the sample of stage 0, or the first failure (zeroing that stage's
+/// derivative, head and tail: a dense stage writes its whole tail, and a failed one wrote
+/// none of it).
 #[inline(always)]
 fn keep(
     stage: usize,
     result: Result<Sample, NoRuleFires>,
     dy: &mut [f64; THETA],
+    rates: &mut [f64],
     first: &mut Option<Sample>,
     failure: &mut Option<NoRuleFires>,
 ) {
@@ -288,6 +280,7 @@ fn keep(
         }
         Err(e) => {
             *dy = [0.0; THETA];
+            rates.fill(0.0);
             failure.get_or_insert(e);
         }
     }
