@@ -1,6 +1,9 @@
 // Closed-loop RK4 steps per second in the wasm build under node: Example 2 on the fuzzy
 // system, and on a 12-unit RBF network and the self-organising network, each the median of
-// several full runs through the same wasm API the page uses. `npm run bench` runs it.
+// several full runs through the same wasm API the page uses. The presets run in turn within
+// each round, so a network's ratio to the fuzzy figure is also taken round by round (the
+// median of those ratios), which a drift of the machine's speed over the minute does not
+// move. `npm run bench` runs it; `SMCLAB_BENCH_ONLY=1` runs the fuzzy preset alone.
 import { readFile } from 'node:fs/promises';
 import { performance } from 'node:perf_hooks';
 import { initSync, presets, Simulation } from '../www/pkg/smclab.js';
@@ -8,34 +11,40 @@ import { initSync, presets, Simulation } from '../www/pkg/smclab.js';
 const RUNS = 9;
 const TARGET = 2.5e6;
 const NETWORK_TARGET = 0.5;
+const NETWORKS = process.env.SMCLAB_BENCH_ONLY ? [] : ['example2-rbf', 'example2-self-organising'];
 
 initSync({ module: await readFile(new URL('../www/pkg/smclab_bg.wasm', import.meta.url)) });
 
-function measure(name) {
-  const config = presets().find((p) => p.name === name).config;
-  const rates = [];
-  for (let i = 0; i < RUNS; i++) {
-    const sim = new Simulation(config);
-    const start = performance.now();
-    sim.run();
-    const secs = (performance.now() - start) / 1000;
-    rates.push(sim.summary().steps / secs);
-    sim.free();
-  }
-  rates.sort((a, b) => a - b);
-  return [rates[RUNS >> 1], rates[0], rates[RUNS - 1]];
+function rate(config) {
+  const sim = new Simulation(config);
+  const start = performance.now();
+  sim.run();
+  const secs = (performance.now() - start) / 1000;
+  const steps = sim.summary().steps;
+  sim.free();
+  return steps / secs;
+}
+
+const median = (v) => [...v].sort((a, b) => a - b)[v.length >> 1];
+const names = ['example2', ...NETWORKS];
+const configs = names.map((n) => presets().find((p) => p.name === n).config);
+const rates = names.map(() => []);
+for (let round = 0; round < RUNS; round++) {
+  configs.forEach((c, i) => rates[i].push(rate(c)));
 }
 
 const m = (v) => (v / 1e6).toFixed(3);
-const [fuzzy, lo, hi] = measure('example2');
+const fuzzy = median(rates[0]);
 const size = (await readFile(new URL('../www/pkg/smclab_bg.wasm', import.meta.url))).length;
 console.log(
   `example2 wasm (node ${process.version}): median ${m(fuzzy)} M steps/s over ${RUNS} runs ` +
-    `(min ${m(lo)}, max ${m(hi)}); ${(fuzzy / TARGET).toFixed(2)} x the 2.5 M steps/s target; module ${(size / 1024).toFixed(0)} KiB`,
+    `(min ${m(Math.min(...rates[0]))}, max ${m(Math.max(...rates[0]))}); ${(fuzzy / TARGET).toFixed(2)} x the 2.5 M steps/s target; module ${(size / 1024).toFixed(0)} KiB`,
 );
-if (!process.env.SMCLAB_BENCH_ONLY) {
-  for (const name of ['example2-rbf', 'example2-self-organising']) {
-    const [median, a, b] = measure(name);
-    console.log(`${name} wasm: median ${m(median)} M steps/s (min ${m(a)}, max ${m(b)}); ${(median / fuzzy).toFixed(2)} x the fuzzy figure (target ${NETWORK_TARGET})`);
-  }
-}
+NETWORKS.forEach((name, k) => {
+  const r = rates[k + 1];
+  const ratio = median(r.map((v, i) => v / rates[0][i]));
+  console.log(
+    `${name} wasm: median ${m(median(r))} M steps/s (min ${m(Math.min(...r))}, max ${m(Math.max(...r))}); ` +
+      `${(median(r) / fuzzy).toFixed(2)} x the fuzzy figure, ${ratio.toFixed(2)} x round by round (target ${NETWORK_TARGET})`,
+  );
+});

@@ -209,8 +209,20 @@ impl<const H: usize> SparseTailRk4<H> {
     /// stage, and the whole tail is updated in one loop, its derivatives left as they are (the
     /// next dense step overwrites them, a sparse one zeroes them first). Pass a constant: the
     /// caller's compiled step then holds one of the two.
+    ///
+    /// Each updated tail entry of group `g` is clamped into `bounds[g]` (the box the
+    /// projection keeps the parameters in, so RK4's overshoot of a bound does not stay); the
+    /// result is false when an updated entry was not finite before its clamp.
     #[inline]
-    pub fn step<F>(&mut self, t: f64, dt: f64, y: &mut [f64], dense: bool, mut f: F)
+    pub fn step<F>(
+        &mut self,
+        t: f64,
+        dt: f64,
+        y: &mut [f64],
+        dense: bool,
+        bounds: &[[f64; 2]],
+        mut f: F,
+    ) -> bool
     where
         F: FnMut(usize, f64, StageHead<H>, StageTail, &mut [f64; H], &mut [f64], &mut Touched),
     {
@@ -266,21 +278,40 @@ impl<const H: usize> SparseTailRk4<H> {
         // are zeroed as they are used, which restores the invariant for the next step.
         let n = yt.len();
         let (k1, k2, k3, k4) = (&mut kt1[..n], &mut kt2[..n], &mut kt3[..n], &mut kt4[..n]);
+        let bounds = &bounds[..self.groups];
+        let mut finite = true;
         if dense {
-            // Every slot moved (a dense regressor): the plain update of the whole tail.
-            for i in 0..n {
-                yt[i] += sixth * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+            // Every slot moved (a dense regressor): the plain update of the whole tail, group
+            // by group.
+            let m = self.slots;
+            for (g, &[lo, hi]) in bounds.iter().enumerate() {
+                let r = g * m..(g + 1) * m;
+                let (y, a, b, c, d) = (
+                    &mut yt[r.clone()],
+                    &k1[r.clone()],
+                    &k2[r.clone()],
+                    &k3[r.clone()],
+                    &k4[r],
+                );
+                for i in 0..m {
+                    let v = y[i] + sixth * (a[i] + 2.0 * (b[i] + c[i]) + d[i]);
+                    finite &= v.is_finite();
+                    y[i] = v.clamp(lo, hi);
+                }
             }
             self.stale = true;
-            return;
+            return finite;
         }
         for &s in &touched.list {
-            for g in 0..self.groups {
+            for (g, &[lo, hi]) in bounds.iter().enumerate() {
                 let i = g * self.slots + s;
-                yt[i] += sixth * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+                let v = yt[i] + sixth * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+                finite &= v.is_finite();
+                yt[i] = v.clamp(lo, hi);
                 (k1[i], k2[i], k3[i], k4[i]) = (0.0, 0.0, 0.0, 0.0);
             }
         }
+        finite
     }
 
     /// Starts a step: no slot is marked yet, and for a sparse step the tail derivatives are
@@ -376,11 +407,12 @@ mod tests {
                 let (dh, dt) = dy.split_at_mut(2);
                 rhs(t, &y[..2], |i| y[2 + i], dh, dt, |_| {});
             });
-            sk.step(
+            let in_box = sk.step(
                 t,
                 dt,
                 &mut sparse,
                 whole,
+                &[[-2.0, 2.0]; 2],
                 |_, t, head, tail, dh, dt, touched| {
                     if whole {
                         touched.mark_first(5);
@@ -389,13 +421,8 @@ mod tests {
                     rhs(t, &head.get(), |i| tail.at(i), dh, dt, |i| touched.mark(i));
                 },
             );
-            // The caller may clamp what the step touched.
-            for &s in sk.touched() {
-                for g in 0..2 {
-                    let i = sk.index(g, s);
-                    sparse[i] = sparse[i].clamp(-2.0, 2.0);
-                }
-            }
+            assert!(in_box);
+            // The step clamps what it touched into the box; the plain scheme clamps it all.
             for v in &mut dense[2..] {
                 *v = v.clamp(-2.0, 2.0);
             }
@@ -421,9 +448,23 @@ mod tests {
             dt[1] = tail.at(1);
             t.mark(1);
         };
-        sk.step(0.0, 0.1, &mut y, false, f);
+        sk.step(
+            0.0,
+            0.1,
+            &mut y,
+            false,
+            &[[f64::NEG_INFINITY, f64::INFINITY]],
+            f,
+        );
         y[2] = 10.0;
-        sk.step(0.1, 0.1, &mut y, false, f);
+        sk.step(
+            0.1,
+            0.1,
+            &mut y,
+            false,
+            &[[f64::NEG_INFINITY, f64::INFINITY]],
+            f,
+        );
         let growth = 1.0 + 0.1 + 0.01 / 2.0 + 0.001 / 6.0 + 0.0001 / 24.0;
         assert!((y[2] - 10.0 * growth).abs() < 1e-12);
         assert_eq!(y[1], 1.0);

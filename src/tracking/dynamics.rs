@@ -219,7 +219,9 @@ impl RuleMarks for Touched {
 }
 
 /// One RK4 step of the closed loop under `law`: keeps the stage-0 sample in `first` and the
-/// first failure in `failure` (zeroing that stage's derivative).
+/// first failure in `failure` (zeroing that stage's derivative), and clamps the parameters
+/// that moved into `bounds` (one box a group). False when a parameter that moved was not
+/// finite.
 #[inline(never)]
 #[allow(clippy::too_many_arguments)]
 pub(super) fn integrate<L: TrackingLaw>(
@@ -230,9 +232,10 @@ pub(super) fn integrate<L: TrackingLaw>(
     dt: f64,
     y: &mut [f64],
     held: Option<&Held>,
+    bounds: &[[f64; 2]],
     first: &mut Option<Sample>,
     failure: &mut Option<NoRuleFires>,
-) {
+) -> bool {
     // Two instances, so that the continuous one has no hold test in its stages. The stage
     // evaluation stays one function called four times: inlined four times it ran slower
     // (most likely the step then no longer fits the processor's decoded-instruction cache).
@@ -242,6 +245,7 @@ pub(super) fn integrate<L: TrackingLaw>(
             dt,
             y,
             L::DENSE,
+            bounds,
             |stage, t, y, theta, dh, rates, touched| {
                 let result = dyn_.eval(law, t, y, theta, dh, rates, touched, Some(h));
                 keep(stage, result, dh, rates, first, failure)
@@ -252,6 +256,7 @@ pub(super) fn integrate<L: TrackingLaw>(
             dt,
             y,
             L::DENSE,
+            bounds,
             |stage, t, y, theta, dh, rates, touched| {
                 let result = dyn_.eval(law, t, y, theta, dh, rates, touched, None);
                 keep(stage, result, dh, rates, first, failure)

@@ -418,6 +418,7 @@ impl TrackingSim {
         let mut failure = None;
         let held = self.hold_steps.map(|_| &self.held);
         let (dyn_, rk, y) = (&mut self.dyn_, &mut self.rk, &mut self.y);
+        let bounds = &self.bounds;
         // One RK4 step of the adaptive law `c` with its adaptation reading sigma through
         // `adapt`, over the dense regressor or the sparse one: four compiled stages a law.
         macro_rules! stage {
@@ -426,7 +427,18 @@ impl TrackingSim {
                     law: $c,
                     adapt: $adapt,
                 };
-                integrate(dyn_, law, rk, t0, dt, y, held, &mut first, &mut failure)
+                integrate(
+                    dyn_,
+                    law,
+                    rk,
+                    t0,
+                    dt,
+                    y,
+                    held,
+                    bounds,
+                    &mut first,
+                    &mut failure,
+                )
             }};
         }
         macro_rules! adaptive {
@@ -442,15 +454,24 @@ impl TrackingSim {
             }};
         }
         // One match a step, then the law's own type in every stage.
-        match &mut self.controller {
-            Controller::Ideal(c) => {
-                integrate(dyn_, c, rk, t0, dt, y, held, &mut first, &mut failure)
-            }
+        let tail_finite = match &mut self.controller {
+            Controller::Ideal(c) => integrate(
+                dyn_,
+                c,
+                rk,
+                t0,
+                dt,
+                y,
+                held,
+                bounds,
+                &mut first,
+                &mut failure,
+            ),
             // And once a step the adaptation's reading of sigma and the choice of the dense
             // regressor: each stage runs one version.
             Controller::FuzzyKnownG(c) => adaptive!(c),
             Controller::FuzzyUnknownG(c) => adaptive!(c),
-        }
+        };
         if let Some(s) = first {
             if self.run.modified_sigma {
                 // chi' = -(mu + k_s) chi + g_hat (u_applied - u_commanded), held over the step.
@@ -481,16 +502,9 @@ impl TrackingSim {
             self.diverge_no_rule(e);
             return;
         }
-        // Only the parameters of rules that fired moved; the others stay within bounds.
-        let mut finite = self.y[..THETA].iter().all(|v| v.is_finite());
-        for &s in self.rk.touched() {
-            for (g, &[lo, hi]) in self.bounds[..self.dyn_.groups].iter().enumerate() {
-                let i = self.rk.index(g, s);
-                let v = self.y[i];
-                finite &= v.is_finite();
-                self.y[i] = v.clamp(lo, hi);
-            }
-        }
+        // Only the parameters of rules that fired moved, and the step clamped them into their
+        // bounds; the others stay within them.
+        let finite = tail_finite && self.y[..THETA].iter().all(|v| v.is_finite());
         let limit = self.run.divergence_limit;
         let bad = if !(self.y[0].is_finite() && self.y[0].abs() <= limit) {
             Some("x")
