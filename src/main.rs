@@ -90,7 +90,12 @@ mod cli {
         },
         /// Stopping distance and ratio to ideal of every ABS controller on every built-in surface
         /// from 100 km/h (quarter car, tau 10 ms, T_d 5 ms), as JSON.
-        AbsTable,
+        AbsTable {
+            /// What the controllers sense: `realistic` (tone wheels, accelerometer, pressure
+            /// sensor, estimated speed) or `ideal` (the true state).
+            #[arg(long, default_value = "realistic", value_parser = ["realistic", "ideal"])]
+            sensors: String,
+        },
     }
 
     /// A failure: its message and exit code.
@@ -172,7 +177,14 @@ mod cli {
                     }
                 },
             },
-            Command::AbsTable => out(&json_text(&smclab::abs::table::abs_table())),
+            Command::AbsTable { sensors } => {
+                let mode = if sensors == "ideal" {
+                    smclab::abs::sensors::SensorMode::Ideal
+                } else {
+                    smclab::abs::sensors::SensorMode::Realistic
+                };
+                out(&json_text(&smclab::abs::table::abs_table(mode)))
+            }
             Command::Sweep {
                 source,
                 scale,

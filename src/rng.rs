@@ -17,6 +17,15 @@ pub fn uniform_pm1(seed: u64, stream: u64, index: u64) -> f64 {
     2.0 * unit - 1.0
 }
 
+/// A standard normal value for sample `index` of stream `stream`, by the Box-Muller transform
+/// of two seeded uniforms (streams `stream` and `stream + 1`).
+pub fn normal(seed: u64, stream: u64, index: u64) -> f64 {
+    let u1 = 0.5 * (uniform_pm1(seed, stream, index) + 1.0);
+    let u2 = 0.5 * (uniform_pm1(seed, stream + 1, index) + 1.0);
+    let r = (-2.0 * libm::log(1.0 - u1)).sqrt();
+    r * libm::cos(2.0 * std::f64::consts::PI * u2)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -38,5 +47,21 @@ mod tests {
     fn streams_and_seeds_differ() {
         assert_ne!(uniform_pm1(1, 1, 0), uniform_pm1(1, 2, 0));
         assert_ne!(uniform_pm1(1, 1, 0), uniform_pm1(2, 1, 0));
+    }
+
+    #[test]
+    fn normal_values_have_unit_variance() {
+        let n = 100_000;
+        let (mut sum, mut sq) = (0.0, 0.0);
+        for i in 0..n {
+            let v = normal(3, 40, i);
+            assert_eq!(v, normal(3, 40, i));
+            sum += v;
+            sq += v * v;
+        }
+        let mean = sum / n as f64;
+        let var = sq / n as f64 - mean * mean;
+        assert!(mean.abs() < 0.01, "mean {mean}");
+        assert!((var - 1.0).abs() < 0.02, "variance {var}");
     }
 }

@@ -1,7 +1,7 @@
 //! Surface identification on any road (issue 11, part 2): the Burckhardt curve fitted online
 //! steers the target slip to the fitted optimum, on roads outside the seven built-in surfaces
-//! as well as on them. These runs use the ideal sensors of today's lab; realistic sensors are
-//! the issue's part 1.
+//! as well as on them. These runs use ideal sensors (the fit alone); with realistic sensors
+//! the fit is not yet within 3 % on every road (docs/abs-sensors.md).
 
 mod common;
 
@@ -29,6 +29,7 @@ fn run_on(c: [f64; 3], method: &str) -> (f64, Option<f64>) {
             ("controller.id_method", json!(method)),
             ("road.0.surface", json!("table")),
             ("road.0.table", road_of(c)),
+            ("sensors", json!("ideal")),
         ],
     );
     let (_, s) = run_abs(&config);
@@ -74,6 +75,7 @@ fn the_fit_stays_within_3_percent_on_the_built_in_surfaces() {
                 ("controller.kind", json!("surface_id")),
                 ("controller.id_method", json!("fit")),
                 ("road.0.surface", json!(surface)),
+                ("sensors", json!("ideal")),
             ],
         );
         let (_, s) = run_abs(&config);

@@ -167,6 +167,7 @@ fn no_nan_at_any_speed() {
             "abs-ice-fuzzy-2axle",
             "abs-wet-rules",
             "abs-snow-search",
+            "abs-dry-smc-sensed",
         ] {
             let edits = [("v0_kmh", json!(v)), ("t_max", json!(600.0))];
             let (sim, s) = run_abs(&abs_preset(name, &edits));
@@ -176,8 +177,14 @@ fn no_nan_at_any_speed() {
             );
             let trace = sim.trace();
             for (i, n) in trace.names().iter().enumerate() {
-                // target and mu_hat are NaN where a law has none; everything else is finite.
+                // target and mu_hat are NaN where a law has none; everything else is finite
+                // (the sensed signals all NaN with ideal sensors, all finite with real ones).
                 if n.ends_with("_target") || n.ends_with("_mu_hat") {
+                    continue;
+                }
+                let col = trace.column(i).unwrap();
+                if (n.ends_with("_sensed") || n == "v_est") && col.iter().all(|v| v.is_nan()) {
+                    assert!(!name.ends_with("-sensed"), "{name}: {n} not sensed");
                     continue;
                 }
                 assert!(
@@ -284,7 +291,9 @@ fn mathworks_abs_on_stops_shorter_and_faster_and_only_off_locks() {
 
 #[test]
 fn best_controller_within_3_percent_of_ideal_on_every_surface() {
-    let rows = smclab::abs::table::abs_table();
+    // With the presets' ideal sensing; realistic sensors are short of it yet on dry
+    // cobblestone and snow (tests/abs_sensors.rs, docs/abs-sensors.md).
+    let rows = smclab::abs::table::abs_table(smclab::abs::sensors::SensorMode::Ideal);
     for (_, surface) in smclab::abs::presets::SURFACE_NAMES {
         let best = rows
             .iter()

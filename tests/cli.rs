@@ -20,9 +20,9 @@ fn presets_one_line_each() {
         .collect();
     assert_eq!(names[..3], ["example1", "example2", "pendulum"]);
     // The three first, the tracking lab's 15 further presets; 7 surfaces x 7 controllers x 2
-    // vehicle forms, the split road twice, MathWorks twice;
+    // vehicle forms, one with realistic sensors, the split road twice, MathWorks twice;
     // 3 VSS plants x 4 laws.
-    assert_eq!(names.len(), 3 + 15 + 98 + 4 + 12);
+    assert_eq!(names.len(), 3 + 15 + 98 + 1 + 4 + 12);
     for n in [
         "vss-dc-motor-gao",
         "abs-dry-smc",
@@ -36,7 +36,9 @@ fn presets_one_line_each() {
 
 #[test]
 fn abs_table_prints_every_surface_and_controller() {
-    let out = smclab(&["abs-table"]);
+    let bad = smclab(&["abs-table", "--sensors", "perfect"]);
+    assert_eq!(bad.status.code(), Some(2));
+    let out = smclab(&["abs-table", "--sensors", "ideal"]);
     assert!(out.status.success());
     let rows: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let rows = rows.as_array().unwrap();

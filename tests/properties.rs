@@ -25,7 +25,7 @@ fn config() -> Config {
     }
 }
 
-const PRESETS: [&str; 14] = [
+const PRESETS: [&str; 15] = [
     "example1",
     "example2",
     "example1-rbf",
@@ -37,6 +37,7 @@ const PRESETS: [&str; 14] = [
     "pendulum",
     "abs-dry-fuzzy-2axle",
     "abs-snow-id",
+    "abs-dry-smc-sensed",
     "dry-to-ice",
     "vss-unstable3-sat",
     "vss-dc-motor-gao",

@@ -7,6 +7,7 @@ use super::controller::AbsController;
 pub use super::controller_config::{AbsControllerConfig, AbsKind, IdMethod, InnerKind};
 use super::friction::{FrictionTable, SURFACES};
 use super::road::{Road, Segment};
+use super::sensors::SensorsConfig;
 use super::vehicle::{Form, Vehicle};
 use crate::error::{check, ConfigError};
 
@@ -38,6 +39,13 @@ pub struct AbsConfig {
     pub driver: DriverConfig,
     /// The ABS controller of every wheel unit.
     pub controller: AbsControllerConfig,
+    /// What the controllers sense: `"ideal"` (the true state), `"realistic"` or the realistic
+    /// sensors' settings. A config without it measures the truth.
+    #[serde(
+        default = "super::sensors::settings::default_ideal",
+        deserialize_with = "super::sensors::settings::deserialize"
+    )]
+    pub sensors: SensorsConfig,
 }
 
 /// Vehicle parameters; the fields a form does not use are kept.
@@ -182,6 +190,8 @@ pub struct AbsModel {
     pub omega_max: f64,
     /// The laws see the wheel predicted over the transport delay.
     pub predictor: bool,
+    /// What the laws sense.
+    pub sensors: SensorsConfig,
 }
 
 /// Most road segments.
@@ -191,7 +201,7 @@ pub const MAX_SEGMENTS: usize = 1000;
 pub const MAX_TABLE_POINTS: usize = 10_000;
 
 /// Trace columns of the run before the wheels, and per wheel unit.
-pub const TRACE_COLUMNS: [usize; 2] = [5, 6];
+pub const TRACE_COLUMNS: [usize; 2] = [6, 7];
 
 /// `n = period / dt` when it is a whole number (within 1e-6), for `field`.
 fn whole_multiple(field: &str, period: f64, dt: f64) -> Result<usize, ConfigError> {
@@ -287,6 +297,10 @@ impl AbsConfig {
             relaxation_length: v.relaxation_length,
             omega_max: v.omega_max,
             predictor: self.controller.predictor()?,
+            sensors: {
+                self.sensors.validate()?;
+                self.sensors.clone()
+            },
         })
     }
 }

@@ -12,6 +12,7 @@ pub mod predictor;
 pub mod presets;
 pub mod road;
 pub mod schema;
+pub mod sensors;
 pub mod simulation;
 pub mod summary;
 pub mod sweep;

@@ -5,6 +5,7 @@ use super::config::{
     AbsConfig, AbsControllerConfig, AbsKind, BrakeConfig, DriverConfig, SegmentConfig,
     VehicleConfig,
 };
+use super::sensors::SensorsConfig;
 use super::vehicle::Form;
 
 /// Short preset names of the surfaces, with their built-in names.
@@ -30,7 +31,7 @@ pub const CONTROLLER_NAMES: [(&str, AbsKind); 7] = [
 ];
 
 /// A passenger car of 1500 kg from 100 km/h on `surface`, quarter car, tau = 10 ms,
-/// T_d = 5 ms, the driver stepping to 150 bar, and `kind` on every wheel.
+/// T_d = 5 ms, the driver stepping to 150 bar, `kind` on every wheel, ideal sensors.
 pub fn base(surface: &str, kind: AbsKind) -> AbsConfig {
     AbsConfig {
         v0_kmh: 100.0,
@@ -78,6 +79,18 @@ pub fn base(surface: &str, kind: AbsKind) -> AbsConfig {
             kind,
             ..AbsControllerConfig::default()
         },
+        // Ideal sensing until the laws meet the report's claims with realistic sensors too
+        // (docs/abs-sensors.md); `sensed` switches them on.
+        sensors: SensorsConfig::ideal(),
+    }
+}
+
+/// [`base`] with the realistic sensors: tone wheels, accelerometer, pressure sensor and the
+/// estimated speed (`abs-dry-smc-sensed`).
+pub fn sensed(surface: &str, kind: AbsKind) -> AbsConfig {
+    AbsConfig {
+        sensors: SensorsConfig::realistic(),
+        ..base(surface, kind)
     }
 }
 
@@ -157,5 +170,7 @@ pub fn mathworks(abs: bool) -> AbsConfig {
         ramp_time: p_max / rate,
     };
     c.controller.target_slip = 0.2;
+    // The example's controller reads the true slip, so this reference keeps ideal sensing.
+    c.sensors = SensorsConfig::ideal();
     c
 }

@@ -9,6 +9,7 @@ const BRAKE: &str = "Brake hydraulics";
 const LAW: &str = "Controller (charted lane)";
 const RUN: &str = "Run";
 const VEHICLE: &str = "Vehicle";
+const SENSORS: &str = "Sensors";
 
 /// The ABS laws with their labels, in the order the page lists its lanes.
 pub const CONTROLLERS: &[(&str, &str)] = &[
@@ -314,9 +315,73 @@ pub fn schema() -> LabSchema {
             .unit("rad/s")
             .positive(),
     ];
+    let mut fields = fields;
+    fields.extend(sensors());
     LabSchema {
         lab: "abs",
         title: "ABS lab",
         fields,
     }
 }
+
+/// The sensors' fields: the mode, and the realistic sensors' settings.
+fn sensors() -> Vec<Field> {
+    let real = || vec![is("sensors.mode", &["realistic"])];
+    let g = SENSORS;
+    vec![
+        field("sensors.mode", "sensors", FieldKind::Select)
+            .options(&[
+                ("realistic", "tone wheels, accelerometer, estimated speed"),
+                ("ideal", "ideal: the true state"),
+            ])
+            .group(g)
+            .help("what the controllers see"),
+        field("sensors.teeth", "teeth", FieldKind::Integer)
+            .within(4.0, 1000.0)
+            .when(real())
+            .group(g)
+            .help("teeth of each tone wheel: the speed is read between tooth edges"),
+        number("sensors.edge_jitter", "edge jitter")
+            .unit("s")
+            .within(0.0, 1e-3)
+            .when(real())
+            .group(g)
+            .help("standard deviation of a tooth edge's time"),
+        number("sensors.wheel_accel_filter", "ω' filter")
+            .unit("s")
+            .within(1e-4, 1.0)
+            .when(real())
+            .group(g)
+            .help("time constant of the wheel-acceleration filter"),
+        number("sensors.accel_noise", "accel. noise")
+            .unit("m/s²")
+            .within(0.0, 10.0)
+            .when(real())
+            .group(g),
+        number("sensors.accel_bias", "accel. bias")
+            .unit("m/s²")
+            .within(-5.0, 5.0)
+            .when(real())
+            .group(g)
+            .help("the accelerometer's uncalibrated offset: the speed estimate drifts by it"),
+        number("sensors.pressure_noise", "P noise")
+            .unit("bar")
+            .within(0.0, 50.0)
+            .when(real())
+            .group(g),
+        number("sensors.estimator_gain", "v_ref gain")
+            .unit("1/s")
+            .within(0.0, 1e5)
+            .when(real())
+            .help("rate at which a faster (or freely rolling) wheel pulls the reference speed"),
+        number("sensors.free_rolling_pressure", "free below")
+            .unit("bar")
+            .within(0.0, 1000.0)
+            .when(real())
+            .help("below this pressure on every wheel the wheels count as rolling freely"),
+        field("sensors.seed", "sensor seed", FieldKind::Integer)
+            .within(0.0, 9.007e15)
+            .when(real()),
+    ]
+}
+

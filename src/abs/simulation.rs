@@ -7,6 +7,7 @@ use super::config::{AbsConfig, AbsModel, Driver};
 use super::controller::{AbsController, Measurement};
 use super::predictor::Predictor;
 use super::road::Road;
+use super::sensors::Sensors;
 use super::summary::{AbsSummary, WheelMetrics, LOCK_SLIP};
 use super::vehicle::Vehicle;
 use crate::error::ConfigError;
@@ -126,6 +127,10 @@ pub struct AbsSim {
     delay: Vec<DelayLine>,
     /// Per wheel, the prediction over the delay in front of its law, when in use.
     predictors: Vec<Option<Predictor>>,
+    /// The realistic sensors (None: the laws see the truth).
+    sensors: Option<Sensors>,
+    /// The largest `|v_ref - v|` at a controller sample while ABS was active, m/s.
+    max_speed_error: Option<f64>,
     current: Vec<Command>,
     applied: Vec<Command>,
     rk: Rk4,
@@ -172,12 +177,20 @@ impl AbsSim {
         for w in 0..wheels {
             y[GLOBAL + PER_WHEEL * w] = (v0 / model.vehicle.wheel_radius).min(model.omega_max);
         }
-        let mut names: Vec<String> = ["t", "x", "v", "decel", "segment"]
+        let mut names: Vec<String> = ["t", "x", "v", "decel", "segment", "v_est"]
             .iter()
             .map(|s| s.to_string())
             .collect();
         for n in model.vehicle.wheel_names() {
-            for c in ["omega_r", "slip", "target", "pressure", "mu", "mu_hat"] {
+            for c in [
+                "omega_r",
+                "slip",
+                "target",
+                "pressure",
+                "mu",
+                "mu_hat",
+                "omega_r_sensed",
+            ] {
                 names.push(format!("{n}_{c}"));
             }
         }
@@ -204,6 +217,13 @@ impl AbsSim {
                         .then(|| Predictor::new(delay, m.controller_period, lag, 0.0))
                 })
                 .collect(),
+            sensors: Sensors::new(
+                &m.sensors,
+                wheels,
+                (v0 / model.vehicle.wheel_radius).min(model.omega_max),
+                v0,
+            ),
+            max_speed_error: None,
             current: vec![idle; wheels],
             applied: vec![idle; wheels],
             rk: Rk4::new(len),
@@ -289,17 +309,33 @@ impl AbsSim {
         &self.model.vehicle
     }
 
+    /// ABS works above the cut-out speed, as the unit knows the speed: its estimate with
+    /// realistic sensors.
     fn abs_active(&self) -> bool {
-        self.y[1] >= self.run.cut_out_speed
+        self.speed_seen() >= self.run.cut_out_speed
     }
 
+    /// The vehicle speed the controllers see, m/s.
+    fn speed_seen(&self) -> f64 {
+        match &self.sensors {
+            Some(s) => s.speed_estimate(),
+            None => self.y[1],
+        }
+    }
+
+    /// What wheel `w`'s law sees: the true state, or the sensed and estimated signals.
     fn measurement(&self, w: usize, upper: f64) -> Measurement {
         let base = GLOBAL + PER_WHEEL * w;
-        let (v, omega) = (self.y[1].max(0.0), self.y[base]);
+        let (mut v, mut omega) = (self.y[1].max(0.0), self.y[base]);
+        let mut v_dot = -self.last.decel;
+        let mut omega_dot = self.last.omega_dot[w];
+        let mut pressure = self.y[base + 1];
+        if let Some(sensors) = &self.sensors {
+            let r = sensors.read(w, self.time());
+            (v, v_dot, omega, omega_dot, pressure) = (r.v, r.v_dot, r.omega, r.omega_dot, r.pressure);
+        }
         let r = self.model.vehicle.wheel_radius;
         let s = slip(v, omega, r);
-        let v_dot = -self.last.decel;
-        let omega_dot = self.last.omega_dot[w];
         Measurement {
             t: self.time(),
             v,
@@ -308,12 +344,12 @@ impl AbsSim {
             omega_dot,
             slip: s,
             slip_rate: ((1.0 - s) * v_dot - r * omega_dot) / v.max(SLIP_SPEED_FLOOR),
-            pressure: self.y[base + 1],
+            pressure,
             driver: upper,
             radius: r,
             inertia: self.model.inertia,
             gain: self.model.gain[w],
-            normal_load: self.model.vehicle.normal_loads(self.last.decel)[w],
+            normal_load: self.model.vehicle.normal_loads(-v_dot)[w],
             period: self.run.controller_period,
         }
     }
@@ -331,6 +367,9 @@ impl AbsSim {
             self.y[1],
             self.last.decel,
             self.last.segment as f64,
+            self.sensors
+                .as_ref()
+                .map_or(f64::NAN, Sensors::speed_estimate),
         ];
         for w in 0..self.model.wheels {
             let base = GLOBAL + PER_WHEEL * w;
@@ -341,6 +380,9 @@ impl AbsSim {
                 self.y[base + 1],
                 self.last.mu[w],
                 self.controllers[w].mu_estimate().unwrap_or(f64::NAN),
+                self.sensors.as_ref().map_or(f64::NAN, |s| {
+                    s.wheel_speed(w, self.time()) * self.model.vehicle.wheel_radius
+                }),
             ]);
         }
         self.trace.push_row(row);
@@ -354,6 +396,20 @@ impl AbsSim {
         let dt = self.run.dt;
         let upper = self.run.driver.pressure_at(self.time());
         if self.step % self.hold_steps == 0 {
+            let (t, period) = (self.time(), self.run.controller_period);
+            let radius = self.model.vehicle.wheel_radius;
+            if let Some(s) = &mut self.sensors {
+                let mut p = [0.0; 2];
+                for (w, p) in p.iter_mut().enumerate().take(self.model.wheels) {
+                    *p = self.y[GLOBAL + PER_WHEEL * w + 1];
+                }
+                let p = &p[..self.model.wheels];
+                let v_ref = s.sample(t, period, -self.last.decel, p, radius);
+                if v_ref >= self.run.cut_out_speed {
+                    let err = (v_ref - self.y[1]).abs();
+                    self.max_speed_error = Some(self.max_speed_error.map_or(err, |m| m.max(err)));
+                }
+            }
             let active = self.abs_active();
             for w in 0..self.model.wheels {
                 let mut m = self.measurement(w, upper);
@@ -374,6 +430,11 @@ impl AbsSim {
         for w in 0..self.model.wheels {
             self.applied[w] = self.delay[w].push(self.current[w]);
         }
+        let t0 = self.time();
+        let mut omega0 = [0.0; 2];
+        for (w, o) in omega0.iter_mut().enumerate().take(self.model.wheels) {
+            *o = self.y[GLOBAL + PER_WHEEL * w];
+        }
         let model = &self.model;
         let applied = &self.applied;
         let mut first = Eval::default();
@@ -385,6 +446,12 @@ impl AbsSim {
                 }
             });
         self.last = first;
+        if let Some(s) = &mut self.sensors {
+            for (w, &o) in omega0.iter().enumerate().take(self.model.wheels) {
+                let o1 = self.y[GLOBAL + PER_WHEEL * w].clamp(0.0, self.model.omega_max);
+                s.advance(w, t0, dt, o, o1);
+            }
+        }
         if self.abs_active() {
             let h = 0.02 * self.model.brake.p_max;
             for w in 0..self.model.wheels {
@@ -507,6 +574,7 @@ impl AbsSim {
             ideal_distance_m: ideal,
             ratio_to_ideal: stopped.map(|d| d / ideal),
             delay_steps: self.run.delay_steps,
+            estimated_speed_max_error: self.max_speed_error,
             lock_slip: LOCK_SLIP,
             mean_mu_utilisation: wheels
                 .iter()

@@ -53,6 +53,9 @@ pub struct AbsSummary {
     pub ratio_to_ideal: Option<f64>,
     /// The transport delay in integration steps (`brake.delay / dt`, a whole number).
     pub delay_steps: usize,
+    /// The largest error of the estimated vehicle speed at a controller sample while ABS was
+    /// active, m/s (null with ideal sensors: nothing is estimated).
+    pub estimated_speed_max_error: Option<f64>,
     /// Slip at and above which a wheel counts as locked (for `lock_time_s`).
     pub lock_slip: f64,
     /// Mean over the wheel units; null before the first active step.

@@ -1,9 +1,11 @@
 //! The benchmark table of the README: every controller on every built-in surface from
-//! 100 km/h, quarter car, tau = 10 ms, T_d = 5 ms, the controllers not told the surface.
+//! 100 km/h, quarter car, tau = 10 ms, T_d = 5 ms, the controllers not told the surface, with
+//! realistic sensors or ideal ones.
 
 use serde::Serialize;
 
 use super::presets::{base, CONTROLLER_NAMES, SURFACE_NAMES};
+use super::sensors::{SensorMode, SensorsConfig};
 use super::simulation::AbsSim;
 
 /// One cell of the table.
@@ -21,12 +23,20 @@ pub struct TableRow {
     pub ratio_to_ideal: Option<f64>,
 }
 
-/// Runs the whole table (`smclab abs-table`).
-pub fn abs_table() -> Vec<TableRow> {
+/// Runs the whole table (`smclab abs-table [--sensors ideal]`).
+pub fn abs_table(sensors: SensorMode) -> Vec<TableRow> {
     let mut rows = Vec::new();
+    let sensors = match sensors {
+        SensorMode::Ideal => SensorsConfig::ideal(),
+        SensorMode::Realistic => SensorsConfig::realistic(),
+    };
     for (_, surface) in SURFACE_NAMES {
         for (name, kind) in CONTROLLER_NAMES {
-            let mut sim = AbsSim::new(&base(surface, kind)).expect("presets are valid");
+            let config = super::AbsConfig {
+                sensors: sensors.clone(),
+                ..base(surface, kind)
+            };
+            let mut sim = AbsSim::new(&config).expect("presets are valid");
             sim.run();
             let s = sim.summary();
             rows.push(TableRow {

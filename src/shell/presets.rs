@@ -155,6 +155,11 @@ pub fn all() -> Vec<Preset> {
         }
     }
     out.push(preset(
+        "abs-dry-smc-sensed",
+        "ABS lab: quarter car from 100 km/h on dry asphalt, sliding mode seeing only sensed signals (48-tooth tone wheel, accelerometer with bias, pressure sensor) and the estimated speed",
+        LabConfig::Abs(abs::sensed("asphalt_dry", AbsKind::SlidingMode)),
+    ));
+    out.push(preset(
         "dry-to-ice",
         "ABS lab: dry asphalt for 15 m then ice, surface identification moving the target slip",
         LabConfig::Abs(abs::dry_to_ice(true)),

@@ -23,7 +23,6 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::rng::uniform_pm1;
 
 /// Levant's `lambda1` (the `|sigma|^(1/2)` injection).
 pub const LAMBDA1: f64 = 1.5;
@@ -164,10 +163,7 @@ impl Sensor {
 
 /// A standard normal value for sample `k`, by the Box-Muller transform of two seeded uniforms.
 pub fn gaussian(seed: u64, k: u64) -> f64 {
-    let u1 = 0.5 * (uniform_pm1(seed, 11, k) + 1.0);
-    let u2 = 0.5 * (uniform_pm1(seed, 12, k) + 1.0);
-    let r = (-2.0 * libm::log(1.0 - u1)).sqrt();
-    r * libm::cos(2.0 * std::f64::consts::PI * u2)
+    crate::rng::normal(seed, 11, k)
 }
 
 /// The estimator's state `[z0, z1]` (position and velocity estimates) and its gain `L`.
@@ -311,7 +307,7 @@ mod noise {
         let n = (10.0 / tau) as u64;
         for k in 1..=n {
             let t = k as f64 * tau;
-            d.step(t.sin() + a * uniform_pm1(9, 1, k), tau, 0.0);
+            d.step(t.sin() + a * crate::rng::uniform_pm1(9, 1, k), tau, 0.0);
             if t > 5.0 {
                 worst = worst.max((d.z1 - t.cos()).abs());
             }

@@ -1,0 +1,138 @@
+//! What the ABS controllers see: with `"ideal"` sensors the true state (for teaching the laws
+//! alone); with realistic ones, the wheel speeds from tone wheels, a longitudinal
+//! accelerometer with noise and an uncalibrated bias, a noisy pressure sensor, and the vehicle
+//! speed estimated from these ([`ReferenceSpeed`]), never given.
+
+pub mod reference_speed;
+pub mod settings;
+pub mod tone_wheel;
+
+pub use reference_speed::ReferenceSpeed;
+pub use settings::{SensorMode, SensorsConfig};
+pub use tone_wheel::ToneWheel;
+
+use crate::rng::normal;
+
+/// Random streams of the sensors (the tone wheels take `TONE + 2 w`).
+const ACCEL: u64 = 100;
+const PRESSURE: u64 = 110;
+const TONE: u64 = 120;
+
+/// A wheel whose sensed acceleration `R omega'` is within this of the car's measured one,
+/// m/s^2, rolls with the car (one spinning up after a release, or still slowing towards a
+/// lock, does not). An accelerometer off by more than this is beyond what the estimator
+/// corrects: on dry asphalt a 1 m/s^2 bias costs 22 %, and with 2 m/s^2 the estimate runs
+/// away and the car does not stop by `t_max` (the run says so).
+const FREE_ACCEL_TOLERANCE: f64 = 1.0;
+
+/// The realistic sensors of a run, one tone wheel and pressure sensor per wheel unit.
+#[derive(Clone, Debug)]
+pub struct Sensors {
+    config: SensorsConfig,
+    wheels: Vec<ToneWheel>,
+    reference: ReferenceSpeed,
+    /// Samples taken, for the noise streams.
+    samples: u64,
+    /// The last accelerometer reading, m/s^2.
+    accel: f64,
+    /// The last pressure readings, bar.
+    pressure: Vec<f64>,
+}
+
+/// One sample of the sensed signals of a wheel unit and the vehicle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Reading {
+    /// The estimated vehicle speed, m/s.
+    pub v: f64,
+    /// The measured acceleration, m/s^2.
+    pub v_dot: f64,
+    /// The wheel speed reading, rad/s.
+    pub omega: f64,
+    /// The wheel acceleration reading, rad/s^2.
+    pub omega_dot: f64,
+    /// The pressure reading, bar.
+    pub pressure: f64,
+}
+
+impl Sensors {
+    /// Realistic sensors on `wheels` units turning at `omega0` with the car at `v0`; None for
+    /// ideal sensors.
+    pub fn new(config: &SensorsConfig, wheels: usize, omega0: f64, v0: f64) -> Option<Self> {
+        if config.mode == SensorMode::Ideal {
+            return None;
+        }
+        let c = config;
+        Some(Self {
+            config: c.clone(),
+            wheels: (0..wheels)
+                .map(|w| {
+                    ToneWheel::new(
+                        c.teeth,
+                        c.edge_jitter,
+                        c.wheel_accel_filter,
+                        c.seed,
+                        TONE + 2 * w as u64,
+                        omega0,
+                    )
+                })
+                .collect(),
+            reference: ReferenceSpeed::new(v0, c.estimator_gain),
+            samples: 0,
+            accel: 0.0,
+            pressure: vec![0.0; wheels],
+        })
+    }
+
+    /// Advances wheel `w`'s tone wheel over an integration step.
+    pub fn advance(&mut self, w: usize, t: f64, dt: f64, omega0: f64, omega1: f64) {
+        self.wheels[w].advance(t, dt, omega0, omega1);
+    }
+
+    /// Takes a controller sample at `t` of period `dt`: the accelerometer on the true
+    /// acceleration `v_dot`, the pressure sensors on the true pressures `p`, and the reference
+    /// speed updated from them and the fastest wheel (radius `radius`). Returns the estimated
+    /// speed.
+    pub fn sample(&mut self, t: f64, dt: f64, v_dot: f64, p: &[f64], radius: f64) -> f64 {
+        let k = self.samples;
+        self.samples += 1;
+        let c = &self.config;
+        self.accel = v_dot + c.accel_bias + c.accel_noise * normal(c.seed, ACCEL, k);
+        for (w, (read, &p)) in self.pressure.iter_mut().zip(p).enumerate() {
+            let noise = c.pressure_noise * normal(c.seed, PRESSURE + 2 * w as u64, k);
+            *read = (p + noise).max(0.0);
+        }
+        let accel = self.accel;
+        let free = self.pressure.iter().zip(&self.wheels).all(|(&p, w)| {
+            p < c.free_rolling_pressure
+                && w.fresh(t)
+                && (w.accel(t) * radius - accel).abs() < FREE_ACCEL_TOLERANCE
+        });
+        let fastest = self
+            .wheels
+            .iter()
+            .map(|w| w.speed(t) * radius)
+            .fold(0.0, f64::max);
+        self.reference.update(self.accel, fastest, free, dt)
+    }
+
+    /// Wheel `w`'s readings at `t`, after [`Self::sample`].
+    pub fn read(&self, w: usize, t: f64) -> Reading {
+        Reading {
+            v: self.reference.value(),
+            v_dot: self.accel,
+            omega: self.wheels[w].speed(t),
+            omega_dot: self.wheels[w].accel(t),
+            pressure: self.pressure[w],
+        }
+    }
+
+    /// The estimated vehicle speed, m/s.
+    pub fn speed_estimate(&self) -> f64 {
+        self.reference.value()
+    }
+
+    /// Wheel `w`'s speed reading at `t`, rad/s.
+    pub fn wheel_speed(&self, w: usize, t: f64) -> f64 {
+        self.wheels[w].speed(t)
+    }
+}

@@ -1,0 +1,194 @@
+//! A wheel-speed sensor on a toothed tone wheel: a pulse at each tooth edge, the speed from the
+//! time between two edges. The reading is quantised by the tooth pitch and updates at a rate
+//! that falls with the wheel speed (48 teeth: every 1.4 ms at 100 km/h, every 14 ms at 10 km/h);
+//! the edge times carry seeded jitter. The wheel acceleration is a low-passed difference of
+//! successive readings, as an ABS unit forms it.
+
+use crate::rng::normal;
+
+/// The sensor on one wheel.
+#[derive(Clone, Debug)]
+pub struct ToneWheel {
+    /// Tooth pitch `2 pi / teeth`, rad.
+    pitch: f64,
+    /// Standard deviation of an edge time, s.
+    jitter: f64,
+    /// Time constant of the acceleration filter, s.
+    filter: f64,
+    seed: u64,
+    stream: u64,
+    /// Wheel angle since the start, rad, and the angle of the next edge.
+    angle: f64,
+    next_edge: f64,
+    edges: u64,
+    /// Time of the last edge, s.
+    last_edge: f64,
+    /// The speed over the last interval, rad/s, and that interval's midpoint, s.
+    speed: f64,
+    mid: f64,
+    /// The filtered acceleration, rad/s^2.
+    accel: f64,
+}
+
+impl ToneWheel {
+    /// A sensor of `teeth` teeth on a wheel turning at `omega0` at `t = 0`, an edge just
+    /// passed (the unit has been reading the rolling wheel before the brake is applied).
+    pub fn new(teeth: u32, jitter: f64, filter: f64, seed: u64, stream: u64, omega0: f64) -> Self {
+        let pitch = std::f64::consts::TAU / f64::from(teeth);
+        Self {
+            pitch,
+            jitter,
+            filter,
+            seed,
+            stream,
+            angle: 0.0,
+            next_edge: pitch,
+            edges: 0,
+            last_edge: 0.0,
+            speed: omega0,
+            mid: if omega0 > 0.0 {
+                -0.5 * pitch / omega0
+            } else {
+                0.0
+            },
+            accel: 0.0,
+        }
+    }
+
+    /// Advances the wheel over a step from `t` to `t + dt` in which its speed went from
+    /// `omega0` to `omega1` (the angle by the trapezoid rule), registering every edge passed:
+    /// its time by linear interpolation of the angle over the step, plus jitter.
+    pub fn advance(&mut self, t: f64, dt: f64, omega0: f64, omega1: f64) {
+        let turn = 0.5 * (omega0.max(0.0) + omega1.max(0.0)) * dt;
+        let end = self.angle + turn;
+        while end >= self.next_edge && turn > 0.0 {
+            let at = t + dt * (self.next_edge - self.angle) / turn;
+            let jitter = self.jitter * normal(self.seed, self.stream, self.edges);
+            // An edge is never seen before the last one.
+            let edge = (at + jitter).max(self.last_edge + 1e-9);
+            self.edge(edge);
+            self.next_edge += self.pitch;
+        }
+        self.angle = end;
+    }
+
+    fn edge(&mut self, t: f64) {
+        let interval = t - self.last_edge;
+        let speed = self.pitch / interval;
+        let mid = t - 0.5 * interval;
+        let span = mid - self.mid;
+        if span > 0.0 {
+            let raw = (speed - self.speed) / span;
+            let k = 1.0 - libm::exp(-span / self.filter);
+            self.accel += k * (raw - self.accel);
+        }
+        self.speed = speed;
+        self.mid = mid;
+        self.last_edge = t;
+        self.edges += 1;
+    }
+
+    /// The speed reading at `t`, rad/s: the last interval's, or, once the next edge is
+    /// overdue, the most the wheel can be turning without having reached it, `pitch / (t -
+    /// t_edge)` (so a locking wheel reads a falling speed, not its last one).
+    pub fn speed(&self, t: f64) -> f64 {
+        let since = t - self.last_edge;
+        if since > 0.0 {
+            self.speed.min(self.pitch / since)
+        } else {
+            self.speed
+        }
+    }
+
+    /// The acceleration reading, rad/s^2 (zero once the next edge is overdue by an interval:
+    /// the wheel is at rest or nearly).
+    pub fn accel(&self, t: f64) -> f64 {
+        if self.fresh(t) {
+            self.accel
+        } else {
+            0.0
+        }
+    }
+
+    /// True while the edges come as the last interval predicts (not overdue by a whole
+    /// interval): the readings describe a turning wheel.
+    pub fn fresh(&self, t: f64) -> bool {
+        self.speed > 0.0 && t - self.last_edge <= 2.0 * self.pitch / self.speed
+    }
+
+    /// Edges seen so far.
+    pub fn edges(&self) -> u64 {
+        self.edges
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Runs a wheel at `omega(t)` for `t_end` seconds in steps of `dt`.
+    fn run(w: &mut ToneWheel, omega: impl Fn(f64) -> f64, t_end: f64, dt: f64) {
+        let n = (t_end / dt).round() as usize;
+        for k in 0..n {
+            let t = k as f64 * dt;
+            w.advance(t, dt, omega(t), omega(t + dt));
+        }
+    }
+
+    #[test]
+    fn a_steady_wheel_reads_its_speed_and_no_acceleration() {
+        let mut w = ToneWheel::new(48, 0.0, 0.005, 1, 0, 90.0);
+        run(&mut w, |_| 90.0, 0.5, 1e-4);
+        let edges = (0.5 * 90.0 / (std::f64::consts::TAU / 48.0)) as u64;
+        assert!(w.edges().abs_diff(edges) <= 1, "{} edges", w.edges());
+        assert!((w.speed(0.5) - 90.0).abs() < 1e-9, "{}", w.speed(0.5));
+        assert!(w.accel(0.5).abs() < 1e-6);
+    }
+
+    #[test]
+    fn a_decelerating_wheel_reads_its_deceleration_with_the_interval_lag() {
+        // omega = 90 - 200 t: the reading is the mean over the last interval, so it lags by
+        // half an interval; the filtered difference settles on -200.
+        let mut w = ToneWheel::new(48, 0.0, 0.005, 1, 0, 90.0);
+        let omega = |t: f64| 90.0 - 200.0 * t;
+        run(&mut w, omega, 0.2, 1e-4);
+        let interval = std::f64::consts::TAU / 48.0 / omega(0.2);
+        assert!((w.speed(0.2) - omega(0.2)).abs() < 200.0 * 1.5 * interval + 1e-6);
+        assert!((w.accel(0.2) + 200.0).abs() < 2.0, "{}", w.accel(0.2));
+    }
+
+    #[test]
+    fn a_locked_wheel_reads_a_falling_speed() {
+        let mut w = ToneWheel::new(48, 0.0, 0.005, 1, 0, 50.0);
+        run(&mut w, |_| 0.0, 0.1, 1e-4);
+        assert_eq!(w.edges(), 0);
+        let pitch = std::f64::consts::TAU / 48.0;
+        assert!((w.speed(0.1) - pitch / 0.1).abs() < 1e-12);
+        assert!(w.speed(1.0) < w.speed(0.1));
+        assert_eq!(w.accel(0.1), 0.0);
+    }
+
+    #[test]
+    fn jitter_spreads_the_reading_as_the_interval_predicts() {
+        // Speed error of one interval: omega * sqrt(2) sigma / interval, relative.
+        let sigma = 5e-6;
+        let mut w = ToneWheel::new(48, sigma, 0.005, 9, 0, 90.0);
+        let interval = std::f64::consts::TAU / 48.0 / 90.0;
+        let mut sq = 0.0;
+        let mut n = 0;
+        for k in 0..20_000 {
+            let t = k as f64 * 1e-4;
+            w.advance(t, 1e-4, 90.0, 90.0);
+            if k % 50 == 49 {
+                sq += (w.speed(t + 1e-4) - 90.0).powi(2);
+                n += 1;
+            }
+        }
+        let rms = (sq / n as f64).sqrt();
+        let expected = 90.0 * 2f64.sqrt() * sigma / interval;
+        assert!(
+            (rms / expected - 1.0).abs() < 0.2,
+            "rms {rms} against {expected}"
+        );
+    }
+}
