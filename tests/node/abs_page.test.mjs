@@ -85,3 +85,23 @@ test('identification by fit draws the fitted curve over the true one', async () 
   assert.deepEqual(errors, []);
   await page.close();
 });
+
+test('realistic sensors chart the estimated speed and the tone-wheel readings beside the truth', async () => {
+  const { page, errors } = await open(run.browser, `${run.url}?lab=abs&preset=abs-dry-smc-sensed&lanes=sliding_mode`);
+  assert.deepEqual(errors, []);
+  assert.equal(await page.locator('.field[data-path="sensors.mode"] select').inputValue(), 'realistic');
+  assert.equal(await page.locator('.field[data-path="sensors.teeth"] input').inputValue(), '48');
+  assert.match(await page.textContent('#charts .u-title'), /senses/);
+  const legend = await page.textContent('#charts .chart');
+  assert.match(legend, /v_ref \(estimated\)/);
+  assert.match(legend, /ωR sensed/);
+  const err = await page.textContent('#summary td.speed-error');
+  assert.match(err, /^0\.\d+ m\/s$/);
+  // Ideal sensing: the sensed series and the column go.
+  await page.selectOption('.field[data-path="sensors.mode"] select', 'ideal');
+  await page.waitForFunction(() => !document.querySelector('#summary td.speed-error'));
+  assert.doesNotMatch(await page.textContent('#charts .chart'), /v_ref/);
+  assert.equal(await page.locator('.field[data-path="sensors.teeth"]').isVisible(), false);
+  assert.deepEqual(errors, []);
+  await page.close();
+});

@@ -87,14 +87,21 @@ export const absLab = {
         el('table', { className: 'rule-table' }, head, ...rows));
     }
 
-    function build(names) {
+    /** The charts for trace columns `names`; with `sensed`, the speed chart also draws the
+     * estimated speed and the tone-wheel readings beside the truth. */
+    function build(names, sensed) {
       if (charts) for (const c of charts.all) c.destroy?.();
       chartHost.replaceChildren();
       const wheels = names.filter((n) => n.endsWith('_slip')).map((n) => n.slice(0, -5));
-      const c = { all: [], wheels, names: names.join(',') };
+      const c = { all: [], wheels, sensed, names: names.join(',') + (sensed ? ',sensed' : '') };
       const add = (key, opts) => { c[key] = makeChart(chartHost, opts); c.all.push(c[key]); };
-      add('speed', { title: 'Vehicle speed v and wheel speeds ωR', yLabel: 'm/s',
-        series: [{ label: 'v', color: '#1b1f24', width: 2 }, ...wheels.map((w, i) => ({ label: `${w} ωR`, color: PALETTE[i] }))] });
+      const speedSeries = [{ label: 'v', color: '#1b1f24', width: 2 }, ...wheels.map((w, i) => ({ label: `${w} ωR`, color: PALETTE[i] }))];
+      if (sensed) {
+        speedSeries.push({ label: 'v_ref (estimated)', color: '#1b1f24', dash: [6, 4] },
+          ...wheels.map((w, i) => ({ label: `${w} ωR sensed`, color: PALETTE[i], dash: [2, 3] })));
+      }
+      add('speed', { title: sensed ? 'Speeds: true (solid) and as the ABS unit senses them (dashed)' : 'Vehicle speed v and wheel speeds ωR', yLabel: 'm/s',
+        series: speedSeries });
       add('slip', { title: 'Slip λ (8) against its target λ*', yLabel: 'λ',
         series: wheels.flatMap((w, i) => [{ label: `${w} λ`, color: PALETTE[i] }, { label: `${w} λ*`, color: PALETTE[i], dash: [5, 4] }]) });
       add('pressure', { title: 'Brake pressure P', yLabel: 'bar', series: wheels.map((w, i) => ({ label: `${w} P`, color: PALETTE[i] })) });
@@ -123,7 +130,10 @@ export const absLab = {
     }
 
     function renderSummary(runs) {
-      const head = el('tr', {}, ...['lane', 'distance', 'ratio to ideal', 'time', 'lock time', 'cycles', 'μ used'].map((h) => el('th', { textContent: h })));
+      // With realistic sensors a column for the speed estimate's worst error.
+      const sensed = runs.some((r) => r.summary.estimated_speed_max_error !== null && r.summary.estimated_speed_max_error !== undefined);
+      const heads = ['lane', 'distance', 'ratio to ideal', 'time', 'lock time', 'cycles', 'μ used', ...(sensed ? ['max |v_ref − v|'] : [])];
+      const head = el('tr', {}, ...heads.map((h) => el('th', { textContent: h })));
       const rows = runs.map((r) => {
         const s = r.summary;
         const done = r.finished;
@@ -135,6 +145,10 @@ export const absLab = {
           el('td', { className: 'value', textContent: s.lock_time_s === null ? '—' : `${fmt(s.lock_time_s, 3)} s` }),
           el('td', { className: 'value', textContent: fmt(s.abs_cycles) }),
           el('td', { className: 'value', textContent: fmt(s.mean_mu_utilisation, 3) }));
+        if (sensed) {
+          const e = s.estimated_speed_max_error;
+          row.append(el('td', { className: 'value speed-error', textContent: e === null || e === undefined ? '—' : `${fmt(e, 3)} m/s` }));
+        }
         row.dataset.key = r.key;
         return row;
       });
@@ -199,7 +213,9 @@ export const absLab = {
         if (!focus) return;
         const info = focus.info;
         const b = focus.buffers[0];
-        if (!charts || charts.names !== b.names.join(',')) build(b.names);
+        // Realistic sensors write the estimated speed from the first row; ideal ones NaN.
+        const sensed = b.length > 0 && Number.isFinite(b.get('v_est')?.[0]);
+        if (!charts || charts.names !== b.names.join(',') + (sensed ? ',sensed' : '')) build(b.names, sensed);
         const lanes = runs.map((r) => ({
           label: label[r.key],
           colour: colours[r.key],
@@ -209,7 +225,9 @@ export const absLab = {
         }));
         roadView.draw(lanes, info);
         const t = b.get('t');
-        charts.speed.set([t, b.get('v'), ...charts.wheels.map((w) => b.get(`${w}_omega_r`))]);
+        const speeds = [t, b.get('v'), ...charts.wheels.map((w) => b.get(`${w}_omega_r`))];
+        if (charts.sensed) speeds.push(b.get('v_est'), ...charts.wheels.map((w) => b.get(`${w}_omega_r_sensed`)));
+        charts.speed.set(speeds);
         charts.slip.set([t, ...charts.wheels.flatMap((w) => [b.get(`${w}_slip`), b.get(`${w}_target`)])]);
         charts.pressure.set([t, ...charts.wheels.map((w) => b.get(`${w}_pressure`))]);
         const n = b.length;
