@@ -64,6 +64,30 @@ fn range(v: &[f64]) -> String {
     )
 }
 
+/// Median steps per second of an ABS preset with ideal sensing and with realistic sensors,
+/// run in turn.
+fn abs_rates(runs: usize) -> [Vec<f64>; 2] {
+    let config = |name: &str| {
+        let LabConfig::Abs(c) = smclab::shell::presets::find(name).unwrap().config else {
+            unreachable!("{name} is an ABS preset")
+        };
+        c
+    };
+    let configs = [config("abs-dry-smc"), config("abs-dry-smc-sensed")];
+    let mut rates = [Vec::new(), Vec::new()];
+    for _ in 0..runs {
+        for (r, c) in rates.iter_mut().zip(&configs) {
+            let mut sim = smclab::abs::AbsSim::new(c).unwrap();
+            let start = Instant::now();
+            sim.run();
+            let secs = start.elapsed().as_secs_f64();
+            std::hint::black_box(sim.summary().distance_m);
+            r.push(sim.summary().steps as f64 / secs);
+        }
+    }
+    rates
+}
+
 fn main() {
     let runs = std::env::var("SMCLAB_BENCH_RUNS")
         .ok()
@@ -93,4 +117,12 @@ fn main() {
             median(&ratios)
         );
     }
+    let [ideal, sensed] = abs_rates(runs);
+    println!("abs-dry-smc native (ideal sensors): {}", range(&ideal));
+    println!(
+        "abs-dry-smc-sensed native (realistic sensors): {}; {:.2} x the ideal figure (target: \
+         at least 2/3)",
+        range(&sensed),
+        median(&sensed) / median(&ideal)
+    );
 }

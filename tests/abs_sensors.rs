@@ -23,11 +23,7 @@ fn the_sensed_preset_stops_within_3_percent_and_reports_its_speed_error() {
     // The sensed wheel speed follows the true one within the quantisation of an interval.
     let tr = sim.trace();
     let col = |n: &str| tr.column_by_name(n).unwrap();
-    let (v, wr, ws) = (
-        col("v"),
-        col("wheel_omega_r"),
-        col("wheel_omega_r_sensed"),
-    );
+    let (v, wr, ws) = (col("v"), col("wheel_omega_r"), col("wheel_omega_r_sensed"));
     let mut errors: Vec<f64> = (0..v.len())
         .filter(|&i| v[i] > 5.0)
         .map(|i| (ws[i] - wr[i]).abs() / wr[i].max(1.0))
@@ -43,14 +39,19 @@ fn the_sensed_preset_stops_within_3_percent_and_reports_its_speed_error() {
 fn ideal_sensing_estimates_nothing() {
     let s = run_abs(&abs_preset("abs-dry-smc", &[])).1;
     assert_eq!(s.estimated_speed_max_error, None);
-    let s2 = run_abs(&abs_preset("abs-dry-smc-sensed", &[("sensors", json!("ideal"))])).1;
+    let s2 = run_abs(&abs_preset(
+        "abs-dry-smc-sensed",
+        &[("sensors", json!("ideal"))],
+    ))
+    .1;
     assert_eq!(s2.stopping_distance_m, s.stopping_distance_m);
 }
 
 #[test]
 fn the_speed_error_follows_the_accelerometer_bias() {
     // Exact sensors but for the bias: the error grows with it, about bias x stop time.
-    let exact = json!({"accel_bias": 0.0, "accel_noise": 0.0, "edge_jitter": 0.0, "pressure_noise": 0.0});
+    let exact =
+        json!({"accel_bias": 0.0, "accel_noise": 0.0, "edge_jitter": 0.0, "pressure_noise": 0.0});
     let base = sensed(&[("sensors", exact.clone())]);
     let mut biased = exact.clone();
     biased["accel_bias"] = json!(0.2);

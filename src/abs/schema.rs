@@ -384,4 +384,3 @@ fn sensors() -> Vec<Field> {
             .when(real()),
     ]
 }
-

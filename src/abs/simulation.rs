@@ -332,7 +332,8 @@ impl AbsSim {
         let mut pressure = self.y[base + 1];
         if let Some(sensors) = &self.sensors {
             let r = sensors.read(w, self.time());
-            (v, v_dot, omega, omega_dot, pressure) = (r.v, r.v_dot, r.omega, r.omega_dot, r.pressure);
+            (v, v_dot, omega, omega_dot, pressure) =
+                (r.v, r.v_dot, r.omega, r.omega_dot, r.pressure);
         }
         let r = self.model.vehicle.wheel_radius;
         let s = slip(v, omega, r);

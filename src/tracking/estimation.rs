@@ -23,7 +23,6 @@
 
 use serde::{Deserialize, Serialize};
 
-
 /// Levant's `lambda1` (the `|sigma|^(1/2)` injection).
 pub const LAMBDA1: f64 = 1.5;
 /// Levant's `lambda0` (the `sgn(sigma)` injection).

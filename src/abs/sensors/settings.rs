@@ -155,10 +155,15 @@ mod tests {
     #[test]
     fn names_and_objects_parse() {
         assert_eq!(parse("ideal".into()).unwrap(), SensorsConfig::ideal());
-        assert_eq!(parse("realistic".into()).unwrap(), SensorsConfig::realistic());
+        assert_eq!(
+            parse("realistic".into()).unwrap(),
+            SensorsConfig::realistic()
+        );
         let c = parse(serde_json::json!({"teeth": 60})).unwrap();
         assert_eq!((c.mode, c.teeth), (SensorMode::Realistic, 60));
-        assert!(parse("perfect".into()).unwrap_err().contains("got \"perfect\""));
+        assert!(parse("perfect".into())
+            .unwrap_err()
+            .contains("got \"perfect\""));
         assert!(parse(serde_json::json!({"tooth": 3}))
             .unwrap_err()
             .contains("unknown field"));
