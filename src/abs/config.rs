@@ -190,6 +190,8 @@ pub struct AbsModel {
     pub omega_max: f64,
     /// The laws see the wheel predicted over the transport delay.
     pub predictor: bool,
+    /// The predictor's slope dF/dlambda before any sample, per newton of load.
+    pub predictor_slope: f64,
     /// What the laws sense.
     pub sensors: SensorsConfig,
 }
@@ -297,6 +299,7 @@ impl AbsConfig {
             relaxation_length: v.relaxation_length,
             omega_max: v.omega_max,
             predictor: self.controller.predictor()?,
+            predictor_slope: self.controller.predictor_slope()?,
             sensors: {
                 self.sensors.validate()?;
                 self.sensors.clone()

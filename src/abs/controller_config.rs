@@ -105,6 +105,10 @@ pub struct AbsControllerConfig {
     /// ([`crate::abs::predictor`]).
     #[serde(default)]
     pub predictor: bool,
+    /// The predictor's slope dF/dlambda before its samples estimate one, per newton of normal
+    /// load (a stiffness below the built-in curves' initial slopes of 18 to 31).
+    #[serde(default = "default_predictor_slope")]
+    pub predictor_slope: f64,
 }
 
 fn default_id_method() -> IdMethod {
@@ -117,6 +121,10 @@ fn default_id_dither() -> f64 {
 
 fn default_id_dither_hz() -> f64 {
     4.0
+}
+
+fn default_predictor_slope() -> f64 {
+    10.0
 }
 
 impl Default for AbsControllerConfig {
@@ -144,25 +152,34 @@ impl Default for AbsControllerConfig {
             id_dither: default_id_dither(),
             id_dither_hz: default_id_dither_hz(),
             predictor: false,
+            predictor_slope: default_predictor_slope(),
         }
     }
 }
 
 impl AbsControllerConfig {
-    /// The predictor setting, for the laws that command a pressure (the valve laws' rate
+    /// The predictor's prior slope per newton, checked in either setting.
+    pub(super) fn predictor_slope(&self) -> Result<f64, ConfigError> {
+        check::within(
+            "controller.predictor_slope",
+            self.predictor_slope,
+            0.0,
+            200.0,
+        )
+    }
+
+    /// The predictor setting, for the slip laws (the valve laws' rate
     /// commands are not predicted yet).
     pub(super) fn predictor(&self) -> Result<bool, ConfigError> {
         let c = self;
-        let pressure_law = match c.kind {
-            AbsKind::SlidingMode | AbsKind::OptimumSearch => true,
-            AbsKind::SurfaceId => c.id_inner == InnerKind::SlidingMode,
-            _ => false,
-        };
-        if c.predictor && !pressure_law {
+        let slip_law = matches!(
+            c.kind,
+            AbsKind::SlidingMode | AbsKind::OptimumSearch | AbsKind::Fuzzy | AbsKind::SurfaceId
+        );
+        if c.predictor && !slip_law {
             return Err(ConfigError::new(
                 "controller.predictor",
-                "is for the laws that command a pressure: sliding_mode, optimum_search, and \
-                 surface_id with the sliding-mode inner law"
+                "is for the slip laws: sliding_mode, fuzzy, optimum_search and surface_id"
                     .to_string(),
             ));
         }

@@ -3,7 +3,10 @@
 //! command issued now acts `T_d` later, so the law is given the wheel as it will be then.
 //!
 //! The commands of the last `T_d` are still in flight and known to the controller. Over the
-//! next `T_d` the pressure follows the brake's lag `tau` towards them. The wheel obeys
+//! next `T_d` the pressure follows the brake's lag `tau` towards a pressure command; under a
+//! rate command (the fuzzy law's, through the valves) the valve rate `q` follows the lag
+//! towards it and the pressure integrates `q`, the predictor keeping its own `q` from the
+//! commands that have already arrived. The wheel obeys
 //! `J omega' = F R - K_b P`. The tire force moves with the predicted slip along the local slope
 //! `dF/dlambda`, which is estimated from successive samples and low-pass filtered; the
 //! vehicle's deceleration is held at its measured value. The prediction runs one controller
@@ -11,13 +14,16 @@
 
 use std::collections::VecDeque;
 
+use super::brake::Command;
 use super::controller::Measurement;
 
-/// The prediction's state: the commanded pressures still in flight, oldest first.
+/// The prediction's state: the commands still in flight, oldest first.
 #[derive(Clone, Debug)]
 pub struct Predictor {
     /// Commands in flight: `T_d / period` of them.
-    in_flight: VecDeque<f64>,
+    in_flight: VecDeque<Command>,
+    /// The valve rate `q` the commands that arrived have built up, bar/s.
+    q: f64,
     len: usize,
     /// `exp(-period / tau)`.
     decay: f64,
@@ -26,21 +32,26 @@ pub struct Predictor {
     /// The last (slip, tire force) seen, and the filtered slope dF/dlambda.
     last: Option<(f64, f64)>,
     slope: f64,
+    /// The slope assumed before any sample, per newton of normal load.
+    prior: f64,
 }
 
 impl Predictor {
     /// A prediction over `delay` for a controller of sample `period` and a brake of lag `lag`;
-    /// the in-flight commands start at `initial`.
-    pub fn new(delay: f64, period: f64, lag: f64, initial: f64) -> Self {
+    /// the in-flight commands start at `initial`, and the slope dF/dlambda at `prior` times
+    /// the normal load until the samples estimate it.
+    pub fn new(delay: f64, period: f64, lag: f64, initial: f64, prior: f64) -> Self {
         let len = (delay / period).round() as usize;
         let decay = libm::exp(-period / lag);
         Self {
-            in_flight: std::iter::repeat_n(initial, len).collect(),
+            in_flight: std::iter::repeat_n(Command::Pressure(initial), len).collect(),
+            q: 0.0,
             len,
             decay,
             mean: lag / period * (1.0 - decay),
             last: None,
             slope: 0.0,
+            prior,
         }
     }
 
@@ -50,6 +61,9 @@ impl Predictor {
     pub fn predict(&mut self, m: &Measurement) -> Measurement {
         let h = m.period;
         let force0 = m.tire_force();
+        if self.last.is_none() {
+            self.slope = self.prior * m.normal_load;
+        }
         if let Some((l0, f0)) = self.last {
             let dl = m.slip - l0;
             if dl.abs() > 1e-4 {
@@ -59,14 +73,31 @@ impl Predictor {
         }
         self.last = Some((m.slip, force0));
         let mut force = force0;
-        let (mut p, mut omega, mut v) = (m.pressure, m.omega, m.v);
-        for &target in &self.in_flight {
-            let target = target.clamp(0.0, m.driver);
-            // Over a period P(s) = target + (P - target) exp(-s / tau): its mean and its end.
-            let p_mean = target + (p - target) * self.mean;
+        let (mut p, mut omega, mut v, mut q) = (m.pressure, m.omega, m.v, self.q);
+        for &command in &self.in_flight {
+            let p_mean = match command {
+                Command::Pressure(target) => {
+                    let target = target.clamp(0.0, m.driver);
+                    // Over a period P(s) = target + (P - target) exp(-s / tau): its mean and
+                    // its end; the valve rate decays.
+                    let mean = target + (p - target) * self.mean;
+                    p = target + (p - target) * self.decay;
+                    q *= self.decay;
+                    mean
+                }
+                Command::Rate(r) => {
+                    // q(s) = r + (q - r) exp(-s / tau); P grows by its integral, h (r + (q - r)
+                    // mean), and over the period P averages P + r h / 2 + (q - r) tau (1 -
+                    // mean) (within the pressure's limits).
+                    let tau = h * self.mean / (1.0 - self.decay);
+                    let avg = p + 0.5 * r * h + (q - r) * tau * (1.0 - self.mean);
+                    p = (p + h * (r + (q - r) * self.mean)).clamp(0.0, m.driver);
+                    q = r + (q - r) * self.decay;
+                    avg.clamp(0.0, m.driver)
+                }
+            };
             omega += h * (force * m.radius - m.gain * p_mean) / m.inertia;
             v = (v + h * m.v_dot).max(0.0);
-            p = target + (p - target) * self.decay;
             let slip = if v > 0.0 {
                 1.0 - omega * m.radius / v
             } else {
@@ -92,13 +123,19 @@ impl Predictor {
         }
     }
 
-    /// Notes the pressure just commanded (it joins the commands in flight).
-    pub fn push(&mut self, pressure: f64) {
-        if self.len == 0 {
-            return;
-        }
-        self.in_flight.push_back(pressure);
-        self.in_flight.pop_front();
+    /// Notes the command just issued: it joins the commands in flight, and the oldest
+    /// arrives at the brake (its valve rate, for a rate command, builds up over the period).
+    pub fn push(&mut self, command: Command) {
+        let arrived = if self.len == 0 {
+            command
+        } else {
+            self.in_flight.push_back(command);
+            self.in_flight.pop_front().unwrap_or(command)
+        };
+        self.q = match arrived {
+            Command::Pressure(_) => self.q * self.decay,
+            Command::Rate(r) => r + (self.q - r) * self.decay,
+        };
     }
 }
 
@@ -109,7 +146,7 @@ mod tests {
 
     #[test]
     fn with_no_delay_the_measurement_is_unchanged() {
-        let mut p = Predictor::new(0.0, 1e-3, 0.01, 0.0);
+        let mut p = Predictor::new(0.0, 1e-3, 0.01, 0.0, 0.0);
         let m = wheel(20.0, 0.1);
         let q = p.predict(&m);
         assert_eq!(q.omega, m.omega);
@@ -121,7 +158,7 @@ mod tests {
     fn the_tire_force_follows_the_estimated_slope() {
         // Samples along F = 4000 + 20000 lambda: the slope is learnt, and a predicted rise of
         // the slip raises the predicted force by slope times the rise.
-        let mut p = Predictor::new(0.02, 1e-3, 0.01, 0.0);
+        let mut p = Predictor::new(0.02, 1e-3, 0.01, 0.0, 0.0);
         let mut m = wheel(20.0, 0.1);
         m.omega_dot = 0.0;
         for k in 0..200 {
@@ -130,7 +167,7 @@ mod tests {
             m.pressure = (4000.0 + 20000.0 * m.slip) * m.radius / m.gain;
             let q = p.predict(&m);
             // A little more pressure than the balance in flight: the slip rises a little.
-            p.push(1.05 * m.pressure);
+            p.push(Command::Pressure(1.05 * m.pressure));
             if k > 150 {
                 let rise = q.slip - m.slip;
                 let want = m.tire_force() + 20000.0 * rise;
@@ -148,9 +185,9 @@ mod tests {
         // 20 ms of commands at 80 bar from a measured 20 bar, lag 10 ms: the exact lag gives
         // P = 80 - 60 exp(-2). The wheel integrates F R - K_b P with F held.
         let (delay, period, lag) = (0.02, 1e-3, 0.01);
-        let mut p = Predictor::new(delay, period, lag, 0.0);
+        let mut p = Predictor::new(delay, period, lag, 0.0, 0.0);
         for _ in 0..20 {
-            p.push(80.0);
+            p.push(Command::Pressure(80.0));
         }
         let mut m = wheel(20.0, 0.1);
         m.pressure = 20.0;
@@ -173,5 +210,32 @@ mod tests {
         // Commands above the driver's demand are limited to it, as the brake limits them.
         m.driver = 50.0;
         assert!(p.predict(&m).pressure < 50.0);
+    }
+
+    #[test]
+    fn a_rate_command_builds_the_valve_rate_and_the_pressure_integrates_it() {
+        // 20 ms of +1000 bar/s from q = 0 and 20 bar, lag 10 ms: q(s) = 1000 (1 - e^(-s/tau)),
+        // so P rises by 1000 (T - tau (1 - e^(-2))).
+        let (delay, period, lag) = (0.02, 1e-3, 0.01);
+        let mut p = Predictor::new(delay, period, lag, 0.0, 0.0);
+        for _ in 0..20 {
+            p.push(Command::Rate(1000.0));
+        }
+        let mut m = wheel(20.0, 0.1);
+        m.pressure = 20.0;
+        m.driver = 150.0;
+        // The rates have not arrived yet (the queue held pressures of 0): q decayed to 0.
+        let q = p.predict(&m);
+        let want = 20.0 + 1000.0 * (delay - lag * (1.0 - (-2.0f64).exp()));
+        assert!((q.pressure - want).abs() < 1e-9, "{} {want}", q.pressure);
+        // Once they arrive, the predictor's own q carries them on.
+        for _ in 0..20 {
+            p.push(Command::Rate(0.0));
+        }
+        let q = p.predict(&m);
+        // q at the start = 1000 (1 - e^(-2)); then zero commands: P rises by q tau (1 - e^(-2)).
+        let q0 = 1000.0 * (1.0 - (-2.0f64).exp());
+        let want = 20.0 + q0 * lag * (1.0 - (-2.0f64).exp());
+        assert!((q.pressure - want).abs() < 1e-9, "{} {want}", q.pressure);
     }
 }

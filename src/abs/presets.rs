@@ -94,6 +94,15 @@ pub fn sensed(surface: &str, kind: AbsKind) -> AbsConfig {
     }
 }
 
+/// `abs-<surface>-smc-predictor` and `-fuzzy-predictor`: [`base`] at T_d = 50 ms with the law
+/// seeing the wheel predicted over the delay.
+pub fn predicted(surface: &str, kind: AbsKind) -> AbsConfig {
+    let mut c = base(surface, kind);
+    c.brake.delay = 0.05;
+    c.controller.predictor = true;
+    c
+}
+
 /// `abs-<surface>-<controller>`, and with `-2axle` the two-axle vehicle.
 pub fn surface_controller(surface: &str, kind: AbsKind, two_axle: bool) -> AbsConfig {
     let mut c = base(surface, kind);

@@ -2,7 +2,7 @@
 //! that use it (`smclab schema abs`, wasm `schema()`).
 
 use super::friction::SURFACES;
-use crate::form::{field, is, json, number, Condition, Field, FieldKind, LabSchema};
+use crate::form::{field, is, is_true, json, number, Condition, Field, FieldKind, LabSchema};
 
 const STOP: &str = "Stop";
 const BRAKE: &str = "Brake hydraulics";
@@ -225,12 +225,13 @@ pub fn schema() -> LabSchema {
             .help("the law sees the wheel predicted over the transport delay")
             .when(vec![is(
                 "controller.kind",
-                &["sliding_mode", "optimum_search"],
+                &["sliding_mode", "fuzzy", "optimum_search", "surface_id"],
             )])
-            .when(vec![
-                is("controller.kind", &["surface_id"]),
-                is("controller.id_inner", &["sliding_mode"]),
-            ])
+            .group(l),
+        number("controller.predictor_slope", "prior dF/dλ")
+            .within(0.0, 200.0)
+            .help("the predictor's tire-force slope per newton of load before it has samples")
+            .when(vec![is_true("controller.predictor")])
             .group(l),
         field("controller.id_method", "identify by", FieldKind::Select)
             .options(&[

@@ -213,8 +213,9 @@ impl AbsSim {
             predictors: (0..wheels)
                 .map(|_| {
                     let delay = m.delay_steps as f64 * m.dt;
-                    m.predictor
-                        .then(|| Predictor::new(delay, m.controller_period, lag, 0.0))
+                    m.predictor.then(|| {
+                        Predictor::new(delay, m.controller_period, lag, 0.0, m.predictor_slope)
+                    })
                 })
                 .collect(),
             sensors: Sensors::new(
@@ -422,9 +423,8 @@ impl AbsSim {
                 } else {
                     Command::Pressure(upper)
                 };
-                if let (Some(p), Command::Pressure(x)) = (&mut self.predictors[w], self.current[w])
-                {
-                    p.push(x);
+                if let Some(p) = &mut self.predictors[w] {
+                    p.push(self.current[w]);
                 }
             }
         }

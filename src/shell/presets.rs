@@ -154,6 +154,21 @@ pub fn all() -> Vec<Preset> {
             }
         }
     }
+    for (short, surface) in abs::SURFACE_NAMES {
+        for (law, kind, what) in [
+            ("smc", AbsKind::SlidingMode, "sliding mode [24]"),
+            ("fuzzy", AbsKind::Fuzzy, "fuzzy [25]"),
+        ] {
+            out.push(preset(
+                format!("abs-{short}-{law}-predictor"),
+                format!(
+                    "ABS lab: quarter car from 100 km/h on {}, T_d = 50 ms, {what} seeing the wheel predicted over the delay",
+                    surface.replace('_', " ")
+                ),
+                LabConfig::Abs(abs::predicted(surface, kind)),
+            ));
+        }
+    }
     out.push(preset(
         "abs-dry-smc-sensed",
         "ABS lab: quarter car from 100 km/h on dry asphalt, sliding mode seeing only sensed signals (48-tooth tone wheel, accelerometer with bias, pressure sensor) and the estimated speed",

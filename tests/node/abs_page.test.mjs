@@ -62,10 +62,13 @@ test('a lane change, a parameter and a bad entry: URL kept, message beside the f
   await page.close();
 });
 
-test('the delay sweep draws stopping distance against delay', async () => {
+test('the delay sweep draws stopping distance against delay, with the predictor beside the slip laws', async () => {
   const { page, errors } = await open(run.browser, `${run.url}?lab=abs&preset=abs-dry-smc&lanes=none,sliding_mode`);
   await page.click('#sweep');
   await page.waitForSelector('#sweep-chart canvas', { timeout: 30000 });
+  const legend = await page.textContent('#sweep-chart');
+  assert.match(legend, /sliding mode \[24\] \+ predictor/);
+  assert.doesNotMatch(legend, /no ABS \+ predictor/);
   assert.deepEqual(errors, []);
   await page.close();
 });

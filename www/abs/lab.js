@@ -3,7 +3,7 @@
 // The page shell owns the presets, panel, player and URL; this module declares the lanes
 // and draws them.
 import { withPath } from '../config_edit.js';
-import { el } from '../form.js';
+import { el, inUse } from '../form.js';
 import { fmt } from '../lab_page.js';
 import { makeChart, PALETTE } from '../charts.js';
 import { makeSweepRunner } from '../sweep.js';
@@ -165,11 +165,20 @@ export const absLab = {
       sweepHost.replaceChildren();
       const delays = DELAYS_MS.map((d) => d / 1000);
       const lanes = controller.runs();
-      const results = await sweeper.run(lanes.map((lane) => ({
-        label: label[lane.key],
-        key: lane.key,
-        configs: delays.map((d) => withPath(lane.config, 'brake.delay', d)),
-      })));
+      // Each lane without and, where its law takes it (the schema says which), with the
+      // prediction over the delay, drawn dashed.
+      const predictor = controller.fields.find((f) => f.path === 'controller.predictor');
+      const jobs = [];
+      for (const lane of lanes) {
+        const at = (config) => delays.map((d) => withPath(config, 'brake.delay', d));
+        const off = withPath(lane.config, 'controller.predictor', false);
+        jobs.push({ label: label[lane.key], key: lane.key, configs: at(off) });
+        const on = withPath(lane.config, 'controller.predictor', true);
+        if (predictor && inUse(predictor, on)) {
+          jobs.push({ label: `${label[lane.key]} + predictor`, key: lane.key, predicted: true, configs: at(on) });
+        }
+      }
+      const results = await sweeper.run(jobs.map(({ label: l, key, configs }) => ({ label: l, key, configs })));
       if (!results) return;
       const series = [];
       const data = [Float64Array.from(DELAYS_MS)];
@@ -180,7 +189,7 @@ export const absLab = {
           return;
         }
         data.push(Float64Array.from(r.summaries, (s) => s.stopping_distance_m ?? NaN));
-        series.push({ label: r.label, color: colours[lanes[i].key], width: 2 });
+        series.push({ label: r.label, color: colours[jobs[i].key], width: 2, dash: jobs[i].predicted ? [6, 4] : undefined });
       });
       if (notes.length) sweepHost.append(el('p', { className: 'general-error', textContent: notes.join(' ') }));
       if (!series.length) return;
