@@ -147,7 +147,13 @@ fn presets_are_listed_with_their_configs() {
         .map(|p| p["name"].as_str().unwrap())
         .collect();
     assert_eq!(names[..3], ["example1", "example2", "pendulum"]);
-    assert_eq!(names.len(), 132);
+    // Every preset of the crate, in its order (the CLI's test counts them by kind).
+    let native: Vec<String> = smclab::shell::presets::all()
+        .into_iter()
+        .map(|p| p.name.to_string())
+        .collect();
+    assert_eq!(names, native);
+    assert!(names.len() >= 147);
     assert_eq!(list[0]["config"]["lab"], "tracking");
     let abs = names.iter().position(|n| *n == "abs-dry-smc").unwrap();
     assert_eq!(list[abs]["config"]["lab"], "abs");
