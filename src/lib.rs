@@ -29,6 +29,7 @@ pub mod neural;
 pub mod outcome;
 pub mod rng;
 pub mod trace;
+pub mod tune;
 
 pub mod abs;
 pub mod tracking;

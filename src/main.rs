@@ -90,6 +90,19 @@ mod cli {
         },
         /// Stopping distance and ratio to ideal of every ABS controller on every built-in surface
         /// from 100 km/h (quarter car, tau 10 ms, T_d 5 ms), as JSON.
+        /// Tune a configuration by a genetic algorithm (or random search): the best genes, the
+        /// best configuration and the cost history as JSON on stdout, progress on stderr.
+        Tune {
+            /// A tuning spec file (JSON) or a built-in spec: tune-sphere-4d,
+            /// tune-rosenbrock-4d, tune-example1-gains.
+            spec: String,
+            /// Change one field of the spec: --set generations=5.
+            #[arg(long = "set", value_name = "PATH=VALUE")]
+            set: Vec<String>,
+            /// Threads evaluating the costs (all cores when absent); the result is the same.
+            #[arg(long)]
+            threads: Option<usize>,
+        },
         AbsTable {
             /// What the controllers sense: `realistic` (tone wheels, accelerometer, pressure
             /// sensor, estimated speed) or `ideal` (the true state).
@@ -177,6 +190,7 @@ mod cli {
                     }
                 },
             },
+            Command::Tune { spec, set, threads } => return tune(&spec, &set, threads),
             Command::AbsTable { sensors } => {
                 let mode = if sensors == "ideal" {
                     smclab::abs::sensors::SensorMode::Ideal
@@ -212,10 +226,50 @@ mod cli {
         Ok(0)
     }
 
-    fn load(source: &str) -> Result<Value, Failure> {
-        if let Some(p) = presets::find(source) {
-            return Ok(p.config.to_value());
+    /// `smclab tune`: the spec, a pool of `threads`, a line of progress a generation on stderr.
+    fn tune(source: &str, set: &[String], threads: Option<usize>) -> Result<u8, Failure> {
+        use rayon::prelude::*;
+        let mut value = match smclab::tune::builtin::find(source) {
+            Some(spec) => serde_json::to_value(spec).map_err(|e| Failure(e.to_string(), 2))?,
+            None => load_json(
+                source,
+                "a built-in spec (tune-sphere-4d, tune-rosenbrock-4d, tune-example1-gains)",
+            )?,
+        };
+        apply_sets(&mut value, set)?;
+        let spec: smclab::tune::TuningSpec = smclab::shell::config::deserialize(value)?;
+        let tuning = smclab::tune::Tuning::new(spec)?;
+        if threads == Some(0) {
+            return Err(Failure("--threads must be at least 1, got 0".into(), 2));
         }
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads.unwrap_or(0))
+            .build()
+            .map_err(|e| Failure(format!("--threads: {e}"), 2))?;
+        let generations = tuning.spec().generations;
+        let start = std::time::Instant::now();
+        let result = pool.install(|| {
+            tuning.run(
+                |pop| pop.par_iter().map(|x| tuning.cost(x)).collect(),
+                |r| {
+                    let secs = start.elapsed().as_secs_f64();
+                    let rate = r.evaluations as f64 / secs.max(1e-9);
+                    let left = secs / (r.generation + 1) as f64 * (generations - r.generation) as f64;
+                    let mean = r.mean.map_or("-".to_string(), |m| format!("{m:.6e}"));
+                    let _ = writeln!(
+                        std::io::stderr(),
+                        "generation {}/{generations}  best {:.6e}  mean {mean}  {rate:.1} evaluations/s  {left:.1} s left",
+                        r.generation, r.best
+                    );
+                },
+            )
+        });
+        let (Ok(()) | Err(Closed)) = out(&json_text(&result));
+        Ok(0)
+    }
+
+    /// A JSON file's value; `what` names what else the source could have been.
+    fn load_json(source: &str, what: &str) -> Result<Value, Failure> {
         let shown = cut(source.to_string(), 80);
         if source.ends_with(".json") || std::path::Path::new(source).exists() {
             let bytes = std::fs::read(source).map_err(|e| Failure(format!("{shown}: {e}"), 2))?;
@@ -224,9 +278,16 @@ mod cli {
             return json_in::from_text(&text).map_err(|e| Failure(format!("{shown}: {e}"), 2));
         }
         Err(Failure(
-            format!("`{shown}` is neither a preset (see `smclab presets`) nor a JSON file"),
+            format!("`{shown}` is neither {what} nor a JSON file"),
             2,
         ))
+    }
+
+    fn load(source: &str) -> Result<Value, Failure> {
+        if let Some(p) = presets::find(source) {
+            return Ok(p.config.to_value());
+        }
+        load_json(source, "a preset (see `smclab presets`)")
     }
 
     /// Applies each `PATH=VALUE` of `--set`.

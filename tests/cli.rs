@@ -162,7 +162,7 @@ fn config_file_round_trip() {
 
 #[test]
 fn every_subcommand_has_help() {
-    for sub in ["presets", "run", "schema", "abs-table", "sweep"] {
+    for sub in ["presets", "run", "schema", "abs-table", "sweep", "tune"] {
         let out = smclab(&[sub, "--help"]);
         assert!(out.status.success(), "{sub} --help");
         let text = String::from_utf8(out.stdout).unwrap();
@@ -231,5 +231,51 @@ fn the_eps_sweep_trades_error_for_gain() {
         "--factors",
         "-1",
     ]);
+    assert_eq!(bad.status.code(), Some(2));
+}
+
+#[test]
+fn tune_gives_the_same_result_on_1_and_4_threads() {
+    let run = |threads: &str| {
+        let out = smclab(&[
+            "tune",
+            "tune-example1-gains",
+            "--set",
+            "population=6",
+            "--set",
+            "generations=2",
+            "--threads",
+            threads,
+        ]);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let progress = String::from_utf8(out.stderr).unwrap();
+        assert_eq!(
+            progress
+                .lines()
+                .filter(|l| l.starts_with("generation "))
+                .count(),
+            3
+        );
+        out.stdout
+    };
+    let one = run("1");
+    assert_eq!(one, run("4"));
+    let r: serde_json::Value = serde_json::from_slice(&one).unwrap();
+    for k in ["best_genes", "best_cost", "best_config", "history", "seed"] {
+        assert!(r.get(k).is_some(), "{k} missing");
+    }
+    assert_eq!(r["history"].as_array().unwrap().len(), 3);
+    assert!(r["best_genes"]["controller.gamma_f"].is_number());
+    // Named errors exit 2.
+    let bad = smclab(&["tune", "tune-sphere-4d", "--set", "population=1"]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("population must be in [2, 10000]"));
+    let bad = smclab(&["tune", "no-such-spec"]);
+    assert_eq!(bad.status.code(), Some(2));
+    let bad = smclab(&["tune", "tune-sphere-4d", "--threads", "0"]);
     assert_eq!(bad.status.code(), Some(2));
 }

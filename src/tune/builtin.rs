@@ -1,0 +1,48 @@
+//! The built-in tuning specifications: the test functions and the example's gains.
+
+use serde_json::json;
+
+use super::spec::TuningSpec;
+
+/// The built-in specs' names.
+pub const NAMES: [&str; 3] = [
+    "tune-sphere-4d",
+    "tune-rosenbrock-4d",
+    "tune-example1-gains",
+];
+
+/// The built-in spec called `name`.
+pub fn find(name: &str) -> Option<TuningSpec> {
+    let genes = |n: usize, lo: f64, hi: f64| -> Vec<serde_json::Value> {
+        (0..n)
+            .map(|i| json!({"path": format!("x{i}"), "min": lo, "max": hi}))
+            .collect()
+    };
+    let v = match name {
+        "tune-sphere-4d" => json!({
+            "genes": genes(4, -5.0, 5.0),
+            "cost": {"kind": "sphere"},
+            "population": 40, "generations": 100, "seed": 1
+        }),
+        "tune-rosenbrock-4d" => json!({
+            "genes": genes(4, -2.0, 2.0),
+            "cost": {"kind": "rosenbrock"},
+            "population": 100, "generations": 400, "seed": 1
+        }),
+        // Example 1's adaptation gain, mu and surface slope, over 2 s of its reference: the
+        // squared error plus a little control energy.
+        "tune-example1-gains" => json!({
+            "base": "example1",
+            "set": {"t_end": 2.0},
+            "genes": [
+                {"path": "controller.gamma_f", "min": 100.0, "max": 20000.0, "log": true},
+                {"path": "controller.mu", "min": 10.0, "max": 1000.0, "log": true},
+                {"path": "controller.s.0", "min": 5.0, "max": 200.0, "log": true}
+            ],
+            "cost": {"kind": "tracking", "energy_weight": 1e-8},
+            "population": 12, "generations": 8, "seed": 1
+        }),
+        _ => return None,
+    };
+    Some(serde_json::from_value(v).expect("the built-in specs parse"))
+}

@@ -1,0 +1,261 @@
+//! Tuning by optimisation (issue 12): a real-coded genetic algorithm ([`ga`]) or the random
+//! search baseline over genes that are configuration paths, with a cost computed from each
+//! run's summary ([`spec::CostSpec`]). One [`Tuning`] evaluates a generation at a time through
+//! a caller's function, so the CLI runs them on every core and a page could run them in
+//! workers; the result is the same for a seed either way.
+
+pub mod builtin;
+pub mod ga;
+pub mod spec;
+
+use serde::Serialize;
+use serde_json::{Map, Value};
+
+use crate::error::ConfigError;
+use crate::shell::config::{set_path, LabConfig};
+use crate::shell::LabRun;
+use ga::{GaResult, GenerationRecord};
+pub use spec::{CostSpec, Gene, Method, TuningSpec};
+
+/// A validated tuning, ready to evaluate genes.
+#[derive(Clone, Debug)]
+pub struct Tuning {
+    spec: TuningSpec,
+    /// The base configuration with the spec's `set` applied (None for a test function).
+    base: Option<Value>,
+}
+
+/// What `smclab tune` prints.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct TuneResult {
+    /// The best genes by path.
+    pub best_genes: Map<String, Value>,
+    /// Their cost.
+    pub best_cost: f64,
+    /// The base configuration with the best genes (null for a test function).
+    pub best_config: Option<Value>,
+    /// The base configuration's own cost (null for a test function).
+    pub base_cost: Option<f64>,
+    /// One record a generation.
+    pub history: Vec<GenerationRecord>,
+    /// The seed.
+    pub seed: u64,
+}
+
+impl Tuning {
+    /// Validates `spec`: its fields, the base (a preset name or a configuration), and every
+    /// gene path against the base (the base with each gene at its bounds must validate).
+    pub fn new(spec: TuningSpec) -> Result<Self, ConfigError> {
+        spec.validate()?;
+        let base = match &spec.base {
+            None => None,
+            Some(Value::String(name)) => {
+                let preset = crate::shell::presets::find(name).ok_or_else(|| {
+                    ConfigError::new(
+                        "base",
+                        format!("must be a preset name or a configuration; no preset is called \"{name}\""),
+                    )
+                })?;
+                Some(preset.config.to_value())
+            }
+            Some(v) => Some(v.clone()),
+        };
+        let base = match base {
+            None => None,
+            Some(mut v) => {
+                for (path, value) in &spec.set {
+                    set_path(&mut v, path, value.clone())
+                        .map_err(|e| ConfigError::new(format!("set.{path}"), e.message))?;
+                }
+                LabConfig::from_value(v.clone())?.validate()?;
+                Some(v)
+            }
+        };
+        let t = Self { spec, base };
+        if t.base.is_some() {
+            let n = t.spec.genes.len();
+            let config = t.config_of(&vec![0.5; n])?;
+            LabConfig::from_value(config)
+                .and_then(|c| c.validate())
+                .map_err(|e| {
+                    ConfigError::new("genes", format!("at the middle of their ranges give: {e}"))
+                })?;
+            for (i, g) in t.spec.genes.iter().enumerate() {
+                for u in [0.0, 1.0] {
+                    let mut unit = vec![0.5; t.spec.genes.len()];
+                    unit[i] = u;
+                    let config = t.config_of(&unit).map_err(|e| {
+                        ConfigError::new(format!("genes.{i}.path"), format!("{}: {e}", g.path))
+                    })?;
+                    LabConfig::from_value(config)
+                        .and_then(|c| c.validate())
+                        .map_err(|e| {
+                            ConfigError::new(
+                                format!("genes.{i}"),
+                                format!("{} = {} gives: {e}", g.path, g.value(u)),
+                            )
+                        })?;
+                }
+            }
+        }
+        Ok(t)
+    }
+
+    /// The spec.
+    pub fn spec(&self) -> &TuningSpec {
+        &self.spec
+    }
+
+    /// The genes' values at unit coordinates `unit`.
+    pub fn values(&self, unit: &[f64]) -> Vec<f64> {
+        self.spec
+            .genes
+            .iter()
+            .zip(unit)
+            .map(|(g, &u)| g.value(u))
+            .collect()
+    }
+
+    /// The base configuration with the genes at `unit`.
+    pub fn config_of(&self, unit: &[f64]) -> Result<Value, ConfigError> {
+        let mut v = self.base.clone().unwrap_or(Value::Null);
+        for (g, x) in self.spec.genes.iter().zip(self.values(unit)) {
+            set_path(&mut v, &g.path, serde_json::json!(x))?;
+        }
+        Ok(v)
+    }
+
+    /// The cost of the genes at `unit` (infinite for a configuration that does not
+    /// validate).
+    pub fn cost(&self, unit: &[f64]) -> f64 {
+        let x = self.values(unit);
+        match &self.spec.cost {
+            CostSpec::Sphere => x.iter().map(|v| (v - 1.0).powi(2)).sum(),
+            CostSpec::Rosenbrock => x
+                .windows(2)
+                .map(|w| 100.0 * (w[1] - w[0] * w[0]).powi(2) + (1.0 - w[0]).powi(2))
+                .sum(),
+            CostSpec::Tracking { .. } => match self.config_of(unit) {
+                Ok(c) => self.run_cost(c).unwrap_or(f64::INFINITY),
+                Err(_) => f64::INFINITY,
+            },
+        }
+    }
+
+    /// The base configuration's own cost, for comparison (None for a test function).
+    pub fn base_cost(&self) -> Option<f64> {
+        self.base
+            .clone()
+            .map(|b| self.run_cost(b).unwrap_or(f64::INFINITY))
+    }
+
+    fn run_cost(&self, config: Value) -> Result<f64, ConfigError> {
+        let config = LabConfig::from_value(config)?;
+        let mut run = LabRun::new(&config)?;
+        run.run();
+        let s = run.summary();
+        let num = |k: &str| s.get(k).and_then(Value::as_f64);
+        Ok(match self.spec.cost {
+            CostSpec::Tracking {
+                energy_weight,
+                envelope_weight,
+                saturation_weight,
+                divergence_penalty,
+            } => {
+                let completed = s["outcome"]["status"] == "completed";
+                if !completed {
+                    return Ok(divergence_penalty);
+                }
+                let t = num("sim_time_s").unwrap_or(0.0);
+                let rms = num("rms_e").unwrap_or(0.0);
+                let mut cost = rms * rms * t + energy_weight * num("control_energy").unwrap_or(0.0);
+                cost += envelope_weight * num("envelope_violations").unwrap_or(0.0);
+                if let (Some(limit), Some(peak)) = (config_u_max(&config), num("max_abs_u")) {
+                    if peak >= limit {
+                        cost += saturation_weight;
+                    }
+                }
+                cost
+            }
+            _ => unreachable!("test functions are not simulated"),
+        })
+    }
+
+    /// Runs the optimiser; `evaluate` gives the costs of a generation's unit genes in order
+    /// (in parallel or not: the result is the same), `progress` sees each generation.
+    pub fn run(
+        &self,
+        mut evaluate: impl FnMut(&[Vec<f64>]) -> Vec<f64>,
+        progress: impl FnMut(&GenerationRecord),
+    ) -> TuneResult {
+        let genes = self.spec.genes.len();
+        let r = match self.spec.method {
+            Method::Ga => ga::minimise(genes, &self.spec.ga(), &mut evaluate, progress),
+            Method::Random => random_search(genes, &self.spec, &mut evaluate, progress),
+        };
+        let mut best_genes = Map::new();
+        for (g, x) in self.spec.genes.iter().zip(self.values(&r.best)) {
+            best_genes.insert(g.path.clone(), serde_json::json!(x));
+        }
+        TuneResult {
+            best_genes,
+            best_cost: r.best_cost,
+            best_config: self
+                .base
+                .as_ref()
+                .and_then(|_| self.config_of(&r.best).ok()),
+            base_cost: self.base_cost(),
+            history: r.history,
+            seed: self.spec.seed,
+        }
+    }
+}
+
+/// The actuator limit of a tracking configuration, when it has one.
+fn config_u_max(config: &LabConfig) -> Option<f64> {
+    match config {
+        LabConfig::Tracking(c) => c.controller.u_max,
+        _ => None,
+    }
+}
+
+/// Uniform random search with as many evaluations as the algorithm would make, a generation's
+/// worth at a time: the baseline a student compares with.
+fn random_search(
+    genes: usize,
+    spec: &TuningSpec,
+    evaluate: &mut impl FnMut(&[Vec<f64>]) -> Vec<f64>,
+    mut progress: impl FnMut(&GenerationRecord),
+) -> GaResult {
+    let n = spec.population;
+    let mut best = vec![0.5; genes];
+    let mut best_cost = f64::INFINITY;
+    let mut history = Vec::new();
+    for generation in 0..=spec.generations {
+        let pop: Vec<Vec<f64>> = (0..n)
+            .map(|i| {
+                (0..genes)
+                    .map(|g| {
+                        let idx = ((generation * n + i) * genes + g) as u64;
+                        0.5 * (crate::rng::uniform_pm1(spec.seed, 77, idx) + 1.0)
+                    })
+                    .collect()
+            })
+            .collect();
+        let costs = evaluate(&pop);
+        for (x, &c) in pop.iter().zip(&costs) {
+            if c < best_cost {
+                best_cost = c;
+                best = x.clone();
+            }
+        }
+        let r = ga::record(generation, best_cost, &costs, (generation + 1) * n);
+        progress(&r);
+        history.push(r);
+    }
+    GaResult {
+        best,
+        best_cost,
+        history,
+    }
+}

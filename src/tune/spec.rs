@@ -1,0 +1,227 @@
+//! A tuning specification (JSON, validated with named errors like every configuration): the
+//! base preset or configuration, the genes as configuration paths with bounds, the cost, and
+//! the algorithm's settings.
+
+use serde::{Deserialize, Serialize};
+use serde_json::Value;
+
+use super::ga::GaSettings;
+use crate::error::{check, ConfigError};
+
+/// One gene: a configuration path and its range.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Gene {
+    /// Dotted configuration path (`controller.gamma_f`), or `x0`, `x1`, ... for a test
+    /// function.
+    pub path: String,
+    /// Least value.
+    pub min: f64,
+    /// Largest value.
+    pub max: f64,
+    /// Searched on a log scale (both bounds > 0).
+    #[serde(default)]
+    pub log: bool,
+}
+
+impl Gene {
+    /// The value at unit coordinate `u` in [0, 1].
+    pub fn value(&self, u: f64) -> f64 {
+        // The bounds themselves exactly, not through the logarithms' round-off.
+        if u <= 0.0 {
+            return self.min;
+        }
+        if u >= 1.0 {
+            return self.max;
+        }
+        if self.log {
+            (self.min.ln() + u * (self.max.ln() - self.min.ln())).exp()
+        } else {
+            self.min + u * (self.max - self.min)
+        }
+    }
+
+    /// The unit coordinate of `value` (clamped to [0, 1]).
+    pub fn unit(&self, value: f64) -> f64 {
+        let u = if self.log {
+            (value.ln() - self.min.ln()) / (self.max.ln() - self.min.ln())
+        } else {
+            (value - self.min) / (self.max - self.min)
+        };
+        u.clamp(0.0, 1.0)
+    }
+}
+
+/// What a run costs.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum CostSpec {
+    /// The sphere `sum (x_i - 1)^2` of the genes (no simulation): minimum 0 at all ones.
+    Sphere,
+    /// Rosenbrock's `sum 100 (x_(i+1) - x_i^2)^2 + (1 - x_i)^2`: minimum 0 at all ones.
+    Rosenbrock,
+    /// A tracking run: `integral e^2 dt + energy_weight integral u^2 dt`, plus
+    /// `envelope_weight` per envelope violation, `saturation_weight` when |u| reached the
+    /// actuator limit, and `divergence_penalty` for a run that diverged or stopped early.
+    Tracking {
+        /// Weight of the control energy.
+        #[serde(default = "default_energy_weight")]
+        energy_weight: f64,
+        /// Cost of one recorded envelope violation.
+        #[serde(default)]
+        envelope_weight: f64,
+        /// Cost of reaching the actuator limit.
+        #[serde(default)]
+        saturation_weight: f64,
+        /// Cost of a run that did not complete.
+        #[serde(default = "default_divergence_penalty")]
+        divergence_penalty: f64,
+    },
+}
+
+fn default_energy_weight() -> f64 {
+    1e-6
+}
+
+fn default_divergence_penalty() -> f64 {
+    1e6
+}
+
+/// Which optimiser.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Method {
+    /// The genetic algorithm.
+    Ga,
+    /// Uniform random search with the same number of evaluations: the baseline.
+    Random,
+}
+
+/// A whole tuning.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TuningSpec {
+    /// A preset name or a configuration (none for a test function).
+    #[serde(default)]
+    pub base: Option<Value>,
+    /// Changes to the base before the genes, by path (`{"t_end": 2}`).
+    #[serde(default)]
+    pub set: std::collections::BTreeMap<String, Value>,
+    /// The genes.
+    pub genes: Vec<Gene>,
+    /// The cost.
+    pub cost: CostSpec,
+    /// `ga` (default) or `random`.
+    #[serde(default = "default_method")]
+    pub method: Method,
+    /// Individuals per generation.
+    pub population: usize,
+    /// Generations after the first.
+    pub generations: usize,
+    /// The best that pass unchanged.
+    #[serde(default = "default_elites")]
+    pub elites: usize,
+    /// Seed of the algorithm's draws.
+    #[serde(default = "default_seed")]
+    pub seed: u64,
+}
+
+fn default_method() -> Method {
+    Method::Ga
+}
+
+fn default_elites() -> usize {
+    2
+}
+
+fn default_seed() -> u64 {
+    1
+}
+
+/// Most evaluations one tuning may ask for.
+pub const MAX_EVALUATIONS: usize = 1_000_000;
+
+impl TuningSpec {
+    /// Checks every field; names the first bad one.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        if self.genes.is_empty() || self.genes.len() > 64 {
+            return Err(ConfigError::new(
+                "genes",
+                format!("must list 1 to 64 genes, got {}", self.genes.len()),
+            ));
+        }
+        for (i, g) in self.genes.iter().enumerate() {
+            let f = |n: &str| format!("genes.{i}.{n}");
+            check::finite(&f("min"), g.min)?;
+            check::finite(&f("max"), g.max)?;
+            if g.min >= g.max {
+                return Err(ConfigError::new(
+                    f("max"),
+                    format!("must be > genes.{i}.min ({}), got {}", g.min, g.max),
+                ));
+            }
+            if g.log && g.min <= 0.0 {
+                return Err(ConfigError::new(
+                    f("min"),
+                    format!("must be > 0 on a log scale, got {}", g.min),
+                ));
+            }
+        }
+        if !(2..=10_000).contains(&self.population) {
+            return Err(ConfigError::new(
+                "population",
+                format!("must be in [2, 10000], got {}", self.population),
+            ));
+        }
+        if self.elites >= self.population {
+            return Err(ConfigError::new(
+                "elites",
+                format!(
+                    "must be below the population ({}), got {}",
+                    self.population, self.elites
+                ),
+            ));
+        }
+        let evaluations = self.population * (self.generations + 1);
+        if evaluations > MAX_EVALUATIONS {
+            return Err(ConfigError::new(
+                "generations",
+                format!(
+                    "must keep population x (generations + 1) at most {MAX_EVALUATIONS}, got \
+                     {evaluations}"
+                ),
+            ));
+        }
+        let simulated = matches!(self.cost, CostSpec::Tracking { .. });
+        if simulated && self.base.is_none() {
+            return Err(ConfigError::new(
+                "base",
+                "a simulated cost needs a base preset or configuration",
+            ));
+        }
+        if let CostSpec::Tracking {
+            energy_weight,
+            envelope_weight,
+            saturation_weight,
+            divergence_penalty,
+        } = self.cost
+        {
+            check::non_negative("cost.energy_weight", energy_weight)?;
+            check::non_negative("cost.envelope_weight", envelope_weight)?;
+            check::non_negative("cost.saturation_weight", saturation_weight)?;
+            check::positive("cost.divergence_penalty", divergence_penalty)?;
+        }
+        Ok(())
+    }
+
+    /// The algorithm's settings.
+    pub fn ga(&self) -> GaSettings {
+        GaSettings {
+            population: self.population,
+            generations: self.generations,
+            elites: self.elites,
+            seed: self.seed,
+            ..GaSettings::default()
+        }
+    }
+}

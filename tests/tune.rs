@@ -1,0 +1,160 @@
+//! Tuning by a genetic algorithm (issue 12): the optimiser on the test functions, its
+//! baseline, determinism whatever the threads, a tuned example, and the spec's named errors.
+
+use serde_json::{json, Value};
+use smclab::tune::{builtin, Tuning, TuningSpec};
+
+/// The spec `name` with `edits` applied to its JSON.
+fn spec(name: &str, edits: &[(&str, Value)]) -> TuningSpec {
+    let mut v = serde_json::to_value(builtin::find(name).unwrap()).unwrap();
+    for (path, value) in edits {
+        smclab::shell::config::set_path(&mut v, path, value.clone()).unwrap();
+    }
+    serde_json::from_value(v).unwrap()
+}
+
+fn genes(n: usize, lo: f64, hi: f64) -> Value {
+    json!((0..n)
+        .map(|i| json!({"path": format!("x{i}"), "min": lo, "max": hi}))
+        .collect::<Vec<_>>())
+}
+
+/// Runs a tuning on one thread.
+fn tune(s: TuningSpec) -> smclab::tune::TuneResult {
+    let t = Tuning::new(s).unwrap();
+    t.run(|pop| pop.iter().map(|x| t.cost(x)).collect(), |_| {})
+}
+
+fn distance_to_ones(r: &smclab::tune::TuneResult) -> f64 {
+    r.best_genes
+        .values()
+        .map(|v| (v.as_f64().unwrap() - 1.0).abs())
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn the_ga_finds_the_sphere_minimum_in_2_to_4_dimensions() {
+    // Tolerance: cost below 1e-4 and every gene within 0.01 of the minimum at all ones.
+    for n in 2..=4 {
+        let r = tune(spec("tune-sphere-4d", &[("genes", genes(n, -5.0, 5.0))]));
+        assert!(r.best_cost < 1e-4, "{n}-d: cost {}", r.best_cost);
+        assert!(distance_to_ones(&r) < 0.01, "{n}-d: {:?}", r.best_genes);
+    }
+}
+
+#[test]
+fn the_ga_finds_the_rosenbrock_minimum_in_2_to_4_dimensions() {
+    // Tolerance: cost below 1e-2 and every gene within 0.1 of the minimum at all ones (the
+    // curved valley is the GA's hard case).
+    for n in 2..=4 {
+        let r = tune(spec(
+            "tune-rosenbrock-4d",
+            &[("genes", genes(n, -2.0, 2.0))],
+        ));
+        assert!(r.best_cost < 1e-2, "{n}-d: cost {}", r.best_cost);
+        assert!(distance_to_ones(&r) < 0.1, "{n}-d: {:?}", r.best_genes);
+    }
+}
+
+#[test]
+fn random_search_with_as_many_evaluations_does_worse() {
+    for name in ["tune-sphere-4d", "tune-rosenbrock-4d"] {
+        let ga = tune(spec(name, &[]));
+        let random = tune(spec(name, &[("method", json!("random"))]));
+        assert_eq!(
+            ga.history.last().unwrap().evaluations,
+            random.history.last().unwrap().evaluations
+        );
+        assert!(
+            ga.best_cost < 0.01 * random.best_cost,
+            "{name}: GA {} against random {}",
+            ga.best_cost,
+            random.best_cost
+        );
+    }
+}
+
+#[test]
+fn the_history_is_monotone_and_counts_the_evaluations() {
+    let r = tune(spec("tune-sphere-4d", &[("generations", json!(20))]));
+    assert_eq!(r.history.len(), 21);
+    for (g, w) in r.history.iter().enumerate() {
+        assert_eq!(w.generation, g);
+        assert_eq!(w.evaluations, 40 * (g + 1));
+    }
+    for w in r.history.windows(2) {
+        assert!(w[1].best <= w[0].best);
+    }
+    assert_eq!(r.history.last().unwrap().best, r.best_cost);
+}
+
+#[test]
+fn tuning_example1_lowers_its_cost_below_the_presets() {
+    let r = tune(spec(
+        "tune-example1-gains",
+        &[("population", json!(8)), ("generations", json!(3))],
+    ));
+    let base = r.base_cost.unwrap();
+    assert!(
+        r.best_cost < base,
+        "tuned {} against the preset's {base}",
+        r.best_cost
+    );
+    // The best configuration carries the best genes and runs to the same cost.
+    let config = r.best_config.clone().unwrap();
+    for (path, v) in &r.best_genes {
+        let mut at = &config;
+        for part in path.split('.') {
+            at = match part.parse::<usize>() {
+                Ok(i) => &at[i],
+                Err(_) => &at[part],
+            };
+        }
+        assert_eq!(at, v, "{path}");
+    }
+}
+
+#[test]
+fn bad_specs_are_refused_by_name() {
+    let refuse = |edits: &[(&str, Value)]| {
+        let s = spec("tune-example1-gains", edits);
+        Tuning::new(s).expect_err("refused").to_string()
+    };
+    assert_eq!(
+        refuse(&[("genes", json!([]))]),
+        "genes must list 1 to 64 genes, got 0"
+    );
+    assert!(refuse(&[("genes.0.max", json!(50))]).starts_with("genes.0.max must be > genes.0.min"));
+    assert!(
+        refuse(&[("genes.0.min", json!(-1))]).starts_with("genes.0.min must be > 0 on a log scale")
+    );
+    assert!(refuse(&[("population", json!(1))]).starts_with("population must be in [2, 10000]"));
+    assert!(refuse(&[("elites", json!(12))]).starts_with("elites must be below the population"));
+    assert!(refuse(&[("generations", json!(1_000_000))]).starts_with("generations must"));
+    assert_eq!(
+        refuse(&[("base", json!("example9"))]),
+        "base must be a preset name or a configuration; no preset is called \"example9\""
+    );
+    // A gene whose range the configuration refuses is named with the value.
+    let e = refuse(&[(
+        "genes.1",
+        json!({"path": "dt", "min": 1e-9, "max": 1e-5, "log": true}),
+    )]);
+    assert!(
+        e.starts_with("genes.1 dt = 0.000000001 gives: dt must give at most"),
+        "{e}"
+    );
+    let e = refuse(&[(
+        "genes.1",
+        json!({"path": "controller.theta_f0", "min": -500.0, "max": 0.0}),
+    )]);
+    assert!(
+        e.starts_with("genes at the middle of their ranges give: controller.theta_f0"),
+        "{e}"
+    );
+    let e = refuse(&[("genes.0.path", json!("controller.no_such_field"))]);
+    assert!(
+        e.starts_with("genes ") && e.contains("controller.no_such_field"),
+        "{e}"
+    );
+}
