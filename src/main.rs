@@ -103,6 +103,14 @@ mod cli {
             #[arg(long)]
             threads: Option<usize>,
         },
+        /// Run many configurations: JSON Lines on stdin, each a configuration or `{"preset":
+        /// name, "set": {path: value}}`; one line on stdout each, the summary or `{"error":
+        /// message}`, in input order, the runs in parallel.
+        Batch {
+            /// Threads running the configurations (all cores when absent).
+            #[arg(long)]
+            threads: Option<usize>,
+        },
         AbsTable {
             /// What the controllers sense: `realistic` (tone wheels, accelerometer, pressure
             /// sensor, estimated speed) or `ideal` (the true state).
@@ -191,6 +199,7 @@ mod cli {
                 },
             },
             Command::Tune { spec, set, threads } => return tune(&spec, &set, threads),
+            Command::Batch { threads } => return batch(threads),
             Command::AbsTable { sensors } => {
                 let mode = if sensors == "ideal" {
                     smclab::abs::sensors::SensorMode::Ideal
@@ -239,13 +248,7 @@ mod cli {
         apply_sets(&mut value, set)?;
         let spec: smclab::tune::TuningSpec = smclab::shell::config::deserialize(value)?;
         let tuning = smclab::tune::Tuning::new(spec)?;
-        if threads == Some(0) {
-            return Err(Failure("--threads must be at least 1, got 0".into(), 2));
-        }
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads.unwrap_or(0))
-            .build()
-            .map_err(|e| Failure(format!("--threads: {e}"), 2))?;
+        let pool = pool(threads)?;
         let generations = tuning.spec().generations;
         let start = std::time::Instant::now();
         let result = pool.install(|| {
@@ -266,6 +269,83 @@ mod cli {
         });
         let (Ok(()) | Err(Closed)) = out(&json_text(&result));
         Ok(0)
+    }
+
+    /// Lines read and run at a time: memory stays bounded however long the input.
+    const BATCH_CHUNK: usize = 4096;
+
+    /// `smclab batch`: chunks of input lines run on a pool, printed in order.
+    fn batch(threads: Option<usize>) -> Result<u8, Failure> {
+        use rayon::prelude::*;
+        use std::io::BufRead;
+        let pool = pool(threads)?;
+        let stdin = std::io::stdin();
+        let mut lines = stdin.lock().lines();
+        loop {
+            let mut chunk = Vec::with_capacity(BATCH_CHUNK);
+            for line in lines.by_ref().take(BATCH_CHUNK) {
+                chunk.push(line.map_err(|e| Failure(format!("stdin: {e}"), 2))?);
+            }
+            if chunk.is_empty() {
+                return Ok(0);
+            }
+            let out_lines: Vec<String> =
+                pool.install(|| chunk.par_iter().map(|l| batch_line(l)).collect());
+            let mut stdout = std::io::stdout().lock();
+            for l in out_lines {
+                if writeln!(stdout, "{l}").is_err() {
+                    return Ok(0);
+                }
+            }
+            let _ = stdout.flush();
+        }
+    }
+
+    /// One batch line's output: the summary, or `{"error": message}`.
+    fn batch_line(line: &str) -> String {
+        let summary = (|| -> Result<Value, String> {
+            let v = json_in::from_text(line).map_err(|e| format!("the line {e}"))?;
+            let config = match v.get("preset") {
+                Some(name) => {
+                    let name = name.as_str().ok_or("preset must be a name")?;
+                    let mut c = presets::find(name)
+                        .ok_or_else(|| {
+                            format!("preset: no preset called \"{}\"", cut(name.to_string(), 60))
+                        })?
+                        .config
+                        .to_value();
+                    if let Some(set) = v.get("set") {
+                        let set = set
+                            .as_object()
+                            .ok_or("set must be an object of path: value")?;
+                        for (path, value) in set {
+                            set_path(&mut c, path, value.clone()).map_err(|e| e.to_string())?;
+                        }
+                    }
+                    c
+                }
+                None => v,
+            };
+            let config = LabConfig::from_value(config).map_err(|e| e.to_string())?;
+            let mut run = LabRun::new(&config).map_err(|e| e.to_string())?;
+            run.run();
+            Ok(run.summary())
+        })();
+        match summary {
+            Ok(s) => s.to_string(),
+            Err(e) => serde_json::json!({ "error": cut(e, 2000) }).to_string(),
+        }
+    }
+
+    /// A rayon pool of `threads` (all cores when None).
+    fn pool(threads: Option<usize>) -> Result<rayon::ThreadPool, Failure> {
+        if threads == Some(0) {
+            return Err(Failure("--threads must be at least 1, got 0".into(), 2));
+        }
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads.unwrap_or(0))
+            .build()
+            .map_err(|e| Failure(format!("--threads: {e}"), 2))
     }
 
     /// A JSON file's value; `what` names what else the source could have been.

@@ -162,7 +162,15 @@ fn config_file_round_trip() {
 
 #[test]
 fn every_subcommand_has_help() {
-    for sub in ["presets", "run", "schema", "abs-table", "sweep", "tune"] {
+    for sub in [
+        "presets",
+        "run",
+        "schema",
+        "abs-table",
+        "sweep",
+        "tune",
+        "batch",
+    ] {
         let out = smclab(&[sub, "--help"]);
         assert!(out.status.success(), "{sub} --help");
         let text = String::from_utf8(out.stdout).unwrap();
