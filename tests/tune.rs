@@ -158,3 +158,81 @@ fn bad_specs_are_refused_by_name() {
         "{e}"
     );
 }
+
+#[test]
+fn tuning_the_fuzzy_abs_scaling_lowers_the_mean_stopping_distance() {
+    let r = tune(spec("tune-abs-fuzzy-scaling", &[]));
+    let base = r.base_cost.unwrap();
+    assert!(
+        r.best_cost < base,
+        "tuned {} against the preset's {base}",
+        r.best_cost
+    );
+    // The mean stopping distance over dry, wet and snow falls with it.
+    let mean_distance = |config: &Value| {
+        ["asphalt_dry", "asphalt_wet", "snow"]
+            .iter()
+            .map(|s| {
+                let mut c = config.clone();
+                smclab::shell::config::set_path(&mut c, "road.0.surface", json!(s)).unwrap();
+                let smclab::shell::config::LabConfig::Abs(c) =
+                    smclab::shell::config::LabConfig::from_value(c).unwrap()
+                else {
+                    unreachable!()
+                };
+                let mut sim = smclab::abs::AbsSim::new(&c).unwrap();
+                sim.run();
+                sim.summary().stopping_distance_m.unwrap()
+            })
+            .sum::<f64>()
+            / 3.0
+    };
+    let preset = smclab::shell::presets::find("abs-dry-fuzzy")
+        .unwrap()
+        .config
+        .to_value();
+    let (before, after) = (
+        mean_distance(&preset),
+        mean_distance(r.best_config.as_ref().unwrap()),
+    );
+    assert!(after < before, "{after} m against {before} m");
+}
+
+#[test]
+fn a_cost_over_several_seeds_is_their_mean() {
+    let with = |seeds: Value| {
+        let s = spec(
+            "tune-example1-gains",
+            &[
+                ("base", json!("example2")),
+                ("set", json!({"t_end": 0.2})),
+                ("cost.seeds", seeds),
+                (
+                    "genes",
+                    json!([{"path": "controller.gamma_f", "min": 1000.0, "max": 9000.0}]),
+                ),
+            ],
+        );
+        Tuning::new(s).unwrap().cost(&[0.5])
+    };
+    let (a, b, both) = (with(json!([1])), with(json!([2])), with(json!([1, 2])));
+    assert_ne!(a, b);
+    assert!((both - 0.5 * (a + b)).abs() <= 1e-15 * both.abs());
+}
+
+#[test]
+fn the_abs_cost_names_a_bad_surface() {
+    let s = spec(
+        "tune-abs-fuzzy-scaling",
+        &[("cost.surfaces", json!(["asphalt_dry", "gravel"]))],
+    );
+    assert_eq!(
+        Tuning::new(s).expect_err("refused").to_string(),
+        "cost.surfaces.1 must be a built-in surface, got \"gravel\""
+    );
+    let s = spec("tune-abs-fuzzy-scaling", &[("cost.surfaces", json!([]))]);
+    assert!(Tuning::new(s)
+        .expect_err("refused")
+        .to_string()
+        .starts_with("cost.surfaces must list 1 to 7 surfaces"));
+}

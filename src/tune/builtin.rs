@@ -42,6 +42,18 @@ pub fn find(name: &str) -> Option<TuningSpec> {
             "cost": {"kind": "tracking", "energy_weight": 1e-8},
             "population": 12, "generations": 8, "seed": 1
         }),
+        // The report's case: the fuzzy ABS law's scaling gains (slip error, slip rate, the
+        // largest pressure rate) for the mean ratio to ideal over dry, wet and snow.
+        "tune-abs-fuzzy-scaling" => json!({
+            "base": "abs-dry-fuzzy",
+            "genes": [
+                {"path": "controller.fuzzy_error_scale", "min": 0.02, "max": 1.0, "log": true},
+                {"path": "controller.fuzzy_rate_scale", "min": 0.5, "max": 50.0, "log": true},
+                {"path": "controller.fuzzy_rate_max", "min": 200.0, "max": 10000.0, "log": true}
+            ],
+            "cost": {"kind": "abs", "surfaces": ["asphalt_dry", "asphalt_wet", "snow"]},
+            "population": 12, "generations": 6, "seed": 1
+        }),
         _ => return None,
     };
     Some(serde_json::from_value(v).expect("the built-in specs parse"))

@@ -25,6 +25,9 @@ pub struct GaSettings {
     pub mutation: Option<f64>,
     /// Seed of every draw.
     pub seed: u64,
+    /// An individual to start from (unit genes): the base configuration's own values, so
+    /// the best found is never worse than where the tuning started.
+    pub start: Option<Vec<f64>>,
 }
 
 impl Default for GaSettings {
@@ -38,6 +41,7 @@ impl Default for GaSettings {
             eta_mutation: 20.0,
             mutation: None,
             seed: 1,
+            start: None,
         }
     }
 }
@@ -93,6 +97,9 @@ pub fn minimise(
     let mut pop: Vec<Vec<f64>> = (0..n)
         .map(|i| (0..genes).map(|g| draw(s.seed, 0, i, INIT, g)).collect())
         .collect();
+    if let Some(start) = &s.start {
+        pop[0] = start.iter().map(|u| u.clamp(0.0, 1.0)).collect();
+    }
     let mut costs = sanitise(evaluate(&pop));
     let mut evaluations = n;
     let (mut best, mut best_cost) = best_of(&pop, &costs);

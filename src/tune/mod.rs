@@ -135,11 +135,26 @@ impl Tuning {
                 .windows(2)
                 .map(|w| 100.0 * (w[1] - w[0] * w[0]).powi(2) + (1.0 - w[0]).powi(2))
                 .sum(),
-            CostSpec::Tracking { .. } => match self.config_of(unit) {
+            CostSpec::Tracking { .. } | CostSpec::Abs { .. } => match self.config_of(unit) {
                 Ok(c) => self.run_cost(c).unwrap_or(f64::INFINITY),
                 Err(_) => f64::INFINITY,
             },
         }
+    }
+
+    /// The base configuration's genes in unit coordinates (clamped into the bounds), where
+    /// the algorithm starts one individual; None for a test function.
+    pub fn start(&self) -> Option<Vec<f64>> {
+        let base = self.base.as_ref()?;
+        self.spec
+            .genes
+            .iter()
+            .map(|g| {
+                crate::form::value_at(base, &g.path)?
+                    .as_f64()
+                    .map(|v| g.unit(v))
+            })
+            .collect()
     }
 
     /// The base configuration's own cost, for comparison (None for a test function).
@@ -149,20 +164,50 @@ impl Tuning {
             .map(|b| self.run_cost(b).unwrap_or(f64::INFINITY))
     }
 
+    /// The cost of a configuration: the mean over the cost's seeds or surfaces.
     fn run_cost(&self, config: Value) -> Result<f64, ConfigError> {
+        let mut variants = Vec::new();
+        match &self.spec.cost {
+            CostSpec::Tracking { seeds, .. } if !seeds.is_empty() => {
+                for &seed in seeds {
+                    let mut c = config.clone();
+                    set_path(&mut c, "seed", serde_json::json!(seed))?;
+                    variants.push(c);
+                }
+            }
+            CostSpec::Abs { surfaces, .. } => {
+                for name in surfaces {
+                    let mut c = config.clone();
+                    set_path(&mut c, "road.0.surface", serde_json::json!(name))?;
+                    variants.push(c);
+                }
+            }
+            _ => variants.push(config),
+        }
+        let n = variants.len() as f64;
+        let mut total = 0.0;
+        for c in variants {
+            total += self.one_cost(c)?;
+        }
+        Ok(total / n)
+    }
+
+    /// The cost of one run.
+    fn one_cost(&self, config: Value) -> Result<f64, ConfigError> {
         let config = LabConfig::from_value(config)?;
         let mut run = LabRun::new(&config)?;
         run.run();
         let s = run.summary();
         let num = |k: &str| s.get(k).and_then(Value::as_f64);
+        let completed = s["outcome"]["status"] == "completed";
         Ok(match self.spec.cost {
             CostSpec::Tracking {
                 energy_weight,
                 envelope_weight,
                 saturation_weight,
                 divergence_penalty,
+                ..
             } => {
-                let completed = s["outcome"]["status"] == "completed";
                 if !completed {
                     return Ok(divergence_penalty);
                 }
@@ -177,7 +222,19 @@ impl Tuning {
                 }
                 cost
             }
-            _ => unreachable!("test functions are not simulated"),
+            CostSpec::Abs {
+                oscillation_weight,
+                divergence_penalty,
+                ..
+            } => match num("ratio_to_ideal") {
+                Some(ratio) if completed => {
+                    ratio + oscillation_weight * num("abs_frequency_hz").unwrap_or(0.0)
+                }
+                _ => divergence_penalty,
+            },
+            CostSpec::Sphere | CostSpec::Rosenbrock => {
+                unreachable!("test functions are not simulated")
+            }
         })
     }
 
@@ -189,8 +246,12 @@ impl Tuning {
         progress: impl FnMut(&GenerationRecord),
     ) -> TuneResult {
         let genes = self.spec.genes.len();
+        let settings = ga::GaSettings {
+            start: self.start(),
+            ..self.spec.ga()
+        };
         let r = match self.spec.method {
-            Method::Ga => ga::minimise(genes, &self.spec.ga(), &mut evaluate, progress),
+            Method::Ga => ga::minimise(genes, &settings, &mut evaluate, progress),
             Method::Random => random_search(genes, &self.spec, &mut evaluate, progress),
         };
         let mut best_genes = Map::new();

@@ -76,7 +76,30 @@ pub enum CostSpec {
         /// Cost of a run that did not complete.
         #[serde(default = "default_divergence_penalty")]
         divergence_penalty: f64,
+        /// Seeds to average the cost over (the base's own seed when empty).
+        #[serde(default)]
+        seeds: Vec<u64>,
     },
+    /// An ABS stop on each of `surfaces` (the first road segment's surface): the mean ratio
+    /// of the stopping distance to the ideal, plus `oscillation_weight` times the mean ABS
+    /// cycling frequency (Hz), and `divergence_penalty` for a car that did not stop.
+    Abs {
+        /// Built-in surface names.
+        #[serde(default = "default_surfaces")]
+        surfaces: Vec<String>,
+        /// Weight of the slip's cycling frequency, per Hz.
+        #[serde(default)]
+        oscillation_weight: f64,
+        /// Cost of a run that did not stop.
+        #[serde(default = "default_divergence_penalty")]
+        divergence_penalty: f64,
+    },
+}
+
+fn default_surfaces() -> Vec<String> {
+    ["asphalt_dry", "asphalt_wet", "snow"]
+        .map(String::from)
+        .to_vec()
 }
 
 fn default_energy_weight() -> f64 {
@@ -192,24 +215,58 @@ impl TuningSpec {
                 ),
             ));
         }
-        let simulated = matches!(self.cost, CostSpec::Tracking { .. });
+        let simulated = matches!(self.cost, CostSpec::Tracking { .. } | CostSpec::Abs { .. });
         if simulated && self.base.is_none() {
             return Err(ConfigError::new(
                 "base",
                 "a simulated cost needs a base preset or configuration",
             ));
         }
-        if let CostSpec::Tracking {
-            energy_weight,
-            envelope_weight,
-            saturation_weight,
-            divergence_penalty,
-        } = self.cost
-        {
-            check::non_negative("cost.energy_weight", energy_weight)?;
-            check::non_negative("cost.envelope_weight", envelope_weight)?;
-            check::non_negative("cost.saturation_weight", saturation_weight)?;
-            check::positive("cost.divergence_penalty", divergence_penalty)?;
+        match &self.cost {
+            CostSpec::Tracking {
+                energy_weight,
+                envelope_weight,
+                saturation_weight,
+                divergence_penalty,
+                seeds,
+            } => {
+                check::non_negative("cost.energy_weight", *energy_weight)?;
+                check::non_negative("cost.envelope_weight", *envelope_weight)?;
+                check::non_negative("cost.saturation_weight", *saturation_weight)?;
+                check::positive("cost.divergence_penalty", *divergence_penalty)?;
+                if seeds.len() > 100 {
+                    return Err(ConfigError::new(
+                        "cost.seeds",
+                        format!("must list at most 100 seeds, got {}", seeds.len()),
+                    ));
+                }
+            }
+            CostSpec::Abs {
+                surfaces,
+                oscillation_weight,
+                divergence_penalty,
+            } => {
+                if surfaces.is_empty() || surfaces.len() > 7 {
+                    return Err(ConfigError::new(
+                        "cost.surfaces",
+                        format!("must list 1 to 7 surfaces, got {}", surfaces.len()),
+                    ));
+                }
+                for (i, name) in surfaces.iter().enumerate() {
+                    if crate::abs::friction::SURFACES
+                        .iter()
+                        .all(|s| s.name != name)
+                    {
+                        return Err(ConfigError::new(
+                            format!("cost.surfaces.{i}"),
+                            format!("must be a built-in surface, got \"{name}\""),
+                        ));
+                    }
+                }
+                check::non_negative("cost.oscillation_weight", *oscillation_weight)?;
+                check::positive("cost.divergence_penalty", *divergence_penalty)?;
+            }
+            CostSpec::Sphere | CostSpec::Rosenbrock => {}
         }
         Ok(())
     }
