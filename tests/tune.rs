@@ -236,3 +236,36 @@ fn the_abs_cost_names_a_bad_surface() {
         .to_string()
         .starts_with("cost.surfaces must list 1 to 7 surfaces"));
 }
+
+#[test]
+fn tuning_gaos_reaching_law_trades_reaching_steps_for_chattering() {
+    let s: TuningSpec = serde_json::from_value(json!({
+        "base": "vss-dc-motor-gao",
+        "genes": [
+            {"path": "controller.q", "min": 0.5, "max": 50.0, "log": true},
+            {"path": "controller.eps", "min": 0.05, "max": 20.0, "log": true}
+        ],
+        "cost": {"kind": "vss", "chatter_weight": 10.0},
+        "population": 12, "generations": 6
+    }))
+    .unwrap();
+    let r = tune(s);
+    let base = r.base_cost.unwrap();
+    assert!(
+        r.best_cost < 0.5 * base,
+        "tuned {} against the preset's {base}",
+        r.best_cost
+    );
+    // The cost is the reaching step plus 10 x the chattering amplitude of the best run.
+    let config = smclab::shell::config::LabConfig::from_value(r.best_config.unwrap()).unwrap();
+    let mut run = smclab::shell::LabRun::new(&config).unwrap();
+    run.run();
+    let s = run.summary();
+    let cost =
+        s["reaching_step"].as_f64().unwrap() + 10.0 * s["u_chatter_amplitude"].as_f64().unwrap();
+    assert!(
+        (cost - r.best_cost).abs() < 1e-9 * cost,
+        "{cost} against {}",
+        r.best_cost
+    );
+}

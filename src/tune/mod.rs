@@ -135,10 +135,12 @@ impl Tuning {
                 .windows(2)
                 .map(|w| 100.0 * (w[1] - w[0] * w[0]).powi(2) + (1.0 - w[0]).powi(2))
                 .sum(),
-            CostSpec::Tracking { .. } | CostSpec::Abs { .. } => match self.config_of(unit) {
-                Ok(c) => self.run_cost(c).unwrap_or(f64::INFINITY),
-                Err(_) => f64::INFINITY,
-            },
+            CostSpec::Tracking { .. } | CostSpec::Abs { .. } | CostSpec::Vss { .. } => {
+                match self.config_of(unit) {
+                    Ok(c) => self.run_cost(c).unwrap_or(f64::INFINITY),
+                    Err(_) => f64::INFINITY,
+                }
+            }
         }
     }
 
@@ -229,6 +231,15 @@ impl Tuning {
             } => match num("ratio_to_ideal") {
                 Some(ratio) if completed => {
                     ratio + oscillation_weight * num("abs_frequency_hz").unwrap_or(0.0)
+                }
+                _ => divergence_penalty,
+            },
+            CostSpec::Vss {
+                chatter_weight,
+                divergence_penalty,
+            } => match num("reaching_step") {
+                Some(k) if completed => {
+                    k + chatter_weight * num("u_chatter_amplitude").unwrap_or(0.0)
                 }
                 _ => divergence_penalty,
             },

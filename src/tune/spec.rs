@@ -94,6 +94,21 @@ pub enum CostSpec {
         #[serde(default = "default_divergence_penalty")]
         divergence_penalty: f64,
     },
+    /// A discrete VSS run: the reaching step plus `chatter_weight` times the control's
+    /// chattering amplitude once on the surface; `divergence_penalty` when the band is never
+    /// reached or the run does not complete.
+    Vss {
+        /// Weight of the chattering amplitude of u, per unit of u.
+        #[serde(default = "default_chatter_weight")]
+        chatter_weight: f64,
+        /// Cost of a run that never reaches the band.
+        #[serde(default = "default_divergence_penalty")]
+        divergence_penalty: f64,
+    },
+}
+
+fn default_chatter_weight() -> f64 {
+    1.0
 }
 
 fn default_surfaces() -> Vec<String> {
@@ -215,7 +230,7 @@ impl TuningSpec {
                 ),
             ));
         }
-        let simulated = matches!(self.cost, CostSpec::Tracking { .. } | CostSpec::Abs { .. });
+        let simulated = !matches!(self.cost, CostSpec::Sphere | CostSpec::Rosenbrock);
         if simulated && self.base.is_none() {
             return Err(ConfigError::new(
                 "base",
@@ -264,6 +279,13 @@ impl TuningSpec {
                     }
                 }
                 check::non_negative("cost.oscillation_weight", *oscillation_weight)?;
+                check::positive("cost.divergence_penalty", *divergence_penalty)?;
+            }
+            CostSpec::Vss {
+                chatter_weight,
+                divergence_penalty,
+            } => {
+                check::non_negative("cost.chatter_weight", *chatter_weight)?;
                 check::positive("cost.divergence_penalty", *divergence_penalty)?;
             }
             CostSpec::Sphere | CostSpec::Rosenbrock => {}
