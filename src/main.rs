@@ -251,22 +251,47 @@ mod cli {
         let pool = pool(threads)?;
         let generations = tuning.spec().generations;
         let start = std::time::Instant::now();
+        // A bar on a terminal; plain lines (one a generation) when stderr is a file or pipe.
+        let bar = std::io::IsTerminal::is_terminal(&std::io::stderr()).then(|| {
+            let b = indicatif::ProgressBar::new(generations as u64 + 1);
+            b.set_style(
+                indicatif::ProgressStyle::with_template(
+                    "{bar:30} generation {pos}/{len}  {msg}  {eta} left",
+                )
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+            );
+            b
+        });
         let result = pool.install(|| {
             tuning.run(
                 |pop| pop.par_iter().map(|x| tuning.cost(x)).collect(),
                 |r| {
                     let secs = start.elapsed().as_secs_f64();
                     let rate = r.evaluations as f64 / secs.max(1e-9);
-                    let left = secs / (r.generation + 1) as f64 * (generations - r.generation) as f64;
+                    let left =
+                        secs / (r.generation + 1) as f64 * (generations - r.generation) as f64;
                     let mean = r.mean.map_or("-".to_string(), |m| format!("{m:.6e}"));
-                    let _ = writeln!(
-                        std::io::stderr(),
-                        "generation {}/{generations}  best {:.6e}  mean {mean}  {rate:.1} evaluations/s  {left:.1} s left",
-                        r.generation, r.best
-                    );
+                    let stats =
+                        format!("best {:.6e}  mean {mean}  {rate:.1} evaluations/s", r.best);
+                    match &bar {
+                        Some(b) => {
+                            b.set_position(r.generation as u64 + 1);
+                            b.set_message(stats);
+                        }
+                        None => {
+                            let _ = writeln!(
+                                std::io::stderr(),
+                                "generation {}/{generations}  {stats}  {left:.1} s left",
+                                r.generation
+                            );
+                        }
+                    }
                 },
             )
         });
+        if let Some(b) = bar {
+            b.finish();
+        }
         let (Ok(()) | Err(Closed)) = out(&json_text(&result));
         Ok(0)
     }
