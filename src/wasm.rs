@@ -288,3 +288,89 @@ impl Simulation {
         Ok(o)
     }
 }
+
+/// The built-in tuning specs as `{name: spec}` (docs/tuning.md).
+#[wasm_bindgen]
+pub fn tuning_specs() -> Result<JsValue, JsValue> {
+    let specs: serde_json::Map<String, serde_json::Value> = crate::tune::builtin::NAMES
+        .iter()
+        .filter_map(|n| {
+            let spec = crate::tune::builtin::find(n)?;
+            Some((n.to_string(), serde_json::to_value(spec).ok()?))
+        })
+        .collect();
+    to_js(&specs)
+}
+
+/// A tuning driven from JS: `ask()` gives the generation's unit genes, the page's workers
+/// compute `cost()` of each (every worker holding its own `Tuner` of the same spec), `tell()`
+/// takes the costs in order. The result is the CLI's for the same spec and seed.
+#[wasm_bindgen]
+pub struct Tuner {
+    tuning: crate::tune::Tuning,
+    optimiser: crate::tune::Optimiser,
+}
+
+#[wasm_bindgen]
+impl Tuner {
+    /// Validates `spec` (a tuning spec object); throws the named error when it is not valid.
+    #[wasm_bindgen(constructor)]
+    pub fn new(spec: JsValue) -> Result<Tuner, JsValue> {
+        let value = json_in::read(serde_wasm_bindgen::Deserializer::from(spec))
+            .map_err(|e| error(e.or_message("the tuning spec is not a plain object")))?;
+        let spec: crate::tune::TuningSpec =
+            crate::shell::config::deserialize(value).map_err(error)?;
+        let tuning = crate::tune::Tuning::new(spec).map_err(error)?;
+        let optimiser = tuning.optimiser();
+        Ok(Tuner { tuning, optimiser })
+    }
+
+    /// Genes per individual.
+    pub fn genes(&self) -> usize {
+        self.tuning.spec().genes.len()
+    }
+
+    /// The individuals to evaluate next, row after row (`genes()` values each, in [0, 1]);
+    /// empty when the tuning is done.
+    pub fn ask(&self) -> Float64Array {
+        let flat: Vec<f64> = self
+            .optimiser
+            .ask()
+            .map(|pop| pop.concat())
+            .unwrap_or_default();
+        Float64Array::from(flat.as_slice())
+    }
+
+    /// True when every generation has been told.
+    pub fn done(&self) -> bool {
+        self.optimiser.ask().is_none()
+    }
+
+    /// The cost of one individual's unit genes (infinite for genes that do not validate).
+    pub fn cost(&self, unit: Vec<f64>) -> f64 {
+        if unit.len() != self.genes() {
+            return f64::INFINITY;
+        }
+        self.tuning.cost(&unit)
+    }
+
+    /// Takes the costs of the last `ask()`, in order; returns the generation's record
+    /// `{generation, best, mean, evaluations}`. Throws when the tuning is done.
+    pub fn tell(&mut self, costs: Vec<f64>) -> Result<JsValue, JsValue> {
+        if self.done() {
+            return Err(plain("the tuning is done: nothing was asked"));
+        }
+        to_js(&self.optimiser.tell(&costs))
+    }
+
+    /// The best genes by path, their cost, the best configuration, the base's cost and the
+    /// history so far (the CLI's output).
+    pub fn result(&self) -> Result<JsValue, JsValue> {
+        to_js(&self.tuning.result(&self.optimiser.result()))
+    }
+
+    /// The values (not unit coordinates) of unit genes `unit`.
+    pub fn values(&self, unit: Vec<f64>) -> Vec<f64> {
+        self.tuning.values(&unit)
+    }
+}

@@ -6,7 +6,7 @@ mod common;
 
 use common::max_rel_diff;
 use serde::Serialize;
-use smclab::wasm::{abs_delay_sweep, presets, schema, validate, Simulation};
+use smclab::wasm::{abs_delay_sweep, presets, schema, tuning_specs, validate, Simulation, Tuner};
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::wasm_bindgen_test;
 
@@ -332,4 +332,54 @@ fn set_js(root: &JsValue, path: &str, value: JsValue) {
         node = js_sys::Reflect::get(&node, &JsValue::from_str(k)).unwrap();
     }
     js_sys::Reflect::set(&node, &JsValue::from_str(keys[keys.len() - 1]), &value).unwrap();
+}
+
+#[wasm_bindgen_test]
+fn a_tuning_driven_by_ask_and_tell_gives_the_natives_result() {
+    let specs: serde_json::Value = serde_wasm_bindgen::from_value(tuning_specs().unwrap()).unwrap();
+    let mut spec = specs["tune-sphere-4d"].clone();
+    spec["generations"] = serde_json::json!(15);
+    let js = spec
+        .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+        .unwrap();
+    let mut tuner = Tuner::new(js).unwrap();
+    let worker = Tuner::new(
+        spec.serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+            .unwrap(),
+    )
+    .unwrap();
+    let genes = tuner.genes();
+    let mut generations = 0;
+    while !tuner.done() {
+        let flat = tuner.ask().to_vec();
+        let costs: Vec<f64> = flat
+            .chunks(genes)
+            .map(|x| worker.cost(x.to_vec()))
+            .collect();
+        tuner.tell(costs).unwrap();
+        generations += 1;
+    }
+    assert_eq!(generations, 16);
+    assert!(
+        tuner.tell(vec![]).is_err(),
+        "telling a finished tuning throws"
+    );
+    let result: serde_json::Value =
+        serde_wasm_bindgen::from_value(tuner.result().unwrap()).unwrap();
+    // The same as the native run of the same spec.
+    let native_spec: smclab::tune::TuningSpec = serde_json::from_value(spec).unwrap();
+    let t = smclab::tune::Tuning::new(native_spec).unwrap();
+    let native = t.run(|pop| pop.iter().map(|x| t.cost(x)).collect(), |_| {});
+    assert_eq!(result["best_cost"].as_f64().unwrap(), native.best_cost);
+    assert_eq!(result["history"].as_array().unwrap().len(), 16);
+    // A bad spec throws its named error.
+    let mut bad = specs["tune-sphere-4d"].clone();
+    bad["population"] = serde_json::json!(1);
+    let e = Tuner::new(
+        bad.serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+            .unwrap(),
+    )
+    .err()
+    .unwrap();
+    assert_eq!(field(&e), "population");
 }

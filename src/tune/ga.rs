@@ -83,30 +83,84 @@ fn draw(seed: u64, generation: usize, individual: usize, purpose: u64, index: us
     0.5 * (uniform_pm1(seed, stream, i) + 1.0)
 }
 
-/// Runs the algorithm on `genes` unit-interval genes. `evaluate` takes a generation's
-/// individuals and returns their costs in order (it may run them in parallel); a non-finite
-/// cost counts as the worst. `progress` sees each generation's record.
-pub fn minimise(
+/// The algorithm as a state: [`Ga::ask`] gives the generation to evaluate, [`Ga::tell`]
+/// takes its costs and breeds the next, so the costs can come from anywhere (threads, web
+/// workers) at any pace.
+#[derive(Clone, Debug)]
+pub struct Ga {
+    s: GaSettings,
     genes: usize,
-    s: &GaSettings,
-    mut evaluate: impl FnMut(&[Vec<f64>]) -> Vec<f64>,
-    mut progress: impl FnMut(&GenerationRecord),
-) -> GaResult {
-    let n = s.population.max(2);
-    let p_mut = s.mutation.unwrap_or(1.0 / genes.max(1) as f64);
-    let mut pop: Vec<Vec<f64>> = (0..n)
-        .map(|i| (0..genes).map(|g| draw(s.seed, 0, i, INIT, g)).collect())
-        .collect();
-    if let Some(start) = &s.start {
-        pop[0] = start.iter().map(|u| u.clamp(0.0, 1.0)).collect();
+    pop: Vec<Vec<f64>>,
+    generation: usize,
+    evaluations: usize,
+    best: Vec<f64>,
+    best_cost: f64,
+    history: Vec<GenerationRecord>,
+    done: bool,
+}
+
+impl Ga {
+    /// The first generation of `genes` unit-interval genes (the settings' `start`, if any, as
+    /// its first individual).
+    pub fn new(genes: usize, s: &GaSettings) -> Self {
+        let n = s.population.max(2);
+        let mut pop: Vec<Vec<f64>> = (0..n)
+            .map(|i| (0..genes).map(|g| draw(s.seed, 0, i, INIT, g)).collect())
+            .collect();
+        if let Some(start) = &s.start {
+            pop[0] = start.iter().map(|u| u.clamp(0.0, 1.0)).collect();
+        }
+        Self {
+            s: s.clone(),
+            genes,
+            pop,
+            generation: 0,
+            evaluations: 0,
+            best: vec![0.5; genes],
+            best_cost: f64::INFINITY,
+            history: Vec::new(),
+            done: false,
+        }
     }
-    let mut costs = sanitise(evaluate(&pop));
-    let mut evaluations = n;
-    let (mut best, mut best_cost) = best_of(&pop, &costs);
-    let mut history = vec![record(0, best_cost, &costs, evaluations)];
-    progress(&history[0]);
-    for generation in 1..=s.generations {
-        let order = ranking(&costs);
+
+    /// The individuals whose costs are wanted next; None once every generation is told.
+    pub fn ask(&self) -> Option<&[Vec<f64>]> {
+        (!self.done).then_some(self.pop.as_slice())
+    }
+
+    /// Takes the costs of [`Self::ask`]'s individuals, in order (a cost that is not a number
+    /// counts as the worst; missing ones too), and breeds the next generation.
+    pub fn tell(&mut self, costs: &[f64]) -> GenerationRecord {
+        let n = self.pop.len();
+        let costs: Vec<f64> = (0..n)
+            .map(|i| match costs.get(i) {
+                Some(c) if !c.is_nan() => *c,
+                _ => f64::INFINITY,
+            })
+            .collect();
+        self.evaluations += n;
+        let (b, c) = best_of(&self.pop, &costs);
+        if c < self.best_cost || self.history.is_empty() {
+            self.best = b;
+            self.best_cost = c;
+        }
+        let r = record(self.generation, self.best_cost, &costs, self.evaluations);
+        self.history.push(r.clone());
+        if self.generation >= self.s.generations {
+            self.done = true;
+        } else {
+            self.generation += 1;
+            self.pop = self.breed(&costs);
+        }
+        r
+    }
+
+    /// The next generation from this one and its costs.
+    fn breed(&self, costs: &[f64]) -> Vec<Vec<f64>> {
+        let (s, genes, generation, pop) = (&self.s, self.genes, self.generation, &self.pop);
+        let n = pop.len();
+        let p_mut = s.mutation.unwrap_or(1.0 / genes.max(1) as f64);
+        let order = ranking(costs);
         let mut next: Vec<Vec<f64>> = order
             .iter()
             .take(s.elites.min(n))
@@ -149,23 +203,34 @@ pub fn minimise(
             }
             k += 1;
         }
-        pop = next;
-        costs = sanitise(evaluate(&pop));
-        evaluations += n;
-        let (b, c) = best_of(&pop, &costs);
-        if c < best_cost {
-            best = b;
-            best_cost = c;
+        next
+    }
+
+    /// The best so far and the history.
+    pub fn result(&self) -> GaResult {
+        GaResult {
+            best: self.best.clone(),
+            best_cost: self.best_cost,
+            history: self.history.clone(),
         }
-        let r = record(generation, best_cost, &costs, evaluations);
-        progress(&r);
-        history.push(r);
     }
-    GaResult {
-        best,
-        best_cost,
-        history,
+}
+
+/// Runs the algorithm on `genes` unit-interval genes. `evaluate` takes a generation's
+/// individuals and returns their costs in order (it may run them in parallel); a non-finite
+/// cost counts as the worst. `progress` sees each generation's record.
+pub fn minimise(
+    genes: usize,
+    s: &GaSettings,
+    mut evaluate: impl FnMut(&[Vec<f64>]) -> Vec<f64>,
+    mut progress: impl FnMut(&GenerationRecord),
+) -> GaResult {
+    let mut ga = Ga::new(genes, s);
+    while let Some(pop) = ga.ask() {
+        let costs = evaluate(pop);
+        progress(&ga.tell(&costs));
     }
+    ga.result()
 }
 
 /// Simulated binary crossover of one gene pair in [0, 1] for the uniform draw `u`: children
@@ -192,13 +257,6 @@ pub fn polynomial_mutation(x: f64, u: f64, eta: f64) -> f64 {
         1.0 - (2.0 * (1.0 - u)).powf(1.0 / (eta + 1.0))
     };
     (x + delta).clamp(0.0, 1.0)
-}
-
-fn sanitise(costs: Vec<f64>) -> Vec<f64> {
-    costs
-        .into_iter()
-        .map(|c| if c.is_nan() { f64::INFINITY } else { c })
-        .collect()
 }
 
 /// Indices from the lowest cost up (ties by index, so the order is fixed).

@@ -249,22 +249,24 @@ impl Tuning {
         })
     }
 
-    /// Runs the optimiser; `evaluate` gives the costs of a generation's unit genes in order
-    /// (in parallel or not: the result is the same), `progress` sees each generation.
-    pub fn run(
-        &self,
-        mut evaluate: impl FnMut(&[Vec<f64>]) -> Vec<f64>,
-        progress: impl FnMut(&GenerationRecord),
-    ) -> TuneResult {
+    /// The optimiser of this tuning, at its first generation.
+    pub fn optimiser(&self) -> Optimiser {
         let genes = self.spec.genes.len();
-        let settings = ga::GaSettings {
-            start: self.start(),
-            ..self.spec.ga()
-        };
-        let r = match self.spec.method {
-            Method::Ga => ga::minimise(genes, &settings, &mut evaluate, progress),
-            Method::Random => random_search(genes, &self.spec, &mut evaluate, progress),
-        };
+        match self.spec.method {
+            Method::Ga => Optimiser::Ga(ga::Ga::new(
+                genes,
+                &ga::GaSettings {
+                    start: self.start(),
+                    ..self.spec.ga()
+                },
+            )),
+            Method::Random => Optimiser::Random(RandomSearch::new(genes, &self.spec)),
+        }
+    }
+
+    /// The result of an optimiser's run so far: the best genes by path, their configuration,
+    /// the base's own cost (one more run) and the history.
+    pub fn result(&self, r: &GaResult) -> TuneResult {
         let mut best_genes = Map::new();
         for (g, x) in self.spec.genes.iter().zip(self.values(&r.best)) {
             best_genes.insert(g.path.clone(), serde_json::json!(x));
@@ -277,9 +279,24 @@ impl Tuning {
                 .as_ref()
                 .and_then(|_| self.config_of(&r.best).ok()),
             base_cost: self.base_cost(),
-            history: r.history,
+            history: r.history.clone(),
             seed: self.spec.seed,
         }
+    }
+
+    /// Runs the optimiser; `evaluate` gives the costs of a generation's unit genes in order
+    /// (in parallel or not: the result is the same), `progress` sees each generation.
+    pub fn run(
+        &self,
+        mut evaluate: impl FnMut(&[Vec<f64>]) -> Vec<f64>,
+        mut progress: impl FnMut(&GenerationRecord),
+    ) -> TuneResult {
+        let mut opt = self.optimiser();
+        while let Some(pop) = opt.ask() {
+            let costs = evaluate(pop);
+            progress(&opt.tell(&costs));
+        }
+        self.result(&opt.result())
     }
 }
 
@@ -291,43 +308,115 @@ fn config_u_max(config: &LabConfig) -> Option<f64> {
     }
 }
 
+/// The optimiser of a tuning as a state: [`Optimiser::ask`] gives the unit genes to
+/// evaluate, [`Optimiser::tell`] takes their costs; the CLI and a page's workers drive it alike.
+#[derive(Clone, Debug)]
+pub enum Optimiser {
+    /// The genetic algorithm.
+    Ga(ga::Ga),
+    /// The random-search baseline.
+    Random(RandomSearch),
+}
+
+impl Optimiser {
+    /// The individuals whose costs are wanted next; None when done.
+    pub fn ask(&self) -> Option<&[Vec<f64>]> {
+        match self {
+            Optimiser::Ga(g) => g.ask(),
+            Optimiser::Random(r) => r.ask(),
+        }
+    }
+
+    /// Takes the costs of the last [`Self::ask`], in order.
+    pub fn tell(&mut self, costs: &[f64]) -> GenerationRecord {
+        match self {
+            Optimiser::Ga(g) => g.tell(costs),
+            Optimiser::Random(r) => r.tell(costs),
+        }
+    }
+
+    /// The best so far and the history.
+    pub fn result(&self) -> GaResult {
+        match self {
+            Optimiser::Ga(g) => g.result(),
+            Optimiser::Random(r) => r.result.clone(),
+        }
+    }
+}
+
 /// Uniform random search with as many evaluations as the algorithm would make, a generation's
 /// worth at a time: the baseline a student compares with.
-fn random_search(
+#[derive(Clone, Debug)]
+pub struct RandomSearch {
     genes: usize,
-    spec: &TuningSpec,
-    evaluate: &mut impl FnMut(&[Vec<f64>]) -> Vec<f64>,
-    mut progress: impl FnMut(&GenerationRecord),
-) -> GaResult {
-    let n = spec.population;
-    let mut best = vec![0.5; genes];
-    let mut best_cost = f64::INFINITY;
-    let mut history = Vec::new();
-    for generation in 0..=spec.generations {
-        let pop: Vec<Vec<f64>> = (0..n)
+    population: usize,
+    generations: usize,
+    seed: u64,
+    generation: usize,
+    pop: Vec<Vec<f64>>,
+    result: GaResult,
+    done: bool,
+}
+
+impl RandomSearch {
+    fn new(genes: usize, spec: &TuningSpec) -> Self {
+        let mut r = Self {
+            genes,
+            population: spec.population,
+            generations: spec.generations,
+            seed: spec.seed,
+            generation: 0,
+            pop: Vec::new(),
+            result: GaResult {
+                best: vec![0.5; genes],
+                best_cost: f64::INFINITY,
+                history: Vec::new(),
+            },
+            done: false,
+        };
+        r.pop = r.draw();
+        r
+    }
+
+    fn draw(&self) -> Vec<Vec<f64>> {
+        let (n, genes) = (self.population, self.genes);
+        (0..n)
             .map(|i| {
                 (0..genes)
                     .map(|g| {
-                        let idx = ((generation * n + i) * genes + g) as u64;
-                        0.5 * (crate::rng::uniform_pm1(spec.seed, 77, idx) + 1.0)
+                        let idx = ((self.generation * n + i) * genes + g) as u64;
+                        0.5 * (crate::rng::uniform_pm1(self.seed, 77, idx) + 1.0)
                     })
                     .collect()
             })
-            .collect();
-        let costs = evaluate(&pop);
-        for (x, &c) in pop.iter().zip(&costs) {
-            if c < best_cost {
-                best_cost = c;
-                best = x.clone();
+            .collect()
+    }
+
+    fn ask(&self) -> Option<&[Vec<f64>]> {
+        (!self.done).then_some(self.pop.as_slice())
+    }
+
+    fn tell(&mut self, costs: &[f64]) -> GenerationRecord {
+        for (x, &c) in self.pop.iter().zip(costs) {
+            if c < self.result.best_cost {
+                self.result.best_cost = c;
+                self.result.best = x.clone();
             }
         }
-        let r = ga::record(generation, best_cost, &costs, (generation + 1) * n);
-        progress(&r);
-        history.push(r);
-    }
-    GaResult {
-        best,
-        best_cost,
-        history,
+        let n = self.population;
+        let r = ga::record(
+            self.generation,
+            self.result.best_cost,
+            costs,
+            (self.generation + 1) * n,
+        );
+        self.result.history.push(r.clone());
+        if self.generation >= self.generations {
+            self.done = true;
+        } else {
+            self.generation += 1;
+            self.pop = self.draw();
+        }
+        r
     }
 }
