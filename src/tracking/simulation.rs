@@ -419,17 +419,12 @@ impl TrackingSim {
         let held = self.hold_steps.map(|_| &self.held);
         let (dyn_, rk, y) = (&mut self.dyn_, &mut self.rk, &mut self.y);
         let bounds = &self.bounds;
-        // One RK4 step of the adaptive law `c` with its adaptation reading sigma through
-        // `adapt`, over the dense regressor or the sparse one: four compiled stages a law.
-        macro_rules! stage {
-            ($c:expr, $adapt:expr, $dense:literal) => {{
-                let law = &mut Adapted::<_, _, $dense> {
-                    law: $c,
-                    adapt: $adapt,
-                };
+        // One RK4 step under `law`.
+        macro_rules! integrate_with {
+            ($law:expr) => {
                 integrate(
                     dyn_,
-                    law,
+                    $law,
                     rk,
                     t0,
                     dt,
@@ -439,6 +434,17 @@ impl TrackingSim {
                     &mut first,
                     &mut failure,
                 )
+            };
+        }
+        // One RK4 step of the adaptive law `c` with its adaptation reading sigma through
+        // `adapt`, over the dense regressor or the sparse one: four compiled stages a law.
+        macro_rules! stage {
+            ($c:expr, $adapt:expr, $dense:literal) => {{
+                let law = &mut Adapted::<_, _, $dense> {
+                    law: $c,
+                    adapt: $adapt,
+                };
+                integrate_with!(law)
             }};
         }
         macro_rules! adaptive {
@@ -455,18 +461,7 @@ impl TrackingSim {
         }
         // One match a step, then the law's own type in every stage.
         let tail_finite = match &mut self.controller {
-            Controller::Ideal(c) => integrate(
-                dyn_,
-                c,
-                rk,
-                t0,
-                dt,
-                y,
-                held,
-                bounds,
-                &mut first,
-                &mut failure,
-            ),
+            Controller::Ideal(c) => integrate_with!(c),
             // And once a step the adaptation's reading of sigma and the choice of the dense
             // regressor: each stage runs one version.
             Controller::FuzzyKnownG(c) => adaptive!(c),
