@@ -85,6 +85,9 @@ test('identification by fit draws the fitted curve over the true one', async () 
   assert.equal(await page.locator('.field[data-path="controller.id_dither"] input').count(), 1);
   assert.notEqual(await curve(page), without, 'no fitted curve drawn');
   assert.match(await page.textContent('#mu-slip-caption, figure:has(#mu-slip) figcaption'), /fitted curve/);
+  // The summary table lists the fitted optimum slip (dry asphalt's optimum is near 0.17).
+  const optimum = parseFloat(await page.textContent('#summary td.fitted-optimum'));
+  assert.ok(optimum > 0.1 && optimum < 0.25, String(optimum));
   assert.deepEqual(errors, []);
   await page.close();
 });

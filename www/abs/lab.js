@@ -132,7 +132,9 @@ export const absLab = {
     function renderSummary(runs) {
       // With realistic sensors a column for the speed estimate's worst error.
       const sensed = runs.some((r) => r.summary.estimated_speed_max_error !== null && r.summary.estimated_speed_max_error !== undefined);
-      const heads = ['lane', 'distance', 'ratio to ideal', 'time', 'lock time', 'cycles', 'μ used', ...(sensed ? ['max |v_ref − v|'] : [])];
+      // With the Burckhardt fit, a column for the fitted optimum slip of each wheel.
+      const fitted = runs.some((r) => (r.summary.wheels ?? []).some((w) => w.fitted_optimum_slip !== null && w.fitted_optimum_slip !== undefined));
+      const heads = ['lane', 'distance', 'ratio to ideal', 'time', 'lock time', 'cycles', 'μ used', ...(sensed ? ['max |v_ref − v|'] : []), ...(fitted ? ['fitted λ*'] : [])];
       const head = el('tr', {}, ...heads.map((h) => el('th', { textContent: h })));
       const rows = runs.map((r) => {
         const s = r.summary;
@@ -148,6 +150,10 @@ export const absLab = {
         if (sensed) {
           const e = s.estimated_speed_max_error;
           row.append(el('td', { className: 'value speed-error', textContent: e === null || e === undefined ? '—' : `${fmt(e, 3)} m/s` }));
+        }
+        if (fitted) {
+          const slips = (s.wheels ?? []).map((w) => w.fitted_optimum_slip).filter((v) => v !== null && v !== undefined);
+          row.append(el('td', { className: 'value fitted-optimum', textContent: slips.length ? slips.map((v) => fmt(v, 3)).join(' / ') : '—' }));
         }
         row.dataset.key = r.key;
         return row;
