@@ -2,7 +2,7 @@
 //! and the tire slip, with the controllers sampled at their own period and their commands
 //! passed through the transport delay. Deterministic for a given configuration.
 
-use super::brake::{self, BrakeParams, Command, DelayLine};
+use super::brake::{Command, DelayLine};
 use super::config::{AbsConfig, AbsModel, Driver};
 use super::controller::{AbsController, Measurement};
 use super::predictor::Predictor;
@@ -27,83 +27,8 @@ pub fn slip(v: f64, omega: f64, radius: f64) -> f64 {
     ((v - wr) / den).clamp(0.0, 1.0)
 }
 
-/// State layout: `[x, v]`, then per wheel unit `[omega, P, q, lambda_t]`.
-const GLOBAL: usize = 2;
-const PER_WHEEL: usize = 4;
-
-/// What the right-hand side needs besides the state.
-#[derive(Clone, Debug)]
-struct Model {
-    vehicle: Vehicle,
-    road: Road,
-    brake: BrakeParams,
-    /// Brake torque per bar of each unit (wheels per unit included), N m/bar.
-    gain: [f64; 2],
-    /// Inertia of each unit, kg m^2.
-    inertia: f64,
-    relaxation: f64,
-    omega_max: f64,
-    wheels: usize,
-}
-
-/// One evaluation of the model.
-#[derive(Clone, Copy, Debug, Default)]
-struct Eval {
-    decel: f64,
-    slip: [f64; 2],
-    mu: [f64; 2],
-    omega_dot: [f64; 2],
-    segment: usize,
-}
-
-impl Model {
-    #[allow(clippy::needless_range_loop)] // wheel index into state, commands and results
-    /// Writes `y'` under the delayed commands `applied`, pressures capped at `upper`.
-    fn eval(&self, y: &[f64], dy: &mut [f64], applied: &[Command], upper: f64) -> Eval {
-        let (x, v) = (y[0], y[1].max(0.0));
-        let segment = self.road.index_at(x);
-        let table = &self.road.segments()[segment].table;
-        let r = self.vehicle.wheel_radius;
-        let mut e = Eval {
-            segment,
-            ..Eval::default()
-        };
-        for w in 0..self.wheels {
-            let s = &y[GLOBAL + PER_WHEEL * w..];
-            e.slip[w] = slip(v, s[0], r);
-            let used = if self.relaxation > 0.0 {
-                s[3]
-            } else {
-                e.slip[w]
-            };
-            e.mu[w] = table.mu(used);
-        }
-        let forces = self.vehicle.forces(e.mu, v);
-        e.decel = forces.decel;
-        dy[0] = v;
-        dy[1] = -forces.decel;
-        for w in 0..self.wheels {
-            let base = GLOBAL + PER_WHEEL * w;
-            let (omega, p, q, lt) = (y[base], y[base + 1], y[base + 2], y[base + 3]);
-            // J omega' = F R - T_b; a locked wheel stays locked, and no wheel exceeds omega_max.
-            let mut wd = (forces.tire[w] * r - self.gain[w] * p.max(0.0)) / self.inertia;
-            if (omega <= 0.0 && wd < 0.0) || (omega >= self.omega_max && wd > 0.0) {
-                wd = 0.0;
-            }
-            e.omega_dot[w] = wd;
-            let [dp, dq] = brake::derivative(&self.brake, applied[w], p, q, upper);
-            dy[base] = wd;
-            dy[base + 1] = dp;
-            dy[base + 2] = dq;
-            dy[base + 3] = if self.relaxation > 0.0 {
-                v / self.relaxation * (e.slip[w] - lt)
-            } else {
-                0.0
-            };
-        }
-        e
-    }
-}
+mod model;
+use model::{Eval, Model, GLOBAL, PER_WHEEL};
 
 /// What the run reads besides the model's right-hand side (from [`AbsModel`]).
 #[derive(Clone, Debug)]
@@ -390,6 +315,15 @@ impl AbsSim {
         self.trace.push_row(row);
     }
 
+    /// Entry `k` of each wheel unit's state (`0` omega, `1` pressure), zero past the last unit.
+    fn wheel_states(&self, k: usize) -> [f64; 2] {
+        let mut out = [0.0; 2];
+        for (w, o) in out.iter_mut().enumerate().take(self.model.wheels) {
+            *o = self.y[GLOBAL + PER_WHEEL * w + k];
+        }
+        out
+    }
+
     /// Takes one integration step; does nothing once finished.
     pub fn step(&mut self) {
         if self.finished {
@@ -400,11 +334,8 @@ impl AbsSim {
         if self.step % self.hold_steps == 0 {
             let (t, period) = (self.time(), self.run.controller_period);
             let radius = self.model.vehicle.wheel_radius;
+            let p = self.wheel_states(1);
             if let Some(s) = &mut self.sensors {
-                let mut p = [0.0; 2];
-                for (w, p) in p.iter_mut().enumerate().take(self.model.wheels) {
-                    *p = self.y[GLOBAL + PER_WHEEL * w + 1];
-                }
                 let p = &p[..self.model.wheels];
                 let v_ref = s.sample(t, period, -self.last.decel, p, radius);
                 if v_ref >= self.run.cut_out_speed {
@@ -432,10 +363,8 @@ impl AbsSim {
             self.applied[w] = self.delay[w].push(self.current[w]);
         }
         let t0 = self.time();
-        let mut omega0 = [0.0; 2];
-        for (w, o) in omega0.iter_mut().enumerate().take(self.model.wheels) {
-            *o = self.y[GLOBAL + PER_WHEEL * w];
-        }
+        // The wheel speeds at the step's start, for the tone wheels.
+        let omega0 = self.sensors.is_some().then(|| self.wheel_states(0));
         let model = &self.model;
         let applied = &self.applied;
         let mut first = Eval::default();
@@ -447,7 +376,7 @@ impl AbsSim {
                 }
             });
         self.last = first;
-        if let Some(s) = &mut self.sensors {
+        if let (Some(s), Some(omega0)) = (&mut self.sensors, omega0) {
             for (w, &o) in omega0.iter().enumerate().take(self.model.wheels) {
                 let o1 = self.y[GLOBAL + PER_WHEEL * w].clamp(0.0, self.model.omega_max);
                 s.advance(w, t0, dt, o, o1);
