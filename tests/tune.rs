@@ -269,3 +269,31 @@ fn tuning_gaos_reaching_law_trades_reaching_steps_for_chattering() {
         r.best_cost
     );
 }
+
+#[test]
+fn every_built_in_spec_is_listed_and_valid() {
+    // The page's Tune panel offers what `NAMES` lists: one spec for each lab at least.
+    for name in builtin::NAMES {
+        let s = builtin::find(name).unwrap_or_else(|| panic!("{name} is listed but not built"));
+        Tuning::new(s).unwrap_or_else(|e| panic!("{name}: {e}"));
+    }
+    for lab in ["example1", "abs-dry-fuzzy", "vss-double-integrator-gao"] {
+        assert!(
+            builtin::NAMES
+                .iter()
+                .any(|n| builtin::find(n).unwrap().base == Some(json!(lab))),
+            "no built-in spec tunes {lab}"
+        );
+    }
+}
+
+#[test]
+fn the_built_in_vss_tuning_lowers_its_cost_tenfold() {
+    let r = tune(spec("tune-vss-gao-reaching", &[]));
+    let base = r.base_cost.unwrap();
+    assert!(
+        r.best_cost < 0.1 * base,
+        "tuned {} against the preset's {base}",
+        r.best_cost
+    );
+}

@@ -11,7 +11,7 @@ function width(el) {
 }
 
 /** A chart of `series` ([{label, color, dash?}]) against x, in `host`. */
-export function makeChart(host, { title, xLabel = 't [s]', yLabel, series, time = true, height = 190 }) {
+export function makeChart(host, { title, xLabel = 't [s]', yLabel, series, time = true, height = 190, yLog = false }) {
   const box = document.createElement('figure');
   box.className = 'chart';
   host.append(box);
@@ -19,7 +19,7 @@ export function makeChart(host, { title, xLabel = 't [s]', yLabel, series, time 
     title,
     width: width(box),
     height,
-    scales: { x: { time: false } },
+    scales: { x: { time: false }, ...(yLog ? { y: { distr: 3, log: 10 } } : {}) },
     axes: [{ label: xLabel, size: 36 }, { label: yLabel, size: 60 }],
     legend: { live: false },
     cursor: { drag: { x: true, y: false } },

@@ -5,6 +5,7 @@ import { fieldOfMessage } from './config_edit.js';
 import { buildPanel, el } from './form.js';
 import { choiceGroups, createLabController } from './lab_controller.js';
 import { PALETTE } from './charts.js';
+import { mountTunePanel } from './tune/panel.js';
 
 /** A number for the summary tables: integers as they are, others to `digits` figures. */
 export function fmt(v, digits = 4) {
@@ -36,7 +37,7 @@ function makeChoices({ legend, options, colours, selected, onChange }) {
  * status(state), config?, error?, clearErrors?}}`; `ctx` has `{results, side, extra,
  * controller, engine, fields, options, colours}`.
  */
-export function mountLab(root, { lab, engine, presets, schema }) {
+export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {} }) {
   const toolbarButton = (id, text) => el('button', { id, type: 'button', textContent: text });
   const presetSelect = el('select', { id: 'preset', title: 'preset' });
   const playBtn = toolbarButton('play', '▶ Play');
@@ -121,6 +122,7 @@ export function mountLab(root, { lab, engine, presets, schema }) {
   side.append(panelHost);
   panel = buildPanel(panelHost, fields, (path, value) => controller.edit(path, value));
   const views = lab.mount({ results, side, panelHost, extra, controller, engine, fields, options, colours });
+  mountTunePanel(results, { controller, engine, specs: tuningSpecs, fields });
 
   playBtn.addEventListener('click', () => controller.play());
   resetBtn.addEventListener('click', () => controller.reset());

@@ -31,10 +31,10 @@ async function boot() {
   const bytes = await (await fetch(wasmUrl)).arrayBuffer();
   const module = await WebAssembly.compile(bytes);
   const engine = createEngine({ module, createWorker: () => new SimWorker({ name: 'smclab' }) });
-  const { presets, schema } = await engine.ready;
+  const { presets, schema, tuningSpecs } = await engine.ready;
   const app = document.getElementById('app');
   app.replaceChildren();
-  window.smclab = { controller: mountLab(app, { lab: LABS[lab], engine, presets, schema }), engine };
+  window.smclab = { controller: mountLab(app, { lab: LABS[lab], engine, presets, schema, tuningSpecs }), engine };
 }
 
 boot().catch((e) => showFatal(`The simulator could not start: ${e.message ?? e}`));

@@ -5,10 +5,12 @@ use serde_json::json;
 use super::spec::TuningSpec;
 
 /// The built-in specs' names.
-pub const NAMES: [&str; 3] = [
+pub const NAMES: [&str; 5] = [
     "tune-sphere-4d",
     "tune-rosenbrock-4d",
     "tune-example1-gains",
+    "tune-abs-fuzzy-scaling",
+    "tune-vss-gao-reaching",
 ];
 
 /// The built-in spec called `name`.
@@ -53,6 +55,17 @@ pub fn find(name: &str) -> Option<TuningSpec> {
             ],
             "cost": {"kind": "abs", "surfaces": ["asphalt_dry", "asphalt_wet", "snow"]},
             "population": 12, "generations": 6, "seed": 1
+        }),
+        // Gao's reaching law on the double integrator: q and eps trade the reaching step
+        // against the width of the quasi-sliding band, which the chattering of u measures.
+        "tune-vss-gao-reaching" => json!({
+            "base": "vss-double-integrator-gao",
+            "genes": [
+                {"path": "controller.q", "min": 0.5, "max": 90.0, "log": true},
+                {"path": "controller.eps", "min": 0.05, "max": 20.0, "log": true}
+            ],
+            "cost": {"kind": "vss", "chatter_weight": 1.0},
+            "population": 12, "generations": 8, "seed": 1
         }),
         _ => return None,
     };

@@ -30,7 +30,7 @@ function harness({ answer = true } = {}) {
 test('the worker gets the compiled module, and a job its runs', async () => {
   const { engine, workers } = harness();
   await engine.ready;
-  assert.deepEqual(workers[0].sent[0], { type: 'init', module: 'MODULE' });
+  assert.deepEqual(workers[0].sent[0], { type: 'init', module: 'MODULE', lean: false });
   const chunks = [];
   const job = engine.run([{ key: 'a', config: {} }], { chunk: (m) => chunks.push(m), rejected: () => {} });
   assert.equal(workers[0].sent[1].type, 'run');
@@ -53,7 +53,7 @@ test('a silent worker is terminated and restarted, and the waiting job is told',
   advance(200);
   assert.equal(workers[0].terminated, true);
   assert.equal(workers.length, 2, 'a fresh worker replaces it');
-  assert.deepEqual(workers[1].sent[0], { type: 'init', module: 'MODULE' });
+  assert.deepEqual(workers[1].sent[0], { type: 'init', module: 'MODULE', lean: false });
   assert.match(failed, /did not answer within 1 s/);
   assert.equal(engine.restarts(), 1);
 });
@@ -84,4 +84,78 @@ test('play: one advance at a time, and the watchdog waits for its answer only', 
   assert.equal(job.advance(0.1), true);
   advance(1500);
   assert.equal(engine.restarts(), 1, 'an unanswered advance trips the watchdog');
+});
+
+/** Fake pool workers for a tuning of one gene: two generations of three individuals, the
+ * cost of x being 10 x, each answered after its own delay so the costs come back out of
+ * order; `told` records what the lead worker is told. */
+function tuningHarness({ reject = false } = {}) {
+  const workers = [];
+  const told = [];
+  let generation = 0;
+  const createWorker = () => {
+    const w = {
+      sent: [],
+      terminated: false,
+      postMessage(msg) {
+        this.sent.push(msg);
+        const reply = (data, ms = 0) => setTimeout(() => !this.terminated && this.onmessage({ data: { job: msg.job, ...data } }), ms);
+        if (msg.type === 'init') reply({ type: 'ready', presets: [], schema: [] });
+        else if (msg.type === 'tune-open') reply(reject ? { type: 'failed', message: 'genes.0.max must be > genes.0.min (2), got 1', field: 'genes.0.max' } : { type: 'tune-opened', genes: 1 });
+        else if (msg.type === 'tune-ask') reply({ type: 'tune-asked', unit: Float64Array.from(generation < 2 ? [0.3, 0.1, 0.2].map((x) => x + generation) : []) });
+        else if (msg.type === 'tune-eval') reply({ type: 'tune-cost', index: msg.index, cost: 10 * msg.unit[0] }, 20 * ((msg.index * 7) % 3));
+        else if (msg.type === 'tune-tell') {
+          told.push(msg.costs);
+          generation += 1;
+          reply({ type: 'tune-told', record: { generation: generation - 1 }, result: { best_cost: Math.min(...msg.costs) } });
+        }
+      },
+      terminate() { this.terminated = true; },
+    };
+    workers.push(w);
+    return w;
+  };
+  const timer = { setInterval: () => 1, clearInterval: () => {} };
+  const engine = createEngine({ createWorker, module: 'MODULE', timer });
+  return { engine, workers, told };
+}
+
+test('a tuning: every pool worker computes costs, the lead is told them in the order asked, and the pool ends', async () => {
+  const { engine, workers, told } = tuningHarness();
+  await engine.ready;
+  const progress = [];
+  const result = await new Promise((done, fail) => {
+    engine.tune({ generations: 1 }, { workers: 3, progress: (p) => progress.push(p), done, failed: fail, rejected: fail });
+  });
+  // In the order asked, though the answers came back in another.
+  assert.deepEqual(told.map((g) => g.map(Math.round)), [[3, 1, 2], [13, 11, 12]]);
+  assert.equal(Math.round(result.best_cost), 11);
+  const pool = workers.slice(1);
+  assert.equal(pool.length, 3);
+  for (const w of pool) {
+    assert.deepEqual(w.sent[0], { type: 'init', module: 'MODULE', lean: true });
+    assert.ok(w.sent.some((m) => m.type === 'tune-eval'), 'each worker of the pool computes costs');
+    assert.equal(w.terminated, true, 'the pool is closed at the end');
+  }
+  assert.equal(progress.at(-1).evaluations, 6);
+  assert.equal(progress.at(-1).total, 6);
+  engine.close();
+});
+
+test('a tuning whose spec is refused says so with the field, and a cancel closes the pool', async () => {
+  const bad = tuningHarness({ reject: true });
+  await bad.engine.ready;
+  const refused = await new Promise((done, fail) => bad.engine.tune({ generations: 1 }, { workers: 2, rejected: done, done: fail, failed: fail }));
+  assert.deepEqual(refused, { message: 'genes.0.max must be > genes.0.min (2), got 1', field: 'genes.0.max' });
+  bad.engine.close();
+
+  const { engine, workers, told } = tuningHarness();
+  await engine.ready;
+  const t = engine.tune({ generations: 1 }, { workers: 2, done: () => assert.fail('a cancelled tuning does not finish') });
+  assert.equal(t.workers, 2);
+  t.cancel();
+  assert.ok(workers.slice(1).every((w) => w.terminated));
+  await new Promise((ok) => setTimeout(ok, 100));
+  assert.deepEqual(told, []);
+  engine.close();
 });

@@ -1,7 +1,9 @@
 // The main thread's side of the simulation workers: jobs, their messages, and a watchdog
 // that terminates and restarts a worker that stops answering, so no link, preset or
 // parameter can freeze the tab. The page has one worker per channel ('main' for the runs,
-// 'sweep' for the ABS delay sweep), each with its own instance of the one compiled module.
+// 'sweep' for the ABS delay sweep, 'tune-0', 'tune-1', ... for a tuning's pool), each with its
+// own instance of the one compiled module.
+import { runTuning } from './tune_client.js';
 
 /** How long a worker may stay silent while it owes an answer, ms. */
 export const ANSWER_BUDGET_MS = 4000;
@@ -31,14 +33,14 @@ export function createEngine({ createWorker, module, budgetMs = ANSWER_BUDGET_MS
     ch.worker.onerror = (ev) => fail(ch, `the simulation worker stopped: ${ev.message ?? ev}`);
     ch.heard = clock();
     ch.owed = 1; // the answer to init
-    ch.worker.postMessage({ type: 'init', module });
+    ch.worker.postMessage({ type: 'init', module, lean: ch.name !== 'main' });
   }
 
   function receive(ch, msg) {
     ch.heard = clock();
     if (msg.type === 'ready') {
       ch.owed = Math.max(0, ch.owed - 1);
-      if (ch.name === 'main') readyResolve({ presets: msg.presets, schema: msg.schema });
+      if (ch.name === 'main') readyResolve({ presets: msg.presets, schema: msg.schema, tuningSpecs: msg.tuningSpecs ?? {} });
       return;
     }
     const job = ch.jobs.get(msg.job);
@@ -159,6 +161,23 @@ export function createEngine({ createWorker, module, budgetMs = ANSWER_BUDGET_MS
     return { cancel: () => j.cancel() };
   }
 
+  /** Terminates the worker of channel `name` (a tuning's pool member); its jobs end. */
+  function closeChannel(name) {
+    const ch = channels.get(name);
+    if (!ch) return;
+    for (const j of ch.jobs.values()) j.done = true;
+    ch.jobs.clear();
+    ch.worker.terminate();
+    channels.delete(name);
+  }
+
+  /** Sends `msg` for job `j` on `ch`, which then owes an answer. */
+  function send(ch, j, msg, transfer = []) {
+    j.waiting = true;
+    ch.heard = clock();
+    ch.worker.postMessage({ ...msg, job: j.id }, transfer);
+  }
+
   function close() {
     timer.clearInterval(watch);
     for (const ch of channels.values()) ch.worker.terminate();
@@ -166,5 +185,8 @@ export function createEngine({ createWorker, module, budgetMs = ANSWER_BUDGET_MS
   }
 
   channel('main');
-  return { ready, run, sweep, close, restarts: () => [...channels.values()].reduce((n, c) => n + c.restarts, 0) };
+  /** A tuning on a pool of workers (tune_client.js). */
+  const tune = (spec, hooks) => runTuning({ channel, job, send, closeChannel }, spec, hooks);
+
+  return { ready, run, sweep, tune, close, restarts: () => [...channels.values()].reduce((n, c) => n + c.restarts, 0) };
 }

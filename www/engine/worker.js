@@ -3,18 +3,20 @@
 // between slices the worker reads its messages, so a new job replaces the one in flight (the
 // latest edit wins) and a cancel stops it at once.
 //
-// Messages in:  {type: 'init', module}                       (a compiled WebAssembly.Module)
+// Messages in:  {type: 'init', module, lean}                 (a compiled WebAssembly.Module)
 //               {type: 'run', job, runs: [{key, config}], play}
 //               {type: 'advance', job, seconds}              (play: advance every run)
 //               {type: 'sweep', job, configs}                (a sweep: each config run to its end)
 //               {type: 'cancel', job}
-// Messages out: {type: 'ready', presets, schema}
+//               tuning messages: see tuning.js
+// Messages out: {type: 'ready', presets, schema, tuningSpecs}
 //               {type: 'rejected', job, message, field}       (the first run's config is invalid;
 //                                                              the job in flight goes on)
 //               {type: 'chunk', job, parts: [...], skipped, done, progress}
 //               {type: 'sweep', job, summaries, progress, done}
 //               {type: 'failed', job, message}
-import { initSync, presets, schema, Simulation } from '../pkg/smclab.js';
+import { initSync, presets, schema, Simulation, tuning_specs } from '../pkg/smclab.js';
+import { handleTuning } from './tuning.js';
 
 const SLICE_MS = 12; // work per slice before the worker reads its messages again
 const MAX_FIRST_STEPS = 200;
@@ -174,7 +176,8 @@ self.onmessage = ({ data: msg }) => {
     switch (msg.type) {
       case 'init':
         initSync({ module: msg.module });
-        self.postMessage({ type: 'ready', presets: presets(), schema: schema() });
+        // A pool worker (`lean`) needs no presets or schema: it only computes costs.
+        self.postMessage(msg.lean ? { type: 'ready' } : { type: 'ready', presets: presets(), schema: schema(), tuningSpecs: tuning_specs() });
         break;
       case 'run':
         start(msg);
@@ -195,6 +198,7 @@ self.onmessage = ({ data: msg }) => {
         }
         break;
       default:
+        handleTuning(msg, (m, transfer) => self.postMessage(m, transfer));
         break;
     }
   } catch (e) {
