@@ -88,13 +88,12 @@ mod cli {
             /// tracking, abs or vss; all labs when absent.
             lab: Option<String>,
         },
-        /// Stopping distance and ratio to ideal of every ABS controller on every built-in surface
-        /// from 100 km/h (quarter car, tau 10 ms, T_d 5 ms), as JSON.
         /// Tune a configuration by a genetic algorithm (or random search): the best genes, the
         /// best configuration and the cost history as JSON on stdout, progress on stderr.
         Tune {
             /// A tuning spec file (JSON) or a built-in spec: tune-sphere-4d,
-            /// tune-rosenbrock-4d, tune-example1-gains.
+            /// tune-rosenbrock-4d, tune-example1-gains, tune-abs-fuzzy-scaling,
+            /// tune-vss-gao-reaching.
             spec: String,
             /// Change one field of the spec: --set generations=5.
             #[arg(long = "set", value_name = "PATH=VALUE")]
@@ -111,6 +110,8 @@ mod cli {
             #[arg(long)]
             threads: Option<usize>,
         },
+        /// Stopping distance and ratio to ideal of every ABS controller on every built-in surface
+        /// from 100 km/h (quarter car, tau 10 ms, T_d 5 ms), as JSON.
         AbsTable {
             /// What the controllers sense: `realistic` (tone wheels, accelerometer, pressure
             /// sensor, estimated speed) or `ideal` (the true state).

@@ -290,7 +290,7 @@ impl Simulation {
 }
 
 /// The built-in tuning specs as `{name: spec}` (docs/tuning.md).
-#[wasm_bindgen]
+#[wasm_bindgen(js_name = tuningSpecs)]
 pub fn tuning_specs() -> Result<JsValue, JsValue> {
     let specs: serde_json::Map<String, serde_json::Value> = crate::tune::builtin::NAMES
         .iter()

@@ -180,9 +180,22 @@ fn every_subcommand_has_help() {
         );
     }
     let out = smclab(&["--help"]);
-    assert!(String::from_utf8(out.stdout)
-        .unwrap()
-        .contains("Exit codes: 0 completed, 2 bad input, 3 diverged, 4 stopped at a limit"));
+    let top = String::from_utf8(out.stdout).unwrap();
+    assert!(top.contains("Exit codes: 0 completed, 2 bad input, 3 diverged, 4 stopped at a limit"));
+    // Each subcommand has its own description in the list, and only its own.
+    for (sub, starts) in [
+        ("tune", "Tune a configuration"),
+        ("abs-table", "Stopping distance and ratio to ideal"),
+    ] {
+        let line = top
+            .lines()
+            .find(|l| l.trim_start().starts_with(&format!("{sub} ")))
+            .unwrap_or_else(|| panic!("{sub} is not listed: {top}"));
+        assert!(
+            line.split_once(sub).unwrap().1.trim_start().starts_with(starts),
+            "{line}"
+        );
+    }
     let out = smclab(&["frobnicate"]);
     assert_eq!(out.status.code(), Some(2), "a usage error exits 2");
 }

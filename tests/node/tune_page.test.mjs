@@ -6,7 +6,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
 import { start, open, waitDone } from './browser.mjs';
-import { initSync, tuning_specs, Tuner } from '../../www/pkg/smclab.js';
+import { initSync, tuningSpecs, Tuner } from '../../www/pkg/smclab.js';
 
 let run;
 before(async () => { run = await start(); });
@@ -15,7 +15,7 @@ after(async () => { await run?.close(); });
 /** The spec `name` told in order in this thread: the reference result. */
 async function sequential(name) {
   initSync({ module: await readFile(new URL('../../www/pkg/smclab_bg.wasm', import.meta.url)) });
-  const tuner = new Tuner(tuning_specs()[name]);
+  const tuner = new Tuner(tuningSpecs()[name]);
   const g = tuner.genes();
   while (!tuner.done()) {
     const flat = tuner.ask();

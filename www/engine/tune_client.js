@@ -16,12 +16,13 @@ export function poolSize(n = globalThis.navigator?.hardwareConcurrency) {
  * Runs tuning `spec` (a spec object, validated by the wasm module) on `workers` workers.
  * `engine`: `{channel(name), job(ch, hooks), send(ch, job, msg, transfer), closeChannel(name)}`.
  * Hooks: `rejected({message, field})` (the spec is invalid), `progress({evaluations, total,
- * perSecond})` after every cost, `generation(record, result)` after every generation,
+ * perSecond})` after every cost (the rate since the first generation was asked, after the
+ * workers started), `generation(record, result)` after every generation,
  * `done(result)`, `failed(message)`. Returns `{workers, cancel()}`.
  */
 export function runTuning(engine, spec, { workers, rejected, progress, generation, done, failed }) {
   const n = poolSize(workers);
-  const started = performance.now();
+  let started = null; // when the first generation was asked: the pool's start-up is not counted
   let over = false;
   let opened = 0;
   let genes = 0;
@@ -76,6 +77,7 @@ export function runTuning(engine, spec, { workers, rejected, progress, generatio
           stop(() => done?.(result));
           return;
         }
+        started ??= performance.now();
         rows = [];
         for (let i = 0; i < msg.unit.length; i += genes) rows.push(msg.unit.slice(i, i + genes));
         costs = new Array(rows.length);

@@ -15,7 +15,7 @@
 //               {type: 'chunk', job, parts: [...], skipped, done, progress}
 //               {type: 'sweep', job, summaries, progress, done}
 //               {type: 'failed', job, message}
-import { initSync, presets, schema, Simulation, tuning_specs } from '../pkg/smclab.js';
+import { initSync, presets, schema, Simulation, tuningSpecs } from '../pkg/smclab.js';
 import { handleTuning } from './tuning.js';
 
 const SLICE_MS = 12; // work per slice before the worker reads its messages again
@@ -177,7 +177,7 @@ self.onmessage = ({ data: msg }) => {
       case 'init':
         initSync({ module: msg.module });
         // A pool worker (`lean`) needs no presets or schema: it only computes costs.
-        self.postMessage(msg.lean ? { type: 'ready' } : { type: 'ready', presets: presets(), schema: schema(), tuningSpecs: tuning_specs() });
+        self.postMessage(msg.lean ? { type: 'ready' } : { type: 'ready', presets: presets(), schema: schema(), tuningSpecs: tuningSpecs() });
         break;
       case 'run':
         start(msg);

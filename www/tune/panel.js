@@ -13,6 +13,9 @@ const num = (v) => {
   if (v === null || v === undefined || !Number.isFinite(v)) return '—';
   return Math.abs(v) >= 1e4 || (Math.abs(v) < 1e-3 && v !== 0) ? v.toExponential(3) : v.toPrecision(4);
 };
+/** How often the progress bar and the status line are redrawn, ms. */
+const PROGRESS_MS = 250;
+
 /** A cost for the log chart: none (a gap) when it is not positive and finite. */
 const plotted = (v) => (Number.isFinite(v) && v > 0 ? v : null);
 
@@ -54,6 +57,7 @@ export function mountTunePanel(host, { controller, engine, specs, fields }) {
   let running = null;
   let result = null;
   let baseName = '';
+  let rate = 0; // evaluations per second of the last tuning
 
   function load(name) {
     const spec = structuredClone(Object.fromEntries(mine)[name]);
@@ -81,6 +85,7 @@ export function mountTunePanel(host, { controller, engine, specs, fields }) {
     box.dataset.state = state;
     box.dataset.bestCost = result ? String(result.best_cost) : '';
     box.dataset.baseCost = result ? String(result.base_cost) : '';
+    box.dataset.rate = String(rate);
     startBtn.textContent = 'Start tuning';
     status.textContent = text;
     applyBtn.disabled = !result?.best_genes;
@@ -122,7 +127,17 @@ export function mountTunePanel(host, { controller, engine, specs, fields }) {
     status.textContent = `Starting ${workers} workers…`;
     const generations = spec.generations + 1;
     let told = 0;
-    let rate = 0;
+    rate = 0;
+    let latest = null;
+    let shown = null;
+    const showProgress = () => {
+      shown = null;
+      if (!latest || box.dataset.state !== 'running') return;
+      const { evaluations, total, perSecond, generation } = latest;
+      bar.value = evaluations / Math.max(total, 1);
+      const left = (total - evaluations) / Math.max(perSecond, 1e-9);
+      status.textContent = `Generation ${generation} of ${generations} · ${evaluations} of ${total} evaluations · ${perSecond.toPrecision(3)} evaluations/s on ${workers} workers · about ${left < 1 ? '<1' : left.toFixed(0)} s left`;
+    };
     running = engine.tune(spec, {
       workers,
       rejected: ({ message, field }) => {
@@ -130,10 +145,10 @@ export function mountTunePanel(host, { controller, engine, specs, fields }) {
         finish('rejected', 'The spec was not valid.');
       },
       progress: ({ evaluations, total, perSecond }) => {
-        bar.value = evaluations / Math.max(total, 1);
         rate = perSecond;
-        const left = (total - evaluations) / Math.max(perSecond, 1e-9);
-        status.textContent = `Generation ${Math.min(told + 1, generations)} of ${generations} · ${evaluations} of ${total} evaluations · ${perSecond.toPrecision(3)} evaluations/s on ${workers} workers · about ${left < 1 ? '<1' : left.toFixed(0)} s left`;
+        latest = { evaluations, total, perSecond, generation: Math.min(told + 1, generations) };
+        // At most a few times a second: each update costs the page a layout.
+        if (!shown) shown = setTimeout(showProgress, PROGRESS_MS);
       },
       generation: (record, r) => {
         told += 1;
