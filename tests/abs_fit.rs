@@ -1,7 +1,7 @@
 //! Surface identification on any road (issue 11, part 2): the Burckhardt curve fitted online
 //! steers the target slip to the fitted optimum, on roads outside the seven built-in surfaces
-//! as well as on them. These runs use ideal sensors (the fit alone); with realistic sensors
-//! the fit is not yet within 3 % on every road (docs/abs-sensors.md).
+//! as well as on them, with ideal sensors (the fit alone) and with realistic ones (the issue's
+//! target, docs/abs-sensors.md).
 
 mod common;
 
@@ -22,6 +22,11 @@ fn road_of(c: [f64; 3]) -> Value {
 /// Surface identification by `method` on the road `c`: the ratio to ideal and the fitted
 /// optimum.
 fn run_on(c: [f64; 3], method: &str) -> (f64, Option<f64>) {
+    run_sensed(c, method, json!("ideal"))
+}
+
+/// The same with the sensors `sensors`.
+fn run_sensed(c: [f64; 3], method: &str, sensors: Value) -> (f64, Option<f64>) {
     let config = abs_preset(
         "abs-dry-smc",
         &[
@@ -29,23 +34,40 @@ fn run_on(c: [f64; 3], method: &str) -> (f64, Option<f64>) {
             ("controller.id_method", json!(method)),
             ("road.0.surface", json!("table")),
             ("road.0.table", road_of(c)),
-            ("sensors", json!("ideal")),
+            ("sensors", sensors),
         ],
     );
     let (_, s) = run_abs(&config);
     (s.ratio_to_ideal.unwrap(), s.wheels[0].fitted_optimum_slip)
 }
 
+/// The five roads outside the catalogue: optimum slips 0.082, 0.184, 0.275 (the issue's
+/// road), 0.381 and 0.476.
+const ROADS: [[f64; 3]; 5] = [
+    [1.0, 55.0, 0.6],
+    [0.6, 20.0, 0.3],
+    [0.9, 12.0, 0.4],
+    [1.2, 9.0, 0.35],
+    [1.0, 7.0, 0.25],
+];
+
+#[test]
+fn with_realistic_sensors_the_fit_stops_within_3_percent_off_the_catalogue() {
+    // Tone wheels, a biased accelerometer and the estimated speed, through the wheel filter:
+    // every road, five noise seeds (the worst was 1.0297, on the road of optimum 0.184).
+    for c in ROADS {
+        for seed in 1..=5 {
+            let sensors = json!({"mode": "realistic", "seed": seed});
+            let (ratio, fitted) = run_sensed(c, "fit", sensors);
+            assert!(ratio < 1.03, "{c:?}, seed {seed}: {ratio} x ideal");
+            assert!(fitted.is_some());
+        }
+    }
+}
+
 #[test]
 fn the_fit_stops_within_3_percent_on_roads_outside_the_catalogue() {
-    // Optimum slips 0.082, 0.184, 0.275 (the issue's road), 0.381 and 0.476.
-    for c in [
-        [1.0, 55.0, 0.6],
-        [0.6, 20.0, 0.3],
-        [0.9, 12.0, 0.4],
-        [1.2, 9.0, 0.35],
-        [1.0, 7.0, 0.25],
-    ] {
+    for c in ROADS {
         let optimum = smclab::abs::curve_fit::optimum(c, [0.0, 1.0]);
         let (ratio, fitted) = run_on(c, "fit");
         assert!(ratio < 1.03, "{c:?}: {ratio} x ideal");

@@ -48,10 +48,11 @@ fn ideal_sensing_estimates_nothing() {
 }
 
 #[test]
-fn the_speed_error_follows_the_accelerometer_bias() {
-    // Exact sensors but for the bias: the error grows with it, about bias x stop time.
-    let exact =
-        json!({"accel_bias": 0.0, "accel_noise": 0.0, "edge_jitter": 0.0, "pressure_noise": 0.0});
+fn without_the_wheel_filter_the_speed_error_follows_the_accelerometer_bias() {
+    // Exact sensors but for the bias, read without the wheel filter (so the bias is not
+    // learnt): the error grows with it, about bias x stop time.
+    let exact = json!({"accel_bias": 0.0, "accel_noise": 0.0, "edge_jitter": 0.0,
+        "pressure_noise": 0.0, "wheel_observer": false});
     let base = sensed(&[("sensors", exact.clone())]);
     let mut biased = exact.clone();
     biased["accel_bias"] = json!(0.2);
@@ -71,6 +72,28 @@ fn the_speed_error_follows_the_accelerometer_bias() {
     big["accel_bias"] = json!(1.0);
     let r_big = sensed(&[("sensors", big)]).ratio_to_ideal.unwrap();
     assert!(r_big > base.ratio_to_ideal.unwrap() + 0.05, "{r_big}");
+}
+
+#[test]
+fn the_wheel_filter_lets_the_estimator_learn_the_bias() {
+    // The same 1 m/s^2 bias with the wheel filter (the default): the car's deceleration from
+    // the filtered tyre forces tells the bias, so the estimate stays within 0.4 m/s and the
+    // stop within 1.5 % of the unbiased one; with the learning off it costs 26 %.
+    let exact = json!({"accel_bias": 0.0, "accel_noise": 0.0, "edge_jitter": 0.0,
+        "pressure_noise": 0.0});
+    let r0 = sensed(&[("sensors", exact.clone())])
+        .ratio_to_ideal
+        .unwrap();
+    let mut big = exact;
+    big["accel_bias"] = json!(1.0);
+    let learnt = sensed(&[("sensors", big.clone())]);
+    let err = learnt.estimated_speed_max_error.unwrap();
+    assert!(err < 0.4, "max |v_ref - v| = {err}");
+    let r1 = learnt.ratio_to_ideal.unwrap();
+    assert!(r1 < r0 + 0.015, "{r1} against {r0}");
+    big["bias_filter"] = json!(0.0);
+    let r_off = sensed(&[("sensors", big)]).ratio_to_ideal.unwrap();
+    assert!(r_off > r0 + 0.2, "{r_off} against {r0}");
 }
 
 #[test]
@@ -109,8 +132,29 @@ fn the_sensor_settings_have_named_errors() {
     refuse("sensors.pressure_noise", json!(-1));
     refuse("sensors.estimator_gain", json!(-1));
     refuse("sensors.free_rolling_pressure", json!(-1));
+    refuse("sensors.observer_torque_noise", json!(0));
+    refuse("sensors.bias_filter", json!(-1));
+    let e = refuse("sensors.wheel_observer", json!(3));
+    assert!(e.contains("sensors.wheel_observer"), "{e}");
     let e = refuse("sensors.mode", json!("perfect"));
     assert!(e.contains("perfect"), "{e}");
     let e = refuse("sensors", json!("perfect"));
     assert!(e.contains("\"ideal\", \"realistic\""), "{e}");
+}
+
+#[test]
+fn with_realistic_sensors_the_identifying_law_stops_within_3_percent_on_every_surface() {
+    // The target on the built-in surfaces: from 100 km/h, quarter car, tau = 10 ms,
+    // T_d = 5 ms, the law not told the surface, the sensors realistic (five noise seeds).
+    for (short, _) in smclab::abs::presets::SURFACE_NAMES {
+        for seed in 1..=5 {
+            let s = run_abs(&abs_preset(
+                &format!("abs-{short}-id"),
+                &[("sensors", json!({"mode": "realistic", "seed": seed}))],
+            ))
+            .1;
+            let ratio = s.ratio_to_ideal.unwrap();
+            assert!(ratio < 1.03, "{short}, seed {seed}: {ratio} x ideal");
+        }
+    }
 }

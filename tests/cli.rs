@@ -192,7 +192,11 @@ fn every_subcommand_has_help() {
             .find(|l| l.trim_start().starts_with(&format!("{sub} ")))
             .unwrap_or_else(|| panic!("{sub} is not listed: {top}"));
         assert!(
-            line.split_once(sub).unwrap().1.trim_start().starts_with(starts),
+            line.split_once(sub)
+                .unwrap()
+                .1
+                .trim_start()
+                .starts_with(starts),
             "{line}"
         );
     }

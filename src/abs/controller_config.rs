@@ -88,7 +88,7 @@ pub struct AbsControllerConfig {
     pub search_range: [f64; 2],
     /// Surface identification: the inner law.
     pub id_inner: InnerKind,
-    /// Surface identification: forgetting time, s.
+    /// Surface identification by the catalogue: forgetting time of the misfit sums, s.
     pub id_forgetting: f64,
     /// Surface identification: least slip of a sample used.
     pub id_min_slip: f64,
@@ -101,6 +101,11 @@ pub struct AbsControllerConfig {
     /// Surface identification by fit: frequency of the dither, Hz.
     #[serde(default = "default_id_dither_hz")]
     pub id_dither_hz: f64,
+    /// Surface identification by fit: forgetting time of the curve's estimators, s (longer
+    /// than the catalogue's, since a fit of three coefficients needs more samples than a
+    /// choice among seven curves; a road change is followed more slowly).
+    #[serde(default = "default_id_fit_forgetting")]
+    pub id_fit_forgetting: f64,
     /// Delay compensation: the law sees the wheel predicted over the transport delay
     /// ([`crate::abs::predictor`]).
     #[serde(default)]
@@ -116,7 +121,11 @@ fn default_id_method() -> IdMethod {
 }
 
 fn default_id_dither() -> f64 {
-    0.03
+    0.02
+}
+
+fn default_id_fit_forgetting() -> f64 {
+    1.0
 }
 
 fn default_id_dither_hz() -> f64 {
@@ -151,6 +160,7 @@ impl Default for AbsControllerConfig {
             id_method: default_id_method(),
             id_dither: default_id_dither(),
             id_dither_hz: default_id_dither_hz(),
+            id_fit_forgetting: default_id_fit_forgetting(),
             predictor: false,
             predictor_slope: default_predictor_slope(),
         }
@@ -261,6 +271,7 @@ impl AbsControllerConfig {
                     id = id.with_fit(
                         check::within(&f("id_dither"), c.id_dither, 0.0, 0.2)?,
                         check::within(&f("id_dither_hz"), c.id_dither_hz, 0.01, 100.0)?,
+                        check::within(&f("id_fit_forgetting"), c.id_fit_forgetting, 1e-3, 100.0)?,
                     );
                 }
                 AbsController::SurfaceId(Box::new(id))

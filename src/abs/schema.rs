@@ -215,8 +215,12 @@ pub fn schema() -> LabSchema {
         number("controller.id_forgetting", "forget")
             .unit("s")
             .positive()
-            .when(identification())
-            .group(l),
+            .when(vec![
+                is("controller.kind", &["surface_id"]),
+                is("controller.id_method", &["catalogue"]),
+            ])
+            .group(l)
+            .help("forgetting time of the catalogue's misfit sums"),
         number("controller.id_min_slip", "least slip")
             .within(0.0, 0.5)
             .when(identification()),
@@ -250,6 +254,12 @@ pub fn schema() -> LabSchema {
             .within(0.01, 100.0)
             .when(fitting())
             .group(l),
+        number("controller.id_fit_forgetting", "fit forget")
+            .unit("s")
+            .within(1e-3, 100.0)
+            .when(fitting())
+            .group(l)
+            .help("forgetting time of the fitted curve's estimators"),
         number("cut_out_speed", "cut-out")
             .unit("m/s")
             .non_negative()
@@ -370,6 +380,23 @@ fn sensors() -> Vec<Field> {
             .within(0.0, 50.0)
             .when(real())
             .group(g),
+        field("sensors.wheel_observer", "wheel filter", FieldKind::Bool)
+            .bool_labels("Kalman filter of ω and tyre torque", "off: the tone wheel's last interval")
+            .when(real())
+            .group(g)
+            .help("the laws read each wheel through a filter of its speed and tyre torque"),
+        number("sensors.observer_torque_noise", "torque noise")
+            .unit("N m/√s")
+            .within(1.0, 1e8)
+            .when(real())
+            .group(g)
+            .help("the filter's random walk of the tyre torque: larger follows faster"),
+        number("sensors.bias_filter", "bias τ")
+            .unit("s")
+            .within(0.0, 100.0)
+            .when(real())
+            .group(g)
+            .help("time constant of learning the accelerometer's bias from the observed tyre forces (0: off)"),
         number("sensors.estimator_gain", "v_ref gain")
             .unit("1/s")
             .within(0.0, 1e5)

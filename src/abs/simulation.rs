@@ -148,6 +148,8 @@ impl AbsSim {
                 wheels,
                 (v0 / model.vehicle.wheel_radius).min(model.omega_max),
                 v0,
+                model.inertia,
+                &model.gain,
             ),
             max_speed_error: None,
             current: vec![idle; wheels],
@@ -333,11 +335,10 @@ impl AbsSim {
         let upper = self.run.driver.pressure_at(self.time());
         if self.step % self.hold_steps == 0 {
             let (t, period) = (self.time(), self.run.controller_period);
-            let radius = self.model.vehicle.wheel_radius;
             let p = self.wheel_states(1);
             if let Some(s) = &mut self.sensors {
                 let p = &p[..self.model.wheels];
-                let v_ref = s.sample(t, period, -self.last.decel, p, radius);
+                let v_ref = s.sample(t, period, -self.last.decel, p, &self.model.vehicle);
                 if v_ref >= self.run.cut_out_speed {
                     let err = (v_ref - self.y[1]).abs();
                     self.max_speed_error = Some(self.max_speed_error.map_or(err, |m| m.max(err)));

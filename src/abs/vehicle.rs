@@ -114,17 +114,29 @@ impl Vehicle {
         }
     }
 
+    /// The deceleration under a sum `tire` of the wheel units' tyre forces, N, at speed `v`:
+    /// `(tire + drag + rolling + grade) / m`, the balance of [`Self::forces`] read the other
+    /// way (for the ABS unit's model of its car).
+    pub fn decel_under(&self, tire: f64, v: f64) -> f64 {
+        (tire + self.external(v)) / self.translational_mass()
+    }
+
+    /// The resistances and the grade's pull on the translational mass, N.
+    fn external(&self, v: f64) -> f64 {
+        let (cos, sin) = self.cos_sin_grade();
+        let share = self.translational_mass() / self.mass;
+        share
+            * (0.5 * self.air_density * self.drag_area * v * v
+                + self.rolling_resistance * self.mass * self.g * cos
+                + self.mass * self.g * sin)
+    }
+
     /// Solves the longitudinal balance for friction coefficients `mu` of the wheel units at
     /// speed `v`: `m decel = sum mu_i N_i(decel) + drag + rolling + grade`. With load
     /// transfer the loads depend on the deceleration; the balance is linear in it.
     pub fn forces(&self, mu: [f64; 2], v: f64) -> Forces {
-        let (cos, sin) = self.cos_sin_grade();
         let m = self.translational_mass();
-        let share = m / self.mass;
-        let external = share
-            * (0.5 * self.air_density * self.drag_area * v * v
-                + self.rolling_resistance * self.mass * self.g * cos
-                + self.mass * self.g * sin);
+        let external = self.external(v);
         let decel = match self.form {
             Form::QuarterCar | Form::Mathworks => {
                 (mu[0] * self.normal_loads(0.0)[0] + external) / m

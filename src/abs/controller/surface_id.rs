@@ -9,6 +9,11 @@ use crate::abs::brake::Command;
 use crate::abs::curve_fit::{CurveFit, FittedCurve};
 use crate::abs::friction::{FrictionTable, SURFACES};
 
+/// Samples taken before the first choice of a surface: 20 ms at 1 kHz, long enough that the
+/// friction estimate of a sensed wheel has followed the onset of braking (with 10, a lagging
+/// estimate at the onset looked like a low-friction road on dry cobblestone).
+const MIN_SAMPLES: usize = 20;
+
 /// The fit method: the Burckhardt curve fitted online, the target slip at its optimum with a
 /// dither, so that the samples straddle the peak.
 #[derive(Clone, Debug)]
@@ -18,6 +23,8 @@ struct FitMethod {
     dither: f64,
     /// Its frequency, Hz.
     hz: f64,
+    /// Forgetting time of the curve's estimators, s.
+    forgetting: f64,
     /// The target before the first fit.
     start: f64,
 }
@@ -73,11 +80,12 @@ impl SurfaceId {
 
     /// The fit method instead of the catalogue: the target slip follows the optimum of the
     /// Burckhardt curve fitted so far (within `[0.03, 0.6]`), plus `dither sin(2 pi hz t)`.
-    pub fn with_fit(mut self, dither: f64, hz: f64) -> Self {
+    pub fn with_fit(mut self, dither: f64, hz: f64, forgetting: f64) -> Self {
         self.fit = Some(FitMethod {
             curve: CurveFit::new([0.03, 0.6]),
             dither,
             hz,
+            forgetting,
             start: self.target(),
         });
         self
@@ -105,10 +113,10 @@ impl SurfaceId {
     /// The fit method's sample: the curve updated, the target moved.
     fn observe_fit(&mut self, m: &Measurement) {
         let usable = m.slip >= self.min_slip && m.slip <= 0.95 && m.v >= 1.0;
-        let beta = libm::exp(-m.period / self.forgetting);
         let Some(fit) = self.fit.as_mut() else {
             return;
         };
+        let beta = libm::exp(-m.period / fit.forgetting);
         if usable {
             let mu = m.mu_estimate();
             self.mu = Some(mu);
@@ -151,7 +159,7 @@ impl SurfaceId {
             *r = beta * *r + d * d;
         }
         self.samples += 1;
-        if self.samples < 10 {
+        if self.samples < MIN_SAMPLES {
             return self.best;
         }
         let (k, r) = self
@@ -206,7 +214,8 @@ mod tests {
             gain: 40.0,
             boundary: 0.05,
         };
-        let mut id = SurfaceId::new(InnerLaw::SlidingMode(inner), 0.2, 0.02).with_fit(0.05, 4.0);
+        let mut id =
+            SurfaceId::new(InnerLaw::SlidingMode(inner), 0.2, 0.02).with_fit(0.05, 4.0, 0.2);
         let mut m = wheel(20.0, 0.15);
         m.omega_dot = 0.0;
         // The wheel follows the target exactly: the slip is where the law last aimed.

@@ -6,11 +6,14 @@
 pub mod reference_speed;
 pub mod settings;
 pub mod tone_wheel;
+pub mod wheel_observer;
 
 pub use reference_speed::ReferenceSpeed;
 pub use settings::{SensorMode, SensorsConfig};
 pub use tone_wheel::ToneWheel;
+pub use wheel_observer::WheelObserver;
 
+use crate::abs::vehicle::Vehicle;
 use crate::rng::normal;
 
 /// Random streams of the sensors (the tone wheels take `TONE + 2 w`).
@@ -37,6 +40,8 @@ pub struct Sensors {
     accel: f64,
     /// The last pressure readings, bar.
     pressure: Vec<f64>,
+    /// The wheels' speed and torque filters (none: the laws read the tone wheels directly).
+    observers: Vec<WheelObserver>,
 }
 
 /// One sample of the sensed signals of a wheel unit and the vehicle.
@@ -57,7 +62,15 @@ pub struct Reading {
 impl Sensors {
     /// Realistic sensors on `wheels` units turning at `omega0` with the car at `v0`; None for
     /// ideal sensors.
-    pub fn new(config: &SensorsConfig, wheels: usize, omega0: f64, v0: f64) -> Option<Self> {
+    /// `inertia` and `gains` (N m/bar) describe the wheel units for their observers.
+    pub fn new(
+        config: &SensorsConfig,
+        wheels: usize,
+        omega0: f64,
+        v0: f64,
+        inertia: f64,
+        gains: &[f64],
+    ) -> Option<Self> {
         if config.mode == SensorMode::Ideal {
             return None;
         }
@@ -76,10 +89,33 @@ impl Sensors {
                     )
                 })
                 .collect(),
-            reference: ReferenceSpeed::new(v0, c.estimator_gain),
+            reference: ReferenceSpeed::new(
+                v0,
+                c.estimator_gain,
+                if c.wheel_observer { c.bias_filter } else { 0.0 },
+            ),
             samples: 0,
             accel: 0.0,
             pressure: vec![0.0; wheels],
+            observers: if c.wheel_observer {
+                gains[..wheels]
+                    .iter()
+                    .map(|&g| {
+                        WheelObserver::new(
+                            omega0,
+                            inertia,
+                            g,
+                            c.observer_torque_noise,
+                            c.pressure_noise,
+                            // A floor, so that exact edges still leave the filter a variance.
+                            c.edge_jitter.max(1e-7),
+                            c.teeth,
+                        )
+                    })
+                    .collect()
+            } else {
+                Vec::new()
+            },
         })
     }
 
@@ -92,7 +128,8 @@ impl Sensors {
     /// acceleration `v_dot`, the pressure sensors on the true pressures `p`, and the reference
     /// speed updated from them and the fastest wheel (radius `radius`). Returns the estimated
     /// speed.
-    pub fn sample(&mut self, t: f64, dt: f64, v_dot: f64, p: &[f64], radius: f64) -> f64 {
+    pub fn sample(&mut self, t: f64, dt: f64, v_dot: f64, p: &[f64], vehicle: &Vehicle) -> f64 {
+        let radius = vehicle.wheel_radius;
         let k = self.samples;
         self.samples += 1;
         let c = &self.config;
@@ -100,6 +137,17 @@ impl Sensors {
         for (w, (read, &p)) in self.pressure.iter_mut().zip(p).enumerate() {
             let noise = c.pressure_noise * normal(c.seed, PRESSURE + 2 * w as u64, k);
             *read = (p + noise).max(0.0);
+        }
+        for ((o, w), &p) in self
+            .observers
+            .iter_mut()
+            .zip(&self.wheels)
+            .zip(&self.pressure)
+        {
+            o.predict(dt, p);
+            let (edges, speed, mid) = w.interval();
+            o.correct(edges, speed, t - mid, p);
+            o.cap(w.bound(t));
         }
         let accel = self.accel;
         let free = self.pressure.iter().zip(&self.wheels).all(|(&p, w)| {
@@ -112,11 +160,26 @@ impl Sensors {
             .iter()
             .map(|w| w.speed(t) * radius)
             .fold(0.0, f64::max);
-        self.reference.update(self.accel, fastest, free, dt)
+        // With the wheels' filters, the car's deceleration from their tyre forces tells the
+        // accelerometer's bias.
+        let model = (!self.observers.is_empty()).then(|| {
+            let tire: f64 = self.observers.iter().map(|o| o.torque() / radius).sum();
+            -vehicle.decel_under(tire, self.reference.value())
+        });
+        self.reference.update(self.accel, fastest, free, dt, model)
     }
 
     /// Wheel `w`'s readings at `t`, after [`Self::sample`].
     pub fn read(&self, w: usize, t: f64) -> Reading {
+        if let Some(o) = self.observers.get(w) {
+            return Reading {
+                v: self.reference.value(),
+                v_dot: self.accel,
+                omega: o.omega(),
+                omega_dot: o.omega_dot(self.pressure[w]),
+                pressure: self.pressure[w],
+            };
+        }
         Reading {
             v: self.reference.value(),
             v_dot: self.accel,

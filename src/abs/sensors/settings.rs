@@ -40,6 +40,16 @@ pub struct SensorsConfig {
     /// Below this pressure reading on every wheel, the wheels count as rolling freely and the
     /// reference speed follows them both ways, bar.
     pub free_rolling_pressure: f64,
+    /// The laws read each wheel through a Kalman filter of its speed and tyre torque
+    /// ([`super::WheelObserver`]) rather than the tone wheel's last interval and its
+    /// differenced acceleration.
+    pub wheel_observer: bool,
+    /// The filter's random-walk intensity of the tyre torque, N m / s^(1/2).
+    pub observer_torque_noise: f64,
+    /// With the wheel observer: the time constant with which the reference speed learns the
+    /// accelerometer's bias from the car's deceleration under the observed tyre forces, s
+    /// (0: not learnt).
+    pub bias_filter: f64,
     /// Seed of the sensors' noise.
     pub seed: u64,
 }
@@ -52,7 +62,8 @@ impl Default for SensorsConfig {
 
 impl SensorsConfig {
     /// The realistic defaults: 48 teeth, 2 us edge jitter, a 5 ms acceleration filter, an
-    /// accelerometer with 0.05 m/s^2 noise and 0.05 m/s^2 bias, 0.5 bar pressure noise.
+    /// accelerometer with 0.05 m/s^2 noise and 0.05 m/s^2 bias, 0.5 bar pressure noise; the
+    /// wheel observer on (3000 N m/s^(1/2)) and the bias learnt over 0.3 s.
     pub fn realistic() -> Self {
         Self {
             mode: SensorMode::Realistic,
@@ -64,6 +75,9 @@ impl SensorsConfig {
             pressure_noise: 0.5,
             estimator_gain: 200.0,
             free_rolling_pressure: 1.0,
+            wheel_observer: true,
+            observer_torque_noise: 3e3,
+            bias_filter: 0.3,
             seed: 1,
         }
     }
@@ -96,6 +110,13 @@ impl SensorsConfig {
         check::within(&f("accel_bias"), self.accel_bias, -5.0, 5.0)?;
         check::within(&f("pressure_noise"), self.pressure_noise, 0.0, 50.0)?;
         check::within(&f("estimator_gain"), self.estimator_gain, 0.0, 1e5)?;
+        check::within(
+            &f("observer_torque_noise"),
+            self.observer_torque_noise,
+            1.0,
+            1e8,
+        )?;
+        check::within(&f("bias_filter"), self.bias_filter, 0.0, 100.0)?;
         check::within(
             &f("free_rolling_pressure"),
             self.free_rolling_pressure,

@@ -116,6 +116,21 @@ impl ToneWheel {
         self.speed > 0.0 && t - self.last_edge <= 2.0 * self.pitch / self.speed
     }
 
+    /// The last tooth interval: its number, its mean speed (rad/s) and its midpoint (s).
+    pub fn interval(&self) -> (u64, f64, f64) {
+        (self.edges, self.speed, self.mid)
+    }
+
+    /// The most the wheel can be turning at `t` without having reached its next edge, rad/s.
+    pub fn bound(&self, t: f64) -> f64 {
+        let since = t - self.last_edge;
+        if since > 0.0 {
+            self.pitch / since
+        } else {
+            f64::INFINITY
+        }
+    }
+
     /// Edges seen so far.
     pub fn edges(&self) -> u64 {
         self.edges
