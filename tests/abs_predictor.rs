@@ -112,4 +112,56 @@ fn the_prediction_is_refused_for_the_valve_laws_and_its_slope_is_checked() {
         e.to_string(),
         "controller.predictor_slope must be in [0, 200], got -1"
     );
+    let e = refuse("sliding_mode", "controller.predictor_slope_window", json!(20));
+    assert_eq!(
+        e.to_string(),
+        "controller.predictor_slope_window must be in [0, 10], got 20"
+    );
+}
+
+/// The best ratio over the delay-compensated laws on `surface` at T_d = 50 ms with realistic
+/// sensors (`window`: the slope regression's, None for the default), with or without the
+/// prediction.
+fn best_sensed(surface: &str, predictor: bool, window: Option<f64>) -> f64 {
+    ["sliding_mode", "fuzzy", "optimum_search", "surface_id"]
+        .iter()
+        .map(|kind| {
+            let config = abs_preset(
+                "abs-dry-smc",
+                &[
+                    ("road.0.surface", json!(surface)),
+                    ("brake.delay", json!(0.05)),
+                    ("controller.kind", json!(kind)),
+                    ("controller.predictor", json!(predictor)),
+                    ("controller.predictor_slope_window", json!(window)),
+                    ("sensors", json!("realistic")),
+                ],
+            );
+            run_abs(&config).1.ratio_to_ideal.unwrap()
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+#[test]
+fn on_sensed_signals_the_prediction_needs_its_slope_regressed() {
+    // With realistic sensors at T_d = 50 ms, the best of the four laws: without the
+    // prediction 1.116 (dry asphalt), 1.136 (wet), 1.153 (snow); with it and the slope by
+    // successive differences (the ideal-sensor estimate) worse, 1.16-1.38; with the slope
+    // regressed over 0.03 s (the default for sensed signals) 1.085 (the dead time's floor is
+    // 1.064), 1.054 and 1.026: within 5 % on snow, not yet on wet asphalt.
+    for (surface, target) in [("asphalt_dry", 1.09), ("asphalt_wet", 1.06), ("snow", 1.03)] {
+        let without = best_sensed(surface, false, None);
+        let differences = best_sensed(surface, true, Some(0.0));
+        let regressed = best_sensed(surface, true, None);
+        assert!(without > 1.1, "{surface}: {without} without the prediction");
+        assert!(
+            differences > without,
+            "{surface}: {differences} by differences"
+        );
+        assert!(regressed < target, "{surface}: {regressed} regressed");
+        assert!(
+            regressed < without - 0.03,
+            "{surface}: {without} -> {regressed}"
+        );
+    }
 }

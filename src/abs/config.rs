@@ -192,6 +192,8 @@ pub struct AbsModel {
     pub predictor: bool,
     /// The predictor's slope dF/dlambda before any sample, per newton of load.
     pub predictor_slope: f64,
+    /// The predictor's slope regression window, s (0: successive differences).
+    pub predictor_slope_window: f64,
     /// What the laws sense.
     pub sensors: SensorsConfig,
 }
@@ -300,6 +302,11 @@ impl AbsConfig {
             omega_max: v.omega_max,
             predictor: self.controller.predictor()?,
             predictor_slope: self.controller.predictor_slope()?,
+            predictor_slope_window: match self.controller.predictor_slope_window {
+                Some(w) => check::within("controller.predictor_slope_window", w, 0.0, 10.0)?,
+                None if self.sensors.is_ideal() => 0.0,
+                None => SENSED_SLOPE_WINDOW,
+            },
             sensors: {
                 self.sensors.validate()?;
                 self.sensors.clone()
@@ -307,6 +314,10 @@ impl AbsConfig {
         })
     }
 }
+
+/// The predictor's slope regression window with realistic sensors, s: over 0.03 to 0.1 s the
+/// stops at T_d = 50 ms differ by about their seed-to-seed spread (docs/abs-sensors.md).
+const SENSED_SLOPE_WINDOW: f64 = 0.03;
 
 impl VehicleConfig {
     fn build(&self) -> Result<Vehicle, ConfigError> {

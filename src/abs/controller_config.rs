@@ -114,6 +114,11 @@ pub struct AbsControllerConfig {
     /// load (a stiffness below the built-in curves' initial slopes of 18 to 31).
     #[serde(default = "default_predictor_slope")]
     pub predictor_slope: f64,
+    /// The predictor's slope from a regression of the tire force on the slip over this window,
+    /// s, rather than from successive samples (0). None: 0 with ideal sensors, 0.03 s with
+    /// realistic ones, whose successive differences are mostly noise.
+    #[serde(default)]
+    pub predictor_slope_window: Option<f64>,
 }
 
 fn default_id_method() -> IdMethod {
@@ -163,6 +168,7 @@ impl Default for AbsControllerConfig {
             id_fit_forgetting: default_id_fit_forgetting(),
             predictor: false,
             predictor_slope: default_predictor_slope(),
+            predictor_slope_window: None,
         }
     }
 }

@@ -8,9 +8,13 @@
 //! towards it and the pressure integrates `q`, the predictor keeping its own `q` from the
 //! commands that have already arrived. The wheel obeys
 //! `J omega' = F R - K_b P`. The tire force moves with the predicted slip along the local slope
-//! `dF/dlambda`, which is estimated from successive samples and low-pass filtered; the
-//! vehicle's deceleration is held at its measured value. The prediction runs one controller
-//! period at a time, with the lag's exact solution for a held target.
+//! `dF/dlambda`, which is estimated from successive samples and low-pass filtered, or, for
+//! sensed signals, by a regression of the force on the slip over a window; the vehicle's
+//! deceleration is held at its measured value. The pressure starts from the brake's model
+//! driven by the commands that have arrived (as a Smith predictor runs its plant model), not
+//! from the pressure reading, whose noise the prediction would carry over `T_d`. The
+//! prediction runs one controller period at a time, with the lag's exact solution for a held
+//! target.
 
 use std::collections::VecDeque;
 
@@ -22,6 +26,8 @@ use super::controller::Measurement;
 pub struct Predictor {
     /// Commands in flight: `T_d / period` of them.
     in_flight: VecDeque<Command>,
+    /// The controller period, s.
+    period: f64,
     /// The valve rate `q` the commands that arrived have built up, bar/s.
     q: f64,
     len: usize,
@@ -34,17 +40,31 @@ pub struct Predictor {
     slope: f64,
     /// The slope assumed before any sample, per newton of normal load.
     prior: f64,
+    /// The regression's window, s (0: successive differences), and its exponentially
+    /// weighted means of slip and force and (co)variances `[lambda, F, var lambda, cov]`.
+    window: f64,
+    stats: [f64; 4],
+    /// The pressure the arrived commands have built in the brake's model, bar, and the
+    /// driver's pressure that caps it.
+    p_model: f64,
+    driver: f64,
 }
+
+/// Least variance of the slip over the regression's window before its slope is used (a slip
+/// spread of 0.01): a steady slip says nothing about the curve's slope.
+const SLOPE_MIN_VARIANCE: f64 = 1e-4;
 
 impl Predictor {
     /// A prediction over `delay` for a controller of sample `period` and a brake of lag `lag`;
     /// the in-flight commands start at `initial`, and the slope dF/dlambda at `prior` times
-    /// the normal load until the samples estimate it.
-    pub fn new(delay: f64, period: f64, lag: f64, initial: f64, prior: f64) -> Self {
+    /// the normal load until the samples estimate it, by successive differences (`window` 0)
+    /// or by a regression over `window` seconds.
+    pub fn new(delay: f64, period: f64, lag: f64, initial: f64, prior: f64, window: f64) -> Self {
         let len = (delay / period).round() as usize;
         let decay = libm::exp(-period / lag);
         Self {
             in_flight: std::iter::repeat_n(Command::Pressure(initial), len).collect(),
+            period,
             q: 0.0,
             len,
             decay,
@@ -52,6 +72,10 @@ impl Predictor {
             last: None,
             slope: 0.0,
             prior,
+            window,
+            stats: [0.0; 4],
+            p_model: 0.0,
+            driver: f64::INFINITY,
         }
     }
 
@@ -60,11 +84,14 @@ impl Predictor {
     /// call also updates the slope estimate from `m`.
     pub fn predict(&mut self, m: &Measurement) -> Measurement {
         let h = m.period;
+        self.driver = m.driver;
         let force0 = m.tire_force();
         if self.last.is_none() {
             self.slope = self.prior * m.normal_load;
         }
-        if let Some((l0, f0)) = self.last {
+        if self.window > 0.0 {
+            self.regress(m.slip, force0, h);
+        } else if let Some((l0, f0)) = self.last {
             let dl = m.slip - l0;
             if dl.abs() > 1e-4 {
                 let s = (force0 - f0) / dl;
@@ -72,8 +99,11 @@ impl Predictor {
             }
         }
         self.last = Some((m.slip, force0));
+        if self.len == 0 {
+            return *m; // nothing in flight: the wheel acts on the command now
+        }
         let mut force = force0;
-        let (mut p, mut omega, mut v, mut q) = (m.pressure, m.omega, m.v, self.q);
+        let (mut p, mut omega, mut v, mut q) = (self.p_model, m.omega, m.v, self.q);
         for &command in &self.in_flight {
             let p_mean = match command {
                 Command::Pressure(target) => {
@@ -123,14 +153,42 @@ impl Predictor {
         }
     }
 
+    /// The slope as the regression of the force on the slip over the window: exponentially
+    /// weighted means and (co)variances, `dF/dlambda = cov(lambda, F) / var(lambda)` once the
+    /// slip has spread enough.
+    fn regress(&mut self, slip: f64, force: f64, h: f64) {
+        let w = 1.0 - libm::exp(-h / self.window);
+        let [ml, mf, vl, c] = &mut self.stats;
+        if self.last.is_none() {
+            (*ml, *mf) = (slip, force);
+        }
+        let (dl, df) = (slip - *ml, force - *mf);
+        *ml += w * dl;
+        *mf += w * df;
+        *vl = (1.0 - w) * (*vl + w * dl * dl);
+        *c = (1.0 - w) * (*c + w * dl * df);
+        if *vl > SLOPE_MIN_VARIANCE {
+            self.slope = *c / *vl;
+        }
+    }
+
     /// Notes the command just issued: it joins the commands in flight, and the oldest
-    /// arrives at the brake (its valve rate, for a rate command, builds up over the period).
+    /// arrives at the brake (its valve rate, for a rate command, builds up over the period)
+    /// and moves the brake's model over the period.
     pub fn push(&mut self, command: Command) {
         let arrived = if self.len == 0 {
             command
         } else {
             self.in_flight.push_back(command);
             self.in_flight.pop_front().unwrap_or(command)
+        };
+        self.p_model = match arrived {
+            Command::Pressure(target) => {
+                let target = target.clamp(0.0, self.driver);
+                target + (self.p_model - target) * self.decay
+            }
+            Command::Rate(r) => (self.p_model + self.period * (r + (self.q - r) * self.mean))
+                .clamp(0.0, self.driver),
         };
         self.q = match arrived {
             Command::Pressure(_) => self.q * self.decay,
@@ -146,7 +204,7 @@ mod tests {
 
     #[test]
     fn with_no_delay_the_measurement_is_unchanged() {
-        let mut p = Predictor::new(0.0, 1e-3, 0.01, 0.0, 0.0);
+        let mut p = Predictor::new(0.0, 1e-3, 0.01, 0.0, 0.0, 0.0);
         let m = wheel(20.0, 0.1);
         let q = p.predict(&m);
         assert_eq!(q.omega, m.omega);
@@ -158,7 +216,7 @@ mod tests {
     fn the_tire_force_follows_the_estimated_slope() {
         // Samples along F = 4000 + 20000 lambda: the slope is learnt, and a predicted rise of
         // the slip raises the predicted force by slope times the rise.
-        let mut p = Predictor::new(0.02, 1e-3, 0.01, 0.0, 0.0);
+        let mut p = Predictor::new(0.02, 1e-3, 0.01, 0.0, 0.0, 0.0);
         let mut m = wheel(20.0, 0.1);
         m.omega_dot = 0.0;
         for k in 0..200 {
@@ -185,13 +243,14 @@ mod tests {
         // 20 ms of commands at 80 bar from a measured 20 bar, lag 10 ms: the exact lag gives
         // P = 80 - 60 exp(-2). The wheel integrates F R - K_b P with F held.
         let (delay, period, lag) = (0.02, 1e-3, 0.01);
-        let mut p = Predictor::new(delay, period, lag, 0.0, 0.0);
+        let mut p = Predictor::new(delay, period, lag, 0.0, 0.0, 0.0);
         for _ in 0..20 {
             p.push(Command::Pressure(80.0));
         }
         let mut m = wheel(20.0, 0.1);
         m.pressure = 20.0;
         m.driver = 150.0;
+        p.p_model = 20.0; // the brake's model at the measured pressure
         let q = p.predict(&m);
         let want_p = 80.0 - 60.0 * (-2.0f64).exp();
         assert!(
@@ -217,7 +276,7 @@ mod tests {
         // 20 ms of +1000 bar/s from q = 0 and 20 bar, lag 10 ms: q(s) = 1000 (1 - e^(-s/tau)),
         // so P rises by 1000 (T - tau (1 - e^(-2))).
         let (delay, period, lag) = (0.02, 1e-3, 0.01);
-        let mut p = Predictor::new(delay, period, lag, 0.0, 0.0);
+        let mut p = Predictor::new(delay, period, lag, 0.0, 0.0, 0.0);
         for _ in 0..20 {
             p.push(Command::Rate(1000.0));
         }
@@ -225,6 +284,7 @@ mod tests {
         m.pressure = 20.0;
         m.driver = 150.0;
         // The rates have not arrived yet (the queue held pressures of 0): q decayed to 0.
+        p.p_model = 20.0;
         let q = p.predict(&m);
         let want = 20.0 + 1000.0 * (delay - lag * (1.0 - (-2.0f64).exp()));
         assert!((q.pressure - want).abs() < 1e-9, "{} {want}", q.pressure);
@@ -232,10 +292,37 @@ mod tests {
         for _ in 0..20 {
             p.push(Command::Rate(0.0));
         }
+        // The arrived rates moved the brake's model by the first prediction's rise.
+        assert!((p.p_model - want).abs() < 1e-9, "{} {want}", p.p_model);
+        p.p_model = 20.0;
         let q = p.predict(&m);
         // q at the start = 1000 (1 - e^(-2)); then zero commands: P rises by q tau (1 - e^(-2)).
         let q0 = 1000.0 * (1.0 - (-2.0f64).exp());
         let want = 20.0 + q0 * lag * (1.0 - (-2.0f64).exp());
         assert!((q.pressure - want).abs() < 1e-9, "{} {want}", q.pressure);
+    }
+
+    #[test]
+    fn the_slope_regression_finds_a_noisy_curve_s_slope() {
+        // Samples along F = 4000 + 20000 lambda with force noise of 200 N, the slip sweeping
+        // 0.05 to 0.10: successive differences scatter, the 30 ms regression does not.
+        let slope = |window: f64| {
+            let mut p = Predictor::new(0.02, 1e-3, 0.01, 0.0, 0.0, window);
+            let mut m = wheel(20.0, 0.1);
+            m.omega_dot = 0.0;
+            let mut worst: f64 = 0.0;
+            for k in 0..400 {
+                m.slip = 0.075 + 0.025 * (k as f64 * 0.2).sin();
+                let noise = 200.0 * crate::rng::normal(3, 0, k as u64);
+                m.pressure = (4000.0 + 20000.0 * m.slip + noise) * m.radius / m.gain;
+                p.predict(&m);
+                if k >= 300 {
+                    worst = worst.max((p.slope - 20000.0).abs() / 20000.0);
+                }
+            }
+            worst
+        };
+        assert!(slope(0.03) < 0.1, "regression: {}", slope(0.03));
+        assert!(slope(0.0) > 0.3, "differences: {}", slope(0.0));
     }
 }

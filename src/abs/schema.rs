@@ -237,6 +237,12 @@ pub fn schema() -> LabSchema {
             .help("the predictor's tire-force slope per newton of load before it has samples")
             .when(vec![is_true("controller.predictor")])
             .group(l),
+        field("controller.predictor_slope_window", "slope window", FieldKind::Optional)
+            .unit("s")
+            .within(0.0, 10.0)
+            .help("the slope from a regression over this window (0: successive samples; none: 0 with ideal sensors, 0.03 s with realistic ones)")
+            .when(vec![is_true("controller.predictor")])
+            .group(l),
         field("controller.id_method", "identify by", FieldKind::Select)
             .options(&[
                 ("catalogue", "the 7 built-in surfaces"),

@@ -139,7 +139,14 @@ impl AbsSim {
                 .map(|_| {
                     let delay = m.delay_steps as f64 * m.dt;
                     m.predictor.then(|| {
-                        Predictor::new(delay, m.controller_period, lag, 0.0, m.predictor_slope)
+                        Predictor::new(
+                            delay,
+                            m.controller_period,
+                            lag,
+                            0.0,
+                            m.predictor_slope,
+                            m.predictor_slope_window,
+                        )
                     })
                 })
                 .collect(),
