@@ -6,6 +6,12 @@ export const PALETTE = [
   '#e377c2', '#7f7f7f', '#bcbd22', '#17becf', '#393b79', '#ad494a',
 ];
 
+/** True when every value of `col` is a finite number. */
+function allFinite(col) {
+  for (let i = 0; i < col.length; i++) if (!Number.isFinite(col[i])) return false;
+  return true;
+}
+
 function width(el) {
   return Math.max(260, Math.floor(el.clientWidth || 400));
 }
@@ -36,17 +42,33 @@ export function makeChart(host, { title, xLabel = 't [s]', yLabel, series, time 
   };
   const empty = [[], ...series.map(() => [])];
   const plot = new uPlot(opts, empty, box);
+  const failed = document.createElement('p');
+  failed.className = 'view-error';
+  failed.setAttribute('role', 'alert');
+  failed.hidden = true;
+  box.append(failed);
   plot.timeAxis = time;
   const onResize = () => plot.setSize({ width: width(box), height });
   window.addEventListener('resize', onResize);
   return {
     plot,
     el: box,
-    /** Replaces the data; with `window` = [min, max] the x axis shows that range. NaN (a
-     * value that does not apply, such as the target slip of no ABS) becomes a gap. */
+    /** Replaces the data; with `window` = [min, max] the x axis shows that range. A value
+     * that is not finite (NaN: one that does not apply, such as the target slip of no ABS;
+     * an overflow) becomes a gap. A chart that fails to draw says so in its own box, and the
+     * rest of the page goes on. */
     set(data, window) {
-      plot.setData(data.map((col, i) => (i > 0 && col.some(Number.isNaN) ? Array.from(col, (v) => (Number.isNaN(v) ? null : v)) : col)), true);
-      if (window) plot.setScale('x', { min: window[0], max: window[1] });
+      try {
+        plot.setData(data.map((col, i) => (i > 0 && !allFinite(col) ? Array.from(col, (v) => (Number.isFinite(v) ? v : null)) : col)), true);
+        if (window && Number.isFinite(window[0]) && Number.isFinite(window[1]) && window[1] > window[0]) {
+          plot.setScale('x', { min: window[0], max: window[1] });
+        }
+        failed.hidden = true;
+      } catch (e) {
+        console.error('chart', title, e); // for the console and the tests: a failure is a bug
+        failed.textContent = `This chart could not be drawn: ${e?.message ?? e}. The run goes on; the chart tries again with the next data.`;
+        failed.hidden = false;
+      }
     },
     destroy() {
       window.removeEventListener('resize', onResize);

@@ -132,18 +132,35 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {} 
   presetSelect.addEventListener('change', () => { view.clearErrors(); controller.loadPreset(presetSelect.value); });
   window.addEventListener('resize', () => { dirty = true; });
 
+  const viewError = el('p', { className: 'view-error', id: 'view-error', role: 'alert', hidden: true });
+  results.prepend(viewError);
+
+  /** Draws the lab's views; a view that throws is reported above them, and the page's frames
+   * (play, the other views, the controls) go on. */
+  function render(state) {
+    try {
+      views.render(state);
+      viewError.hidden = true;
+    } catch (e) {
+      console.error('view', e); // for the console and the tests: a failure is a bug
+      viewError.textContent = `A view could not be drawn: ${e?.message ?? e}. The simulation goes on; the views try again with the next data.`;
+      viewError.hidden = false;
+    }
+  }
+
   function frame(now) {
+    // The next frame first, so that nothing below can stop the page's frames.
+    requestAnimationFrame(frame);
     controller.frame(now);
     if (dirty && viewState) {
       dirty = false;
-      views.render(viewState);
+      render(viewState);
       const s = controller.state;
       status.textContent = views.status(s) + (s.playing ? ` · running at ×${s.effective.toPrecision(2)}` : '');
       playBtn.textContent = s.playing ? '⏸ Pause' : '▶ Play';
       // For tests and embedding pages: what the runs on screen are doing.
       labRoot.dataset.run = s.running ? 'running' : s.playing ? 'playing' : s.runs.length && s.runs.every((r) => r.finished) ? 'done' : 'ready';
     }
-    requestAnimationFrame(frame);
   }
   controller.start();
   requestAnimationFrame(frame);

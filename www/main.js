@@ -7,6 +7,7 @@ import wasmUrl from './pkg/smclab_bg.wasm?url';
 // The worker as a Blob URL in both builds, so the single offline file carries it too.
 import SimWorker from './engine/worker.js?worker&inline';
 import { createEngine } from './engine/client.js';
+import { makeChart } from './charts.js';
 import { mountLab } from './lab_page.js';
 import { readState } from './url_state.js';
 import { trackingLab } from './tracking/lab.js';
@@ -34,7 +35,8 @@ async function boot() {
   const { presets, schema, tuningSpecs } = await engine.ready;
   const app = document.getElementById('app');
   app.replaceChildren();
-  window.smclab = { controller: mountLab(app, { lab: LABS[lab], engine, presets, schema, tuningSpecs }), engine };
+  // For tests and embedding pages: the lab's controller, the engine, and the chart maker.
+  window.smclab = { controller: mountLab(app, { lab: LABS[lab], engine, presets, schema, tuningSpecs }), engine, makeChart };
 }
 
 boot().catch((e) => showFatal(`The simulator could not start: ${e.message ?? e}`));
