@@ -1,5 +1,6 @@
 // Thin uPlot wrappers: time-series charts fed from a TraceBuffer once per animation frame.
 import uPlot from 'uplot';
+import { download, fileName } from './export.js';
 
 export const PALETTE = [
   '#1f77b4', '#d62728', '#2ca02c', '#ff7f0e', '#9467bd', '#8c564b',
@@ -42,6 +43,24 @@ export function makeChart(host, { title, xLabel = 't [s]', yLabel, series, time 
   };
   const empty = [[], ...series.map(() => [])];
   const plot = new uPlot(opts, empty, box);
+  // PNG of the chart: its canvas (the plot, axes and series) on a white ground.
+  const png = document.createElement('button');
+  png.type = 'button';
+  png.className = 'chart-png';
+  png.textContent = '⤓ PNG';
+  png.title = 'this chart as a PNG image';
+  png.addEventListener('click', () => {
+    const src = plot.ctx.canvas;
+    const out = document.createElement('canvas');
+    out.width = src.width;
+    out.height = src.height;
+    const g = out.getContext('2d');
+    g.fillStyle = '#fff';
+    g.fillRect(0, 0, out.width, out.height);
+    g.drawImage(src, 0, 0);
+    out.toBlob((blob) => download(fileName(String(title ?? 'chart').slice(0, 60), 'png'), blob), 'image/png');
+  });
+  box.append(png);
   const failed = document.createElement('p');
   failed.className = 'view-error';
   failed.setAttribute('role', 'alert');

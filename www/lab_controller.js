@@ -4,6 +4,7 @@
 // its views. No DOM here: the page passes a `view` of callbacks, so node tests drive it.
 
 import { applyOverrides, getPath, withPath } from './config_edit.js';
+import { diffPaths } from './export.js';
 import { formatState, readState } from './url_state.js';
 import { TraceBuffer } from './trace_buffer.js';
 
@@ -230,6 +231,25 @@ export function createLabController({ lab, engine, presets, schema, location, vi
     });
   }
 
+  /** Loads a whole configuration (from a file): kept as overrides on the preset on screen, so
+   * the link carries it; one the worker refuses leaves the settings on screen as they were
+   * and says why. */
+  function importConfig(config, source = 'the file') {
+    if (config?.lab !== lab.name) {
+      say(`${source} holds a ${config?.lab ?? 'unnamed'} configuration, not one of the ${lab.name} lab: open that lab to load it.`);
+      return;
+    }
+    const base = presetOf(state.preset)?.config ?? state.config;
+    const overrides = diffPaths(base, config);
+    state.playing = false;
+    submit(config, {
+      overrides,
+      play: false,
+      note: `Loaded ${source}.`,
+      onReject: (message) => say(`${source} was not loaded, the settings on screen are kept: ${message}`),
+    });
+  }
+
   /** Play or pause. Playing starts over from t = 0 when the runs on screen have ended. */
   function play() {
     if (state.playing) {
@@ -306,5 +326,5 @@ export function createLabController({ lab, engine, presets, schema, location, vi
   /** The runs of the settings on screen (the lanes of a sweep). */
   const runs = () => runsOf(state.config, state.lanes, groups, optionsOf);
 
-  return { state, fields, edit, loadPreset, play, reset, instant, cancel, setSpeed, setLanes, frame, start, runs, presets: list };
+  return { state, fields, edit, loadPreset, importConfig, play, reset, instant, cancel, setSpeed, setLanes, frame, start, runs, presets: list };
 }

@@ -6,6 +6,7 @@ import { buildPanel, el } from './form.js';
 import { choiceGroups, createLabController } from './lab_controller.js';
 import { PALETTE } from './charts.js';
 import { mountTunePanel } from './tune/panel.js';
+import { download, fileName, readConfigFile, traceCsv } from './export.js';
 
 /** A number for the summary tables: integers as they are, others to `digits` figures. */
 export function fmt(v, digits = 4) {
@@ -51,8 +52,16 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {} 
   const cancelBtn = toolbarButton('cancel', 'Cancel');
   const progressBox = el('span', { className: 'progress-box', hidden: true }, bar, cancelBtn);
   const extra = el('span', { className: 'toolbar-extra' });
+  const csvBtn = toolbarButton('export-csv', '⤓ CSV');
+  csvBtn.title = 'the charted run\'s trace as CSV (the columns of smclab run --csv)';
+  const jsonBtn = toolbarButton('export-json', '⤓ JSON');
+  jsonBtn.title = 'the configuration on screen as JSON (smclab run takes it)';
+  const fileInput = el('input', { type: 'file', accept: '.json,application/json', id: 'import-file', hidden: true });
+  const loadBtn = toolbarButton('import-json', '⤒ Load');
+  loadBtn.title = 'load a configuration from a JSON file (or drop one on the page)';
+  const files = el('span', { className: 'toolbar-files' }, csvBtn, jsonBtn, loadBtn, fileInput);
   const toolbar = el('div', { className: 'toolbar' }, el('label', {}, 'Preset ', presetSelect), playBtn, resetBtn,
-    instantBtn, el('label', {}, 'Speed ', speedSelect), extra, status, progressBox);
+    instantBtn, el('label', {}, 'Speed ', speedSelect), extra, files, status, progressBox);
   const description = el('p', { id: 'preset-description', className: 'description' });
   const generalError = el('p', { className: 'general-error', id: 'config-error', role: 'alert' });
   const side = el('div', { className: 'panel-col' });
@@ -124,6 +133,43 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {} 
   const views = lab.mount({ results, side, panelHost, extra, controller, engine, fields, options, colours });
   mountTunePanel(results, { controller, engine, specs: tuningSpecs, fields });
 
+  csvBtn.addEventListener('click', () => {
+    const run = controller.state.runs[0];
+    if (run) download(fileName(controller.state.preset, 'csv'), traceCsv(run.buffers[0]), 'text/csv');
+  });
+  jsonBtn.addEventListener('click', () => {
+    download(fileName(controller.state.preset, 'json'), `${JSON.stringify(controller.state.config, null, 2)}\n`, 'application/json');
+  });
+  const importFile = async (file) => {
+    const { config, error } = await readConfigFile(file);
+    if (error) view.general(error);
+    else controller.importConfig(config, file.name);
+  };
+  loadBtn.addEventListener('click', () => fileInput.click());
+  fileInput.addEventListener('change', () => {
+    if (fileInput.files[0]) importFile(fileInput.files[0]);
+    fileInput.value = '';
+  });
+  labRoot.addEventListener('dragover', (ev) => { if (ev.dataTransfer?.types?.includes('Files')) ev.preventDefault(); });
+  labRoot.addEventListener('drop', (ev) => {
+    const file = ev.dataTransfer?.files?.[0];
+    if (!file) return;
+    ev.preventDefault();
+    importFile(file);
+  });
+  // Page-level keys, unless a field has the focus: Space plays or pauses, R resets, I runs
+  // to the end at once.
+  window.addEventListener('keydown', (ev) => {
+    if (ev.ctrlKey || ev.metaKey || ev.altKey || ev.repeat) return;
+    const t = ev.target;
+    if (t && (t.isContentEditable || ['INPUT', 'SELECT', 'TEXTAREA', 'BUTTON'].includes(t.tagName))) return;
+    const key = ev.key.toLowerCase();
+    if (key === ' ') controller.play();
+    else if (key === 'r') controller.reset();
+    else if (key === 'i') controller.instant();
+    else return;
+    ev.preventDefault();
+  });
   playBtn.addEventListener('click', () => controller.play());
   resetBtn.addEventListener('click', () => controller.reset());
   instantBtn.addEventListener('click', () => controller.instant());

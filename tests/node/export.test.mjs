@@ -1,0 +1,29 @@
+// Node tests of the export helpers: the CSV text of a trace and the paths at which a loaded
+// configuration differs from the preset it is kept on.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { diffPaths, fileName, traceCsv } from '../../www/export.js';
+import { applyOverrides } from '../../www/config_edit.js';
+import { TraceBuffer } from '../../www/trace_buffer.js';
+
+test('a trace becomes CSV with its names and round-trip numbers', () => {
+  const b = new TraceBuffer(['t', 'x']);
+  b.append({ from: 0, rows: 3, columns: { t: Float64Array.of(0, 0.1, 0.2), x: Float64Array.of(1e-7, NaN, 0.1 + 0.2) } });
+  assert.equal(traceCsv(b), 't,x\n0,1e-7\n0.1,NaN\n0.2,0.30000000000000004\n');
+  const back = traceCsv(b).trim().split('\n').slice(1).map((r) => r.split(',').map(Number));
+  assert.equal(back[2][1], 0.1 + 0.2);
+});
+
+test('the paths of a loaded configuration rebuild it from the preset', () => {
+  const base = { lab: 'abs', v0_kmh: 100, controller: { kind: 'smc', gain: 12 }, road: [{ from_m: 0, surface: 'asphalt_dry' }] };
+  const loaded = { lab: 'abs', v0_kmh: 80, controller: { kind: 'smc', gain: 12, extra: 1 }, road: [{ from_m: 0, surface: 'snow' }] };
+  const diff = diffPaths(base, loaded);
+  assert.deepEqual(diff, { v0_kmh: 80, 'controller.extra': 1, road: [{ from_m: 0, surface: 'snow' }] });
+  assert.deepEqual(applyOverrides(base, diff), loaded);
+  assert.deepEqual(diffPaths(base, structuredClone(base)), {});
+});
+
+test('file names keep to safe characters', () => {
+  assert.equal(fileName('abs-dry-smc', 'csv'), 'smclab-abs-dry-smc.csv');
+  assert.equal(fileName('a/b c', 'png'), 'smclab-a-b-c.png');
+});

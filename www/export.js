@@ -1,0 +1,59 @@
+// Export and import on the page (issue 13, part 2): the charted run's trace as CSV (the
+// columns of `smclab run --csv`, numbers that parse to the same values), the configuration
+// as JSON, any chart as PNG, and a configuration loaded from a file (picker or drop), which
+// the worker validates like any edit. No DOM beyond the download link and the file reader.
+
+/** The trace `buffer` (a TraceBuffer) as CSV text: a header of its column names, then one
+ * line a row; every number in its shortest round-trip form. */
+export function traceCsv(buffer) {
+  const cols = buffer.names.map((n) => buffer.get(n));
+  const lines = [buffer.names.join(',')];
+  for (let i = 0; i < buffer.length; i++) lines.push(cols.map((c) => String(c[i])).join(','));
+  return `${lines.join('\n')}\n`;
+}
+
+/** Offers `data` (text or a Blob) as a download called `name`. */
+export function download(name, data, type = 'text/plain') {
+  const blob = data instanceof Blob ? data : new Blob([data], { type });
+  const url = URL.createObjectURL(blob);
+  const a = document.createElement('a');
+  a.href = url;
+  a.download = name;
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 1000);
+}
+
+/** A file's name for the preset `preset` with extension `ext`. */
+export const fileName = (preset, ext) => `smclab-${String(preset).replace(/[^A-Za-z0-9_-]+/g, '-')}.${ext}`;
+
+/** The leaf paths at which `config` differs from `base`, with their values: objects are
+ * walked, arrays and scalars compared whole. */
+export function diffPaths(base, config, prefix = '', out = {}) {
+  for (const [k, v] of Object.entries(config ?? {})) {
+    const path = prefix ? `${prefix}.${k}` : k;
+    const b = base?.[k];
+    if (v && typeof v === 'object' && !Array.isArray(v) && b && typeof b === 'object' && !Array.isArray(b)) diffPaths(b, v, path, out);
+    else if (JSON.stringify(v) !== JSON.stringify(b)) out[path] = v;
+  }
+  return out;
+}
+
+/** Reads `file` as JSON: `{config}` or `{error}` naming the file. */
+export async function readConfigFile(file) {
+  let text;
+  try {
+    text = await file.text();
+  } catch (e) {
+    return { error: `${file.name} could not be read: ${e.message ?? e}` };
+  }
+  if (text.length > 4_000_000) return { error: `${file.name} is over 4 MB: not a configuration` };
+  try {
+    const config = JSON.parse(text);
+    if (!config || typeof config !== 'object' || Array.isArray(config)) return { error: `${file.name} is not a configuration object` };
+    return { config };
+  } catch (e) {
+    return { error: `${file.name} is not valid JSON: ${e.message}` };
+  }
+}
