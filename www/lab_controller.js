@@ -44,7 +44,8 @@ export function runsOf(config, lanes, groups, optionsOf = () => null) {
  * adjust?(candidate, path, value), adjusted?(path), onPreset?(name, state)}`; the first run
  * is the charted one.
  * `engine`: the worker client (`run`, `sweep`). `presets`, `schema`: from the wasm module.
- * `location`: `{search(), replace(query)}`. `view`: `{config(c), error(path, msg) -> bool,
+ * `location`: `{search(), replace(query), push?(query)}` (a user's change of preset,
+ * parameters, lanes or a loaded file pushes a history entry, so Back undoes it). `view`: `{config(c), error(path, msg) -> bool,
  * clearErrors(), general(text), status(state), progress(fraction | null), reset(state),
  * render(state)}`. `clock()`: ms.
  */
@@ -63,7 +64,7 @@ export function createLabController({ lab, engine, presets, schema, location, vi
     overrides: {},
     config: null,
     lanes: link.lanes,
-    speed: 1,
+    speed: lab.speeds?.includes(link.speed) ? link.speed : 1,
     playing: false,
     play: false, // the runs on screen wait for advance() (true) or run to their end (false)
     runs: [],
@@ -83,14 +84,19 @@ export function createLabController({ lab, engine, presets, schema, location, vi
 
   const presetOf = (name) => list.find((p) => p.name === name);
 
-  function writeUrl() {
-    location.replace(formatState({
+  /** Writes the state into the URL: a new history entry when `push` (a user's change) and
+   * the query changed, else in place. */
+  function writeUrl(push = false) {
+    const query = formatState({
       lab: state.lab,
       preset: state.preset,
       embed: state.embed,
       overrides: state.overrides,
       lanes: state.lanes ? state.lanes.join(',') : null,
-    }));
+      speed: state.speed,
+    });
+    if (push && location.push && query !== location.search()) location.push(query);
+    else location.replace(query);
   }
 
   function say(text) {
@@ -125,8 +131,8 @@ export function createLabController({ lab, engine, presets, schema, location, vi
   }
 
   /** Sends `config` as a new job; it replaces the runs on screen once the worker accepts it. */
-  function submit(config, { overrides = state.overrides, path = '', play = state.play, onReject = null, andPlay = false, note = '' } = {}) {
-    const entry = { config, overrides, path, play, andPlay, note };
+  function submit(config, { overrides = state.overrides, path = '', play = state.play, onReject = null, andPlay = false, note = '', push = false } = {}) {
+    const entry = { config, overrides, path, play, andPlay, note, push };
     const job = engine.run(runsOf(config, state.lanes, groups, optionsOf), {
       play,
       chunk: (msg) => {
@@ -185,7 +191,7 @@ export function createLabController({ lab, engine, presets, schema, location, vi
     lastSim = 0;
     view.clearErrors();
     say(entry.note);
-    writeUrl();
+    writeUrl(entry.push);
     view.config(state.config);
     view.reset(state);
     apply(msg);
@@ -205,11 +211,12 @@ export function createLabController({ lab, engine, presets, schema, location, vi
     const overrides = { ...base.overrides, [path]: value };
     // Fields the lab adjusted along with the edit are kept in the link too.
     for (const p of lab.adjusted?.(path) ?? []) overrides[p] = getPath(candidate, p);
-    submit(candidate, { overrides, path, play: state.playing, andPlay: state.playing });
+    submit(candidate, { overrides, path, play: state.playing, andPlay: state.playing, push: true });
   }
 
-  /** Loads preset `name` with the link's `keep` overrides; `note` is shown once it runs. */
-  function loadPreset(name, keep = {}, note = '') {
+  /** Loads preset `name` with the link's `keep` overrides; `note` is shown once it runs.
+   * `push`: a user's choice, which adds a history entry. */
+  function loadPreset(name, keep = {}, note = '', { push = true } = {}) {
     const p = presetOf(name) ?? presetOf(lab.defaultPreset) ?? list[0];
     state.preset = p.name;
     state.draft = null;
@@ -220,13 +227,14 @@ export function createLabController({ lab, engine, presets, schema, location, vi
     try {
       candidate = applyOverrides(p.config, keep);
     } catch (e) {
-      submit(p.config, { overrides: {}, play: false, note: refused(e.message) });
+      submit(p.config, { overrides: {}, play: false, note: refused(e.message), push });
       return;
     }
     submit(candidate, {
       overrides: { ...keep },
       play: false,
       note,
+      push,
       onReject: (message) => submit(p.config, { overrides: {}, play: false, note: refused(message) }),
     });
   }
@@ -246,6 +254,7 @@ export function createLabController({ lab, engine, presets, schema, location, vi
       overrides,
       play: false,
       note: `Loaded ${source}.`,
+      push: true,
       onReject: (message) => say(`${source} was not loaded, the settings on screen are kept: ${message}`),
     });
   }
@@ -289,13 +298,14 @@ export function createLabController({ lab, engine, presets, schema, location, vi
 
   function setSpeed(speed) {
     state.speed = speed;
+    writeUrl();
   }
 
   /** New lanes re-run the last valid settings (a refused draft stays as it is). */
   function setLanes(lanes) {
     state.lanes = lanes;
     const valid = state.pending[state.pending.length - 1] ?? state;
-    submit(valid.config, { overrides: valid.overrides });
+    submit(valid.config, { overrides: valid.overrides, push: true });
   }
 
   /** Called once per animation frame: asks the worker for the next slice of a played run. */
@@ -320,11 +330,20 @@ export function createLabController({ lab, engine, presets, schema, location, vi
 
   function start() {
     const note = link.refused.length ? `Ignored link settings the ${lab.name} lab does not have: ${link.refused.join(', ')}.` : '';
-    loadPreset(state.preset, link.overrides, note);
+    loadPreset(state.preset, link.overrides, note, { push: false });
+  }
+
+  /** Back or Forward: the state of the history entry's query, without a new entry. */
+  function restore(search) {
+    const l = readState(search, fields);
+    state.lanes = l.lanes;
+    state.speed = lab.speeds?.includes(l.speed) ? l.speed : 1;
+    const name = list.some((p) => p.name === l.preset) ? l.preset : lab.defaultPreset;
+    loadPreset(name, l.overrides, '', { push: false });
   }
 
   /** The runs of the settings on screen (the lanes of a sweep). */
   const runs = () => runsOf(state.config, state.lanes, groups, optionsOf);
 
-  return { state, fields, edit, loadPreset, importConfig, play, reset, instant, cancel, setSpeed, setLanes, frame, start, runs, presets: list };
+  return { state, fields, edit, loadPreset, importConfig, restore, play, reset, instant, cancel, setSpeed, setLanes, frame, start, runs, presets: list };
 }

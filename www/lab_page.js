@@ -52,14 +52,16 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {} 
   const cancelBtn = toolbarButton('cancel', 'Cancel');
   const progressBox = el('span', { className: 'progress-box', hidden: true }, bar, cancelBtn);
   const extra = el('span', { className: 'toolbar-extra' });
-  const csvBtn = toolbarButton('export-csv', '⤓ CSV');
+  const csvBtn = toolbarButton('export-csv', 'Save CSV');
   csvBtn.title = 'the charted run\'s trace as CSV (the columns of smclab run --csv)';
-  const jsonBtn = toolbarButton('export-json', '⤓ JSON');
+  const jsonBtn = toolbarButton('export-json', 'Save JSON');
   jsonBtn.title = 'the configuration on screen as JSON (smclab run takes it)';
   const fileInput = el('input', { type: 'file', accept: '.json,application/json', id: 'import-file', hidden: true });
-  const loadBtn = toolbarButton('import-json', '⤒ Load');
+  const loadBtn = toolbarButton('import-json', 'Load JSON');
   loadBtn.title = 'load a configuration from a JSON file (or drop one on the page)';
-  const files = el('span', { className: 'toolbar-files' }, csvBtn, jsonBtn, loadBtn, fileInput);
+  const linkBtn = toolbarButton('copy-link', 'Copy link');
+  linkBtn.title = 'copy the link to this run: preset, settings, lanes and speed';
+  const files = el('span', { className: 'toolbar-files' }, csvBtn, jsonBtn, loadBtn, fileInput, linkBtn);
   const toolbar = el('div', { className: 'toolbar' }, el('label', {}, 'Preset ', presetSelect), playBtn, resetBtn,
     instantBtn, el('label', {}, 'Speed ', speedSelect), extra, files, status, progressBox);
   const description = el('p', { id: 'preset-description', className: 'description' });
@@ -86,6 +88,7 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {} 
     config(config) {
       panel.refresh(config);
       presetSelect.value = controller.state.preset;
+      speedSelect.value = String(controller.state.speed);
       description.textContent = controller.presets.find((p) => p.name === controller.state.preset)?.description ?? '';
       for (const c of choices) c.set(controller.state.lanes ?? groups.flatMap((g) => g.defaults));
       views.config?.(config);
@@ -115,7 +118,11 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {} 
     presets,
     schema,
     view,
-    location: { search: () => window.location.search, replace: (q) => window.history.replaceState(null, '', q) },
+    location: {
+      search: () => window.location.search,
+      replace: (q) => window.history.replaceState(null, '', q),
+      push: (q) => window.history.pushState(null, '', q),
+    },
   });
   for (const p of controller.presets) presetSelect.append(el('option', { value: p.name, textContent: p.name, title: p.description }));
   // One box per group; together they give the lanes (each value names its own group).
@@ -146,6 +153,22 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {} 
     else controller.importConfig(config, file.name);
   };
   loadBtn.addEventListener('click', () => fileInput.click());
+  linkBtn.addEventListener('click', async () => {
+    const url = window.location.href;
+    try {
+      await navigator.clipboard.writeText(url);
+      view.general(`Link copied: ${url}`);
+    } catch {
+      // No clipboard (an insecure origin, a refused permission): show it to copy by hand.
+      window.prompt('Copy this link:', url);
+    }
+  });
+  window.addEventListener('popstate', () => {
+    // A field keeps what is typed in it while it has the focus; Back replaces every value.
+    document.activeElement?.blur?.();
+    view.clearErrors();
+    controller.restore(window.location.search);
+  });
   fileInput.addEventListener('change', () => {
     if (fileInput.files[0]) importFile(fileInput.files[0]);
     fileInput.value = '';

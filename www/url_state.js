@@ -1,11 +1,11 @@
-// The page state in the URL: `lab`, `preset`, `embed`, `lanes` and one `path=value` per
+// The page state in the URL: `lab`, `preset`, `embed`, `lanes`, `speed` and one `path=value` per
 // changed parameter, so a copied link reopens the same run. A link is data from anywhere:
 // only paths the lab's schema knows are applied, prototype keys are refused anywhere in a
 // path, and keys, values and their number are capped.
 
 import { FORBIDDEN_KEYS } from './config_edit.js';
 
-const RESERVED = new Set(['lab', 'preset', 'embed', 'lanes']);
+const RESERVED = new Set(['lab', 'preset', 'embed', 'lanes', 'speed']);
 export const LABS = ['tracking', 'abs', 'vss'];
 
 /** Longest value a link may carry for one field, characters. */
@@ -37,7 +37,7 @@ export function knownPath(path, fields) {
   return fields.some((f) => f.path === path || (f.kind === 'json' && path.startsWith(`${f.path}.`)));
 }
 
-/** Reads `{lab, preset, embed, overrides, lanes, refused}` from a query string. With
+/** Reads `{lab, preset, embed, overrides, lanes, speed, refused}` from a query string. With
  * `fields` (the schema's fields of the lab on the page), paths it does not know are left
  * out and listed in `refused`. */
 export function readState(search, fields = null) {
@@ -59,23 +59,26 @@ export function readState(search, fields = null) {
   }
   const preset = params.get('preset');
   const lanes = params.get('lanes');
+  const speed = Number(params.get('speed'));
   return {
     lab,
     preset: preset && preset.length <= 80 ? preset : null,
     embed: params.get('embed') === '1',
     overrides,
     lanes: lanes !== null && lanes.length <= 400 ? lanes.split(',').filter(Boolean) : null,
+    speed: Number.isFinite(speed) && speed > 0 ? speed : null,
     refused,
   };
 }
 
 /** The query string (with its leading `?`) for a state. */
-export function formatState({ lab, preset, embed, overrides, lanes }) {
+export function formatState({ lab, preset, embed, overrides, lanes, speed = 1 }) {
   const params = new URLSearchParams();
   params.set('lab', lab);
   if (preset) params.set('preset', preset);
   if (embed) params.set('embed', '1');
   if (lanes) params.set('lanes', lanes);
+  if (speed !== 1) params.set('speed', String(speed));
   for (const [key, value] of Object.entries(overrides)) params.set(key, encodeValue(value));
   return `?${params.toString()}`;
 }

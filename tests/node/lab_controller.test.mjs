@@ -211,3 +211,37 @@ test('lanes: the charted value first, then the chosen ones; kept in the URL', ()
   chunk(engine.jobs[1]);
   assert.match(log.urls.at(-1), /lanes=b/);
 });
+
+test('a change pushes a history entry, the first load and Back do not, and Back restores', () => {
+  const engine = fakeEngine();
+  let search = '?lab=demo&preset=one';
+  const pushed = [];
+  const replaced = [];
+  const view = { config: () => {}, error: () => true, clearErrors: () => {}, general: () => {}, status: () => {}, progress: () => {}, reset: () => {}, render: () => {} };
+  const c = createLabController({
+    lab: { name: 'demo', defaultPreset: 'one', speeds: [1, 10] },
+    engine,
+    presets: PRESETS,
+    schema: SCHEMA,
+    view,
+    location: { search: () => search, replace: (q) => { replaced.push(q); search = q; }, push: (q) => { pushed.push(q); search = q; } },
+  });
+  c.start();
+  chunk(engine.jobs[0]);
+  assert.deepEqual(pushed, [], 'opening the page adds no entry');
+  c.edit('gain', 4);
+  chunk(engine.jobs[1]);
+  c.loadPreset('two');
+  chunk(engine.jobs[2]);
+  assert.deepEqual(pushed, ['?lab=demo&preset=one&gain=4', '?lab=demo&preset=two']);
+  // The speed rides in the link without an entry of its own.
+  c.setSpeed(10);
+  assert.equal(replaced.at(-1), '?lab=demo&preset=two&speed=10');
+  // Back: the browser shows the previous query; the controller restores it, pushing nothing.
+  c.restore('?lab=demo&preset=one&gain=4');
+  chunk(engine.jobs[3]);
+  assert.equal(c.state.preset, 'one');
+  assert.equal(c.state.config.gain, 4);
+  assert.equal(c.state.speed, 1);
+  assert.equal(pushed.length, 2);
+});

@@ -10,10 +10,14 @@ test('URL state round-trips lab, preset, embed and typed overrides', () => {
     overrides: { 'controller.gamma_f': 2000, 'disturbance.kind': 'none', 'reference.levels': [1, -1, 0.5], 'controller.u_max': null },
   };
   const back = readState(formatState(state));
-  assert.deepEqual(back, { ...state, lanes: null, refused: [] });
-  assert.deepEqual(readState(''), { lab: 'tracking', preset: null, embed: false, overrides: {}, lanes: null, refused: [] });
-  const abs = { lab: 'abs', preset: 'abs-dry-smc', embed: false, overrides: { 'brake.delay': 0.02 }, lanes: 'none,fuzzy' };
+  assert.deepEqual(back, { ...state, lanes: null, speed: null, refused: [] });
+  assert.deepEqual(readState(''), { lab: 'tracking', preset: null, embed: false, overrides: {}, lanes: null, speed: null, refused: [] });
+  const abs = { lab: 'abs', preset: 'abs-dry-smc', embed: false, overrides: { 'brake.delay': 0.02 }, lanes: 'none,fuzzy', speed: 10 };
   assert.deepEqual(readState(formatState(abs)), { ...abs, lanes: ['none', 'fuzzy'], refused: [] });
+  // Speed 1 is the default and stays out of the link; a bad one is read as none.
+  assert.equal(formatState({ ...abs, speed: 1 }).includes('speed'), false);
+  assert.equal(readState('?speed=fast').speed, null);
+  assert.equal(readState('?speed=-2').speed, null);
   assert.equal(parseValue('none'), 'none');
   assert.equal(parseValue('1e-5'), 1e-5);
 });
