@@ -69,8 +69,11 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {} 
   const side = el('div', { className: 'panel-col' });
   const panelHost = el('aside', { className: 'panel', id: 'params' });
   const results = el('div', { className: 'results' });
+  // The panel folds away (on a phone or in an iframe the charts come first, the panel after).
+  const sideBox = el('details', { className: 'panel-details', id: 'panel-details', open: true },
+    el('summary', { textContent: 'Parameters' }), side);
   const labRoot = el('div', { className: `lab ${lab.name}` }, toolbar, description, generalError,
-    el('div', { className: 'lab-body' }, side, results));
+    el('div', { className: 'lab-body' }, sideBox, results));
   root.append(labRoot);
 
   const fields = schema.find((s) => s.lab === lab.name).fields;

@@ -1,0 +1,41 @@
+// Browser tests of the layouts (issue 13, part 4): on a phone (390 x 844) no lab overflows
+// sideways and its charts come before the panel; in an 800 x 700 iframe (embed) and on a
+// 1280 x 720 projector the first chart starts on the first screen; the panel folds away.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { start, open } from './browser.mjs';
+
+let run;
+before(async () => { run = await start(); });
+after(async () => { await run?.close(); });
+
+const measure = (page) => page.evaluate(() => {
+  const chart = document.querySelector('.results .chart, .results canvas').getBoundingClientRect();
+  const panel = document.querySelector('#params').getBoundingClientRect();
+  return { overflow: document.documentElement.scrollWidth - window.innerWidth, chartTop: chart.top, panelTop: panel.top };
+});
+
+for (const [width, height, extra, name] of [[390, 844, '', 'a phone'], [800, 700, '&embed=1', 'an 800 x 700 iframe'], [1280, 720, '', 'a 1280 x 720 projector']]) {
+  test(`on ${name} every lab fits its width and shows a chart on the first screen`, async () => {
+    for (const lab of ['tracking', 'abs', 'vss']) {
+      const { page, errors } = await open(run.browser, `${run.url}?lab=${lab}${extra}`, { width, height });
+      const m = await measure(page);
+      assert.equal(m.overflow, 0, `${lab}: ${m.overflow} px too wide`);
+      assert.ok(m.chartTop < height, `${lab}: the first chart starts at ${m.chartTop} px`);
+      if (width <= 800) assert.ok(m.chartTop < m.panelTop, `${lab}: the charts come before the panel`);
+      assert.deepEqual(errors, []);
+      await page.close();
+    }
+  });
+}
+
+test('the parameter panel folds away and back', async () => {
+  const { page } = await open(run.browser, `${run.url}?lab=tracking&embed=1`, { width: 800, height: 700 });
+  const field = '.field[data-path="controller.mu"] input';
+  assert.equal(await page.isVisible(field), true);
+  await page.click('#panel-details > summary');
+  assert.equal(await page.isVisible(field), false);
+  await page.click('#panel-details > summary');
+  assert.equal(await page.isVisible(field), true);
+  await page.close();
+});
