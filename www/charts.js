@@ -2,10 +2,9 @@
 import uPlot from 'uplot';
 import { download, fileName } from './export.js';
 
-export const PALETTE = [
-  '#1f77b4', '#d62728', '#2ca02c', '#ff7f0e', '#9467bd', '#8c564b',
-  '#e377c2', '#7f7f7f', '#bcbd22', '#17becf', '#393b79', '#ad494a',
-];
+import { colour, PALETTE } from './theme.js';
+
+export { PALETTE };
 
 /** True when every value of `col` is a finite number. */
 function allFinite(col) {
@@ -27,7 +26,13 @@ export function makeChart(host, { title, xLabel = 't [s]', yLabel, series, time 
     width: width(box),
     height,
     scales: { x: { time: false }, ...(yLog ? { y: { distr: 3, log: 10 } } : {}) },
-    axes: [{ label: xLabel, size: 36 }, { label: yLabel, size: 60 }],
+    axes: [xLabel, yLabel].map((label, i) => ({
+      label,
+      size: i ? 60 : 36,
+      stroke: colour('fg'),
+      grid: { stroke: colour('line'), width: 1 },
+      ticks: { stroke: colour('line'), width: 1 },
+    })),
     legend: { live: false },
     cursor: { drag: { x: true, y: false } },
     series: [

@@ -40,3 +40,6 @@ async function boot() {
 }
 
 boot().catch((e) => showFatal(`The simulator could not start: ${e.message ?? e}`));
+// The charts and canvases take their colours when drawn and built; a change of the system's
+// theme reloads the page, whose URL holds the whole state.
+window.matchMedia?.('(prefers-color-scheme: dark)').addEventListener?.('change', () => window.location.reload());

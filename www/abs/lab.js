@@ -2,6 +2,7 @@
 // the same road, the charted lane's signals, the mu-slip operating point and a delay sweep.
 // The page shell owns the presets, panel, player and URL; this module declares the lanes
 // and draws them.
+import { colour } from '../theme.js';
 import { withPath } from '../config_edit.js';
 import { el, inUse } from '../form.js';
 import { fmt } from '../lab_page.js';
@@ -95,9 +96,9 @@ export const absLab = {
       const wheels = names.filter((n) => n.endsWith('_slip')).map((n) => n.slice(0, -5));
       const c = { all: [], wheels, sensed, names: names.join(',') + (sensed ? ',sensed' : '') };
       const add = (key, opts) => { c[key] = makeChart(chartHost, opts); c.all.push(c[key]); };
-      const speedSeries = [{ label: 'v', color: '#1b1f24', width: 2 }, ...wheels.map((w, i) => ({ label: `${w} ωR`, color: PALETTE[i] }))];
+      const speedSeries = [{ label: 'v', color: colour('fg'), width: 2 }, ...wheels.map((w, i) => ({ label: `${w} ωR`, color: PALETTE[i] }))];
       if (sensed) {
-        speedSeries.push({ label: 'v_ref (estimated)', color: '#1b1f24', dash: [6, 4] },
+        speedSeries.push({ label: 'v_ref (estimated)', color: colour('fg'), dash: [6, 4] },
           ...wheels.map((w, i) => ({ label: `${w} ωR sensed`, color: PALETTE[i], dash: [2, 3] })));
       }
       add('speed', { title: sensed ? 'Speeds: true (solid) and as the ABS unit senses them (dashed)' : 'Vehicle speed v and wheel speeds ωR', yLabel: 'm/s',

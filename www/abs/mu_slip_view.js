@@ -1,5 +1,6 @@
 // The mu-slip curve of the current surface with the operating point and its recent trail:
 // a plot uPlot does not do (a curve plus a moving point with a fading trail).
+import { colour } from '../theme.js';
 import { fitCanvas } from '../canvas.js';
 
 export function makeMuSlipView(host) {
@@ -23,8 +24,8 @@ export function makeMuSlipView(host) {
     const muMax = Math.max(0.2, ...segment.mu) * 1.1;
     const X = (s) => l + (r - l) * s;
     const Y = (m) => b - ((b - t) * m) / muMax;
-    g.strokeStyle = '#d8dde3';
-    g.fillStyle = '#5b6570';
+    g.strokeStyle = colour('line');
+    g.fillStyle = colour('muted');
     g.font = '11px system-ui, sans-serif';
     for (let s = 0; s <= 1.0001; s += 0.2) {
       g.beginPath(); g.moveTo(X(s), t); g.lineTo(X(s), b); g.stroke();
@@ -35,7 +36,7 @@ export function makeMuSlipView(host) {
       g.fillText(m.toFixed(2), 6, Y(m) + 4);
     }
     g.fillText('slip λ', r - 36, h - 12);
-    g.strokeStyle = '#1b1f24';
+    g.strokeStyle = colour('fg');
     g.lineWidth = 1.5;
     g.beginPath();
     segment.slip.forEach((s, i) => (i ? g.lineTo(X(s), Y(segment.mu[i])) : g.moveTo(X(s), Y(segment.mu[i]))));

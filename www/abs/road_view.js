@@ -1,5 +1,6 @@
 // The road view: one lane per controller on the same road, the cars moving in real time,
 // skid marks where a wheel locks, each stopping point marked, and the ideal distance.
+import { colour } from '../theme.js';
 import { fitCanvas } from '../canvas.js';
 
 const SURFACE_COLOURS = {
@@ -41,14 +42,14 @@ export function makeRoadView(host) {
       const x1 = i + 1 < road.segments.length ? px(road.segments[i + 1].from_m) : right;
       g.fillStyle = SURFACE_COLOURS[s.name] ?? '#a0a8b0';
       g.fillRect(x0, top, Math.max(0, Math.min(x1, right) - x0), laneH * lanes.length);
-      g.fillStyle = '#333';
+      g.fillStyle = colour('fg');
       g.font = '11px system-ui, sans-serif';
       g.fillText(s.name.replace('_', ' '), x0 + 4, top - 5);
     });
     // Distance scale.
     const step = niceStep(span);
     g.strokeStyle = 'rgba(255,255,255,0.5)';
-    g.fillStyle = '#333';
+    g.fillStyle = colour('fg');
     g.font = '11px system-ui, sans-serif';
     for (let d = 0; d <= span; d += step) {
       const x = px(d);
@@ -60,7 +61,7 @@ export function makeRoadView(host) {
     }
     lanes.forEach((lane, i) => {
       const y = top + i * laneH;
-      g.fillStyle = '#1b1f24';
+      g.fillStyle = colour('fg');
       g.font = '12px system-ui, sans-serif';
       g.fillText(lane.label, 6, y + laneH / 2 + 4);
       g.strokeStyle = 'rgba(255,255,255,0.8)';
@@ -85,7 +86,7 @@ export function makeRoadView(host) {
       if (lane.stop !== null) {
         g.fillStyle = lane.colour;
         g.fillRect(px(lane.stop), y + 3, 2, laneH - 6);
-        g.fillStyle = '#1b1f24';
+        g.fillStyle = colour('fg');
         g.font = 'bold 12px system-ui, sans-serif';
         g.fillText(`${lane.stop.toFixed(1)} m`, Math.min(px(lane.stop) + 5, right - 48), y + 14);
       }

@@ -1,5 +1,6 @@
 // The tracking lab (report section 4): its runs and its views — x with x_d, e, u, σ with the
 // Theorem bound, the θ components and the learned functions. The page shell does the rest.
+import { colour } from '../theme.js';
 import { el } from '../form.js';
 import { fmt } from '../lab_page.js';
 import { makeChart, PALETTE } from '../charts.js';
@@ -105,19 +106,19 @@ export const trackingLab = {
         series: [{ label: `e ${others.length ? label[runs[0].key] ?? '' : ''}` }, ...others.map((r) => ({ label: `e ${label[r.key]}`, color: colours[r.key], dash: [5, 3] }))] });
       add('u', { title: 'Control u', yLabel: 'u', series: [{ label: 'u' }] });
       add('sigma', { title: 'σ and the Theorem bound ±√(e^(−2μt)σ(0)² + ε/μ)', yLabel: 'σ',
-        series: [{ label: 'σ' }, { label: '+bound', color: '#999', dash: [4, 4] }, { label: '−bound', color: '#999', dash: [4, 4] }] });
+        series: [{ label: 'σ' }, { label: '+bound', color: colour('muted'), dash: [4, 4] }, { label: '−bound', color: colour('muted'), dash: [4, 4] }] });
       if (thetaF.length) add('thetaF', { title: 'Adaptation parameters θ_f (25)', yLabel: 'θ_f', series: thetaF.map((n, i) => ({ label: n.replace('theta_f', 'θ'), color: PALETTE[i % 12] })) });
       if (thetaG.length) add('thetaG', { title: 'Adaptation parameters θ_g', yLabel: 'θ_g', series: thetaG.map((n, i) => ({ label: n.replace('theta_g', 'θ'), color: PALETTE[i % 12] })) });
       // The learned functions of the charted run, and of each compared one.
       const hat = (sym, colour) => [{ label: `${sym} ${label[runs[0].key] ?? ''}`, color: colour, width: 2 },
         ...others.map((r) => ({ label: `${sym} ${label[r.key]}`, color: colours[r.key], dash: [5, 3] }))];
       if (thetaF.length) add('learnF', { title: 'Learned f along x′: true f vs θ_fᵀξ', xLabel: 'x′ [rad/s]', yLabel: 'f', time: false,
-        series: [{ label: 'true f', color: '#444' }, ...hat('θ_fᵀξ', '#1f77b4')] });
+        series: [{ label: 'true f', color: colour('fg') }, ...hat('θ_fᵀξ', '#1f77b4')] });
       if (thetaG.length) add('learnG', { title: 'Learned g along x′: true g vs θ_gᵀξ', xLabel: 'x′ [rad/s]', yLabel: 'g', time: false,
-        series: [{ label: 'true g', color: '#444' }, ...hat('θ_gᵀξ', '#2ca02c')] });
+        series: [{ label: 'true g', color: colour('fg') }, ...hat('θ_gᵀξ', '#2ca02c')] });
       if (columns.includes('x_dot_hat')) {
         add('estimate', { title: 'x′ and its sliding-mode estimate x̂′ (only x is measured)', yLabel: 'rad/s',
-          series: [{ label: 'x′', color: '#444' }, { label: 'x̂′', color: '#d62728', dash: [4, 3] }] });
+          series: [{ label: 'x′', color: colour('fg') }, { label: 'x̂′', color: '#d62728', dash: [4, 3] }] });
         add('estError', { title: 'Estimation error x̂′ − x′', yLabel: 'rad/s', series: [{ label: 'x̂′ − x′', color: '#d62728' }] });
       }
       if (columns.includes('param_error')) add('paramError', { title: '‖θ − θ*‖: distance to the best fit θ* on the operating region', yLabel: '‖θ − θ*‖', series: [{ label: '‖θ − θ*‖', color: '#9467bd', width: 2 }] });

@@ -1,6 +1,7 @@
 // The approximator's units in the (x, x′) plane: a network's centres with a one-width ellipse
 // each (the newest ringed), or the fuzzy rule grid's centres, the state now and its recent
 // trail. Hand-drawn: a scatter over a state plane is not a uPlot chart.
+import { colour } from '../theme.js';
 import { fitCanvas } from '../canvas.js';
 
 export function makeUnitsView(host) {
@@ -26,9 +27,9 @@ export function makeUnitsView(host) {
     const [[x0, x1], [y0, y1]] = domains;
     const px = (x) => pad.l + ((x - x0) / (x1 - x0)) * (w - pad.l - pad.r);
     const py = (y) => h - pad.b - ((y - y0) / (y1 - y0)) * (h - pad.t - pad.b);
-    g.strokeStyle = '#d8dde3';
+    g.strokeStyle = colour('line');
     g.strokeRect(pad.l, pad.t, w - pad.l - pad.r, h - pad.t - pad.b);
-    g.fillStyle = '#5b6570';
+    g.fillStyle = colour('muted');
     g.font = '11px system-ui, sans-serif';
     g.fillText(`x ∈ [${x0}, ${x1}] rad`, pad.l, h - 8);
     g.save();
@@ -65,7 +66,7 @@ export function makeUnitsView(host) {
       g.fill();
     });
     if (state) {
-      g.fillStyle = '#1b1f24';
+      g.fillStyle = colour('fg');
       g.beginPath();
       g.arc(px(state[0]), py(state[1]), 4, 0, 2 * Math.PI);
       g.fill();

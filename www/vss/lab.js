@@ -1,6 +1,7 @@
 // The discrete VSS lab (report section 2): the laws overlaid in a phase plane with the
 // switching line and the continuous-time runs, sigma_k with its band, u_k with Kotta's bounds.
 // The page shell owns the presets, panel (A, B and S as JSON fields), player and URL.
+import { colour } from '../theme.js';
 import { withPath } from '../config_edit.js';
 import { el } from '../form.js';
 import { fmt } from '../lab_page.js';
@@ -58,9 +59,9 @@ export const vssLab = {
       const add = (key, opts) => { c[key] = makeChart(chartHost, opts); c.all.push(c[key]); };
       add('sigma', { title: 'σ_k = S x_k with the band', xLabel: 'k', yLabel: 'σ', time: false,
         series: [...runs.map((r, i) => ({ label: label[r.key], color: colours[r.key], width: i === 0 ? 2 : 1 })),
-          { label: '+band', color: '#999', dash: [4, 4] }, { label: '−band', color: '#999', dash: [4, 4] }] });
+          { label: '+band', color: colour('muted'), dash: [4, 4] }, { label: '−band', color: colour('muted'), dash: [4, 4] }] });
       add('u', { title: `u_k of ${label[config.controller.kind]}, u_eq (4) and Kotta's bounds`, xLabel: 'k', yLabel: 'u', time: false,
-        series: [{ label: 'u_k', color: colours[config.controller.kind], width: 2 }, { label: 'u_eq', color: '#444', dash: [5, 4] },
+        series: [{ label: 'u_k', color: colours[config.controller.kind], width: 2 }, { label: 'u_eq', color: colour('fg'), dash: [5, 4] },
           { label: 'Kotta low', color: '#2ca02c', dash: [2, 3] }, { label: 'Kotta high', color: '#2ca02c', dash: [2, 3] }] });
       charts = c;
     }

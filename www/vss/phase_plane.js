@@ -1,6 +1,7 @@
 // The phase plane: a chosen pair of state coordinates, the switching line S x = 0 (the other
 // coordinates at zero), discrete trajectories as dots joined by segments, and the continuous
 // trajectories as curves. A click reports the point under the cursor.
+import { colour } from '../theme.js';
 import { fitCanvas } from '../canvas.js';
 
 export function makePhasePlane(host, onPick) {
@@ -44,9 +45,9 @@ export function makePhasePlane(host, onPick) {
     const X = (v) => l + ((r - l) * (v - x0)) / (x1 - x0);
     const Y = (v) => b - ((b - t) * (v - y0)) / (y1 - y0);
     view = { toData: (px, py) => [x0 + ((px - l) * (x1 - x0)) / (r - l), y0 + ((b - py) * (y1 - y0)) / (b - t)] };
-    g.strokeStyle = '#d8dde3';
+    g.strokeStyle = colour('line');
     g.strokeRect(l, t, r - l, b - t);
-    g.fillStyle = '#5b6570';
+    g.fillStyle = colour('muted');
     g.font = '11px system-ui, sans-serif';
     g.fillText(x0.toPrecision(3), l, h - 14);
     g.fillText(x1.toPrecision(3), r - 40, h - 14);
@@ -55,13 +56,13 @@ export function makePhasePlane(host, onPick) {
     g.fillText(`x${i + 1}`, (l + r) / 2, h - 14);
     g.fillText(`x${j + 1}`, 4, (t + b) / 2);
     // Axes through zero.
-    g.strokeStyle = '#aab2bb';
+    g.strokeStyle = colour('muted');
     if (x0 < 0 && x1 > 0) { g.beginPath(); g.moveTo(X(0), t); g.lineTo(X(0), b); g.stroke(); }
     if (y0 < 0 && y1 > 0) { g.beginPath(); g.moveTo(l, Y(0)); g.lineTo(r, Y(0)); g.stroke(); }
     // The switching line s_i x_i + s_j x_j = 0.
     g.save();
     g.beginPath(); g.rect(l, t, r - l, b - t); g.clip();
-    g.strokeStyle = '#1b1f24';
+    g.strokeStyle = colour('fg');
     g.lineWidth = 2.5;
     g.beginPath();
     if (Math.abs(s[j]) > 1e-12) {
@@ -87,7 +88,7 @@ export function makePhasePlane(host, onPick) {
     runs.forEach((run, k) => {
       g.fillStyle = run.colour;
       g.fillRect(r - 190, t + 6 + 14 * k, 10, 3);
-      g.fillStyle = '#1b1f24';
+      g.fillStyle = colour('fg');
       g.fillText(run.label, r - 175, t + 10 + 14 * k);
     });
   }
