@@ -176,7 +176,7 @@ mod cli {
                 if json {
                     let rows: Vec<Value> = list
                         .iter()
-                        .map(|p| serde_json::json!({"name": p.name, "lab": p.config.lab(), "description": p.description}))
+                        .map(|p| serde_json::json!({"name": p.name, "lab": p.config.lab(), "description": p.description, "group": p.group}))
                         .collect();
                     out(&json_text(&rows))
                 } else {

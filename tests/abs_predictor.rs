@@ -112,7 +112,11 @@ fn the_prediction_is_refused_for_the_valve_laws_and_its_slope_is_checked() {
         e.to_string(),
         "controller.predictor_slope must be in [0, 200], got -1"
     );
-    let e = refuse("sliding_mode", "controller.predictor_slope_window", json!(20));
+    let e = refuse(
+        "sliding_mode",
+        "controller.predictor_slope_window",
+        json!(20),
+    );
     assert_eq!(
         e.to_string(),
         "controller.predictor_slope_window must be in [0, 10], got 20"

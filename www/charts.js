@@ -66,6 +66,27 @@ export function makeChart(host, { title, xLabel = 't [s]', yLabel, series, time 
     out.toBlob((blob) => download(fileName(String(title ?? 'chart').slice(0, 60), 'png'), blob), 'image/png');
   });
   box.append(png);
+  // A text alternative for screen readers: what the chart shows, its series' ranges (redrawn
+  // at most once a second).
+  box.setAttribute('role', 'figure');
+  box.setAttribute('aria-label', title ?? 'chart');
+  const alt = document.createElement('p');
+  alt.className = 'sr-only';
+  box.append(alt);
+  let altAt = -Infinity;
+  const describe = (data) => {
+    const now = performance.now();
+    if (now - altAt < 1000) return;
+    altAt = now;
+    const range = (col) => {
+      let lo = Infinity;
+      let hi = -Infinity;
+      for (let i = 0; i < col.length; i++) if (Number.isFinite(col[i])) { lo = Math.min(lo, col[i]); hi = Math.max(hi, col[i]); }
+      return lo <= hi ? `from ${lo.toPrecision(3)} to ${hi.toPrecision(3)}` : 'no values';
+    };
+    const parts = series.map((s, i) => `${s.label} ${range(data[i + 1] ?? [])}`);
+    alt.textContent = `${title ?? 'Chart'}: ${xLabel} ${range(data[0] ?? [])}; ${parts.join('; ')}.`;
+  };
   const failed = document.createElement('p');
   failed.className = 'view-error';
   failed.setAttribute('role', 'alert');
@@ -88,6 +109,7 @@ export function makeChart(host, { title, xLabel = 't [s]', yLabel, series, time 
           plot.setScale('x', { min: window[0], max: window[1] });
         }
         failed.hidden = true;
+        describe(data);
       } catch (e) {
         console.error('chart', title, e); // for the console and the tests: a failure is a bug
         failed.textContent = `This chart could not be drawn: ${e?.message ?? e}. The run goes on; the chart tries again with the next data.`;

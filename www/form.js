@@ -34,6 +34,19 @@ export function inUse(field, config) {
   }));
 }
 
+/** The value `text` of number field `field` moved by `steps` steps up (`dir` 1) or down
+ * (-1): a step of 1 for an integer, else a tenth of the value's order of magnitude (0.1 at
+ * 0), kept within the field's bounds; null when the text is not a number. */
+export function stepValue(field, text, dir, steps = 1) {
+  const v = Number(String(text).trim());
+  if (String(text).trim() === '' || !Number.isFinite(v)) return null;
+  const step = field.kind === 'integer' ? 1 : v === 0 ? 0.1 : 10 ** (Math.floor(Math.log10(Math.abs(v))) - 1);
+  let next = Number((v + dir * steps * step).toPrecision(12));
+  if (field.min !== undefined) next = Math.max(next, field.min);
+  if (field.max !== undefined) next = Math.min(next, field.max);
+  return field.kind === 'integer' ? Math.round(next) : next;
+}
+
 /** The value typed into `input` for `field`, or `{error}`. */
 export function parseEntry(field, text) {
   const t = text.trim();
@@ -103,6 +116,17 @@ export function buildPanel(container, fields, onChange) {
       else onChange(f.path, parsed.value);
     };
     input.addEventListener('change', commit);
+    if (['number', 'integer', 'optional'].includes(f.kind)) {
+      // Up and Down step a focused number (Shift: ten steps), within the field's bounds.
+      input.addEventListener('keydown', (ev) => {
+        if (ev.key !== 'ArrowUp' && ev.key !== 'ArrowDown') return;
+        const next = stepValue(f, input.value, ev.key === 'ArrowUp' ? 1 : -1, ev.shiftKey ? 10 : 1);
+        if (next === null) return;
+        ev.preventDefault();
+        input.value = String(next);
+        commit();
+      });
+    }
     if (input.tagName === 'INPUT' && f.kind !== 'json') {
       input.addEventListener('input', () => {
         clearTimeout(timer);

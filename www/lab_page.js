@@ -7,6 +7,7 @@ import { choiceGroups, createLabController } from './lab_controller.js';
 import { PALETTE } from './charts.js';
 import { mountTunePanel } from './tune/panel.js';
 import { download, fileName, readConfigFile, traceCsv } from './export.js';
+import { setIconLabel } from './icons.js';
 
 /** A number for the summary tables: integers as they are, others to `digits` figures. */
 export function fmt(v, digits = 4) {
@@ -14,6 +15,12 @@ export function fmt(v, digits = 4) {
   if (typeof v !== 'number') return String(v);
   if (Number.isInteger(v)) return String(v);
   return Math.abs(v) >= 1e4 || (Math.abs(v) < 1e-3 && v !== 0) ? v.toExponential(3) : v.toPrecision(digits);
+}
+
+/** A preset's human name: its description without the lab's prefix, capitalised. */
+export function humanName(p) {
+  const text = String(p.description ?? p.name).replace(/^[A-Za-z ]+ lab(, |: )/, '');
+  return text ? text[0].toUpperCase() + text.slice(1) : p.name;
 }
 
 /** Checkboxes with colour swatches (the ABS lanes, the VSS overlays); `onChange(kinds)`. */
@@ -41,8 +48,10 @@ function makeChoices({ legend, options, colours, selected, onChange }) {
 export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {} }) {
   const toolbarButton = (id, text) => el('button', { id, type: 'button', textContent: text });
   const presetSelect = el('select', { id: 'preset', title: 'preset' });
-  const playBtn = toolbarButton('play', '▶ Play');
-  const resetBtn = toolbarButton('reset', '⟲ Reset');
+  const playBtn = toolbarButton('play', 'Play');
+  setIconLabel(playBtn, 'play', 'Play');
+  const resetBtn = toolbarButton('reset', 'Reset');
+  setIconLabel(resetBtn, 'reset', 'Reset');
   const instantBtn = toolbarButton('instant', 'Instant');
   const speedSelect = el('select', { id: 'speed', title: 'playback speed, times real time' });
   for (const s of lab.speeds) speedSelect.append(el('option', { value: String(s), textContent: `×${s}` }));
@@ -127,7 +136,18 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {} 
       push: (q) => window.history.pushState(null, '', q),
     },
   });
-  for (const p of controller.presets) presetSelect.append(el('option', { value: p.name, textContent: p.name, title: p.description }));
+  // The presets under their groups (from Rust), each by a human name: its description
+  // without the lab's prefix; the machine name stays in the URL and the tooltip.
+  const groupsOf = new Map();
+  for (const p of controller.presets) {
+    const key = p.group ?? '';
+    if (!groupsOf.has(key)) {
+      const g = el('optgroup', { label: key || 'Presets' });
+      groupsOf.set(key, g);
+      presetSelect.append(g);
+    }
+    groupsOf.get(key).append(el('option', { value: p.name, textContent: humanName(p), title: `${p.name}: ${p.description}` }));
+  }
   // One box per group; together they give the lanes (each value names its own group).
   const chosenAll = () => choices.flatMap((c) => c.chosen());
   choices = groups.map((g) => makeChoices({
@@ -229,7 +249,8 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {} 
       render(viewState);
       const s = controller.state;
       status.textContent = views.status(s) + (s.playing ? ` · running at ×${s.effective.toPrecision(2)}` : '');
-      playBtn.textContent = s.playing ? '⏸ Pause' : '▶ Play';
+      if (s.playing) setIconLabel(playBtn, 'pause', 'Pause');
+      else setIconLabel(playBtn, 'play', 'Play');
       // For tests and embedding pages: what the runs on screen are doing.
       labRoot.dataset.run = s.running ? 'running' : s.playing ? 'playing' : s.runs.length && s.runs.every((r) => r.finished) ? 'done' : 'ready';
     }

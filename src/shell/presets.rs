@@ -17,14 +17,78 @@ pub struct Preset {
     pub description: String,
     /// The configuration.
     pub config: LabConfig,
+    /// The group the page lists it under (the report's examples, a surface, a plant).
+    pub group: String,
 }
 
 fn preset(name: impl Into<String>, description: impl Into<String>, config: LabConfig) -> Preset {
+    let name = name.into();
     Preset {
-        name: name.into(),
+        group: group_of(&name).to_string(),
+        name,
         description: description.into(),
         config,
     }
+}
+
+/// The group of the preset called `name`, for the page's preset list.
+pub fn group_of(name: &str) -> &'static str {
+    let surface = |s: &str| match s {
+        "dry" => "Dry asphalt",
+        "wet" => "Wet asphalt",
+        "concrete" => "Dry concrete",
+        "cobble-dry" => "Dry cobblestone",
+        "cobble-wet" => "Wet cobblestone",
+        "snow" => "Snow",
+        "ice" => "Ice",
+        _ => "Other ABS runs",
+    };
+    if let Some(rest) = name.strip_prefix("vss-") {
+        return match rest.split_once('-').map_or(rest, |(p, _)| p) {
+            "double" => "Double integrator",
+            "dc" => "DC motor position loop",
+            _ => "Open-loop unstable third order",
+        };
+    }
+    if let Some(rest) = name.strip_prefix("abs-") {
+        if rest.ends_with("-2axle") {
+            return "Two-axle car";
+        }
+        if rest.ends_with("-predictor") {
+            return "Delay compensation, T_d = 50 ms";
+        }
+        if rest.ends_with("-sensed") {
+            return "Realistic sensors";
+        }
+        let key = if rest.starts_with("cobble-") {
+            &rest[..10]
+        } else {
+            rest.split('-').next().unwrap_or(rest)
+        };
+        return surface(key);
+    }
+    if name.starts_with("dry-to-ice") {
+        return "Road changes";
+    }
+    if name.starts_with("mathworks") {
+        return "MathWorks sldemo_absbrake";
+    }
+    if name.ends_with("-rbf") || name.ends_with("-self-organising") {
+        return "Neural and self-organising approximators";
+    }
+    if name.contains("-limited-") {
+        return "Limited actuator authority";
+    }
+    if name.ends_with("-estimated") {
+        return "Sliding-mode state estimation";
+    }
+    if name.starts_with("convergence")
+        || name.starts_with("theorem")
+        || name.starts_with("envelope")
+    {
+        return "Parameter convergence and the theorems";
+    }
+    "The report's examples"
 }
 
 /// What each ABS controller is, for the preset descriptions.
@@ -215,4 +279,30 @@ pub fn all() -> Vec<Preset> {
 /// The preset called `name`.
 pub fn find(name: &str) -> Option<Preset> {
     all().into_iter().find(|p| p.name == name)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_preset_has_a_group_of_its_lab() {
+        let all = all();
+        for p in &all {
+            assert!(!p.group.is_empty(), "{}", p.name);
+        }
+        let group = |n: &str| all.iter().find(|p| p.name == n).unwrap().group.clone();
+        assert_eq!(group("example1"), "The report's examples");
+        assert_eq!(
+            group("example2-rbf"),
+            "Neural and self-organising approximators"
+        );
+        assert_eq!(group("abs-cobble-wet-fuzzy"), "Wet cobblestone");
+        assert_eq!(group("abs-snow-id"), "Snow");
+        assert_eq!(group("abs-dry-smc-2axle"), "Two-axle car");
+        assert_eq!(group("vss-dc-motor-gao"), "DC motor position loop");
+        assert_eq!(group("vss-unstable3-eq"), "Open-loop unstable third order");
+        assert_eq!(group("mathworks-absbrake"), "MathWorks sldemo_absbrake");
+        assert_eq!(group("example1-estimated"), "Sliding-mode state estimation");
+    }
 }

@@ -27,3 +27,14 @@ test('file names keep to safe characters', () => {
   assert.equal(fileName('abs-dry-smc', 'csv'), 'smclab-abs-dry-smc.csv');
   assert.equal(fileName('a/b c', 'png'), 'smclab-a-b-c.png');
 });
+
+test('Up and Down step a number by a tenth of its order of magnitude, within its bounds', async () => {
+  const { stepValue } = await import('../../www/form.js');
+  assert.equal(stepValue({ kind: 'number' }, '250', 1), 260);
+  assert.equal(stepValue({ kind: 'number' }, '250', -1, 10), 150);
+  assert.equal(stepValue({ kind: 'number' }, '0.005', 1), 0.0051);
+  assert.equal(stepValue({ kind: 'number' }, '0', -1), -0.1);
+  assert.equal(stepValue({ kind: 'integer', min: 1 }, '1', -1), 1);
+  assert.equal(stepValue({ kind: 'number', max: 400 }, '399', 1, 10), 400);
+  assert.equal(stepValue({ kind: 'number' }, 'abc', 1), null);
+});

@@ -104,12 +104,28 @@ test('Space plays and pauses, R resets, I runs to the end, and a focused field k
   await page.waitForFunction(() => document.querySelector('#play').textContent.includes('Play'));
   await page.keyboard.press('i');
   await waitDone(page);
-  const before = await summary(page);
+  // Up on a focused number steps it by a tenth of its order of magnitude, and runs it.
+  const field = '.field[data-path="controller.mu"] input';
+  const v = Number(await page.inputValue(field));
+  await page.focus(field);
+  await page.keyboard.press('ArrowUp');
+  const want = Number((v + 10 ** (Math.floor(Math.log10(v)) - 1)).toPrecision(12));
+  assert.equal(Number(await page.inputValue(field)), want);
+  await page.waitForFunction((w) => Number(new URL(location.href).searchParams.get('controller.mu')) === w, want);
+  await waitDone(page);
+  // Each chart has a label and a text alternative of what it shows.
+  const alt = await page.evaluate(() => {
+    const c = document.querySelector('#charts .chart');
+    return { label: c.getAttribute('aria-label'), text: c.querySelector('.sr-only').textContent };
+  });
+  assert.ok(alt.label.length > 3, alt.label);
+  assert.match(alt.text, /: t \[s\] from 0\.00 to .+; .+ from .+ to .+\./);
+  const before2 = await summary(page);
   // In a field, the keys type.
   await page.click('.field[data-path="controller.mu"] input');
   await page.keyboard.press('i');
   assert.match(await page.inputValue('.field[data-path="controller.mu"] input'), /i/);
-  assert.deepEqual(await summary(page), before);
+  assert.deepEqual(await summary(page), before2);
   assert.deepEqual(errors, []);
   await page.close();
 });

@@ -39,3 +39,20 @@ test('the parameter panel folds away and back', async () => {
   assert.equal(await page.isVisible(field), true);
   await page.close();
 });
+
+test('the presets are listed under their groups by human names, the machine name in the URL', async () => {
+  const { page } = await open(run.browser, `${run.url}?lab=abs&preset=abs-snow-id`);
+  const snow = await page.evaluate(() => {
+    const g = [...document.querySelectorAll('#preset optgroup')].find((o) => o.label === 'Snow');
+    return g ? [...g.querySelectorAll('option')].map((o) => [o.value, o.textContent]) : null;
+  });
+  assert.ok(snow, 'a Snow group');
+  assert.ok(snow.every(([v]) => v.startsWith('abs-snow-')), JSON.stringify(snow));
+  const [, text] = snow.find(([v]) => v === 'abs-snow-id');
+  assert.match(text, /^Quarter car from 100 km\/h on snow, surface identification/);
+  const groups = await page.evaluate(() => [...document.querySelectorAll('#preset optgroup')].map((o) => o.label));
+  assert.ok(groups.includes('Delay compensation, T_d = 50 ms') && groups.includes('MathWorks sldemo_absbrake'), groups.join(' | '));
+  await page.selectOption('#preset', 'abs-ice-smc');
+  await page.waitForFunction(() => new URL(location.href).searchParams.get('preset') === 'abs-ice-smc');
+  await page.close();
+});
