@@ -60,6 +60,7 @@ export function createLabController({ lab, engine, presets, schema, location, vi
   const state = {
     lab: lab.name,
     embed: link.embed,
+    present: link.present,
     preset: list.some((p) => p.name === link.preset) ? link.preset : lab.defaultPreset,
     overrides: {},
     config: null,
@@ -91,6 +92,7 @@ export function createLabController({ lab, engine, presets, schema, location, vi
       lab: state.lab,
       preset: state.preset,
       embed: state.embed,
+      present: state.present,
       overrides: state.overrides,
       lanes: state.lanes ? state.lanes.join(',') : null,
       speed: state.speed,
@@ -296,6 +298,12 @@ export function createLabController({ lab, engine, presets, schema, location, vi
     view.status(state);
   }
 
+  /** Presentation mode on or off (kept in the link). */
+  function setPresent(on) {
+    state.present = !!on;
+    writeUrl();
+  }
+
   function setSpeed(speed) {
     state.speed = speed;
     writeUrl();
@@ -338,6 +346,7 @@ export function createLabController({ lab, engine, presets, schema, location, vi
     const l = readState(search, fields);
     state.lanes = l.lanes;
     state.speed = lab.speeds?.includes(l.speed) ? l.speed : 1;
+    state.present = l.present;
     const name = list.some((p) => p.name === l.preset) ? l.preset : lab.defaultPreset;
     loadPreset(name, l.overrides, '', { push: false });
   }
@@ -345,5 +354,5 @@ export function createLabController({ lab, engine, presets, schema, location, vi
   /** The runs of the settings on screen (the lanes of a sweep). */
   const runs = () => runsOf(state.config, state.lanes, groups, optionsOf);
 
-  return { state, fields, edit, loadPreset, importConfig, restore, play, reset, instant, cancel, setSpeed, setLanes, frame, start, runs, presets: list };
+  return { state, fields, edit, loadPreset, importConfig, restore, setPresent, play, reset, instant, cancel, setSpeed, setLanes, frame, start, runs, presets: list };
 }

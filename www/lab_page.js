@@ -68,9 +68,11 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {} 
   const fileInput = el('input', { type: 'file', accept: '.json,application/json', id: 'import-file', hidden: true });
   const loadBtn = toolbarButton('import-json', 'Load JSON');
   loadBtn.title = 'load a configuration from a JSON file (or drop one on the page)';
+  const presentBtn = toolbarButton('present', 'Present');
+  presentBtn.title = 'presentation mode: larger type, the charts on one screen, fullscreen (again to leave)';
   const linkBtn = toolbarButton('copy-link', 'Copy link');
   linkBtn.title = 'copy the link to this run: preset, settings, lanes and speed';
-  const files = el('span', { className: 'toolbar-files' }, csvBtn, jsonBtn, loadBtn, fileInput, linkBtn);
+  const files = el('span', { className: 'toolbar-files' }, csvBtn, jsonBtn, loadBtn, fileInput, linkBtn, presentBtn);
   const toolbar = el('div', { className: 'toolbar' }, el('label', {}, 'Preset ', presetSelect), playBtn, resetBtn,
     instantBtn, el('label', {}, 'Speed ', speedSelect), extra, files, status, progressBox);
   const description = el('p', { id: 'preset-description', className: 'description' });
@@ -186,11 +188,29 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {} 
       window.prompt('Copy this link:', url);
     }
   });
+  /** Presentation mode: the page's class (type and layout), the panel folded, fullscreen
+   * when the browser allows it. */
+  const present = (on, { fullscreen = false } = {}) => {
+    document.body.classList.toggle('present', on);
+    presentBtn.setAttribute('aria-pressed', String(on));
+    presentBtn.textContent = on ? 'Leave presentation' : 'Present';
+    if (on) sideBox.open = false;
+    if (fullscreen && on && !document.fullscreenElement) document.documentElement.requestFullscreen?.().catch(() => {});
+    if (!on && document.fullscreenElement) document.exitFullscreen?.().catch(() => {});
+    dirty = true;
+    window.dispatchEvent(new Event('resize'));
+  };
+  presentBtn.addEventListener('click', () => {
+    const on = !controller.state.present;
+    controller.setPresent(on);
+    present(on, { fullscreen: true });
+  });
   window.addEventListener('popstate', () => {
     // A field keeps what is typed in it while it has the focus; Back replaces every value.
     document.activeElement?.blur?.();
     view.clearErrors();
     controller.restore(window.location.search);
+    present(controller.state.present);
   });
   fileInput.addEventListener('change', () => {
     if (fileInput.files[0]) importFile(fileInput.files[0]);
@@ -256,6 +276,7 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {} 
     }
   }
   controller.start();
+  if (controller.state.present) present(true);
   requestAnimationFrame(frame);
   return controller;
 }

@@ -56,3 +56,30 @@ test('the presets are listed under their groups by human names, the machine name
   await page.waitForFunction(() => new URL(location.href).searchParams.get('preset') === 'abs-ice-smc');
   await page.close();
 });
+
+test("presentation mode: larger type, the panel folded, the lab's first view whole on a 1280 x 720 screen, kept in the link", async () => {
+  for (const lab of ['tracking', 'abs', 'vss']) {
+    const { page, errors } = await open(run.browser, `${run.url}?lab=${lab}&present=1`, { width: 1280, height: 720 });
+    const m = await page.evaluate(() => {
+      // The lab's first view: the first chart, the road (ABS) or the phase plane (VSS).
+      const chart = document.querySelector('.results canvas').closest('figure, section').getBoundingClientRect();
+      return {
+        present: document.body.classList.contains('present'),
+        font: parseFloat(getComputedStyle(document.body).fontSize),
+        chartTop: chart.top,
+        chartBottom: chart.bottom,
+        overflow: document.documentElement.scrollWidth - window.innerWidth,
+      };
+    });
+    assert.equal(m.present, true, lab);
+    assert.ok(m.font >= 19, `${lab}: ${m.font} px type`);
+    assert.ok(m.chartTop >= 0 && m.chartBottom <= 720, `${lab}: a chart from ${m.chartTop} to ${m.chartBottom} px`);
+    assert.equal(m.overflow, 0, lab);
+    assert.equal(await page.isVisible('#params'), false, `${lab}: the panel is folded`);
+    await page.click('#present');
+    await page.waitForFunction(() => !new URL(location.href).searchParams.has('present'));
+    assert.equal(await page.evaluate(() => document.body.classList.contains('present')), false);
+    assert.deepEqual(errors, []);
+    await page.close();
+  }
+});
