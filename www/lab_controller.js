@@ -61,6 +61,7 @@ export function createLabController({ lab, engine, presets, schema, location, vi
     lab: lab.name,
     embed: link.embed,
     present: link.present,
+    panels: { ...link.panels },
     preset: list.some((p) => p.name === link.preset) ? link.preset : lab.defaultPreset,
     overrides: {},
     config: null,
@@ -93,6 +94,7 @@ export function createLabController({ lab, engine, presets, schema, location, vi
       preset: state.preset,
       embed: state.embed,
       present: state.present,
+      panels: state.panels,
       overrides: state.overrides,
       lanes: state.lanes ? state.lanes.join(',') : null,
       speed: state.speed,
@@ -298,6 +300,12 @@ export function createLabController({ lab, engine, presets, schema, location, vi
     view.status(state);
   }
 
+  /** Which panels are open (`{params, tune}`, kept in the link). */
+  function setPanels(panels) {
+    state.panels = { ...state.panels, ...panels };
+    writeUrl();
+  }
+
   /** Presentation mode on or off (kept in the link). */
   function setPresent(on) {
     state.present = !!on;
@@ -347,6 +355,7 @@ export function createLabController({ lab, engine, presets, schema, location, vi
     state.lanes = l.lanes;
     state.speed = lab.speeds?.includes(l.speed) ? l.speed : 1;
     state.present = l.present;
+    state.panels = { ...l.panels };
     const name = list.some((p) => p.name === l.preset) ? l.preset : lab.defaultPreset;
     loadPreset(name, l.overrides, '', { push: false });
   }
@@ -354,5 +363,5 @@ export function createLabController({ lab, engine, presets, schema, location, vi
   /** The runs of the settings on screen (the lanes of a sweep). */
   const runs = () => runsOf(state.config, state.lanes, groups, optionsOf);
 
-  return { state, fields, edit, loadPreset, importConfig, restore, setPresent, play, reset, instant, cancel, setSpeed, setLanes, frame, start, runs, presets: list };
+  return { state, fields, edit, loadPreset, importConfig, restore, setPresent, setPanels, play, reset, instant, cancel, setSpeed, setLanes, frame, start, runs, presets: list };
 }

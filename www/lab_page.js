@@ -163,7 +163,15 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {} 
   side.append(panelHost);
   panel = buildPanel(panelHost, fields, (path, value) => controller.edit(path, value));
   const views = lab.mount({ results, side, panelHost, extra, controller, engine, fields, options, colours });
-  mountTunePanel(results, { controller, engine, specs: tuningSpecs, fields });
+  const tune = mountTunePanel(results, { controller, engine, specs: tuningSpecs, fields });
+  // The open panels ride in the link.
+  const showPanels = () => {
+    sideBox.open = controller.state.panels.params;
+    if (tune) tune.box.open = controller.state.panels.tune;
+  };
+  showPanels();
+  sideBox.addEventListener('toggle', () => controller.setPanels({ params: sideBox.open }));
+  tune?.box.addEventListener('toggle', () => controller.setPanels({ tune: tune.box.open }));
 
   csvBtn.addEventListener('click', () => {
     const run = controller.state.runs[0];
@@ -210,6 +218,7 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {} 
     document.activeElement?.blur?.();
     view.clearErrors();
     controller.restore(window.location.search);
+    showPanels();
     present(controller.state.present);
   });
   fileInput.addEventListener('change', () => {

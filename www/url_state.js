@@ -5,7 +5,7 @@
 
 import { FORBIDDEN_KEYS } from './config_edit.js';
 
-const RESERVED = new Set(['lab', 'preset', 'embed', 'lanes', 'speed', 'present']);
+const RESERVED = new Set(['lab', 'preset', 'embed', 'lanes', 'speed', 'present', 'panel', 'tune']);
 export const LABS = ['tracking', 'abs', 'vss'];
 
 /** Longest value a link may carry for one field, characters. */
@@ -37,7 +37,9 @@ export function knownPath(path, fields) {
   return fields.some((f) => f.path === path || (f.kind === 'json' && path.startsWith(`${f.path}.`)));
 }
 
-/** Reads `{lab, preset, embed, present, overrides, lanes, speed, refused}` from a query string. With
+/** Reads `{lab, preset, embed, present, panels, overrides, lanes, speed, refused}` from a
+ * query string (`panels`: `{params, tune}`, the open state of the parameter panel and the
+ * Tune panel). With
  * `fields` (the schema's fields of the lab on the page), paths it does not know are left
  * out and listed in `refused`. */
 export function readState(search, fields = null) {
@@ -65,6 +67,7 @@ export function readState(search, fields = null) {
     preset: preset && preset.length <= 80 ? preset : null,
     embed: params.get('embed') === '1',
     present: params.get('present') === '1',
+    panels: { params: params.get('panel') !== '0', tune: params.get('tune') === '1' },
     overrides,
     lanes: lanes !== null && lanes.length <= 400 ? lanes.split(',').filter(Boolean) : null,
     speed: Number.isFinite(speed) && speed > 0 ? speed : null,
@@ -73,12 +76,14 @@ export function readState(search, fields = null) {
 }
 
 /** The query string (with its leading `?`) for a state. */
-export function formatState({ lab, preset, embed, present = false, overrides, lanes, speed = 1 }) {
+export function formatState({ lab, preset, embed, present = false, panels = null, overrides, lanes, speed = 1 }) {
   const params = new URLSearchParams();
   params.set('lab', lab);
   if (preset) params.set('preset', preset);
   if (embed) params.set('embed', '1');
   if (present) params.set('present', '1');
+  if (panels && !panels.params) params.set('panel', '0');
+  if (panels?.tune) params.set('tune', '1');
   if (lanes) params.set('lanes', lanes);
   if (speed !== 1) params.set('speed', String(speed));
   for (const [key, value] of Object.entries(overrides)) params.set(key, encodeValue(value));

@@ -83,3 +83,15 @@ test("presentation mode: larger type, the panel folded, the lab's first view who
     await page.close();
   }
 });
+
+test('the open panels ride in the link', async () => {
+  const { page, errors } = await open(run.browser, `${run.url}?lab=vss&panel=0&tune=1`);
+  assert.equal(await page.isVisible('#params'), false, 'the parameter panel is folded');
+  assert.equal(await page.evaluate(() => document.querySelector('#tune').open), true, 'the Tune panel is open');
+  await page.click('#panel-details > summary');
+  await page.waitForFunction(() => !new URL(location.href).searchParams.has('panel'));
+  await page.click('#tune > summary');
+  await page.waitForFunction(() => !new URL(location.href).searchParams.has('tune'));
+  assert.deepEqual(errors, []);
+  await page.close();
+});
