@@ -10,6 +10,8 @@ export default defineConfig({
   worker: { format: 'iife' },
   // The inline script's CSP hash is added by scripts/csp-offline.mjs after the build.
   plugins: [viteSingleFile()],
+  // The custom element's script and its example page belong to the served build only.
+  publicDir: false,
   build: {
     outDir: 'dist-offline',
     emptyOutDir: true,
