@@ -77,3 +77,14 @@ test('matrices typed in: a 4th-order plant runs, S with S B = 0 is refused with 
   assert.deepEqual(errors, []);
   await page.close();
 });
+
+test('the phase plane legend sits below the plot, off the trajectories', async () => {
+  const { page } = await open(run.browser, `${run.url}?lab=vss&preset=vss-double-integrator-gao`);
+  const m = await page.evaluate(() => {
+    const c = document.querySelector('#phase-plane');
+    return { plotBottom: Number(c.dataset.plotBottom), legendTop: Number(c.dataset.legendTop), height: c.getBoundingClientRect().height };
+  });
+  assert.ok(m.legendTop > m.plotBottom + 20, JSON.stringify(m));
+  assert.ok(m.legendTop < m.height, JSON.stringify(m));
+  await page.close();
+});

@@ -27,7 +27,12 @@ export function makePhasePlane(host, onPick) {
     const [i, j] = pair;
     caption.textContent = `Phase plane x${i + 1}–x${j + 1} with the switching line S x = 0`;
     const w = Math.max(300, box.clientWidth - 8 || 500);
-    const h = 340;
+    // The legend goes below the plot, in as many columns of 200 px as fit, so it never
+    // covers a trajectory.
+    const plotH = 340;
+    const cols = Math.max(1, Math.floor((w - 48) / 200));
+    const legendRows = Math.ceil(runs.length / cols);
+    const h = plotH + 6 + 14 * legendRows;
     const g = fitCanvas(canvas, w, h);
     let [x0, x1, y0, y1] = [Infinity, -Infinity, Infinity, -Infinity];
     for (const r of runs) {
@@ -41,7 +46,7 @@ export function makePhasePlane(host, onPick) {
     const padX = Math.max((x1 - x0) * 0.12, 0.05);
     const padY = Math.max((y1 - y0) * 0.12, 0.05);
     x0 -= padX; x1 += padX; y0 -= padY; y1 += padY;
-    const l = 48, r = w - 10, t = 10, b = h - 30;
+    const l = 48, r = w - 10, t = 10, b = plotH - 30;
     const X = (v) => l + ((r - l) * (v - x0)) / (x1 - x0);
     const Y = (v) => b - ((b - t) * (v - y0)) / (y1 - y0);
     view = { toData: (px, py) => [x0 + ((px - l) * (x1 - x0)) / (r - l), y0 + ((b - py) * (y1 - y0)) / (b - t)] };
@@ -49,11 +54,11 @@ export function makePhasePlane(host, onPick) {
     g.strokeRect(l, t, r - l, b - t);
     g.fillStyle = colour('muted');
     g.font = '11px system-ui, sans-serif';
-    g.fillText(x0.toPrecision(3), l, h - 14);
-    g.fillText(x1.toPrecision(3), r - 40, h - 14);
+    g.fillText(x0.toPrecision(3), l, plotH - 14);
+    g.fillText(x1.toPrecision(3), r - 40, plotH - 14);
     g.fillText(y1.toPrecision(3), 4, t + 10);
     g.fillText(y0.toPrecision(3), 4, b);
-    g.fillText(`x${i + 1}`, (l + r) / 2, h - 14);
+    g.fillText(`x${i + 1}`, (l + r) / 2, plotH - 14);
     g.fillText(`x${j + 1}`, 4, (t + b) / 2);
     // Axes through zero.
     g.strokeStyle = colour('muted');
@@ -84,13 +89,19 @@ export function makePhasePlane(host, onPick) {
       if (run.dots) for (let k = 0; k < run.xs.length; k++) g.fillRect(X(run.xs[k]) - 1.5, Y(run.ys[k]) - 1.5, 3, 3);
     }
     g.restore();
-    // Legend.
+    // Legend, below the plot and its axis labels.
+    const legendTop = plotH + 2;
     runs.forEach((run, k) => {
+      const x = l + 200 * (k % cols);
+      const y = legendTop + 14 * Math.floor(k / cols);
       g.fillStyle = run.colour;
-      g.fillRect(r - 190, t + 6 + 14 * k, 10, 3);
+      g.fillRect(x, y + 4, 10, 3);
       g.fillStyle = colour('fg');
-      g.fillText(run.label, r - 175, t + 10 + 14 * k);
+      g.fillText(run.label, x + 15, y + 9);
     });
+    // For tests: where the plot ends and the legend starts, css px.
+    canvas.dataset.plotBottom = String(b);
+    canvas.dataset.legendTop = String(legendTop);
   }
   return { canvas, draw };
 }
