@@ -111,3 +111,21 @@ test('realistic sensors chart the estimated speed and the tone-wheel readings be
   assert.deepEqual(errors, []);
   await page.close();
 });
+
+test('the road view never draws one label over another, and the ideal keeps its label', async () => {
+  for (const preset of ['abs-dry-smc', 'dry-to-ice', 'abs-snow-id']) {
+    const { page } = await open(run.browser, `${run.url}?lab=abs&preset=${preset}`);
+    const boxes = JSON.parse(await page.getAttribute('#road', 'data-labels'));
+    // Every segment's name, the ideal's label and at least two scale marks are drawn.
+    const segments = await page.evaluate(() => window.smclab.controller.state.runs[0].info.segments.length);
+    assert.ok(boxes.length >= segments + 3, `${preset}: ${boxes.length} labels for ${segments} segments`);
+    for (let a = 0; a < boxes.length; a++) {
+      for (let b = a + 1; b < boxes.length; b++) {
+        const [p, q] = [boxes[a], boxes[b]];
+        const overlap = p[0] < q[2] && q[0] < p[2] && p[1] < q[3] && q[1] < p[3];
+        assert.equal(overlap, false, `${preset}: labels ${JSON.stringify(p)} and ${JSON.stringify(q)} overlap`);
+      }
+    }
+    await page.close();
+  }
+});

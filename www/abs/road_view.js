@@ -36,6 +36,26 @@ export function makeRoadView(host) {
     const want = Math.max(road.ideal_distance_m, ...lanes.map((l) => l.stop ?? l.x)) * 1.08;
     if (want > span || want < span / 3) span = Math.max(10, want);
     const px = (x) => left + ((right - left) * x) / span;
+    // Labels drawn so far, [x0, y0, x1, y1] in css px: a label that would overlap one is left
+    // out (a short segment's name, a scale mark under the ideal's label).
+    const placed = [];
+    // `shift`: a label that would overlap moves right past the one it meets instead.
+    const label = (text, x, y, shift = false) => {
+      const width = g.measureText(text).width;
+      const hit = (x0) => placed.find((p) => x0 < p[2] && p[0] < x0 + width && y - 10 < p[3] && p[1] < y + 2);
+      let other = hit(x);
+      if (other && shift) {
+        x = other[2] + 6;
+        other = hit(x);
+      }
+      if (other) return;
+      placed.push([x, y - 10, x + width, y + 2]);
+      g.fillText(text, x, y);
+    };
+    const idealText = `ideal ${road.ideal_distance_m.toFixed(1)} m`;
+    g.font = '11px system-ui, sans-serif';
+    const idealX = Math.min(px(road.ideal_distance_m) + 4, right - 80);
+    const idealY = top + laneH * lanes.length + 12;
     // Road surface segments.
     road.segments.forEach((s, i) => {
       const x0 = px(s.from_m);
@@ -44,8 +64,11 @@ export function makeRoadView(host) {
       g.fillRect(x0, top, Math.max(0, Math.min(x1, right) - x0), laneH * lanes.length);
       g.fillStyle = colour('fg');
       g.font = '11px system-ui, sans-serif';
-      g.fillText(s.name.replace('_', ' '), x0 + 4, top - 5);
+      label(s.name.replace('_', ' '), x0 + 4, top - 5, true);
     });
+    // The ideal's label first, so that the scale gives way to it.
+    g.fillStyle = '#b42318';
+    label(idealText, idealX, idealY);
     // Distance scale.
     const step = niceStep(span);
     g.strokeStyle = 'rgba(255,255,255,0.5)';
@@ -57,7 +80,7 @@ export function makeRoadView(host) {
       g.moveTo(x, top);
       g.lineTo(x, top + laneH * lanes.length);
       g.stroke();
-      g.fillText(`${d} m`, x - 8, h - 8);
+      label(`${d} m`, x - 8, h - 8);
     }
     lanes.forEach((lane, i) => {
       const y = top + i * laneH;
@@ -100,9 +123,8 @@ export function makeRoadView(host) {
     g.lineTo(xi, top + laneH * lanes.length + 2);
     g.stroke();
     g.setLineDash([]);
-    g.fillStyle = '#b42318';
-    g.font = '11px system-ui, sans-serif';
-    g.fillText(`ideal ${road.ideal_distance_m.toFixed(1)} m`, Math.min(xi + 4, right - 80), top + laneH * lanes.length + 12);
+    // For tests: the labels' boxes.
+    canvas.dataset.labels = JSON.stringify(placed.map((b) => b.map(Math.round)));
   }
 
   return { canvas, draw, reset() { span = 50; } };
