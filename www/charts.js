@@ -16,16 +16,81 @@ function width(el) {
   return Math.max(260, Math.floor(el.clientWidth || 400));
 }
 
+/** Draws the kept runs `pins` on `u`, faded, each in its colour, clipped to the plot. */
+function drawPins(u, pins) {
+  if (!pins.length) return;
+  const ctx = u.ctx;
+  const { left, top, width: w, height: h } = u.bbox;
+  ctx.save();
+  ctx.beginPath();
+  ctx.rect(left, top, w, h);
+  ctx.clip();
+  ctx.globalAlpha = 0.45;
+  ctx.lineWidth = 1.5 * (globalThis.devicePixelRatio || 1);
+  pins.forEach((p) => {
+    const [xs, ...ys] = p.data;
+    ctx.strokeStyle = p.colour;
+    ctx.setLineDash(p.dash ?? []);
+    // At most about two points a pixel.
+    const stride = Math.max(1, Math.floor(xs.length / (2 * w)));
+    for (const col of ys) {
+      ctx.beginPath();
+      let open = false;
+      for (let i = 0; i < xs.length; i += stride) {
+        const x = xs[i];
+        const y = col[i];
+        if (!Number.isFinite(x) || !Number.isFinite(y)) { open = false; continue; }
+        const px = u.valToPos(x, 'x', true);
+        const py = u.valToPos(y, 'y', true);
+        if (open) ctx.lineTo(px, py);
+        else ctx.moveTo(px, py);
+        open = true;
+      }
+      ctx.stroke();
+    }
+  });
+  ctx.restore();
+}
+
 /** A chart of `series` ([{label, color, dash?}]) against x, in `host`. */
 export function makeChart(host, { title, xLabel = 't [s]', yLabel, series, time = true, height = 190, yLog = false }) {
   const box = document.createElement('figure');
   box.className = 'chart';
   host.append(box);
+  // Kept runs ("pins"): [{data: [x, ...ys], colour}], drawn faded under the live series,
+  // and their extents widen the axes' auto ranges (x only when no window is set).
+  let pins = [];
+  let windowed = false;
+  const pinExtent = (axis) => {
+    let lo = Infinity;
+    let hi = -Infinity;
+    for (const p of pins) {
+      for (const col of axis === 'x' ? [p.data[0]] : p.data.slice(1)) {
+        for (let i = 0; i < col.length; i++) {
+          const v = col[i];
+          if (Number.isFinite(v)) { if (v < lo) lo = v; if (v > hi) hi = v; }
+        }
+      }
+    }
+    return [lo, hi];
+  };
+  const widen = (axis) => (u, min, max) => {
+    let [lo, hi] = [min, max];
+    if (pins.length && !(axis === 'x' && windowed)) {
+      const [plo, phi] = pinExtent(axis);
+      if (plo <= phi) { lo = lo === null || !Number.isFinite(lo) ? plo : Math.min(lo, plo); hi = hi === null || !Number.isFinite(hi) ? phi : Math.max(hi, phi); }
+    }
+    if (lo === null || hi === null || !Number.isFinite(lo) || !Number.isFinite(hi)) return [null, null];
+    // uPlot's own rules: x as the data spans it, y padded by a tenth (its rangePad).
+    if (axis === 'x') return [lo, hi];
+    return uPlot.rangeNum(lo, hi, 0.1, true);
+  };
   const opts = {
     title,
     width: width(box),
     height,
-    scales: { x: { time: false }, ...(yLog ? { y: { distr: 3, log: 10 } } : {}) },
+    scales: { x: { time: false, range: widen('x') }, y: yLog ? { distr: 3, log: 10 } : { range: widen('y') } },
+    hooks: { draw: [(u) => drawPins(u, pins)] },
     axes: [xLabel, yLabel].map((label, i) => ({
       label,
       size: i ? 60 : 36,
@@ -48,6 +113,7 @@ export function makeChart(host, { title, xLabel = 't [s]', yLabel, series, time 
   };
   const empty = [[], ...series.map(() => [])];
   const plot = new uPlot(opts, empty, box);
+  box.uplot = plot; // for tests and embedding pages
   // PNG of the chart: its canvas (the plot, axes and series) on a white ground.
   const png = document.createElement('button');
   png.type = 'button';
@@ -98,12 +164,15 @@ export function makeChart(host, { title, xLabel = 't [s]', yLabel, series, time 
   return {
     plot,
     el: box,
-    /** Replaces the data; with `window` = [min, max] the x axis shows that range. A value
+    /** Replaces the data; with `window` = [min, max] the x axis shows that range; `kept`
+     * are the pinned runs to draw under it ([{data: [x, ...ys], colour, dash?}]). A value
      * that is not finite (NaN: one that does not apply, such as the target slip of no ABS;
      * an overflow) becomes a gap. A chart that fails to draw says so in its own box, and the
      * rest of the page goes on. */
-    set(data, window) {
+    set(data, window, kept = []) {
       try {
+        pins = kept;
+        windowed = !!window;
         plot.setData(data.map((col, i) => (i > 0 && !allFinite(col) ? Array.from(col, (v) => (Number.isFinite(v) ? v : null)) : col)), true);
         if (window && Number.isFinite(window[0]) && Number.isFinite(window[1]) && window[1] > window[0]) {
           plot.setScale('x', { min: window[0], max: window[1] });

@@ -7,6 +7,7 @@ import { applyOverrides, getPath, withPath } from './config_edit.js';
 import { diffPaths } from './export.js';
 import { formatState, readState } from './url_state.js';
 import { TraceBuffer } from './trace_buffer.js';
+import { copyBuffer, MAX_PINS, pinLabel, pinStyle } from './pins.js';
 
 /** A run that takes longer than this shows a progress bar, ms. */
 export const PROGRESS_AFTER_MS = 500;
@@ -79,8 +80,10 @@ export function createLabController({ lab, engine, presets, schema, location, vi
     pending: [], // jobs sent, not yet answered: [{job, config, overrides, path}]
     draft: null, // the settings of the last refused edit, which the next edit builds on
     job: null,
+    pins: [], // kept runs: [{id, n, label, preset, overrides, key, buffers, summary, snapshot, colour, dash, cache}]
   };
   let owed = 0;
+  let pinCount = 0;
   let lastFrame = null;
   let lastSim = 0;
 
@@ -300,6 +303,45 @@ export function createLabController({ lab, engine, presets, schema, location, vi
     view.status(state);
   }
 
+  /** "Keep this run": pins a copy of the charted run (as far as it has run); more than
+   * MAX_PINS drop the oldest. Returns the pin, or null with nothing on screen. */
+  function keep() {
+    const run = state.runs[0];
+    if (!run || !run.buffers[0]?.length) {
+      say('There is no run to keep yet.');
+      return null;
+    }
+    pinCount += 1;
+    const lane = groups.length && state.runs.length > 1 ? labelOf(run.key) : '';
+    const pin = {
+      id: `pin-${pinCount}`,
+      n: pinCount,
+      label: pinLabel(state.preset, state.overrides, lane),
+      preset: state.preset,
+      overrides: { ...state.overrides },
+      key: run.key,
+      buffers: run.buffers.map(copyBuffer),
+      summary: run.summary,
+      snapshot: run.snapshot,
+      finished: !!run.finished,
+      ...pinStyle(pinCount),
+      cache: new Map(),
+    };
+    state.pins.push(pin);
+    const dropped = state.pins.length > MAX_PINS ? state.pins.shift() : null;
+    say(dropped ? `Kept run ${pin.n}; run ${dropped.n} was dropped (at most ${MAX_PINS} are kept).` : `Kept run ${pin.n}.`);
+    view.pins?.(state.pins);
+    view.render(state);
+    return pin;
+  }
+
+  /** Removes the pin `id` (all pins with no id). */
+  function unpin(id) {
+    state.pins = id === undefined ? [] : state.pins.filter((p) => p.id !== id);
+    view.pins?.(state.pins);
+    view.render(state);
+  }
+
   /** Which panels are open (`{params, tune}`, kept in the link). */
   function setPanels(panels) {
     state.panels = { ...state.panels, ...panels };
@@ -363,5 +405,5 @@ export function createLabController({ lab, engine, presets, schema, location, vi
   /** The runs of the settings on screen (the lanes of a sweep). */
   const runs = () => runsOf(state.config, state.lanes, groups, optionsOf);
 
-  return { state, fields, edit, loadPreset, importConfig, restore, setPresent, setPanels, play, reset, instant, cancel, setSpeed, setLanes, frame, start, runs, presets: list };
+  return { state, fields, edit, keep, unpin, loadPreset, importConfig, restore, setPresent, setPanels, play, reset, instant, cancel, setSpeed, setLanes, frame, start, runs, presets: list };
 }

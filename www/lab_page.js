@@ -72,7 +72,9 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {} 
   presentBtn.title = 'presentation mode: larger type, the charts on one screen, fullscreen (again to leave)';
   const linkBtn = toolbarButton('copy-link', 'Copy link');
   linkBtn.title = 'copy the link to this run: preset, settings, lanes and speed';
-  const files = el('span', { className: 'toolbar-files' }, csvBtn, jsonBtn, loadBtn, fileInput, linkBtn, presentBtn);
+  const keepBtn = toolbarButton('keep-run', 'Keep this run');
+  keepBtn.title = 'pin the charted run as a faded overlay on the charts, to compare the next runs with it (key K)';
+  const files = el('span', { className: 'toolbar-files' }, keepBtn, csvBtn, jsonBtn, loadBtn, fileInput, linkBtn, presentBtn);
   const toolbar = el('div', { className: 'toolbar' }, el('label', {}, 'Preset ', presetSelect), playBtn, resetBtn,
     instantBtn, el('label', {}, 'Speed ', speedSelect), extra, files, status, progressBox);
   const description = el('p', { id: 'preset-description', className: 'description' });
@@ -123,6 +125,7 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {} 
       if (fraction !== null) bar.value = fraction;
     },
     reset(state) { views.reset(state); dirty = true; },
+    pins(pins) { renderPins(pins); },
     render(state) { viewState = state; dirty = true; },
   };
 
@@ -233,7 +236,7 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {} 
     importFile(file);
   });
   // Page-level keys, unless a field has the focus: Space plays or pauses, R resets, I runs
-  // to the end at once.
+  // to the end at once, K keeps the run.
   window.addEventListener('keydown', (ev) => {
     if (ev.ctrlKey || ev.metaKey || ev.altKey || ev.repeat) return;
     const t = ev.target;
@@ -242,9 +245,11 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {} 
     if (key === ' ') controller.play();
     else if (key === 'r') controller.reset();
     else if (key === 'i') controller.instant();
+    else if (key === 'k') controller.keep();
     else return;
     ev.preventDefault();
   });
+  keepBtn.addEventListener('click', () => controller.keep());
   playBtn.addEventListener('click', () => controller.play());
   resetBtn.addEventListener('click', () => controller.reset());
   instantBtn.addEventListener('click', () => controller.instant());
@@ -254,7 +259,29 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {} 
   window.addEventListener('resize', () => { dirty = true; });
 
   const viewError = el('p', { className: 'view-error', id: 'view-error', role: 'alert', hidden: true });
-  results.prepend(viewError);
+  // The kept runs: each with its style, its settings and a button that removes it.
+  const pinList = el('ul', { className: 'pins', id: 'pins', hidden: true });
+  pinList.setAttribute('aria-label', 'kept runs');
+  results.prepend(viewError, pinList);
+  function renderPins(pins) {
+    pinList.hidden = pins.length === 0;
+    pinList.replaceChildren(...pins.map((p) => {
+      const swatch = el('span', { className: 'pin-swatch' });
+      swatch.style.borderTopColor = p.colour;
+      swatch.style.borderTopStyle = p.dash.length ? 'dashed' : 'solid';
+      const remove = el('button', { type: 'button', className: 'pin-remove', textContent: '×', title: `remove kept run ${p.n}` });
+      remove.setAttribute('aria-label', `remove kept run ${p.n}`);
+      remove.addEventListener('click', () => controller.unpin(p.id));
+      const item = el('li', { className: 'pin' }, swatch, el('span', { className: 'pin-label', textContent: `Kept ${p.n}${p.finished ? '' : ' (part)'}: ${p.label}` }), remove);
+      item.dataset.pin = p.id;
+      return item;
+    }));
+    if (pins.length > 1) {
+      const all = el('button', { type: 'button', className: 'pin-clear', textContent: 'Remove all' });
+      all.addEventListener('click', () => controller.unpin());
+      pinList.append(el('li', { className: 'pin' }, all));
+    }
+  }
 
   /** Draws the lab's views; a view that throws is reported above them, and the page's frames
    * (play, the other views, the controls) go on. */

@@ -10,6 +10,7 @@ import { makeChart, PALETTE } from '../charts.js';
 import { makeSweepRunner } from '../sweep.js';
 import { makeRoadView } from './road_view.js';
 import { makeMuSlipView } from './mu_slip_view.js';
+import { pinned } from '../pins.js';
 
 const DELAYS_MS = [0, 5, 10, 15, 20, 25, 30, 35, 40, 45, 50];
 const FUZZY_LABELS = ['NB', 'NS', 'ZE', 'PS', 'PB'];
@@ -130,18 +131,20 @@ export const absLab = {
       return s.marks;
     }
 
-    function renderSummary(runs) {
+    function renderSummary(runs, pins = []) {
       // With realistic sensors a column for the speed estimate's worst error.
       const sensed = runs.some((r) => r.summary.estimated_speed_max_error !== null && r.summary.estimated_speed_max_error !== undefined);
       // With the Burckhardt fit, a column for the fitted optimum slip of each wheel.
       const fitted = runs.some((r) => (r.summary.wheels ?? []).some((w) => w.fitted_optimum_slip !== null && w.fitted_optimum_slip !== undefined));
       const heads = ['lane', 'distance', 'ratio to ideal', 'time', 'lock time', 'cycles', 'μ used', ...(sensed ? ['max |v_ref − v|'] : []), ...(fitted ? ['fitted λ*'] : [])];
       const head = el('tr', {}, ...heads.map((h) => el('th', { textContent: h })));
-      const rows = runs.map((r) => {
+      // A row per lane, then one per kept run (its charted lane).
+      const kept = pins.map((p) => ({ ...p, time: p.summary.stopping_time_s ?? 0, name: `kept ${p.n} (${label[p.key] ?? p.key})` }));
+      const rows = [...runs, ...kept].map((r) => {
         const s = r.summary;
         const done = r.finished;
         const distance = s.stopping_distance_m === null ? (done ? 'no stop' : '…') : `${fmt(s.stopping_distance_m)} m`;
-        const row = el('tr', {}, el('th', { textContent: label[r.key] }),
+        const row = el('tr', { className: r.id ? 'kept' : '' }, el('th', { textContent: r.name ?? label[r.key] }),
           el('td', { className: 'value distance', textContent: distance }),
           el('td', { className: 'value', textContent: s.ratio_to_ideal === null ? '…' : fmt(s.ratio_to_ideal, 3) }),
           el('td', { className: 'value', textContent: `${fmt(s.stopping_time_s ?? r.time, 3)} s` }),
@@ -156,7 +159,7 @@ export const absLab = {
           const slips = (s.wheels ?? []).map((w) => w.fitted_optimum_slip).filter((v) => v !== null && v !== undefined);
           row.append(el('td', { className: 'value fitted-optimum', textContent: slips.length ? slips.map((v) => fmt(v, 3)).join(' / ') : '—' }));
         }
-        row.dataset.key = r.key;
+        row.dataset.key = r.id ?? r.key;
         return row;
       });
       summaryTable.replaceChildren(head, ...rows);
@@ -243,9 +246,12 @@ export const absLab = {
         const t = b.get('t');
         const speeds = [t, b.get('v'), ...charts.wheels.map((w) => b.get(`${w}_omega_r`))];
         if (charts.sensed) speeds.push(b.get('v_est'), ...charts.wheels.map((w) => b.get(`${w}_omega_r_sensed`)));
-        charts.speed.set(speeds);
-        charts.slip.set([t, ...charts.wheels.flatMap((w) => [b.get(`${w}_slip`), b.get(`${w}_target`)])]);
-        charts.pressure.set([t, ...charts.wheels.map((w) => b.get(`${w}_pressure`))]);
+        // The kept runs: the charted lane's speeds, slips and pressures (of their own wheels).
+        const wheelsOf = (x) => x.names.filter((n) => n.endsWith('_slip')).map((n) => n.slice(0, -5));
+        const keptCols = (suffixes, lead = []) => (x) => [x.get('t'), ...lead.map((n) => x.get(n)), ...wheelsOf(x).flatMap((w) => suffixes.map((sfx) => x.get(`${w}${sfx}`)))];
+        charts.speed.set(speeds, null, pinned(state, 'speed', keptCols(['_omega_r'], ['v'])));
+        charts.slip.set([t, ...charts.wheels.flatMap((w) => [b.get(`${w}_slip`), b.get(`${w}_target`)])], null, pinned(state, 'slip', keptCols(['_slip'])));
+        charts.pressure.set([t, ...charts.wheels.map((w) => b.get(`${w}_pressure`))], null, pinned(state, 'pressure', keptCols(['_pressure'])));
         const n = b.length;
         const seg = n ? b.get('segment')[n - 1] : 0;
         const w0 = charts.wheels[0];
@@ -254,7 +260,7 @@ export const absLab = {
         const trail = [];
         for (let i = Math.max(0, n - 150); i < n; i++) trail.push([slip[i], mu[i]]);
         charts.mu.draw(info.segments[seg] ?? info.segments[0], trail, focus.snapshot?.fitted?.[0] ?? null);
-        renderSummary(runs);
+        renderSummary(runs, state.pins);
       },
       status(state) {
         const runs = state.runs;

@@ -7,6 +7,7 @@ import { makeChart, PALETTE } from '../charts.js';
 import { makeSweepRunner } from '../sweep.js';
 import { withPath } from '../config_edit.js';
 import { makeUnitsView } from './units_view.js';
+import { pinned } from '../pins.js';
 
 const WINDOW_S = 2; // seconds of history shown while playing
 const TRAIL_ROWS = 300; // recorded rows of the state's trail in the units view
@@ -150,11 +151,12 @@ export const trackingLab = {
       });
     }
 
-    /** One value column per run, the charted one first. */
-    function renderSummary(runs) {
-      const values = runs.map(({ summary: s }) => ({ ...s, diverged_at_s: s.outcome?.status === 'diverged' ? s.outcome.at_s : null }));
-      const head = runs.length > 1
-        ? [el('tr', { className: 'runs' }, el('th'), ...runs.map((r) => el('th', { textContent: label[r.key] })), el('th'))]
+    /** One value column per run, the charted one first, then one per kept run. */
+    function renderSummary(runs, pins = []) {
+      const values = [...runs, ...pins].map(({ summary: s }) => ({ ...s, diverged_at_s: s.outcome?.status === 'diverged' ? s.outcome.at_s : null }));
+      const names = [...runs.map((r) => (runs.length > 1 ? label[r.key] : 'this run')), ...pins.map((p) => `kept ${p.n}`)];
+      const head = names.length > 1
+        ? [el('tr', { className: 'runs' }, el('th'), ...names.map((n) => el('th', { textContent: n })), el('th'))]
         : [];
       summaryTable.replaceChildren(...head, ...SUMMARY_ROWS.map(([key, name, unit]) => {
         const row = el('tr', {}, el('th', { textContent: name }),
@@ -175,35 +177,45 @@ export const trackingLab = {
         const t = b.get('t');
         const now = run.time;
         const window = state.playing ? [Math.max(0, now - WINDOW_S), Math.max(WINDOW_S, now)] : null;
-        const upper = b.get('bound').map(Math.sqrt);
-        const lower = upper.map((v) => -v);
-        charts.x.set([t, b.get('x'), b.get('x_d')], window);
+        // Each chart's columns from a buffer: of the charted run, and of each kept run.
+        const bounds = (x) => { const up = x.get('bound').map(Math.sqrt); return [up, up.map((v) => -v)]; };
+        const theta = (x, prefix) => x.matching(prefix).map((n) => x.get(n));
+        const estError = (x) => { const xd = x.get('x_dot'); return x.get('x_dot_hat').map((v, i) => v - xd[i]); };
+        const of = {
+          x: (x) => [x.get('t'), x.get('x'), x.get('x_d')],
+          e: (x) => [x.get('t'), x.get('e')],
+          u: (x) => [x.get('t'), x.get('u')],
+          sigma: (x) => [x.get('t'), x.get('sigma'), ...bounds(x)],
+          thetaF: (x) => [x.get('t'), ...theta(x, 'theta_f')],
+          thetaG: (x) => [x.get('t'), ...theta(x, 'theta_g')],
+          units: (x) => [x.get('t'), x.get('units')],
+          paramError: (x) => [x.get('t'), x.get('param_error')],
+          estimate: (x) => [x.get('t'), x.get('x_dot'), x.get('x_dot_hat')],
+          estError: (x) => [x.get('t'), estError(x)],
+        };
+        const show = (key, data) => charts[key]?.set(data, window, pinned(state, key, of[key]));
+        show('x', of.x(b));
         // A compared run's error, on the charted run's times (the same step and decimation).
         const alike = (r, name) => { const v = r.buffers[0].get(name); return v.length >= t.length ? v.subarray(0, t.length) : Float64Array.from(t, (_, i) => (i < v.length ? v[i] : NaN)); };
-        charts.e.set([t, b.get('e'), ...state.runs.slice(1).map((r) => alike(r, 'e'))], window);
-        charts.u.set([t, b.get('u')], window);
-        charts.sigma.set([t, b.get('sigma'), upper, lower], window);
-        if (charts.thetaF) charts.thetaF.set([t, ...charts.thetaFNames.map((n) => b.get(n))], window);
-        if (charts.thetaG) charts.thetaG.set([t, ...charts.thetaGNames.map((n) => b.get(n))], window);
-        if (charts.units) charts.units.set([t, b.get('units')], window);
-        if (charts.paramError) charts.paramError.set([t, b.get('param_error')], window);
-        if (charts.estimate) {
-          const xd = b.get('x_dot');
-          const xh = b.get('x_dot_hat');
-          charts.estimate.set([t, xd, xh], window);
-          charts.estError.set([t, xh.map((v, i) => v - xd[i])], window);
-        }
+        show('e', [t, b.get('e'), ...state.runs.slice(1).map((r) => alike(r, 'e'))]);
+        show('u', of.u(b));
+        show('sigma', of.sigma(b));
+        if (charts.thetaF) show('thetaF', [t, ...charts.thetaFNames.map((n) => b.get(n))]);
+        if (charts.thetaG) show('thetaG', [t, ...charts.thetaGNames.map((n) => b.get(n))]);
+        for (const key of ['units', 'paramError', 'estimate', 'estError']) if (charts[key]) show(key, of[key](b));
         const learned = run.snapshot?.learned;
         if (learned && charts.learnF) {
           const nan = (v) => Float64Array.from(v ?? [], (x) => (x === null ? NaN : x));
           // The compared runs' curves along the same x′ (each at its own state's x).
           const others = state.runs.slice(1).map((r) => r.snapshot?.learned ?? {});
-          charts.learnF.set([learned.x_dot, learned.f_true, nan(learned.f_hat), ...others.map((o) => nan(o.f_hat))]);
+          // A kept run's learned curve (at its own last state).
+          const keptCurve = (name) => (_, p) => { const l = p.snapshot?.learned; return l ? [Float64Array.from(l.x_dot), nan(l[name])] : null; };
+          charts.learnF.set([learned.x_dot, learned.f_true, nan(learned.f_hat), ...others.map((o) => nan(o.f_hat))], null, pinned(state, 'learnF', keptCurve('f_hat')));
           charts.learnF.plot.setTitle?.(`Learned f along x′ at x = ${learned.x.toFixed(3)}: true f vs θ_fᵀξ`);
-          if (charts.learnG) charts.learnG.set([learned.x_dot, learned.g_true, nan(learned.g_hat), ...others.map((o) => nan(o.g_hat))]);
+          if (charts.learnG) charts.learnG.set([learned.x_dot, learned.g_true, nan(learned.g_hat), ...others.map((o) => nan(o.g_hat))], null, pinned(state, 'learnG', keptCurve('g_hat')));
         }
         drawPlane(state, run);
-        renderSummary(state.runs);
+        renderSummary(state.runs, state.pins);
       },
       status(state) {
         const run = state.runs[0];

@@ -7,6 +7,7 @@ import { el } from '../form.js';
 import { fmt } from '../lab_page.js';
 import { makeChart } from '../charts.js';
 import { makePhasePlane } from './phase_plane.js';
+import { pinned } from '../pins.js';
 
 const MATRIX_PATHS = ['plant.a', 'plant.b', 'surface.s', 'plant.discrete'];
 const SIZED = ['x0', 'surface.sliding_poles', 'disturbance.direction', 'continuous.enabled'];
@@ -77,7 +78,7 @@ export const vssLab = {
       pairSelect.disabled = n === 2;
     }
 
-    function renderSummary(runs) {
+    function renderSummary(runs, pins = []) {
       const cols = [['reaching_step', 'reaching k'], ['band_halfwidth_measured', 'band (measured)'], ['band_halfwidth_predicted', 'band (Gao)'],
         ['u_chatter_amplitude', 'u chatter'], ['max_abs_u', 'max |u|'], ['sigma_final', 'σ final']];
       const head = el('tr', {}, el('th', { textContent: 'law' }), ...cols.map(([, h]) => el('th', { textContent: h })));
@@ -86,6 +87,13 @@ export const vssLab = {
         row.dataset.key = r.key;
         return row;
       });
+      // A row per kept run (its charted law).
+      for (const p of pins) {
+        const row = el('tr', { className: 'kept' }, el('th', { textContent: `kept ${p.n} (${label[p.key] ?? p.key})` }),
+          ...cols.map(([key]) => el('td', { className: 'value', textContent: fmt(p.summary[key]) })));
+        row.dataset.key = p.id;
+        rows.push(row);
+      }
       const s = runs[0].summary;
       const cont = el('tr', { className: 'continuous' }, el('th', { textContent: 'continuous (6)-(7)' }),
         el('td', { colSpan: cols.length, textContent: `u_eq(t) alone: σ drift ${fmt(s.sigma_drift)} (σ stays at σ(0) = ${fmt(s.sigma0)}); with −k sgn σ: σ reaches 0 at t = ${fmt(s.reaching_time_s)} s` }));
@@ -113,14 +121,19 @@ export const vssLab = {
         lines.push({ label: 'continuous u_eq(t) alone', colour: '#8c564b', xs: c.get(`eq_${xi}`), ys: c.get(`eq_${xj}`), dash: [6, 4] });
         lines.push({ label: 'continuous u_eq − k sgn σ', colour: '#17becf', xs: c.get(`sw_${xi}`), ys: c.get(`sw_${xj}`) });
       }
+      // The kept runs in the plane, faded (a kept run of another size has no such pair).
+      for (const p of state.pins) {
+        const pb = p.buffers[0];
+        if (pb.has(xi) && pb.has(xj)) lines.push({ label: `kept ${p.n}`, colour: p.colour, xs: pb.get(xi), ys: pb.get(xj), dash: p.dash, faded: true });
+      }
       plane.draw(lines, focus.summary.surface, pair);
       const fb = focus.buffers[0];
       const band = fb.get('band');
       const len = Math.min(...runs.map((r) => r.buffers[0].length));
       charts.sigma.set([fb.get('k').subarray(0, len), ...runs.map((r) => r.buffers[0].get('sigma').subarray(0, len)),
-        band.subarray(0, len), band.subarray(0, len).map((v) => -v)]);
-      charts.u.set([fb.get('k'), fb.get('u'), fb.get('u_eq'), fb.get('kotta_lo'), fb.get('kotta_hi')]);
-      renderSummary(runs);
+        band.subarray(0, len), band.subarray(0, len).map((v) => -v)], null, pinned(state, 'sigma', (x) => [x.get('k'), x.get('sigma')]));
+      charts.u.set([fb.get('k'), fb.get('u'), fb.get('u_eq'), fb.get('kotta_lo'), fb.get('kotta_hi')], null, pinned(state, 'u', (x) => [x.get('k'), x.get('u')]));
+      renderSummary(runs, state.pins);
     }
 
     return {

@@ -22,7 +22,7 @@ export function makePhasePlane(host, onPick) {
     onPick(view.toData(ev.clientX - r.left, ev.clientY - r.top));
   });
 
-  /** `runs`: [{label, colour, xs, ys, dots, dash}], `s`: surface row, `pair`: [i, j]. */
+  /** `runs`: [{label, colour, xs, ys, dots, dash, faded}], `s`: surface row, `pair`: [i, j]. */
   function draw(runs, s, pair) {
     const [i, j] = pair;
     caption.textContent = `Phase plane x${i + 1}–x${j + 1} with the switching line S x = 0`;
@@ -79,6 +79,8 @@ export function makePhasePlane(host, onPick) {
     g.stroke();
     g.lineWidth = 1;
     for (const run of runs) {
+      // A kept run is drawn faded.
+      g.globalAlpha = run.faded ? 0.45 : 1;
       g.strokeStyle = run.colour;
       g.fillStyle = run.colour;
       g.setLineDash(run.dash ?? []);
@@ -88,6 +90,7 @@ export function makePhasePlane(host, onPick) {
       g.setLineDash([]);
       if (run.dots) for (let k = 0; k < run.xs.length; k++) g.fillRect(X(run.xs[k]) - 1.5, Y(run.ys[k]) - 1.5, 3, 3);
     }
+    g.globalAlpha = 1;
     g.restore();
     // Legend, below the plot and its axis labels.
     const legendTop = plotH + 2;
