@@ -25,6 +25,7 @@ pub mod error;
 pub mod form;
 pub mod fuzzy;
 pub mod integrator;
+pub mod lesson;
 pub mod neural;
 pub mod outcome;
 pub mod rng;

@@ -30,7 +30,7 @@ mod cli {
     #[derive(Parser)]
     #[command(name = "smclab", version, about, long_about = None)]
     #[command(
-        after_help = "Exit codes: 0 completed, 2 bad input, 3 diverged, 4 stopped at a limit."
+        after_help = "Exit codes: 0 completed, 2 bad input, 3 diverged, 4 stopped at a limit, 5 a lesson's goal not met."
     )]
     struct Cli {
         #[command(subcommand)]
@@ -109,6 +109,32 @@ mod cli {
             /// Threads running the configurations (all cores when absent).
             #[arg(long)]
             threads: Option<usize>,
+        },
+        /// List the lessons: id, lab and title (JSON with --json, the whole lessons).
+        Lessons {
+            /// Only the lessons of this lab (tracking, abs, vss).
+            #[arg(long)]
+            lab: Option<String>,
+            /// Print the lessons as JSON.
+            #[arg(long)]
+            json: bool,
+        },
+        /// Check a lesson's goals: run each step that has one (or step N) with the step's
+        /// settings and the changes of --set (or its own solution with --solution), and print
+        /// `[{step, title, goal, met, conditions, outside}]` as JSON; exit 5 when a goal is not
+        /// met. A lesson file is validated first (docs/lessons.md).
+        Lesson {
+            /// A built-in lesson's id (see `smclab lessons`) or a lesson file (JSON).
+            source: String,
+            /// Only this step (counted from 1, as the page shows them).
+            #[arg(long)]
+            step: Option<usize>,
+            /// Apply the step's solution.
+            #[arg(long)]
+            solution: bool,
+            /// Change one field on top of the step's settings: --set controller.eps1=10.
+            #[arg(long = "set", value_name = "PATH=VALUE")]
+            set: Vec<String>,
         },
         /// Stopping distance and ratio to ideal of every ABS controller on every built-in surface
         /// from 100 km/h (quarter car, tau 10 ms, T_d 5 ms), as JSON.
@@ -200,6 +226,24 @@ mod cli {
                 },
             },
             Command::Tune { spec, set, threads } => return tune(&spec, &set, threads),
+            Command::Lessons { lab, json } => {
+                let list: Vec<_> = smclab::lesson::builtin::all()
+                    .into_iter()
+                    .filter(|l| lab.as_deref().is_none_or(|x| l.lab == x))
+                    .collect();
+                if json {
+                    out(&json_text(&list))
+                } else {
+                    list.iter()
+                        .try_for_each(|l| out(&format!("{:<24} {:<9} {}", l.id, l.lab, l.title)))
+                }
+            }
+            Command::Lesson {
+                source,
+                step,
+                solution,
+                set,
+            } => return lesson(&source, step, solution, &set),
             Command::Batch { threads } => return batch(threads),
             Command::AbsTable { sensors } => {
                 let mode = if sensors == "ideal" {
@@ -234,6 +278,68 @@ mod cli {
         // A closed pipe (`| head -1`) ends the listing quietly, with 0.
         let (Ok(()) | Err(Closed)) = printed;
         Ok(0)
+    }
+
+    /// `smclab lesson`: each step with a goal (or `step`), run and checked.
+    fn lesson(
+        source: &str,
+        step: Option<usize>,
+        solution: bool,
+        set: &[String],
+    ) -> Result<u8, Failure> {
+        use smclab::lesson::{builtin, Lesson};
+        let lesson = match builtin::find(source) {
+            Some(l) => {
+                l.validate()?;
+                l
+            }
+            None => Lesson::from_value(load_json(source, "a lesson (see `smclab lessons`)")?)?,
+        };
+        let steps: Vec<usize> = match step {
+            Some(0) => return Err(Failure("--step counts from 1, got 0".into(), 2)),
+            Some(n) if n > lesson.steps.len() => {
+                return Err(Failure(
+                    format!("--step must be at most {}, got {n}", lesson.steps.len()),
+                    2,
+                ))
+            }
+            Some(n) => vec![n - 1],
+            None => (0..lesson.steps.len())
+                .filter(|&i| lesson.steps[i].goal.is_some())
+                .collect(),
+        };
+        let mut reports = Vec::new();
+        let mut all_met = true;
+        for i in steps {
+            let s = &lesson.steps[i];
+            let Some(goal) = &s.goal else {
+                reports.push(serde_json::json!({"step": i + 1, "title": s.title, "goal": null}));
+                continue;
+            };
+            let mut value = lesson.step_config(i, solution)?.to_value();
+            apply_sets(&mut value, set)?;
+            let config = LabConfig::from_value(value)?;
+            config.validate()?;
+            let mut run = LabRun::new(&config)?;
+            run.run();
+            let mut changed: Vec<String> = if solution {
+                s.solution.keys().cloned().collect()
+            } else {
+                Vec::new()
+            };
+            changed.extend(
+                set.iter()
+                    .filter_map(|kv| kv.split_once('=').map(|(p, _)| p.to_string())),
+            );
+            let report = goal.check(&run.summary(), &changed);
+            all_met &= report.met;
+            reports.push(serde_json::json!({
+                "step": i + 1, "title": s.title, "goal": goal.text, "met": report.met,
+                "conditions": report.conditions, "outside": report.outside,
+            }));
+        }
+        let _ = out(&json_text(&reports));
+        Ok(if all_met { 0 } else { 5 })
     }
 
     /// `smclab tune`: the spec, a pool of `threads`, a line of progress a generation on stderr.

@@ -170,6 +170,8 @@ fn every_subcommand_has_help() {
         "sweep",
         "tune",
         "batch",
+        "lessons",
+        "lesson",
     ] {
         let out = smclab(&[sub, "--help"]);
         assert!(out.status.success(), "{sub} --help");
@@ -186,6 +188,8 @@ fn every_subcommand_has_help() {
     for (sub, starts) in [
         ("tune", "Tune a configuration"),
         ("abs-table", "Stopping distance and ratio to ideal"),
+        ("lessons", "List the lessons"),
+        ("lesson", "Check a lesson's goals"),
     ] {
         let line = top
             .lines()
@@ -303,4 +307,66 @@ fn tune_gives_the_same_result_on_1_and_4_threads() {
     assert_eq!(bad.status.code(), Some(2));
     let bad = smclab(&["tune", "tune-sphere-4d", "--threads", "0"]);
     assert_eq!(bad.status.code(), Some(2));
+}
+
+#[test]
+fn lessons_list_and_a_goal_is_checked_with_set_or_the_solution() {
+    let out = smclab(&["lessons", "--lab", "vss"]);
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        text.lines().count() >= 3 && text.lines().all(|l| l.contains(" vss ")),
+        "{text}"
+    );
+    let json: serde_json::Value =
+        serde_json::from_slice(&smclab(&["lessons", "--json"]).stdout).unwrap();
+    assert!(json.as_array().unwrap().len() >= 9);
+    // The step as it starts: the goal not met, exit 5.
+    let out = smclab(&["lesson", "vss-gao-band", "--step", "1"]);
+    assert_eq!(out.status.code(), Some(5));
+    let r: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(r[0]["met"], false);
+    assert_eq!(r[0]["conditions"][0]["key"], "band_halfwidth_measured");
+    // A student's change that reaches it, and one outside the allowed fields.
+    let out = smclab(&[
+        "lesson",
+        "vss-gao-band",
+        "--step",
+        "1",
+        "--set",
+        "controller.eps=0.03",
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stdout)
+    );
+    let out = smclab(&[
+        "lesson",
+        "vss-gao-band",
+        "--step",
+        "1",
+        "--set",
+        "controller.eps=0.03",
+        "--set",
+        "period=0.005",
+    ]);
+    assert_eq!(out.status.code(), Some(5));
+    let r: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(r[0]["outside"], serde_json::json!(["period"]));
+    // The lesson's own solutions.
+    assert_eq!(
+        smclab(&["lesson", "vss-gao-band", "--solution"])
+            .status
+            .code(),
+        Some(0)
+    );
+    // Bad input exits 2 and names the rule.
+    let out = smclab(&["lesson", "vss-gao-band", "--step", "9"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--step must be at most 2, got 9"));
+    let out = smclab(&["lesson", "no-such-lesson"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("is neither a lesson"));
 }
