@@ -69,6 +69,41 @@ pub fn schema(lab: Option<String>) -> Result<JsValue, JsValue> {
     }
 }
 
+/// The built-in lessons (docs/lessons.md): `[{id, lab, title, topic, intro, steps: [{title,
+/// preset, set, predict, look, goal?, solution?}]}]`.
+#[wasm_bindgen]
+pub fn lessons() -> Result<JsValue, JsValue> {
+    to_js(&crate::lesson::builtin::all())
+}
+
+/// Reads and validates a lesson (a course author's file); throws a named error.
+#[wasm_bindgen(js_name = readLesson)]
+pub fn read_lesson(lesson: JsValue) -> Result<JsValue, JsValue> {
+    let value = json_in::read(serde_wasm_bindgen::Deserializer::from(lesson))
+        .map_err(|e| error(e.or_message("a lesson is not a plain object")))?;
+    to_js(&crate::lesson::Lesson::from_value(value).map_err(error)?)
+}
+
+/// A goal checked on a run's summary, with `changed` the paths changed from the step's
+/// settings: `{met, conditions: [{key, value, op, target, met}], outside}`.
+#[wasm_bindgen(js_name = checkGoal)]
+pub fn check_goal(
+    goal: JsValue,
+    summary: JsValue,
+    changed: Vec<String>,
+) -> Result<JsValue, JsValue> {
+    let read = |v: JsValue, what: &str| {
+        json_in::read(serde_wasm_bindgen::Deserializer::from(v))
+            .map_err(|e| error(e.or_message(what)))
+    };
+    let goal: crate::lesson::Goal =
+        crate::shell::config::deserialize(read(goal, "a goal is not a plain object")?)
+            .map_err(error)?;
+    goal.validate("goal").map_err(error)?;
+    let summary = read(summary, "a summary is not a plain object")?;
+    to_js(&goal.check(&summary, &changed))
+}
+
 /// Checks a configuration; throws the validation message when it is not valid.
 #[wasm_bindgen]
 pub fn validate(config: JsValue) -> Result<(), JsValue> {

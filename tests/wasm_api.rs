@@ -6,7 +6,10 @@ mod common;
 
 use common::max_rel_diff;
 use serde::Serialize;
-use smclab::wasm::{abs_delay_sweep, presets, schema, tuning_specs, validate, Simulation, Tuner};
+use smclab::wasm::{
+    abs_delay_sweep, check_goal, lessons, presets, read_lesson, schema, tuning_specs, validate,
+    Simulation, Tuner,
+};
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::wasm_bindgen_test;
 
@@ -382,4 +385,46 @@ fn a_tuning_driven_by_ask_and_tell_gives_the_natives_result() {
     .err()
     .unwrap();
     assert_eq!(field(&e), "population");
+}
+
+#[wasm_bindgen_test]
+fn lessons_reach_js_and_a_goal_is_checked_on_a_wasm_summary() {
+    let all: Vec<serde_json::Value> = serde_wasm_bindgen::from_value(lessons().unwrap()).unwrap();
+    assert_eq!(all.len(), smclab::lesson::builtin::FILES.len());
+    let lesson = all.iter().find(|l| l["id"] == "vss-gao-band").unwrap();
+    let step = &lesson["steps"][0];
+    let goal = step["goal"]
+        .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+        .unwrap();
+    let run = |edits: &[(&str, serde_json::Value)]| {
+        let mut sim = Simulation::new(config_js("vss-double-integrator-gao", edits)).unwrap();
+        sim.run();
+        sim.summary().unwrap()
+    };
+    let report = |summary, changed: Vec<String>| -> serde_json::Value {
+        serde_wasm_bindgen::from_value(check_goal(goal.clone(), summary, changed).unwrap()).unwrap()
+    };
+    assert_eq!(report(run(&[]), vec![])["met"], false);
+    let solved = report(
+        run(&[("controller.eps", 0.02.into())]),
+        vec!["controller.eps".into()],
+    );
+    assert_eq!(solved["met"], true, "{solved}");
+    let outside = report(
+        run(&[("controller.eps", 0.02.into())]),
+        vec!["period".into()],
+    );
+    assert_eq!(outside["outside"], serde_json::json!(["period"]));
+    // A course author's file: read and validated, with a named error when it is wrong.
+    let mut bad = lesson.clone();
+    bad["steps"][0]["preset"] = "example1".into();
+    let js = bad
+        .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+        .unwrap();
+    let e = read_lesson(js).unwrap_err();
+    assert!(message(e).starts_with("steps.0.preset must name a preset of the vss lab"));
+    let js = lesson
+        .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+        .unwrap();
+    assert!(read_lesson(js).is_ok());
 }

@@ -80,6 +80,7 @@ export function createLabController({ lab, engine, presets, schema, location, vi
     pending: [], // jobs sent, not yet answered: [{job, config, overrides, path}]
     draft: null, // the settings of the last refused edit, which the next edit builds on
     job: null,
+    lesson: link.lesson, // the open lesson: {id, step} (step from 1), or null
     pins: [], // kept runs: [{id, n, label, preset, overrides, key, buffers, summary, snapshot, colour, dash, cache}]
   };
   let owed = 0;
@@ -101,6 +102,7 @@ export function createLabController({ lab, engine, presets, schema, location, vi
       overrides: state.overrides,
       lanes: state.lanes ? state.lanes.join(',') : null,
       speed: state.speed,
+      lesson: state.lesson,
     });
     if (push && location.push && query !== location.search()) location.push(query);
     else location.replace(query);
@@ -342,6 +344,13 @@ export function createLabController({ lab, engine, presets, schema, location, vi
     view.render(state);
   }
 
+  /** Opens lesson step `{id, step}` (null closes the lesson). With `write`, the URL now;
+   * else with the next run's (a step's preset, which pushes one history entry for both). */
+  function setLesson(lesson, { write = true } = {}) {
+    state.lesson = lesson ? { id: lesson.id, step: lesson.step } : null;
+    if (write) writeUrl(true);
+  }
+
   /** Which panels are open (`{params, tune}`, kept in the link). */
   function setPanels(panels) {
     state.panels = { ...state.panels, ...panels };
@@ -398,6 +407,7 @@ export function createLabController({ lab, engine, presets, schema, location, vi
     state.speed = lab.speeds?.includes(l.speed) ? l.speed : 1;
     state.present = l.present;
     state.panels = { ...l.panels };
+    state.lesson = l.lesson;
     const name = list.some((p) => p.name === l.preset) ? l.preset : lab.defaultPreset;
     loadPreset(name, l.overrides, '', { push: false });
   }
@@ -405,5 +415,5 @@ export function createLabController({ lab, engine, presets, schema, location, vi
   /** The runs of the settings on screen (the lanes of a sweep). */
   const runs = () => runsOf(state.config, state.lanes, groups, optionsOf);
 
-  return { state, fields, edit, keep, unpin, loadPreset, importConfig, restore, setPresent, setPanels, play, reset, instant, cancel, setSpeed, setLanes, frame, start, runs, presets: list };
+  return { state, fields, edit, keep, unpin, setLesson, loadPreset, importConfig, restore, setPresent, setPanels, play, reset, instant, cancel, setSpeed, setLanes, frame, start, runs, presets: list };
 }

@@ -8,6 +8,7 @@ import { PALETTE } from './charts.js';
 import { mountTunePanel } from './tune/panel.js';
 import { download, fileName, readConfigFile, traceCsv } from './export.js';
 import { setIconLabel } from './icons.js';
+import { mountLessonPanel } from './lessons/panel.js';
 
 /** A number for the summary tables: integers as they are, others to `digits` figures. */
 export function fmt(v, digits = 4) {
@@ -45,7 +46,7 @@ function makeChoices({ legend, options, colours, selected, onChange }) {
  * status(state), config?, error?, clearErrors?}}`; `ctx` has `{results, side, extra,
  * controller, engine, fields, options, colours}`.
  */
-export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {} }) {
+export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {}, lessons = [] }) {
   const toolbarButton = (id, text) => el('button', { id, type: 'button', textContent: text });
   const presetSelect = el('select', { id: 'preset', title: 'preset' });
   const playBtn = toolbarButton('play', 'Play');
@@ -75,7 +76,8 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {} 
   const keepBtn = toolbarButton('keep-run', 'Keep this run');
   keepBtn.title = 'pin the charted run as a faded overlay on the charts, to compare the next runs with it (key K)';
   const files = el('span', { className: 'toolbar-files' }, keepBtn, csvBtn, jsonBtn, loadBtn, fileInput, linkBtn, presentBtn);
-  const toolbar = el('div', { className: 'toolbar' }, el('label', {}, 'Preset ', presetSelect), playBtn, resetBtn,
+  const presetLabel = el('label', {}, 'Preset ', presetSelect);
+  const toolbar = el('div', { className: 'toolbar' }, presetLabel, playBtn, resetBtn,
     instantBtn, el('label', {}, 'Speed ', speedSelect), extra, files, status, progressBox);
   const description = el('p', { id: 'preset-description', className: 'description' });
   const generalError = el('p', { className: 'general-error', id: 'config-error', role: 'alert' });
@@ -186,6 +188,8 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {} 
   const importFile = async (file) => {
     const { config, error } = await readConfigFile(file);
     if (error) view.general(error);
+    // A lesson file (a course author's): the lesson panel reads it.
+    else if (Array.isArray(config.steps) && typeof config.id === 'string') lessonPanel.load(config, file.name);
     else controller.importConfig(config, file.name);
   };
   loadBtn.addEventListener('click', () => fileInput.click());
@@ -221,6 +225,7 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {} 
     document.activeElement?.blur?.();
     view.clearErrors();
     controller.restore(window.location.search);
+    lessonPanel.redraw();
     showPanels();
     present(controller.state.present);
   });
@@ -258,6 +263,8 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {} 
   presetSelect.addEventListener('change', () => { view.clearErrors(); controller.loadPreset(presetSelect.value); });
   window.addEventListener('resize', () => { dirty = true; });
 
+  const lessonPanel = mountLessonPanel({ results, toolbar, after: presetLabel, controller, engine, lessons, lab: lab.name,
+    presets: controller.presets, say: (text) => view.general(text) });
   const viewError = el('p', { className: 'view-error', id: 'view-error', role: 'alert', hidden: true });
   // The kept runs: each with its style, its settings and a button that removes it.
   const pinList = el('ul', { className: 'pins', id: 'pins', hidden: true });
@@ -304,6 +311,7 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {} 
       dirty = false;
       render(viewState);
       const s = controller.state;
+      lessonPanel.update(s);
       status.textContent = views.status(s) + (s.playing ? ` · running at ×${s.effective.toPrecision(2)}` : '');
       if (s.playing) setIconLabel(playBtn, 'pause', 'Pause');
       else setIconLabel(playBtn, 'play', 'Play');

@@ -9,7 +9,7 @@ import SimWorker from './engine/worker.js?worker&inline';
 import { createEngine } from './engine/client.js';
 import { makeChart } from './charts.js';
 import { mountLab } from './lab_page.js';
-import { readState } from './url_state.js';
+import { formatState, readState } from './url_state.js';
 import { trackingLab } from './tracking/lab.js';
 import { absLab } from './abs/lab.js';
 import { vssLab } from './vss/lab.js';
@@ -32,11 +32,26 @@ async function boot() {
   const bytes = await (await fetch(wasmUrl)).arrayBuffer();
   const module = await WebAssembly.compile(bytes);
   const engine = createEngine({ module, createWorker: () => new SimWorker({ name: 'smclab' }) });
-  const { presets, schema, tuningSpecs } = await engine.ready;
+  const { presets, schema, tuningSpecs, lessons } = await engine.ready;
+  // A link to another lab's lesson opens that lab.
+  const wanted = readState(window.location.search).lesson;
+  const lesson = wanted && lessons.find((l) => l.id === wanted.id);
+  if (lesson && lesson.lab !== lab) {
+    window.location.replace(`?lab=${lesson.lab}&lesson=${lesson.id}&step=${wanted.step}`);
+    return;
+  }
+  // A lesson's link without a preset starts on its step: the step's preset and settings.
+  const params = new URLSearchParams(window.location.search);
+  if (lesson && !params.has('preset')) {
+    const step = lesson.steps[Math.min(wanted.step, lesson.steps.length) - 1];
+    const query = formatState({ lab, preset: step.preset, embed, present: params.get('present') === '1', overrides: step.set ?? {},
+      lesson: { id: lesson.id, step: Math.min(wanted.step, lesson.steps.length) } });
+    window.history.replaceState(null, '', query);
+  }
   const app = document.getElementById('app');
   app.replaceChildren();
   // For tests and embedding pages: the lab's controller, the engine, and the chart maker.
-  window.smclab = { controller: mountLab(app, { lab: LABS[lab], engine, presets, schema, tuningSpecs }), engine, makeChart };
+  window.smclab = { controller: mountLab(app, { lab: LABS[lab], engine, presets, schema, tuningSpecs, lessons }), engine, makeChart };
 }
 
 boot().catch((e) => showFatal(`The simulator could not start: ${e.message ?? e}`));

@@ -5,7 +5,7 @@
 
 import { FORBIDDEN_KEYS } from './config_edit.js';
 
-const RESERVED = new Set(['lab', 'preset', 'embed', 'lanes', 'speed', 'present', 'panel', 'tune']);
+const RESERVED = new Set(['lab', 'preset', 'embed', 'lanes', 'speed', 'present', 'panel', 'tune', 'lesson', 'step']);
 export const LABS = ['tracking', 'abs', 'vss'];
 
 /** Longest value a link may carry for one field, characters. */
@@ -37,7 +37,7 @@ export function knownPath(path, fields) {
   return fields.some((f) => f.path === path || (f.kind === 'json' && path.startsWith(`${f.path}.`)));
 }
 
-/** Reads `{lab, preset, embed, present, panels, overrides, lanes, speed, refused}` from a
+/** Reads `{lab, preset, embed, present, panels, overrides, lanes, speed, lesson, refused}` from a
  * query string (`panels`: `{params, tune}`, the open state of the parameter panel and the
  * Tune panel). With
  * `fields` (the schema's fields of the lab on the page), paths it does not know are left
@@ -62,6 +62,8 @@ export function readState(search, fields = null) {
   const preset = params.get('preset');
   const lanes = params.get('lanes');
   const speed = Number(params.get('speed'));
+  const lesson = params.get('lesson');
+  const step = Number(params.get('step') ?? 1);
   return {
     lab,
     preset: preset && preset.length <= 80 ? preset : null,
@@ -71,14 +73,20 @@ export function readState(search, fields = null) {
     overrides,
     lanes: lanes !== null && lanes.length <= 400 ? lanes.split(',').filter(Boolean) : null,
     speed: Number.isFinite(speed) && speed > 0 ? speed : null,
+    // The open lesson and its step (counted from 1), as the lesson picker set them.
+    lesson: lesson && /^[a-z0-9-]{1,60}$/.test(lesson) ? { id: lesson, step: Number.isInteger(step) && step >= 1 && step <= 99 ? step : 1 } : null,
     refused,
   };
 }
 
 /** The query string (with its leading `?`) for a state. */
-export function formatState({ lab, preset, embed, present = false, panels = null, overrides, lanes, speed = 1 }) {
+export function formatState({ lab, preset, embed, present = false, panels = null, overrides, lanes, speed = 1, lesson = null }) {
   const params = new URLSearchParams();
   params.set('lab', lab);
+  if (lesson) {
+    params.set('lesson', lesson.id);
+    params.set('step', String(lesson.step));
+  }
   if (preset) params.set('preset', preset);
   if (embed) params.set('embed', '1');
   if (present) params.set('present', '1');

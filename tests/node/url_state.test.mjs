@@ -10,16 +10,21 @@ test('URL state round-trips lab, preset, embed and typed overrides', () => {
     overrides: { 'controller.gamma_f': 2000, 'disturbance.kind': 'none', 'reference.levels': [1, -1, 0.5], 'controller.u_max': null },
   };
   const back = readState(formatState(state));
-  assert.deepEqual(back, { ...state, present: false, panels: { params: true, tune: false }, lanes: null, speed: null, refused: [] });
-  assert.deepEqual(readState(''), { lab: 'tracking', preset: null, embed: false, present: false, panels: { params: true, tune: false }, overrides: {}, lanes: null, speed: null, refused: [] });
+  assert.deepEqual(back, { ...state, present: false, panels: { params: true, tune: false }, lanes: null, speed: null, lesson: null, refused: [] });
+  assert.deepEqual(readState(''), { lab: 'tracking', preset: null, embed: false, present: false, panels: { params: true, tune: false }, overrides: {}, lanes: null, speed: null, lesson: null, refused: [] });
   const abs = { lab: 'abs', preset: 'abs-dry-smc', embed: false, overrides: { 'brake.delay': 0.02 }, lanes: 'none,fuzzy', speed: 10 };
-  assert.deepEqual(readState(formatState(abs)), { ...abs, present: false, panels: { params: true, tune: false }, lanes: ['none', 'fuzzy'], refused: [] });
+  assert.deepEqual(readState(formatState(abs)), { ...abs, present: false, panels: { params: true, tune: false }, lanes: ['none', 'fuzzy'], lesson: null, refused: [] });
   assert.deepEqual(readState(formatState({ ...abs, panels: { params: false, tune: true } })).panels, { params: false, tune: true });
   assert.equal(readState(formatState({ ...abs, present: true })).present, true);
   // Speed 1 is the default and stays out of the link; a bad one is read as none.
   assert.equal(formatState({ ...abs, speed: 1 }).includes('speed'), false);
   assert.equal(readState('?speed=fast').speed, null);
   assert.equal(readState('?speed=-2').speed, null);
+  // The open lesson and step; a bad id is none, a bad step is 1.
+  assert.deepEqual(readState(formatState({ ...abs, lesson: { id: 'abs-delay', step: 2 } })).lesson, { id: 'abs-delay', step: 2 });
+  assert.equal(readState('?lesson=Bad%20Id').lesson, null);
+  assert.deepEqual(readState('?lesson=abs-delay&step=x').lesson, { id: 'abs-delay', step: 1 });
+  assert.equal(readState('?lesson=abs-delay&step=2&controller.kind=fuzzy').overrides['step'], undefined);
   assert.equal(parseValue('none'), 'none');
   assert.equal(parseValue('1e-5'), 1e-5);
 });

@@ -40,7 +40,7 @@ export function createEngine({ createWorker, module, budgetMs = ANSWER_BUDGET_MS
     ch.heard = clock();
     if (msg.type === 'ready') {
       ch.owed = Math.max(0, ch.owed - 1);
-      if (ch.name === 'main') readyResolve({ presets: msg.presets, schema: msg.schema, tuningSpecs: msg.tuningSpecs ?? {} });
+      if (ch.name === 'main') readyResolve({ presets: msg.presets, schema: msg.schema, tuningSpecs: msg.tuningSpecs ?? {}, lessons: msg.lessons ?? [] });
       return;
     }
     const job = ch.jobs.get(msg.job);
@@ -161,6 +161,23 @@ export function createEngine({ createWorker, module, budgetMs = ANSWER_BUDGET_MS
     return { cancel: () => j.cancel() };
   }
 
+  /** Calls the module's pure function `fn` (`checkGoal`, `readLesson`) in the main worker:
+   * a promise of its value, rejected with its named error (`field` set). */
+  function call(fn, ...args) {
+    return new Promise((ok, fail) => {
+      const ch = channel('main');
+      const j = job(ch, {
+        handle(msg, self) {
+          self.finish();
+          if (msg.type === 'result') ok(msg.value);
+          else fail(Object.assign(new Error(msg.message), { field: msg.field ?? '' }));
+        },
+        failed: (message) => fail(new Error(message)),
+      });
+      ch.worker.postMessage({ type: 'call', job: j.id, fn, args });
+    });
+  }
+
   /** Terminates the worker of channel `name` (a tuning's pool member); its jobs end. */
   function closeChannel(name) {
     const ch = channels.get(name);
@@ -188,5 +205,5 @@ export function createEngine({ createWorker, module, budgetMs = ANSWER_BUDGET_MS
   /** A tuning on a pool of workers (tune_client.js). */
   const tune = (spec, hooks) => runTuning({ channel, job, send, closeChannel }, spec, hooks);
 
-  return { ready, run, sweep, tune, close, restarts: () => [...channels.values()].reduce((n, c) => n + c.restarts, 0) };
+  return { ready, run, sweep, call, tune, close, restarts: () => [...channels.values()].reduce((n, c) => n + c.restarts, 0) };
 }

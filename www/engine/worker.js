@@ -8,18 +8,24 @@
 //               {type: 'advance', job, seconds}              (play: advance every run)
 //               {type: 'sweep', job, configs}                (a sweep: each config run to its end)
 //               {type: 'cancel', job}
+//               {type: 'call', job, fn, args}                (a pure function of the module:
+//                                                              checkGoal, readLesson)
 //               tuning messages: see tuning.js
-// Messages out: {type: 'ready', presets, schema, tuningSpecs}
+// Messages out: {type: 'ready', presets, schema, tuningSpecs, lessons}
+//               {type: 'result', job, value}                 (the answer to a call)
 //               {type: 'rejected', job, message, field}       (the first run's config is invalid;
 //                                                              the job in flight goes on)
 //               {type: 'chunk', job, parts: [...], skipped, done, progress}
 //               {type: 'sweep', job, summaries, progress, done}
 //               {type: 'failed', job, message}
-import { initSync, presets, schema, Simulation, tuningSpecs } from '../pkg/smclab.js';
+import { checkGoal, initSync, lessons, presets, readLesson, schema, Simulation, tuningSpecs } from '../pkg/smclab.js';
 import { handleTuning } from './tuning.js';
 
 const SLICE_MS = 12; // work per slice before the worker reads its messages again
 const MAX_FIRST_STEPS = 200;
+
+/** The module's pure functions the page may call. */
+const CALLS = { checkGoal, readLesson };
 
 let current = null; // the job in flight: {job, runs, skipped, play} or a sweep
 
@@ -177,7 +183,7 @@ self.onmessage = ({ data: msg }) => {
       case 'init':
         initSync({ module: msg.module });
         // A pool worker (`lean`) needs no presets or schema: it only computes costs.
-        self.postMessage(msg.lean ? { type: 'ready' } : { type: 'ready', presets: presets(), schema: schema(), tuningSpecs: tuningSpecs() });
+        self.postMessage(msg.lean ? { type: 'ready' } : { type: 'ready', presets: presets(), schema: schema(), tuningSpecs: tuningSpecs(), lessons: lessons() });
         break;
       case 'run':
         start(msg);
@@ -191,6 +197,12 @@ self.onmessage = ({ data: msg }) => {
       case 'sweep':
         sweep(msg);
         break;
+      case 'call': {
+        const f = Object.hasOwn(CALLS, msg.fn) ? CALLS[msg.fn] : null;
+        if (!f) throw new Error(`no function ${String(msg.fn).slice(0, 40)} to call`);
+        self.postMessage({ type: 'result', job: msg.job, value: f(...msg.args) });
+        break;
+      }
       case 'cancel':
         if (current?.job === msg.job) {
           if (!current.sweep) free(current);
