@@ -1,5 +1,6 @@
 import { defineConfig } from 'vite';
 import { viteSingleFile } from 'vite-plugin-singlefile';
+import { katexWoff2 } from './scripts/vite-katex-woff2.mjs';
 
 // One self-contained HTML file (scripts, styles and the wasm module inlined) for mailing or
 // opening from disk: `npm run build:offline` writes dist-offline/index.html.
@@ -9,7 +10,7 @@ export default defineConfig({
   // so the offline file bundles the same worker as a classic script (measured here).
   worker: { format: 'iife' },
   // The inline script's CSP hash is added by scripts/csp-offline.mjs after the build.
-  plugins: [viteSingleFile()],
+  plugins: [katexWoff2(), viteSingleFile()],
   // The custom element's script and its example page belong to the served build only.
   publicDir: false,
   build: {

@@ -17,6 +17,7 @@ const policy = [
   'connect-src data:',
   "style-src 'unsafe-inline'",
   'img-src data: blob:',
+  'font-src data:',
   "object-src 'none'",
   "base-uri 'none'",
   "form-action 'none'",

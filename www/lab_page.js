@@ -9,6 +9,7 @@ import { mountTunePanel } from './tune/panel.js';
 import { download, fileName, readConfigFile, traceCsv } from './export.js';
 import { setIconLabel } from './icons.js';
 import { mountLessonPanel } from './lessons/panel.js';
+import { mountTheoryPanel } from './theory/panel.js';
 
 /** A number for the summary tables: integers as they are, others to `digits` figures. */
 export function fmt(v, digits = 4) {
@@ -169,10 +170,12 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {},
   panel = buildPanel(panelHost, fields, (path, value) => controller.edit(path, value));
   const views = lab.mount({ results, side, panelHost, extra, controller, engine, fields, options, colours });
   const tune = mountTunePanel(results, { controller, engine, specs: tuningSpecs, fields });
+  let theory = null; // the theory panel, mounted with the page's other panels below
   // The open panels ride in the link.
   const showPanels = () => {
     sideBox.open = controller.state.panels.params;
     if (tune) tune.box.open = controller.state.panels.tune;
+    if (theory) theory.box.open = !!controller.state.panels.theory;
   };
   showPanels();
   sideBox.addEventListener('toggle', () => controller.setPanels({ params: sideBox.open }));
@@ -269,7 +272,11 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {},
   // The kept runs: each with its style, its settings and a button that removes it.
   const pinList = el('ul', { className: 'pins', id: 'pins', hidden: true });
   pinList.setAttribute('aria-label', 'kept runs');
-  results.prepend(viewError, pinList);
+  // The theory of the lab, closed unless the link opens it.
+  const theoryHost = el('div', { className: 'theory-host' });
+  theory = mountTheoryPanel(theoryHost, { lab: lab.name, panelHost, sideBox, open: controller.state.panels.theory,
+    onToggle: (open) => { if (open !== controller.state.panels.theory) controller.setPanels({ theory: open }); } });
+  results.prepend(viewError, lessonPanel.el, theoryHost, pinList);
   function renderPins(pins) {
     pinList.hidden = pins.length === 0;
     pinList.replaceChildren(...pins.map((p) => {

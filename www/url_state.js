@@ -5,7 +5,7 @@
 
 import { FORBIDDEN_KEYS } from './config_edit.js';
 
-const RESERVED = new Set(['lab', 'preset', 'embed', 'lanes', 'speed', 'present', 'panel', 'tune', 'lesson', 'step']);
+const RESERVED = new Set(['lab', 'preset', 'embed', 'lanes', 'speed', 'present', 'panel', 'tune', 'lesson', 'step', 'theory']);
 export const LABS = ['tracking', 'abs', 'vss'];
 
 /** Longest value a link may carry for one field, characters. */
@@ -38,8 +38,8 @@ export function knownPath(path, fields) {
 }
 
 /** Reads `{lab, preset, embed, present, panels, overrides, lanes, speed, lesson, refused}` from a
- * query string (`panels`: `{params, tune}`, the open state of the parameter panel and the
- * Tune panel). With
+ * query string (`panels`: `{params, tune, theory}`, the open state of the parameter panel, the
+ * Tune panel and the theory panel). With
  * `fields` (the schema's fields of the lab on the page), paths it does not know are left
  * out and listed in `refused`. */
 export function readState(search, fields = null) {
@@ -69,7 +69,7 @@ export function readState(search, fields = null) {
     preset: preset && preset.length <= 80 ? preset : null,
     embed: params.get('embed') === '1',
     present: params.get('present') === '1',
-    panels: { params: params.get('panel') !== '0', tune: params.get('tune') === '1' },
+    panels: { params: params.get('panel') !== '0', tune: params.get('tune') === '1', theory: params.get('theory') === '1' },
     overrides,
     lanes: lanes !== null && lanes.length <= 400 ? lanes.split(',').filter(Boolean) : null,
     speed: Number.isFinite(speed) && speed > 0 ? speed : null,
@@ -92,6 +92,7 @@ export function formatState({ lab, preset, embed, present = false, panels = null
   if (present) params.set('present', '1');
   if (panels && !panels.params) params.set('panel', '0');
   if (panels?.tune) params.set('tune', '1');
+  if (panels?.theory) params.set('theory', '1');
   if (lanes) params.set('lanes', lanes);
   if (speed !== 1) params.set('speed', String(speed));
   for (const [key, value] of Object.entries(overrides)) params.set(key, encodeValue(value));

@@ -14,7 +14,8 @@ test('the offline HTML file runs every lab from disk', { skip: !existsSync(FILE)
   try {
     const base = pathToFileURL(FILE).href;
     for (const [query, check] of [
-      ['?lab=tracking&preset=example1', /t = 10\.00 s of 10 s/],
+      // With the theory panel open: KaTeX and its fonts come from the file too.
+      ['?lab=tracking&preset=example1&theory=1', /t = 10\.00 s of 10 s/],
       ['?lab=abs&preset=abs-wet-smc', /ideal 49\.1 m/],
       ['?lab=vss&preset=vss-dc-motor-gao', /k = 400 of 400/],
     ]) {
@@ -36,6 +37,11 @@ test('the offline HTML file runs every lab from disk', { skip: !existsSync(FILE)
       assert.match(policy, /script-src 'sha256-[^']+' 'wasm-unsafe-eval'/);
       assert.doesNotMatch(policy, /'unsafe-eval'/);
       assert.doesNotMatch(policy.match(/script-src[^;]*/)[0], /'unsafe-inline'/);
+      if (query.includes('theory=1')) {
+        await page.waitForSelector('#theory[data-ready="1"] .katex');
+        await page.evaluate(() => document.fonts.ready);
+        assert.ok(await page.evaluate(() => [...document.fonts].some((f) => f.family.includes('KaTeX') && f.status === 'loaded')), 'a KaTeX font loaded');
+      }
       assert.deepEqual(await page.evaluate(() => window.__csp), []);
       assert.match(await page.textContent('#status'), check);
       assert.deepEqual(errors, []);

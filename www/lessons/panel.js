@@ -22,8 +22,8 @@ export function goalText(report, labelOf = (k) => k) {
 }
 
 /**
- * Mounts the picker in `toolbar` (after `after`) and the panel at the top of `results`.
- * `lessons`: every lab's; `presets`: this lab's. Returns `{update(state), load(lesson)}`.
+ * Mounts the picker in `toolbar` (after `after`); the page places the panel (`el`).
+ * `lessons`: every lab's; `presets`: this lab's. Returns `{el, update(state), load(lesson), redraw()}`.
  */
 export function mountLessonPanel({ results, toolbar, after, controller, engine, lessons, lab, presets, say }) {
   const all = [...lessons];
@@ -32,7 +32,6 @@ export function mountLessonPanel({ results, toolbar, after, controller, engine, 
   after.after(label);
   const panel = el('section', { id: 'lesson-panel', className: 'lesson', hidden: true });
   panel.setAttribute('aria-label', 'lesson');
-  results.prepend(panel);
   let checked = null; // the run whose goal was last checked
   let seen = false; // the step's run has ended once: show what to look for
 
@@ -202,5 +201,5 @@ export function mountLessonPanel({ results, toolbar, after, controller, engine, 
     controller.setLesson(null, { write: false });
   }
   draw();
-  return { update, load, redraw: draw };
+  return { el: panel, update, load, redraw: draw };
 }

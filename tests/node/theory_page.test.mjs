@@ -1,0 +1,62 @@
+// Browser tests of the theory panel (issue 13, part 1): each lab's equations typeset by the
+// bundled KaTeX with the report's numbers, every symbol tied to a field of the lab's schema,
+// a symbol lighting its field and back, a click going to the field, and the open panel in
+// the link.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { start, open } from './browser.mjs';
+import { THEORY, fieldPaths } from '../../www/theory/panel.js';
+
+let run;
+before(async () => { run = await start(); });
+after(async () => { await run?.close(); });
+
+test('every symbol of every lab\'s theory names a field of that lab\'s schema', () => {
+  for (const [lab, content] of Object.entries(THEORY)) {
+    const schema = JSON.parse(execFileSync('target/release/smclab', ['schema', lab], { encoding: 'utf8' }));
+    const paths = new Set(schema.fields.map((f) => f.path));
+    const used = fieldPaths(content);
+    assert.ok(used.length >= 6, `${lab}: ${used.length} symbols tied to fields`);
+    for (const p of used) assert.ok(paths.has(p), `${lab}: ${p} is not a field`);
+  }
+});
+
+test('the equations are typeset with their numbers, and symbols and fields light each other', async () => {
+  const { page, errors, foreign } = await open(run.browser, `${run.url}?lab=tracking&preset=example2`);
+  assert.equal(await page.getAttribute('#theory', 'open'), null, 'closed by default');
+  await page.click('#theory > summary');
+  await page.waitForSelector('#theory[data-ready="1"]');
+  await page.waitForFunction(() => new URL(location.href).searchParams.get('theory') === '1');
+  const tags = await page.$$eval('#theory .katex-display .katex-tag', (t) => t.map((x) => x.textContent));
+  for (const n of ['(27)', '(33)', '(44)', '(50)', '(51)', '(14)–(16)']) assert.ok(tags.some((t) => t.includes(n)), `${n} in ${tags.join(' ')}`);
+  assert.equal(await page.$$eval('#theory .katex-error', (e) => e.length), 0, 'no TeX error');
+  // A symbol lights its field, and the field its symbols.
+  await page.hover('#theory [data-field="controller.gamma_g"]');
+  assert.equal(await page.getAttribute('.field[data-path="controller.gamma_g"]', 'class'), 'field linked');
+  await page.mouse.move(5, 5);
+  assert.equal(await page.getAttribute('.field[data-path="controller.gamma_g"]', 'class'), 'field');
+  await page.hover('.field[data-path="controller.eps1"]');
+  const lit = await page.$$eval('#theory [data-field="controller.eps1"]', (s) => s.map((x) => x.classList.contains('linked')));
+  assert.ok(lit.length >= 1 && lit.every(Boolean));
+  // A click (or Enter) on a symbol goes to its field.
+  await page.click('#theory [data-field="controller.mu"]');
+  assert.equal(await page.evaluate(() => document.activeElement.closest('.field')?.dataset.path), 'controller.mu');
+  await page.focus('#theory [data-field="controller.d"]');
+  await page.keyboard.press('Enter');
+  assert.equal(await page.evaluate(() => document.activeElement.closest('.field')?.dataset.path), 'controller.d');
+  assert.deepEqual(errors, []);
+  assert.deepEqual(foreign, []);
+  await page.close();
+});
+
+test('ABS and VSS theory open from the link', async () => {
+  for (const [lab, n] of [['abs', '(8)'], ['vss', '(4)']]) {
+    const { page, errors } = await open(run.browser, `${run.url}?lab=${lab}&theory=1`);
+    await page.waitForSelector('#theory[data-ready="1"] .katex');
+    const tags = await page.$$eval('#theory .katex-tag', (t) => t.map((x) => x.textContent).join(' '));
+    assert.ok(tags.includes(n), `${lab}: ${tags}`);
+    assert.deepEqual(errors, [], lab);
+    await page.close();
+  }
+});
