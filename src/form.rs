@@ -83,6 +83,10 @@ pub struct Field {
     /// A longer explanation, with the report's equation numbers.
     #[serde(skip_serializing_if = "str::is_empty")]
     pub help: &'static str,
+    /// True when a running simulation takes a change of it from its current state (see
+    /// [`crate::shell::live`]); a change of any other field restarts the run.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub live: bool,
 }
 
 /// The schema of one lab: its fields in panel order.
@@ -117,6 +121,7 @@ pub fn field(path: &'static str, label: &'static str, kind: FieldKind) -> Field 
         used_when: Vec::new(),
         group: None,
         help: "",
+        live: false,
     }
 }
 

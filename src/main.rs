@@ -65,6 +65,11 @@ mod cli {
             /// Print the final, validated configuration instead of running it.
             #[arg(long)]
             config: bool,
+            /// A live change during the run, as the page's live knobs make it: at T seconds
+            /// the field takes its new value from the current state (--live 2:controller.gamma_f=100;
+            /// only the schema's live fields).
+            #[arg(long = "live", value_name = "T:PATH=VALUE")]
+            live: Vec<String>,
         },
         /// Run a preset or a JSON configuration once per factor, with the fields of --scale
         /// multiplied by it, and print `[{factor, summary}]` as JSON (the epsilons' trade-off:
@@ -273,7 +278,8 @@ mod cli {
                 csv,
                 every,
                 config,
-            } => return run_config(&source, &set, csv.as_deref(), every, config),
+                live,
+            } => return run_config(&source, &set, csv.as_deref(), every, config, &live),
         };
         // A closed pipe (`| head -1`) ends the listing quietly, with 0.
         let (Ok(()) | Err(Closed)) = printed;
@@ -516,13 +522,39 @@ mod cli {
         Ok(())
     }
 
+    /// `--live T:PATH=VALUE` entries in time order: `(T, PATH=VALUE)`.
+    fn live_changes(live: &[String]) -> Result<Vec<(f64, String)>, Failure> {
+        let mut out = Vec::new();
+        for entry in live {
+            let bad = || {
+                Failure(
+                    format!(
+                        "--live takes T:PATH=VALUE with T >= 0 in seconds, got `{}`",
+                        cut(entry.clone(), 80)
+                    ),
+                    2,
+                )
+            };
+            let (t, change) = entry.split_once(':').ok_or_else(bad)?;
+            let t: f64 = t.trim().parse().map_err(|_| bad())?;
+            if !t.is_finite() || t < 0.0 || !change.contains('=') {
+                return Err(bad());
+            }
+            out.push((t, change.to_string()));
+        }
+        out.sort_by(|a, b| a.0.total_cmp(&b.0));
+        Ok(out)
+    }
+
     fn run_config(
         source: &str,
         set: &[String],
         csv: Option<&str>,
         every: Option<u64>,
         print_config: bool,
+        live: &[String],
     ) -> Result<u8, Failure> {
+        let live = live_changes(live)?;
         let mut value = load(source)?;
         apply_sets(&mut value, set)?;
         if let Some(n) = every {
@@ -544,6 +576,15 @@ mod cli {
             None => None,
         };
         let mut sim = LabRun::new(&config)?;
+        // The live changes: each at its time, on the settings so far, from the current state.
+        let mut now = config.to_value();
+        for (t, change) in &live {
+            sim.advance((t - sim.time()).max(0.0));
+            apply_sets(&mut now, std::slice::from_ref(change))?;
+            let next = LabConfig::from_value(now.clone())?;
+            sim.retune(&next)
+                .map_err(|e| Failure(format!("--live {t}:{change}: {e}"), 2))?;
+        }
         sim.run();
         if let (Some(file), Some(path)) = (file, csv) {
             sim.trace()

@@ -159,6 +159,13 @@ impl Simulation {
             .map_err(error)
     }
 
+    /// Takes `config`'s settings from the current state on, without a restart (a gain, the
+    /// disturbance, the reference: the schema's `live` fields); throws the named error, the
+    /// run as it was, for a field that needs a restart or an invalid value.
+    pub fn retune(&mut self, config: JsValue) -> Result<(), JsValue> {
+        self.inner.retune(&parse(config)?).map_err(error)
+    }
+
     /// Steps until simulated time has grown by `seconds` or the run ends; returns the steps.
     pub fn advance(&mut self, seconds: f64) -> f64 {
         self.inner.advance(seconds) as f64

@@ -370,3 +370,50 @@ fn lessons_list_and_a_goal_is_checked_with_set_or_the_solution() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("is neither a lesson"));
 }
+
+#[test]
+fn live_changes_take_effect_mid_run_from_the_current_state() {
+    let plain: serde_json::Value =
+        serde_json::from_slice(&smclab(&["run", "example2"]).stdout).unwrap();
+    let out = smclab(&[
+        "run",
+        "example2",
+        "--live",
+        "5:disturbance.kind=none",
+        "--live",
+        "2:controller.gamma_f=1",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let live: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_ne!(live["rms_e"], plain["rms_e"]);
+    // A change at t = 0 is the same run as the setting from the start, but for the envelope's
+    // origin, which is also 0.
+    let at0: serde_json::Value = serde_json::from_slice(
+        &smclab(&["run", "example1", "--live", "0:controller.gamma_f=100"]).stdout,
+    )
+    .unwrap();
+    let set: serde_json::Value = serde_json::from_slice(
+        &smclab(&["run", "example1", "--set", "controller.gamma_f=100"]).stdout,
+    )
+    .unwrap();
+    assert_eq!(at0["rms_e"], set["rms_e"]);
+    for (bad, says) in [
+        ("2:plant.j=0.5", "plant.j changes only with a restart"),
+        ("x:controller.mu=3", "--live takes T:PATH=VALUE"),
+        ("inf:controller.mu=3", "--live takes T:PATH=VALUE"),
+        ("2:controller.mu", "--live takes T:PATH=VALUE"),
+        ("2:controller.mu=-3", "controller.mu must be > 0"),
+    ] {
+        let out = smclab(&["run", "example1", "--live", bad]);
+        assert_eq!(out.status.code(), Some(2), "{bad}");
+        assert!(
+            String::from_utf8_lossy(&out.stderr).contains(says),
+            "{bad}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+}

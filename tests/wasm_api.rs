@@ -428,3 +428,23 @@ fn lessons_reach_js_and_a_goal_is_checked_on_a_wasm_summary() {
         .unwrap();
     assert!(read_lesson(js).is_ok());
 }
+
+#[wasm_bindgen_test]
+fn a_running_simulation_takes_a_live_change_and_refuses_a_restart_field() {
+    let mut sim = Simulation::new(config_js("example1", &[])).unwrap();
+    sim.advance(1.0);
+    let t = sim.time();
+    sim.retune(config_js(
+        "example1",
+        &[("controller.gamma_f", 100.0.into())],
+    ))
+    .unwrap();
+    assert_eq!(sim.time(), t);
+    let e = sim
+        .retune(config_js("example1", &[("plant.j", 0.5.into())]))
+        .unwrap_err();
+    assert_eq!(field(&e), "plant.j");
+    assert!(message(e).contains("changes only with a restart"));
+    sim.run();
+    assert!(sim.finished());
+}

@@ -104,9 +104,15 @@ export function buildPanel(container, fields, onChange) {
     const name = el('span', { className: 'name' }, ...labelNodes(f.label));
     const error = el('span', { className: 'error' });
     error.setAttribute('role', 'alert');
-    const row = el('label', { className: f.kind === 'json' ? 'field wide' : 'field', title: f.help ?? '' },
-      name, input, el('span', { className: 'unit', textContent: f.unit ?? '' }), error);
+    // While a run plays, a live field changes it from the current state; any other restarts
+    // it, and says so beside the field.
+    const restart = el('span', { className: 'restart-note', textContent: 'restarts' });
+    restart.title = 'changing this while the run plays restarts it from t = 0';
+    const live = f.live ? ' Takes effect at once from the current state while the run plays.' : ' Changing it while the run plays restarts the run.';
+    const row = el('label', { className: f.kind === 'json' ? 'field wide' : 'field', title: `${f.help ?? ''}${live}`.trim() },
+      name, input, el('span', { className: 'unit', textContent: f.unit ?? '' }), restart, error);
     row.dataset.path = f.path;
+    row.dataset.live = f.live ? '1' : '0';
     groups.get(f.group).append(row);
     let timer = null;
     const commit = () => {

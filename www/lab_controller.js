@@ -79,6 +79,7 @@ export function createLabController({ lab, engine, presets, schema, location, vi
     message: '',
     pending: [], // jobs sent, not yet answered: [{job, config, overrides, path}]
     draft: null, // the settings of the last refused edit, which the next edit builds on
+    liveDraft: null, // the settings of the last live change sent, not yet answered: {config, overrides}
     job: null,
     lesson: link.lesson, // the open lesson: {id, step} (step from 1), or null
     pins: [], // kept runs: [{id, n, label, preset, overrides, key, buffers, summary, snapshot, colour, dash, cache}]
@@ -179,7 +180,7 @@ export function createLabController({ lab, engine, presets, schema, location, vi
   /** The newest settings: those of the last job sent, the refused draft, or those on
    * screen. */
   function newest() {
-    return state.pending[state.pending.length - 1] ?? state.draft ?? state;
+    return state.pending[state.pending.length - 1] ?? state.draft ?? state.liveDraft ?? state;
   }
 
   function commit(entry, index, msg) {
@@ -220,7 +221,44 @@ export function createLabController({ lab, engine, presets, schema, location, vi
     const overrides = { ...base.overrides, [path]: value };
     // Fields the lab adjusted along with the edit are kept in the link too.
     for (const p of lab.adjusted?.(path) ?? []) overrides[p] = getPath(candidate, p);
+    if (live(path, candidate, overrides)) return;
     submit(candidate, { overrides, path, play: state.playing, andPlay: state.playing, push: true });
+  }
+
+  /** While the runs play, a change of a live field (the schema's `live`: a gain, the
+   * disturbance, the reference) is sent to the running simulations, which take it from their
+   * current state; returns false when the change needs a restart instead. A change the
+   * worker refuses as needing a restart restarts; an invalid value is shown beside its field
+   * and the runs play on as they were. */
+  function live(path, candidate, overrides) {
+    const field = fields.find((f) => f.path === path);
+    const job = state.job;
+    if (!field?.live || !state.playing || !state.play || !job?.retune || state.pending.length || state.draft) return false;
+    const runs = runsOf(candidate, state.lanes, groups, optionsOf);
+    const keys = (list) => list.map((r) => r.key).join(',');
+    if (keys(runs) !== keys(runsOf(state.config, state.lanes, groups, optionsOf))) return false;
+    const entry = { config: candidate, overrides };
+    state.liveDraft = entry;
+    job.retune(runs).then((answer) => {
+      if (state.liveDraft === entry) state.liveDraft = null;
+      if (state.job !== job) return; // replaced by a restart meanwhile
+      if (answer.ok) {
+        state.config = candidate;
+        state.overrides = overrides;
+        writeUrl(true);
+        const t = Math.max(0, ...state.runs.map((r) => r.time ?? 0));
+        view.clearErrors();
+        say(`${field.label.replace(/_/g, '')} changed at t = ${t.toFixed(3)} s, from the current state.`);
+        view.config(newest().config);
+        view.status(state);
+      } else if (/changes only with a restart/.test(answer.message) || !answer.field) {
+        submit(candidate, { overrides, path, play: true, andPlay: true, push: true });
+      } else {
+        if (!view.error(answer.field || path, answer.message)) say(answer.message);
+        view.config(newest().config);
+      }
+    });
+    return true;
   }
 
   /** Loads preset `name` with the link's `keep` overrides; `note` is shown once it runs.

@@ -67,9 +67,9 @@ impl LabConfig {
     /// Validates the configuration into its complete model and sets up the run at `t = 0`.
     pub fn start(&self) -> Result<Box<dyn Lab>, ConfigError> {
         Ok(match self {
-            LabConfig::Tracking(c) => Box::new(TrackingSim::from_model(c.build()?)),
+            LabConfig::Tracking(c) => Box::new(TrackingSim::new(c)?),
             LabConfig::Abs(c) => Box::new(AbsSim::from_model(c.build()?)),
-            LabConfig::Vss(c) => Box::new(VssSim::from_model(c.build()?)),
+            LabConfig::Vss(c) => Box::new(VssSim::new(c)?),
         })
     }
 

@@ -6,7 +6,9 @@ use std::any::Any;
 use serde_json::Value;
 
 use crate::abs::AbsSim;
+use crate::error::ConfigError;
 use crate::outcome::Outcome;
+use crate::shell::config::LabConfig;
 use crate::trace::Trace;
 use crate::tracking::TrackingSim;
 use crate::vss::VssSim;
@@ -59,6 +61,19 @@ pub trait Lab: Any {
     fn info(&self) -> Value {
         Value::Null
     }
+    /// Takes `config`'s settings from the current state on, without a restart (see
+    /// [`crate::shell::live`]); refused with a named error, the run as it was, when `config` is
+    /// another lab's, invalid, or changes a field that needs a restart.
+    fn retune(&mut self, config: &LabConfig) -> Result<(), ConfigError> {
+        let _ = config;
+        Err(ConfigError::new(
+            "",
+            format!(
+                "the {} lab changes its settings only with a restart",
+                self.name()
+            ),
+        ))
+    }
     /// For lab-specific accessors.
     fn as_any(&self) -> &dyn Any;
     /// For lab-specific accessors.
@@ -72,6 +87,15 @@ fn json<T: serde::Serialize>(value: T) -> Value {
 impl Lab for TrackingSim {
     fn name(&self) -> &'static str {
         "tracking"
+    }
+    fn retune(&mut self, config: &LabConfig) -> Result<(), ConfigError> {
+        match config {
+            LabConfig::Tracking(c) => TrackingSim::retune(self, c),
+            other => Err(ConfigError::new(
+                "lab",
+                format!("must stay tracking while running, got {}", other.lab()),
+            )),
+        }
     }
     fn step(&mut self) {
         TrackingSim::step(self)
@@ -205,6 +229,15 @@ impl Lab for AbsSim {
 impl Lab for VssSim {
     fn name(&self) -> &'static str {
         "vss"
+    }
+    fn retune(&mut self, config: &LabConfig) -> Result<(), ConfigError> {
+        match config {
+            LabConfig::Vss(c) => VssSim::retune(self, c),
+            other => Err(ConfigError::new(
+                "lab",
+                format!("must stay vss while running, got {}", other.lab()),
+            )),
+        }
     }
     fn step(&mut self) {
         VssSim::step(self)

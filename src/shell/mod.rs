@@ -5,6 +5,7 @@
 pub mod config;
 pub mod json_in;
 pub mod lab;
+pub mod live;
 pub mod presets;
 pub mod run;
 pub mod schema;

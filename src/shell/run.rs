@@ -56,6 +56,12 @@ impl LabRun {
         self.inner.as_any_mut().downcast_mut()
     }
 
+    /// Takes `config`'s settings from the current state on (see [`Lab::retune`]).
+    pub fn retune(&mut self, config: &LabConfig) -> Result<(), ConfigError> {
+        config.validate()?;
+        self.inner.retune(config)
+    }
+
     /// Steps until simulated time has grown by `seconds` or the run ends; returns the steps.
     pub fn advance(&mut self, seconds: f64) -> u64 {
         self.inner.advance(seconds)

@@ -7,12 +7,18 @@ pub const LABS: [&str; 3] = ["tracking", "abs", "vss"];
 
 /// The schema of lab `name`, if there is such a lab.
 pub fn lab(name: &str) -> Option<LabSchema> {
-    match name {
-        "tracking" => Some(crate::tracking::schema::schema()),
-        "abs" => Some(crate::abs::schema::schema()),
-        "vss" => Some(crate::vss::schema::schema()),
-        _ => None,
+    let mut schema = match name {
+        "tracking" => crate::tracking::schema::schema(),
+        "abs" => crate::abs::schema::schema(),
+        "vss" => crate::vss::schema::schema(),
+        _ => return None,
+    };
+    // The fields a running simulation takes live, from the lab's own list.
+    let live = crate::shell::live::live_paths(name);
+    for f in &mut schema.fields {
+        f.live = crate::shell::live::is_live(live, f.path);
     }
+    Some(schema)
 }
 
 /// Every lab's schema.

@@ -16,7 +16,9 @@ use crate::tracking::estimation::{Estimation, EstimatorKind, SlidingEstimator};
 use crate::tracking::signals::HeldLevel;
 
 mod learning;
+mod retune;
 pub use learning::LearnedCurve;
+pub use retune::LIVE;
 
 /// Where and why a run stopped early.
 #[derive(Clone, Debug, PartialEq)]
@@ -81,12 +83,18 @@ pub struct TrackingSim {
     reading: f64,
     /// Largest `|x'_hat - x'|` from the settling time on.
     max_estimation_error: Option<f64>,
+    /// The configuration it runs, when started from one (a live change compares with it).
+    config: Option<Box<TrackingConfig>>,
+    /// Time from which the Theorem envelope runs (0, or the last live change of mu or eps).
+    bound_from: f64,
 }
 
 impl TrackingSim {
     /// Validates `config` and sets up the run at `t = 0`.
     pub fn new(config: &TrackingConfig) -> Result<Self, ConfigError> {
-        Ok(Self::from_model(config.build()?))
+        let mut sim = Self::from_model(config.build()?);
+        sim.config = Some(Box::new(config.clone()));
+        Ok(sim)
     }
 
     /// Sets up the run of a validated model at `t = 0`.
@@ -168,6 +176,8 @@ impl TrackingSim {
             param_error_initial: None,
             reading: x0[0],
             max_estimation_error: None,
+            config: None,
+            bound_from: 0.0,
             estimation: estimation.map(|e| {
                 let est = SlidingEstimator::new(e.sensor.read(x0[0], 0), 0.0, e.gain);
                 (e, est)
@@ -348,7 +358,7 @@ impl TrackingSim {
     }
 
     fn bound(&self, t: f64) -> f64 {
-        theorem_bound(t, self.mu, self.sigma0, self.eps_total)
+        theorem_bound(t - self.bound_from, self.mu, self.sigma0, self.eps_total)
     }
 
     fn record(&mut self, s: &Sample) {

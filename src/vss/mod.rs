@@ -6,9 +6,12 @@ pub mod controller;
 pub mod matrix;
 pub mod plant;
 pub mod presets;
+mod retune;
 pub mod schema;
 pub mod simulation;
 pub mod switching_surface;
+
+pub use retune::LIVE;
 
 pub use config::VssConfig;
 pub use simulation::{VssSim, VssSummary};

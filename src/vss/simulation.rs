@@ -75,6 +75,8 @@ pub struct VssSim {
     continuous: Option<Continuous>,
     summary: VssSummary,
     band: Option<f64>,
+    /// The configuration it runs, when started from one (a live change compares with it).
+    config: Option<Box<VssConfig>>,
 }
 
 /// The two continuous runs.
@@ -128,7 +130,32 @@ impl Continuous {
 impl VssSim {
     /// Validates `config` and sets up the run at `k = 0`.
     pub fn new(config: &VssConfig) -> Result<Self, ConfigError> {
-        Ok(Self::from_model(config.build()?))
+        let mut sim = Self::from_model(config.build()?);
+        sim.config = Some(Box::new(config.clone()));
+        Ok(sim)
+    }
+
+    /// The configuration it runs, when started from one.
+    pub(super) fn config(&self) -> Option<&VssConfig> {
+        self.config.as_deref()
+    }
+
+    pub(super) fn set_config(&mut self, config: VssConfig) {
+        self.config = Some(Box::new(config));
+    }
+
+    /// The live parts of `m` (the law, the disturbance, the steps, the continuous runs' gain)
+    /// from step k on; the state, the trace and the summary so far carry on.
+    pub(super) fn take_live(&mut self, m: VssModel) {
+        self.band = m.controller.reaching_band();
+        self.summary.band_halfwidth_predicted = m.controller.predicted_band();
+        self.controller = m.controller;
+        self.disturbance_kind = m.disturbance_kind;
+        self.disturbance = m.disturbance;
+        self.steps = m.steps;
+        if let (Some(c), Some((_, k))) = (self.continuous.as_mut(), m.continuous) {
+            c.k = k;
+        }
     }
 
     /// Sets up the run of a validated model at `k = 0`.
@@ -208,6 +235,7 @@ impl VssSim {
             continuous,
             summary,
             band,
+            config: None,
         }
     }
 

@@ -107,9 +107,12 @@ export function createEngine({ createWorker, module, budgetMs = ANSWER_BUDGET_MS
    */
   function run(runs, { play = false, chunk, rejected, failed }) {
     const ch = channel('main');
+    const retuned = []; // the live changes waiting for their answers, in order
     const j = job(ch, {
       handle(msg, self) {
-        if (msg.type === 'chunk') {
+        if (msg.type === 'retuned') {
+          retuned.shift()?.(msg);
+        } else if (msg.type === 'chunk') {
           // Streaming: more chunks come until done; while playing, one per advance.
           self.waiting = !msg.done && !play;
           if (msg.done) self.finish();
@@ -129,6 +132,17 @@ export function createEngine({ createWorker, module, budgetMs = ANSWER_BUDGET_MS
       id: j.id,
       cancel: () => j.cancel(),
       get done() { return j.done; },
+      /** Play: a live change of every run (`runs` as for run(), the same keys); a promise of
+       * `{ok, message, field}` (not ok: the change needs a restart, or is invalid). */
+      retune(next) {
+        if (j.done || !play) return Promise.resolve({ ok: false, message: 'the run is not playing', field: '' });
+        return new Promise((ok) => {
+          retuned.push(ok);
+          j.waiting = true;
+          ch.heard = clock();
+          ch.worker.postMessage({ type: 'retune', job: j.id, runs: next });
+        });
+      },
       /** Play: advance every run by `seconds`; false while the last advance is unanswered. */
       advance(seconds) {
         if (j.done || j.waiting) return false;

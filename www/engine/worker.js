@@ -8,11 +8,13 @@
 //               {type: 'advance', job, seconds}              (play: advance every run)
 //               {type: 'sweep', job, configs}                (a sweep: each config run to its end)
 //               {type: 'cancel', job}
+//               {type: 'retune', job, runs: [{key, config}]}  (play: a live change of every run)
 //               {type: 'call', job, fn, args}                (a pure function of the module:
 //                                                              checkGoal, readLesson)
 //               tuning messages: see tuning.js
 // Messages out: {type: 'ready', presets, schema, tuningSpecs, lessons}
 //               {type: 'result', job, value}                 (the answer to a call)
+//               {type: 'retuned', job, ok, message, field}   (the answer to a retune)
 //               {type: 'rejected', job, message, field}       (the first run's config is invalid;
 //                                                              the job in flight goes on)
 //               {type: 'chunk', job, parts: [...], skipped, done, progress}
@@ -147,6 +149,22 @@ function start(msg) {
   else runToEnd(current);
 }
 
+/** A live change of the played job's runs (the same lanes, each its new config); a lane
+ * that refuses it leaves the job to be replaced by a restart. */
+function retune(msg) {
+  if (current?.job !== msg.job || !current.play) return { ok: false, message: 'the run is not playing', field: '' };
+  const configs = new Map(msg.runs.map((r) => [r.key, r.config]));
+  if (configs.size !== current.runs.length || current.runs.some((r) => !configs.has(r.key))) {
+    return { ok: false, message: 'the lanes changed', field: '' };
+  }
+  try {
+    for (const r of current.runs) r.sim.retune(configs.get(r.key));
+    return { ok: true };
+  } catch (e) {
+    return { ok: false, ...errorOf(e) };
+  }
+}
+
 /** Runs each config of a sweep to its end, in slices, and answers with their summaries. */
 async function sweep(msg) {
   const job = { job: msg.job, runs: [], sweep: true };
@@ -196,6 +214,9 @@ self.onmessage = ({ data: msg }) => {
         break;
       case 'sweep':
         sweep(msg);
+        break;
+      case 'retune':
+        self.postMessage({ type: 'retuned', job: msg.job, ...retune(msg) });
         break;
       case 'call': {
         const f = Object.hasOwn(CALLS, msg.fn) ? CALLS[msg.fn] : null;

@@ -1,0 +1,42 @@
+//! Live changes of a running discrete VSS simulation: the law's gains, the bound on |u|, the
+//! disturbance and the number of steps take effect from the current state x_k.
+
+use super::config::VssConfig;
+use super::simulation::VssSim;
+use crate::error::ConfigError;
+use crate::shell::live::check_live;
+
+/// The fields a running VSS simulation takes without a restart (a path holds the paths
+/// inside it); the plant, the surface, the law, the period and x_0 need a restart.
+pub const LIVE: [&str; 7] = [
+    "controller.q",
+    "controller.eps",
+    "controller.k",
+    "controller.boundary",
+    "controller.u_max",
+    "disturbance",
+    "steps",
+];
+
+impl VssSim {
+    /// Takes `config`'s settings from step k on; refused, with the run as it was, when
+    /// `config` is invalid or changes a field outside [`LIVE`].
+    pub fn retune(&mut self, config: &VssConfig) -> Result<(), ConfigError> {
+        let Some(old) = self.config() else {
+            return Err(ConfigError::new(
+                "",
+                "this run was not started from a configuration, so it cannot change while running",
+            ));
+        };
+        let to_value = |c: &VssConfig| {
+            serde_json::to_value(c).map_err(|e| ConfigError::new("", e.to_string()))
+        };
+        if check_live(&to_value(old)?, &to_value(config)?, &LIVE)?.is_empty() {
+            return Ok(());
+        }
+        let model = config.build()?;
+        self.take_live(model);
+        self.set_config(config.clone());
+        Ok(())
+    }
+}
