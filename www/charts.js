@@ -16,6 +16,34 @@ function width(el) {
   return Math.max(260, Math.floor(el.clientWidth || 400));
 }
 
+/** Least width of an axis relative to its values. uPlot pads a y range and snaps it to
+ * round values; for data within about 1e-7 of its magnitude (theta_g resting on its bound
+ * of 150 with a 1e-8 wobble, or 1 +- 1e-10) the snapped range has no width at all, its
+ * smallest tick step then adds nothing at 16 decimals, and its tick loop pushes ticks until
+ * the array overflows: "RangeError: Invalid array length" after seconds of a hung page, the
+ * frozen run of issue 13. Such a range is widened to this relative width about its middle. */
+export const MIN_RELATIVE_WIDTH = 1e-6;
+
+/** uPlot's y range for data in `[lo, hi]` (padded by a tenth, snapped), or, where that would
+ * be narrower than MIN_RELATIVE_WIDTH of the values, a range of that width about the middle. */
+export function yRange(lo, hi) {
+  const scale = Math.max(Math.abs(lo), Math.abs(hi));
+  const r = uPlot.rangeNum(lo, hi, 0.1, true);
+  if (!(scale > 0) || r[1] - r[0] >= MIN_RELATIVE_WIDTH * scale) return r;
+  const mid = lo / 2 + hi / 2;
+  const half = 0.6 * Math.max(hi - lo, MIN_RELATIVE_WIDTH * scale);
+  return [mid - half, mid + half];
+}
+
+/** `[lo, hi]` widened about its middle to at least MIN_RELATIVE_WIDTH of its magnitude. */
+function notTooNarrow(lo, hi) {
+  const scale = Math.max(Math.abs(lo), Math.abs(hi));
+  if (!(scale > 0) || hi - lo >= MIN_RELATIVE_WIDTH * scale) return [lo, hi];
+  const mid = lo / 2 + hi / 2;
+  const half = 0.5 * MIN_RELATIVE_WIDTH * scale;
+  return [mid - half, mid + half];
+}
+
 /** Draws the kept runs `pins` on `u`, faded, each in its colour, clipped to the plot. */
 function drawPins(u, pins) {
   if (!pins.length) return;
@@ -82,8 +110,8 @@ export function makeChart(host, { title, xLabel = 't [s]', yLabel, series, time 
     }
     if (lo === null || hi === null || !Number.isFinite(lo) || !Number.isFinite(hi)) return [null, null];
     // uPlot's own rules: x as the data spans it, y padded by a tenth (its rangePad).
-    if (axis === 'x') return [lo, hi];
-    return uPlot.rangeNum(lo, hi, 0.1, true);
+    if (axis === 'x') return hi > lo ? notTooNarrow(lo, hi) : [lo, hi];
+    return yRange(lo, hi);
   };
   const opts = {
     title,
@@ -112,8 +140,17 @@ export function makeChart(host, { title, xLabel = 't [s]', yLabel, series, time 
     ],
   };
   const empty = [[], ...series.map(() => [])];
-  const plot = new uPlot(opts, empty, box);
+  let plot = new uPlot(opts, empty, box);
   box.uplot = plot; // for tests and embedding pages
+  /** A fresh plot in place of one whose drawing threw: uPlot draws in a commit that, when it
+   * throws, is left marked as queued, and that plot would never draw again (the frozen chart
+   * of issue 13). */
+  const rebuild = () => {
+    try { plot.destroy(); } catch { /* the broken plot's own state is not needed */ }
+    plot = new uPlot(opts, empty, box);
+    box.prepend(plot.root);
+    box.uplot = plot;
+  };
   // PNG of the chart: its canvas (the plot, axes and series) on a white ground.
   const png = document.createElement('button');
   png.type = 'button';
@@ -158,11 +195,10 @@ export function makeChart(host, { title, xLabel = 't [s]', yLabel, series, time 
   failed.setAttribute('role', 'alert');
   failed.hidden = true;
   box.append(failed);
-  plot.timeAxis = time;
-  const onResize = () => plot.setSize({ width: width(box), height });
+  const onResize = () => { try { plot.setSize({ width: width(box), height }); } catch (e) { console.error('chart', title, e); rebuild(); } };
   window.addEventListener('resize', onResize);
   return {
-    plot,
+    get plot() { return plot; },
     el: box,
     /** Replaces the data; with `window` = [min, max] the x axis shows that range; `kept`
      * are the pinned runs to draw under it ([{data: [x, ...ys], colour, dash?}]). A value
@@ -173,16 +209,24 @@ export function makeChart(host, { title, xLabel = 't [s]', yLabel, series, time 
       try {
         pins = kept;
         windowed = !!window;
-        plot.setData(data.map((col, i) => (i > 0 && !allFinite(col) ? Array.from(col, (v) => (Number.isFinite(v) ? v : null)) : col)), true);
-        if (window && Number.isFinite(window[0]) && Number.isFinite(window[1]) && window[1] > window[0]) {
-          plot.setScale('x', { min: window[0], max: window[1] });
-        }
+        const cols = data.map((col, i) => (i > 0 && !allFinite(col) ? Array.from(col, (v) => (Number.isFinite(v) ? v : null)) : col));
+        // In one batch, so that uPlot draws here, inside this try, and not in a later
+        // microtask whose exception nothing would catch.
+        plot.batch(() => {
+          plot.setData(cols, true);
+          if (window && Number.isFinite(window[0]) && Number.isFinite(window[1])
+            && window[1] - window[0] >= MIN_RELATIVE_WIDTH * Math.max(Math.abs(window[0]), Math.abs(window[1])) && window[1] > window[0]) {
+            plot.setScale('x', { min: window[0], max: window[1] });
+          }
+        });
         failed.hidden = true;
         describe(data);
       } catch (e) {
         console.error('chart', title, e); // for the console and the tests: a failure is a bug
         failed.textContent = `This chart could not be drawn: ${e?.message ?? e}. The run goes on; the chart tries again with the next data.`;
         failed.hidden = false;
+        pins = [];
+        rebuild();
       }
     },
     destroy() {

@@ -41,6 +41,72 @@ test('near-constant, single-value and non-finite series draw in the charts of th
   await page.close();
 });
 
+test('an axis of tiny relative width never stalls uPlot\'s ticks (the RangeError of the frozen run)', async () => {
+  // theta_g resting on its bound of 150 with a 1e-8 wobble hung the page for seconds and threw
+  // "RangeError: Invalid array length" from uPlot's tick loop; every offset and relative width
+  // around uPlot's own flatness threshold (1e-10), on y and on a played x window.
+  const { page, errors } = await open(run.browser, `${run.url}?lab=tracking&preset=example2`);
+  const result = await page.evaluate(() => {
+    const host = document.createElement('div');
+    document.body.append(host);
+    const chart = window.smclab.makeChart(host, { title: 'narrow', yLabel: 'y', series: [{ label: 'a' }] });
+    const failures = [];
+    let n = 0;
+    for (const off of [1, -1, 0.33, 7, 150, -150, 1e4, 1e6, 1e9, 1e12]) {
+      for (let k = -26; k <= -10; k++) {
+        const rel = 10 ** (k / 2);
+        for (const xw of [null, [0, 2], [off, off * (1 + rel)]]) {
+          const t = Float64Array.from({ length: 6 }, (_, i) => (xw ? xw[0] + (i / 5) * (xw[1] - xw[0]) : i));
+          const y = Float64Array.from({ length: 6 }, (_, i) => off * (1 + (i % 2 ? rel : -rel)));
+          chart.set([t, y], xw && xw[1] > xw[0] ? xw : null);
+          n += 1;
+          const shown = host.querySelector('.view-error');
+          if (!shown.hidden) failures.push({ off, rel, xw, text: shown.textContent.slice(0, 80) });
+        }
+      }
+    }
+    chart.destroy();
+    host.remove();
+    return { n, failures };
+  });
+  assert.equal(result.n, 10 * 17 * 3);
+  assert.deepEqual(result.failures, []);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('a chart whose drawing throws says so, and draws again with the next data (no frozen chart)', async () => {
+  const { page, errors } = await open(run.browser, `${run.url}?lab=tracking&preset=example1`);
+  const result = await page.evaluate(async () => {
+    const host = document.createElement('div');
+    document.body.append(host);
+    const chart = window.smclab.makeChart(host, { title: 'draw fails', yLabel: 'y', series: [{ label: 'a' }] });
+    const t = Float64Array.from({ length: 50 }, (_, i) => i / 49);
+    const pixels = () => host.querySelector('canvas').toDataURL();
+    chart.set([t, t.map((v) => v * v)]);
+    const first = pixels();
+    // A kept run without columns: the scale's range and the draw hook throw inside uPlot's
+    // commit, as any fault in drawing would.
+    chart.set([t, t.map((v) => v)], null, [{ data: null, colour: '#000' }]);
+    const shown = !host.querySelector('.view-error').hidden;
+    // The next data draws: the chart is not stuck in its failed commit.
+    chart.set([t, t.map((v) => 1 - v)]);
+    await new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok)));
+    const after = pixels();
+    // A resize draws too (a stuck plot would ignore it).
+    window.dispatchEvent(new Event('resize'));
+    const hidden = host.querySelector('.view-error').hidden;
+    chart.destroy();
+    host.remove();
+    return { shown, changed: after !== first, hidden };
+  });
+  assert.deepEqual(result, { shown: true, changed: true, hidden: true });
+  // The failure reached the console, once, through the chart's own report.
+  assert.equal(errors.length, 1);
+  assert.match(errors[0], /chart draw fails/);
+  await page.close();
+});
+
 test('a chart that fails says so in its box, and the page goes on', async () => {
   const { page, errors } = await open(run.browser, `${run.url}?lab=tracking&preset=example1`);
   const text = await page.evaluate(() => {
