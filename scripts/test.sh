@@ -15,6 +15,7 @@ cargo test --release --target wasm32-unknown-unknown --test wasm_api
 echo "== build the page"
 bash scripts/build-wasm.sh
 npx vite build --logLevel warn
+node scripts/precompress.mjs dist
 npx vite build --config vite.offline.config.js --logLevel warn
 node scripts/csp-offline.mjs
 
