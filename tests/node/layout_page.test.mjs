@@ -1,6 +1,7 @@
 // Browser tests of the layouts (issue 13, part 4): on a phone (390 x 844) no lab overflows
-// sideways and its charts come before the panel; in an 800 x 700 iframe (embed) and on a
-// 1280 x 720 projector the first chart starts on the first screen; the panel folds away.
+// sideways and its charts come before the panel; in an 800 x 700 iframe (embed), on a
+// 1280 x 720 projector and a 1440 x 900 laptop the first chart starts on the first screen;
+// the panel folds away.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { start, open } from './browser.mjs';
@@ -15,7 +16,7 @@ const measure = (page) => page.evaluate(() => {
   return { overflow: document.documentElement.scrollWidth - window.innerWidth, chartTop: chart.top, panelTop: panel.top };
 });
 
-for (const [width, height, extra, name] of [[390, 844, '', 'a phone'], [800, 700, '&embed=1', 'an 800 x 700 iframe'], [1280, 720, '', 'a 1280 x 720 projector']]) {
+for (const [width, height, extra, name] of [[390, 844, '', 'a phone'], [800, 700, '&embed=1', 'an 800 x 700 iframe'], [1280, 720, '', 'a 1280 x 720 projector'], [1440, 900, '', 'a 1440 x 900 laptop']]) {
   test(`on ${name} every lab fits its width and shows a chart on the first screen`, async () => {
     for (const lab of ['tracking', 'abs', 'vss']) {
       const { page, errors } = await open(run.browser, `${run.url}?lab=${lab}${extra}`, { width, height });
