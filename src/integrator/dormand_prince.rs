@@ -1,0 +1,525 @@
+//! Dormand-Prince 5(4): an explicit Runge-Kutta pair with error control, for runs whose
+//! accuracy, not their step, is set (issue 14). J. R. Dormand and P. J. Prince, "A family of
+//! embedded Runge-Kutta formulae", J. Comp. Appl. Math. 6 (1980); the step-size controller,
+//! the error norm and the dense output follow E. Hairer, S. P. Norsett and G. Wanner,
+//! *Solving Ordinary Differential Equations I*, 2nd ed., Springer 1993, sections II.4-II.6
+//! (their code DOPRI5): the fifth-order solution is kept (local extrapolation), the
+//! difference to the embedded fourth-order one estimates the error, a PI controller
+//! (Gustafsson 1991, beta = 0.04) picks the next step, and a continuous extension of order 4
+//! gives the solution anywhere inside a step, so a trace can be recorded at fixed times.
+//!
+//! Discontinuities of the right-hand side (a reference level, a held disturbance, a sampled
+//! control) are the caller's breakpoints: [`DormandPrince::step`] never steps past `t_stop`,
+//! and [`DormandPrince::restart`] drops the first-same-as-last stage after one.
+
+/// The nodes `c_i` of the tableau.
+const C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
+
+/// The coefficients `a_ij` (row i, the stages before it).
+const A: [[f64; 6]; 7] = [
+    [0.0; 6],
+    [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
+    [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
+    [
+        19372.0 / 6561.0,
+        -25360.0 / 2187.0,
+        64448.0 / 6561.0,
+        -212.0 / 729.0,
+        0.0,
+        0.0,
+    ],
+    [
+        9017.0 / 3168.0,
+        -355.0 / 33.0,
+        46732.0 / 5247.0,
+        49.0 / 176.0,
+        -5103.0 / 18656.0,
+        0.0,
+    ],
+    [
+        35.0 / 384.0,
+        0.0,
+        500.0 / 1113.0,
+        125.0 / 192.0,
+        -2187.0 / 6784.0,
+        11.0 / 84.0,
+    ],
+];
+
+/// The fifth-order weights `b_i`: the last row of `A`, so the seventh stage's state is the
+/// solution (the pair is first same as last); kept for the tests of the tableau.
+#[cfg(test)]
+const B: [f64; 7] = [
+    35.0 / 384.0,
+    0.0,
+    500.0 / 1113.0,
+    125.0 / 192.0,
+    -2187.0 / 6784.0,
+    11.0 / 84.0,
+    0.0,
+];
+
+/// `b_i - b*_i`, with `b*` the embedded fourth-order weights
+/// `[5179/57600, 0, 7571/16695, 393/640, -92097/339200, 187/2100, 1/40]`.
+const E: [f64; 7] = [
+    71.0 / 57600.0,
+    0.0,
+    -71.0 / 16695.0,
+    71.0 / 1920.0,
+    -17253.0 / 339200.0,
+    22.0 / 525.0,
+    -1.0 / 40.0,
+];
+
+/// Hairer's coefficients of the dense output's fifth term (DOPRI5's `d_i`).
+const D: [f64; 7] = [
+    -12715105075.0 / 11282082432.0,
+    0.0,
+    87487479700.0 / 32700410799.0,
+    -10690763975.0 / 1880347072.0,
+    701980252875.0 / 199316789632.0,
+    -1453857185.0 / 822651844.0,
+    69997945.0 / 29380423.0,
+];
+
+/// The error a step may make: component i within `atol + rtol |y_i|`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tolerances {
+    /// Relative tolerance.
+    pub rtol: f64,
+    /// Absolute tolerance.
+    pub atol: f64,
+}
+
+/// What the integration did so far.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Stats {
+    /// Accepted steps.
+    pub steps: u64,
+    /// Rejected steps (tried and redone smaller).
+    pub rejected: u64,
+    /// Evaluations of the right-hand side.
+    pub evaluations: u64,
+    /// The smallest accepted step, s (infinite before the first); a step cut short by a
+    /// breakpoint is not counted.
+    pub smallest: f64,
+}
+
+/// The integration could not go on.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Failure<E> {
+    /// The right-hand side refused a state.
+    Rhs(E),
+    /// The step fell below `min_step` (a singularity, or a tolerance the arithmetic cannot
+    /// meet), at time `t`.
+    StepTooSmall {
+        /// Where it happened, s.
+        t: f64,
+    },
+}
+
+/// Dormand-Prince 5(4) for `y' = f(t, y)` on a state of fixed length; the buffers are
+/// allocated once.
+#[derive(Clone, Debug)]
+pub struct DormandPrince {
+    tol: Tolerances,
+    /// Largest and smallest step allowed, s.
+    h_max: f64,
+    min_step: f64,
+    /// The next step to try.
+    h: f64,
+    k: [Vec<f64>; 7],
+    y_stage: Vec<f64>,
+    y_new: Vec<f64>,
+    /// The last accepted step, for the dense output: its start, its length and its start
+    /// state.
+    last: Option<(f64, f64)>,
+    y_old: Vec<f64>,
+    /// True when `k[0]` holds `f(t, y)` for the state the next step starts from.
+    fsal: bool,
+    /// The PI controller's memory: the last accepted error, and whether the last try was
+    /// rejected.
+    err_old: f64,
+    rejected_last: bool,
+    stats: Stats,
+}
+
+impl DormandPrince {
+    /// Buffers for `len` components, tolerances `tol`, a first step `h0` and the largest step
+    /// `h_max` (s).
+    pub fn new(len: usize, tol: Tolerances, h0: f64, h_max: f64) -> Self {
+        Self {
+            tol,
+            h_max,
+            min_step: 1e-14 * h_max.max(1.0),
+            h: h0.min(h_max),
+            k: std::array::from_fn(|_| vec![0.0; len]),
+            y_stage: vec![0.0; len],
+            y_new: vec![0.0; len],
+            last: None,
+            y_old: vec![0.0; len],
+            fsal: false,
+            err_old: 1e-4,
+            rejected_last: false,
+            stats: Stats {
+                steps: 0,
+                rejected: 0,
+                evaluations: 0,
+                smallest: f64::INFINITY,
+            },
+        }
+    }
+
+    /// What it did so far.
+    pub fn stats(&self) -> Stats {
+        self.stats
+    }
+
+    /// The step it will try next, s.
+    pub fn next_step(&self) -> f64 {
+        self.h
+    }
+
+    /// After a breakpoint (the right-hand side jumps): the next step evaluates its first stage
+    /// afresh instead of reusing the last step's last one.
+    pub fn restart(&mut self) {
+        self.fsal = false;
+    }
+
+    /// One accepted step from `*t` towards `t_stop` (never past it): `y` and `*t` advance and
+    /// the step's length is returned. Rejected tries are redone smaller inside. `f(t, y, dy)`
+    /// writes the derivative, or refuses the state.
+    // The loops run over the stages' parallel vectors by index, as the formulas do.
+    #[allow(clippy::needless_range_loop)]
+    pub fn step<F, Er>(
+        &mut self,
+        t: &mut f64,
+        y: &mut [f64],
+        t_stop: f64,
+        mut f: F,
+    ) -> Result<f64, Failure<Er>>
+    where
+        F: FnMut(f64, &[f64], &mut [f64]) -> Result<(), Er>,
+    {
+        let n = y.len();
+        if !self.fsal {
+            f(*t, y, &mut self.k[0]).map_err(Failure::Rhs)?;
+            self.stats.evaluations += 1;
+            self.fsal = true;
+        }
+        loop {
+            let room = t_stop - *t;
+            let cut = self.h >= room;
+            let h = if cut { room } else { self.h };
+            if h < self.min_step && !cut {
+                return Err(Failure::StepTooSmall { t: *t });
+            }
+            // The stages 2..7; the seventh is at t + h on the fifth-order solution (FSAL).
+            for s in 1..7 {
+                for i in 0..n {
+                    let mut acc = 0.0;
+                    for (j, a) in A[s][..s].iter().enumerate() {
+                        acc += a * self.k[j][i];
+                    }
+                    self.y_stage[i] = y[i] + h * acc;
+                }
+                // Stages 6 and 7 sit at the step's end; a step cut at a breakpoint evaluates
+                // them just before it, on the side of the jump the step lies on.
+                let ts = if C[s] == 1.0 {
+                    if cut {
+                        before(t_stop)
+                    } else {
+                        *t + h
+                    }
+                } else {
+                    *t + C[s] * h
+                };
+                if s == 6 {
+                    self.y_new.copy_from_slice(&self.y_stage);
+                }
+                f(ts, &self.y_stage, &mut self.k[s]).map_err(Failure::Rhs)?;
+                self.stats.evaluations += 1;
+            }
+            let err = self.error_norm(y, h);
+            if err <= 1.0 || h <= self.min_step {
+                self.accept(t, y, h, err, cut);
+                return Ok(h);
+            }
+            // Rejected: smaller, by the error's fifth root alone (no PI memory), at most 10x.
+            self.stats.rejected += 1;
+            self.rejected_last = true;
+            let fac = (err.powf(0.2 - 0.04 * 0.75) / 0.9).min(10.0);
+            self.h = h / fac;
+        }
+    }
+
+    /// The scaled error of the step just tried: `sqrt(mean((h sum_j e_j k_j,i / sc_i)^2))`,
+    /// `sc_i = atol + rtol max(|y_i|, |y_new_i|)` (Hairer et al. (4.11)).
+    #[allow(clippy::needless_range_loop)]
+    fn error_norm(&self, y: &[f64], h: f64) -> f64 {
+        let n = y.len();
+        let mut sum = 0.0;
+        for i in 0..n {
+            let mut e = 0.0;
+            for (j, ej) in E.iter().enumerate() {
+                e += ej * self.k[j][i];
+            }
+            let sc = self.tol.atol + self.tol.rtol * y[i].abs().max(self.y_new[i].abs());
+            let r = h * e / sc;
+            sum += r * r;
+        }
+        (sum / n.max(1) as f64).sqrt()
+    }
+
+    fn accept(&mut self, t: &mut f64, y: &mut [f64], h: f64, err: f64, cut: bool) {
+        self.y_old.copy_from_slice(y);
+        self.last = Some((*t, h));
+        y.copy_from_slice(&self.y_new);
+        *t += h;
+        // First same as last: the seventh stage is f at the new state.
+        self.k.swap(0, 6);
+        self.stats.steps += 1;
+        if !cut {
+            self.stats.smallest = self.stats.smallest.min(h);
+        }
+        // The PI controller (Hairer et al. (4.13) with beta = 0.04 and safety 0.9): the
+        // step grows at most 5x and shrinks at most 10x; not at all right after a rejection.
+        let err = err.max(1e-10);
+        let fac = (err.powf(0.2 - 0.04 * 0.75) / self.err_old.powf(0.04) / 0.9).clamp(0.2, 10.0);
+        let mut next = h / fac;
+        if self.rejected_last {
+            next = next.min(h);
+        }
+        if cut {
+            // A step shortened by a breakpoint says little about the next one.
+            next = next.max(self.h);
+        }
+        self.h = next.min(self.h_max);
+        self.err_old = err.max(1e-4);
+        self.rejected_last = false;
+    }
+
+    /// The solution at `t` inside the last accepted step, by the continuous extension of
+    /// order 4, into `out`; false when `t` is outside it (or no step was taken).
+    #[allow(clippy::needless_range_loop)]
+    pub fn dense(&self, t: f64, out: &mut [f64]) -> bool {
+        let Some((t0, h)) = self.last else {
+            return false;
+        };
+        if !(t >= t0 && t <= t0 + h) {
+            return false;
+        }
+        let th = (t - t0) / h;
+        let th1 = 1.0 - th;
+        // After the swap in `accept`, k[0] is the last stage (f at the new state) and k[6]
+        // the first stage of the step.
+        let (k1, k7) = (&self.k[6], &self.k[0]);
+        for i in 0..out.len() {
+            let y0 = self.y_old[i];
+            let dy = self.y_new[i] - y0;
+            let r3 = h * k1[i] - dy;
+            let r4 = dy - h * k7[i] - r3;
+            let mut r5 = D[0] * k1[i] + D[6] * k7[i];
+            for j in 2..6 {
+                r5 += D[j] * self.k[j][i];
+            }
+            r5 *= h;
+            out[i] = y0 + th * (dy + th1 * (r3 + th * (r4 + th1 * r5)));
+        }
+        true
+    }
+}
+
+/// The largest number below `t` (the left limit at a breakpoint).
+fn before(t: f64) -> f64 {
+    if t > 0.0 {
+        f64::from_bits(t.to_bits() - 1)
+    } else if t == 0.0 {
+        -f64::from_bits(1)
+    } else {
+        f64::from_bits(t.to_bits() + 1)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn tol(rtol: f64) -> Tolerances {
+        Tolerances {
+            rtol,
+            atol: rtol * 1e-3,
+        }
+    }
+
+    /// Integrates `f` from 0 to `t_end` through `breaks`; returns y and the stats.
+    fn solve<F: FnMut(f64, &[f64], &mut [f64]) -> Result<(), ()>>(
+        y0: &[f64],
+        t_end: f64,
+        tolerance: f64,
+        breaks: &[f64],
+        mut f: F,
+    ) -> (Vec<f64>, Stats) {
+        let mut dp = DormandPrince::new(y0.len(), tol(tolerance), 1e-3, 1.0);
+        let mut y = y0.to_vec();
+        let mut t = 0.0;
+        let mut stops: Vec<f64> = breaks.iter().copied().chain([t_end]).collect();
+        stops.sort_by(f64::total_cmp);
+        for stop in stops {
+            while t < stop {
+                dp.step(&mut t, &mut y, stop, &mut f).unwrap();
+            }
+            dp.restart();
+        }
+        (y, dp.stats())
+    }
+
+    #[test]
+    fn the_tableau_is_consistent() {
+        // Row sums are the nodes; the weights of both orders sum to one.
+        for s in 0..7 {
+            let sum: f64 = A[s].iter().sum();
+            assert!((sum - C[s]).abs() < 1e-15, "row {s}");
+        }
+        assert!((B.iter().sum::<f64>() - 1.0).abs() < 1e-15);
+        assert!(
+            E.iter().sum::<f64>().abs() < 1e-15,
+            "b* sums to one as b does"
+        );
+        assert_eq!(B[..6], A[6]);
+    }
+
+    #[test]
+    fn the_error_follows_the_tolerance_on_a_harmonic_oscillator() {
+        // x'' = -x over ten periods: x = cos t.
+        let t_end = 20.0 * std::f64::consts::PI;
+        let mut last = f64::INFINITY;
+        for tolerance in [1e-4, 1e-6, 1e-8, 1e-10] {
+            let (y, stats) = solve(&[1.0, 0.0], t_end, tolerance, &[], |_, y, dy| {
+                dy[0] = y[1];
+                dy[1] = -y[0];
+                Ok(())
+            });
+            let err = (y[0] - t_end.cos()).abs().max((y[1] + t_end.sin()).abs());
+            assert!(err < 200.0 * tolerance, "tol {tolerance}: error {err}");
+            assert!(err < last, "a tighter tolerance, a smaller error");
+            last = err;
+            assert!(stats.steps > 0 && stats.evaluations >= 6 * stats.steps);
+        }
+    }
+
+    #[test]
+    fn fixed_steps_converge_at_fifth_order() {
+        // Error control off (huge tolerance), steps h and h/2 on y' = -y + sin t.
+        let exact = |t: f64| 1.5 * (-t).exp() + 0.5 * (t.sin() - t.cos());
+        let run = |h: f64| {
+            let mut dp = DormandPrince::new(
+                1,
+                Tolerances {
+                    rtol: 1e9,
+                    atol: 1e9,
+                },
+                h,
+                h,
+            );
+            let (mut t, mut y) = (0.0, vec![1.0]);
+            while t < 2.0 - 1e-12 {
+                dp.step::<_, ()>(&mut t, &mut y, 2.0, |t, y, dy| {
+                    dy[0] = -y[0] + t.sin();
+                    Ok(())
+                })
+                .unwrap();
+            }
+            (y[0] - exact(2.0)).abs()
+        };
+        let ratio = run(0.04) / run(0.02);
+        assert!(
+            (28.0..36.0).contains(&ratio),
+            "error ratio {ratio}, 32 for order 5"
+        );
+    }
+
+    #[test]
+    fn a_breakpoint_is_never_stepped_over_and_spares_the_rejections() {
+        // y' = 1 before t = 0.5, -1 after: y = 0.5 - |t - 0.5|.
+        let f = |t: f64, _: &[f64], dy: &mut [f64]| {
+            dy[0] = if t < 0.5 { 1.0 } else { -1.0 };
+            Ok(())
+        };
+        let (y, with) = solve(&[0.0], 1.0, 1e-9, &[0.5], f);
+        assert!(y[0].abs() < 1e-12, "exact through the kink: {}", y[0]);
+        let (y, without) = solve(&[0.0], 1.0, 1e-9, &[], f);
+        assert!(y[0].abs() < 1e-6, "{}", y[0]);
+        assert!(without.rejected > with.rejected, "{without:?} vs {with:?}");
+        // The steps end on the breakpoint.
+        let mut dp = DormandPrince::new(1, tol(1e-6), 0.3, 1.0);
+        let (mut t, mut y) = (0.0, vec![0.0]);
+        while t < 0.5 {
+            dp.step(&mut t, &mut y, 0.5, f).unwrap();
+            assert!(t <= 0.5);
+        }
+        assert_eq!(t, 0.5);
+    }
+
+    #[test]
+    fn the_dense_output_is_accurate_inside_a_step() {
+        let mut dp = DormandPrince::new(2, tol(1e-10), 0.5, 0.5);
+        let (mut t, mut y) = (0.0, vec![1.0, 0.0]);
+        let mut out = [0.0; 2];
+        assert!(!dp.dense(0.0, &mut out), "no step yet");
+        let rhs = |_: f64, y: &[f64], dy: &mut [f64]| -> Result<(), ()> {
+            dy[0] = y[1];
+            dy[1] = -y[0];
+            Ok(())
+        };
+        let mut worst = 0.0_f64;
+        for _ in 0..20 {
+            let t0 = t;
+            let h = dp.step(&mut t, &mut y, 10.0, rhs).unwrap();
+            for q in 0..=10 {
+                let tq = t0 + h * q as f64 / 10.0;
+                assert!(dp.dense(tq, &mut out));
+                worst = worst
+                    .max((out[0] - tq.cos()).abs())
+                    .max((out[1] + tq.sin()).abs());
+            }
+            assert!(!dp.dense(t + h, &mut out), "outside the last step");
+        }
+        assert!(worst < 1e-8, "dense output error {worst}");
+    }
+
+    #[test]
+    fn a_refused_state_and_a_singularity_are_failures() {
+        let mut dp = DormandPrince::new(1, tol(1e-6), 0.1, 1.0);
+        let (mut t, mut y) = (0.0, vec![1.0]);
+        let r = dp.step(&mut t, &mut y, 1.0, |_, y: &[f64], _: &mut [f64]| {
+            if y[0] > 0.5 {
+                Err("no")
+            } else {
+                Ok(())
+            }
+        });
+        assert_eq!(r, Err(Failure::Rhs("no")));
+        // y' = y^2 from 1 blows up at t = 1.
+        let mut dp = DormandPrince::new(1, tol(1e-8), 0.01, 1.0);
+        let (mut t, mut y) = (0.0, vec![1.0]);
+        let mut failed = None;
+        while t < 2.0 {
+            match dp.step::<_, ()>(&mut t, &mut y, 2.0, |_, y, dy| {
+                dy[0] = y[0] * y[0];
+                Ok(())
+            }) {
+                Ok(_) if y[0].is_finite() => {}
+                Ok(_) => break,
+                Err(e) => {
+                    failed = Some(e);
+                    break;
+                }
+            }
+        }
+        assert!(t < 1.0 + 1e-6, "stops at the blow-up, t = {t}");
+        assert!(failed.is_some() || !y[0].is_finite());
+        assert!(dp.stats().smallest < 1e-6);
+    }
+}
