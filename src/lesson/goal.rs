@@ -13,6 +13,9 @@ pub struct Condition {
     /// The metric's dotted path in the summary (`max_abs_e_after_0_5s`,
     /// `wheels.0.fitted_optimum_slip`).
     pub key: String,
+    /// The metric in words, as the page names it (`the ratio to ideal`); the key when absent.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub label: Option<String>,
     /// Met when the metric is strictly below this.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub below: Option<f64>,
@@ -40,6 +43,8 @@ pub struct Goal {
 pub struct ConditionReport {
     /// The metric's path.
     pub key: String,
+    /// The metric in words (the condition's label, else its key).
+    pub label: String,
     /// Its value; None when the summary has no number there (a metric not reached).
     pub value: Option<f64>,
     /// `below` or `above`.
@@ -108,6 +113,7 @@ impl Condition {
         });
         ConditionReport {
             key: self.key.clone(),
+            label: self.label.clone().unwrap_or_else(|| self.key.clone()),
             value,
             op,
             target,
@@ -191,6 +197,7 @@ mod tests {
     fn cond(key: &str, below: Option<f64>, above: Option<f64>) -> Condition {
         Condition {
             key: key.into(),
+            label: None,
             below,
             above,
         }

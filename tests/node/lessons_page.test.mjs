@@ -26,7 +26,7 @@ test('a lesson step: its goal unmet at the start, met by the allowed change, ref
   assert.equal(await page.isVisible('#lesson-panel'), true);
   assert.equal(await page.inputValue('#lesson'), 'vss-gao-band');
   await goal(page, 'unmet');
-  assert.match(await page.textContent('#goal-status'), /^Not yet: band_halfwidth_measured is 0\.007567, it must be below 5\.000e-4\.$/);
+  assert.match(await page.textContent('#goal-status'), /^Not yet: the measured band half-width is 0\.007567, it must be below 5\.000e-4\.$/);
   // What to look for shows once the step has run.
   assert.equal(await page.isVisible('#lesson-look'), true);
   await setField(page, 'controller.eps', '0.03');

@@ -12,11 +12,11 @@ const LAB_NAMES = { tracking: 'Tracking lab', abs: 'ABS lab', vss: 'Discrete VSS
 const show = (v) => (typeof v === 'string' ? v : JSON.stringify(v));
 
 /** The goal's report in words: what is missing, or that it is reached. */
-export function goalText(report, labelOf = (k) => k) {
+export function goalText(report) {
   if (report.met) return 'Goal reached.';
   const missing = report.conditions.filter((c) => !c.met).map((c) => (c.value === null || c.value === undefined
-    ? `${labelOf(c.key)} was not reached`
-    : `${labelOf(c.key)} is ${fmt(c.value)}, it must be ${c.op} ${fmt(c.target)}`));
+    ? `${c.label} was not reached`
+    : `${c.label} is ${fmt(c.value)}, it must be ${c.op} ${fmt(c.target)}`));
   if (report.outside.length) missing.push(`this goal allows no change of ${report.outside.join(', ')}`);
   return `Not yet: ${missing.join('; ')}.`;
 }
@@ -157,9 +157,7 @@ export function mountLessonPanel({ results, toolbar, after, controller, engine, 
     const changed = Object.keys(diffPaths(applyOverrides(preset.config, step.set ?? {}), state.config));
     engine.call('checkGoal', step.goal, run.summary, changed).then((report) => {
       if (checked !== run) return;
-      // Each metric by its name in the lab's summary table, where it has a row.
-      const labelOf = (key) => document.querySelector(`#summary tr[data-key="${CSS.escape(key)}"] th`)?.textContent ?? key;
-      status.textContent = goalText(report, labelOf);
+      status.textContent = goalText(report);
       status.classList.toggle('met', report.met);
       panel.dataset.goal = report.met ? 'met' : 'unmet';
     }, (e) => {
