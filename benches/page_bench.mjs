@@ -1,0 +1,112 @@
+// The page's budgets of issue 14 in headless Chromium, measured as a user meets them:
+// - re-run: an edit of a parameter to the charted run's end (every lane of the lab), and to
+//   the first chunk of the new run on screen, medians of 5 edits per default preset;
+// - playing at x1: the frame rate and the longest frame over 3 s of Example 2;
+// - top speed: the simulated seconds per real second of each lab's default preset with a long
+//   T at the lab's top speed.
+// Targets (issue 14): re-run within 16 ms (tracking, VSS) and 100 ms (every preset), the first
+// chart within 50 ms, 60 fps with no frame over 50 ms, x100. `npm run bench` runs it.
+import { start } from '../tests/node/browser.mjs';
+
+const EDITS = 5;
+const run = await start();
+const median = (v) => [...v].sort((a, b) => a - b)[v.length >> 1];
+
+async function page(query) {
+  const p = await run.browser.newPage({ viewport: { width: 1400, height: 1000 } });
+  await p.goto(`${run.url}${query}`);
+  await p.waitForSelector('.lab[data-run="done"]', { timeout: 120000 });
+  return p;
+}
+
+/** Edits `path` to each of `values` in turn; per edit the ms to the first chunk on screen and
+ * to the end of every run. */
+async function rerun(p, path, values) {
+  const first = [];
+  const done = [];
+  for (let i = 0; i < EDITS; i++) {
+    const value = values[i % values.length];
+    const r = await p.evaluate(({ path, value }) => new Promise((ok) => {
+      const c = window.smclab.controller;
+      const before = c.state.runs[0];
+      const t0 = performance.now();
+      let shown = null;
+      c.edit(path, value);
+      const poll = () => {
+        const s = c.state;
+        if (shown === null && s.runs[0] && s.runs[0] !== before) shown = performance.now() - t0;
+        if (shown !== null && !s.pending.length && s.runs.length && s.runs.every((x) => x.finished)) ok({ shown, done: performance.now() - t0 });
+        else setTimeout(poll, 0);
+      };
+      poll();
+    }), { path, value });
+    first.push(r.shown);
+    done.push(r.done);
+  }
+  return { first: median(first), done: median(done) };
+}
+
+const rows = [];
+for (const [query, path, values, label] of [
+  ['?lab=tracking&preset=example1', 'controller.mu', [200, 250], 'example1'],
+  ['?lab=tracking&preset=example2', 'controller.mu', [200, 250], 'example2'],
+  ['?lab=tracking&preset=pendulum', 'controller.mu', [8, 10], 'pendulum'],
+  ['?lab=vss&preset=vss-double-integrator-gao', 'controller.q', [4, 5], 'vss-double-integrator-gao (4 laws)'],
+  ['?lab=abs&preset=abs-dry-smc', 'controller.smc_gain', [40, 50], 'abs-dry-smc (default lanes)'],
+  ['?lab=abs&preset=dry-to-ice&lanes=none,bang_bang,rule_based,fuzzy,sliding_mode,optimum_search,surface_id', 'controller.smc_gain', [40, 50], 'dry-to-ice, all lanes'],
+]) {
+  const p = await page(query);
+  const r = await rerun(p, path, values);
+  rows.push(`${label}: re-run ${r.done.toFixed(0)} ms, first chunk on screen ${r.first.toFixed(0)} ms (medians of ${EDITS} edits)`);
+  await p.close();
+}
+
+// Playing Example 2 at x1 for 3 s: frame intervals.
+{
+  const p = await page('?lab=tracking&preset=example2');
+  const r = await p.evaluate(() => new Promise((ok) => {
+    window.smclab.controller.play();
+    const gaps = [];
+    let last = performance.now();
+    const t0 = last;
+    const frame = (now) => {
+      gaps.push(now - last);
+      last = now;
+      if (now - t0 < 3000) requestAnimationFrame(frame);
+      else ok(gaps);
+    };
+    requestAnimationFrame(frame);
+  }));
+  const gaps = r.slice(5);
+  rows.push(`example2 playing at x1: ${(1000 / median(gaps)).toFixed(0)} fps (median frame ${median(gaps).toFixed(1)} ms), longest frame ${Math.max(...gaps).toFixed(0)} ms`);
+  await p.close();
+}
+
+// Top speed on a long run.
+for (const [query, label] of [
+  ['?lab=tracking&preset=example2&t_end=200&speed=100', 'example2, T = 200 s, x100'],
+  ['?lab=vss&preset=vss-double-integrator-gao&steps=40000&speed=10', 'vss-double-integrator-gao, 40,000 steps, x10'],
+  ['?lab=abs&preset=abs-snow-smc&speed=10', 'abs-snow-smc, x10'],
+]) {
+  const p = await page(query);
+  const rate = await p.evaluate(() => new Promise((ok) => {
+    const c = window.smclab.controller;
+    c.play();
+    const start = performance.now();
+    let t0 = null;
+    const check = () => {
+      const s = c.state;
+      const now = performance.now();
+      const sim = s.runs[0]?.time ?? 0;
+      if (t0 === null && s.playing && s.play && !s.pending.length && sim > 0) t0 = { real: now, sim };
+      if (t0 && (now - t0.real > 3000 || s.runs[0]?.finished)) ok((sim - t0.sim) / ((now - t0.real) / 1000));
+      else if (now - start > 20000) ok(NaN);
+      else setTimeout(check, 50);
+    };
+    check();
+  }));
+  rows.push(`${label}: ${rate.toFixed(1)} simulated s per real s`);
+  await p.close();
+}
+for (const r of rows) console.log(`page: ${r}`);
+await run.close();
