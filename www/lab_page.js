@@ -310,6 +310,7 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {},
     }
   }
 
+  let playedFrames = 0; // frames rendered while playing, to let the speed settle
   function frame(now) {
     // The next frame first, so that nothing below can stop the page's frames.
     requestAnimationFrame(frame);
@@ -319,7 +320,12 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {},
       render(viewState);
       const s = controller.state;
       lessonPanel.update(s);
-      status.textContent = views.status(s) + (s.playing ? ` · running at ×${s.effective.toPrecision(2)}` : '');
+      // Playing slower than asked (after a second to settle) is said plainly.
+      playedFrames = s.playing ? playedFrames + 1 : 0;
+      const behind = s.playing && playedFrames > 60 && s.effective < 0.8 * s.speed;
+      labRoot.dataset.behind = behind ? '1' : '0';
+      status.textContent = views.status(s) + (s.playing ? ` · running at ×${s.effective.toPrecision(2)}` : '')
+        + (behind ? ` (falls behind ×${s.speed}: the simulation cannot go faster on this machine)` : '');
       if (s.playing) setIconLabel(playBtn, 'pause', 'Pause');
       else setIconLabel(playBtn, 'play', 'Play');
       // For tests and embedding pages: what the runs on screen are doing.
