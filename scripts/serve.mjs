@@ -46,7 +46,7 @@ export function pickEncoding(accept = '') {
 /** Serves `root` on 127.0.0.1:`port` (0 picks a free port); resolves to `{server, url}`. */
 export function serve(root, port = 0, prefix = '/') {
   const base = resolve(root);
-  const memo = new Map(); // `${file}|${mtime}|${encoding}` -> compressed body
+  const memo = new Map(); // `${file}|${mtime}|${encoding}` -> compressed body, `${file}|${mtime}` -> ETag
   const server = createServer(async (req, res) => {
     try {
       let path = decodeURIComponent(new URL(req.url, 'http://x').pathname);
@@ -61,7 +61,9 @@ export function serve(root, port = 0, prefix = '/') {
       }
       const ext = extname(file);
       const body = await readFile(file);
-      const etag = `"${createHash('sha256').update(body).digest('base64url').slice(0, 22)}"`;
+      const version = `${file}|${info.mtimeMs}`;
+      if (!memo.has(version)) memo.set(version, `"${createHash('sha256').update(body).digest('base64url').slice(0, 22)}"`);
+      const etag = memo.get(version);
       const headers = {
         'content-type': TYPES[ext] ?? 'application/octet-stream',
         'cache-control': cacheControl(file.slice(base.length).replaceAll(sep, '/')),
@@ -76,7 +78,7 @@ export function serve(root, port = 0, prefix = '/') {
       let out = body;
       const encoding = COMPRESSIBLE.has(ext) ? pickEncoding(req.headers['accept-encoding']) : null;
       if (encoding) {
-        const key = `${file}|${info.mtimeMs}|${encoding}`;
+        const key = `${version}|${encoding}`;
         out = memo.get(key);
         if (!out) {
           const sibling = `${file}.${encoding === 'br' ? 'br' : 'gz'}`;

@@ -14,7 +14,7 @@
 //!    (fixed step, seeded, deterministic), its summary and its form schema.
 //! 3. **The shell** ([`shell`]): the one configuration type that dispatches to a lab, the
 //!    [`shell::Lab`] trait that every simulation implements, the preset registry, the form
-//!    schema of every lab and the bounded JSON reader. The CLI (`src/main.rs`) and the wasm
+//!    schema of every lab and the bounded JSON reader. The CLI (`src/main.rs`, `src/cli/`) and the wasm
 //!    binding ([`wasm`], compiled for `wasm32` only) sit on top of the shell and nothing else.
 //!
 //! Every lab goes through one path: configuration -> simulation -> [`trace::Trace`] (columnar,

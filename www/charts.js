@@ -25,22 +25,22 @@ function width(el) {
 export const MIN_RELATIVE_WIDTH = 1e-6;
 
 /** uPlot's y range for data in `[lo, hi]` (padded by a tenth, snapped), or, where that would
- * be narrower than MIN_RELATIVE_WIDTH of the values, a range of that width about the middle. */
+ * be narrower than MIN_RELATIVE_WIDTH of the values, a range a little wider about the middle. */
 export function yRange(lo, hi) {
-  const scale = Math.max(Math.abs(lo), Math.abs(hi));
   const r = uPlot.rangeNum(lo, hi, 0.1, true);
-  if (!(scale > 0) || r[1] - r[0] >= MIN_RELATIVE_WIDTH * scale) return r;
-  const mid = lo / 2 + hi / 2;
-  const half = 0.6 * Math.max(hi - lo, MIN_RELATIVE_WIDTH * scale);
-  return [mid - half, mid + half];
+  return tooNarrow(r[0], r[1], magnitude(lo, hi)) ? widened(lo, hi, 0.6) : r;
 }
 
-/** `[lo, hi]` widened about its middle to at least MIN_RELATIVE_WIDTH of its magnitude. */
-function notTooNarrow(lo, hi) {
-  const scale = Math.max(Math.abs(lo), Math.abs(hi));
-  if (!(scale > 0) || hi - lo >= MIN_RELATIVE_WIDTH * scale) return [lo, hi];
+const magnitude = (lo, hi) => Math.max(Math.abs(lo), Math.abs(hi));
+
+/** True when `[lo, hi]` is narrower than MIN_RELATIVE_WIDTH of `scale` (never at zero). */
+const tooNarrow = (lo, hi, scale) => scale > 0 && hi - lo < MIN_RELATIVE_WIDTH * scale;
+
+/** `[lo, hi]` about its middle, `share` of the larger of its width and MIN_RELATIVE_WIDTH of
+ * its magnitude on each side. */
+function widened(lo, hi, share) {
   const mid = lo / 2 + hi / 2;
-  const half = 0.5 * MIN_RELATIVE_WIDTH * scale;
+  const half = share * Math.max(hi - lo, MIN_RELATIVE_WIDTH * magnitude(lo, hi));
   return [mid - half, mid + half];
 }
 
@@ -110,7 +110,7 @@ export function makeChart(host, { title, xLabel = 't [s]', yLabel, series, time 
     }
     if (lo === null || hi === null || !Number.isFinite(lo) || !Number.isFinite(hi)) return [null, null];
     // uPlot's own rules: x as the data spans it, y padded by a tenth (its rangePad).
-    if (axis === 'x') return hi > lo ? notTooNarrow(lo, hi) : [lo, hi];
+    if (axis === 'x') return hi > lo && tooNarrow(lo, hi, magnitude(lo, hi)) ? widened(lo, hi, 0.5) : [lo, hi];
     return yRange(lo, hi);
   };
   const opts = {
@@ -215,7 +215,7 @@ export function makeChart(host, { title, xLabel = 't [s]', yLabel, series, time 
         plot.batch(() => {
           plot.setData(cols, true);
           if (window && Number.isFinite(window[0]) && Number.isFinite(window[1])
-            && window[1] - window[0] >= MIN_RELATIVE_WIDTH * Math.max(Math.abs(window[0]), Math.abs(window[1])) && window[1] > window[0]) {
+            && window[1] > window[0] && !tooNarrow(window[0], window[1], magnitude(window[0], window[1]))) {
             plot.setScale('x', { min: window[0], max: window[1] });
           }
         });

@@ -52,6 +52,24 @@ pub fn is_live(live: &[&str], path: &str) -> bool {
         .any(|l| path == *l || path.strip_prefix(l).is_some_and(|r| r.starts_with('.')))
 }
 
+/// The paths at which the running configuration `old` and `new` differ, when they are all
+/// `live`; an error naming the first other field that changed, or saying that a run started
+/// without a configuration (`old` None) cannot change.
+pub fn live_changes<T: serde::Serialize>(
+    old: Option<&T>,
+    new: &T,
+    live: &[&str],
+) -> Result<Vec<String>, ConfigError> {
+    let Some(old) = old else {
+        return Err(ConfigError::new(
+            "",
+            "this run was not started from a configuration, so it cannot change while running",
+        ));
+    };
+    let to_value = |c: &T| serde_json::to_value(c).map_err(|e| ConfigError::new("", e.to_string()));
+    check_live(&to_value(old)?, &to_value(new)?, live)
+}
+
 /// Ok when `new` differs from `old` only at `live` paths; else an error naming the first
 /// other field that changed.
 pub fn check_live(old: &Value, new: &Value, live: &[&str]) -> Result<Vec<String>, ConfigError> {

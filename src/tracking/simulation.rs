@@ -5,20 +5,24 @@ use super::config::{TrackingConfig, TrackingModel};
 use super::controller::anti_windup::Unlimited;
 use super::controller::{Adapted, ControlOutput, Controller};
 use super::dynamics::{integrate, Dynamics, Held, THETA};
-use super::plant::Plant;
-use super::summary::{theorem_bound, Metrics, Sample, TrackingSummary};
+use super::summary::{theorem_bound, Metrics, Sample};
 use crate::error::ConfigError;
 use crate::fuzzy::NoRuleFires;
 use crate::integrator::{SparseTailRk4, Touched};
-use crate::outcome::Outcome;
 use crate::trace::Trace;
 use crate::tracking::estimation::{Estimation, EstimatorKind, SlidingEstimator};
 use crate::tracking::signals::HeldLevel;
 
 mod learning;
+mod reading;
 mod retune;
 pub use learning::LearnedCurve;
 pub use retune::LIVE;
+
+/// The fixed steps of `dt` that reach `t_end` (at least one).
+fn steps_for(t_end: f64, dt: f64) -> u64 {
+    (t_end / dt).round().max(1.0) as u64
+}
 
 /// Where and why a run stopped early.
 #[derive(Clone, Debug, PartialEq)]
@@ -155,7 +159,7 @@ impl TrackingSim {
         }
         names.extend((1..=params[0]).map(|i| format!("theta_f{i}")));
         names.extend((1..=params[1]).map(|i| format!("theta_g{i}")));
-        let total_steps = (t_end / dt).round().max(1.0) as u64;
+        let total_steps = steps_for(t_end, dt);
         let mut trace = Trace::new(names);
         trace.reserve((total_steps / record_every as u64 + 2) as usize);
         let mut sim = Self {
@@ -254,88 +258,6 @@ impl TrackingSim {
         est.step(y, e.tau, known);
         self.reading = y;
         self.dyn_.estimate = Some([est.z0, est.z1]);
-    }
-
-    /// `||theta - theta*||` over the units in use (`theta_f` and `theta_g` together); None
-    /// when `theta*` is not known (the ideal law, more than 256 units).
-    pub fn param_error(&self) -> Option<f64> {
-        let star = self.theta_star.as_ref()?;
-        let units = star[0].len();
-        let mut sum = 0.0;
-        for (g, star) in star.iter().enumerate().take(self.dyn_.groups) {
-            let theta = &self.y[THETA + g * self.m[0]..][..units];
-            sum += theta
-                .iter()
-                .zip(star)
-                .map(|(t, s)| (t - s) * (t - s))
-                .sum::<f64>();
-        }
-        Some(sum.sqrt())
-    }
-
-    /// `[theta_f*, theta_g*]` over the units in use, when known.
-    pub fn theta_star(&self) -> Option<&[Vec<f64>; 2]> {
-        self.theta_star.as_ref()
-    }
-
-    /// Final time `T`, s.
-    pub fn t_end(&self) -> f64 {
-        self.run.t_end
-    }
-
-    /// Integration step, s.
-    pub fn dt(&self) -> f64 {
-        self.run.dt
-    }
-
-    /// Current time, s.
-    pub fn time(&self) -> f64 {
-        self.step as f64 * self.run.dt
-    }
-
-    /// True when the run reached `t_end` or diverged.
-    pub fn finished(&self) -> bool {
-        self.step >= self.total_steps || self.diverged.is_some()
-    }
-
-    /// The divergence, if the run stopped early.
-    pub fn divergence(&self) -> Option<&Divergence> {
-        self.diverged.as_ref()
-    }
-
-    /// The recorded trace.
-    pub fn trace(&self) -> &Trace {
-        &self.trace
-    }
-
-    /// The latest sample (the current state).
-    pub fn last_sample(&self) -> &Sample {
-        &self.last
-    }
-
-    /// Current `theta_f` (empty for the ideal law).
-    pub fn theta_f(&self) -> &[f64] {
-        &self.y[THETA..THETA + self.m[0]]
-    }
-
-    /// Current `theta_g` (empty unless controller II).
-    pub fn theta_g(&self) -> &[f64] {
-        &self.y[THETA + self.m[0]..]
-    }
-
-    /// The plant.
-    pub fn plant(&self) -> &Plant {
-        &self.dyn_.plant
-    }
-
-    /// The controller.
-    pub fn controller_mut(&mut self) -> &mut Controller {
-        &mut self.controller
-    }
-
-    /// Plant state `[x, x']`.
-    pub fn state(&self) -> [f64; 2] {
-        [self.y[0], self.y[1]]
     }
 
     fn observe(&mut self) -> Result<Sample, NoRuleFires> {
@@ -568,35 +490,5 @@ impl TrackingSim {
         while !self.finished() {
             self.step();
         }
-    }
-
-    /// How the run ended, or `Running`.
-    pub fn outcome(&self) -> Outcome {
-        match &self.diverged {
-            Some(d) => Outcome::Diverged {
-                at_s: d.at_s,
-                variable: d.variable.clone(),
-            },
-            None if self.step >= self.total_steps => Outcome::Completed,
-            None => Outcome::Running,
-        }
-    }
-
-    /// The summary metrics so far.
-    pub fn summary(&self) -> TrackingSummary {
-        let mut s = self.metrics.summary();
-        let finite = |v: &[f64]| v.iter().all(|x| x.is_finite()).then(|| v.to_vec());
-        s.outcome = self.outcome();
-        s.theta_f_final = (self.m[0] > 0).then(|| finite(self.theta_f())).flatten();
-        s.theta_g_final = (self.m[1] > 0).then(|| finite(self.theta_g())).flatten();
-        s.steps = self.step;
-        s.sim_time_s = self.time();
-        s.diverged_at_s = self.diverged.as_ref().map(|d| d.at_s);
-        s.diverged_variable = self.diverged.as_ref().map(|d| d.variable.clone());
-        s.units_final = self.run.grows.then(|| self.units());
-        s.param_error_initial = self.param_error_initial;
-        s.param_error_final = self.param_error();
-        s.max_abs_estimation_error = self.max_estimation_error;
-        s
     }
 }

@@ -4,7 +4,7 @@
 use super::config::VssConfig;
 use super::simulation::VssSim;
 use crate::error::ConfigError;
-use crate::shell::live::check_live;
+use crate::shell::live::live_changes;
 
 /// The fields a running VSS simulation takes without a restart (a path holds the paths
 /// inside it); the plant, the surface, the law, the period and x_0 need a restart.
@@ -22,16 +22,7 @@ impl VssSim {
     /// Takes `config`'s settings from step k on; refused, with the run as it was, when
     /// `config` is invalid or changes a field outside [`LIVE`].
     pub fn retune(&mut self, config: &VssConfig) -> Result<(), ConfigError> {
-        let Some(old) = self.config() else {
-            return Err(ConfigError::new(
-                "",
-                "this run was not started from a configuration, so it cannot change while running",
-            ));
-        };
-        let to_value = |c: &VssConfig| {
-            serde_json::to_value(c).map_err(|e| ConfigError::new("", e.to_string()))
-        };
-        if check_live(&to_value(old)?, &to_value(config)?, &LIVE)?.is_empty() {
+        if live_changes(self.config(), config, &LIVE)?.is_empty() {
             return Ok(());
         }
         let model = config.build()?;

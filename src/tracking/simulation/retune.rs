@@ -4,7 +4,7 @@
 
 use super::TrackingSim;
 use crate::error::ConfigError;
-use crate::shell::live::check_live;
+use crate::shell::live::live_changes;
 use crate::tracking::config::TrackingConfig;
 
 /// The fields a running tracking simulation takes without a restart (a path holds the paths
@@ -39,22 +39,15 @@ impl TrackingSim {
     /// metrics carry on. The envelope of Theorem 1/2 restarts at this instant from the
     /// current sigma, since (31)/(49) hold from the time mu and eps were last set.
     pub fn retune(&mut self, config: &TrackingConfig) -> Result<(), ConfigError> {
-        let Some(old) = self.config.as_deref() else {
-            return Err(ConfigError::new(
-                "",
-                "this run was not started from a configuration, so it cannot change while running",
-            ));
-        };
-        let to_value = |c: &TrackingConfig| {
-            serde_json::to_value(c).map_err(|e| ConfigError::new("", e.to_string()))
-        };
-        let changed = check_live(&to_value(old)?, &to_value(config)?, &LIVE)?;
+        let changed = live_changes(self.config.as_deref(), config, &LIVE)?;
         if changed.is_empty() {
             return Ok(());
         }
         let model = config.build()?;
         let units = self.controller.approximator().map(|a| a.units());
         let mut law = model.controller;
+        // The units the new law's gains were folded with (a network's first ones).
+        let built = law.approximator().map(|a| a.units());
         // The running approximator (a network keeps the units it grew) into the new law,
         // whose gains are then refolded for the units in use.
         if let (Some(running), Some(fresh)) =
@@ -62,9 +55,10 @@ impl TrackingSim {
         {
             std::mem::swap(running, fresh);
         }
-        let built = model.params[0];
-        if let Some(now) = units.filter(|&n| n != built) {
-            law.units_changed(built, now);
+        if let (Some(built), Some(now)) = (built, units) {
+            if built != now {
+                law.units_changed(built, now);
+            }
         }
         self.controller = law;
         self.dyn_.reference = model.reference;
@@ -78,7 +72,7 @@ impl TrackingSim {
         self.mu = model.mu;
         self.eps_total = model.eps_total;
         self.run.t_end = model.t_end;
-        self.total_steps = (model.t_end / self.run.dt).round().max(1.0) as u64;
+        self.total_steps = super::steps_for(model.t_end, self.run.dt);
         self.dyn_.held_w = Default::default();
         self.dyn_.held_eta = Default::default();
         // The envelope from now, from the current sigma on the new surface.
