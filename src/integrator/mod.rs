@@ -4,10 +4,12 @@
 //! (the adaptation parameters) has a derivative that is zero outside a few entries per step.
 //! [`DormandPrince`] is the error-controlled 5(4) pair with dense output (issue 14).
 
+pub mod choice;
 pub mod dormand_prince;
 mod sparse_tail;
 
-pub use dormand_prince::DormandPrince;
+pub use choice::{IntegratorConfig, Method};
+pub use dormand_prince::{DormandPrince, Tolerances};
 pub use sparse_tail::{SparseTailRk4, StageHead, StageTail, Touched};
 
 /// Classical fourth-order Runge-Kutta for `y' = f(t, y)` on a state of fixed length.

@@ -8,6 +8,7 @@ use super::plant::Plant;
 use super::reference::Reference;
 use crate::error::{check, ConfigError};
 use crate::fuzzy::FuzzyConfig;
+use crate::integrator::{IntegratorConfig, Tolerances};
 use crate::tracking::approximator::ApproximatorConfig;
 use crate::tracking::estimation::{Estimation, MeasurementConfig};
 use crate::tracking::signals::Signal;
@@ -50,6 +51,9 @@ pub struct TrackingConfig {
     pub measurement: MeasurementConfig,
     /// The controller.
     pub controller: ControllerConfig,
+    /// Fixed-step RK4 at `dt`, or the error-controlled Dormand-Prince 5(4).
+    #[serde(default)]
+    pub integrator: IntegratorConfig,
 }
 
 /// Which control law.
@@ -176,6 +180,8 @@ pub struct TrackingModel {
     /// The sensor and estimator when the controllers see only the position (never for the
     /// ideal law, which keeps the truth as the baseline).
     pub estimation: Option<Estimation>,
+    /// The error-controlled integrator's tolerances; None for fixed-step RK4.
+    pub tolerances: Option<Tolerances>,
 }
 
 /// Columns of the tracking trace besides the parameters.
@@ -332,7 +338,9 @@ impl TrackingConfig {
             ControllerKind::Ideal => None,
             _ => self.measurement.build(self.dt, self.seed)?,
         };
+        let tolerances = self.integrator.build()?;
         Ok(TrackingModel {
+            tolerances,
             estimation,
             modified_sigma: matches!(limit, Some(l) if l.mode == AntiWindup::Modified),
             t_end: self.t_end,

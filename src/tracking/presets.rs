@@ -73,6 +73,7 @@ pub fn example1() -> TrackingConfig {
         fuzzy: figure5_sets(),
         approximator: Default::default(),
         measurement: Default::default(),
+        integrator: Default::default(),
         controller: ControllerConfig {
             kind: ControllerKind::FuzzyKnownG,
             mu: 250.0,

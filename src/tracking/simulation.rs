@@ -13,6 +13,7 @@ use crate::trace::Trace;
 use crate::tracking::estimation::{Estimation, EstimatorKind, SlidingEstimator};
 use crate::tracking::signals::HeldLevel;
 
+mod adaptive;
 mod learning;
 mod reading;
 mod retune;
@@ -91,6 +92,8 @@ pub struct TrackingSim {
     config: Option<Box<TrackingConfig>>,
     /// Time from which the Theorem envelope runs (0, or the last live change of mu or eps).
     bound_from: f64,
+    /// The error-controlled integration, when the run uses it (None: fixed-step RK4).
+    adaptive: Option<Box<adaptive::Adaptive>>,
 }
 
 impl TrackingSim {
@@ -127,6 +130,7 @@ impl TrackingSim {
             domains,
             modified_sigma,
             estimation,
+            tolerances,
         } = model;
         let len = THETA + params[0] + params[1];
         // theta_f and theta_g share the fuzzy sets, so both are as long as the rule count.
@@ -182,6 +186,16 @@ impl TrackingSim {
             max_estimation_error: None,
             config: None,
             bound_from: 0.0,
+            adaptive: tolerances.map(|tol| {
+                Box::new(adaptive::Adaptive::new(
+                    len,
+                    tol,
+                    dt,
+                    dt * record_every as f64,
+                    t_end,
+                    grows || modified_sigma,
+                ))
+            }),
             estimation: estimation.map(|e| {
                 let est = SlidingEstimator::new(e.sensor.read(x0[0], 0), 0.0, e.gain);
                 (e, est)
@@ -326,6 +340,10 @@ impl TrackingSim {
         if self.finished() {
             return;
         }
+        if self.adaptive.is_some() {
+            self.step_adaptive();
+            return;
+        }
         let dt = self.run.dt;
         let t0 = self.time();
         if self.estimation.is_some() {
@@ -432,6 +450,20 @@ impl TrackingSim {
             self.diverge_no_rule(e);
             return;
         }
+        if self.check_divergence(tail_finite) {
+            return;
+        }
+        if self.run.grows {
+            self.grow();
+        }
+        if self.step == self.total_steps {
+            self.finish();
+        }
+    }
+
+    /// Stops the run as diverged when `x` or `x'` left the limit or the state is not finite
+    /// (`tail_finite`: the parameters that moved were); true when it did.
+    fn check_divergence(&mut self, tail_finite: bool) -> bool {
         // Only the parameters of rules that fired moved, and the step clamped them into their
         // bounds; the others stay within them.
         let finite = tail_finite && self.y[..THETA].iter().all(|v| v.is_finite());
@@ -447,14 +479,9 @@ impl TrackingSim {
         };
         if let Some(v) = bad {
             self.diverge(v);
-            return;
+            return true;
         }
-        if self.run.grows {
-            self.grow();
-        }
-        if self.step == self.total_steps {
-            self.finish();
-        }
+        false
     }
 
     fn diverge(&mut self, variable: &str) {
@@ -468,7 +495,13 @@ impl TrackingSim {
     #[cold]
     #[inline(never)]
     fn finish(&mut self) {
-        if let Ok(s) = self.observe() {
+        let t = self.time();
+        let s = if self.adaptive.is_some() {
+            self.observe_at(t, None)
+        } else {
+            self.observe()
+        };
+        if let Ok(s) = s {
             self.record(&s);
             self.last = s;
         }
@@ -477,6 +510,14 @@ impl TrackingSim {
     /// Steps until the simulated time has grown by `seconds` (or the run ends); returns the
     /// number of steps taken.
     pub fn advance(&mut self, seconds: f64) -> u64 {
+        if self.adaptive.is_some() {
+            let until = self.time() + seconds.max(0.0);
+            let start = self.step;
+            while self.time() < until * (1.0 - 1e-12) && !self.finished() {
+                self.step();
+            }
+            return self.step - start;
+        }
         let target = self.step + (seconds.max(0.0) / self.run.dt).round() as u64;
         let start = self.step;
         while self.step < target && !self.finished() {

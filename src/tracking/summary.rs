@@ -69,8 +69,13 @@ pub struct TrackingSummary {
     pub theta_f_final: Option<Vec<f64>>,
     /// Final `theta_g` (null unless controller II, or when a component is not finite).
     pub theta_g_final: Option<Vec<f64>>,
-    /// Integration steps taken.
+    /// Integration steps taken (accepted, under the error-controlled method).
     pub steps: u64,
+    /// Steps the error control rejected and redid shorter (0 under fixed-step RK4).
+    pub rejected_steps: u64,
+    /// The smallest step taken, s (`dt` under RK4; a step cut short by a breakpoint is not
+    /// counted; null before the first).
+    pub smallest_step_s: Option<f64>,
     /// Simulated time reached, s.
     pub sim_time_s: f64,
     /// Units of a self-organising network at the end (null for the other approximators).
@@ -133,6 +138,18 @@ impl Metrics {
     /// Accounts for one integration step that starts at sample `s` and lasts `dt`.
     #[inline]
     pub fn on_step(&mut self, s: &Sample, dt: f64) {
+        self.on_step_maxima(s);
+        self.energy += s.u * s.u * dt;
+    }
+
+    /// Adds `amount` to the control energy `int u^2 dt`.
+    pub fn add_energy(&mut self, amount: f64) {
+        self.energy += amount;
+    }
+
+    /// Accounts for the maxima of one sample (the error-controlled integration reads them at
+    /// the steps' ends as well as at the rows).
+    pub fn on_step_maxima(&mut self, s: &Sample) {
         let ae = s.e.abs();
         self.max_abs_e = self.max_abs_e.max(ae);
         if s.t >= SETTLE_TIME - 1e-12 {
@@ -140,7 +157,6 @@ impl Metrics {
             self.settled = true;
         }
         self.max_abs_u = self.max_abs_u.max(s.u.abs());
-        self.energy += s.u * s.u * dt;
         self.max_abs_sigma = self.max_abs_sigma.max(s.sigma.abs());
         self.max_k_s = self.max_k_s.max(s.k_s);
     }
@@ -180,6 +196,8 @@ impl Metrics {
             theta_f_final: None,
             theta_g_final: None,
             steps: 0,
+            rejected_steps: 0,
+            smallest_step_s: None,
             sim_time_s: 0.0,
             units_final: None,
             param_error_initial: None,

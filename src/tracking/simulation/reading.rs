@@ -43,12 +43,23 @@ impl TrackingSim {
 
     /// Current time, s.
     pub fn time(&self) -> f64 {
-        self.step as f64 * self.run.dt
+        match &self.adaptive {
+            Some(a) => a.t,
+            None => self.step as f64 * self.run.dt,
+        }
+    }
+
+    /// True when the run reached its end time.
+    fn at_end(&self) -> bool {
+        match &self.adaptive {
+            Some(a) => a.t >= self.run.t_end,
+            None => self.step >= self.total_steps,
+        }
     }
 
     /// True when the run reached `t_end` or diverged.
     pub fn finished(&self) -> bool {
-        self.step >= self.total_steps || self.diverged.is_some()
+        self.at_end() || self.diverged.is_some()
     }
 
     /// The divergence, if the run stopped early.
@@ -98,7 +109,7 @@ impl TrackingSim {
                 at_s: d.at_s,
                 variable: d.variable.clone(),
             },
-            None if self.step >= self.total_steps => Outcome::Completed,
+            None if self.at_end() => Outcome::Completed,
             None => Outcome::Running,
         }
     }
@@ -111,6 +122,14 @@ impl TrackingSim {
         s.theta_f_final = (self.m[0] > 0).then(|| finite(self.theta_f())).flatten();
         s.theta_g_final = (self.m[1] > 0).then(|| finite(self.theta_g())).flatten();
         s.steps = self.step;
+        match &self.adaptive {
+            Some(a) => {
+                let stats = a.dp.stats();
+                s.rejected_steps = stats.rejected;
+                s.smallest_step_s = stats.smallest.is_finite().then_some(stats.smallest);
+            }
+            None => s.smallest_step_s = (self.step > 0).then_some(self.run.dt),
+        }
         s.sim_time_s = self.time();
         s.diverged_at_s = self.diverged.as_ref().map(|d| d.at_s);
         s.diverged_variable = self.diverged.as_ref().map(|d| d.variable.clone());

@@ -75,6 +75,10 @@ impl TrackingSim {
         self.total_steps = super::steps_for(model.t_end, self.run.dt);
         self.dyn_.held_w = Default::default();
         self.dyn_.held_eta = Default::default();
+        if let Some(a) = self.adaptive.as_deref_mut() {
+            // A new segment from here: the levels of the new signals, a fresh first stage.
+            a.seg_end = a.t;
+        }
         // The envelope from now, from the current sigma on the new surface.
         self.sigma0 = self.observe().map_or(self.last.sigma, |s| s.sigma);
         self.bound_from = self.time();

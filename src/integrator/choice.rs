@@ -1,0 +1,82 @@
+//! Which integrator a run uses: fixed-step RK4 at the run's `dt`, or Dormand-Prince 5(4)
+//! with error control (issue 14). Seeing the step size matter is itself a lesson, so the
+//! fixed step stays an option.
+
+use serde::{Deserialize, Serialize};
+
+use super::dormand_prince::Tolerances;
+use crate::error::{check, ConfigError};
+
+/// The integration method.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Method {
+    /// Classical RK4 with the fixed step `dt`.
+    #[default]
+    Rk4,
+    /// Dormand-Prince 5(4), its step chosen by the tolerances; `dt` is then only the first
+    /// step tried and the trace's time base (`record_every` steps of `dt` a row).
+    DormandPrince,
+}
+
+/// The integrator and its tolerances (read by the error-controlled method only).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct IntegratorConfig {
+    /// `rk4` or `dormand_prince`.
+    #[serde(default)]
+    pub method: Method,
+    /// Relative tolerance of a step.
+    #[serde(default = "default_rtol")]
+    pub rtol: f64,
+    /// Absolute tolerance of a step.
+    #[serde(default = "default_atol")]
+    pub atol: f64,
+}
+
+/// The default relative tolerance: every preset's headline metrics within 1 % of a fixed
+/// step of `dt / 10` (tests/integrator.rs).
+pub const DEFAULT_RTOL: f64 = 1e-8;
+/// The default absolute tolerance.
+pub const DEFAULT_ATOL: f64 = 1e-10;
+
+fn default_rtol() -> f64 {
+    DEFAULT_RTOL
+}
+
+fn default_atol() -> f64 {
+    DEFAULT_ATOL
+}
+
+impl Default for IntegratorConfig {
+    fn default() -> Self {
+        Self {
+            method: Method::Rk4,
+            rtol: DEFAULT_RTOL,
+            atol: DEFAULT_ATOL,
+        }
+    }
+}
+
+impl IntegratorConfig {
+    /// The error-controlled method with the default tolerances.
+    pub fn adaptive() -> Self {
+        Self {
+            method: Method::DormandPrince,
+            ..Self::default()
+        }
+    }
+
+    /// Checks the tolerances (under either method, so a setting kept for later is valid);
+    /// `Some` tolerances for the error-controlled method, None for the fixed step.
+    pub fn build(&self) -> Result<Option<Tolerances>, ConfigError> {
+        check::within("integrator.rtol", self.rtol, 1e-12, 1e-2)?;
+        check::within("integrator.atol", self.atol, 1e-14, 1.0)?;
+        Ok(
+            (self.method == Method::DormandPrince).then_some(Tolerances {
+                rtol: self.rtol,
+                atol: self.atol,
+            }),
+        )
+    }
+}

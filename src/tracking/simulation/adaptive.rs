@@ -1,0 +1,384 @@
+//! The error-controlled path of a tracking run (issue 14): Dormand-Prince 5(4) steps between
+//! the model's breakpoints, the trace at fixed times by the dense output.
+//!
+//! The right-hand side is smooth between breakpoints, where something the law or the plant
+//! reads jumps: a level of the reference input `w`, a level of the held disturbance `eta`, a
+//! controller sample (sampled mode) and a sensor reading (position measurement). A step never
+//! straddles one: each smooth segment runs from one breakpoint to the next, and the first
+//! stage after a breakpoint is evaluated afresh. The time is kept apart from the step count,
+//! and the trace rows sit at `k record_every dt` as with the fixed step, their states from the
+//! step's continuous extension; the summary's maxima and energy are read at those rows (and
+//! at the steps' ends), so they do not depend on where the steps fell.
+
+use super::{TrackingSim, THETA};
+use crate::fuzzy::NoRuleFires;
+use crate::integrator::dormand_prince::Failure;
+use crate::integrator::{DormandPrince, Tolerances, Touched};
+use crate::tracking::controller::anti_windup::{chi_step, Unlimited};
+use crate::tracking::controller::{Adapted, Controller, TrackingLaw};
+use crate::tracking::dynamics::{Dynamics, Held};
+use crate::tracking::reference::Reference;
+use crate::tracking::signals::Signal;
+use crate::tracking::summary::Sample;
+
+/// Runs `$body` with `$law` bound to the controller's law in the form its stages evaluate:
+/// the ideal law, or an adaptive law with its adaptation's reading of sigma, over its dense
+/// or sparse regressor (as the fixed step picks them, once a step).
+macro_rules! with_law {
+    ($controller:expr, $law:ident => $body:expr) => {
+        match $controller {
+            Controller::Ideal(c) => {
+                let $law = c;
+                $body
+            }
+            Controller::FuzzyKnownG(c) => with_law!(@adaptive c, $law => $body),
+            Controller::FuzzyUnknownG(c) => with_law!(@adaptive c, $law => $body),
+        }
+    };
+    (@adaptive $c:ident, $law:ident => $body:expr) => {{
+        let dense = $c.approx.dense();
+        match $c.limit {
+            None if dense => {
+                let $law = &mut Adapted::<_, _, true> { law: $c, adapt: Unlimited };
+                $body
+            }
+            None => {
+                let $law = &mut Adapted::<_, _, false> { law: $c, adapt: Unlimited };
+                $body
+            }
+            Some(l) if dense => {
+                let $law = &mut Adapted::<_, _, true> { law: $c, adapt: l };
+                $body
+            }
+            Some(l) => {
+                let $law = &mut Adapted::<_, _, false> { law: $c, adapt: l };
+                $body
+            }
+        }
+    }};
+}
+
+/// The state of the error-controlled integration.
+#[derive(Clone, Debug)]
+pub(super) struct Adaptive {
+    pub(super) dp: DormandPrince,
+    /// The time, s.
+    pub(super) t: f64,
+    /// The end of the smooth segment being integrated (the next breakpoint), s.
+    pub(super) seg_end: f64,
+    /// The next trace row, and the time between rows, s.
+    next_row: u64,
+    row_dt: f64,
+    /// The next controller sample (sampled mode) and sensor reading, by number.
+    next_sample: u64,
+    next_reading: u64,
+    /// Scratch: a state from the dense output.
+    y_row: Vec<f64>,
+}
+
+/// The longest step, in `dt`, of a run with a process updated once a step: within 1 % of
+/// the fixed step at `dt / 10` on the presets that have one (at 50 `dt` a network's final
+/// distance to theta* moved by 2.5 %, the modified sliding variable's by 4 %).
+pub(super) const PER_STEP_MAX: f64 = 10.0;
+
+/// A time as a whole number of `period`s from zero, and the next such time after `t`.
+fn next_multiple(t: f64, period: f64) -> f64 {
+    let k = (t / period * (1.0 + 1e-12)).floor() + 1.0;
+    k * period
+}
+
+/// The next instant after `t` at which `signal` changes level; infinite when it never does
+/// (and for a sine, which has no levels and is read in every stage).
+fn next_switch(signal: &Signal, t: f64) -> f64 {
+    match signal {
+        Signal::Levels { period, .. } => next_multiple(t, *period),
+        Signal::Step { at, .. } if t < *at * (1.0 - 1e-12) => *at,
+        _ => f64::INFINITY,
+    }
+}
+
+impl Adaptive {
+    /// The integration of a state of `len` components from `t = 0` with tolerances `tol`,
+    /// first trying a step of `dt`; rows every `row_dt` seconds. A growing network (`grows`) takes steps of at most a row, so that its growth, checked
+    /// at each step's end, follows the state as closely as the rows show it.
+    pub(super) fn new(
+        len: usize,
+        tol: Tolerances,
+        dt: f64,
+        row_dt: f64,
+        t_end: f64,
+        per_step: bool,
+    ) -> Self {
+        let h_max = if per_step { PER_STEP_MAX * dt } else { t_end };
+        Self {
+            dp: DormandPrince::new(len, tol, dt, h_max),
+            t: 0.0,
+            seg_end: 0.0,
+            next_row: 0,
+            row_dt,
+            next_sample: 0,
+            next_reading: 1,
+            y_row: vec![0.0; len],
+        }
+    }
+
+    fn row_time(&self) -> f64 {
+        self.next_row as f64 * self.row_dt
+    }
+}
+
+/// The derivative of the closed loop at `(t, y)` into `dy` under `law`, and its sample: the
+/// whole tail written (zero where no rule fires).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn rhs<L: TrackingLaw>(
+    dyn_: &mut Dynamics,
+    law: &mut L,
+    rest: &crate::integrator::SparseTailRk4<THETA>,
+    t: f64,
+    y: &[f64],
+    dy: &mut [f64],
+    touched: &mut Touched,
+    held: Option<&Held>,
+) -> Result<Sample, NoRuleFires> {
+    let (head, rates) = dy.split_at_mut(THETA);
+    rates.fill(0.0);
+    touched.clear();
+    let (y_head, theta) = rest.at_rest(y);
+    dyn_.eval(
+        law,
+        t,
+        y_head,
+        theta,
+        head.try_into().expect("the derivative has its head"),
+        rates,
+        touched,
+        held,
+    )
+}
+
+impl TrackingSim {
+    /// Sets up the next smooth segment at the current time: the sensor's reading and the
+    /// controller's sample when one is due, the levels of `w` and `eta` over the segment, and
+    /// where it ends.
+    fn begin_segment(&mut self) {
+        let Some(a) = self.adaptive.as_deref_mut() else {
+            return;
+        };
+        let t = a.t;
+        let dt = self.run.dt;
+        let mut end = self.run.t_end;
+        if let Some((e, est)) = self.estimation.as_mut() {
+            let period = e.sensor.period_steps as f64 * dt;
+            let due = a.next_reading as f64 * period;
+            if t >= due * (1.0 - 1e-12) {
+                let y = e.sensor.read(self.y[0], a.next_reading);
+                let known = match e.estimator {
+                    crate::tracking::estimation::EstimatorKind::Differentiator => 0.0,
+                    crate::tracking::estimation::EstimatorKind::Observer => {
+                        self.last.g_hat * self.last.u
+                    }
+                };
+                est.step(y, e.tau, known);
+                self.reading = y;
+                self.dyn_.estimate = Some([est.z0, est.z1]);
+                a.next_reading += 1;
+                if t >= e.settle_time {
+                    let err = (est.z1 - self.y[1]).abs();
+                    self.max_estimation_error =
+                        Some(self.max_estimation_error.map_or(err, |m: f64| m.max(err)));
+                }
+            }
+            end = end.min(a.next_reading as f64 * period);
+        }
+        if let Some(n) = self.hold_steps {
+            let period = n as f64 * dt;
+            let due = a.next_sample as f64 * period;
+            if t >= due * (1.0 - 1e-12) - 1e-15 {
+                let (y_head, theta) = self.rk.at_rest(&self.y);
+                let result = with_law!(&mut self.controller, law => self.dyn_.sample_controller(
+                    law,
+                    t,
+                    y_head,
+                    theta,
+                    &mut self.scratch,
+                    &mut self.held,
+                ));
+                if let Err(e) = result {
+                    self.diverge_no_rule(e);
+                    return;
+                }
+                a.next_sample += 1;
+            }
+            end = end.min(a.next_sample as f64 * period);
+        }
+        if let Reference::Model { w, .. } = &self.dyn_.reference {
+            end = end.min(next_switch(w, t));
+        }
+        end = end.min(next_switch(&self.dyn_.disturbance, t));
+        a.seg_end = end;
+        self.dyn_.held_w = Default::default();
+        self.dyn_.held_eta = Default::default();
+        self.dyn_.begin_step(0.5 * (t + end));
+        a.dp.restart();
+    }
+
+    /// One accepted error-controlled step (with a new segment first when one is due).
+    pub(super) fn step_adaptive(&mut self) {
+        let at_break = self.adaptive.as_ref().is_some_and(|a| a.t >= a.seg_end);
+        if at_break {
+            self.begin_segment();
+            if self.diverged.is_some() {
+                return;
+            }
+        }
+        let Some(mut a) = self.adaptive.take() else {
+            return;
+        };
+        let t0 = a.t;
+        // A row due now is recorded from the state itself.
+        if a.row_time() <= t0 * (1.0 + 1e-12) + 1e-15 && t0 < self.run.t_end {
+            if let Ok(s) = self.observe_at(t0, None) {
+                self.record(&s);
+                self.metrics.on_step_maxima(&s);
+            }
+            a.next_row += 1;
+        }
+        let start = self
+            .run
+            .modified_sigma
+            .then(|| self.observe_at(t0, None).ok())
+            .flatten();
+        let held = self.hold_steps.map(|_| &self.held);
+        let (dyn_, rk, y, scratch) = (&mut self.dyn_, &self.rk, &mut self.y, &mut self.scratch);
+        let seg_end = a.seg_end;
+        let mut end_sample = None;
+        let mut start_sample = None;
+        let dp = &mut a.dp;
+        let t = &mut a.t;
+        let result = with_law!(&mut self.controller, law => dp.step(t, y, seg_end, |t, y, dy| {
+            let s = rhs(dyn_, &mut *law, rk, t, y, dy, scratch, held)?;
+            if t == t0 {
+                start_sample.get_or_insert(s);
+            }
+            end_sample = Some(s);
+            Ok(())
+        }));
+        let h = match result {
+            Ok(h) => h,
+            Err(Failure::Rhs(e)) => {
+                // A self-organising network covers only where the state has been: a long
+                // step's stages may leave it before the growth at a step's end can follow.
+                // Such a try is redone shorter, down to the fixed step `dt`.
+                let h = a.dp.next_step();
+                let retry = self.run.grows && h > self.run.dt;
+                if retry {
+                    a.dp.limit_next_step((0.25 * h).max(self.run.dt));
+                }
+                self.adaptive = Some(a);
+                if !retry {
+                    self.diverge_no_rule(e);
+                }
+                return;
+            }
+            Err(Failure::StepTooSmall { t }) => {
+                self.adaptive = Some(a);
+                self.diverged = Some(super::Divergence {
+                    at_s: t,
+                    variable: "step (below the smallest the tolerances allow)".to_string(),
+                });
+                return;
+            }
+        };
+        self.step += 1;
+        // The rows inside the step, from its continuous extension.
+        while a.row_time() < a.t * (1.0 - 1e-12) && a.row_time() < self.run.t_end {
+            let tr = a.row_time();
+            let mut y_row = std::mem::take(&mut a.y_row);
+            if a.dp.dense(tr, &mut y_row) {
+                if let Ok(s) = self.observe_at(tr, Some(&y_row)) {
+                    self.record(&s);
+                    self.metrics.on_step_maxima(&s);
+                }
+            }
+            a.y_row = y_row;
+            a.next_row += 1;
+        }
+        // The projection keeps theta inside its box in continuous time; a step's overshoot
+        // of a bound does not stay.
+        let mut clamped = false;
+        for g in 0..self.dyn_.groups {
+            let [lo, hi] = self.bounds[g];
+            for v in &mut self.y[THETA + g * self.m[0]..][..self.m[0]] {
+                let c = v.clamp(lo, hi);
+                if c != *v {
+                    *v = c;
+                    clamped = true;
+                }
+            }
+        }
+        if clamped {
+            a.dp.restart();
+        }
+        if let (Some(s), true) = (start, self.run.modified_sigma) {
+            self.dyn_.chi = chi_step(self.dyn_.chi, self.mu + s.k_s, h, s.g_hat, s.u - s.u_cmd);
+            a.dp.restart();
+        }
+        if let Some(mut s) = end_sample {
+            s.t = a.t;
+            // The control energy by Simpson's rule over the step: u at its start (its first
+            // stage after a breakpoint, or the last step's end), at its midpoint from the
+            // continuous extension and at its end.
+            let u0 = start_sample.map_or(self.last.u, |s0| s0.u);
+            let mut y_mid = std::mem::take(&mut a.y_row);
+            let um = if a.dp.dense(t0 + 0.5 * h, &mut y_mid) {
+                self.observe_at(t0 + 0.5 * h, Some(&y_mid))
+                    .map_or(0.5 * (u0 + s.u), |m| m.u)
+            } else {
+                0.5 * (u0 + s.u)
+            };
+            a.y_row = y_mid;
+            self.metrics
+                .add_energy(h / 6.0 * (u0 * u0 + 4.0 * um * um + s.u * s.u));
+            self.metrics.on_step_maxima(&s);
+            // The estimate against the truth over the sensor period, up to the next reading.
+            if let Some((e, est)) = &self.estimation {
+                if s.t >= e.settle_time {
+                    let err = (est.z1 - s.x_dot).abs();
+                    self.max_estimation_error =
+                        Some(self.max_estimation_error.map_or(err, |m: f64| m.max(err)));
+                }
+            }
+            self.last = s;
+        }
+        let done = a.t >= self.run.t_end * (1.0 - 1e-12);
+        if done {
+            a.t = self.run.t_end;
+        }
+        self.adaptive = Some(a);
+        if self.check_divergence(true) {
+            return;
+        }
+        if self.run.grows {
+            let units = self.units();
+            self.grow();
+            if self.units() != units {
+                if let Some(a) = self.adaptive.as_mut() {
+                    a.dp.restart();
+                }
+            }
+        }
+        if done {
+            self.finish();
+        }
+    }
+
+    /// The sample at `(t, y)` (the current state when `y` is None) under the current
+    /// segment's levels, without the fixed step's reading of the levels.
+    pub(super) fn observe_at(&mut self, t: f64, y: Option<&[f64]>) -> Result<Sample, NoRuleFires> {
+        let held = self.hold_steps.map(|_| &self.held);
+        let y = y.unwrap_or(&self.y);
+        let (dyn_, rk, scratch, dy) = (&mut self.dyn_, &self.rk, &mut self.scratch, &mut self.dy);
+        with_law!(&mut self.controller, law => rhs(dyn_, law, rk, t, y, dy, scratch, held))
+    }
+}

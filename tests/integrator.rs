@@ -1,0 +1,225 @@
+//! The error-controlled integrator in the tracking lab (issue 14, part 1): at the default
+//! tolerance every tracking preset's headline metrics stay within 1 % of a fixed-step run at
+//! `dt / 10`, in a small fraction of its steps; the steps, rejections and smallest step are
+//! reported; the run is the same however it is advanced; its tolerances are validated.
+
+mod common;
+
+use common::{preset, run};
+use rayon::prelude::*;
+use serde_json::json;
+use smclab::shell::config::LabConfig;
+use smclab::tracking::{TrackingSim, TrackingSummary};
+
+/// Every tracking preset's name.
+fn tracking_presets() -> Vec<String> {
+    smclab::shell::presets::all()
+        .iter()
+        .filter(|p| matches!(p.config, LabConfig::Tracking(_)))
+        .map(|p| p.name.clone())
+        .collect()
+}
+
+fn adaptive(name: &str) -> TrackingSummary {
+    run(&preset(
+        name,
+        &[("integrator.method", json!("dormand_prince"))],
+    ))
+    .1
+}
+
+/// The fixed step at a tenth of the preset's `dt`, rows at the same times.
+fn fine(name: &str) -> TrackingSummary {
+    let c = preset(name, &[]);
+    let (dt, every) = (c.dt / 10.0, c.record_every * 10);
+    let mut edits = vec![("dt", json!(dt)), ("record_every", json!(every))];
+    if c.controller.mode == smclab::tracking::config::ControlMode::Sampled {
+        edits.push(("controller.ts", json!(c.controller.ts)));
+    }
+    run(&preset(name, &edits)).1
+}
+
+/// The headline metrics: the errors, the control energy, the parameters' distance to theta*
+/// and the estimator's error. (The peak of `|u|`, reached in the first microseconds of some
+/// presets, is sampled by where the steps fall, and is not among them; nor is the estimator's
+/// peak error under sensor noise, a maximum over noise spikes that moves by 40 % between
+/// fixed steps: see the last test.)
+fn headline(s: &TrackingSummary, noisy: bool) -> Vec<(&'static str, Option<f64>)> {
+    let estimation = if noisy {
+        None
+    } else {
+        s.max_abs_estimation_error
+    };
+    vec![
+        ("max_abs_e", Some(s.max_abs_e)),
+        ("max_abs_e_after_0_5s", s.max_abs_e_after_0_5s),
+        ("rms_e", s.rms_e),
+        ("control_energy", Some(s.control_energy)),
+        ("param_error_final", s.param_error_final),
+        ("max_abs_estimation_error", estimation),
+        ("units_final", s.units_final.map(|u| u as f64)),
+    ]
+}
+
+#[test]
+fn every_tracking_preset_is_within_1_percent_of_a_tenth_of_the_fixed_step() {
+    let names = tracking_presets();
+    assert!(names.len() >= 18, "{names:?}");
+    let failures: Vec<String> = names
+        .par_iter()
+        .flat_map(|name| {
+            let (a, f) = (adaptive(name), fine(name));
+            let noisy = preset(name, &[]).measurement.noise > 0.0;
+            let mut out = Vec::new();
+            if a.outcome != f.outcome {
+                out.push(format!("{name}: {:?} against {:?}", a.outcome, f.outcome));
+            }
+            // At least four times fewer steps than the fixed step at dt (a tenth of fine's).
+            if a.steps * 40 > f.steps {
+                out.push(format!(
+                    "{name}: {} steps against {} at dt/10",
+                    a.steps, f.steps
+                ));
+            }
+            for ((key, x), (_, y)) in headline(&a, noisy).into_iter().zip(headline(&f, noisy)) {
+                match (x, y) {
+                    (Some(x), Some(y)) if (x - y).abs() <= 0.01 * y.abs() => {}
+                    (None, None) => {}
+                    _ => out.push(format!("{name}: {key} {x:?} against {y:?}")),
+                }
+            }
+            out
+        })
+        .collect();
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+#[test]
+fn the_summary_reports_steps_rejections_and_the_smallest_step() {
+    let a = adaptive("example2");
+    assert!(a.steps > 1_000 && a.steps < 50_000, "{}", a.steps);
+    assert!(
+        a.rejected_steps > 0 && a.rejected_steps < a.steps,
+        "{}",
+        a.rejected_steps
+    );
+    let smallest = a.smallest_step_s.unwrap();
+    assert!(smallest > 1e-7 && smallest < 5e-4, "{smallest}");
+    let f = run(&preset("example2", &[])).1;
+    assert_eq!((f.steps, f.rejected_steps), (500_000, 0));
+    assert_eq!(f.smallest_step_s, Some(2e-5));
+}
+
+#[test]
+fn a_run_is_the_same_however_it_is_advanced() {
+    for name in ["example2", "example1-estimated", "example2-self-organising"] {
+        let c = preset(name, &[("integrator.method", json!("dormand_prince"))]);
+        let (whole, s) = run(&c);
+        let mut sim = TrackingSim::new(&c).unwrap();
+        // Chunks of a frame at x1, with odd lengths.
+        let mut k = 0;
+        while !sim.finished() {
+            sim.advance(0.0167 + 0.001 * (k % 3) as f64);
+            k += 1;
+        }
+        assert_eq!(sim.summary(), s, "{name}");
+        let names = whole.trace().names().len();
+        for i in 0..names {
+            assert_eq!(
+                sim.trace().column(i),
+                whole.trace().column(i),
+                "{name} column {i}"
+            );
+        }
+    }
+}
+
+#[test]
+fn the_rows_sit_at_the_fixed_steps_times() {
+    let c = preset(
+        "example2",
+        &[("integrator.method", json!("dormand_prince"))],
+    );
+    let (sim, _) = run(&c);
+    let t = sim.trace().column_by_name("t").unwrap();
+    assert_eq!(t.len(), 10_001);
+    for (k, &tk) in t.iter().enumerate() {
+        assert!((tk - k as f64 * 1e-3).abs() < 1e-12, "row {k} at {tk}");
+    }
+}
+
+#[test]
+fn a_tighter_tolerance_comes_closer_to_the_fine_fixed_step() {
+    let f = fine("example1").max_abs_e;
+    let err = |rtol: f64| {
+        let c = preset(
+            "example1",
+            &[
+                ("integrator.method", json!("dormand_prince")),
+                ("integrator.rtol", json!(rtol)),
+                ("integrator.atol", json!(rtol * 1e-2)),
+            ],
+        );
+        let s = run(&c).1;
+        ((s.max_abs_e - f) / f).abs()
+    };
+    let (loose, tight) = (err(1e-3), err(1e-8));
+    assert!(tight < loose && tight < 1e-5, "{loose} -> {tight}");
+}
+
+#[test]
+fn the_tolerances_are_validated_by_name() {
+    for (path, value, message) in [
+        (
+            "integrator.rtol",
+            json!(0),
+            "integrator.rtol must be in [0.000000000001, 0.01], got 0",
+        ),
+        (
+            "integrator.atol",
+            json!(2),
+            "integrator.atol must be in [0.00000000000001, 1], got 2",
+        ),
+    ] {
+        let mut v = smclab::shell::presets::find("example2")
+            .unwrap()
+            .config
+            .to_value();
+        smclab::shell::config::set_path(&mut v, path, value).unwrap();
+        let e = LabConfig::from_value(v)
+            .and_then(|c| c.validate())
+            .expect_err("refused");
+        assert_eq!(e.field, path);
+        assert_eq!(e.to_string(), message);
+    }
+    let mut v = smclab::shell::presets::find("example2")
+        .unwrap()
+        .config
+        .to_value();
+    smclab::shell::config::set_path(&mut v, "integrator.method", json!("euler")).unwrap();
+    let e = LabConfig::from_value(v).expect_err("refused");
+    assert_eq!(e.field, "integrator.method");
+}
+
+#[test]
+fn under_sensor_noise_the_estimators_peak_error_is_within_the_fixed_steps_own_spread() {
+    let peak = |edits: &[(&str, serde_json::Value)]| {
+        run(&preset("example2-estimated", edits))
+            .1
+            .max_abs_estimation_error
+            .unwrap()
+    };
+    let fixed = [
+        peak(&[]),
+        peak(&[("dt", json!(1e-5)), ("record_every", json!(100))]),
+        peak(&[("dt", json!(2e-6)), ("record_every", json!(500))]),
+    ];
+    let (lo, hi) = (
+        fixed.iter().copied().fold(f64::INFINITY, f64::min),
+        fixed.iter().copied().fold(0.0, f64::max),
+    );
+    // Measured: 0.631, 0.881 and 0.725 at dt, dt/2 and dt/10.
+    assert!(hi > 1.2 * lo, "{fixed:?}");
+    let a = peak(&[("integrator.method", json!("dormand_prince"))]);
+    assert!(a >= lo && a <= hi, "{a} outside {fixed:?}");
+}
