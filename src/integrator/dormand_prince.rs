@@ -222,12 +222,15 @@ impl DormandPrince {
             }
             // The stages 2..7; the seventh is at t + h on the fifth-order solution (FSAL).
             for s in 1..7 {
-                for i in 0..n {
-                    let mut acc = 0.0;
-                    for (j, a) in A[s][..s].iter().enumerate() {
-                        acc += a * self.k[j][i];
+                // y_s = y + h sum_{j < s} a_sj k_j, one axpy a term.
+                self.y_stage.copy_from_slice(y);
+                for (j, &a) in A[s][..s].iter().enumerate() {
+                    if a != 0.0 {
+                        let ha = h * a;
+                        for (o, &k) in self.y_stage.iter_mut().zip(&self.k[j]) {
+                            *o += ha * k;
+                        }
                     }
-                    self.y_stage[i] = y[i] + h * acc;
                 }
                 // Stages 6 and 7 sit at the step's end; a step cut at a breakpoint evaluates
                 // them just before it, on the side of the jump the step lies on.
@@ -264,13 +267,17 @@ impl DormandPrince {
     #[allow(clippy::needless_range_loop)]
     fn error_norm(&self, y: &[f64], h: f64) -> f64 {
         let n = y.len();
+        let [k1, _, k3, k4, k5, k6, k7] = &self.k;
         let mut sum = 0.0;
-        for i in 0..n {
-            let mut e = 0.0;
-            for (j, ej) in E.iter().enumerate() {
-                e += ej * self.k[j][i];
-            }
-            let sc = self.tol.atol + self.tol.rtol * y[i].abs().max(self.y_new[i].abs());
+        // e_i = sum_j (b_j - b*_j) k_j,i (E[1] = 0).
+        for (i, (&yi, &yn)) in y.iter().zip(&self.y_new).enumerate() {
+            let e = E[0] * k1[i]
+                + E[2] * k3[i]
+                + E[3] * k4[i]
+                + E[4] * k5[i]
+                + E[5] * k6[i]
+                + E[6] * k7[i];
+            let sc = self.tol.atol + self.tol.rtol * yi.abs().max(yn.abs());
             let r = h * e / sc;
             sum += r * r;
         }
@@ -319,17 +326,21 @@ impl DormandPrince {
         let th1 = 1.0 - th;
         // After the swap in `accept`, k[0] is the last stage (f at the new state) and k[6]
         // the first stage of the step.
-        let (k1, k7) = (&self.k[6], &self.k[0]);
-        for i in 0..out.len() {
+        let [k7, _, k3, k4, k5, k6, k1] = &self.k;
+        let n = out.len();
+        for i in 0..n {
             let y0 = self.y_old[i];
             let dy = self.y_new[i] - y0;
             let r3 = h * k1[i] - dy;
             let r4 = dy - h * k7[i] - r3;
-            let mut r5 = D[0] * k1[i] + D[6] * k7[i];
-            for j in 2..6 {
-                r5 += D[j] * self.k[j][i];
-            }
-            r5 *= h;
+            // D[1] = 0.
+            let r5 = h
+                * (D[0] * k1[i]
+                    + D[2] * k3[i]
+                    + D[3] * k4[i]
+                    + D[4] * k5[i]
+                    + D[5] * k6[i]
+                    + D[6] * k7[i]);
             out[i] = y0 + th * (dy + th1 * (r3 + th * (r4 + th1 * r5)));
         }
         true
