@@ -207,7 +207,6 @@ impl DormandPrince {
     where
         F: FnMut(f64, &[f64], &mut [f64]) -> Result<(), Er>,
     {
-        let n = y.len();
         if !self.fsal {
             f(*t, y, &mut self.k[0]).map_err(Failure::Rhs)?;
             self.stats.evaluations += 1;
