@@ -31,7 +31,9 @@ const SUMMARY_ROWS = [
   ['max_k_s', 'max k_s', ''],
   ['max_abs_estimation_error', 'max |x̂′ − x′| after settling', 'rad/s'],
   ['units_final', 'units at the end', ''],
-  ['steps', 'RK4 steps', ''],
+  ['steps', 'steps', ''],
+  ['rejected_steps', 'rejected steps', ''],
+  ['smallest_step_s', 'smallest step', 's'],
 ];
 
 /** The fuzzy rule grid's centres, for the units view (a network's come from the run). */

@@ -22,8 +22,7 @@ use crate::tracking::signals::Signal;
 use crate::tracking::summary::Sample;
 
 /// Runs `$body` with `$law` bound to the controller's law in the form its stages evaluate:
-/// the ideal law, or an adaptive law with its adaptation's reading of sigma, over its dense
-/// or sparse regressor (as the fixed step picks them, once a step).
+/// the ideal law, or an adaptive law with its adaptation's reading of sigma.
 macro_rules! with_law {
     ($controller:expr, $law:ident => $body:expr) => {
         match $controller {
@@ -35,19 +34,16 @@ macro_rules! with_law {
             Controller::FuzzyUnknownG(c) => with_law!(@adaptive c, $law => $body),
         }
     };
+    // The sparse regressor only: the right-hand side zeroes the whole rate vector at each
+    // evaluation, so the dense stage's gain does not carry over, and one version a law keeps
+    // the module small.
     (@adaptive $c:ident, $law:ident => $body:expr) => {{
-        let dense = $c.approx.dense();
         match $c.limit {
-            None if dense => {
-                let $law = &mut Adapted::<_, _, true> { law: $c, adapt: Unlimited };
-                $body
-            }
             None => {
-                let $law = &mut Adapted::<_, _, false> { law: $c, adapt: Unlimited };
-                $body
-            }
-            Some(l) if dense => {
-                let $law = &mut Adapted::<_, _, true> { law: $c, adapt: l };
+                let $law = &mut Adapted::<_, _, false> {
+                    law: $c,
+                    adapt: Unlimited,
+                };
                 $body
             }
             Some(l) => {
@@ -57,6 +53,9 @@ macro_rules! with_law {
         }
     }};
 }
+
+/// The right-hand side as the step sees it.
+type Rhs<'a> = dyn FnMut(f64, &[f64], &mut [f64]) -> Result<(), NoRuleFires> + 'a;
 
 /// The state of the error-controlled integration.
 #[derive(Clone, Debug)]
@@ -256,14 +255,19 @@ impl TrackingSim {
         let mut start_sample = None;
         let dp = &mut a.dp;
         let t = &mut a.t;
-        let result = with_law!(&mut self.controller, law => dp.step(t, y, seg_end, |t, y, dy| {
-            let s = rhs(dyn_, &mut *law, rk, t, y, dy, scratch, held)?;
-            if t == t0 {
-                start_sample.get_or_insert(s);
-            }
-            end_sample = Some(s);
-            Ok(())
-        }));
+        // The step itself is compiled once, for a right-hand side behind a pointer; each law
+        // compiles only its evaluation.
+        let result = with_law!(&mut self.controller, law => {
+            let mut f = |t: f64, y: &[f64], dy: &mut [f64]| {
+                let s = rhs(dyn_, &mut *law, rk, t, y, dy, scratch, held)?;
+                if t == t0 {
+                    start_sample.get_or_insert(s);
+                }
+                end_sample = Some(s);
+                Ok(())
+            };
+            dp.step(t, y, seg_end, &mut f as &mut Rhs)
+        });
         let h = match result {
             Ok(h) => h,
             Err(Failure::Rhs(e)) => {

@@ -1,0 +1,40 @@
+// Browser test of the error-controlled integrator on the page (issue 14, part 1): the
+// integrator is a field of the tracking form, described by the schema; choosing
+// Dormand-Prince re-runs in a small fraction of RK4's steps, the summary shows the steps,
+// rejections and smallest step, the tolerances appear only for it, and the link keeps it.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { start, open, summary, waitDone } from './browser.mjs';
+
+let run;
+before(async () => { run = await start(); });
+after(async () => { await run?.close(); });
+
+const field = (path) => `.field[data-path="${path}"]`;
+
+test('choosing Dormand-Prince re-runs example2 in a fraction of the steps; the link keeps it', async () => {
+  const { page, errors } = await open(run.browser, `${run.url}?preset=example2`);
+  await waitDone(page);
+  const fixed = await summary(page);
+  assert.equal(fixed.steps, '500000');
+  assert.equal(fixed.rejected_steps, '0');
+  assert.equal(await page.isVisible(`${field('integrator.rtol')} input`), false);
+  await page.selectOption(`${field('integrator.method')} select`, 'dormand_prince');
+  await page.waitForFunction(() => document.querySelector('#summary tr[data-key="steps"] td.value').textContent !== '500000');
+  await waitDone(page);
+  const adaptive = await summary(page);
+  const steps = Number(adaptive.steps.replace(/[^0-9]/g, ''));
+  assert.ok(steps > 1000 && steps < 100000, adaptive.steps);
+  assert.ok(Number(adaptive.rejected_steps.replace(/[^0-9]/g, '')) > 0, adaptive.rejected_steps);
+  assert.notEqual(adaptive.smallest_step_s, fixed.smallest_step_s);
+  assert.equal(await page.isVisible(`${field('integrator.rtol')} input`), true);
+  assert.match(page.url(), /integrator\.method=dormand_prince/);
+  // A bad tolerance is named beside its field and the last good run stays.
+  await page.fill(`${field('integrator.rtol')} input`, '0');
+  await page.press(`${field('integrator.rtol')} input`, 'Enter');
+  await page.waitForFunction(() => document.querySelector('.field[data-path="integrator.rtol"] .error').textContent.length > 0);
+  assert.match(await page.textContent(`${field('integrator.rtol')} .error`), /integrator\.rtol must be in/);
+  assert.deepEqual(await summary(page), adaptive);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
