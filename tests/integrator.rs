@@ -150,7 +150,9 @@ fn the_rows_sit_at_the_fixed_steps_times() {
 
 #[test]
 fn a_tighter_tolerance_comes_closer_to_the_fine_fixed_step() {
-    let f = fine("example1").max_abs_e;
+    // The rms error, over the rows' instants (the same for both), not the peak, which each
+    // method samples where its own steps fall.
+    let f = fine("example1").rms_e.unwrap();
     let err = |rtol: f64| {
         let c = preset(
             "example1",
@@ -161,10 +163,10 @@ fn a_tighter_tolerance_comes_closer_to_the_fine_fixed_step() {
             ],
         );
         let s = run(&c).1;
-        ((s.max_abs_e - f) / f).abs()
+        ((s.rms_e.unwrap() - f) / f).abs()
     };
     let (loose, tight) = (err(1e-3), err(1e-8));
-    assert!(tight < loose && tight < 1e-5, "{loose} -> {tight}");
+    assert!(tight < loose / 10.0 && tight < 1e-5, "{loose} -> {tight}");
 }
 
 #[test]

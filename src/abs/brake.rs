@@ -57,21 +57,34 @@ impl DelayLine {
 /// which ABS may only lower).
 #[inline]
 pub fn derivative(params: &BrakeParams, command: Command, p: f64, q: f64, upper: f64) -> [f64; 2] {
+    let [mut dp, dq] = derivative_free(params, command, p, q, upper);
+    if (p <= 0.0 && dp < 0.0) || (p >= upper && dp > 0.0) {
+        dp = 0.0;
+    }
+    [dp, dq]
+}
+
+/// [`derivative`] without the pressure's limits: the error-controlled integration meets them
+/// as events, and holds a pressure at a limit as a mode of the step.
+#[inline]
+pub fn derivative_free(
+    params: &BrakeParams,
+    command: Command,
+    p: f64,
+    q: f64,
+    upper: f64,
+) -> [f64; 2] {
     let tau = params.lag;
-    let (mut dp, dq) = match command {
+    match command {
         Command::Pressure(target) => {
             let mut dp = (target.clamp(0.0, upper) - p) / tau;
             if let Some([rise, fall]) = params.rate_limit {
                 dp = dp.clamp(-fall, rise);
             }
-            (dp, -q / tau)
+            [dp, -q / tau]
         }
-        Command::Rate(r) => (q, (r - q) / tau),
-    };
-    if (p <= 0.0 && dp < 0.0) || (p >= upper && dp > 0.0) {
-        dp = 0.0;
+        Command::Rate(r) => [q, (r - q) / tau],
     }
-    [dp, dq]
 }
 
 #[cfg(test)]

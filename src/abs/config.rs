@@ -46,6 +46,9 @@ pub struct AbsConfig {
         deserialize_with = "super::sensors::settings::deserialize"
     )]
     pub sensors: SensorsConfig,
+    /// Fixed-step RK4 at `dt`, or the error-controlled Dormand-Prince 5(4).
+    #[serde(default)]
+    pub integrator: crate::integrator::IntegratorConfig,
 }
 
 /// Vehicle parameters; the fields a form does not use are kept.
@@ -196,6 +199,8 @@ pub struct AbsModel {
     pub predictor_slope_window: f64,
     /// What the laws sense.
     pub sensors: SensorsConfig,
+    /// The error-controlled integrator's tolerances; None for fixed-step RK4.
+    pub tolerances: Option<crate::integrator::Tolerances>,
 }
 
 /// Most road segments.
@@ -278,7 +283,9 @@ impl AbsConfig {
         let v = &self.vehicle;
         check::non_negative("vehicle.relaxation_length", v.relaxation_length)?;
         check::positive("vehicle.omega_max", v.omega_max)?;
+        let tolerances = self.integrator.build()?;
         Ok(AbsModel {
+            tolerances,
             driver: Driver {
                 pressure: self.driver.pressure,
                 ramp_time: self.driver.ramp_time,

@@ -82,6 +82,7 @@ pub fn base(surface: &str, kind: AbsKind) -> AbsConfig {
         // Ideal sensing until the laws meet the report's claims with realistic sensors too
         // (docs/abs-sensors.md); `sensed` switches them on.
         sensors: SensorsConfig::ideal(),
+        integrator: Default::default(),
     }
 }
 

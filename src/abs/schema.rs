@@ -334,6 +334,7 @@ pub fn schema() -> LabSchema {
     ];
     let mut fields = fields;
     fields.extend(sensors());
+    fields.extend(crate::integrator::choice::schema_fields(RUN));
     LabSchema {
         lab: "abs",
         title: "ABS lab",

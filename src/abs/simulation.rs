@@ -27,6 +27,7 @@ pub fn slip(v: f64, omega: f64, radius: f64) -> f64 {
     ((v - wr) / den).clamp(0.0, 1.0)
 }
 
+mod adaptive;
 mod model;
 use model::{Eval, Model, GLOBAL, PER_WHEEL};
 
@@ -71,6 +72,10 @@ pub struct AbsSim {
     finished: bool,
     stopped: bool,
     diverged: Option<String>,
+    /// The error-controlled integration, when the run uses it (None: fixed-step RK4), and
+    /// its time (kept here, so that the time reads right while a step holds the integrator).
+    adaptive: Option<Box<adaptive::Adaptive>>,
+    clock: Option<f64>,
 }
 
 impl AbsSim {
@@ -174,6 +179,16 @@ impl AbsSim {
             finished: false,
             stopped: false,
             diverged: None,
+            adaptive: m.tolerances.map(|tol| {
+                Box::new(adaptive::Adaptive::new(
+                    len,
+                    wheels,
+                    tol,
+                    m.dt,
+                    m.controller_period,
+                ))
+            }),
+            clock: m.tolerances.map(|_| 0.0),
             model,
         };
         sim.last = sim.model.eval(&sim.y, &mut sim.dy, &sim.applied, 0.0);
@@ -216,7 +231,7 @@ impl AbsSim {
 
     /// Current time, s.
     pub fn time(&self) -> f64 {
-        self.step as f64 * self.run.dt
+        self.clock.unwrap_or(self.step as f64 * self.run.dt)
     }
 
     /// Position `x`, m, and speed `v`, m/s.
@@ -297,8 +312,13 @@ impl AbsSim {
     }
 
     fn record(&mut self) {
+        self.record_at(self.time());
+    }
+
+    /// A trace row at time `t` from the current state and last evaluation.
+    fn record_at(&mut self, t: f64) {
         let mut row = vec![
-            self.time(),
+            t,
             self.y[0],
             self.y[1],
             self.last.decel,
@@ -338,34 +358,14 @@ impl AbsSim {
         if self.finished {
             return;
         }
+        if self.adaptive.is_some() {
+            self.step_adaptive();
+            return;
+        }
         let dt = self.run.dt;
         let upper = self.run.driver.pressure_at(self.time());
         if self.step % self.hold_steps == 0 {
-            let (t, period) = (self.time(), self.run.controller_period);
-            let p = self.wheel_states(1);
-            if let Some(s) = &mut self.sensors {
-                let p = &p[..self.model.wheels];
-                let v_ref = s.sample(t, period, -self.last.decel, p, &self.model.vehicle);
-                if v_ref >= self.run.cut_out_speed {
-                    let err = (v_ref - self.y[1]).abs();
-                    self.max_speed_error = Some(self.max_speed_error.map_or(err, |m| m.max(err)));
-                }
-            }
-            let active = self.abs_active();
-            for w in 0..self.model.wheels {
-                let mut m = self.measurement(w, upper);
-                if let Some(p) = &mut self.predictors[w] {
-                    m = p.predict(&m);
-                }
-                self.current[w] = if active {
-                    self.controllers[w].command(&m)
-                } else {
-                    Command::Pressure(upper)
-                };
-                if let Some(p) = &mut self.predictors[w] {
-                    p.push(self.current[w]);
-                }
-            }
+            self.sample_controllers(self.time());
         }
         for w in 0..self.model.wheels {
             self.applied[w] = self.delay[w].push(self.current[w]);
@@ -390,26 +390,83 @@ impl AbsSim {
                 s.advance(w, t0, dt, o, o1);
             }
         }
-        if self.abs_active() {
-            let h = 0.02 * self.model.brake.p_max;
-            for w in 0..self.model.wheels {
-                let peak = self.model.road.segments()[first.segment].table.peak().1;
-                let target = self.target(w);
-                let p = self.y[GLOBAL + PER_WHEEL * w + 1];
-                self.metrics[w].on_step(dt, first.slip[w], first.mu[w], peak, target, p, h);
-            }
-        }
+        self.metrics_over(dt);
         if self.step % self.run.record_every == 0 {
             self.record();
         }
         self.step += 1;
+        self.after_step();
+    }
+
+    /// The controllers' sample at `t`: the sensors read, each law (behind its prediction)
+    /// issues its command for the next period.
+    fn sample_controllers(&mut self, t: f64) {
+        let upper = self.run.driver.pressure_at(t);
+        let period = self.run.controller_period;
+        let p = self.wheel_states(1);
+        if let Some(s) = &mut self.sensors {
+            let p = &p[..self.model.wheels];
+            let v_ref = s.sample(t, period, -self.last.decel, p, &self.model.vehicle);
+            if v_ref >= self.run.cut_out_speed {
+                let err = (v_ref - self.y[1]).abs();
+                self.max_speed_error = Some(self.max_speed_error.map_or(err, |m| m.max(err)));
+            }
+        }
+        let active = self.abs_active();
+        for w in 0..self.model.wheels {
+            let mut m = self.measurement(w, upper);
+            if let Some(p) = &mut self.predictors[w] {
+                m = p.predict(&m);
+            }
+            self.current[w] = if active {
+                self.controllers[w].command(&m)
+            } else {
+                Command::Pressure(upper)
+            };
+            if let Some(p) = &mut self.predictors[w] {
+                p.push(self.current[w]);
+            }
+        }
+    }
+
+    /// The metrics over `h` seconds from the last evaluation (while ABS is active).
+    fn metrics_over(&mut self, h: f64) {
+        if !self.abs_active() {
+            return;
+        }
+        let e = &self.last;
+        let hysteresis = 0.02 * self.model.brake.p_max;
+        let peak = self.model.road.segments()[e.segment].table.peak().1;
+        for w in 0..self.model.wheels {
+            let target = self.target(w);
+            let p = self.y[GLOBAL + PER_WHEEL * w + 1];
+            let (slip, mu) = (e.slip[w], e.mu[w]);
+            self.metrics[w].on_step(h, slip, mu, peak, target, p, hysteresis);
+        }
+    }
+
+    /// After a step: the states kept in their physical ranges, a state that is not finite
+    /// stops the run, and the stop or `t_max` ends it with a last row.
+    fn after_step(&mut self) {
         // Keep the states in their physical ranges (the exact solutions at the bounds).
         let upper = self.run.driver.pressure_at(self.time());
+        let mut clamped = false;
         for w in 0..self.model.wheels {
             let base = GLOBAL + PER_WHEEL * w;
-            self.y[base] = self.y[base].clamp(0.0, self.model.omega_max);
-            self.y[base + 1] = self.y[base + 1].clamp(0.0, upper.max(0.0));
-            self.y[base + 3] = self.y[base + 3].clamp(0.0, 1.0);
+            for (i, hi) in [
+                (base, self.model.omega_max),
+                (base + 1, upper.max(0.0)),
+                (base + 3, 1.0),
+            ] {
+                let c = self.y[i].clamp(0.0, hi);
+                clamped |= c != self.y[i];
+                self.y[i] = c;
+            }
+        }
+        if clamped {
+            if let Some(a) = self.adaptive.as_deref_mut() {
+                a.restart();
+            }
         }
         if let Some(i) = self.y.iter().position(|v| !v.is_finite()) {
             // Not expected with validated parameters; stop and say so rather than run on NaN.
@@ -417,10 +474,14 @@ impl AbsSim {
             self.diverged = Some(self.state_name(i));
             return;
         }
+        let out_of_time = match self.clock {
+            Some(t) => t >= self.run.t_max * (1.0 - 1e-12),
+            None => self.step >= self.max_steps,
+        };
         if self.y[1] < self.run.stop_speed {
             self.finished = true;
             self.stopped = true;
-        } else if self.step >= self.max_steps {
+        } else if out_of_time {
             self.finished = true;
         }
         if self.finished {
@@ -445,6 +506,14 @@ impl AbsSim {
 
     /// Steps until the simulated time has grown by `seconds` (or the run ends).
     pub fn advance(&mut self, seconds: f64) -> u64 {
+        if self.adaptive.is_some() {
+            let until = self.time() + seconds.max(0.0);
+            let start = self.step;
+            while self.time() < until * (1.0 - 1e-12) && !self.finished {
+                self.step();
+            }
+            return self.step - start;
+        }
         let n = (seconds.max(0.0) / self.run.dt).round() as u64;
         let start = self.step;
         while self.step < start + n && !self.finished {
@@ -531,6 +600,11 @@ impl AbsSim {
                 .map(|w| w.max_slip_overshoot)
                 .fold(0.0, f64::max),
             steps: self.step,
+            rejected_steps: self.adaptive.as_ref().map_or(0, |a| a.stats().rejected),
+            smallest_step_s: match &self.adaptive {
+                Some(a) => Some(a.stats().smallest).filter(|h| h.is_finite()),
+                None => (self.step > 0).then_some(self.run.dt),
+            },
             wheels,
         }
     }

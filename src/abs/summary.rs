@@ -70,6 +70,11 @@ pub struct AbsSummary {
     pub max_slip_overshoot: f64,
     /// Integration steps taken.
     pub steps: u64,
+    /// Steps the error control rejected and redid shorter (0 under fixed-step RK4).
+    pub rejected_steps: u64,
+    /// The smallest step taken, s (`dt` under RK4; a step cut short by a breakpoint is not
+    /// counted; null before the first).
+    pub smallest_step_s: Option<f64>,
     /// Per wheel unit.
     pub wheels: Vec<WheelSummary>,
 }

@@ -6,6 +6,7 @@ use serde::{Deserialize, Serialize};
 
 use super::dormand_prince::Tolerances;
 use crate::error::{check, ConfigError};
+use crate::form::{field, is, number, Field, FieldKind};
 
 /// The integration method.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -79,4 +80,27 @@ impl IntegratorConfig {
             }),
         )
     }
+}
+
+/// The integrator's form fields, in `group` (the tolerances shown for Dormand-Prince only).
+pub fn schema_fields(group: &'static str) -> Vec<Field> {
+    let adaptive = || vec![is("integrator.method", &["dormand_prince"])];
+    vec![
+        field("integrator.method", "integrator", FieldKind::Select)
+            .options(&[
+                ("rk4", "RK4, fixed step dt"),
+                ("dormand_prince", "Dormand-Prince 5(4), error-controlled"),
+            ])
+            .group(group)
+            .help("fixed-step RK4 (the report's figures) or an adaptive step to a tolerance"),
+        number("integrator.rtol", "rtol")
+            .within(1e-12, 1e-2)
+            .when(adaptive())
+            .group(group)
+            .help("relative tolerance of a step"),
+        number("integrator.atol", "atol")
+            .within(1e-14, 1.0)
+            .when(adaptive())
+            .help("absolute tolerance of a step"),
+    ]
 }

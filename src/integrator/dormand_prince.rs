@@ -214,7 +214,9 @@ impl DormandPrince {
         }
         loop {
             let room = t_stop - *t;
-            let cut = self.h >= room;
+            // Within 1 % of the breakpoint, the step stretches to it rather than leave a
+            // sliver after it (Hairer et al.'s DOPRI5 does the same).
+            let cut = 1.01 * self.h >= room;
             let h = if cut { room } else { self.h };
             if h < self.min_step && !cut {
                 return Err(Failure::StepTooSmall { t: *t });
@@ -251,6 +253,10 @@ impl DormandPrince {
             let err = self.error_norm(y, h);
             if err <= 1.0 || h <= self.min_step {
                 self.accept(t, y, h, err, cut);
+                if cut {
+                    // Exactly on the breakpoint, not an ulp short of it.
+                    *t = t_stop;
+                }
                 return Ok(h);
             }
             // Rejected: smaller, by the error's fifth root alone (no PI memory), at most 10x.

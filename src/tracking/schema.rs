@@ -324,22 +324,6 @@ pub fn schema() -> LabSchema {
             .positive()
             .group(r)
             .help("RK4 step (the error-controlled method's first step and row time base)"),
-        field("integrator.method", "integrator", FieldKind::Select)
-            .options(&[
-                ("rk4", "RK4, fixed step dt"),
-                ("dormand_prince", "Dormand-Prince 5(4), error-controlled"),
-            ])
-            .group(r)
-            .help("fixed-step RK4 (the report's figures) or an adaptive step to a tolerance"),
-        number("integrator.rtol", "rtol")
-            .within(1e-12, 1e-2)
-            .when(vec![is("integrator.method", &["dormand_prince"])])
-            .group(r)
-            .help("relative tolerance of a step"),
-        number("integrator.atol", "atol")
-            .within(1e-14, 1.0)
-            .when(vec![is("integrator.method", &["dormand_prince"])])
-            .help("absolute tolerance of a step"),
         field("record_every", "record every", FieldKind::Integer)
             .within(1.0, 1e9)
             .help("steps per trace row"),
@@ -400,6 +384,7 @@ pub fn schema() -> LabSchema {
     ]);
     fields.extend(approximator());
     fields.extend(measurement());
+    fields.extend(crate::integrator::choice::schema_fields(RUN));
     LabSchema {
         lab: "tracking",
         title: "Tracking lab",

@@ -35,10 +35,38 @@ pub(super) struct Eval {
     pub(super) segment: usize,
 }
 
+/// A wheel unit's limits as the error-controlled integration holds them over a step.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub(super) struct WheelMode {
+    /// The wheel is locked (`omega = 0`).
+    pub(super) locked: bool,
+    /// The pressure is at zero, or at its ceiling.
+    pub(super) floor: bool,
+    pub(super) ceiling: bool,
+}
+
 impl Model {
     #[allow(clippy::needless_range_loop)] // wheel index into state, commands and results
     /// Writes `y'` under the delayed commands `applied`, pressures capped at `upper`.
     pub(super) fn eval(&self, y: &[f64], dy: &mut [f64], applied: &[Command], upper: f64) -> Eval {
+        self.eval_modes(y, dy, applied, upper, None)
+    }
+
+    /// [`Self::eval`], with each wheel's limits as modes held over a step (`modes`, for the
+    /// error-controlled integration): a rolling wheel follows `J omega' = F R - T_b` even past
+    /// zero inside a step (the step that crosses zero is cut there, and the wheel locks), and a
+    /// locked one has `omega' = max(0, (F R - T_b) / J)`; a pressure at its floor or ceiling
+    /// may only leave it. So no right-hand side jumps inside a step. Without modes, a wheel at
+    /// `omega <= 0` decelerating and a pressure at a limit pushing past it are held, as the
+    /// fixed step clamps them.
+    pub(super) fn eval_modes(
+        &self,
+        y: &[f64],
+        dy: &mut [f64],
+        applied: &[Command],
+        upper: f64,
+        modes: Option<&[WheelMode]>,
+    ) -> Eval {
         let (x, v) = (y[0], y[1].max(0.0));
         let segment = self.road.index_at(x);
         let table = &self.road.segments()[segment].table;
@@ -66,11 +94,23 @@ impl Model {
             let (omega, p, q, lt) = (y[base], y[base + 1], y[base + 2], y[base + 3]);
             // J omega' = F R - T_b; a locked wheel stays locked, and no wheel exceeds omega_max.
             let mut wd = (forces.tire[w] * r - self.gain[w] * p.max(0.0)) / self.inertia;
-            if (omega <= 0.0 && wd < 0.0) || (omega >= self.omega_max && wd > 0.0) {
+            match modes {
+                None if omega <= 0.0 && wd < 0.0 => wd = 0.0,
+                Some(m) if m[w].locked => wd = wd.max(0.0),
+                _ => {}
+            }
+            if omega >= self.omega_max && wd > 0.0 {
                 wd = 0.0;
             }
             e.omega_dot[w] = wd;
-            let [dp, dq] = brake::derivative(&self.brake, applied[w], p, q, upper);
+            let [dp, dq] = match modes {
+                None => brake::derivative(&self.brake, applied[w], p, q, upper),
+                Some(m) => {
+                    let [dp, dq] = brake::derivative_free(&self.brake, applied[w], p, q, upper);
+                    let dp = if m[w].floor { dp.max(0.0) } else { dp };
+                    [if m[w].ceiling { dp.min(0.0) } else { dp }, dq]
+                }
+            };
             dy[base] = wd;
             dy[base + 1] = dp;
             dy[base + 2] = dq;

@@ -1,0 +1,184 @@
+//! The error-controlled integrator in the ABS lab (issue 14, part 1): its breakpoints are the
+//! controller samples, the commands arriving through the delay line, a road segment's start,
+//! the stop and a wheel locking. Every ABS preset stops within 0.5 % of the fixed step's
+//! distance, a representative set within 1 % of RK4 at `dt / 10` in the headline metrics, in
+//! several times fewer steps, and a run is the same however it is advanced.
+
+mod common;
+
+use common::{abs_preset, run_abs};
+use rayon::prelude::*;
+use serde_json::json;
+use smclab::abs::{AbsSim, AbsSummary};
+use smclab::shell::config::LabConfig;
+
+fn abs_presets() -> Vec<String> {
+    smclab::shell::presets::all()
+        .iter()
+        .filter(|p| matches!(p.config, LabConfig::Abs(_)))
+        .map(|p| p.name.clone())
+        .collect()
+}
+
+fn adaptive(name: &str) -> AbsSummary {
+    run_abs(&abs_preset(
+        name,
+        &[("integrator.method", json!("dormand_prince"))],
+    ))
+    .1
+}
+
+fn rel(a: Option<f64>, b: Option<f64>) -> f64 {
+    match (a, b) {
+        (Some(a), Some(b)) => ((a - b) / b).abs(),
+        (None, None) => 0.0,
+        _ => f64::INFINITY,
+    }
+}
+
+#[test]
+fn every_abs_preset_stops_within_half_a_percent_of_the_fixed_step() {
+    let names = abs_presets();
+    assert!(names.len() > 100, "{}", names.len());
+    let failures: Vec<String> = names
+        .par_iter()
+        .filter_map(|name| {
+            let f = run_abs(&abs_preset(name, &[])).1;
+            let a = adaptive(name);
+            let d = rel(a.stopping_distance_m, f.stopping_distance_m);
+            (d > 0.005 || a.outcome != f.outcome).then(|| {
+                format!(
+                    "{name}: {:?} against {:?} ({:?})",
+                    a.stopping_distance_m, f.stopping_distance_m, a.outcome
+                )
+            })
+        })
+        .collect();
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+#[test]
+fn the_headline_metrics_are_within_1_percent_of_a_tenth_of_the_fixed_step() {
+    let names = [
+        "abs-dry-smc",
+        "abs-dry-fuzzy",
+        "abs-dry-search",
+        "abs-dry-id",
+        "abs-wet-bang-bang",
+        "abs-snow-rules",
+        "abs-dry-none",
+        "abs-wet-smc-predictor",
+        "abs-dry-smc-sensed",
+        "abs-dry-fuzzy-2axle",
+        "dry-to-ice",
+    ];
+    let failures: Vec<String> = names
+        .par_iter()
+        .flat_map(|name| {
+            let c = abs_preset(name, &[]);
+            let fine = run_abs(&abs_preset(
+                name,
+                &[
+                    ("dt", json!(c.dt / 10.0)),
+                    ("record_every", json!(c.record_every * 10)),
+                ],
+            ))
+            .1;
+            let a = adaptive(name);
+            let mut out = Vec::new();
+            if a.steps * 5 > fine.steps / 10 {
+                out.push(format!(
+                    "{name}: {} steps against {} at dt",
+                    a.steps,
+                    fine.steps / 10
+                ));
+            }
+            for (key, x, y) in [
+                (
+                    "stopping_distance_m",
+                    a.stopping_distance_m,
+                    fine.stopping_distance_m,
+                ),
+                ("ratio_to_ideal", a.ratio_to_ideal, fine.ratio_to_ideal),
+                ("stopping_time_s", a.stopping_time_s, fine.stopping_time_s),
+                (
+                    "mean_mu_utilisation",
+                    a.mean_mu_utilisation,
+                    fine.mean_mu_utilisation,
+                ),
+            ] {
+                if rel(x, y) > 0.01 {
+                    out.push(format!("{name}: {key} {x:?} against {y:?}"));
+                }
+            }
+            out
+        })
+        .collect();
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+#[test]
+fn a_locking_wheel_is_an_event_not_a_string_of_tiny_steps() {
+    // Without the limits as modes, a held wheel's or a held pressure's right-hand side jumps
+    // at the limit, and the error control shrank the steps to 1e-11 s there (1e-12 on ice
+    // with the fuzzy valves).
+    for name in [
+        "abs-dry-none",
+        "abs-dry-smc",
+        "abs-snow-bang-bang",
+        "abs-ice-fuzzy",
+        "abs-snow-rules",
+    ] {
+        let a = adaptive(name);
+        let smallest = a.smallest_step_s.unwrap();
+        assert!(smallest > 1e-8, "{name}: {smallest}");
+        assert!(
+            a.rejected_steps * 10 < a.steps,
+            "{name}: {} rejected",
+            a.rejected_steps
+        );
+    }
+}
+
+#[test]
+fn a_run_is_the_same_however_it_is_advanced() {
+    for name in [
+        "abs-dry-smc-sensed",
+        "dry-to-ice",
+        "abs-wet-fuzzy-predictor",
+    ] {
+        let c = abs_preset(name, &[("integrator.method", json!("dormand_prince"))]);
+        let (whole, s) = run_abs(&c);
+        let mut sim = AbsSim::new(&c).unwrap();
+        let mut k = 0;
+        while !sim.finished() {
+            sim.advance(0.0167 + 0.001 * (k % 3) as f64);
+            k += 1;
+        }
+        assert_eq!(sim.summary(), s, "{name}");
+        // Bit for bit (a column with no value is NaN throughout).
+        let bits = |c: Option<&[f64]>| c.unwrap().iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+        for i in 0..whole.trace().names().len() {
+            let (a, b) = (bits(sim.trace().column(i)), bits(whole.trace().column(i)));
+            assert!(a == b, "{name} column {i}");
+        }
+    }
+}
+
+#[test]
+fn the_rows_sit_at_the_fixed_steps_times() {
+    let c = abs_preset(
+        "abs-dry-smc",
+        &[("integrator.method", json!("dormand_prince"))],
+    );
+    let (sim, s) = run_abs(&c);
+    let t = sim.trace().column_by_name("t").unwrap();
+    let row = c.dt * c.record_every as f64;
+    for (k, &tk) in t[..t.len() - 1].iter().enumerate() {
+        assert!((tk - k as f64 * row).abs() < 1e-9, "row {k} at {tk}");
+    }
+    // The last row is the stop, located inside its step.
+    assert_eq!(*t.last().unwrap(), s.stopping_time_s.unwrap());
+    let v = sim.trace().column_by_name("v").unwrap();
+    assert!(*v.last().unwrap() <= c.stop_speed && *v.last().unwrap() > 0.99 * c.stop_speed);
+}
