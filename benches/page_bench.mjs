@@ -54,6 +54,12 @@ for (const [query, path, values, label] of [
   ['?lab=vss&preset=vss-double-integrator-gao', 'controller.q', [4, 5], 'vss-double-integrator-gao (4 laws)'],
   ['?lab=abs&preset=abs-dry-smc', 'controller.smc_gain', [40, 50], 'abs-dry-smc (default lanes)'],
   ['?lab=abs&preset=dry-to-ice&lanes=none,bang_bang,rule_based,fuzzy,sliding_mode,optimum_search,surface_id', 'controller.smc_gain', [40, 50], 'dry-to-ice, all lanes'],
+  // The same under the error-controlled integrator (docs/integration.md).
+  ['?lab=tracking&preset=example1&integrator.method=dormand_prince', 'controller.mu', [200, 250], 'example1, Dormand-Prince'],
+  ['?lab=tracking&preset=example2&integrator.method=dormand_prince', 'controller.mu', [200, 250], 'example2, Dormand-Prince'],
+  ['?lab=tracking&preset=pendulum&integrator.method=dormand_prince', 'controller.mu', [8, 10], 'pendulum, Dormand-Prince'],
+  ['?lab=abs&preset=abs-dry-smc&integrator.method=dormand_prince', 'controller.smc_gain', [40, 50], 'abs-dry-smc (default lanes), Dormand-Prince'],
+  ['?lab=abs&preset=dry-to-ice&lanes=none,bang_bang,rule_based,fuzzy,sliding_mode,optimum_search,surface_id&integrator.method=dormand_prince', 'controller.smc_gain', [40, 50], 'dry-to-ice, all lanes, Dormand-Prince'],
 ]) {
   const p = await page(query);
   const r = await rerun(p, path, values);
@@ -87,6 +93,8 @@ for (const [query, label] of [
   ['?lab=tracking&preset=example2&t_end=200&speed=100', 'example2, T = 200 s, x100'],
   ['?lab=vss&preset=vss-double-integrator-gao&steps=40000&speed=10', 'vss-double-integrator-gao, 40,000 steps, x10'],
   ['?lab=abs&preset=abs-snow-smc&speed=10', 'abs-snow-smc, x10'],
+  ['?lab=tracking&preset=example2&t_end=200&speed=100&integrator.method=dormand_prince', 'example2, T = 200 s, x100, Dormand-Prince'],
+  ['?lab=abs&preset=abs-snow-smc&speed=10&integrator.method=dormand_prince', 'abs-snow-smc, x10, Dormand-Prince'],
 ]) {
   const p = await page(query);
   const rate = await p.evaluate(() => new Promise((ok) => {

@@ -38,3 +38,18 @@ test('choosing Dormand-Prince re-runs example2 in a fraction of the steps; the l
   assert.deepEqual(errors, []);
   await page.close();
 });
+
+test('the ABS lanes run under Dormand-Prince too, with a steps column, in a tenth of the steps', async () => {
+  const { page, errors } = await open(run.browser, `${run.url}?lab=abs&preset=abs-dry-smc&integrator.method=dormand_prince`);
+  await waitDone(page);
+  const cells = await page.$$eval('#summary td.steps', (tds) => tds.map((t) => t.textContent));
+  assert.ok(cells.length >= 1, 'a steps column');
+  for (const c of cells) {
+    const steps = Number(c.split(' ')[0].replace(/[^0-9]/g, ''));
+    assert.ok(steps > 500 && steps < 8000, c);
+  }
+  const distance = await page.textContent('#summary tr[data-key="sliding_mode"] td.distance');
+  assert.match(distance, /^34\.4\d* m$/);
+  assert.deepEqual(errors, []);
+  await page.close();
+});

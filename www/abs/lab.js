@@ -136,7 +136,9 @@ export const absLab = {
       const sensed = runs.some((r) => r.summary.estimated_speed_max_error !== null && r.summary.estimated_speed_max_error !== undefined);
       // With the Burckhardt fit, a column for the fitted optimum slip of each wheel.
       const fitted = runs.some((r) => (r.summary.wheels ?? []).some((w) => w.fitted_optimum_slip !== null && w.fitted_optimum_slip !== undefined));
-      const heads = ['lane', 'distance', 'ratio to ideal', 'time', 'lock time', 'cycles', 'μ used', ...(sensed ? ['max |v_ref − v|'] : []), ...(fitted ? ['fitted λ*'] : [])];
+      // Under the error-controlled integrator, a column for its steps and rejections.
+      const adaptive = runs.some((r) => (r.summary.rejected_steps ?? 0) > 0);
+      const heads = ['lane', 'distance', 'ratio to ideal', 'time', 'lock time', 'cycles', 'μ used', ...(sensed ? ['max |v_ref − v|'] : []), ...(fitted ? ['fitted λ*'] : []), ...(adaptive ? ['steps (rejected)'] : [])];
       const head = el('tr', {}, ...heads.map((h) => el('th', { textContent: h })));
       // A row per lane, then one per kept run (its charted lane).
       const kept = pins.map((p) => ({ ...p, time: p.summary.stopping_time_s ?? 0, name: `kept ${p.n} (${label[p.key] ?? p.key})` }));
@@ -158,6 +160,9 @@ export const absLab = {
         if (fitted) {
           const slips = (s.wheels ?? []).map((w) => w.fitted_optimum_slip).filter((v) => v !== null && v !== undefined);
           row.append(el('td', { className: 'value fitted-optimum', textContent: slips.length ? slips.map((v) => fmt(v, 3)).join(' / ') : '—' }));
+        }
+        if (adaptive) {
+          row.append(el('td', { className: 'value steps', textContent: `${fmt(s.steps)} (${fmt(s.rejected_steps ?? 0)})` }));
         }
         row.dataset.key = r.id ?? r.key;
         return row;
