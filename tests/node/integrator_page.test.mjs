@@ -53,3 +53,22 @@ test('the ABS lanes run under Dormand-Prince too, with a steps column, in a tent
   assert.deepEqual(errors, []);
   await page.close();
 });
+
+test('a Dormand-Prince run plays at the speed asked, not at its steps\' pace', async () => {
+  // The worker owes a played run simulated time; were it owed steps of dt, a run whose steps
+  // are ten times longer would play ten times too fast (measured: x60 asked x10).
+  const { page, errors } = await open(run.browser, `${run.url}?lab=abs&preset=abs-snow-smc&speed=2&integrator.method=dormand_prince`);
+  await waitDone(page);
+  await page.click('#play');
+  await page.waitForFunction(() => {
+    const s = window.smclab.controller.state;
+    return s.playing && s.play && !s.pending.length && s.runs[0] && !s.runs[0].finished && s.runs[0].time > 0.2;
+  });
+  const t0 = await page.evaluate(() => [performance.now(), window.smclab.controller.state.runs[0].time]);
+  await page.waitForTimeout(1500);
+  const t1 = await page.evaluate(() => [performance.now(), window.smclab.controller.state.runs[0].time]);
+  const rate = (t1[1] - t0[1]) / ((t1[0] - t0[0]) / 1000);
+  assert.ok(rate > 1.4 && rate < 2.6, `played at x${rate.toFixed(2)}`);
+  assert.deepEqual(errors, []);
+  await page.close();
+});

@@ -104,8 +104,14 @@ function slice(job, budget, seconds) {
         return false;
       }
       const t0 = performance.now();
-      const taken = r.sim.steps(want);
-      r.owed -= seconds === undefined ? 0 : taken;
+      if (seconds === undefined) r.sim.steps(want);
+      else {
+        // Playing: what is owed is simulated time (in steps of dt), so an error-controlled
+        // run, whose steps are longer than dt, plays at the speed asked too.
+        const before = r.sim.time();
+        r.sim.advance(want * r.dt);
+        r.owed -= (r.sim.time() - before) / r.dt;
+      }
       const took = performance.now() - t0;
       // Grow the batch while it takes well under its share of the slice.
       if (took < share / 2) r.batch = Math.min(r.batch * 2, 1 << 22);
