@@ -417,3 +417,28 @@ fn live_changes_take_effect_mid_run_from_the_current_state() {
         );
     }
 }
+
+#[test]
+fn the_integrator_is_a_field_of_the_run() {
+    let out = smclab(&[
+        "run",
+        "example2",
+        "--set",
+        "integrator.method=dormand_prince",
+        "--set",
+        "integrator.rtol=1e-6",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let s: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let steps = s["steps"].as_u64().unwrap();
+    assert!(steps > 1_000 && steps < 50_000, "{steps}");
+    assert!(s["rejected_steps"].as_u64().unwrap() > 0);
+    assert!(s["smallest_step_s"].as_f64().unwrap() > 0.0);
+    let bad = smclab(&["run", "abs-dry-smc", "--set", "integrator.atol=-1"]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("integrator.atol must be in"));
+}

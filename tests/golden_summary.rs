@@ -41,3 +41,20 @@ fn vss_dc_motor_gao_matches_the_golden_summary() {
 fn abs_dry_smc_matches_the_golden_summary() {
     assert_golden(common::GOLDEN_ABS, &summary_of("abs-dry-smc"));
 }
+
+#[test]
+fn the_error_controlled_runs_match_their_golden_summaries() {
+    // The wasm test runs the same configurations: the two builds take the same steps.
+    for (name, path) in [
+        ("example2", common::GOLDEN_EXAMPLE2_DP),
+        ("abs-dry-smc-sensed", common::GOLDEN_ABS_DP),
+    ] {
+        let mut run = LabRun::new(&common::lab_preset(
+            name,
+            &[("integrator.method", serde_json::json!("dormand_prince"))],
+        ))
+        .unwrap();
+        run.run();
+        assert_golden(path, &run.summary());
+    }
+}

@@ -50,6 +50,30 @@ fn example1_through_wasm_matches_the_native_golden_summary() {
 }
 
 #[wasm_bindgen_test]
+fn the_error_controlled_runs_through_wasm_match_the_native_golden_summaries() {
+    let adaptive = [("integrator.method", serde_json::json!("dormand_prince"))];
+    for (name, golden) in [
+        (
+            "example2",
+            include_str!("golden/example2-dormand-prince.summary.json"),
+        ),
+        (
+            "abs-dry-smc-sensed",
+            include_str!("golden/abs-dry-smc-sensed-dormand-prince.summary.json"),
+        ),
+    ] {
+        let mut sim = Simulation::new(config_js(name, &adaptive)).unwrap();
+        sim.run();
+        let got: serde_json::Value =
+            serde_wasm_bindgen::from_value(sim.summary().unwrap()).unwrap();
+        let want: serde_json::Value = serde_json::from_str(golden).unwrap();
+        let d = max_rel_diff(&got, &want);
+        assert!(d < 1e-9, "{name}: relative difference {d}: {got}");
+        assert!(got["rejected_steps"].as_u64().unwrap() > 0, "{name}");
+    }
+}
+
+#[wasm_bindgen_test]
 fn abs_preset_through_wasm_matches_the_native_golden_summary() {
     let mut sim = Simulation::new(config_js("abs-dry-smc", &[])).unwrap();
     assert_eq!(sim.lab(), "abs");

@@ -262,7 +262,7 @@ impl DormandPrince {
             // Rejected: smaller, by the error's fifth root alone (no PI memory), at most 10x.
             self.stats.rejected += 1;
             self.rejected_last = true;
-            let fac = (err.powf(0.2 - 0.04 * 0.75) / 0.9).min(10.0);
+            let fac = (libm::pow(err, 0.2 - 0.04 * 0.75) / 0.9).min(10.0);
             self.h = h / fac;
         }
     }
@@ -303,7 +303,9 @@ impl DormandPrince {
         // The PI controller (Hairer et al. (4.13) with beta = 0.04 and safety 0.9): the
         // step grows at most 5x and shrinks at most 10x; not at all right after a rejection.
         let err = err.max(1e-10);
-        let fac = (err.powf(0.2 - 0.04 * 0.75) / self.err_old.powf(0.04) / 0.9).clamp(0.2, 10.0);
+        // libm's pow, the same natively and in wasm, so that both take the same steps.
+        let fac = (libm::pow(err, 0.2 - 0.04 * 0.75) / libm::pow(self.err_old, 0.04) / 0.9)
+            .clamp(0.2, 10.0);
         let mut next = h / fac;
         if self.rejected_last {
             next = next.min(h);

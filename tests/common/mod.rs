@@ -126,3 +126,15 @@ pub fn preset_numbers(name: &str) -> (serde_json::Value, Vec<String>) {
     numeric_paths(&v, "", &mut paths);
     (v, paths)
 }
+
+/// Path of the golden summary of example2 under Dormand-Prince.
+pub const GOLDEN_EXAMPLE2_DP: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/tests/golden/example2-dormand-prince.summary.json"
+);
+
+/// Path of the golden summary of abs-dry-smc-sensed under Dormand-Prince.
+pub const GOLDEN_ABS_DP: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/tests/golden/abs-dry-smc-sensed-dormand-prince.summary.json"
+);
