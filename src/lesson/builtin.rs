@@ -4,7 +4,7 @@
 use super::Lesson;
 
 /// Each built-in lesson's id and file text, in the order the picker lists them.
-pub const FILES: [(&str, &str); 15] = [
+pub const FILES: [(&str, &str); 16] = [
     (
         "tracking-epsilons",
         include_str!("../../lessons/tracking-epsilons.json"),
@@ -32,6 +32,10 @@ pub const FILES: [(&str, &str); 15] = [
     (
         "tracking-convergence",
         include_str!("../../lessons/tracking-convergence.json"),
+    ),
+    (
+        "tracking-step-size",
+        include_str!("../../lessons/tracking-step-size.json"),
     ),
     (
         "abs-why-abs",
