@@ -117,8 +117,9 @@ enum Edit {
     Replace(Value),
 }
 
-/// A preset with up to three fields changed.
-fn edited() -> impl Strategy<Value = Value> {
+/// A preset with up to three fields changed (under the error-controlled integrator with
+/// `adaptive`, for the labs that have one).
+fn edited(adaptive: bool) -> impl Strategy<Value = Value> {
     let edit = prop_oneof![
         3 => (0.25f64..4.0).prop_map(Edit::Scale),
         1 => value().prop_map(Edit::Replace),
@@ -127,8 +128,11 @@ fn edited() -> impl Strategy<Value = Value> {
         0..PRESETS.len(),
         proptest::collection::vec((any::<prop::sample::Index>(), edit), 1..4),
     )
-        .prop_map(|(p, edits)| {
+        .prop_map(move |(p, edits)| {
             let mut v = presets::find(PRESETS[p]).unwrap().config.to_value();
+            if adaptive && v["lab"] != "vss" {
+                set_path(&mut v, "integrator.method", json!("dormand_prince")).unwrap();
+            }
             for (i, e) in edits {
                 let mut all = Vec::new();
                 paths(&v, "", &mut all);
@@ -183,10 +187,19 @@ fn check(v: Value) -> Result<bool, TestCaseError> {
 
 #[test]
 fn any_edit_of_a_preset_is_refused_by_name_or_runs() {
+    edits_are_refused_by_name_or_run(false);
+}
+
+#[test]
+fn any_edit_of_a_preset_under_the_error_controlled_integrator_is_refused_by_name_or_runs() {
+    edits_are_refused_by_name_or_run(true);
+}
+
+fn edits_are_refused_by_name_or_run(adaptive: bool) {
     let mut runner = proptest::test_runner::TestRunner::new(config());
     let (ran, refused) = (std::cell::Cell::new(0), std::cell::Cell::new(0));
     runner
-        .run(&edited(), |v| {
+        .run(&edited(adaptive), |v| {
             let c = if check(v)? { &ran } else { &refused };
             c.set(c.get() + 1);
             Ok(())
