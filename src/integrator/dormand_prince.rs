@@ -48,9 +48,9 @@ const A: [[f64; 6]; 7] = [
 ];
 
 /// The fifth-order weights `b_i`: the last row of `A`, so the seventh stage's state is the
-/// solution (the pair is first same as last); kept for the tests of the tableau.
-#[cfg(test)]
-const B: [f64; 7] = [
+/// solution (the pair is first same as last). A caller integrates a quantity read at the
+/// stages with them (`h sum_i b_i q_i`, the quadrature of the same order).
+pub const B: [f64; 7] = [
     35.0 / 384.0,
     0.0,
     500.0 / 1113.0,

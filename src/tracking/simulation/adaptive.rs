@@ -12,7 +12,7 @@
 
 use super::{TrackingSim, THETA};
 use crate::fuzzy::NoRuleFires;
-use crate::integrator::dormand_prince::Failure;
+use crate::integrator::dormand_prince::{Failure, B};
 use crate::integrator::{DormandPrince, Tolerances, Touched};
 use crate::tracking::controller::anti_windup::{chi_step, Unlimited};
 use crate::tracking::controller::{Adapted, Controller, TrackingLaw};
@@ -253,6 +253,8 @@ impl TrackingSim {
         let seg_end = a.seg_end;
         let mut end_sample = None;
         let mut start_sample = None;
+        // u at the last six evaluations: after an accepted step, its stages 2 to 7.
+        let (mut stage_u, mut evaluations) = ([0.0f64; 6], 0usize);
         let dp = &mut a.dp;
         let t = &mut a.t;
         // The step itself is compiled once, for a right-hand side behind a pointer; each law
@@ -263,6 +265,8 @@ impl TrackingSim {
                 if t == t0 {
                     start_sample.get_or_insert(s);
                 }
+                stage_u[evaluations % 6] = s.u;
+                evaluations += 1;
                 end_sample = Some(s);
                 Ok(())
             };
@@ -330,20 +334,18 @@ impl TrackingSim {
         }
         if let Some(mut s) = end_sample {
             s.t = a.t;
-            // The control energy by Simpson's rule over the step: u at its start (its first
-            // stage after a breakpoint, or the last step's end), at its midpoint from the
-            // continuous extension and at its end.
+            // The control energy by the pair's own fifth-order quadrature over the step,
+            // h sum_i b_i u_i^2 on its stages: u at its start (its first stage after a
+            // breakpoint, or the last step's end) and at the stages of the accepted try.
             let u0 = start_sample.map_or(self.last.u, |s0| s0.u);
-            let mut y_mid = std::mem::take(&mut a.y_row);
-            let um = if a.dp.dense(t0 + 0.5 * h, &mut y_mid) {
-                self.observe_at(t0 + 0.5 * h, Some(&y_mid))
-                    .map_or(0.5 * (u0 + s.u), |m| m.u)
-            } else {
-                0.5 * (u0 + s.u)
-            };
-            a.y_row = y_mid;
-            self.metrics
-                .add_energy(h / 6.0 * (u0 * u0 + 4.0 * um * um + s.u * s.u));
+            let mut sum = B[0] * u0 * u0;
+            if evaluations >= 6 {
+                for (j, b) in B.iter().enumerate().take(6).skip(1) {
+                    let u = stage_u[(evaluations - 7 + j) % 6];
+                    sum += b * u * u;
+                }
+            }
+            self.metrics.add_energy(h * sum);
             self.metrics.on_step_maxima(&s);
             // The estimate against the truth over the sensor period, up to the next reading.
             if let Some((e, est)) = &self.estimation {
