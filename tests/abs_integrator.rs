@@ -10,15 +10,6 @@ use common::{abs_preset, run_abs};
 use rayon::prelude::*;
 use serde_json::json;
 use smclab::abs::{AbsSim, AbsSummary};
-use smclab::shell::config::LabConfig;
-
-fn abs_presets() -> Vec<String> {
-    smclab::shell::presets::all()
-        .iter()
-        .filter(|p| matches!(p.config, LabConfig::Abs(_)))
-        .map(|p| p.name.clone())
-        .collect()
-}
 
 fn adaptive(name: &str) -> AbsSummary {
     run_abs(&abs_preset(
@@ -38,7 +29,7 @@ fn rel(a: Option<f64>, b: Option<f64>) -> f64 {
 
 #[test]
 fn every_abs_preset_stops_within_half_a_percent_of_the_fixed_step() {
-    let names = abs_presets();
+    let names = common::preset_names("abs");
     assert!(names.len() > 100, "{}", names.len());
     let failures: Vec<String> = names
         .par_iter()
@@ -59,7 +50,7 @@ fn every_abs_preset_stops_within_half_a_percent_of_the_fixed_step() {
 
 #[test]
 fn every_abs_presets_headline_metrics_are_within_1_percent_of_a_tenth_of_the_fixed_step() {
-    let names = abs_presets();
+    let names = common::preset_names("abs");
     let failures: Vec<String> = names
         .par_iter()
         .flat_map(|name| {

@@ -11,15 +11,6 @@ use serde_json::json;
 use smclab::shell::config::LabConfig;
 use smclab::tracking::{TrackingSim, TrackingSummary};
 
-/// Every tracking preset's name.
-fn tracking_presets() -> Vec<String> {
-    smclab::shell::presets::all()
-        .iter()
-        .filter(|p| matches!(p.config, LabConfig::Tracking(_)))
-        .map(|p| p.name.clone())
-        .collect()
-}
-
 fn adaptive(name: &str) -> TrackingSummary {
     run(&preset(
         name,
@@ -63,7 +54,7 @@ fn headline(s: &TrackingSummary, noisy: bool) -> Vec<(&'static str, Option<f64>)
 
 #[test]
 fn every_tracking_preset_is_within_1_percent_of_a_tenth_of_the_fixed_step() {
-    let names = tracking_presets();
+    let names = common::preset_names("tracking");
     assert!(names.len() >= 18, "{names:?}");
     let failures: Vec<String> = names
         .par_iter()

@@ -6,13 +6,10 @@ use super::brake::{Command, DelayLine};
 use super::config::{AbsConfig, AbsModel, Driver};
 use super::controller::{AbsController, Measurement};
 use super::predictor::Predictor;
-use super::road::Road;
 use super::sensors::Sensors;
-use super::summary::{AbsSummary, WheelMetrics, LOCK_SLIP};
-use super::vehicle::Vehicle;
+use super::summary::WheelMetrics;
 use crate::error::ConfigError;
 use crate::integrator::Rk4;
-use crate::outcome::Outcome;
 use crate::trace::Trace;
 
 /// Speed below which slip (8) divides by this instead, m/s: no division by zero as `v -> 0`.
@@ -29,6 +26,7 @@ pub fn slip(v: f64, omega: f64, radius: f64) -> f64 {
 
 mod adaptive;
 mod model;
+mod reading;
 use model::{Eval, Model, GLOBAL, PER_WHEEL};
 
 /// What the run reads besides the model's right-hand side (from [`AbsModel`]).
@@ -193,70 +191,6 @@ impl AbsSim {
         };
         sim.last = sim.model.eval(&sim.y, &mut sim.dy, &sim.applied, 0.0);
         sim
-    }
-
-    /// The longest the run can last, s (`t_max`).
-    pub fn t_max(&self) -> f64 {
-        self.run.t_max
-    }
-
-    /// Integration step, s.
-    pub fn dt(&self) -> f64 {
-        self.run.dt
-    }
-
-    /// The transport delay in use, in integration steps.
-    pub fn delay_steps(&self) -> usize {
-        self.run.delay_steps
-    }
-
-    /// How the run ended, or `Running`.
-    pub fn outcome(&self) -> Outcome {
-        if let Some(v) = &self.diverged {
-            Outcome::Diverged {
-                at_s: self.time(),
-                variable: v.clone(),
-            }
-        } else if self.stopped {
-            Outcome::Completed
-        } else if self.finished {
-            Outcome::StoppedAtLimit {
-                at_s: self.time(),
-                limit: "t_max".into(),
-            }
-        } else {
-            Outcome::Running
-        }
-    }
-
-    /// Current time, s.
-    pub fn time(&self) -> f64 {
-        self.clock.unwrap_or(self.step as f64 * self.run.dt)
-    }
-
-    /// Position `x`, m, and speed `v`, m/s.
-    pub fn position_speed(&self) -> (f64, f64) {
-        (self.y[0], self.y[1])
-    }
-
-    /// True once the car stopped or `t_max` passed.
-    pub fn finished(&self) -> bool {
-        self.finished
-    }
-
-    /// The recorded trace.
-    pub fn trace(&self) -> &Trace {
-        &self.trace
-    }
-
-    /// The road.
-    pub fn road(&self) -> &Road {
-        &self.model.road
-    }
-
-    /// The vehicle.
-    pub fn vehicle(&self) -> &Vehicle {
-        &self.model.vehicle
     }
 
     /// ABS works above the cut-out speed, as the unit knows the speed: its estimate with
@@ -490,20 +424,6 @@ impl AbsSim {
         }
     }
 
-    /// The name of state entry `i` (`x`, `v`, `front omega`, ...).
-    fn state_name(&self, i: usize) -> String {
-        const WHEEL: [&str; PER_WHEEL] = ["omega", "pressure", "valve rate", "tire slip"];
-        match i {
-            0 => "x".into(),
-            1 => "v".into(),
-            _ => {
-                let (w, k) = ((i - GLOBAL) / PER_WHEEL, (i - GLOBAL) % PER_WHEEL);
-                let names = self.model.vehicle.wheel_names();
-                format!("{} {}", names.get(w).copied().unwrap_or("wheel"), WHEEL[k])
-            }
-        }
-    }
-
     /// Steps until the simulated time has grown by `seconds` (or the run ends).
     pub fn advance(&mut self, seconds: f64) -> u64 {
         if self.adaptive.is_some() {
@@ -526,86 +446,6 @@ impl AbsSim {
     pub fn run(&mut self) {
         while !self.finished {
             self.step();
-        }
-    }
-
-    /// The physical-limit distance to `stop_speed`: every wheel at the peak of the surface
-    /// under it from the first instant, with the same drag, rolling resistance and grade as the
-    /// run. The run's tire forces never exceed the peak friction of their loads, so no run
-    /// stops shorter.
-    pub fn ideal_distance(&self) -> f64 {
-        let v = &self.model.vehicle;
-        // The vehicle's deceleration with every wheel at mu is a + b v^2 (drag is quadratic).
-        let decel = |mu: f64| {
-            let a = v.forces([mu, mu], 0.0).decel;
-            [a, (v.forces([mu, mu], 1.0).decel - a).max(0.0)]
-        };
-        self.model
-            .road
-            .ideal_distance(self.v0, self.run.stop_speed, decel)
-    }
-
-    /// The Burckhardt curve each wheel's identification has fitted so far (None for a law
-    /// that does not fit).
-    pub fn fitted_curves(&self) -> Vec<Option<crate::abs::curve_fit::FittedCurve>> {
-        self.controllers.iter().map(|c| c.fitted()).collect()
-    }
-
-    /// The summary metrics so far.
-    pub fn summary(&self) -> AbsSummary {
-        let names = self.model.vehicle.wheel_names();
-        let wheels: Vec<_> = self
-            .metrics
-            .iter()
-            .zip(names)
-            .zip(&self.controllers)
-            .map(|((m, n), c)| {
-                let mut s = m.summary(n);
-                s.identified_surface = c.identified().map(str::to_string);
-                s.final_target_slip = c.target_slip();
-                let fitted = c.fitted();
-                s.fitted_curve = fitted.map(|f| f.coefficients);
-                s.fitted_optimum_slip = fitted.map(|f| f.optimum_slip);
-                s
-            })
-            .collect();
-        let ideal = self.ideal_distance();
-        let n = wheels.len() as f64;
-        let stopped = self.stopped.then_some(self.y[0]);
-        AbsSummary {
-            outcome: self.outcome(),
-            stopped: self.stopped,
-            distance_m: self.y[0],
-            stopping_distance_m: stopped,
-            stopping_time_s: self.stopped.then(|| self.time()),
-            ideal_distance_m: ideal,
-            ratio_to_ideal: stopped.map(|d| d / ideal),
-            delay_steps: self.run.delay_steps,
-            estimated_speed_max_error: self.max_speed_error,
-            lock_slip: LOCK_SLIP,
-            mean_mu_utilisation: wheels
-                .iter()
-                .map(|w| w.mean_mu_utilisation)
-                .sum::<Option<f64>>()
-                .map(|s| s / n),
-            lock_time_s: wheels.iter().filter_map(|w| w.lock_time_s).reduce(f64::max),
-            abs_cycles: wheels.iter().map(|w| w.abs_cycles).max().unwrap_or(0),
-            abs_frequency_hz: wheels
-                .iter()
-                .map(|w| w.abs_frequency_hz)
-                .reduce(|a, b| Some(a?.max(b?)))
-                .flatten(),
-            max_slip_overshoot: wheels
-                .iter()
-                .map(|w| w.max_slip_overshoot)
-                .fold(0.0, f64::max),
-            steps: self.step,
-            rejected_steps: self.adaptive.as_ref().map_or(0, |a| a.stats().rejected),
-            smallest_step_s: match &self.adaptive {
-                Some(a) => Some(a.stats().smallest).filter(|h| h.is_finite()),
-                None => (self.step > 0).then_some(self.run.dt),
-            },
-            wheels,
         }
     }
 }

@@ -60,14 +60,6 @@ impl Default for IntegratorConfig {
 }
 
 impl IntegratorConfig {
-    /// The error-controlled method with the default tolerances.
-    pub fn adaptive() -> Self {
-        Self {
-            method: Method::DormandPrince,
-            ..Self::default()
-        }
-    }
-
     /// Checks the tolerances (under either method, so a setting kept for later is valid);
     /// `Some` tolerances for the error-controlled method, None for the fixed step.
     pub fn build(&self) -> Result<Option<Tolerances>, ConfigError> {

@@ -50,15 +50,7 @@ const A: [[f64; 6]; 7] = [
 /// The fifth-order weights `b_i`: the last row of `A`, so the seventh stage's state is the
 /// solution (the pair is first same as last). A caller integrates a quantity read at the
 /// stages with them (`h sum_i b_i q_i`, the quadrature of the same order).
-pub const B: [f64; 7] = [
-    35.0 / 384.0,
-    0.0,
-    500.0 / 1113.0,
-    125.0 / 192.0,
-    -2187.0 / 6784.0,
-    11.0 / 84.0,
-    0.0,
-];
+pub const B: [f64; 7] = [A[6][0], A[6][1], A[6][2], A[6][3], A[6][4], A[6][5], 0.0];
 
 /// `b_i - b*_i`, with `b*` the embedded fourth-order weights
 /// `[5179/57600, 0, 7571/16695, 393/640, -92097/339200, 187/2100, 1/40]`.

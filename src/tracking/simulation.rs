@@ -258,13 +258,23 @@ impl TrackingSim {
     /// The sensor's next reading and the estimator's step, at the sensor's period: the
     /// controllers then see `[z0, z1]` instead of the state.
     fn estimate(&mut self) {
+        let Some((e, _)) = self.estimation.as_ref() else {
+            return;
+        };
+        let n = e.sensor.period_steps;
+        if self.step == 0 || self.step % n != 0 {
+            return;
+        }
+        self.take_reading(self.step / n);
+    }
+
+    /// The sensor's reading number `index`, of the current position, and the estimator's
+    /// step on it: the controllers then see `[z0, z1]`.
+    fn take_reading(&mut self, index: u64) {
         let Some((e, est)) = self.estimation.as_mut() else {
             return;
         };
-        if self.step == 0 || self.step % e.sensor.period_steps != 0 {
-            return;
-        }
-        let y = e.sensor.read(self.y[0], self.step / e.sensor.period_steps);
+        let y = e.sensor.read(self.y[0], index);
         let known = match e.estimator {
             EstimatorKind::Differentiator => 0.0,
             EstimatorKind::Observer => self.last.g_hat * self.last.u,
@@ -272,6 +282,17 @@ impl TrackingSim {
         est.step(y, e.tau, known);
         self.reading = y;
         self.dyn_.estimate = Some([est.z0, est.z1]);
+    }
+
+    /// Keeps the largest `|x'_hat - x'|` from the settling time on (`x_dot` the truth at `t`).
+    fn note_estimation_error(&mut self, t: f64, x_dot: f64) {
+        let Some((e, est)) = &self.estimation else {
+            return;
+        };
+        if t >= e.settle_time {
+            let err = (est.z1 - x_dot).abs();
+            self.max_estimation_error = Some(self.max_estimation_error.map_or(err, |m| m.max(err)));
+        }
     }
 
     fn observe(&mut self) -> Result<Sample, NoRuleFires> {
@@ -432,13 +453,7 @@ impl TrackingSim {
                 );
             }
             self.metrics.on_step(&s, dt);
-            if let Some((e, est)) = &self.estimation {
-                if s.t >= e.settle_time {
-                    let err = (est.z1 - s.x_dot).abs();
-                    self.max_estimation_error =
-                        Some(self.max_estimation_error.map_or(err, |m: f64| m.max(err)));
-                }
-            }
+            self.note_estimation_error(s.t, s.x_dot);
             if self.step == self.next_record {
                 self.next_record += self.run.record_every;
                 self.record(&s);

@@ -138,3 +138,12 @@ pub const GOLDEN_ABS_DP: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
     "/tests/golden/abs-dry-smc-sensed-dormand-prince.summary.json"
 );
+
+/// The names of every preset of `lab` (`tracking`, `abs`, `vss`).
+pub fn preset_names(lab: &str) -> Vec<String> {
+    smclab::shell::presets::all()
+        .into_iter()
+        .filter(|p| p.config.lab() == lab)
+        .map(|p| p.name)
+        .collect()
+}

@@ -36,8 +36,8 @@ pub(super) struct Adaptive {
     omega_tick: Vec<Option<f64>>,
     /// Per wheel, the commands in flight and the time each reaches the brake.
     in_flight: Vec<VecDeque<(f64, Command)>>,
-    /// Per wheel, its limits over the next step.
-    modes: Vec<WheelMode>,
+    /// Per wheel unit (at most two, as the model's), its limits over the next step.
+    modes: [WheelMode; 2],
     /// Scratch states from the continuous extension.
     y_a: Vec<f64>,
     y_b: Vec<f64>,
@@ -59,7 +59,7 @@ impl Adaptive {
             next_tick: 0,
             omega_tick: vec![None; wheels],
             in_flight: vec![VecDeque::new(); wheels],
-            modes: vec![WheelMode::default(); wheels],
+            modes: [WheelMode::default(); 2],
             y_a: vec![0.0; len],
             y_b: vec![0.0; len],
             dy: vec![0.0; len],
@@ -146,12 +146,12 @@ impl AbsSim {
         }
         // A road segment's start, the stop, a rolling wheel reaching zero or a free pressure
         // reaching a limit inside the step: cut the step there.
-        let modes = a.modes.clone();
+        let modes = a.modes;
         let crossed = |sim: &Self, t: f64, y: &[f64]| {
             let upper = sim.run.driver.pressure_at(t);
             sim.model.road.index_at(y[0]) != segment0
                 || y[1] < sim.run.stop_speed
-                || modes.iter().enumerate().any(|(w, m)| {
+                || modes[..sim.model.wheels].iter().enumerate().any(|(w, m)| {
                     let base = GLOBAL + PER_WHEEL * w;
                     (!m.locked && y[base] <= 0.0)
                         || (!m.floor && y[base + 1] < 0.0)
@@ -185,7 +185,7 @@ impl AbsSim {
         // The wheels' modes for the next step: one at zero locks, one turning again rolls; a
         // pressure at a limit stays there until its rate leaves it.
         let upper = self.run.driver.pressure_at(a.t);
-        for (w, m) in a.modes.iter_mut().enumerate() {
+        for (w, m) in a.modes.iter_mut().enumerate().take(self.model.wheels) {
             let base = GLOBAL + PER_WHEEL * w;
             let was = *m;
             m.locked = self.y[base] <= 0.0;

@@ -161,38 +161,24 @@ impl TrackingSim {
     /// controller's sample when one is due, the levels of `w` and `eta` over the segment, and
     /// where it ends.
     fn begin_segment(&mut self) {
-        let Some(a) = self.adaptive.as_deref_mut() else {
+        let Some(a) = self.adaptive.as_deref() else {
             return;
         };
-        let t = a.t;
+        let (t, mut next_reading, mut next_sample) = (a.t, a.next_reading, a.next_sample);
         let dt = self.run.dt;
         let mut end = self.run.t_end;
-        if let Some((e, est)) = self.estimation.as_mut() {
+        if let Some((e, _)) = self.estimation.as_ref() {
             let period = e.sensor.period_steps as f64 * dt;
-            let due = a.next_reading as f64 * period;
-            if t >= due * (1.0 - 1e-12) {
-                let y = e.sensor.read(self.y[0], a.next_reading);
-                let known = match e.estimator {
-                    crate::tracking::estimation::EstimatorKind::Differentiator => 0.0,
-                    crate::tracking::estimation::EstimatorKind::Observer => {
-                        self.last.g_hat * self.last.u
-                    }
-                };
-                est.step(y, e.tau, known);
-                self.reading = y;
-                self.dyn_.estimate = Some([est.z0, est.z1]);
-                a.next_reading += 1;
-                if t >= e.settle_time {
-                    let err = (est.z1 - self.y[1]).abs();
-                    self.max_estimation_error =
-                        Some(self.max_estimation_error.map_or(err, |m: f64| m.max(err)));
-                }
+            if t >= next_reading as f64 * period * (1.0 - 1e-12) {
+                self.take_reading(next_reading);
+                self.note_estimation_error(t, self.y[1]);
+                next_reading += 1;
             }
-            end = end.min(a.next_reading as f64 * period);
+            end = end.min(next_reading as f64 * period);
         }
         if let Some(n) = self.hold_steps {
             let period = n as f64 * dt;
-            let due = a.next_sample as f64 * period;
+            let due = next_sample as f64 * period;
             if t >= due * (1.0 - 1e-12) - 1e-15 {
                 let (y_head, theta) = self.rk.at_rest(&self.y);
                 let result = with_law!(&mut self.controller, law => self.dyn_.sample_controller(
@@ -207,19 +193,21 @@ impl TrackingSim {
                     self.diverge_no_rule(e);
                     return;
                 }
-                a.next_sample += 1;
+                next_sample += 1;
             }
-            end = end.min(a.next_sample as f64 * period);
+            end = end.min(next_sample as f64 * period);
         }
         if let Reference::Model { w, .. } = &self.dyn_.reference {
             end = end.min(next_switch(w, t));
         }
         end = end.min(next_switch(&self.dyn_.disturbance, t));
-        a.seg_end = end;
         self.dyn_.held_w = Default::default();
         self.dyn_.held_eta = Default::default();
         self.dyn_.begin_step(0.5 * (t + end));
-        a.dp.restart();
+        if let Some(a) = self.adaptive.as_deref_mut() {
+            (a.next_reading, a.next_sample, a.seg_end) = (next_reading, next_sample, end);
+            a.dp.restart();
+        }
     }
 
     /// One accepted error-controlled step (with a new segment first when one is due).
@@ -243,11 +231,6 @@ impl TrackingSim {
             }
             a.next_row += 1;
         }
-        let start = self
-            .run
-            .modified_sigma
-            .then(|| self.observe_at(t0, None).ok())
-            .flatten();
         let held = self.hold_steps.map(|_| &self.held);
         let (dyn_, rk, y, scratch) = (&mut self.dyn_, &self.rk, &mut self.y, &mut self.scratch);
         let seg_end = a.seg_end;
@@ -328,7 +311,10 @@ impl TrackingSim {
         if clamped {
             a.dp.restart();
         }
-        if let (Some(s), true) = (start, self.run.modified_sigma) {
+        if self.run.modified_sigma {
+            // The step's first stage is its start (evaluated afresh: chi changed after the
+            // last step, which restarted the integration).
+            let s = start_sample.unwrap_or(self.last);
             self.dyn_.chi = chi_step(self.dyn_.chi, self.mu + s.k_s, h, s.g_hat, s.u - s.u_cmd);
             a.dp.restart();
         }
@@ -348,13 +334,7 @@ impl TrackingSim {
             self.metrics.add_energy(h * sum);
             self.metrics.on_step_maxima(&s);
             // The estimate against the truth over the sensor period, up to the next reading.
-            if let Some((e, est)) = &self.estimation {
-                if s.t >= e.settle_time {
-                    let err = (est.z1 - s.x_dot).abs();
-                    self.max_estimation_error =
-                        Some(self.max_estimation_error.map_or(err, |m: f64| m.max(err)));
-                }
-            }
+            self.note_estimation_error(s.t, s.x_dot);
             self.last = s;
         }
         let done = a.t >= self.run.t_end * (1.0 - 1e-12);
