@@ -125,25 +125,86 @@ fn the_prediction_is_refused_for_the_valve_laws_and_its_slope_is_checked() {
 
 /// The best ratio over the delay-compensated laws on `surface` at T_d = 50 ms with realistic
 /// sensors (`window`: the slope regression's, None for the default), with or without the
-/// prediction.
+/// prediction, without the low-speed hold.
 fn best_sensed(surface: &str, predictor: bool, window: Option<f64>) -> f64 {
+    best_sensed_with(surface, predictor, window, 0.0, 1)
+}
+
+/// [`best_sensed`] with the low-speed hold below `hold` m/s and the sensors' seed `seed`.
+fn best_sensed_with(
+    surface: &str,
+    predictor: bool,
+    window: Option<f64>,
+    hold: f64,
+    seed: u64,
+) -> f64 {
     ["sliding_mode", "fuzzy", "optimum_search", "surface_id"]
         .iter()
         .map(|kind| {
-            let config = abs_preset(
-                "abs-dry-smc",
-                &[
-                    ("road.0.surface", json!(surface)),
-                    ("brake.delay", json!(0.05)),
-                    ("controller.kind", json!(kind)),
-                    ("controller.predictor", json!(predictor)),
-                    ("controller.predictor_slope_window", json!(window)),
-                    ("sensors", json!("realistic")),
-                ],
-            );
-            run_abs(&config).1.ratio_to_ideal.unwrap()
+            sensed_run(surface, kind, predictor, window, hold, seed)
+                .ratio_to_ideal
+                .unwrap()
         })
         .fold(f64::INFINITY, f64::min)
+}
+
+/// One run of `kind` on `surface` at T_d = 50 ms with realistic sensors of seed `seed`.
+fn sensed_run(
+    surface: &str,
+    kind: &str,
+    predictor: bool,
+    window: Option<f64>,
+    hold: f64,
+    seed: u64,
+) -> smclab::abs::summary::AbsSummary {
+    let config = abs_preset(
+        "abs-dry-smc",
+        &[
+            ("road.0.surface", json!(surface)),
+            ("brake.delay", json!(0.05)),
+            ("controller.kind", json!(kind)),
+            ("controller.predictor", json!(predictor)),
+            ("controller.predictor_slope_window", json!(window)),
+            ("controller.hold_speed", json!(hold)),
+            ("sensors", json!({ "seed": seed })),
+        ],
+    );
+    run_abs(&config).1
+}
+
+#[test]
+fn the_low_speed_hold_keeps_the_sensed_wheel_rolling_and_brings_wet_asphalt_within_5_percent() {
+    let hold = smclab::abs::presets::PREDICTED_HOLD_SPEED;
+    // Without the hold the identifying law's wheel locks near 3 m/s and stays locked to the
+    // cut-out (the observer's tyre torque goes stale once the tone wheel is silent); with it
+    // the wheel rolls on at 95 % of the average pressure.
+    let without = sensed_run("asphalt_wet", "surface_id", true, None, 0.0, 1);
+    let with = sensed_run("asphalt_wet", "surface_id", true, None, hold, 1);
+    assert!(
+        without.lock_time_s.unwrap() > 0.1,
+        "{:?}",
+        without.lock_time_s
+    );
+    assert_eq!(with.lock_time_s, None);
+    assert!(with.ratio_to_ideal.unwrap() < without.ratio_to_ideal.unwrap() - 0.004);
+    // The best of the four laws on wet asphalt at 50 ms, over the sensors' seeds 1 to 8:
+    // 1.051-1.059 (median 1.056) without the hold, within 5 % in the median with it.
+    let mut ratios: Vec<f64> = (1..=8)
+        .map(|seed| best_sensed_with("asphalt_wet", true, None, hold, seed))
+        .collect();
+    ratios.sort_by(f64::total_cmp);
+    let median = (ratios[3] + ratios[4]) / 2.0;
+    assert!(median < 1.05, "median {median} over {ratios:?}");
+    assert!(ratios[0] < 1.05 && ratios[7] < 1.055, "{ratios:?}");
+    assert!(best_sensed_with("asphalt_wet", true, None, hold, 1) < 1.05);
+    // It gains on dry asphalt and snow too (dry keeps the dead time's floor above 5 %).
+    for surface in ["asphalt_dry", "snow"] {
+        let (a, b) = (
+            best_sensed_with(surface, true, None, 0.0, 1),
+            best_sensed_with(surface, true, None, hold, 1),
+        );
+        assert!(b < a, "{surface}: {a} -> {b}");
+    }
 }
 
 #[test]
@@ -168,4 +229,37 @@ fn on_sensed_signals_the_prediction_needs_its_slope_regressed() {
             "{surface}: {without} -> {regressed}"
         );
     }
+}
+
+#[test]
+fn the_hold_settings_have_named_errors_and_no_hold_without_abs() {
+    let refuse = |kind: &str, path: &str, value: serde_json::Value| {
+        let mut v = smclab::shell::presets::find("abs-wet-smc-predictor")
+            .unwrap()
+            .config
+            .to_value();
+        set_path(&mut v, "controller.kind", json!(kind)).unwrap();
+        set_path(&mut v, "controller.predictor", json!(false)).unwrap();
+        set_path(&mut v, path, value).unwrap();
+        LabConfig::from_value(v)
+            .and_then(|c| c.validate())
+            .expect_err("refused")
+            .to_string()
+    };
+    assert_eq!(
+        refuse("sliding_mode", "controller.hold_speed", json!(-1)),
+        "controller.hold_speed must be in [0, 30], got -1"
+    );
+    assert_eq!(
+        refuse("fuzzy", "controller.hold_fraction", json!(1.5)),
+        "controller.hold_fraction must be in [0.1, 1], got 1.5"
+    );
+    assert_eq!(
+        refuse("bang_bang", "controller.hold_release_slip", json!(0)),
+        "controller.hold_release_slip must be in [0.01, 1], got 0"
+    );
+    assert_eq!(
+        refuse("none", "controller.hold_speed", json!(6)),
+        "controller.hold_speed must be 0 without ABS (kind none), got 6"
+    );
 }

@@ -197,6 +197,8 @@ pub struct AbsModel {
     pub predictor_slope: f64,
     /// The predictor's slope regression window, s (0: successive differences).
     pub predictor_slope_window: f64,
+    /// The low-speed pressure hold, when on.
+    pub hold: Option<super::low_speed_hold::HoldSettings>,
     /// What the laws sense.
     pub sensors: SensorsConfig,
     /// The error-controlled integrator's tolerances; None for fixed-step RK4.
@@ -314,6 +316,7 @@ impl AbsConfig {
                 None if self.sensors.is_ideal() => 0.0,
                 None => SENSED_SLOPE_WINDOW,
             },
+            hold: self.controller.hold()?,
             sensors: {
                 self.sensors.validate()?;
                 self.sensors.clone()

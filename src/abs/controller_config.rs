@@ -8,6 +8,7 @@ use super::controller::{
     AbsController, BangBang, FuzzyAbs, InnerLaw, OptimumSearch, Phase, RuleBased, SlidingModeAbs,
     SurfaceId, DEFAULT_TABLE,
 };
+use super::low_speed_hold::HoldSettings;
 use crate::error::{check, ConfigError};
 
 /// Which ABS law.
@@ -119,6 +120,24 @@ pub struct AbsControllerConfig {
     /// realistic ones, whose successive differences are mostly noise.
     #[serde(default)]
     pub predictor_slope_window: Option<f64>,
+    /// The low-speed pressure hold ([`crate::abs::low_speed_hold`]): below this speed, m/s,
+    /// the law hands over to a held pressure (0: off).
+    #[serde(default)]
+    pub hold_speed: f64,
+    /// The held share of the average pressure above the hold speed.
+    #[serde(default = "default_hold_fraction")]
+    pub hold_fraction: f64,
+    /// A slip reading above this releases the hold to half its pressure.
+    #[serde(default = "default_hold_release_slip")]
+    pub hold_release_slip: f64,
+}
+
+fn default_hold_fraction() -> f64 {
+    0.95
+}
+
+fn default_hold_release_slip() -> f64 {
+    0.3
 }
 
 fn default_id_method() -> IdMethod {
@@ -169,6 +188,9 @@ impl Default for AbsControllerConfig {
             predictor: false,
             predictor_slope: default_predictor_slope(),
             predictor_slope_window: None,
+            hold_speed: 0.0,
+            hold_fraction: default_hold_fraction(),
+            hold_release_slip: default_hold_release_slip(),
         }
     }
 }
@@ -182,6 +204,29 @@ impl AbsControllerConfig {
             0.0,
             200.0,
         )
+    }
+
+    /// The low-speed hold's settings, checked in either setting; None when it is off.
+    pub(super) fn hold(&self) -> Result<Option<HoldSettings>, ConfigError> {
+        let c = self;
+        let speed = check::within("controller.hold_speed", c.hold_speed, 0.0, 30.0)?;
+        let settings = HoldSettings {
+            speed,
+            fraction: check::within("controller.hold_fraction", c.hold_fraction, 0.1, 1.0)?,
+            release_slip: check::within(
+                "controller.hold_release_slip",
+                c.hold_release_slip,
+                0.01,
+                1.0,
+            )?,
+        };
+        if speed > 0.0 && c.kind == AbsKind::None {
+            return Err(ConfigError::new(
+                "controller.hold_speed",
+                format!("must be 0 without ABS (kind none), got {speed}"),
+            ));
+        }
+        Ok((speed > 0.0).then_some(settings))
     }
 
     /// The predictor setting, for the slip laws (the valve laws' rate

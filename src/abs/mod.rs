@@ -8,6 +8,7 @@ pub mod controller;
 pub mod controller_config;
 pub mod curve_fit;
 pub mod friction;
+pub mod low_speed_hold;
 pub mod predictor;
 pub mod presets;
 pub mod road;

@@ -96,13 +96,18 @@ pub fn sensed(surface: &str, kind: AbsKind) -> AbsConfig {
 }
 
 /// `abs-<surface>-smc-predictor` and `-fuzzy-predictor`: [`base`] at T_d = 50 ms with the law
-/// seeing the wheel predicted over the delay.
+/// seeing the wheel predicted over the delay, and the low-speed hold below 6 m/s (at 50 ms the
+/// law falls behind the wheel at low speed: docs/abs-lab.md).
 pub fn predicted(surface: &str, kind: AbsKind) -> AbsConfig {
     let mut c = base(surface, kind);
     c.brake.delay = 0.05;
     c.controller.predictor = true;
+    c.controller.hold_speed = PREDICTED_HOLD_SPEED;
     c
 }
+
+/// The low-speed hold's speed in the predictor presets, m/s.
+pub const PREDICTED_HOLD_SPEED: f64 = 6.0;
 
 /// `abs-<surface>-<controller>`, and with `-2axle` the two-axle vehicle.
 pub fn surface_controller(surface: &str, kind: AbsKind, two_axle: bool) -> AbsConfig {

@@ -10,6 +10,15 @@ const LAW: &str = "Controller (charted lane)";
 const RUN: &str = "Run";
 const VEHICLE: &str = "Vehicle";
 const SENSORS: &str = "Sensors";
+/// Every ABS law (the low-speed hold is for all but `none`).
+const ABS_LAWS: &[&str] = &[
+    "bang_bang",
+    "rule_based",
+    "fuzzy",
+    "sliding_mode",
+    "optimum_search",
+    "surface_id",
+];
 
 /// The ABS laws with their labels, in the order the page lists its lanes.
 pub const CONTROLLERS: &[(&str, &str)] = &[
@@ -242,6 +251,22 @@ pub fn schema() -> LabSchema {
             .within(0.0, 10.0)
             .help("the slope from a regression over this window (0: successive samples; none: 0 with ideal sensors, 0.03 s with realistic ones)")
             .when(vec![is_true("controller.predictor")])
+            .group(l),
+        number("controller.hold_speed", "hold below")
+            .unit("m/s")
+            .within(0.0, 30.0)
+            .help("the low-speed hold: below this speed the law hands over to a held share of the pressure it averaged above it (0: off)")
+            .when(vec![is("controller.kind", ABS_LAWS)])
+            .group(l),
+        number("controller.hold_fraction", "hold share")
+            .within(0.1, 1.0)
+            .help("the held share of the average pressure")
+            .when(vec![is("controller.kind", ABS_LAWS)])
+            .group(l),
+        number("controller.hold_release_slip", "hold release λ")
+            .within(0.01, 1.0)
+            .help("a slip reading above this releases the hold to half its pressure")
+            .when(vec![is("controller.kind", ABS_LAWS)])
             .group(l),
         field("controller.id_method", "identify by", FieldKind::Select)
             .options(&[

@@ -5,6 +5,7 @@
 use super::brake::{Command, DelayLine};
 use super::config::{AbsConfig, AbsModel, Driver};
 use super::controller::{AbsController, Measurement};
+use super::low_speed_hold::LowSpeedHold;
 use super::predictor::Predictor;
 use super::sensors::Sensors;
 use super::summary::WheelMetrics;
@@ -51,6 +52,8 @@ pub struct AbsSim {
     delay: Vec<DelayLine>,
     /// Per wheel, the prediction over the delay in front of its law, when in use.
     predictors: Vec<Option<Predictor>>,
+    /// Per wheel, the low-speed pressure hold, when in use.
+    holds: Vec<Option<LowSpeedHold>>,
     /// The realistic sensors (None: the laws see the truth).
     sensors: Option<Sensors>,
     /// The largest `|v_ref - v|` at a controller sample while ABS was active, m/s.
@@ -153,6 +156,7 @@ impl AbsSim {
                     })
                 })
                 .collect(),
+            holds: (0..wheels).map(|_| m.hold.map(LowSpeedHold::new)).collect(),
             sensors: Sensors::new(
                 &m.sensors,
                 wheels,
@@ -347,15 +351,17 @@ impl AbsSim {
             }
         }
         let active = self.abs_active();
+        let v_seen = self.speed_seen();
         for w in 0..self.model.wheels {
             let mut m = self.measurement(w, upper);
             if let Some(p) = &mut self.predictors[w] {
                 m = p.predict(&m);
             }
-            self.current[w] = if active {
-                self.controllers[w].command(&m)
-            } else {
-                Command::Pressure(upper)
+            let law = &mut self.controllers[w];
+            self.current[w] = match (&mut self.holds[w], active) {
+                (_, false) => Command::Pressure(upper),
+                (None, true) => law.command(&m),
+                (Some(h), true) => h.command(&m, v_seen, || law.command(&m)),
             };
             if let Some(p) = &mut self.predictors[w] {
                 p.push(self.current[w]);

@@ -32,6 +32,8 @@ pub struct WheelSummary {
     pub fitted_curve: Option<[f64; 3]>,
     /// The optimum slip of the fitted curve, when it fits.
     pub fitted_optimum_slip: Option<f64>,
+    /// When the low-speed hold took over this wheel, s; null when it did not (or is off).
+    pub hold_since_s: Option<f64>,
 }
 
 /// Metrics of a whole run.
@@ -143,6 +145,7 @@ impl WheelMetrics {
             final_target_slip: None,
             fitted_curve: None,
             fitted_optimum_slip: None,
+            hold_since_s: None,
         }
     }
 }

@@ -138,7 +138,10 @@ export const absLab = {
       const fitted = runs.some((r) => (r.summary.wheels ?? []).some((w) => w.fitted_optimum_slip !== null && w.fitted_optimum_slip !== undefined));
       // Under the error-controlled integrator, a column for its steps and rejections.
       const adaptive = runs.some((r) => (r.summary.rejected_steps ?? 0) > 0);
-      const heads = ['lane', 'distance', 'ratio to ideal', 'time', 'lock time', 'cycles', 'μ used', ...(sensed ? ['max |v_ref − v|'] : []), ...(fitted ? ['fitted λ*'] : []), ...(adaptive ? ['steps (rejected)'] : [])];
+      // With the low-speed hold, when it took over (the first wheel).
+      const holdSince = (s) => (s.wheels ?? []).map((w) => w.hold_since_s).filter((v) => v !== null && v !== undefined);
+      const held = runs.some((r) => holdSince(r.summary).length > 0);
+      const heads = ['lane', 'distance', 'ratio to ideal', 'time', 'lock time', 'cycles', 'μ used', ...(sensed ? ['max |v_ref − v|'] : []), ...(fitted ? ['fitted λ*'] : []), ...(held ? ['hold from'] : []), ...(adaptive ? ['steps (rejected)'] : [])];
       const head = el('tr', {}, ...heads.map((h) => el('th', { textContent: h })));
       // A row per lane, then one per kept run (its charted lane).
       const kept = pins.map((p) => ({ ...p, time: p.summary.stopping_time_s ?? 0, name: `kept ${p.n} (${label[p.key] ?? p.key})` }));
@@ -160,6 +163,10 @@ export const absLab = {
         if (fitted) {
           const slips = (s.wheels ?? []).map((w) => w.fitted_optimum_slip).filter((v) => v !== null && v !== undefined);
           row.append(el('td', { className: 'value fitted-optimum', textContent: slips.length ? slips.map((v) => fmt(v, 3)).join(' / ') : '—' }));
+        }
+        if (held) {
+          const since = holdSince(s);
+          row.append(el('td', { className: 'value hold-since', textContent: since.length ? `${fmt(Math.min(...since), 3)} s` : '—' }));
         }
         if (adaptive) {
           row.append(el('td', { className: 'value steps', textContent: `${fmt(s.steps)} (${fmt(s.rejected_steps ?? 0)})` }));

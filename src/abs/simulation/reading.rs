@@ -117,8 +117,10 @@ impl AbsSim {
             .iter()
             .zip(names)
             .zip(&self.controllers)
-            .map(|((m, n), c)| {
+            .zip(&self.holds)
+            .map(|(((m, n), c), h)| {
                 let mut s = m.summary(n);
+                s.hold_since_s = h.as_ref().and_then(|h| h.since());
                 s.identified_surface = c.identified().map(str::to_string);
                 s.final_target_slip = c.target_slip();
                 let fitted = c.fitted();
