@@ -1,8 +1,11 @@
 //! The error-controlled integrator in the ABS lab (issue 14, part 1): its breakpoints are the
 //! controller samples, the commands arriving through the delay line, a road segment's start,
-//! the stop, a wheel locking and a pressure at a limit. Every ABS preset stops within 0.5 % of
-//! the fixed step's distance and is within 1 % of RK4 at `dt / 10` in the headline metrics,
-//! in several times fewer steps, and a run is the same however it is advanced.
+//! the stop, a wheel locking and a pressure at a limit. On the model (every ABS preset with
+//! ideal sensing) it stops within 0.5 % of the fixed step's distance and is within 1 % of RK4
+//! at `dt / 10` in the headline metrics, in several times fewer steps. With the presets' own
+//! realistic sensors a stop moves with the instants the tone wheels' edges fall at, whatever
+//! integrates it (RK4 at `dt` is up to 4.4 % from RK4 at `dt / 10`); there the error-controlled
+//! run is the closer of the two. A run is the same however it is advanced.
 
 mod common;
 
@@ -17,6 +20,29 @@ fn adaptive(name: &str) -> AbsSummary {
         &[("integrator.method", json!("dormand_prince"))],
     ))
     .1
+}
+
+/// The preset `name` with ideal sensing (the model alone) and `edits`.
+fn on_the_model(name: &str, edits: &[(&str, serde_json::Value)]) -> AbsSummary {
+    let mut all = vec![("sensors", json!("ideal"))];
+    all.extend(edits.iter().cloned());
+    run_abs(&abs_preset(name, &all)).1
+}
+
+/// RK4 at a tenth of the preset's step (and as many rows).
+fn tenth(name: &str, edits: &[(&str, serde_json::Value)]) -> AbsSummary {
+    let c = abs_preset(name, &[]);
+    let mut all = vec![
+        ("dt", json!(c.dt / 10.0)),
+        ("record_every", json!(c.record_every * 10)),
+    ];
+    all.extend(edits.iter().cloned());
+    run_abs(&abs_preset(name, &all)).1
+}
+
+/// The edit that chooses Dormand-Prince.
+fn dp() -> (&'static str, serde_json::Value) {
+    ("integrator.method", json!("dormand_prince"))
 }
 
 fn rel(a: Option<f64>, b: Option<f64>) -> f64 {
@@ -34,8 +60,8 @@ fn every_abs_preset_stops_within_half_a_percent_of_the_fixed_step() {
     let failures: Vec<String> = names
         .par_iter()
         .filter_map(|name| {
-            let f = run_abs(&abs_preset(name, &[])).1;
-            let a = adaptive(name);
+            let f = on_the_model(name, &[]);
+            let a = on_the_model(name, &[dp()]);
             let d = rel(a.stopping_distance_m, f.stopping_distance_m);
             (d > 0.005 || a.outcome != f.outcome).then(|| {
                 format!(
@@ -55,15 +81,8 @@ fn every_abs_presets_headline_metrics_are_within_1_percent_of_a_tenth_of_the_fix
         .par_iter()
         .flat_map(|name| {
             let c = abs_preset(name, &[]);
-            let fine = run_abs(&abs_preset(
-                name,
-                &[
-                    ("dt", json!(c.dt / 10.0)),
-                    ("record_every", json!(c.record_every * 10)),
-                ],
-            ))
-            .1;
-            let a = adaptive(name);
+            let fine = tenth(name, &[("sensors", json!("ideal"))]);
+            let a = on_the_model(name, &[dp()]);
             let mut out = Vec::new();
             // Several times fewer steps than RK4 at dt, where the controller samples less
             // often than every step (the MathWorks wheel samples at every dt).
@@ -96,6 +115,34 @@ fn every_abs_presets_headline_metrics_are_within_1_percent_of_a_tenth_of_the_fix
         })
         .collect();
     assert!(failures.is_empty(), "{failures:#?}");
+}
+
+#[test]
+fn with_realistic_sensors_the_error_controlled_stop_is_closer_to_the_fine_one_than_rk4s() {
+    // Over every ABS preset as it is: the distance of Dormand-Prince and of RK4 at dt from RK4
+    // at dt / 10. Measured: RK4 at dt up to 4.4 % (abs-snow-fuzzy), Dormand-Prince up to
+    // 1.24 % (abs-dry-fuzzy, where RK4 at dt / 5, dt / 10, dt / 20 and dt / 40 themselves
+    // spread over 1.3 %).
+    let names = common::preset_names("abs");
+    let gaps: Vec<(String, f64, f64)> = names
+        .par_iter()
+        .map(|name| {
+            let fine = tenth(name, &[]).stopping_distance_m;
+            let rk4 = run_abs(&abs_preset(name, &[])).1.stopping_distance_m;
+            (
+                name.clone(),
+                rel(adaptive(name).stopping_distance_m, fine),
+                rel(rk4, fine),
+            )
+        })
+        .collect();
+    let max = |f: fn(&(String, f64, f64)) -> f64| gaps.iter().map(f).fold(0.0, f64::max);
+    let (worst_dp, worst_rk4) = (max(|g| g.1), max(|g| g.2));
+    assert!(worst_dp < worst_rk4, "{worst_dp} against RK4's {worst_rk4}");
+    let mean = |f: fn(&(String, f64, f64)) -> f64| gaps.iter().map(f).sum::<f64>();
+    assert!(mean(|g| g.1) < mean(|g| g.2));
+    let far: Vec<_> = gaps.iter().filter(|g| g.1 > 0.015).collect();
+    assert!(far.is_empty(), "{far:#?}");
 }
 
 #[test]

@@ -1,7 +1,8 @@
 //! Delay compensation (issue 11, part 3): the sliding-mode and the fuzzy law fed the wheel
-//! predicted over the transport delay. At T_d = 50 ms it brings both within 5 % of ideal on
-//! wet asphalt and snow, and within 1 % of the dead time's floor on dry asphalt; on no
-//! surface does it cost more than half a per cent.
+//! predicted over the transport delay. On the true state, at T_d = 50 ms it brings both
+//! within 5 % of ideal on wet asphalt and snow, and within 1 % of the dead time's floor on dry
+//! asphalt; on no surface does it cost more than half a per cent. With realistic sensors it
+//! needs its slope regressed, and the low-speed hold brings wet asphalt within 5 %.
 
 mod common;
 
@@ -9,6 +10,8 @@ use common::{abs_preset, run_abs};
 use serde_json::json;
 use smclab::shell::config::{set_path, LabConfig};
 
+/// The ratio to ideal of `preset` on `surface` with the law reading the true state (ideal
+/// sensing, no low-speed hold: the prediction alone).
 fn ratio(preset: &str, surface: &str, delay: f64, predictor: bool) -> f64 {
     let config = abs_preset(
         preset,
@@ -16,6 +19,8 @@ fn ratio(preset: &str, surface: &str, delay: f64, predictor: bool) -> f64 {
             ("road.0.surface", json!(surface)),
             ("brake.delay", json!(delay)),
             ("controller.predictor", json!(predictor)),
+            ("sensors", json!("ideal")),
+            ("controller.hold_speed", json!(0)),
         ],
     );
     run_abs(&config).1.ratio_to_ideal.unwrap()
@@ -41,7 +46,7 @@ fn on_dry_asphalt_the_prediction_comes_within_1_percent_of_the_dead_times_floor(
     // Nothing the controller does acts before T_d: against the run at 5 ms, the car covers
     // v0 (50 - 5) ms more at full speed, 1.25 m, 3.7 % of the 33.6 m ideal. That floor is
     // above the issue's 5 %.
-    let config = abs_preset("abs-dry-smc", &[]);
+    let config = abs_preset("abs-dry-smc-ideal", &[]);
     let (_, at_5ms) = run_abs(&config);
     let v0 = config.v0_kmh / 3.6;
     let floor = (at_5ms.stopping_distance_m.unwrap() + v0 * 0.045) / at_5ms.ideal_distance_m;
@@ -188,7 +193,8 @@ fn the_low_speed_hold_keeps_the_sensed_wheel_rolling_and_brings_wet_asphalt_with
     assert_eq!(with.lock_time_s, None);
     assert!(with.ratio_to_ideal.unwrap() < without.ratio_to_ideal.unwrap() - 0.004);
     // The best of the four laws on wet asphalt at 50 ms, over the sensors' seeds 1 to 8:
-    // 1.051-1.059 (median 1.056) without the hold, within 5 % in the median with it.
+    // 1.054-1.061 (median 1.058) without the hold; with it 1.048-1.051, median 1.0495, within
+    // 5 % at the target's edge.
     let mut ratios: Vec<f64> = (1..=8)
         .map(|seed| best_sensed_with("asphalt_wet", true, None, hold, seed))
         .collect();
@@ -209,11 +215,11 @@ fn the_low_speed_hold_keeps_the_sensed_wheel_rolling_and_brings_wet_asphalt_with
 
 #[test]
 fn on_sensed_signals_the_prediction_needs_its_slope_regressed() {
-    // With realistic sensors at T_d = 50 ms, the best of the four laws: without the
-    // prediction 1.116 (dry asphalt), 1.136 (wet), 1.153 (snow); with it and the slope by
-    // successive differences (the ideal-sensor estimate) worse, 1.16-1.38; with the slope
-    // regressed over 0.03 s (the default for sensed signals) 1.085 (the dead time's floor is
-    // 1.064), 1.054 and 1.026: within 5 % on snow, not yet on wet asphalt.
+    // With realistic sensors at T_d = 50 ms, the best of the four laws without the low-speed
+    // hold: without the prediction 1.116 (dry asphalt), 1.137 (wet), 1.141 (snow); with it
+    // and the slope by successive differences (the ideal-sensor estimate) worse, 1.20-1.42;
+    // with the slope regressed over 0.03 s (the default for sensed signals) 1.085 (the dead
+    // time's floor is 1.064), 1.054 and 1.027: within 5 % on snow; wet asphalt needs the hold.
     for (surface, target) in [("asphalt_dry", 1.09), ("asphalt_wet", 1.06), ("snow", 1.03)] {
         let without = best_sensed(surface, false, None);
         let differences = best_sensed(surface, true, Some(0.0));
@@ -232,7 +238,7 @@ fn on_sensed_signals_the_prediction_needs_its_slope_regressed() {
 }
 
 #[test]
-fn the_hold_settings_have_named_errors_and_no_hold_without_abs() {
+fn the_hold_settings_have_named_errors_and_there_is_no_hold_without_abs() {
     let refuse = |kind: &str, path: &str, value: serde_json::Value| {
         let mut v = smclab::shell::presets::find("abs-wet-smc-predictor")
             .unwrap()
@@ -258,8 +264,20 @@ fn the_hold_settings_have_named_errors_and_no_hold_without_abs() {
         refuse("bang_bang", "controller.hold_release_slip", json!(0)),
         "controller.hold_release_slip must be in [0.01, 1], got 0"
     );
+    // Without ABS the hold does not apply: the lanes switch `kind` and keep their settings.
+    let mut v = smclab::shell::presets::find("abs-wet-smc-predictor")
+        .unwrap()
+        .config
+        .to_value();
+    set_path(&mut v, "controller.kind", json!("none")).unwrap();
+    set_path(&mut v, "controller.predictor", json!(false)).unwrap();
+    let none = LabConfig::from_value(v).unwrap();
+    let locked = run_abs(&abs_preset("abs-wet-none", &[("brake.delay", json!(0.05))])).1;
+    let LabConfig::Abs(none) = none else {
+        panic!("an ABS config")
+    };
     assert_eq!(
-        refuse("none", "controller.hold_speed", json!(6)),
-        "controller.hold_speed must be 0 without ABS (kind none), got 6"
+        run_abs(&none).1.stopping_distance_m,
+        locked.stopping_distance_m
     );
 }

@@ -37,14 +37,22 @@ fn the_sensed_preset_stops_within_3_percent_and_reports_its_speed_error() {
 
 #[test]
 fn ideal_sensing_estimates_nothing() {
-    let s = run_abs(&abs_preset("abs-dry-smc", &[])).1;
+    let s = run_abs(&abs_preset("abs-dry-smc-ideal", &[])).1;
     assert_eq!(s.estimated_speed_max_error, None);
+    // The presets sense by default; switched to ideal (and the hold off) they are the
+    // ideal preset.
     let s2 = run_abs(&abs_preset(
-        "abs-dry-smc-sensed",
-        &[("sensors", json!("ideal"))],
+        "abs-dry-smc",
+        &[
+            ("sensors", json!("ideal")),
+            ("controller.hold_speed", json!(0)),
+        ],
     ))
     .1;
-    assert_eq!(s2.stopping_distance_m, s.stopping_distance_m);
+    assert_eq!(s2, s);
+    let sensed = run_abs(&abs_preset("abs-dry-smc", &[])).1;
+    assert!(sensed.estimated_speed_max_error.unwrap() > 0.0);
+    assert_eq!(sensed, run_abs(&abs_preset("abs-dry-smc-sensed", &[])).1);
 }
 
 #[test]

@@ -206,7 +206,8 @@ impl AbsControllerConfig {
         )
     }
 
-    /// The low-speed hold's settings, checked in either setting; None when it is off.
+    /// The low-speed hold's settings, checked in either setting; None when it is off or there
+    /// is no ABS (kind `none`).
     pub(super) fn hold(&self) -> Result<Option<HoldSettings>, ConfigError> {
         let c = self;
         let speed = check::within("controller.hold_speed", c.hold_speed, 0.0, 30.0)?;
@@ -220,13 +221,8 @@ impl AbsControllerConfig {
                 1.0,
             )?,
         };
-        if speed > 0.0 && c.kind == AbsKind::None {
-            return Err(ConfigError::new(
-                "controller.hold_speed",
-                format!("must be 0 without ABS (kind none), got {speed}"),
-            ));
-        }
-        Ok((speed > 0.0).then_some(settings))
+        // Without ABS there is no law to hand over from: the driver's pressure goes through.
+        Ok((speed > 0.0 && c.kind != AbsKind::None).then_some(settings))
     }
 
     /// The predictor setting, for the slip laws (the valve laws' rate

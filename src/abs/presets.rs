@@ -31,7 +31,7 @@ pub const CONTROLLER_NAMES: [(&str, AbsKind); 7] = [
 ];
 
 /// A passenger car of 1500 kg from 100 km/h on `surface`, quarter car, tau = 10 ms,
-/// T_d = 5 ms, the driver stepping to 150 bar, `kind` on every wheel, ideal sensors.
+/// T_d = 5 ms, the driver stepping to 150 bar, `kind` on every wheel, realistic sensors.
 pub fn base(surface: &str, kind: AbsKind) -> AbsConfig {
     AbsConfig {
         v0_kmh: 100.0,
@@ -77,22 +77,29 @@ pub fn base(surface: &str, kind: AbsKind) -> AbsConfig {
         },
         controller: AbsControllerConfig {
             kind,
+            hold_speed: SENSED_HOLD_SPEED,
             ..AbsControllerConfig::default()
         },
-        // Ideal sensing until the laws meet the report's claims with realistic sensors too
-        // (docs/abs-sensors.md); `sensed` switches them on.
-        sensors: SensorsConfig::ideal(),
+        // The controllers see only sensed and estimated signals (docs/abs-sensors.md);
+        // `ideal` gives them the true state, for teaching the laws alone.
+        sensors: SensorsConfig::realistic(),
         integrator: Default::default(),
     }
 }
 
-/// [`base`] with the realistic sensors: tone wheels, accelerometer, pressure sensor and the
-/// estimated speed (`abs-dry-smc-sensed`).
+/// [`base`] with the realistic sensors, as every preset has them (`abs-dry-smc-sensed`, kept
+/// by name from before they were the default).
 pub fn sensed(surface: &str, kind: AbsKind) -> AbsConfig {
-    AbsConfig {
-        sensors: SensorsConfig::realistic(),
-        ..base(surface, kind)
-    }
+    base(surface, kind)
+}
+
+/// [`base`] with ideal sensing: the law reads the true state (`abs-dry-smc-ideal`, for
+/// teaching the laws alone).
+pub fn ideal_sensing(surface: &str, kind: AbsKind) -> AbsConfig {
+    let mut c = base(surface, kind);
+    c.sensors = SensorsConfig::ideal();
+    c.controller.hold_speed = 0.0;
+    c
 }
 
 /// `abs-<surface>-smc-predictor` and `-fuzzy-predictor`: [`base`] at T_d = 50 ms with the law
@@ -105,6 +112,10 @@ pub fn predicted(surface: &str, kind: AbsKind) -> AbsConfig {
     c.controller.hold_speed = PREDICTED_HOLD_SPEED;
     c
 }
+
+/// The low-speed hold's speed in the presets with realistic sensors, m/s: below it the tone
+/// wheels' edges come more than 7 ms apart (docs/abs-lab.md).
+pub const SENSED_HOLD_SPEED: f64 = 3.0;
 
 /// The low-speed hold's speed in the predictor presets, m/s.
 pub const PREDICTED_HOLD_SPEED: f64 = 6.0;
@@ -187,5 +198,6 @@ pub fn mathworks(abs: bool) -> AbsConfig {
     c.controller.target_slip = 0.2;
     // The example's controller reads the true slip, so this reference keeps ideal sensing.
     c.sensors = SensorsConfig::ideal();
+    c.controller.hold_speed = 0.0;
     c
 }

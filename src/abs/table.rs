@@ -4,8 +4,8 @@
 
 use serde::Serialize;
 
-use super::presets::{base, CONTROLLER_NAMES, SURFACE_NAMES};
-use super::sensors::{SensorMode, SensorsConfig};
+use super::presets::{base, ideal_sensing, CONTROLLER_NAMES, SURFACE_NAMES};
+use super::sensors::SensorMode;
 use super::simulation::AbsSim;
 
 /// One cell of the table.
@@ -26,15 +26,13 @@ pub struct TableRow {
 /// Runs the whole table (`smclab abs-table [--sensors ideal]`).
 pub fn abs_table(sensors: SensorMode) -> Vec<TableRow> {
     let mut rows = Vec::new();
-    let sensors = match sensors {
-        SensorMode::Ideal => SensorsConfig::ideal(),
-        SensorMode::Realistic => SensorsConfig::realistic(),
-    };
     for (_, surface) in SURFACE_NAMES {
         for (name, kind) in CONTROLLER_NAMES {
-            let config = super::AbsConfig {
-                sensors: sensors.clone(),
-                ..base(surface, kind)
+            // The presets' own settings: realistic sensors with the low-speed hold, or the
+            // laws alone on the true state.
+            let config = match sensors {
+                SensorMode::Realistic => base(surface, kind),
+                SensorMode::Ideal => ideal_sensing(surface, kind),
             };
             let mut sim = AbsSim::new(&config).expect("presets are valid");
             sim.run();

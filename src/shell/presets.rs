@@ -57,8 +57,8 @@ pub fn group_of(name: &str) -> &'static str {
         if rest.ends_with("-predictor") {
             return "Delay compensation, T_d = 50 ms";
         }
-        if rest.ends_with("-sensed") {
-            return "Realistic sensors";
+        if rest.ends_with("-sensed") || rest.ends_with("-ideal") {
+            return "Realistic and ideal sensors";
         }
         let key = if rest.starts_with("cobble-") {
             &rest[..10]
@@ -237,6 +237,11 @@ pub fn all() -> Vec<Preset> {
         "abs-dry-smc-sensed",
         "ABS lab: quarter car from 100 km/h on dry asphalt, sliding mode seeing only sensed signals (48-tooth tone wheel, accelerometer with bias, pressure sensor) and the estimated speed",
         LabConfig::Abs(abs::sensed("asphalt_dry", AbsKind::SlidingMode)),
+    ));
+    out.push(preset(
+        "abs-dry-smc-ideal",
+        "ABS lab: quarter car from 100 km/h on dry asphalt, sliding mode reading the true state (ideal sensors), for teaching the law alone",
+        LabConfig::Abs(abs::ideal_sensing("asphalt_dry", AbsKind::SlidingMode)),
     ));
     out.push(preset(
         "dry-to-ice",

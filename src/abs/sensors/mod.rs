@@ -155,10 +155,17 @@ impl Sensors {
                 && w.fresh(t)
                 && (w.accel(t) * radius - accel).abs() < FREE_ACCEL_TOLERANCE
         });
+        // Each reading is the mean of its last tooth interval, `t - mid` old: brought forward to
+        // now at the car's measured acceleration (while braking), so a stale interval at low
+        // speed does not pull the estimate above the car.
         let fastest = self
             .wheels
             .iter()
-            .map(|w| w.speed(t) * radius)
+            .map(|w| {
+                let (_, _, mid) = w.interval();
+                let stale = (t - mid).max(0.0) * accel.min(0.0);
+                (w.speed(t) * radius + stale).max(0.0)
+            })
             .fold(0.0, f64::max);
         // With the wheels' filters, the car's deceleration from their tyre forces tells the
         // accelerometer's bias.
