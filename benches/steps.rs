@@ -73,7 +73,7 @@ fn abs_rates(runs: usize) -> [Vec<f64>; 2] {
         };
         c
     };
-    let configs = [config("abs-dry-smc"), config("abs-dry-smc-sensed")];
+    let configs = [config("abs-dry-smc-ideal"), config("abs-dry-smc")];
     let mut rates = [Vec::new(), Vec::new()];
     for _ in 0..runs {
         for (r, c) in rates.iter_mut().zip(&configs) {
@@ -118,9 +118,12 @@ fn main() {
         );
     }
     let [ideal, sensed] = abs_rates(runs);
-    println!("abs-dry-smc native (ideal sensors): {}", range(&ideal));
     println!(
-        "abs-dry-smc-sensed native (realistic sensors): {}; {:.2} x the ideal figure (target: \
+        "abs-dry-smc-ideal native (ideal sensors): {}",
+        range(&ideal)
+    );
+    println!(
+        "abs-dry-smc native (realistic sensors): {}; {:.2} x the ideal figure (target: \
          at least 2/3)",
         range(&sensed),
         median(&sensed) / median(&ideal)

@@ -51,10 +51,10 @@ NETWORKS.forEach((name, k) => {
 
 if (!process.env.SMCLAB_BENCH_ONLY) {
   // An ABS run with ideal sensing and with realistic sensors, in turn.
-  const abs = ['abs-dry-smc', 'abs-dry-smc-sensed'].map((n) => presets().find((p) => p.name === n).config);
+  const abs = ['abs-dry-smc-ideal', 'abs-dry-smc'].map((n) => presets().find((p) => p.name === n).config);
   const absRates = abs.map(() => []);
   for (let round = 0; round < RUNS; round++) abs.forEach((c, i) => absRates[i].push(rate(c)));
   const [ideal, sensed] = absRates.map(median);
-  console.log(`abs-dry-smc wasm (ideal sensors): median ${m(ideal)} M steps/s`);
-  console.log(`abs-dry-smc-sensed wasm (realistic sensors): median ${m(sensed)} M steps/s; ${(sensed / ideal).toFixed(2)} x the ideal figure (target: at least 2/3)`);
+  console.log(`abs-dry-smc-ideal wasm (ideal sensors): median ${m(ideal)} M steps/s`);
+  console.log(`abs-dry-smc wasm (realistic sensors): median ${m(sensed)} M steps/s; ${(sensed / ideal).toFixed(2)} x the ideal figure (target: at least 2/3)`);
 }

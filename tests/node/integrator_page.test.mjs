@@ -49,7 +49,7 @@ test('the ABS lanes run under Dormand-Prince too, with a steps column, in a tent
     assert.ok(steps > 500 && steps < 8000, c);
   }
   const distance = await page.textContent('#summary tr[data-key="sliding_mode"] td.distance');
-  assert.match(distance, /^34\.4\d* m$/);
+  assert.match(distance, /^34\.5\d* m$/);
   assert.deepEqual(errors, []);
   await page.close();
 });
