@@ -293,7 +293,7 @@ fn mathworks_abs_on_stops_shorter_and_faster_and_only_off_locks() {
 fn best_controller_within_3_percent_of_ideal_on_every_surface() {
     // With the presets' ideal sensing; realistic sensors are short of it yet on dry
     // cobblestone and snow (tests/abs_sensors.rs, docs/abs-sensors.md).
-    let rows = smclab::abs::table::abs_table(smclab::abs::sensors::SensorMode::Ideal);
+    let rows = smclab::abs::table::abs_table(smclab::abs::sensors::SensorMode::Ideal, false);
     for (_, surface) in smclab::abs::presets::SURFACE_NAMES {
         let best = rows
             .iter()

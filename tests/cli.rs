@@ -51,10 +51,41 @@ fn abs_table_prints_every_surface_and_controller() {
             "stopping_distance_m",
             "ideal_distance_m",
             "ratio_to_ideal",
+            "delay_s",
+            "predictor",
         ] {
             assert!(r.get(k).is_some(), "{k} missing in {r}");
         }
+        assert_eq!(r["delay_s"], 0.005);
+        assert_eq!(r["predictor"], false);
     }
+}
+
+#[test]
+fn abs_table_with_the_predictor_reports_the_50_ms_targets() {
+    // Issue 11's target with realistic sensors: the best law within 5 % at T_d = 50 ms on wet
+    // asphalt and snow; on dry asphalt the dead time's floor (1.064, tests/abs_predictor.rs)
+    // is above 5 %, and the best law is within 2 % of it.
+    let out = smclab(&["abs-table", "--predictor"]);
+    assert!(out.status.success());
+    let rows: Vec<serde_json::Value> = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(rows.len(), 49);
+    let best = |surface: &str| {
+        rows.iter()
+            .filter(|r| r["surface"] == surface && r["controller"] != "none")
+            .map(|r| r["ratio_to_ideal"].as_f64().unwrap())
+            .fold(f64::INFINITY, f64::min)
+    };
+    for r in &rows {
+        assert_eq!(r["delay_s"], 0.05);
+        let slip_law =
+            ["fuzzy", "smc", "search", "id"].contains(&r["controller"].as_str().unwrap());
+        assert_eq!(r["predictor"], slip_law, "{r}");
+    }
+    assert!(best("asphalt_wet") < 1.05, "{}", best("asphalt_wet"));
+    assert!(best("snow") < 1.05, "{}", best("snow"));
+    let dry = best("asphalt_dry");
+    assert!(dry > 1.05 && dry < 1.064 + 0.02, "{dry}");
 }
 
 #[test]

@@ -136,6 +136,10 @@ enum Command {
         /// sensor, estimated speed) or `ideal` (the true state).
         #[arg(long, default_value = "realistic", value_parser = ["realistic", "ideal"])]
         sensors: String,
+        /// At T_d = 50 ms, the slip laws seeing the wheel predicted over the delay (the
+        /// predictor presets' settings; bang-bang, rules and no ABS without it).
+        #[arg(long)]
+        predictor: bool,
     },
 }
 
@@ -238,13 +242,13 @@ fn run(command: Command) -> Result<u8, Failure> {
             set,
         } => return lesson::lesson(&source, step, solution, &set),
         Command::Batch { threads } => return pooled::batch(threads),
-        Command::AbsTable { sensors } => {
+        Command::AbsTable { sensors, predictor } => {
             let mode = if sensors == "ideal" {
                 smclab::abs::sensors::SensorMode::Ideal
             } else {
                 smclab::abs::sensors::SensorMode::Realistic
             };
-            out(&json_text(&smclab::abs::table::abs_table(mode)))
+            out(&json_text(&smclab::abs::table::abs_table(mode, predictor)))
         }
         Command::Sweep {
             source,
