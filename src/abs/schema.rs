@@ -10,16 +10,6 @@ const LAW: &str = "Controller (charted lane)";
 const RUN: &str = "Run";
 const VEHICLE: &str = "Vehicle";
 const SENSORS: &str = "Sensors";
-/// Every ABS law (the low-speed hold is for all but `none`).
-const ABS_LAWS: &[&str] = &[
-    "bang_bang",
-    "rule_based",
-    "fuzzy",
-    "sliding_mode",
-    "optimum_search",
-    "surface_id",
-];
-
 /// The ABS laws with their labels, in the order the page lists its lanes.
 pub const CONTROLLERS: &[(&str, &str)] = &[
     ("none", "no ABS"),
@@ -46,6 +36,16 @@ fn used_by(f: Field, kinds: &[&str]) -> Field {
         ]);
     }
     f
+}
+
+/// Every ABS law but `none` (the low-speed hold's fields).
+fn every_law() -> Vec<Condition> {
+    let laws: Vec<&str> = CONTROLLERS
+        .iter()
+        .map(|(kind, _)| *kind)
+        .filter(|kind| *kind != "none")
+        .collect();
+    vec![is("controller.kind", &laws)]
 }
 
 fn identification() -> Vec<Condition> {
@@ -256,17 +256,17 @@ pub fn schema() -> LabSchema {
             .unit("m/s")
             .within(0.0, 30.0)
             .help("the low-speed hold: below this speed the law hands over to a held share of the pressure it averaged above it (0: off)")
-            .when(vec![is("controller.kind", ABS_LAWS)])
+            .when(every_law())
             .group(l),
         number("controller.hold_fraction", "hold share")
             .within(0.1, 1.0)
             .help("the held share of the average pressure")
-            .when(vec![is("controller.kind", ABS_LAWS)])
+            .when(every_law())
             .group(l),
         number("controller.hold_release_slip", "hold release λ")
             .within(0.01, 1.0)
             .help("a slip reading above this releases the hold to half its pressure")
-            .when(vec![is("controller.kind", ABS_LAWS)])
+            .when(every_law())
             .group(l),
         field("controller.id_method", "identify by", FieldKind::Select)
             .options(&[
