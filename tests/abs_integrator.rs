@@ -210,3 +210,43 @@ fn the_rows_sit_at_the_fixed_steps_times() {
     let v = sim.trace().column_by_name("v").unwrap();
     assert!(*v.last().unwrap() <= c.stop_speed && *v.last().unwrap() > 0.99 * c.stop_speed);
 }
+
+#[test]
+fn a_fixed_step_row_is_the_state_at_its_own_time() {
+    // Each row holds its instant's state and evaluation under either integrator. The fixed
+    // step once wrote a step's start time beside its end state: x then ran v dt = 2.8 mm
+    // ahead of the error-controlled rows, and the first row was not the initial state.
+    let rows = |method: &str| {
+        let c = abs_preset("abs-dry-smc-ideal", &[("integrator.method", json!(method))]);
+        let (sim, _) = run_abs(&c);
+        let col = |n: &str| sim.trace().column_by_name(n).unwrap().to_vec();
+        (col("t"), col("x"), col("wheel_slip"), c.dt)
+    };
+    let (t, x, slip, dt) = rows("rk4");
+    let (t2, x2, slip2, _) = rows("dormand_prince");
+    assert_eq!((t[0], x[0]), (0.0, 0.0));
+    // Over the first half second, before the two integrators' own differences add up.
+    for k in 0..250 {
+        assert_eq!(t[k], t2[k]);
+        assert!(
+            (x[k] - x2[k]).abs() < 0.1 * 27.8 * dt,
+            "row {k}: {} {}",
+            x[k],
+            x2[k]
+        );
+    }
+    // The slip of a row is its state's: (v - omega R) / v from the row's own columns.
+    let c = abs_preset("abs-dry-smc-ideal", &[]);
+    let (sim, _) = run_abs(&c);
+    let col = |n: &str| sim.trace().column_by_name(n).unwrap().to_vec();
+    let (v, wr) = (col("v"), col("wheel_omega_r"));
+    for k in 0..v.len() - 1 {
+        let from_state = smclab::abs::simulation::slip(v[k], wr[k] / 0.3, 0.3);
+        assert!(
+            (slip[k] - from_state).abs() < 1e-9,
+            "row {k}: {} against {from_state}",
+            slip[k]
+        );
+    }
+    assert_eq!(slip2.len(), t2.len());
+}

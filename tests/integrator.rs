@@ -140,6 +140,42 @@ fn the_rows_sit_at_the_fixed_steps_times() {
 }
 
 #[test]
+fn a_row_holds_its_own_instants_parameters() {
+    // Under either integrator a row's theta columns and parameter error are those of its
+    // time. They once came from the step's end (fixed step) or from the state the step
+    // started at (rows inside an error-controlled step): theta_f3 then differed between the
+    // two by 3e-3 over example1's first 0.3 s, and the first row was not theta_0.
+    let rows = |method: &str| {
+        let (sim, _) = run(&preset("example1", &[("integrator.method", json!(method))]));
+        let names: Vec<String> = sim.trace().names().to_vec();
+        let cols: Vec<Vec<f64>> = names
+            .iter()
+            .filter(|n| n.starts_with("theta_") || *n == "param_error")
+            .map(|n| sim.trace().column_by_name(n).unwrap().to_vec())
+            .collect();
+        cols
+    };
+    let (fixed, adaptive) = (rows("rk4"), rows("dormand_prince"));
+    assert!(fixed.len() > 10, "{} columns", fixed.len());
+    let c = preset("example1", &[]);
+    let theta0 = c.controller.theta_f0;
+    for (a, b) in fixed.iter().zip(&adaptive) {
+        for k in 0..300 {
+            assert!(
+                (a[k] - b[k]).abs() < 1e-6,
+                "row {k}: {} against {}",
+                a[k],
+                b[k]
+            );
+        }
+    }
+    // At t = 0 every theta_f is theta_f0 (the param_error column comes first).
+    for col in &fixed[1..] {
+        assert_eq!(col[0], theta0);
+    }
+}
+
+#[test]
 fn a_tighter_tolerance_comes_closer_to_the_fine_fixed_step() {
     // The rms error, over the rows' instants (the same for both), not the peak, which each
     // method samples where its own steps fall.

@@ -255,10 +255,17 @@ impl AbsSim {
 
     /// A trace row at time `t` from the current state and last evaluation.
     fn record_at(&mut self, t: f64) {
+        let row = self.row(t, &self.y);
+        self.trace.push_row(row);
+    }
+
+    /// The trace row at time `t` of state `y`, with the last evaluation (which must be `y`'s)
+    /// and the sensors as they read at `t`.
+    fn row(&self, t: f64, y: &[f64]) -> Vec<f64> {
         let mut row = vec![
             t,
-            self.y[0],
-            self.y[1],
+            y[0],
+            y[1],
             self.last.decel,
             self.last.segment as f64,
             self.sensors
@@ -268,18 +275,18 @@ impl AbsSim {
         for w in 0..self.model.wheels {
             let base = GLOBAL + PER_WHEEL * w;
             row.extend([
-                self.y[base] * self.model.vehicle.wheel_radius,
+                y[base] * self.model.vehicle.wheel_radius,
                 self.last.slip[w],
                 self.controllers[w].target_slip().unwrap_or(f64::NAN),
-                self.y[base + 1],
+                y[base + 1],
                 self.last.mu[w],
                 self.controllers[w].mu_estimate().unwrap_or(f64::NAN),
                 self.sensors.as_ref().map_or(f64::NAN, |s| {
-                    s.wheel_speed(w, self.time()) * self.model.vehicle.wheel_radius
+                    s.wheel_speed(w, t) * self.model.vehicle.wheel_radius
                 }),
             ]);
         }
-        self.trace.push_row(row);
+        row
     }
 
     /// Entry `k` of each wheel unit's state (`0` omega, `1` pressure), zero past the last unit.
@@ -311,6 +318,9 @@ impl AbsSim {
         let t0 = self.time();
         // The wheel speeds at the step's start, for the tone wheels.
         let omega0 = self.sensors.is_some().then(|| self.wheel_states(0));
+        // A row is the state at the step's start with the step's first evaluation, which is
+        // that state's (as the error-controlled rows are their instant's).
+        let y0 = (self.step % self.run.record_every == 0).then(|| self.y.clone());
         let model = &self.model;
         let applied = &self.applied;
         let mut first = Eval::default();
@@ -322,6 +332,10 @@ impl AbsSim {
                 }
             });
         self.last = first;
+        if let Some(y0) = y0 {
+            let row = self.row(t0, &y0);
+            self.trace.push_row(row);
+        }
         if let (Some(s), Some(omega0)) = (&mut self.sensors, omega0) {
             for (w, &o) in omega0.iter().enumerate().take(self.model.wheels) {
                 let o1 = self.y[GLOBAL + PER_WHEEL * w].clamp(0.0, self.model.omega_max);
@@ -329,9 +343,6 @@ impl AbsSim {
             }
         }
         self.metrics_over(dt);
-        if self.step % self.run.record_every == 0 {
-            self.record();
-        }
         self.step += 1;
         self.after_step();
     }

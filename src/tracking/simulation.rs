@@ -56,6 +56,8 @@ pub struct TrackingSim {
     controller: Controller,
     rk: SparseTailRk4<THETA>,
     y: Vec<f64>,
+    /// The parameters of the next trace row's state (a row's own instant, not the step's end).
+    row_theta: Vec<f64>,
     /// Scratch derivative and marks for evaluations outside a step.
     dy: Vec<f64>,
     scratch: Touched,
@@ -219,6 +221,7 @@ impl TrackingSim {
             rk: SparseTailRk4::new(groups, params[0]),
             dy: vec![0.0; len],
             scratch: Touched::new(params[0]),
+            row_theta: Vec::new(),
             y,
             step: 0,
             total_steps,
@@ -318,6 +321,14 @@ impl TrackingSim {
         theorem_bound(t - self.bound_from, self.mu, self.sigma0, self.eps_total)
     }
 
+    /// Keeps the parameters of state `y` (None: the current state) for the next row.
+    fn keep_row_theta(&mut self, y: Option<&[f64]>) {
+        self.row_theta.clear();
+        self.row_theta
+            .extend_from_slice(&y.unwrap_or(&self.y)[THETA..]);
+    }
+
+    /// The trace row of sample `s`, with the parameters [`Self::keep_row_theta`] kept.
     fn record(&mut self, s: &Sample) {
         let bound = self.bound(s.t);
         self.metrics.on_record(s, bound);
@@ -325,7 +336,7 @@ impl TrackingSim {
             s.t, s.x, s.x_dot, s.x_d, s.e, s.sigma, s.u, s.k_s, s.eta, bound,
         ];
         let units = self.run.grows.then(|| self.units() as f64);
-        let param_error = self.param_error();
+        let param_error = self.param_error_of(&self.row_theta);
         let estimate = self
             .estimation
             .as_ref()
@@ -337,7 +348,7 @@ impl TrackingSim {
                 .chain(param_error)
                 .chain(estimate)
                 .chain(units)
-                .chain(self.y[THETA..].iter().copied()),
+                .chain(self.row_theta.iter().copied()),
         );
     }
 
@@ -387,6 +398,10 @@ impl TrackingSim {
                     return;
                 }
             }
+        }
+        if self.step == self.next_record {
+            // The row is this instant's: its parameters before the step moves them.
+            self.keep_row_theta(None);
         }
         let mut first = None;
         let mut failure = None;
@@ -517,6 +532,7 @@ impl TrackingSim {
             self.observe()
         };
         if let Ok(s) = s {
+            self.keep_row_theta(None);
             self.record(&s);
             self.last = s;
         }

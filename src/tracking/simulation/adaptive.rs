@@ -226,6 +226,7 @@ impl TrackingSim {
         // A row due now is recorded from the state itself.
         if a.row_time() <= t0 * (1.0 + 1e-12) + 1e-15 && t0 < self.run.t_end {
             if let Ok(s) = self.observe_at(t0, None) {
+                self.keep_row_theta(None);
                 self.record(&s);
                 self.metrics.on_step_maxima(&s);
             }
@@ -288,6 +289,7 @@ impl TrackingSim {
             let mut y_row = std::mem::take(&mut a.y_row);
             if a.dp.dense(tr, &mut y_row) {
                 if let Ok(s) = self.observe_at(tr, Some(&y_row)) {
+                    self.keep_row_theta(Some(&y_row));
                     self.record(&s);
                     self.metrics.on_step_maxima(&s);
                 }

@@ -12,11 +12,16 @@ impl TrackingSim {
     /// `||theta - theta*||` over the units in use (`theta_f` and `theta_g` together); None
     /// when `theta*` is not known (the ideal law, more than 256 units).
     pub fn param_error(&self) -> Option<f64> {
+        self.param_error_of(&self.y[THETA..])
+    }
+
+    /// `||theta - theta*||` of the parameters `params` (a state's part from `THETA` on).
+    pub(super) fn param_error_of(&self, params: &[f64]) -> Option<f64> {
         let star = self.theta_star.as_ref()?;
         let units = star[0].len();
         let mut sum = 0.0;
         for (g, star) in star.iter().enumerate().take(self.dyn_.groups) {
-            let theta = &self.y[THETA + g * self.m[0]..][..units];
+            let theta = &params[g * self.m[0]..][..units];
             sum += theta
                 .iter()
                 .zip(star)
