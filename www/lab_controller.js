@@ -130,6 +130,15 @@ export function createLabController({ lab, engine, presets, schema, location, vi
       run.tEnd = part.tEnd;
       run.finished = part.finished;
     }
+    // Lanes split over two workers arrive in two streams: keep the lanes' order, and the
+    // lanes either worker left out.
+    if (msg.order) {
+      state.runs.sort((a, b) => msg.order.indexOf(a.key) - msg.order.indexOf(b.key));
+      if ((msg.skipped ?? []).length !== state.skipped.length) {
+        state.skipped = msg.skipped.map((s) => ({ key: s.key, text: `${labelOf(s.key)} left out: ${s.message}` }));
+        say(state.message);
+      }
+    }
     state.progress = msg.progress;
     if (msg.done) {
       state.running = false;

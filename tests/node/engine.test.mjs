@@ -4,7 +4,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { createEngine } from '../../www/engine/client.js';
 
-function harness({ answer = true } = {}) {
+function harness({ answer = true, parallel = false } = {}) {
   const workers = [];
   let now = 0;
   let tick = null;
@@ -23,7 +23,7 @@ function harness({ answer = true } = {}) {
     workers.push(w);
     return w;
   };
-  const engine = createEngine({ createWorker, module: 'MODULE', budgetMs: 1000, clock: () => now, timer });
+  const engine = createEngine({ createWorker, module: 'MODULE', budgetMs: 1000, clock: () => now, timer, parallel });
   return { engine, workers, advance: (ms) => { now += ms; tick(); } };
 }
 
@@ -158,4 +158,54 @@ test('a tuning whose spec is refused says so with the field, and a cancel closes
   await new Promise((ok) => setTimeout(ok, 100));
   assert.deepEqual(told, []);
   engine.close();
+});
+
+test('lanes split over two workers: the second starts once the first accepts, and the chunks merge', async () => {
+  const { engine, workers } = harness({ parallel: true });
+  await engine.ready;
+  const chunks = [];
+  const runs = ['a', 'b', 'c', 'd', 'e'].map((key) => ({ key, config: { key } }));
+  const job = engine.run(runs, { chunk: (m) => chunks.push(m), rejected: () => {} });
+  const main = workers[0];
+  const asked = main.sent.at(-1);
+  assert.deepEqual(asked.runs.map((r) => r.key), ['a', 'c', 'e'], 'the charted run and every second lane');
+  assert.equal(asked.lanesOnly, false);
+  assert.equal(workers.length, 1, 'the second worker waits for the first to accept');
+  main.reply({ type: 'chunk', job: job.id, parts: [{ key: 'a' }], skipped: [], progress: 0.5, done: false });
+  await Promise.resolve();
+  const lanes = workers[1];
+  assert.deepEqual(lanes.sent[0], { type: 'init', module: 'MODULE', lean: true });
+  const second = lanes.sent.find((m) => m.type === 'run');
+  assert.deepEqual(second.runs.map((r) => r.key), ['b', 'd']);
+  assert.equal(second.lanesOnly, true, 'no lane of the second worker can reject the job');
+  assert.deepEqual(chunks[0].order, ['a', 'b', 'c', 'd', 'e']);
+  assert.equal(chunks[0].progress, 0, 'the second half has not started');
+  main.reply({ type: 'chunk', job: job.id, parts: [], skipped: [], progress: 1, done: true });
+  assert.equal(chunks.at(-1).done, false, 'done only when both halves are');
+  lanes.reply({ type: 'chunk', job: second.job, parts: [{ key: 'b' }], skipped: [{ key: 'd', message: 'bad' }], progress: 1, done: true });
+  assert.equal(chunks.at(-1).done, true);
+  assert.deepEqual(chunks.at(-1).skipped, [{ key: 'd', message: 'bad' }]);
+  assert.equal(job.done, true);
+});
+
+test('a split run refused by the first worker starts nothing on the second; a cancel reaches both', async () => {
+  const { engine, workers } = harness({ parallel: true });
+  await engine.ready;
+  let refused = null;
+  const runs = [{ key: 'a', config: {} }, { key: 'b', config: {} }];
+  const bad = engine.run(runs, { chunk: () => {}, rejected: (m) => { refused = m; } });
+  workers[0].reply({ type: 'rejected', job: bad.id, message: 'mu must be > 0', field: 'controller.mu' });
+  assert.equal(refused.field, 'controller.mu');
+  assert.equal(workers.length, 1, 'no second worker for a refused config');
+  const job = engine.run(runs, { chunk: () => {}, rejected: () => {} });
+  workers[0].reply({ type: 'chunk', job: job.id, parts: [], skipped: [], progress: 0, done: false });
+  await Promise.resolve();
+  const second = workers[1].sent.find((m) => m.type === 'run');
+  job.cancel();
+  assert.deepEqual(workers[0].sent.at(-1), { type: 'cancel', job: job.id });
+  assert.deepEqual(workers[1].sent.at(-1), { type: 'cancel', job: second.job });
+  // Played runs stay on one worker: one advance answers for every lane.
+  const played = engine.run(runs, { play: true, chunk: () => {}, rejected: () => {} });
+  assert.deepEqual(workers[0].sent.at(-1).runs.map((r) => r.key), ['a', 'b']);
+  played.cancel();
 });

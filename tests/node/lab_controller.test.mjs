@@ -245,3 +245,34 @@ test('a change pushes a history entry, the first load and Back do not, and Back 
   assert.equal(c.state.speed, 1);
   assert.equal(pushed.length, 2);
 });
+
+test('lanes split over two workers arrive out of order: the runs keep the lanes\' order, and a lane left out is named', () => {
+  const lab = { choices: { legend: 'Lanes', field: 'mode', defaults: ['a'] } };
+  const { c, engine, log } = setup('?lab=demo&lanes=a,b,c&preset=two', lab);
+  c.start();
+  const job = engine.jobs[0];
+  const order = job.runs.map((r) => r.key);
+  assert.deepEqual(order, ['b', 'a', 'c']);
+  const part = (key, done) => ({
+    key,
+    traces: [{ names: ['t', 'y'], from: 0, rows: 1, columns: { t: new Float64Array(1), y: new Float64Array(1) } }],
+    summary: { outcome: { status: 'completed' } },
+    snapshot: null,
+    info: null,
+    time: 1,
+    tEnd: 1,
+    finished: done,
+  });
+  // The first worker's half (the charted run and every second lane), then the second's.
+  job.hooks.chunk({ job: job.id, parts: [part('b', true), part('c', true)], skipped: [], progress: 0, done: false, order });
+  job.hooks.chunk({ job: job.id, parts: [], skipped: [{ key: 'a', message: 'mode a is refused here' }], progress: 1, done: true, order });
+  assert.deepEqual(c.state.runs.map((r) => r.key), ['b', 'c']);
+  assert.match(log.general.at(-1), /left out: mode a is refused here/);
+  // And when both halves have parts, the lanes' order holds.
+  c.setLanes(['a', 'c']);
+  const next = engine.jobs[1];
+  const o2 = next.runs.map((r) => r.key);
+  next.hooks.chunk({ job: next.id, parts: [part('c', true)], skipped: [], progress: 0.5, done: false, order: o2 });
+  next.hooks.chunk({ job: next.id, parts: [part('b', true), part('a', true)], skipped: [], progress: 1, done: true, order: o2 });
+  assert.deepEqual(c.state.runs.map((r) => r.key), o2);
+});

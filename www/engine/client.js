@@ -2,7 +2,9 @@
 // that terminates and restarts a worker that stops answering, so no link, preset or
 // parameter can freeze the tab. The page has one worker per channel ('main' for the runs,
 // 'sweep' for the ABS delay sweep, 'tune-0', 'tune-1', ... for a tuning's pool), each with its
-// own instance of the one compiled module.
+// own instance of the one compiled module. A run of several lanes to its end is split over
+// 'main' and 'lanes' when the machine has more than two cores (on two, the second worker
+// takes the core the page draws on: frames of 100 ms, for runs 1.2 times faster).
 import { runTuning } from './tune_client.js';
 
 /** How long a worker may stay silent while it owes an answer, ms. */
@@ -12,7 +14,7 @@ export const ANSWER_BUDGET_MS = 4000;
  * `createWorker()` makes a Worker; `module` is the compiled WebAssembly.Module each worker
  * instantiates. `clock` and `timer` are for tests.
  */
-export function createEngine({ createWorker, module, budgetMs = ANSWER_BUDGET_MS, clock = () => performance.now(), timer = globalThis }) {
+export function createEngine({ createWorker, module, budgetMs = ANSWER_BUDGET_MS, clock = () => performance.now(), timer = globalThis, parallel = (globalThis.navigator?.hardwareConcurrency ?? 1) > 2 }) {
   let nextJob = 1;
   const channels = new Map();
   let readyResolve;
@@ -106,7 +108,67 @@ export function createEngine({ createWorker, module, budgetMs = ANSWER_BUDGET_MS
    * in flight goes on), `failed(message)`.
    */
   function run(runs, { play = false, chunk, rejected, failed }) {
-    const ch = channel('main');
+    if (play || runs.length < 2 || !parallel) return runOn('main', runs, { play, chunk, rejected, failed });
+    return runSplit(runs, { chunk, rejected, failed });
+  }
+
+  /**
+   * A run to its end of two or more lanes on two workers: the charted run and every second
+   * lane on 'main', the others on 'lanes', started once 'main' has accepted the charted
+   * run's config (so a refused config leaves the job in flight whole on both). The chunks
+   * reach `chunk` as one job's: `skipped` of both, `progress` the smaller, `done` when both
+   * are, and `order`, the lanes' keys in their order.
+   */
+  function runSplit(runs, { chunk, rejected, failed }) {
+    const order = runs.map((r) => r.key);
+    const halves = [runs.filter((_, i) => i % 2 === 0), runs.filter((_, i) => i % 2 === 1)];
+    const parts = [{ skipped: [], progress: 0, done: false }, { skipped: [], progress: 0, done: false }];
+    let second = null;
+    let cancelled = false;
+    const deliver = (k, msg) => {
+      parts[k] = { skipped: msg.skipped ?? [], progress: msg.progress, done: msg.done };
+      chunk({
+        ...msg,
+        skipped: [...parts[0].skipped, ...parts[1].skipped],
+        progress: Math.min(parts[0].progress, parts[1].progress),
+        done: parts[0].done && parts[1].done,
+        order,
+      });
+    };
+    const fail = (message) => {
+      if (cancelled) return;
+      cancelled = true;
+      first.cancel();
+      second?.cancel();
+      failed?.(message);
+    };
+    const first = runOn('main', halves[0], {
+      chunk(msg) {
+        if (!second && !cancelled) {
+          second = runOn('lanes', halves[1], { lanesOnly: true, chunk: (m) => deliver(1, m), rejected: () => {}, failed: fail });
+        }
+        deliver(0, msg);
+      },
+      rejected,
+      failed: fail,
+    });
+    return {
+      id: first.id,
+      cancel() {
+        cancelled = true;
+        first.cancel();
+        second?.cancel();
+      },
+      get done() { return first.done && !!second?.done; },
+      retune: () => Promise.resolve({ ok: false, message: 'the run is not playing', field: '' }),
+      advance: () => false,
+    };
+  }
+
+  /** `run` on the worker of channel `name`; `lanesOnly`: no run is the charted one (an
+   * invalid config is skipped, never a rejection of the job). */
+  function runOn(name, runs, { play = false, lanesOnly = false, chunk, rejected, failed }) {
+    const ch = channel(name);
     const retuned = []; // the live changes waiting for their answers, in order
     const j = job(ch, {
       handle(msg, self) {
@@ -127,7 +189,7 @@ export function createEngine({ createWorker, module, budgetMs = ANSWER_BUDGET_MS
       },
       failed,
     });
-    ch.worker.postMessage({ type: 'run', job: j.id, runs, play });
+    ch.worker.postMessage({ type: 'run', job: j.id, runs, play, lanesOnly });
     return {
       id: j.id,
       cancel: () => j.cancel(),

@@ -4,7 +4,9 @@
 // latest edit wins) and a cancel stops it at once.
 //
 // Messages in:  {type: 'init', module, lean}                 (a compiled WebAssembly.Module)
-//               {type: 'run', job, runs: [{key, config}], play}
+//               {type: 'run', job, runs: [{key, config}], play, lanesOnly}
+//                                                            (lanesOnly: no run is the charted
+//                                                             one; an invalid one is skipped)
 //               {type: 'advance', job, seconds}              (play: advance every run)
 //               {type: 'sweep', job, configs}                (a sweep: each config run to its end)
 //               {type: 'cancel', job}
@@ -140,7 +142,7 @@ function start(msg) {
       const sim = new Simulation(config);
       runs.push({ key, sim, names: [], sent: [], batch: MAX_FIRST_STEPS, dt: sim.stepSeconds(), owed: 0, infoSent: false });
     } catch (e) {
-      if (i === 0) {
+      if (i === 0 && !msg.lanesOnly) {
         // The charted run's config is invalid: say so and leave the job in flight alone.
         for (const r of runs) r.sim.free();
         self.postMessage({ type: 'rejected', job: msg.job, ...errorOf(e) });
