@@ -124,14 +124,16 @@ function slice(job, budget, seconds) {
   }
 }
 
+/** Runs `job` to its end in slices, posting a chunk after each. The first chunk comes after
+ * the first slice, not at t = 0: a run that ends within a slice is drawn once, and the page
+ * does not spend a frame drawing an empty run while the worker finishes it. */
 async function runToEnd(job) {
-  post(job);
-  while (current === job && !job.runs.every((r) => r.sim.finished())) {
+  do {
     slice(job, SLICE_MS);
     if (current !== job) return;
     post(job);
     await yieldNow();
-  }
+  } while (current === job && !job.runs.every((r) => r.sim.finished()));
 }
 
 function start(msg) {
