@@ -26,6 +26,7 @@ import { checkGoal, initSync, lessons, presets, readLesson, schema, Simulation, 
 import { handleTuning } from './tuning.js';
 
 const SLICE_MS = 12; // work per slice before the worker reads its messages again
+const FIRST_SLICE_MIN_MS = 2; // the least first slice of a run to its end
 const MAX_FIRST_STEPS = 200;
 
 /** The module's pure functions the page may call. */
@@ -125,11 +126,15 @@ function slice(job, budget, seconds) {
 }
 
 /** Runs `job` to its end in slices, posting a chunk after each. The first chunk comes after
- * the first slice, not at t = 0: a run that ends within a slice is drawn once, and the page
- * does not spend a frame drawing an empty run while the worker finishes it. */
-async function runToEnd(job) {
+ * a first slice, not at t = 0: a run that ends within it is drawn once, and the page does not
+ * spend a frame drawing an empty run while the worker finishes it. The first slice ends one
+ * slice after the job arrived (`received`), its set-up included, so that many lanes still
+ * show within the first chart's budget. */
+async function runToEnd(job, received) {
+  let budget = Math.max(FIRST_SLICE_MIN_MS, SLICE_MS - (performance.now() - received));
   do {
-    slice(job, SLICE_MS);
+    slice(job, budget);
+    budget = SLICE_MS;
     if (current !== job) return;
     post(job);
     await yieldNow();
@@ -137,6 +142,7 @@ async function runToEnd(job) {
 }
 
 function start(msg) {
+  const received = performance.now();
   const runs = [];
   const skipped = [];
   for (const [i, { key, config }] of msg.runs.entries()) {
@@ -156,7 +162,7 @@ function start(msg) {
   free(current);
   current = { job: msg.job, runs, skipped, play: !!msg.play };
   if (current.play) post(current);
-  else runToEnd(current);
+  else runToEnd(current, received);
 }
 
 /** A live change of the played job's runs (the same lanes, each its new config); a lane
