@@ -31,6 +31,17 @@ pub enum AbsKind {
     SurfaceId,
 }
 
+impl AbsKind {
+    /// The slip laws, which command a pressure from the slip and take the prediction over the
+    /// delay (the valve laws' rate commands are not predicted yet).
+    pub fn is_slip_law(self) -> bool {
+        matches!(
+            self,
+            AbsKind::SlidingMode | AbsKind::OptimumSearch | AbsKind::Fuzzy | AbsKind::SurfaceId
+        )
+    }
+}
+
 /// The inner law of surface identification.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -229,11 +240,7 @@ impl AbsControllerConfig {
     /// commands are not predicted yet).
     pub(super) fn predictor(&self) -> Result<bool, ConfigError> {
         let c = self;
-        let slip_law = matches!(
-            c.kind,
-            AbsKind::SlidingMode | AbsKind::OptimumSearch | AbsKind::Fuzzy | AbsKind::SurfaceId
-        );
-        if c.predictor && !slip_law {
+        if c.predictor && !c.kind.is_slip_law() {
             return Err(ConfigError::new(
                 "controller.predictor",
                 "is for the slip laws: sliding_mode, fuzzy, optimum_search and surface_id"

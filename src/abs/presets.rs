@@ -87,12 +87,6 @@ pub fn base(surface: &str, kind: AbsKind) -> AbsConfig {
     }
 }
 
-/// [`base`] with the realistic sensors, as every preset has them (`abs-dry-smc-sensed`, kept
-/// by name from before they were the default).
-pub fn sensed(surface: &str, kind: AbsKind) -> AbsConfig {
-    base(surface, kind)
-}
-
 /// [`base`] with ideal sensing: the law reads the true state (`abs-dry-smc-ideal`, for
 /// teaching the laws alone).
 pub fn ideal_sensing(surface: &str, kind: AbsKind) -> AbsConfig {
@@ -107,7 +101,7 @@ pub fn ideal_sensing(surface: &str, kind: AbsKind) -> AbsConfig {
 /// law falls behind the wheel at low speed: docs/abs-lab.md).
 pub fn predicted(surface: &str, kind: AbsKind) -> AbsConfig {
     let mut c = base(surface, kind);
-    c.brake.delay = 0.05;
+    c.brake.delay = PREDICTED_DELAY;
     c.controller.predictor = true;
     c.controller.hold_speed = PREDICTED_HOLD_SPEED;
     c
@@ -116,6 +110,9 @@ pub fn predicted(surface: &str, kind: AbsKind) -> AbsConfig {
 /// The low-speed hold's speed in the presets with realistic sensors, m/s: below it the tone
 /// wheels' edges come more than 7 ms apart (docs/abs-lab.md).
 pub const SENSED_HOLD_SPEED: f64 = 3.0;
+
+/// The transport delay of the predictor presets, s.
+pub const PREDICTED_DELAY: f64 = 0.05;
 
 /// The low-speed hold's speed in the predictor presets, m/s.
 pub const PREDICTED_HOLD_SPEED: f64 = 6.0;

@@ -62,6 +62,8 @@ pub struct AbsSim {
     applied: Vec<Command>,
     rk: Rk4,
     y: Vec<f64>,
+    /// The state at the start of a step that records a row.
+    row_state: Vec<f64>,
     dy: Vec<f64>,
     step: u64,
     max_steps: u64,
@@ -170,6 +172,7 @@ impl AbsSim {
             applied: vec![idle; wheels],
             rk: Rk4::new(len),
             dy: vec![0.0; len],
+            row_state: y.clone(),
             y,
             step: 0,
             max_steps: (m.t_max / m.dt).ceil() as u64,
@@ -320,7 +323,10 @@ impl AbsSim {
         let omega0 = self.sensors.is_some().then(|| self.wheel_states(0));
         // A row is the state at the step's start with the step's first evaluation, which is
         // that state's (as the error-controlled rows are their instant's).
-        let y0 = (self.step % self.run.record_every == 0).then(|| self.y.clone());
+        let recording = self.step % self.run.record_every == 0;
+        if recording {
+            self.row_state.copy_from_slice(&self.y);
+        }
         let model = &self.model;
         let applied = &self.applied;
         let mut first = Eval::default();
@@ -332,8 +338,8 @@ impl AbsSim {
                 }
             });
         self.last = first;
-        if let Some(y0) = y0 {
-            let row = self.row(t0, &y0);
+        if recording {
+            let row = self.row(t0, &self.row_state);
             self.trace.push_row(row);
         }
         if let (Some(s), Some(omega0)) = (&mut self.sensors, omega0) {

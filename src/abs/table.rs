@@ -5,8 +5,9 @@
 
 use serde::Serialize;
 
-use super::config::AbsKind;
-use super::presets::{base, ideal_sensing, predicted, CONTROLLER_NAMES, SURFACE_NAMES};
+use super::presets::{
+    base, ideal_sensing, CONTROLLER_NAMES, PREDICTED_DELAY, PREDICTED_HOLD_SPEED, SURFACE_NAMES,
+};
 use super::sensors::SensorMode;
 use super::simulation::AbsSim;
 
@@ -29,17 +30,6 @@ pub struct TableRow {
     pub predictor: bool,
 }
 
-/// The delay of the table with the prediction, s.
-pub const PREDICTOR_DELAY: f64 = 0.05;
-
-/// The slip laws, which take the prediction.
-fn slip_law(kind: AbsKind) -> bool {
-    matches!(
-        kind,
-        AbsKind::SlidingMode | AbsKind::Fuzzy | AbsKind::OptimumSearch | AbsKind::SurfaceId
-    )
-}
-
 /// Runs the whole table (`smclab abs-table [--sensors ideal] [--predictor]`): with
 /// `predictor`, at T_d = 50 ms, the slip laws with the prediction and the predictor presets'
 /// low-speed hold, the valve laws and no ABS without them.
@@ -54,12 +44,11 @@ pub fn abs_table(sensors: SensorMode, predictor: bool) -> Vec<TableRow> {
                 SensorMode::Ideal => ideal_sensing(surface, kind),
             };
             if predictor {
-                config.brake.delay = PREDICTOR_DELAY;
-                if slip_law(kind) {
-                    let p = predicted(surface, kind);
+                config.brake.delay = PREDICTED_DELAY;
+                if kind.is_slip_law() {
                     config.controller.predictor = true;
                     if sensors == SensorMode::Realistic {
-                        config.controller.hold_speed = p.controller.hold_speed;
+                        config.controller.hold_speed = PREDICTED_HOLD_SPEED;
                     }
                 }
             }

@@ -236,7 +236,8 @@ pub fn all() -> Vec<Preset> {
     out.push(preset(
         "abs-dry-smc-sensed",
         "ABS lab: quarter car from 100 km/h on dry asphalt, sliding mode seeing only sensed signals (48-tooth tone wheel, accelerometer with bias, pressure sensor) and the estimated speed",
-        LabConfig::Abs(abs::sensed("asphalt_dry", AbsKind::SlidingMode)),
+        // The same run as `abs-dry-smc` since every preset senses; kept by name for links.
+        LabConfig::Abs(abs::base("asphalt_dry", AbsKind::SlidingMode)),
     ));
     out.push(preset(
         "abs-dry-smc-ideal",
