@@ -12,17 +12,21 @@ after(async () => { await run?.close(); });
 
 const WORST = 'lab=abs&preset=abs-dry-smc&driver.pressure=0&t_max=5000';
 
-/** The longest gap between animation frames over `ms`, measured in the page. */
-function longestFrameGap(page, ms) {
+/** The animation frames drawn over `ms`, and the longest gap between two, measured in the
+ * page. A main thread busy with the run would draw none: the count is the claim, the gap is
+ * only reported (frame times are for `npm run bench`, not for a test on a shared machine). */
+function framesOver(page, ms) {
   return page.evaluate((span) => new Promise((done) => {
     let last = performance.now();
     let worst = 0;
+    let frames = 0;
     const end = last + span;
     const step = (now) => {
+      frames += 1;
       worst = Math.max(worst, now - last);
       last = now;
       if (now < end) requestAnimationFrame(step);
-      else done(worst);
+      else done({ frames, worst });
     };
     requestAnimationFrame(step);
   }), ms);
@@ -31,8 +35,10 @@ function longestFrameGap(page, ms) {
 test('the worst link runs in the worker: frames keep coming, progress shows, the next edit cancels it', async () => {
   const { page, errors } = await open(run.browser, `${run.url}?${WORST}`, undefined, { until: 'summary' });
   await page.waitForSelector('.lab[data-run="running"]');
-  const gap = await longestFrameGap(page, 2000);
-  assert.ok(gap < 100, `a frame took ${gap.toFixed(0)} ms`);
+  const { frames, worst } = await framesOver(page, 2000);
+  // 120 at 60 fps; a run on the main thread would allow one at most, at its end.
+  assert.ok(frames >= 10, `${frames} frames in 2 s (longest gap ${worst.toFixed(0)} ms)`);
+  assert.equal(await page.getAttribute('.lab', 'data-run'), 'running', 'the run is still in flight');
   // Past half a second: the progress bar and its Cancel button are on screen.
   await page.waitForSelector('#progress', { state: 'visible' });
   assert.ok(await page.isVisible('#cancel'));

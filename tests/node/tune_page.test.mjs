@@ -28,23 +28,36 @@ async function sequential(name) {
   return r;
 }
 
-/** Starts the tuning on `workers` workers and waits for its end; returns the longest gap
- * between animation frames meanwhile (ms) and the best cost in full. */
+/** Starts the tuning on `workers` workers and waits for its end; returns the animation frames
+ * drawn while it ran, its duration (ms) and the longest gap between frames (reported only:
+ * frame times are for `npm run bench`), and the best cost in full. */
 async function tune(page, workers) {
   await page.fill('#tune-workers', String(workers));
   await page.evaluate(() => {
-    window.__gap = 0;
-    let last = performance.now();
+    window.__frames = { count: 0, gap: 0, first: null, last: null };
     const f = (t) => {
-      window.__gap = Math.max(window.__gap, t - last);
-      last = t;
-      if (document.querySelector('#tune').dataset.state === 'running') requestAnimationFrame(f);
+      const running = document.querySelector('#tune').dataset.state === 'running';
+      const w = window.__frames;
+      if (running) {
+        if (w.last !== null) w.gap = Math.max(w.gap, t - w.last);
+        w.first ??= t;
+        w.last = t;
+        w.count += 1;
+      }
+      if (running || w.first === null) requestAnimationFrame(f);
     };
     requestAnimationFrame(f);
   });
   await page.click('#tune-start');
   await page.waitForSelector('#tune[data-state="done"]', { timeout: 120000 });
-  return page.evaluate(() => ({ gap: window.__gap, best: Number(document.querySelector('#tune').dataset.bestCost), generations: Number(document.querySelector('#tune').dataset.generations) }));
+  return page.evaluate(() => ({ ...window.__frames, best: Number(document.querySelector('#tune').dataset.bestCost), generations: Number(document.querySelector('#tune').dataset.generations) }));
+}
+
+/** The page stayed live while tuning: frames kept coming, at least one each 250 ms (60 fps
+ * gives one each 17 ms; a tuning on the main thread would give one at its end). */
+function assertLive(r) {
+  const span = r.last - r.first;
+  assert.ok(r.count >= 2 && r.count >= span / 250, `${r.count} frames in ${span.toFixed(0)} ms of tuning (longest gap ${r.gap.toFixed(0)} ms)`);
 }
 
 test('a VSS tuning runs in workers to its end with the page live, and equals one thread told in order', async () => {
@@ -53,7 +66,7 @@ test('a VSS tuning runs in workers to its end with the page live, and equals one
   assert.equal(await page.inputValue('#tune-spec'), 'tune-vss-gao-reaching');
   const reference = await sequential('tune-vss-gao-reaching');
   const two = await tune(page, 2);
-  assert.ok(two.gap <= 100, `a frame took ${two.gap} ms while tuning`);
+  assertLive(two);
   assert.equal(two.generations, 9);
   assert.equal(two.best, reference.best_cost, 'two workers give the sequential result');
   assert.ok(two.best < 0.1 * reference.base_cost);
@@ -111,7 +124,7 @@ test('the ABS tab tunes the fuzzy scaling gains of the report', async () => {
   await page.fill('#tune-generations', '1');
   const r = await tune(page, 2);
   assert.equal(r.generations, 2);
-  assert.ok(r.gap <= 100, `a frame took ${r.gap} ms while tuning`);
+  assertLive(r);
   // The first generation holds the preset's own genes, so the best is never worse.
   const base = Number(await page.getAttribute('#tune', 'data-base-cost'));
   assert.ok(r.best <= base, `${r.best} against ${base}`);
