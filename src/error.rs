@@ -35,6 +35,7 @@ pub fn cut(text: String, max: usize) -> String {
 impl ConfigError {
     /// An error for `field` with a message that states the rule and the value found. Both are
     /// cut to [`MAX_FIELD_CHARS`] and [`MAX_MESSAGE_CHARS`].
+    #[inline(never)]
     pub fn new(field: impl Into<String>, message: impl Into<String>) -> Self {
         Self {
             field: cut(field.into(), MAX_FIELD_CHARS),
@@ -60,6 +61,7 @@ pub mod check {
     use super::ConfigError;
 
     /// `value` must be finite.
+    #[inline(never)]
     pub fn finite(field: &str, value: f64) -> Result<f64, ConfigError> {
         if value.is_finite() {
             Ok(value)
@@ -72,6 +74,7 @@ pub mod check {
     }
 
     /// `value` must be finite and strictly positive.
+    #[inline(never)]
     pub fn positive(field: &str, value: f64) -> Result<f64, ConfigError> {
         if value.is_finite() && value > 0.0 {
             Ok(value)
@@ -81,6 +84,7 @@ pub mod check {
     }
 
     /// `value` must be finite and at least zero.
+    #[inline(never)]
     pub fn non_negative(field: &str, value: f64) -> Result<f64, ConfigError> {
         if value.is_finite() && value >= 0.0 {
             Ok(value)
@@ -93,6 +97,7 @@ pub mod check {
     }
 
     /// `value` must lie in the closed interval `[lo, hi]`.
+    #[inline(never)]
     pub fn within(field: &str, value: f64, lo: f64, hi: f64) -> Result<f64, ConfigError> {
         if value.is_finite() && value >= lo && value <= hi {
             Ok(value)
@@ -114,6 +119,7 @@ pub mod check {
     /// `rows` recorded rows of `columns` columns must fit in [`MAX_TRACE_BYTES`], so that no
     /// setting can exhaust the memory of a browser tab. The arithmetic is in `f64`, so that
     /// it cannot overflow a 32-bit `usize` in wasm.
+    #[inline(never)]
     pub fn trace_memory(field: &str, rows: f64, columns: usize) -> Result<(), ConfigError> {
         let bytes = rows * columns as f64 * 8.0;
         if bytes <= MAX_TRACE_BYTES {
@@ -131,6 +137,7 @@ pub mod check {
     }
 
     /// `steps` (computed in `f64`) must be at most [`MAX_STEPS`].
+    #[inline(never)]
     pub fn step_count(field: &str, steps: f64, what: &str) -> Result<(), ConfigError> {
         if steps <= MAX_STEPS {
             Ok(())
@@ -145,6 +152,7 @@ pub mod check {
     }
 
     /// `[lo, hi]` must be finite with `lo < hi`.
+    #[inline(never)]
     pub fn interval(field: &str, pair: [f64; 2]) -> Result<[f64; 2], ConfigError> {
         let [lo, hi] = pair;
         if lo.is_finite() && hi.is_finite() && lo < hi {

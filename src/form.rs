@@ -108,6 +108,7 @@ impl LabSchema {
 }
 
 /// A field of `kind` at `path`; the builder methods below fill in the rest.
+#[inline(never)]
 pub fn field(path: &'static str, label: &'static str, kind: FieldKind) -> Field {
     Field {
         path,
@@ -126,16 +127,19 @@ pub fn field(path: &'static str, label: &'static str, kind: FieldKind) -> Field 
 }
 
 /// A number field.
+#[inline(never)]
 pub fn number(path: &'static str, label: &'static str) -> Field {
     field(path, label, FieldKind::Number)
 }
 
 /// A JSON field outside the generic panel.
+#[inline(never)]
 pub fn json(path: &'static str, label: &'static str) -> Field {
     field(path, label, FieldKind::Json)
 }
 
 /// `path` is one of `values`.
+#[inline(never)]
 pub fn is(path: &'static str, values: &[&str]) -> Condition {
     Condition {
         path,
@@ -145,6 +149,7 @@ pub fn is(path: &'static str, values: &[&str]) -> Condition {
 }
 
 /// The bool at `path` is true.
+#[inline(never)]
 pub fn is_true(path: &'static str) -> Condition {
     Condition {
         path,
@@ -154,6 +159,7 @@ pub fn is_true(path: &'static str) -> Condition {
 }
 
 /// The list at `path` has at least `n` entries.
+#[inline(never)]
 pub fn min_len(path: &'static str, n: usize) -> Condition {
     Condition {
         path,
@@ -164,28 +170,33 @@ pub fn min_len(path: &'static str, n: usize) -> Condition {
 
 impl Field {
     /// Sets the unit.
+    #[inline(never)]
     pub fn unit(mut self, unit: &'static str) -> Self {
         self.unit = unit;
         self
     }
     /// `> 0`.
+    #[inline(never)]
     pub fn positive(mut self) -> Self {
         self.min = Some(0.0);
         self.min_exclusive = true;
         self
     }
     /// `>= 0`.
+    #[inline(never)]
     pub fn non_negative(mut self) -> Self {
         self.min = Some(0.0);
         self
     }
     /// Within `[lo, hi]`.
+    #[inline(never)]
     pub fn within(mut self, lo: f64, hi: f64) -> Self {
         self.min = Some(lo);
         self.max = Some(hi);
         self
     }
     /// The choices, as `(value, label)` pairs.
+    #[inline(never)]
     pub fn options(mut self, choices: &[(&str, &str)]) -> Self {
         self.options = choices
             .iter()
@@ -197,6 +208,7 @@ impl Field {
         self
     }
     /// The labels of `true` and `false` of a bool field.
+    #[inline(never)]
     pub fn bool_labels(mut self, yes: &str, no: &str) -> Self {
         self.options = vec![
             Choice {
@@ -211,16 +223,19 @@ impl Field {
         self
     }
     /// In use when all of `conditions` hold (or any earlier `when`).
+    #[inline(never)]
     pub fn when(mut self, conditions: Vec<Condition>) -> Self {
         self.used_when.push(conditions);
         self
     }
     /// Shown in panel group `group`.
+    #[inline(never)]
     pub fn group(mut self, group: &'static str) -> Self {
         self.group = Some(group);
         self
     }
     /// The longer explanation.
+    #[inline(never)]
     pub fn help(mut self, help: &'static str) -> Self {
         self.help = help;
         self
