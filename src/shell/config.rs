@@ -97,20 +97,8 @@ impl LabConfig {
 /// Deserialises `value` into `T`, turning serde's error into one that names the field path
 /// in the `--set` syntax (`plant.a.2.0`, `road.0.table`).
 pub fn deserialize<T: serde::de::DeserializeOwned>(value: Value) -> Result<T, ConfigError> {
-    serde_path_to_error::deserialize(value).map_err(|e| {
-        use serde_path_to_error::Segment;
-        let path: Vec<String> = e
-            .path()
-            .iter()
-            .filter_map(|s| match s {
-                Segment::Seq { index } => Some(index.to_string()),
-                Segment::Map { key } => Some(key.clone()),
-                Segment::Enum { variant } => Some(variant.clone()),
-                Segment::Unknown => None,
-            })
-            .collect();
-        ConfigError::new(path.join("."), format!("is invalid: {}", e.inner()))
-    })
+    super::field_path::from_value(value)
+        .map_err(|(path, e)| ConfigError::new(path.join("."), format!("is invalid: {e}")))
 }
 
 /// Sets the field at dotted `path` (`controller.gamma_f`, `fuzzy.inputs.0.domain`) of a JSON

@@ -3,6 +3,7 @@
 //! JSON reader. The CLI and the wasm binding use this module and nothing below it directly.
 
 pub mod config;
+pub mod field_path;
 pub mod json_in;
 pub mod lab;
 pub mod live;
