@@ -6,6 +6,7 @@
 // move. `npm run bench` runs it; `SMCLAB_BENCH_ONLY=1` runs the fuzzy preset alone.
 import { readFile } from 'node:fs/promises';
 import { performance } from 'node:perf_hooks';
+import { brotliCompressSync, constants, gzipSync } from 'node:zlib';
 import { initSync, presets, Simulation } from '../www/pkg/smclab.js';
 
 const RUNS = 9;
@@ -35,11 +36,16 @@ for (let round = 0; round < RUNS; round++) {
 
 const m = (v) => (v / 1e6).toFixed(3);
 const fuzzy = median(rates[0]);
-const size = (await readFile(new URL('../www/pkg/smclab_bg.wasm', import.meta.url))).length;
+const wasm = await readFile(new URL('../www/pkg/smclab_bg.wasm', import.meta.url));
+const size = wasm.length;
+const kB = (n) => `${(n / 1000).toFixed(0)} kB`;
 console.log(
   `example2 wasm (node ${process.version}): median ${m(fuzzy)} M steps/s over ${RUNS} runs ` +
     `(min ${m(Math.min(...rates[0]))}, max ${m(Math.max(...rates[0]))}); ${(fuzzy / TARGET).toFixed(2)} x the 2.5 M steps/s target; module ${(size / 1024).toFixed(0)} KiB`,
 );
+// Issue 14's budget for the module: 300 kB, 120 kB gzipped.
+const brotli = brotliCompressSync(wasm, { params: { [constants.BROTLI_PARAM_QUALITY]: 11 } }).length;
+console.log(`wasm module: ${kB(size)} (budget 300 kB), gzip -9 ${kB(gzipSync(wasm, { level: 9 }).length)} (budget 120 kB), brotli ${kB(brotli)}`);
 NETWORKS.forEach((name, k) => {
   const r = rates[k + 1];
   const ratio = median(r.map((v, i) => v / rates[0][i]));
