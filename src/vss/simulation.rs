@@ -94,17 +94,32 @@ struct Continuous {
     trace: Trace,
 }
 
-/// The right-hand side of (6) under `u_eq(t)` (7), with `- k sgn(sigma)` when `k > 0`.
-fn continuous_rhs(a: &glam::DMat4, b: DVec4, s: DVec4, k: f64, x: &[f64], dx: &mut [f64]) {
-    let xv = super::matrix::vec(x);
+/// `S A` (as a row) and `S B` of the continuous plant: the gains of `u_eq` (7), formed once
+/// a period rather than in every stage.
+fn surface_gains(a: &glam::DMat4, b: DVec4, s: DVec4) -> (DVec4, f64) {
     let sa = DVec4::new(
         s.dot(a.x_axis),
         s.dot(a.y_axis),
         s.dot(a.z_axis),
         s.dot(a.w_axis),
     );
+    (sa, s.dot(b))
+}
+
+/// The right-hand side of (6) under `u_eq(t) = -(S A x) / (S B)` (7), with `- k sgn(sigma)`
+/// when `k > 0`; `(sa, sb)` from [`surface_gains`].
+fn continuous_rhs(
+    a: &glam::DMat4,
+    b: DVec4,
+    s: DVec4,
+    (sa, sb): (DVec4, f64),
+    k: f64,
+    x: &[f64],
+    dx: &mut [f64],
+) {
+    let xv = super::matrix::vec(x);
     let sigma = s.dot(xv);
-    let mut u = -sa.dot(xv) / s.dot(b);
+    let mut u = -sa.dot(xv) / sb;
     if k > 0.0 && sigma != 0.0 {
         u -= k * sigma.signum();
     }
@@ -117,12 +132,12 @@ fn continuous_rhs(a: &glam::DMat4, b: DVec4, s: DVec4, k: f64, x: &[f64], dx: &m
 impl Continuous {
     fn record(&mut self, s: DVec4) {
         let sig = |x: &[f64]| s.dot(super::matrix::vec(x));
-        let row: Vec<f64> = std::iter::once(self.t)
+        let (sig_eq, sig_sw) = (sig(&self.eq), sig(&self.sw));
+        let row = std::iter::once(self.t)
             .chain(self.eq.iter().copied())
-            .chain(std::iter::once(sig(&self.eq)))
+            .chain(std::iter::once(sig_eq))
             .chain(self.sw.iter().copied())
-            .chain(std::iter::once(sig(&self.sw)))
-            .collect();
+            .chain(std::iter::once(sig_sw));
         self.trace.push_row(row);
     }
 }
@@ -357,13 +372,14 @@ impl VssSim {
         if let Some(c) = self.continuous.as_mut() {
             let s = self.controller.surface.s;
             let s0 = self.summary.sigma0;
+            let gains = surface_gains(&c.a, c.b, s);
             for _ in 0..c.substeps {
                 let (a, b, k) = (c.a, c.b, c.k);
                 c.rk.step(c.t, c.h, &mut c.eq, |_, _, x, dx| {
-                    continuous_rhs(&a, b, s, 0.0, x, dx)
+                    continuous_rhs(&a, b, s, gains, 0.0, x, dx)
                 });
                 c.rk.step(c.t, c.h, &mut c.sw, |_, _, x, dx| {
-                    continuous_rhs(&a, b, s, k, x, dx)
+                    continuous_rhs(&a, b, s, gains, k, x, dx)
                 });
                 c.t += c.h;
                 let sig_eq = s.dot(super::matrix::vec(&c.eq));
