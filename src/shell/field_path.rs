@@ -1,12 +1,12 @@
 //! Reading a type from a JSON value while noting the field being read, so that an error names
 //! its field's path (`plant.a.2.0`, `road.0.table`): the job `serde_path_to_error` did, in a
-//! form that costs the wasm module about 100 kB less.
+//! form that cost the wasm module 66 kB less (1,196 -> 1,130 kB, docs/speed.md).
 //!
 //! [`Tracked`] reads a [`Value`] as `serde_json`'s own reader does, with one difference: entering a
 //! map's value, a list's entry or an enum's variant pushes its key, index or name onto one
 //! shared path, and leaving it without an error pops it. When a read fails, the path holds
-//! where. `serde_path_to_error` instead wraps every visitor, which doubles the code the
-//! derived readers of every configuration type compile to. A test runs both on random bad
+//! where. `serde_path_to_error` instead wraps every visitor, which adds to the code the derived
+//! readers of every configuration type compile to. A test runs both on random bad
 //! configurations and compares the paths.
 
 use std::cell::RefCell;
