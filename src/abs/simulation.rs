@@ -241,7 +241,7 @@ impl AbsSim {
             radius: r,
             inertia: self.model.inertia,
             gain: self.model.gain[w],
-            normal_load: self.model.vehicle.normal_loads(-v_dot)[w],
+            normal_load: self.model.vehicle.normal_loads(-v_dot, v)[w],
             period: self.run.controller_period,
         }
     }

@@ -80,6 +80,15 @@ impl Vehicle {
         }
     }
 
+    /// The most normal load one wheel unit can carry, N: its share of the weight for one
+    /// wheel, the whole weight for an axle (every newton transferred to it).
+    pub fn unit_load_limit(&self) -> f64 {
+        match self.form {
+            Form::TwoAxle => self.mass * self.g,
+            _ => self.mass * self.g / 4.0,
+        }
+    }
+
     /// The mass the tire forces decelerate, kg.
     pub fn translational_mass(&self) -> f64 {
         match self.form {
@@ -96,16 +105,30 @@ impl Vehicle {
         (libm::cos(theta), libm::sin(theta))
     }
 
-    /// Normal loads at deceleration `decel` (Figure 3): static shares from the centre of
-    /// gravity plus the transfer `m decel h / L` to the front.
-    pub fn normal_loads(&self, decel: f64) -> [f64; 2] {
+    /// Normal loads at deceleration `decel` and speed `v` (Figure 3): the static shares from
+    /// the centre of gravity plus the pitch transfer of the ground forces that this
+    /// deceleration implies (see [`Self::normal_loads_under`]).
+    pub fn normal_loads(&self, decel: f64, v: f64) -> [f64; 2] {
+        let (_, sin) = self.cos_sin_grade();
+        let drag = 0.5 * self.air_density * self.drag_area * v * v;
+        let ground = self.mass * decel - drag - self.mass * self.g * sin;
+        self.normal_loads_under(ground)
+    }
+
+    /// Normal loads under a sum `ground` of longitudinal ground forces (the tyres' braking
+    /// forces and the rolling resistance), N. The pitch balance about the centre of gravity
+    /// holds only the forces at the ground: `N_f a - N_r b = ground h`, with `N_f + N_r =
+    /// m g cos(theta)`, so the transfer to the front is `ground h / L`. Gravity's pull along a
+    /// grade and the drag (taken at the centre of gravity) act through the centre of gravity
+    /// and move no load.
+    pub fn normal_loads_under(&self, ground: f64) -> [f64; 2] {
         let (cos, _) = self.cos_sin_grade();
         let w = self.mass * self.g * cos;
         match self.form {
             Form::QuarterCar | Form::Mathworks => [w / 4.0, 0.0],
             Form::TwoAxle => {
                 let l = self.wheelbase;
-                let transfer = self.mass * decel * self.cg_height / l;
+                let transfer = ground * self.cg_height / l;
                 [
                     w * (l - self.cg_to_front) / l + transfer,
                     w * self.cg_to_front / l - transfer,
@@ -132,24 +155,30 @@ impl Vehicle {
     }
 
     /// Solves the longitudinal balance for friction coefficients `mu` of the wheel units at
-    /// speed `v`: `m decel = sum mu_i N_i(decel) + drag + rolling + grade`. With load
-    /// transfer the loads depend on the deceleration; the balance is linear in it.
+    /// speed `v`: `m decel = sum mu_i N_i + drag + rolling + grade`. With load transfer the
+    /// loads depend on the ground force `G = sum mu_i N_i + rolling`, and `N_i` is linear in
+    /// `G` ([`Self::normal_loads_under`]), so `G = (mu_f A_f + mu_r A_r + rolling) / (1 - (h /
+    /// L)(mu_f - mu_r))` with `A` the static loads.
     pub fn forces(&self, mu: [f64; 2], v: f64) -> Forces {
         let m = self.translational_mass();
         let external = self.external(v);
-        let decel = match self.form {
+        let (tire, normal) = match self.form {
             Form::QuarterCar | Form::Mathworks => {
-                (mu[0] * self.normal_loads(0.0)[0] + external) / m
+                let normal = self.normal_loads_under(0.0);
+                (mu[0] * normal[0], normal)
             }
             Form::TwoAxle => {
-                let [a_f, a_r] = self.normal_loads(0.0);
-                let k = self.mass * self.cg_height / self.wheelbase;
-                (mu[0] * a_f + mu[1] * a_r + external) / (m - k * (mu[0] - mu[1]))
+                let [a_f, a_r] = self.normal_loads_under(0.0);
+                let (cos, _) = self.cos_sin_grade();
+                let rolling = self.rolling_resistance * self.mass * self.g * cos;
+                let k = self.cg_height / self.wheelbase;
+                let ground = (mu[0] * a_f + mu[1] * a_r + rolling) / (1.0 - k * (mu[0] - mu[1]));
+                let normal = self.normal_loads_under(ground).map(|n| n.max(0.0));
+                (mu[0] * normal[0] + mu[1] * normal[1], normal)
             }
         };
-        let normal = self.normal_loads(decel).map(|n| n.max(0.0));
         Forces {
-            decel,
+            decel: (tire + external) / m,
             normal,
             tire: [mu[0] * normal[0], mu[1] * normal[1]],
         }
@@ -190,7 +219,7 @@ mod tests {
     #[test]
     fn load_moves_to_the_front_while_braking() {
         let v = car(Form::TwoAxle);
-        let [f0, r0] = v.normal_loads(0.0);
+        let [f0, r0] = v.normal_loads_under(0.0);
         assert!((f0 + r0 - 1500.0 * 9.81).abs() < 1e-6);
         assert!((f0 / (f0 + r0) - 1.5 / 2.6).abs() < 1e-12);
         let f = v.forces([1.0, 1.0], 10.0);
@@ -219,6 +248,46 @@ mod tests {
         assert!(
             v.forces([0.0, 0.0], 1.0).decel < 0.0,
             "downhill pulls the car on"
+        );
+    }
+
+    /// Issue 24 item 4: on a grade the pitch balance about the centre of gravity holds only
+    /// the ground forces (gravity's pull along the slope and the drag act through it).
+    #[test]
+    fn load_transfer_on_a_grade_balances_the_ground_forces_only() {
+        for grade in [0.1, -0.1, 0.25] {
+            let mut v = car(Form::TwoAxle);
+            v.grade = grade;
+            v.drag_area = 0.7;
+            v.rolling_resistance = 0.012;
+            let f = v.forces([0.9, 0.6], 25.0);
+            let [nf, nr] = f.normal;
+            let theta = f64::atan(grade);
+            let (a, b, h) = (1.1, 2.6 - 1.1, 0.55);
+            let rolling = 0.012 * 1500.0 * 9.81 * theta.cos();
+            let ground = f.tire[0] + f.tire[1] + rolling;
+            // Vertical balance, and moments about the centre of gravity (nose-up positive).
+            assert!((nf + nr - 1500.0 * 9.81 * theta.cos()).abs() < 1e-6);
+            assert!((nf * a - nr * b - ground * h).abs() < 1e-6, "grade {grade}");
+            // The longitudinal balance along the slope.
+            let drag = 0.5 * 1.2 * 0.7 * 25.0 * 25.0;
+            let pull = 1500.0 * 9.81 * theta.sin();
+            assert!((1500.0 * f.decel - ground - drag - pull).abs() < 1e-6);
+            // The unit's view from the deceleration gives the same loads.
+            let seen = v.normal_loads(f.decel, 25.0);
+            assert!((seen[0] - nf).abs() < 1e-6 && (seen[1] - nr).abs() < 1e-6);
+        }
+        // The old transfer m decel h / L overstated the front load by m g sin(theta) h / L
+        // (about 310 N at 10 %).
+        let mut v = car(Form::TwoAxle);
+        v.grade = 0.1;
+        let f = v.forces([0.8, 0.8], 20.0);
+        let old_front = v.normal_loads_under(0.0)[0] + 1500.0 * f.decel * 0.55 / 2.6;
+        let over = old_front - f.normal[0];
+        let expect = 1500.0 * 9.81 * f64::atan(0.1).sin() * 0.55 / 2.6;
+        assert!(
+            (over - expect).abs() < 1e-6 && (over - 310.0).abs() < 2.0,
+            "{over}"
         );
     }
 }
