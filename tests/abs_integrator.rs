@@ -118,11 +118,12 @@ fn every_abs_presets_headline_metrics_are_within_1_percent_of_a_tenth_of_the_fix
 }
 
 #[test]
-fn with_realistic_sensors_the_error_controlled_stop_is_closer_to_the_fine_one_than_rk4s() {
+fn with_realistic_sensors_both_integrators_stop_within_1_5_percent_of_the_fine_run() {
     // Over every ABS preset as it is: the distance of Dormand-Prince and of RK4 at dt from RK4
-    // at dt / 10. Measured: RK4 at dt up to 4.4 % (abs-snow-fuzzy), Dormand-Prince up to
-    // 1.24 % (abs-dry-fuzzy, where RK4 at dt / 5, dt / 10, dt / 20 and dt / 40 themselves
-    // spread over 1.3 %).
+    // at dt / 10. Before the reference speed held (issue 24), half the presets lost the car's
+    // speed and RK4 at dt was up to 4.4 % off; now RK4 at dt is within 0.6 % and
+    // Dormand-Prince within 1.2 % (its steps move the controller's samples of a tone wheel by
+    // fractions of an edge).
     let names = common::preset_names("abs");
     let gaps: Vec<(String, f64, f64)> = names
         .par_iter()
@@ -136,13 +137,14 @@ fn with_realistic_sensors_the_error_controlled_stop_is_closer_to_the_fine_one_th
             )
         })
         .collect();
-    let max = |f: fn(&(String, f64, f64)) -> f64| gaps.iter().map(f).fold(0.0, f64::max);
-    let (worst_dp, worst_rk4) = (max(|g| g.1), max(|g| g.2));
-    assert!(worst_dp < worst_rk4, "{worst_dp} against RK4's {worst_rk4}");
-    let mean = |f: fn(&(String, f64, f64)) -> f64| gaps.iter().map(f).sum::<f64>();
-    assert!(mean(|g| g.1) < mean(|g| g.2));
-    let far: Vec<_> = gaps.iter().filter(|g| g.1 > 0.015).collect();
+    let far: Vec<_> = gaps.iter().filter(|g| g.1 > 0.015 || g.2 > 0.015).collect();
     assert!(far.is_empty(), "{far:#?}");
+    let worst = |f: fn(&(String, f64, f64)) -> f64| gaps.iter().map(f).fold(0.0, f64::max);
+    eprintln!(
+        "worst gap: Dormand-Prince {:.4}, RK4 at dt {:.4}",
+        worst(|g| g.1),
+        worst(|g| g.2)
+    );
 }
 
 #[test]

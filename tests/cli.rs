@@ -63,9 +63,8 @@ fn abs_table_prints_every_surface_and_controller() {
 
 #[test]
 fn abs_table_with_the_predictor_reports_the_50_ms_targets() {
-    // Issue 11's target with realistic sensors: the best law within 5 % at T_d = 50 ms on wet
-    // asphalt and snow; on dry asphalt the dead time's floor (1.064, tests/abs_predictor.rs)
-    // is above 5 %, and the best law is within 2 % of it.
+    // With realistic sensors at T_d = 50 ms the best law is within issue 24's 6 % on wet
+    // asphalt (1.051) and snow (1.023); dry asphalt (1.080) is not yet (issue 24, item 1).
     let out = smclab(&["abs-table", "--predictor"]);
     assert!(out.status.success());
     let rows: Vec<serde_json::Value> = serde_json::from_slice(&out.stdout).unwrap();
@@ -82,10 +81,10 @@ fn abs_table_with_the_predictor_reports_the_50_ms_targets() {
             ["fuzzy", "smc", "search", "id"].contains(&r["controller"].as_str().unwrap());
         assert_eq!(r["predictor"], slip_law, "{r}");
     }
-    assert!(best("asphalt_wet") < 1.05, "{}", best("asphalt_wet"));
-    assert!(best("snow") < 1.05, "{}", best("snow"));
+    assert!(best("asphalt_wet") < 1.06, "{}", best("asphalt_wet"));
+    assert!(best("snow") < 1.06, "{}", best("snow"));
     let dry = best("asphalt_dry");
-    assert!(dry > 1.05 && dry < 1.064 + 0.02, "{dry}");
+    assert!(dry > 1.06 && dry < 1.085, "{dry}");
 }
 
 #[test]

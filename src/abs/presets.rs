@@ -77,7 +77,7 @@ pub fn base(surface: &str, kind: AbsKind) -> AbsConfig {
         },
         controller: AbsControllerConfig {
             kind,
-            hold_speed: SENSED_HOLD_SPEED,
+            hold_speed: sensed_hold_speed(kind),
             ..AbsControllerConfig::default()
         },
         // The controllers see only sensed and estimated signals (docs/abs-sensors.md);
@@ -97,7 +97,7 @@ pub fn ideal_sensing(surface: &str, kind: AbsKind) -> AbsConfig {
 }
 
 /// `abs-<surface>-smc-predictor` and `-fuzzy-predictor`: [`base`] at T_d = 50 ms with the law
-/// seeing the wheel predicted over the delay, and the low-speed hold below 6 m/s (at 50 ms the
+/// seeing the wheel predicted over the delay, and the low-speed hold below 7 m/s (at 50 ms the
 /// law falls behind the wheel at low speed: docs/abs-lab.md).
 pub fn predicted(surface: &str, kind: AbsKind) -> AbsConfig {
     let mut c = base(surface, kind);
@@ -108,14 +108,28 @@ pub fn predicted(surface: &str, kind: AbsKind) -> AbsConfig {
 }
 
 /// The low-speed hold's speed in the presets with realistic sensors, m/s: below it the tone
-/// wheels' edges come more than 7 ms apart (docs/abs-lab.md).
+/// wheels' edges come more than 13 ms apart (docs/abs-lab.md).
 pub const SENSED_HOLD_SPEED: f64 = 3.0;
+
+/// The hold speed with realistic sensors of the fuzzy law and the optimum search, m/s: on
+/// edges 8 to 13 ms apart the fuzzy law (which reads the slip's rate) locked its wheel between
+/// 3 and 4 m/s on wet asphalt, concrete, dry cobblestone and snow, and the search's dither
+/// locked it on dry asphalt.
+pub const SENSED_HOLD_SPEED_FUZZY: f64 = 5.0;
+
+/// The hold speed of law `kind` with realistic sensors.
+pub fn sensed_hold_speed(kind: AbsKind) -> f64 {
+    match kind {
+        AbsKind::Fuzzy | AbsKind::OptimumSearch => SENSED_HOLD_SPEED_FUZZY,
+        _ => SENSED_HOLD_SPEED,
+    }
+}
 
 /// The transport delay of the predictor presets, s.
 pub const PREDICTED_DELAY: f64 = 0.05;
 
 /// The low-speed hold's speed in the predictor presets, m/s.
-pub const PREDICTED_HOLD_SPEED: f64 = 6.0;
+pub const PREDICTED_HOLD_SPEED: f64 = 7.0;
 
 /// `abs-<surface>-<controller>`, and with `-2axle` the two-axle vehicle.
 pub fn surface_controller(surface: &str, kind: AbsKind, two_axle: bool) -> AbsConfig {

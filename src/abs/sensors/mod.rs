@@ -28,6 +28,16 @@ const TONE: u64 = 120;
 /// away and the car does not stop by `t_max` (the run says so).
 const FREE_ACCEL_TOLERANCE: f64 = 1.0;
 
+/// How long the wheels must look free-rolling (brakes released, each turning with the car's
+/// measured acceleration) before the reference speed follows them down, s. A brake released
+/// for a sample or two, or a wheel that holds its slip with little pressure (on ice a few
+/// bar), passes the test for an instant while the wheel is still far below the car.
+const FREE_ROLLING_TIME: f64 = 0.01;
+
+/// The most friction any road gives (the bound of a friction table's `mu`): with the most
+/// load a wheel unit can carry, the most tyre torque its filter may believe.
+const MU_MAX: f64 = 2.0;
+
 /// The realistic sensors of a run, one tone wheel and pressure sensor per wheel unit.
 #[derive(Clone, Debug)]
 pub struct Sensors {
@@ -40,6 +50,10 @@ pub struct Sensors {
     accel: f64,
     /// The last pressure readings, bar.
     pressure: Vec<f64>,
+    /// How long the wheels have looked free-rolling, s.
+    rolling_for: f64,
+    /// Each wheel's edge count when they began to look free-rolling.
+    rolling_edges: Vec<u64>,
     /// The wheels' speed and torque filters (none: the laws read the tone wheels directly).
     observers: Vec<WheelObserver>,
 }
@@ -95,6 +109,8 @@ impl Sensors {
                 if c.wheel_observer { c.bias_filter } else { 0.0 },
             ),
             samples: 0,
+            rolling_for: 0.0,
+            rolling_edges: vec![0; wheels],
             accel: 0.0,
             pressure: vec![0.0; wheels],
             observers: if c.wheel_observer {
@@ -136,8 +152,12 @@ impl Sensors {
         self.accel = v_dot + c.accel_bias + c.accel_noise * normal(c.seed, ACCEL, k);
         for (w, (read, &p)) in self.pressure.iter_mut().zip(p).enumerate() {
             let noise = c.pressure_noise * normal(c.seed, PRESSURE + 2 * w as u64, k);
-            *read = (p + noise).max(0.0);
+            // Unclamped: a sensor's noise is as likely below zero as above, and the wheels'
+            // filters average it (clamped at zero it read 0.2 bar high near zero pressure,
+            // which on ice taught the bias 0.03 m/s^2 wrong). The laws read it clamped.
+            *read = p + noise;
         }
+        let torque_limit = MU_MAX * vehicle.unit_load_limit() * radius;
         for ((o, w), &p) in self
             .observers
             .iter_mut()
@@ -147,14 +167,35 @@ impl Sensors {
             o.predict(dt, p);
             let (edges, speed, mid) = w.interval();
             o.correct(edges, speed, t - mid, p);
-            o.cap(w.bound(t));
+            o.cap(w.bound(t), w.since(t), p, !w.fresh(t));
+            o.bound_torque(torque_limit);
         }
         let accel = self.accel;
-        let free = self.pressure.iter().zip(&self.wheels).all(|(&p, w)| {
+        let rolling_now = self.pressure.iter().zip(&self.wheels).all(|(&p, w)| {
             p < c.free_rolling_pressure
                 && w.fresh(t)
                 && (w.accel(t) * radius - accel).abs() < FREE_ACCEL_TOLERANCE
         });
+        // A wheel that was slipping is not a speed reference until it has recovered: the
+        // wheels count as rolling freely once they have looked so for FREE_ROLLING_TIME and
+        // over at least two new tooth intervals of every wheel (at low speed an interval lasts
+        // longer than that time, and a wheel spinning up reads steady until its next edges).
+        if !rolling_now {
+            self.rolling_for = 0.0;
+        } else if self.rolling_for == 0.0 {
+            self.rolling_for = dt;
+            for (start, w) in self.rolling_edges.iter_mut().zip(&self.wheels) {
+                *start = w.edges();
+            }
+        } else {
+            self.rolling_for += dt;
+        }
+        let new_edges = self
+            .rolling_edges
+            .iter()
+            .zip(&self.wheels)
+            .all(|(&start, w)| w.edges() >= start + 2);
+        let free = self.rolling_for >= FREE_ROLLING_TIME - 1e-12 && new_edges;
         // Each reading is the mean of its last tooth interval, `t - mid` old: brought forward to
         // now at the car's measured acceleration (while braking), so a stale interval at low
         // speed does not pull the estimate above the car.
@@ -169,7 +210,11 @@ impl Sensors {
             .fold(0.0, f64::max);
         // With the wheels' filters, the car's deceleration from their tyre forces tells the
         // accelerometer's bias.
-        let model = (!self.observers.is_empty()).then(|| {
+        // Only while every wheel turns with its edges on time does the wheel's own equation
+        // hold, and with it the filter's tyre torque: a locked or nearly stopped wheel tells
+        // the brake's torque, not the tyre's.
+        let turning = self.wheels.iter().all(|w| w.fresh(t));
+        let model = (turning && !self.observers.is_empty()).then(|| {
             let tire: f64 = self.observers.iter().map(|o| o.torque() / radius).sum();
             -vehicle.decel_under(tire, self.reference.value())
         });
@@ -184,7 +229,7 @@ impl Sensors {
                 v_dot: self.accel,
                 omega: o.omega(),
                 omega_dot: o.omega_dot(self.pressure[w]),
-                pressure: self.pressure[w],
+                pressure: self.pressure[w].max(0.0),
             };
         }
         Reading {
@@ -192,7 +237,7 @@ impl Sensors {
             v_dot: self.accel,
             omega: self.wheels[w].speed(t),
             omega_dot: self.wheels[w].accel(t),
-            pressure: self.pressure[w],
+            pressure: self.pressure[w].max(0.0),
         }
     }
 

@@ -131,6 +131,11 @@ impl ToneWheel {
         }
     }
 
+    /// Time since the last edge at `t`, s.
+    pub fn since(&self, t: f64) -> f64 {
+        (t - self.last_edge).max(0.0)
+    }
+
     /// Edges seen so far.
     pub fn edges(&self) -> u64 {
         self.edges

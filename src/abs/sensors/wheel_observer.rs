@@ -103,10 +103,33 @@ impl WheelObserver {
         ];
     }
 
-    /// Caps the speed at what an overdue edge allows, rad/s (a wheel that has not reached its
-    /// next edge cannot be turning faster).
-    pub fn cap(&mut self, bound: f64) {
-        self.omega = self.omega.min(bound);
+    /// Caps the speed at what an overdue edge allows. A wheel that has not reached its next
+    /// edge `since` seconds after the last one turned on average slower than `mean_bound =
+    /// pitch / since` over that time; at the acceleration `omega'` it is turning now at most
+    /// `mean_bound + max(omega', 0) since / 2`. When the cap binds on a wheel whose edge is
+    /// `overdue` (late by a whole interval: it is locking or locked), the wheel is not
+    /// spinning up as the filter's torque would have it, so the tyre torque is taken down to
+    /// at most the brake's, `k_b P`. Without the first, a wheel spinning up between edges was
+    /// cut below its speed at every sample and the filter read each new interval as a still
+    /// larger torque (on ice it ran away); without the second, a locked wheel kept the torque
+    /// it had and the filter went on believing it turned.
+    pub fn cap(&mut self, mean_bound: f64, since: f64, pressure: f64, overdue: bool) {
+        let rising = self.omega_dot(pressure).max(0.0) * since.max(0.0) / 2.0;
+        let bound = mean_bound + rising;
+        if self.omega > bound {
+            self.omega = bound;
+            if overdue {
+                self.torque = self.torque.min(self.gain * pressure);
+            }
+        }
+    }
+
+    /// Keeps the tyre torque within what a tyre can give, `[-limit / 10, limit]` N m (a
+    /// braked tyre pulls back; a little forward torque covers the rolling resistance and
+    /// noise): `limit` is the most friction a road gives, times the most load the wheel unit
+    /// can carry, times its radius.
+    pub fn bound_torque(&mut self, limit: f64) {
+        self.torque = self.torque.clamp(-limit / 10.0, limit);
     }
 
     /// The speed estimate, rad/s.
@@ -160,7 +183,64 @@ mod tests {
         let after = o.omega();
         o.correct(1, 40.0, 0.0, 0.0);
         assert_eq!(o.omega(), after);
-        o.cap(3.0);
+        o.cap(3.0, 0.01, 0.0, false);
+        // No torque yet: omega' = 0, the cap is the mean bound itself.
         assert_eq!(o.omega(), 3.0);
+    }
+
+    /// Runs a filter on a wheel whose speed is `omega(t)`, with edges from a 48-tooth wheel
+    /// and the cap applied every 1 ms sample as the sensors do; returns the filter.
+    fn run(omega: impl Fn(f64) -> f64, p: f64, t_end: f64, start: f64) -> WheelObserver {
+        let pitch = std::f64::consts::TAU / 48.0;
+        let mut o = WheelObserver::new(start, 1.0, 20.0, 3e3, 0.5, 2e-6, 48);
+        let (mut angle, mut next, mut last_edge, mut edges) = (0.0, pitch, 0.0, 0u64);
+        let (mut last_mid, mut last_speed) = (0.0, start);
+        let h = 1e-5;
+        let steps = (t_end / 1e-3).round() as usize;
+        for k in 1..=steps {
+            let t1 = k as f64 * 1e-3;
+            let mut t = t1 - 1e-3;
+            while t < t1 - 1e-12 {
+                angle += omega(t + h / 2.0) * h;
+                t += h;
+                if angle >= next {
+                    last_speed = pitch / (t - last_edge);
+                    last_mid = 0.5 * (t + last_edge);
+                    last_edge = t;
+                    next += pitch;
+                    edges += 1;
+                }
+            }
+            o.predict(1e-3, p);
+            o.correct(edges, last_speed, t1 - last_mid, p);
+            let since = t1 - last_edge;
+            let overdue = t1 - last_edge > 2.0 * pitch / last_speed;
+            o.cap(pitch / since.max(1e-12), since, p, overdue);
+        }
+        o
+    }
+
+    #[test]
+    fn a_wheel_spinning_up_on_ice_keeps_its_torque() {
+        // Brake released, the tyre spinning the wheel up at 55 rad/s^2 (ice: 0.05 x 3679 N x
+        // 0.3 m on J = 1) from 5 rad/s: the filter finds the torque, where the plain cap at
+        // pitch / since ran it away to tens of thousands of N m.
+        let o = run(|t| 5.0 + 55.0 * t, 0.0, 0.3, 5.0);
+        assert!((o.torque() - 55.0).abs() < 15.0, "{}", o.torque());
+        assert!(
+            (o.omega() - (5.0 + 55.0 * 0.3)).abs() < 0.5,
+            "{}",
+            o.omega()
+        );
+    }
+
+    #[test]
+    fn a_locked_wheel_is_not_believed_to_turn() {
+        // Turning at 20 rad/s under a tyre torque that then stops it: locked from 50 ms on
+        // under 40 bar (800 N m). The filter's speed falls with the cap and its torque
+        // comes down to at most the brake's, so it does not spin the wheel up again.
+        let o = run(|t| (20.0 - 400.0 * t).max(0.0), 40.0, 0.6, 20.0);
+        assert!(o.torque() <= 20.0 * 40.0 + 1e-9, "{}", o.torque());
+        assert!(o.omega() < 0.5, "{}", o.omega());
     }
 }
