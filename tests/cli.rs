@@ -473,3 +473,49 @@ fn the_integrator_is_a_field_of_the_run() {
     assert_eq!(bad.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("integrator.atol must be in"));
 }
+
+#[test]
+fn csv_continuous_writes_the_vss_companion_and_refuses_a_run_without_one() {
+    // Issue 24, item 12.
+    let dir = std::env::temp_dir().join(format!("smclab-csv-cont-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (main, cont) = (dir.join("main.csv"), dir.join("cont.csv"));
+    let out = smclab(&[
+        "run",
+        "vss-double-integrator-eq",
+        "--csv",
+        main.to_str().unwrap(),
+        "--csv-continuous",
+        cont.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&cont).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "t,eq_x1,eq_x2,eq_sigma,sw_x1,sw_x2,sw_sigma"
+    );
+    // 400 periods of 20 substeps, and the row at t = 0.
+    assert_eq!(lines.count(), 400 * 20 + 1);
+    assert!(std::fs::read_to_string(&main)
+        .unwrap()
+        .starts_with("k,t,x1,x2,sigma"));
+    // Left out (S B_c = 0) or off: refused before the run, with exit 2 and the reason.
+    for set in ["surface.s=[1,0]", "continuous.enabled=false"] {
+        let out = smclab(&[
+            "run",
+            "vss-double-integrator-eq",
+            "--set",
+            set,
+            "--csv-continuous",
+            cont.to_str().unwrap(),
+        ]);
+        assert_eq!(out.status.code(), Some(2), "{set}");
+        assert!(String::from_utf8_lossy(&out.stderr).contains("no continuous trace"));
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

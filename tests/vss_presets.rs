@@ -249,3 +249,46 @@ fn a_matched_disturbance_keeps_gao_near_the_surface_and_the_limit_bounds_u() {
     assert!(s.reaching_step.is_some());
     assert!(s.sigma_final.abs() < 0.05, "{}", s.sigma_final);
 }
+
+#[test]
+fn a_singular_s_b_c_leaves_the_continuous_companion_out_and_the_discrete_law_runs() {
+    // Issue 24, item 10: S = [1, 0] on the double integrator has S B_c = 0 but S B_d = T^2/2,
+    // so u_eq (4) is defined and reaches the surface in one step; the companion's u_eq(t) (7)
+    // is not, and it is left out with the reason instead of ending the run after one step.
+    let (sim, s) = run(
+        "vss-double-integrator-eq",
+        &[("surface.s", serde_json::json!([1.0, 0.0]))],
+    );
+    assert_eq!(s.outcome, smclab::outcome::Outcome::Completed);
+    assert_eq!(s.steps, 400);
+    assert_eq!(s.continuous_outcome, None);
+    let why = s.continuous_left_out.expect("a reason");
+    assert!(why.contains("S B_c") && why.contains("singular"), "{why}");
+    assert!((s.sb - 0.01f64.powi(2) / 2.0).abs() < 1e-15, "{}", s.sb);
+    assert_eq!(s.reaching_step, Some(1));
+    assert!(sim.continuous_trace().is_none());
+    // The sampling zero at -1: u_eq rings from step to step (alternating sign).
+    let u = column(&sim, "u");
+    assert!(u[5] * u[6] < 0.0 && u[6] * u[7] < 0.0, "{:?}", &u[..8]);
+    // A nearly singular S B_c lets the companion run until it leaves its range: that ends
+    // the companion, named in its own outcome, never the discrete law.
+    let (_, s) = run(
+        "vss-double-integrator-eq",
+        &[("surface.s", serde_json::json!([1.0, 1e-8]))],
+    );
+    assert_eq!(s.outcome, smclab::outcome::Outcome::Completed);
+    assert_eq!(s.steps, 400);
+    match s.continuous_outcome {
+        Some(smclab::outcome::Outcome::Diverged { variable, .. }) => {
+            assert!(variable.starts_with("continuous"), "{variable}")
+        }
+        other => panic!("{other:?}"),
+    }
+    // A run with a regular S B_c reports its companion completed.
+    let s = run("vss-double-integrator-eq", &[]).1;
+    assert_eq!(
+        s.continuous_outcome,
+        Some(smclab::outcome::Outcome::Completed)
+    );
+    assert_eq!(s.continuous_left_out, None);
+}

@@ -47,6 +47,11 @@ enum Command {
         /// Write the trace as CSV to FILE (opened before the run starts).
         #[arg(long, value_name = "FILE")]
         csv: Option<String>,
+        /// Write the second trace as CSV to FILE: the VSS lab's continuous companion (6)-(7)
+        /// (exit 2 before the run when the configuration has none, or a lab has no second
+        /// trace).
+        #[arg(long, value_name = "FILE")]
+        csv_continuous: Option<String>,
         /// Record one trace row every N steps (the field record_every).
         #[arg(long, value_name = "N")]
         every: Option<u64>,
@@ -268,10 +273,14 @@ fn run(command: Command) -> Result<u8, Failure> {
             source,
             set,
             csv,
+            csv_continuous,
             every,
             config,
             live,
-        } => return run_config(&source, &set, csv.as_deref(), every, config, &live),
+        } => {
+            let files = [csv.as_deref(), csv_continuous.as_deref()];
+            return run_config(&source, &set, files, every, config, &live);
+        }
     };
     // A closed pipe (`| head -1`) ends the listing quietly, with 0.
     let (Ok(()) | Err(Closed)) = printed;
@@ -341,7 +350,7 @@ fn live_changes(live: &[String]) -> Result<Vec<(f64, String)>, Failure> {
 fn run_config(
     source: &str,
     set: &[String],
-    csv: Option<&str>,
+    [csv, csv_continuous]: [Option<&str>; 2],
     every: Option<u64>,
     print_config: bool,
     live: &[String],
@@ -359,15 +368,23 @@ fn run_config(
         let _ = out(&json_text(&config));
         return Ok(0);
     }
-    // The CSV file is opened before the run, so a bad path fails at once.
-    let file = match csv {
-        Some(path) => Some(
-            std::fs::File::create(path)
-                .map_err(|e| Failure(format!("--csv {}: {e}", cut(path.to_string(), 80)), 2))?,
-        ),
-        None => None,
+    // The CSV files are opened before the run, so a bad path fails at once.
+    let open = |flag: &str, path: Option<&str>| -> Result<Option<std::fs::File>, Failure> {
+        path.map(|p| {
+            std::fs::File::create(p)
+                .map_err(|e| Failure(format!("{flag} {}: {e}", cut(p.to_string(), 80)), 2))
+        })
+        .transpose()
     };
+    let file = open("--csv", csv)?;
     let mut sim = LabRun::new(&config)?;
+    if csv_continuous.is_some() && sim.traces().len() < 2 {
+        return Err(Failure(
+            "--csv-continuous: this run has no continuous trace (the VSS lab's companion (6)-(7), with continuous.enabled and an invertible S B_c)".into(),
+            2,
+        ));
+    }
+    let file_continuous = open("--csv-continuous", csv_continuous)?;
     // The live changes: each at its time, on the settings so far, from the current state.
     let mut now = config.to_value();
     for (t, change) in &live {
@@ -382,6 +399,11 @@ fn run_config(
         sim.trace()
             .write_csv(std::io::BufWriter::new(file))
             .map_err(|e| Failure(format!("--csv {path}: {e}"), 2))?;
+    }
+    if let (Some(file), Some(path)) = (file_continuous, csv_continuous) {
+        sim.traces()[1]
+            .write_csv(std::io::BufWriter::new(file))
+            .map_err(|e| Failure(format!("--csv-continuous {path}: {e}"), 2))?;
     }
     let _ = out(&sim.summary().to_string());
     let outcome = sim.outcome();

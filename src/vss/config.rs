@@ -149,7 +149,15 @@ pub struct VssModel {
     pub disturbance: glam::DVec4,
     /// The continuous runs, when on: RK4 steps per period and the switching gain `k`.
     pub continuous: Option<(usize, f64)>,
+    /// Why the continuous runs are left out although `continuous.enabled` asks for them (a
+    /// singular or ill-conditioned `S B_c`, for which `u_eq(t)` (7) is not defined); the
+    /// discrete laws run all the same.
+    pub continuous_left_out: Option<String>,
 }
+
+/// `S B_c` counts as singular within this of `|S| |B_c|` (largest entries): the continuous
+/// `u_eq(t)` (7) divides by it.
+pub const SINGULAR_SB: f64 = 1e-9;
 
 /// A run stops as diverged when a state component's magnitude exceeds this (or is not finite).
 pub const DIVERGENCE_LIMIT: f64 = 1e100;
@@ -356,6 +364,20 @@ impl VssConfig {
             check::non_negative("continuous.k", self.continuous.k)?;
         }
         let controller = VssController::new(law, surface, &plant, t, u_max);
+        // The continuous companion needs an invertible S B_c of its own; without one it is
+        // left out with the reason, and the discrete laws (which need only S B) still run.
+        let continuous_left_out = match (self.continuous.enabled, plant.continuous) {
+            (true, Some((_, bc))) => {
+                let sbc = s.dot(bc);
+                let scale = s.abs().max_element() * bc.abs().max_element();
+                (sbc.is_nan() || sbc.abs() <= SINGULAR_SB * scale).then(|| {
+                    format!(
+                        "S B_c = {sbc:e} is singular (|S B_c| <= {SINGULAR_SB:e} |S| |B_c|): the continuous u_eq(t) (7) is not defined"
+                    )
+                })
+            }
+            _ => None,
+        };
         Ok(VssModel {
             period: t,
             steps: self.steps,
@@ -365,10 +387,9 @@ impl VssConfig {
             x0: vec(&self.x0),
             disturbance_kind: d.kind,
             disturbance,
-            continuous: self
-                .continuous
-                .enabled
+            continuous: (self.continuous.enabled && continuous_left_out.is_none())
                 .then_some((self.continuous.substeps, self.continuous.k)),
+            continuous_left_out,
         })
     }
 }

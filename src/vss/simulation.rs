@@ -27,18 +27,28 @@ pub struct VssSummary {
     pub reaching_step: Option<usize>,
     /// First `k >= 1` with `sigma_k sigma_0 <= 0`; null if never.
     pub first_crossing_step: Option<usize>,
-    /// Largest `|sigma_k|` after reaching.
+    /// Largest `|sigma_k|` over `k > k_r`, the steps after the reaching step `k_r` (the final
+    /// state's `sigma_N` included); null before reaching.
     pub band_halfwidth_measured: Option<f64>,
     /// Gao's `eps T / (1 - qT)`, for that law.
     pub band_halfwidth_predicted: Option<f64>,
     /// Half the zig-zag of `u` after reaching: the largest `|u_k - 2 u_{k-1} + u_{k-2}| / 4`
-    /// (a period-2 oscillation of amplitude `a` gives `a`; a smooth `u` gives `O(T^2)`).
+    /// over `k > k_r + 2` (so that `u_{k-2}` is past the reaching step too; a period-2
+    /// oscillation of amplitude `a` gives `a`, a smooth `u` gives `O(T^2)`); null before.
     pub u_chatter_amplitude: Option<f64>,
-    /// Largest `|u_k|`.
+    /// Largest `|u_k|` over every step `k = 0 .. N - 1`.
     pub max_abs_u: f64,
     /// `sigma` at the last step.
     pub sigma_final: f64,
-    /// Continuous `u_eq(t)` alone: the largest `|sigma(t) - sigma(0)|`; null when not run.
+    /// How the continuous companion (6)-(7) ran: `completed`, `diverged` (the discrete laws
+    /// go on), `running`; null when it is not run (off, or left out: see
+    /// `continuous_left_out`).
+    pub continuous_outcome: Option<Outcome>,
+    /// Why the continuous companion was left out although asked for (a singular `S B_c`);
+    /// null otherwise.
+    pub continuous_left_out: Option<String>,
+    /// Continuous `u_eq(t)` alone: the largest `|sigma(t) - sigma(0)|` over its whole run (up
+    /// to its divergence, if it diverged); null when not run.
     pub sigma_drift: Option<f64>,
     /// Continuous `u_eq(t) - k sgn(sigma)`: the first time `sigma` reaches zero (crosses it,
     /// or comes within `2 k |S B_c| h` of it, the resolution of RK4 on a relay with step `h`);
@@ -185,6 +195,7 @@ impl VssSim {
             disturbance_kind,
             disturbance,
             continuous,
+            continuous_left_out,
         } = m;
         let n = plant.n;
         let xs: Vec<String> = (1..=n).map(|i| format!("x{i}")).collect();
@@ -225,6 +236,8 @@ impl VssSim {
             u_chatter_amplitude: None,
             max_abs_u: 0.0,
             sigma_final: controller.surface.sigma(x0),
+            continuous_outcome: continuous.as_ref().map(|_| Outcome::Running),
+            continuous_left_out,
             sigma_drift: continuous.as_ref().map(|_| 0.0),
             reaching_time_s: None,
             surface: controller.surface.s.to_array()[..n].to_vec(),
@@ -369,7 +382,8 @@ impl VssSim {
             return;
         }
         let mut failure = None;
-        if let Some(c) = self.continuous.as_mut() {
+        let companion_on = matches!(self.summary.continuous_outcome, Some(Outcome::Running));
+        if let (Some(c), true) = (self.continuous.as_mut(), companion_on) {
             let s = self.controller.surface.s;
             let s0 = self.summary.sigma0;
             let gains = surface_gains(&c.a, c.b, s);
@@ -382,6 +396,13 @@ impl VssSim {
                     continuous_rhs(&a, b, s, gains, k, x, dx)
                 });
                 c.t += c.h;
+                failure = bad(&c.eq)
+                    .map(|i| format!("continuous u_eq run x{}", i + 1))
+                    .or_else(|| bad(&c.sw).map(|i| format!("continuous switching run x{}", i + 1)));
+                if failure.is_some() {
+                    c.record(s);
+                    break;
+                }
                 let sig_eq = s.dot(super::matrix::vec(&c.eq));
                 let sig_sw = s.dot(super::matrix::vec(&c.sw));
                 let drift = &mut self.summary.sigma_drift;
@@ -395,17 +416,14 @@ impl VssSim {
                     self.summary.reaching_time_s = Some(c.t);
                 }
                 c.record(s);
-                failure = bad(&c.eq)
-                    .map(|i| format!("continuous u_eq run x{}", i + 1))
-                    .or_else(|| bad(&c.sw).map(|i| format!("continuous switching run x{}", i + 1)));
-                if failure.is_some() {
-                    break;
-                }
             }
         }
-        if let Some(v) = failure {
-            self.diverge(v);
-            return;
+        // A failure of the companion ends the companion, never the discrete laws.
+        if let (Some(variable), Some(c)) = (failure, self.continuous.as_ref()) {
+            self.summary.continuous_outcome = Some(Outcome::Diverged {
+                at_s: c.t,
+                variable,
+            });
         }
         if self.finished() {
             let sigma = self.controller.surface.sigma(self.x);
@@ -445,9 +463,18 @@ impl VssSim {
 
     /// The summary so far.
     pub fn summary(&self) -> VssSummary {
+        let continuous_outcome = match &self.summary.continuous_outcome {
+            Some(Outcome::Running) if self.k >= self.steps => Some(Outcome::Completed),
+            Some(Outcome::Running) if self.finished() => Some(Outcome::StoppedAtLimit {
+                at_s: self.time(),
+                limit: "the discrete run's divergence".into(),
+            }),
+            other => other.clone(),
+        };
         VssSummary {
             outcome: self.outcome(),
             steps: self.k,
+            continuous_outcome,
             ..self.summary.clone()
         }
     }

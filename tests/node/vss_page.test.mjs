@@ -23,7 +23,22 @@ test('the VSS tab draws the phase plane and the laws reach as the report says', 
   });
   assert.ok(inked > 5000, `only ${inked} pixels drawn`);
   assert.equal(await cell(page, 'equivalent', 1), '1', 'u_eq reaches in one step');
-  assert.match(await page.textContent('#summary tr[data-key="continuous"]'), /σ drift 0 /);
+  assert.match(await page.textContent('#summary tr[data-key="continuous"]'), /σ drift 0 from σ\(0\)/);
+  await page.close();
+});
+
+test('the continuous row says why the companion is left out, and is gone when it is off (issue 24)', async () => {
+  const { page, errors } = await open(run.browser, `${run.url}?lab=vss&preset=vss-double-integrator-eq&surface.s=${encodeURIComponent('[1,0]')}`);
+  const row = page.locator('#summary tr[data-key="continuous"]');
+  await row.waitFor();
+  assert.match(await row.textContent(), /left out: S B_c = 0e0 is singular.*the discrete laws run/);
+  assert.equal(await cell(page, 'equivalent', 1), '1', 'u_eq still reaches in one step');
+  assert.doesNotMatch(await page.textContent('#charts'), /u_eq \(4\), u_eq \(4\)/);
+  await page.goto(`${run.url}?lab=vss&preset=vss-double-integrator-eq&continuous.enabled=false`);
+  await page.locator('#summary tr[data-key="equivalent"]').waitFor();
+  await page.waitForFunction(() => document.querySelector('#status')?.textContent.includes('done'));
+  assert.equal(await page.locator('#summary tr[data-key="continuous"]').count(), 0);
+  assert.deepEqual(errors, []);
   await page.close();
 });
 

@@ -61,7 +61,8 @@ export const vssLab = {
       add('sigma', { title: 'σ_k = S x_k with the band', xLabel: 'k', yLabel: 'σ', time: false,
         series: [...runs.map((r, i) => ({ label: label[r.key], color: colours[r.key], width: i === 0 ? 2 : 1 })),
           { label: '+band', color: colour('muted'), dash: [4, 4] }, { label: '−band', color: colour('muted'), dash: [4, 4] }] });
-      add('u', { title: `u_k of ${label[config.controller.kind]}, u_eq (4) and Kotta's bounds`, xLabel: 'k', yLabel: 'u', time: false,
+      const uTitle = config.controller.kind === 'equivalent' ? "u_k = u_eq (4) and Kotta's bounds" : `u_k of ${label[config.controller.kind]}, u_eq (4) and Kotta's bounds`;
+      add('u', { title: uTitle, xLabel: 'k', yLabel: 'u', time: false,
         series: [{ label: 'u_k', color: colours[config.controller.kind], width: 2 }, { label: 'u_eq', color: colour('fg'), dash: [5, 4] },
           { label: 'Kotta low', color: '#2ca02c', dash: [2, 3] }, { label: 'Kotta high', color: '#2ca02c', dash: [2, 3] }] });
       charts = c;
@@ -76,6 +77,21 @@ export const vssLab = {
       if (pair[1] >= n) pair = [0, 1];
       pairSelect.value = pair.join(',');
       pairSelect.disabled = n === 2;
+    }
+
+    /** The continuous companion's row: what it found, why it was left out, or nothing when off. */
+    function continuousRow(s, span) {
+      let text;
+      if (s.continuous_left_out) text = `left out: ${s.continuous_left_out}; the discrete laws run`;
+      else if (!s.continuous_outcome) return null;
+      else {
+        const o = s.continuous_outcome;
+        const end = o.status === 'diverged' ? ` · diverged at t = ${fmt(o.at_s)} s (${o.variable}); the discrete laws go on` : '';
+        text = `u_eq(t) alone: σ drift ${fmt(s.sigma_drift)} from σ(0) = ${fmt(s.sigma0)}; with −k sgn σ: σ reaches 0 at t = ${fmt(s.reaching_time_s)} s${end}`;
+      }
+      const row = el('tr', { className: 'continuous' }, el('th', { textContent: 'continuous (6)-(7)' }), el('td', { colSpan: span, textContent: text }));
+      row.dataset.key = 'continuous';
+      return row;
     }
 
     function renderSummary(runs, pins = []) {
@@ -94,11 +110,8 @@ export const vssLab = {
         row.dataset.key = p.id;
         rows.push(row);
       }
-      const s = runs[0].summary;
-      const cont = el('tr', { className: 'continuous' }, el('th', { textContent: 'continuous (6)-(7)' }),
-        el('td', { colSpan: cols.length, textContent: `u_eq(t) alone: σ drift ${fmt(s.sigma_drift)} (σ stays at σ(0) = ${fmt(s.sigma0)}); with −k sgn σ: σ reaches 0 at t = ${fmt(s.reaching_time_s)} s` }));
-      cont.dataset.key = 'continuous';
-      summaryTable.replaceChildren(head, ...rows, cont);
+      const cont = continuousRow(runs[0].summary, cols.length);
+      summaryTable.replaceChildren(head, ...rows, ...(cont ? [cont] : []));
     }
 
     function draw(state) {
