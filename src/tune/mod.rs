@@ -5,6 +5,8 @@
 //! workers; the result is the same for a seed either way.
 
 pub mod builtin;
+pub mod cma_es;
+pub mod de;
 pub mod ga;
 pub mod spec;
 
@@ -261,6 +263,20 @@ impl Tuning {
                 },
             )),
             Method::Random => Optimiser::Random(RandomSearch::new(genes, &self.spec)),
+            Method::DifferentialEvolution => Optimiser::De(de::DifferentialEvolution::new(
+                genes,
+                self.spec.population,
+                self.spec.generations,
+                self.spec.seed,
+                self.start().as_deref(),
+            )),
+            Method::CmaEs => Optimiser::Cma(Box::new(cma_es::CmaEs::new(
+                genes,
+                self.spec.population,
+                self.spec.generations,
+                self.spec.seed,
+                self.start().as_deref(),
+            ))),
         }
     }
 
@@ -316,6 +332,10 @@ pub enum Optimiser {
     Ga(ga::Ga),
     /// The random-search baseline.
     Random(RandomSearch),
+    /// Differential evolution, best/1/bin.
+    De(de::DifferentialEvolution),
+    /// CMA-ES.
+    Cma(Box<cma_es::CmaEs>),
 }
 
 impl Optimiser {
@@ -324,6 +344,8 @@ impl Optimiser {
         match self {
             Optimiser::Ga(g) => g.ask(),
             Optimiser::Random(r) => r.ask(),
+            Optimiser::De(d) => d.ask(),
+            Optimiser::Cma(c) => c.ask(),
         }
     }
 
@@ -332,6 +354,8 @@ impl Optimiser {
         match self {
             Optimiser::Ga(g) => g.tell(costs),
             Optimiser::Random(r) => r.tell(costs),
+            Optimiser::De(d) => d.tell(costs),
+            Optimiser::Cma(c) => c.tell(costs),
         }
     }
 
@@ -340,6 +364,8 @@ impl Optimiser {
         match self {
             Optimiser::Ga(g) => g.result(),
             Optimiser::Random(r) => r.result.clone(),
+            Optimiser::De(d) => d.result(),
+            Optimiser::Cma(c) => c.result(),
         }
     }
 }

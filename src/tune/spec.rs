@@ -133,6 +133,11 @@ pub enum Method {
     Ga,
     /// Uniform random search with the same number of evaluations: the baseline.
     Random,
+    /// Differential evolution, best/1/bin ([`super::de`]).
+    DifferentialEvolution,
+    /// The covariance matrix adaptation evolution strategy ([`super::cma_es`]), `population`
+    /// samples a generation.
+    CmaEs,
 }
 
 /// A whole tuning.
@@ -149,7 +154,7 @@ pub struct TuningSpec {
     pub genes: Vec<Gene>,
     /// The cost.
     pub cost: CostSpec,
-    /// `ga` (default) or `random`.
+    /// `ga` (default), `random`, `differential_evolution` or `cma_es`.
     #[serde(default = "default_method")]
     pub method: Method,
     /// Individuals per generation.
@@ -209,6 +214,23 @@ impl TuningSpec {
             return Err(ConfigError::new(
                 "population",
                 format!("must be in [2, 10000], got {}", self.population),
+            ));
+        }
+        if matches!(self.method, Method::DifferentialEvolution | Method::CmaEs)
+            && self.population < 4
+        {
+            return Err(ConfigError::new(
+                "population",
+                format!(
+                    "must be at least 4 for {} (each trial needs three other members; CMA-ES \
+                     ranks at least four samples), got {}",
+                    if self.method == Method::CmaEs {
+                        "cma_es"
+                    } else {
+                        "differential_evolution"
+                    },
+                    self.population
+                ),
             ));
         }
         if self.elites >= self.population {

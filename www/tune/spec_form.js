@@ -91,9 +91,10 @@ export function specForm(host, spec, fields) {
   }
   if (!set.length) setBox.append(el('span', { className: 'hint', textContent: 'none: the runs are those of the base' }));
 
-  const methodSelect = el('select', { title: 'ga: the genetic algorithm; random: uniform random search with as many evaluations, the baseline' });
+  const methodSelect = el('select', { title: 'ga: the genetic algorithm; differential_evolution: best/1/bin; cma_es: the covariance matrix adaptation evolution strategy; random: uniform random search with as many evaluations, the baseline' });
   methodSelect.dataset.spec = 'method';
-  for (const m of ['ga', 'random']) methodSelect.append(el('option', { value: m, textContent: m === 'ga' ? 'genetic algorithm' : 'random search' }));
+  const methods = [['ga', 'genetic algorithm'], ['differential_evolution', 'differential evolution'], ['cma_es', 'CMA-ES'], ['random', 'random search']];
+  for (const [m, text] of methods) methodSelect.append(el('option', { value: m, textContent: text }));
   methodSelect.value = spec.method ?? 'ga';
   const settingsBox = el('fieldset', {}, el('legend', { textContent: 'Algorithm' }), el('label', { className: 'tune-entry' }, 'method ', methodSelect));
   for (const key of ['population', 'generations', 'elites', 'seed']) {
