@@ -297,3 +297,40 @@ fn the_built_in_vss_tuning_lowers_its_cost_tenfold() {
         r.best_cost
     );
 }
+
+#[test]
+fn the_start_individual_is_the_base_itself_so_the_best_is_never_worse() {
+    // A log gene's round trip exp(ln(v)) moved the fuzzy law's 0.2 by an ulp, and the ABS stop
+    // then differed (1.04154 against the base's 1.04114 on the page): the start's genes now
+    // give the base's own values exactly.
+    for name in [
+        "tune-abs-fuzzy-scaling",
+        "tune-example1-gains",
+        "tune-vss-gao-reaching",
+    ] {
+        let tuning = smclab::tune::Tuning::new(smclab::tune::builtin::find(name).unwrap()).unwrap();
+        let start = tuning.start().expect("a base");
+        assert_eq!(tuning.cost(&start), tuning.base_cost().unwrap(), "{name}");
+        let config = tuning.config_of(&start).unwrap();
+        let base = smclab::shell::presets::find(&format!(
+            "{}",
+            smclab::tune::builtin::find(name)
+                .unwrap()
+                .base
+                .unwrap()
+                .as_str()
+                .unwrap()
+        ))
+        .unwrap()
+        .config
+        .to_value();
+        for g in &tuning.spec().genes {
+            assert_eq!(
+                smclab::form::value_at(&config, &g.path),
+                smclab::form::value_at(&base, &g.path),
+                "{name} {}",
+                g.path
+            );
+        }
+    }
+}

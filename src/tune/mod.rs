@@ -108,13 +108,23 @@ impl Tuning {
         &self.spec
     }
 
-    /// The genes' values at unit coordinates `unit`.
+    /// The genes' values at unit coordinates `unit`. A gene at the unit coordinate of the
+    /// base's own value is that value exactly, not its round trip through the scale (a log
+    /// gene's `exp(ln)` can move it by an ulp, and an ABS stop is sensitive to that): the start
+    /// individual is then the base itself, and the best found is never worse than the base.
     pub fn values(&self, unit: &[f64]) -> Vec<f64> {
+        let base = self.base.as_ref();
         self.spec
             .genes
             .iter()
             .zip(unit)
-            .map(|(g, &u)| g.value(u))
+            .map(|(g, &u)| {
+                let own = base
+                    .and_then(|b| crate::form::value_at(b, &g.path))
+                    .and_then(Value::as_f64)
+                    .filter(|&v| (g.min..=g.max).contains(&v) && g.unit(v) == u);
+                own.unwrap_or_else(|| g.value(u))
+            })
             .collect()
     }
 

@@ -133,9 +133,9 @@ test('the road view never draws one label over another, and the ideal keeps its 
 test('the predictor preset holds the pressure at low speed and says when the hold took over', async () => {
   const { page, errors } = await open(run.browser, `${run.url}?lab=abs&preset=abs-wet-smc-predictor&lanes=sliding_mode`);
   await page.waitForSelector('#summary td.hold-since', { timeout: 30000 });
-  // The form shows the hold's speed from the preset (6 m/s) in the controller group.
-  assert.equal(parseFloat(await page.locator('.field[data-path="controller.hold_speed"] input').inputValue()), 6);
-  // The car is at 6 m/s about 2.8 s into the stop from 100 km/h on wet asphalt.
+  // The form shows the hold's speed from the preset (7 m/s) in the controller group.
+  assert.equal(parseFloat(await page.locator('.field[data-path="controller.hold_speed"] input').inputValue()), 7);
+  // The car is at 7 m/s about 2.7 s into the stop from 100 km/h on wet asphalt.
   await page.waitForFunction(() => /\d/.test(document.querySelector('#summary td.hold-since')?.textContent ?? ''), null, { timeout: 30000 });
   const since = parseFloat(await page.textContent('#summary td.hold-since'));
   assert.ok(since > 2.5 && since < 3.2, `hold from ${since} s`);
