@@ -312,18 +312,11 @@ fn the_start_individual_is_the_base_itself_so_the_best_is_never_worse() {
         let start = tuning.start().expect("a base");
         assert_eq!(tuning.cost(&start), tuning.base_cost().unwrap(), "{name}");
         let config = tuning.config_of(&start).unwrap();
-        let base = smclab::shell::presets::find(&format!(
-            "{}",
-            smclab::tune::builtin::find(name)
-                .unwrap()
-                .base
-                .unwrap()
-                .as_str()
-                .unwrap()
-        ))
-        .unwrap()
-        .config
-        .to_value();
+        let spec = smclab::tune::builtin::find(name).unwrap();
+        let base = smclab::shell::presets::find(spec.base.unwrap().as_str().unwrap())
+            .unwrap()
+            .config
+            .to_value();
         for g in &tuning.spec().genes {
             assert_eq!(
                 smclab::form::value_at(&config, &g.path),

@@ -5,7 +5,7 @@
 //! its distance. Every normal draw is a counter-based value of (seed, generation, individual),
 //! so a run is the same for a seed however its costs are found.
 
-use super::ga::{record, GaResult, GenerationRecord};
+use super::ga::{costs_or_worst, record, GaResult, GenerationRecord};
 use crate::rng::normal;
 
 /// Stream of the samples' draws.
@@ -152,12 +152,7 @@ impl CmaEs {
     /// updates the mean, the evolution paths, the covariance and the step size.
     pub fn tell(&mut self, costs: &[f64]) -> GenerationRecord {
         let lambda = self.lambda;
-        let costs: Vec<f64> = (0..lambda)
-            .map(|i| match costs.get(i) {
-                Some(c) if !c.is_nan() => *c,
-                _ => f64::INFINITY,
-            })
-            .collect();
+        let costs = costs_or_worst(costs, lambda);
         self.evaluations += lambda;
         for (x, &c) in self.asked.iter().zip(&costs) {
             if c < self.best_cost || (self.history.is_empty() && self.best_cost.is_infinite()) {

@@ -6,7 +6,7 @@
 //! inside it. Every draw is a counter-based value of (seed, generation, individual, purpose),
 //! as in the genetic algorithm, so a run is the same for a seed however its costs are found.
 
-use super::ga::{record, GaResult, GenerationRecord};
+use super::ga::{best_index, costs_or_worst, record, GaResult, GenerationRecord};
 use crate::rng::uniform_pm1;
 
 /// Purposes of the draws, as streams.
@@ -100,12 +100,7 @@ impl DifferentialEvolution {
     /// the first population's, or the trials', each replacing its target when no worse.
     pub fn tell(&mut self, costs: &[f64]) -> GenerationRecord {
         let n = self.asked.len();
-        let costs: Vec<f64> = (0..n)
-            .map(|i| match costs.get(i) {
-                Some(c) if !c.is_nan() => *c,
-                _ => f64::INFINITY,
-            })
-            .collect();
+        let costs = costs_or_worst(costs, n);
         self.evaluations += n;
         if self.costs.is_empty() {
             self.costs = costs.clone();
@@ -184,17 +179,6 @@ impl DifferentialEvolution {
             history: self.history.clone(),
         }
     }
-}
-
-/// The index of the lowest cost (the first of ties).
-fn best_index(costs: &[f64]) -> usize {
-    let mut b = 0;
-    for (i, c) in costs.iter().enumerate() {
-        if c.total_cmp(&costs[b]).is_lt() {
-            b = i;
-        }
-    }
-    b
 }
 
 #[cfg(test)]

@@ -132,12 +132,7 @@ impl Ga {
     /// counts as the worst; missing ones too), and breeds the next generation.
     pub fn tell(&mut self, costs: &[f64]) -> GenerationRecord {
         let n = self.pop.len();
-        let costs: Vec<f64> = (0..n)
-            .map(|i| match costs.get(i) {
-                Some(c) if !c.is_nan() => *c,
-                _ => f64::INFINITY,
-            })
-            .collect();
+        let costs = costs_or_worst(costs, n);
         self.evaluations += n;
         let (b, c) = best_of(&self.pop, &costs);
         if c < self.best_cost || self.history.is_empty() {
@@ -257,6 +252,27 @@ pub fn polynomial_mutation(x: f64, u: f64, eta: f64) -> f64 {
         1.0 - (2.0 * (1.0 - u)).powf(1.0 / (eta + 1.0))
     };
     (x + delta).clamp(0.0, 1.0)
+}
+
+/// The first `n` of `costs`, a cost that is not a number or is missing counted as the worst.
+pub(super) fn costs_or_worst(costs: &[f64], n: usize) -> Vec<f64> {
+    (0..n)
+        .map(|i| match costs.get(i) {
+            Some(c) if !c.is_nan() => *c,
+            _ => f64::INFINITY,
+        })
+        .collect()
+}
+
+/// The index of the lowest cost (the first of ties).
+pub(super) fn best_index(costs: &[f64]) -> usize {
+    let mut b = 0;
+    for (i, c) in costs.iter().enumerate() {
+        if c.total_cmp(&costs[b]).is_lt() {
+            b = i;
+        }
+    }
+    b
 }
 
 /// Indices from the lowest cost up (ties by index, so the order is fixed).
