@@ -46,10 +46,16 @@ test('steps ride in the link and the history; the picker opens and closes lesson
   await page.waitForFunction(() => new URL(location.href).searchParams.get('step') === '2');
   // Step 2 carries its own settings into the link.
   await page.waitForFunction(() => new URL(location.href).searchParams.get('disturbance.kind') === 'constant');
+  // Step 3, the last: S = [1, 0], whose continuous runs are left out with the reason.
+  await page.click('#lesson-next');
+  await page.waitForFunction(() => new URL(location.href).searchParams.get('step') === '3');
+  await page.waitForFunction(() => /left out: S B_c/.test(document.querySelector('#summary tr[data-key="continuous"]')?.textContent ?? ''));
   assert.equal(await page.isDisabled('#lesson-next'), true);
   await page.goBack();
+  await page.waitForFunction(() => new URL(location.href).searchParams.get('step') === '2');
+  await page.goBack();
   await page.waitForFunction(() => new URL(location.href).searchParams.get('step') === '1');
-  await page.waitForFunction(() => /Step 1 of 2/.test(document.querySelector('#lesson-panel h3').textContent));
+  await page.waitForFunction(() => /Step 1 of 3/.test(document.querySelector('#lesson-panel h3').textContent));
   assert.equal(param(page, 'disturbance.kind'), null);
   await page.selectOption('#lesson', '');
   assert.equal(await page.isHidden('#lesson-panel'), true);
