@@ -26,7 +26,7 @@ fn within_bounds(sim: &smclab::tracking::TrackingSim, prefix: &str, bounds: [f64
 fn example1_rbf_tracks_inside_the_envelope() {
     let (sim, s) = run(&preset("example1-rbf", &[]));
     assert_eq!(s.steps, 500_000);
-    assert_eq!(s.envelope_violations, 0);
+    assert_eq!(s.envelope_violations, Some(0));
     // Twelve Gaussians are coarser near x' = 0, where f = -(5/J) atan(5 x') bends sharply,
     // than the fuzzy sets at +-0.5: a few times example1's 0.58 mrad, still small.
     let e = s.max_abs_e_after_0_5s.unwrap();
@@ -40,7 +40,7 @@ fn example1_rbf_tracks_inside_the_envelope() {
 #[test]
 fn example2_rbf_tracks_inside_the_envelope_with_positive_g_hat() {
     let (sim, s) = run(&preset("example2-rbf", &[]));
-    assert_eq!(s.envelope_violations, 0);
+    assert_eq!(s.envelope_violations, Some(0));
     let e = s.max_abs_e_after_0_5s.unwrap();
     assert!(e < 5e-3, "{e}");
     within_bounds(&sim, "theta_f", [-200.0, 200.0]);
@@ -51,7 +51,7 @@ fn example2_rbf_tracks_inside_the_envelope_with_positive_g_hat() {
 #[test]
 fn the_self_organising_network_grows_within_its_cap() {
     let (sim, s) = run(&preset("example2-self-organising", &[]));
-    assert_eq!(s.envelope_violations, 0);
+    assert_eq!(s.envelope_violations, Some(0));
     let units = s.units_final.unwrap();
     assert!(units > 1 && units <= 24, "{units} units");
     let col = sim.trace().column_by_name("units").unwrap();

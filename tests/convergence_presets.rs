@@ -43,7 +43,7 @@ fn example2s_theta_g_stays_far_from_g_without_excitation() {
 #[test]
 fn theorem_ii_the_error_goes_to_zero_when_f_is_in_the_basis() {
     let (sim, s) = run(&preset("theorem-ii", &[]));
-    assert_eq!(s.envelope_violations, 0);
+    assert_eq!(s.envelope_violations, Some(0));
     let t = sim.trace().column_by_name("t").unwrap();
     let e = sim.trace().column_by_name("e").unwrap();
     let max_in = |lo: f64, hi: f64| {
@@ -62,7 +62,7 @@ fn theorem_ii_the_error_goes_to_zero_when_f_is_in_the_basis() {
 #[test]
 fn the_envelope_is_nearly_tight_through_a_transient() {
     let (sim, s) = run(&preset("envelope-tight", &[]));
-    assert_eq!(s.envelope_violations, 0);
+    assert_eq!(s.envelope_violations, Some(0));
     assert!(
         s.envelope_peak_ratio.unwrap() > 0.95,
         "{:?}",

@@ -16,7 +16,7 @@ fn example1_tracks_within_a_milliradian_inside_the_envelope() {
         "{:?}",
         s.max_abs_e_after_0_5s
     );
-    assert_eq!(s.envelope_violations, 0);
+    assert_eq!(s.envelope_violations, Some(0));
     assert!(s.envelope_min_margin.unwrap() > 0.0);
     // Adaptation did something, and within its bounds.
     let theta = s.theta_f_final.unwrap();
@@ -71,7 +71,7 @@ fn example2_tracks_under_disturbance_with_bounded_parameters() {
         "{:?}",
         s.max_abs_e_after_0_5s
     );
-    assert_eq!(s.envelope_violations, 0);
+    assert_eq!(s.envelope_violations, Some(0));
     // The disturbance really is on and reaches its bound's order.
     let eta = sim.trace().column_by_name("eta").unwrap();
     assert!(eta.iter().any(|v| v.abs() > 50.0));
@@ -91,7 +91,7 @@ fn pendulum_tracks_the_sine_with_unknown_state_dependent_g() {
         "{:?}",
         s.max_abs_e_after_0_5s
     );
-    assert_eq!(s.envelope_violations, 0);
+    assert_eq!(s.envelope_violations, Some(0));
     check_controller_two_samples(&sim, &cfg.fuzzy, [-20.0, 20.0], [1.0, 2.0]);
 }
 
@@ -223,4 +223,21 @@ fn divergence_stops_cleanly_and_reports_the_variable() {
         Some("x") | Some("x'")
     ));
     assert!(s.max_abs_e.is_finite());
+}
+
+#[test]
+fn the_ideal_law_has_no_envelope_statistics() {
+    // Issue 24, item 8: with no epsilon its bound is its own exact solution, and round-off
+    // alone crossed it in 876 of example1's rows; the Theorems bound controllers I and II.
+    for name in ["example1", "example2"] {
+        let (_, s) = run(&preset(
+            name,
+            &[("controller.kind", serde_json::json!("ideal"))],
+        ));
+        assert_eq!(s.outcome, smclab::outcome::Outcome::Completed);
+        assert_eq!(s.envelope_violations, None, "{name}");
+        assert_eq!(s.envelope_min_margin, None);
+        assert_eq!(s.envelope_peak_ratio, None);
+        assert!(s.rms_e.is_some());
+    }
 }

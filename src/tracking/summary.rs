@@ -55,8 +55,11 @@ pub struct TrackingSummary {
     pub control_energy: f64,
     /// `max |sigma|`.
     pub max_abs_sigma: f64,
-    /// Recorded samples with `sigma^2` above the Theorem 1/2 bound (31)/(49).
-    pub envelope_violations: usize,
+    /// Recorded samples with `sigma^2` above the Theorem 1/2 bound (31)/(49); null before the
+    /// first, and for the ideal law (17) with the other envelope statistics: the Theorems bound
+    /// controllers I and II, and with no epsilon the ideal law's bound is its own exact
+    /// solution `sigma_0^2 e^(-2 mu t)`, which round-off alone crosses (876 rows of example1).
+    pub envelope_violations: Option<usize>,
     /// Smallest `bound - sigma^2` over the recorded samples (negative when violated); null
     /// before the first.
     pub envelope_min_margin: Option<f64>,
@@ -189,7 +192,7 @@ impl Metrics {
             max_abs_u: self.max_abs_u,
             control_energy: self.energy,
             max_abs_sigma: self.max_abs_sigma,
-            envelope_violations: self.violations,
+            envelope_violations: any.then_some(self.violations),
             envelope_min_margin: any.then_some(self.min_margin),
             envelope_peak_ratio: any.then_some(self.peak_ratio),
             max_k_s: self.max_k_s,
@@ -251,7 +254,7 @@ mod tests {
         assert_eq!(r.max_abs_e_after_0_5s, Some(0.1));
         assert!((r.control_energy - 0.5).abs() < 1e-15);
         assert!((r.rms_e.unwrap() - (0.05f64).sqrt()).abs() < 1e-15);
-        assert_eq!(r.envelope_violations, 1);
+        assert_eq!(r.envelope_violations, Some(1));
         assert!((r.envelope_min_margin.unwrap() - (0.01 - 0.04)).abs() < 1e-15);
         // sigma^2 / bound: 0.36 / 1 and 0.04 / 0.01.
         assert!((r.envelope_peak_ratio.unwrap() - 4.0).abs() < 1e-12);

@@ -142,6 +142,12 @@ impl TrackingSim {
         s.param_error_initial = self.param_error_initial;
         s.param_error_final = self.param_error();
         s.max_abs_estimation_error = self.max_estimation_error;
+        if matches!(self.controller, Controller::Ideal(_)) {
+            // The ideal law has no envelope to keep: its bound is its own exact solution.
+            s.envelope_violations = None;
+            s.envelope_min_margin = None;
+            s.envelope_peak_ratio = None;
+        }
         s
     }
 }
