@@ -5,7 +5,7 @@
 //! its distance. Every normal draw is a counter-based value of (seed, generation, individual),
 //! so a run is the same for a seed however its costs are found.
 
-use super::ga::{costs_or_worst, record, GaResult, GenerationRecord};
+use super::ga::{costs_or_worst, GaResult, GenerationRecord, Progress};
 use crate::rng::normal;
 
 /// Stream of the samples' draws.
@@ -42,10 +42,7 @@ pub struct CmaEs {
     x: Vec<Vec<f64>>,
     asked: Vec<Vec<f64>>,
     generation: usize,
-    evaluations: usize,
-    best: Vec<f64>,
-    best_cost: f64,
-    history: Vec<GenerationRecord>,
+    progress: Progress,
     done: bool,
 }
 
@@ -106,10 +103,7 @@ impl CmaEs {
             x: Vec::new(),
             asked: Vec::new(),
             generation: 0,
-            evaluations: 0,
-            best: vec![0.5; n],
-            best_cost: f64::INFINITY,
-            history: Vec::new(),
+            progress: Progress::new(n),
             done: false,
         };
         s.sample();
@@ -153,15 +147,9 @@ impl CmaEs {
     pub fn tell(&mut self, costs: &[f64]) -> GenerationRecord {
         let lambda = self.lambda;
         let costs = costs_or_worst(costs, lambda);
-        self.evaluations += lambda;
-        for (x, &c) in self.asked.iter().zip(&costs) {
-            if c < self.best_cost || (self.history.is_empty() && self.best_cost.is_infinite()) {
-                self.best = x.clone();
-                self.best_cost = c;
-            }
-        }
-        let r = record(self.generation, self.best_cost, &costs, self.evaluations);
-        self.history.push(r.clone());
+        let r = self
+            .progress
+            .account(self.generation, &self.asked, &costs, &costs);
         if self.generation >= self.generations {
             self.done = true;
             return r;
@@ -255,11 +243,7 @@ impl CmaEs {
 
     /// The best so far and the history.
     pub fn result(&self) -> GaResult {
-        GaResult {
-            best: self.best.clone(),
-            best_cost: self.best_cost,
-            history: self.history.clone(),
-        }
+        self.progress.result()
     }
 
     /// The current step size, in unit coordinates.

@@ -6,7 +6,7 @@
 //! inside it. Every draw is a counter-based value of (seed, generation, individual, purpose),
 //! as in the genetic algorithm, so a run is the same for a seed however its costs are found.
 
-use super::ga::{best_index, costs_or_worst, record, GaResult, GenerationRecord};
+use super::ga::{best_index, costs_or_worst, GaResult, GenerationRecord, Progress};
 use crate::rng::uniform_pm1;
 
 /// Purposes of the draws, as streams.
@@ -40,10 +40,7 @@ pub struct DifferentialEvolution {
     /// What is asked next: the first population, then each generation's trials.
     asked: Vec<Vec<f64>>,
     generation: usize,
-    evaluations: usize,
-    best: Vec<f64>,
-    best_cost: f64,
-    history: Vec<GenerationRecord>,
+    progress: Progress,
     done: bool,
 }
 
@@ -83,10 +80,7 @@ impl DifferentialEvolution {
             pop,
             costs: Vec::new(),
             generation: 0,
-            evaluations: 0,
-            best: vec![0.5; genes],
-            best_cost: f64::INFINITY,
-            history: Vec::new(),
+            progress: Progress::new(genes),
             done: false,
         }
     }
@@ -101,7 +95,6 @@ impl DifferentialEvolution {
     pub fn tell(&mut self, costs: &[f64]) -> GenerationRecord {
         let n = self.asked.len();
         let costs = costs_or_worst(costs, n);
-        self.evaluations += n;
         if self.costs.is_empty() {
             self.costs = costs.clone();
         } else {
@@ -112,13 +105,9 @@ impl DifferentialEvolution {
                 }
             }
         }
-        let b = best_index(&self.costs);
-        if self.costs[b] < self.best_cost || self.history.is_empty() {
-            self.best = self.pop[b].clone();
-            self.best_cost = self.costs[b];
-        }
-        let r = record(self.generation, self.best_cost, &costs, self.evaluations);
-        self.history.push(r.clone());
+        let r = self
+            .progress
+            .account(self.generation, &self.pop, &self.costs, &costs);
         if self.generation >= self.generations {
             self.done = true;
         } else {
@@ -173,11 +162,7 @@ impl DifferentialEvolution {
 
     /// The best so far and the history.
     pub fn result(&self) -> GaResult {
-        GaResult {
-            best: self.best.clone(),
-            best_cost: self.best_cost,
-            history: self.history.clone(),
-        }
+        self.progress.result()
     }
 }
 

@@ -70,6 +70,58 @@ pub struct GaResult {
     pub history: Vec<GenerationRecord>,
 }
 
+/// What every optimiser keeps of its run: the best genes and cost so far, one record a
+/// generation, and the evaluations told.
+#[derive(Clone, Debug)]
+pub(super) struct Progress {
+    best: Vec<f64>,
+    best_cost: f64,
+    history: Vec<GenerationRecord>,
+    evaluations: usize,
+}
+
+impl Progress {
+    /// Nothing told yet, for `genes` genes.
+    pub(super) fn new(genes: usize) -> Self {
+        Self {
+            best: vec![0.5; genes],
+            best_cost: f64::INFINITY,
+            history: Vec::new(),
+            evaluations: 0,
+        }
+    }
+
+    /// Accounts for generation `generation`, whose told costs are `told`: the lowest of
+    /// `costs` (of `candidates`, which may be the population after selection) becomes the
+    /// best when lower than the best so far, or when it is the first generation.
+    pub(super) fn account(
+        &mut self,
+        generation: usize,
+        candidates: &[Vec<f64>],
+        costs: &[f64],
+        told: &[f64],
+    ) -> GenerationRecord {
+        self.evaluations += told.len();
+        let b = best_index(costs);
+        if costs[b] < self.best_cost || self.history.is_empty() {
+            self.best = candidates[b].clone();
+            self.best_cost = costs[b];
+        }
+        let r = record(generation, self.best_cost, told, self.evaluations);
+        self.history.push(r.clone());
+        r
+    }
+
+    /// The best so far and the history.
+    pub(super) fn result(&self) -> GaResult {
+        GaResult {
+            best: self.best.clone(),
+            best_cost: self.best_cost,
+            history: self.history.clone(),
+        }
+    }
+}
+
 /// Purposes of the draws, as streams.
 const INIT: u64 = 1;
 const TOURNAMENT: u64 = 2;
@@ -92,10 +144,7 @@ pub struct Ga {
     genes: usize,
     pop: Vec<Vec<f64>>,
     generation: usize,
-    evaluations: usize,
-    best: Vec<f64>,
-    best_cost: f64,
-    history: Vec<GenerationRecord>,
+    progress: Progress,
     done: bool,
 }
 
@@ -115,10 +164,7 @@ impl Ga {
             genes,
             pop,
             generation: 0,
-            evaluations: 0,
-            best: vec![0.5; genes],
-            best_cost: f64::INFINITY,
-            history: Vec::new(),
+            progress: Progress::new(genes),
             done: false,
         }
     }
@@ -133,14 +179,9 @@ impl Ga {
     pub fn tell(&mut self, costs: &[f64]) -> GenerationRecord {
         let n = self.pop.len();
         let costs = costs_or_worst(costs, n);
-        self.evaluations += n;
-        let (b, c) = best_of(&self.pop, &costs);
-        if c < self.best_cost || self.history.is_empty() {
-            self.best = b;
-            self.best_cost = c;
-        }
-        let r = record(self.generation, self.best_cost, &costs, self.evaluations);
-        self.history.push(r.clone());
+        let r = self
+            .progress
+            .account(self.generation, &self.pop, &costs, &costs);
         if self.generation >= self.s.generations {
             self.done = true;
         } else {
@@ -203,11 +244,7 @@ impl Ga {
 
     /// The best so far and the history.
     pub fn result(&self) -> GaResult {
-        GaResult {
-            best: self.best.clone(),
-            best_cost: self.best_cost,
-            history: self.history.clone(),
-        }
+        self.progress.result()
     }
 }
 
@@ -280,11 +317,6 @@ fn ranking(costs: &[f64]) -> Vec<usize> {
     let mut order: Vec<usize> = (0..costs.len()).collect();
     order.sort_by(|&a, &b| costs[a].total_cmp(&costs[b]).then(a.cmp(&b)));
     order
-}
-
-fn best_of(pop: &[Vec<f64>], costs: &[f64]) -> (Vec<f64>, f64) {
-    let i = ranking(costs)[0];
-    (pop[i].clone(), costs[i])
 }
 
 /// The record of a generation with `costs`, the best so far `best`.
