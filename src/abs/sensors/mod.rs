@@ -3,11 +3,13 @@
 //! accelerometer with noise and an uncalibrated bias, a noisy pressure sensor, and the vehicle
 //! speed estimated from these ([`ReferenceSpeed`]), never given.
 
+pub mod free_rolling;
 pub mod reference_speed;
 pub mod settings;
 pub mod tone_wheel;
 pub mod wheel_observer;
 
+pub use free_rolling::FreeRolling;
 pub use reference_speed::ReferenceSpeed;
 pub use settings::{SensorMode, SensorsConfig};
 pub use tone_wheel::ToneWheel;
@@ -28,12 +30,6 @@ const TONE: u64 = 120;
 /// away and the car does not stop by `t_max` (the run says so).
 const FREE_ACCEL_TOLERANCE: f64 = 1.0;
 
-/// How long the wheels must look free-rolling (brakes released, each turning with the car's
-/// measured acceleration) before the reference speed follows them down, s. A brake released
-/// for a sample or two, or a wheel that holds its slip with little pressure (on ice a few
-/// bar), passes the test for an instant while the wheel is still far below the car.
-const FREE_ROLLING_TIME: f64 = 0.01;
-
 /// The most friction any road gives (the bound of a friction table's `mu`): with the most
 /// load a wheel unit can carry, the most tyre torque its filter may believe.
 const MU_MAX: f64 = 2.0;
@@ -50,10 +46,8 @@ pub struct Sensors {
     accel: f64,
     /// The last pressure readings, bar.
     pressure: Vec<f64>,
-    /// How long the wheels have looked free-rolling, s.
-    rolling_for: f64,
-    /// Each wheel's edge count when they began to look free-rolling.
-    rolling_edges: Vec<u64>,
+    /// Whether the wheels roll free with the car.
+    free_rolling: FreeRolling,
     /// The wheels' speed and torque filters (none: the laws read the tone wheels directly).
     observers: Vec<WheelObserver>,
 }
@@ -109,8 +103,7 @@ impl Sensors {
                 if c.wheel_observer { c.bias_filter } else { 0.0 },
             ),
             samples: 0,
-            rolling_for: 0.0,
-            rolling_edges: vec![0; wheels],
+            free_rolling: FreeRolling::new(wheels),
             accel: 0.0,
             pressure: vec![0.0; wheels],
             observers: if c.wheel_observer {
@@ -176,26 +169,9 @@ impl Sensors {
                 && w.fresh(t)
                 && (w.accel(t) * radius - accel).abs() < FREE_ACCEL_TOLERANCE
         });
-        // A wheel that was slipping is not a speed reference until it has recovered: the
-        // wheels count as rolling freely once they have looked so for FREE_ROLLING_TIME and
-        // over at least two new tooth intervals of every wheel (at low speed an interval lasts
-        // longer than that time, and a wheel spinning up reads steady until its next edges).
-        if !rolling_now {
-            self.rolling_for = 0.0;
-        } else if self.rolling_for == 0.0 {
-            self.rolling_for = dt;
-            for (start, w) in self.rolling_edges.iter_mut().zip(&self.wheels) {
-                *start = w.edges();
-            }
-        } else {
-            self.rolling_for += dt;
-        }
-        let new_edges = self
-            .rolling_edges
-            .iter()
-            .zip(&self.wheels)
-            .all(|(&start, w)| w.edges() >= start + 2);
-        let free = self.rolling_for >= FREE_ROLLING_TIME - 1e-12 && new_edges;
+        let free =
+            self.free_rolling
+                .update(rolling_now, dt, self.wheels.iter().map(ToneWheel::edges));
         // Each reading is the mean of its last tooth interval, `t - mid` old: brought forward to
         // now at the car's measured acceleration (while braking), so a stale interval at low
         // speed does not pull the estimate above the car.
