@@ -68,12 +68,13 @@ fn the_limit_is_respected_and_a_protection_without_a_limit_changes_nothing() {
     assert_eq!(plain.max_abs_e, unused.max_abs_e);
 }
 
-/// Recorded rows in which some theta component is within 1 % of its bound, and the number of
-/// times a component arrives at a bound (a row near it after one that was not): chattering on
-/// a bound shows as many arrivals.
+/// Recorded rows in which some theta component is within 1 % of its bounds' range of one, and
+/// the number of times a component arrives at a bound (a row near it after one that was not):
+/// chattering on a bound shows as many arrivals.
 fn bound_contacts(sim: &smclab::tracking::TrackingSim, f: [f64; 2], g: [f64; 2]) -> [usize; 2] {
     let tr = sim.trace();
-    let (mut rows, mut arrivals) = (0, 0);
+    let mut any_near = vec![false; tr.len()];
+    let mut arrivals = 0;
     for (i, name) in tr.names().iter().enumerate() {
         let [lo, hi] = match name {
             n if n.starts_with("theta_f") => f,
@@ -87,10 +88,12 @@ fn bound_contacts(sim: &smclab::tracking::TrackingSim, f: [f64; 2], g: [f64; 2])
             .iter()
             .map(|v| *v <= lo + tol || *v >= hi - tol)
             .collect();
-        rows += near.iter().filter(|n| **n).count();
+        for (a, n) in any_near.iter_mut().zip(&near) {
+            *a |= n;
+        }
         arrivals += near.windows(2).filter(|w| w[1] && !w[0]).count();
     }
-    [rows, arrivals]
+    [any_near.iter().filter(|n| **n).count(), arrivals]
 }
 
 #[test]
@@ -105,7 +108,8 @@ fn on_the_limited_pendulum_the_protections_lower_the_error_and_stay_off_the_boun
     let bounds = ([-20.0, 20.0], [1.0, 2.0]);
     let (off_sim, off) = run(&preset("pendulum-limited-off", &[]));
     let [off_rows, _] = bound_contacts(&off_sim, bounds.0, bounds.1);
-    // As written, some component sits on a bound in most recorded rows.
+    // As written, some component is within 1 % of a bound in most recorded rows (5,583 of
+    // 10,001 rows; on a bound in 1,246: the docs' figures).
     let rows = off_sim.trace().len();
     assert!(
         off_rows > rows / 2,

@@ -27,10 +27,10 @@ fn example1_rbf_tracks_inside_the_envelope() {
     let (sim, s) = run(&preset("example1-rbf", &[]));
     assert_eq!(s.steps, 500_000);
     assert_eq!(s.envelope_violations, Some(0));
-    // Twelve Gaussians are coarser near x' = 0, where f = -(5/J) atan(5 x') bends sharply,
-    // than the fuzzy sets at +-0.5: a few times example1's 0.58 mrad, still small.
+    // Sized for (21) (widths 2 rad, 2 rad/s), twelve Gaussians track as well as the fuzzy
+    // sets: 0.48 mrad against example1's 0.58 (with widths of one spacing, 1.6 mrad).
     let e = s.max_abs_e_after_0_5s.unwrap();
-    assert!(e < 3e-3, "{e}");
+    assert!(e < 5.8e-4, "{e}");
     within_bounds(&sim, "theta_f", [-200.0, 200.0]);
     let theta = s.theta_f_final.unwrap();
     assert_eq!(theta.len(), 12);
@@ -53,12 +53,15 @@ fn the_self_organising_network_grows_within_its_cap() {
     let (sim, s) = run(&preset("example2-self-organising", &[]));
     assert_eq!(s.envelope_violations, Some(0));
     let units = s.units_final.unwrap();
-    assert!(units > 1 && units <= 24, "{units} units");
+    assert!(units > 2 && units <= 24, "{units} units");
     let col = sim.trace().column_by_name("units").unwrap();
-    assert_eq!(col[0], 1.0, "it starts with one unit at x(0)");
+    assert_eq!(
+        col[0], 2.0,
+        "it starts with its two units either side of x' = 0"
+    );
     assert!(col.windows(2).all(|w| w[1] >= w[0]), "units are only added");
     assert_eq!(*col.last().unwrap(), units as f64);
-    assert_eq!(sim.units_added_at().len(), units - 1);
+    assert_eq!(sim.units_added_at().len(), units - 2);
     assert_eq!(sim.centres().len(), units);
     within_bounds(&sim, "theta_g", [50.0, 150.0]);
     // A cap of 3 holds.
@@ -75,14 +78,14 @@ fn the_self_organising_network_grows_within_its_cap() {
             ("t_end", json!(1.0)),
         ],
     ));
-    assert_eq!(never.units_final, Some(1));
+    assert_eq!(never.units_final, Some(2));
 }
 
 #[test]
 fn a_new_unit_starts_at_the_current_estimate() {
     // With normalised units, a unit added at x with theta_new = theta^T xi(x) leaves the
     // estimate at x unchanged, so it equals theta_new there (unless a bound clipped it).
-    let config = preset("example2-self-organising", &[("t_end", json!(2.0))]);
+    let config = preset("example2-self-organising", &[]);
     let mut sim = smclab::tracking::TrackingSim::new(&config).unwrap();
     let mut checked = 0;
     while !sim.finished() {
@@ -157,7 +160,7 @@ fn new_fields_give_named_errors() {
         (
             "example2-self-organising",
             &[("approximator.max_units", json!(0))],
-            "approximator.max_units must be in [1, 1024]",
+            "approximator.max_units must be in [2, 1024] (at least the initial units), got 0",
         ),
         (
             "example2-self-organising",
@@ -211,4 +214,71 @@ fn a_configuration_without_an_approximator_is_the_fuzzy_system() {
         s.max_abs_e, fuzzy.max_abs_e,
         "older files keep their meaning"
     );
+}
+
+/// Issue 24, item 7: every approximator preset reports its best fit's worst-case error over
+/// the operating region beside d_f, and (21) holds on each; the learned f approximates the
+/// true one (RMS error at most half of f's RMS over the visited states).
+#[test]
+fn every_approximator_preset_meets_assumption_21_and_learns_f() {
+    use smclab::tracking::worst_case_fit::Assumption;
+    for name in ["example1-rbf", "example2-rbf", "example2-self-organising"] {
+        let c = preset(name, &[]);
+        let (_, s) = run(&c);
+        let (worst, lower) = (
+            s.best_fit_max_error.unwrap(),
+            s.best_fit_max_error_lower.unwrap(),
+        );
+        assert!(lower <= worst, "{name}: {lower} .. {worst}");
+        assert!(
+            worst <= c.controller.d_f / 2.0,
+            "{name}: {worst} against d_f {}",
+            c.controller.d_f
+        );
+        assert_eq!(s.assumption_21, Some(Assumption::Holds), "{name}");
+        let (err, f) = (s.learned_f_rms_error.unwrap(), s.f_rms_visited.unwrap());
+        assert!(
+            err <= 0.5 * f,
+            "{name}: learned f off by {err} RMS, f's RMS {f}"
+        );
+        assert_eq!(s.envelope_violations, Some(0), "{name}");
+    }
+    // The fuzzy presets too: the sets of Figure 5 fit f within 11.6, well inside d_f = 50.
+    let (_, s) = run(&preset("example1", &[("t_end", json!(0.01))]));
+    assert_eq!(s.assumption_21, Some(Assumption::Holds));
+    assert!(s.best_fit_max_error.unwrap() < 12.0);
+}
+
+/// The presets' sizing before issue 24 (widths of one grid spacing, 2 rad and 20 rad/s) broke
+/// (21): no 12-unit fit within the bounds comes closer than 62 to f (an independent fit found
+/// 56 without the bounds, 62 with them), above d_f = 50; the summary says so by name.
+#[test]
+fn widths_of_one_spacing_break_assumption_21_and_the_summary_says_so() {
+    use smclab::tracking::worst_case_fit::Assumption;
+    let short = [
+        ("t_end", json!(0.01)),
+        ("approximator.widths", json!([2.0, 20.0])),
+    ];
+    let (_, s) = run(&preset("example1-rbf", &short));
+    let lower = s.best_fit_max_error_lower.unwrap();
+    assert!(
+        lower > 61.5 && s.best_fit_max_error.unwrap() < 62.5,
+        "{lower}"
+    );
+    assert_eq!(s.assumption_21, Some(Assumption::Fails));
+    let mut wide = short.to_vec();
+    wide.push(("controller.theta_f_bounds", json!([-1e4, 1e4])));
+    let (_, s) = run(&preset("example1-rbf", &wide));
+    let (lower, upper) = (
+        s.best_fit_max_error_lower.unwrap(),
+        s.best_fit_max_error.unwrap(),
+    );
+    assert!(lower > 54.0 && upper < 56.5, "{lower} .. {upper}");
+    // The ideal law has no approximator: nothing to report.
+    let (_, s) = run(&preset(
+        "example1",
+        &[("t_end", json!(0.01)), ("controller.kind", json!("ideal"))],
+    ));
+    assert_eq!(s.best_fit_max_error, None);
+    assert_eq!(s.assumption_21, None);
 }

@@ -106,3 +106,70 @@ fn measurement_fields_give_named_errors() {
         assert!(e.to_string().starts_with(want), "{path}: {e}");
     }
 }
+
+/// Issue 24, item 8: `max_abs_estimation_error` is the estimator's error at the sensor's
+/// samples, the last one included, not the hold between them; rows recorded at every sample
+/// show it exactly.
+#[test]
+fn the_estimation_error_is_measured_at_the_samples_the_last_one_included() {
+    for estimator in ["differentiator", "observer"] {
+        let mut c = preset(
+            "example1-estimated",
+            &[
+                ("t_end", json!(1.0)),
+                ("measurement.estimator", json!(estimator)),
+                ("measurement.gain", json!(2000.0)),
+            ],
+        );
+        let every = (c.measurement.period / c.dt).round() as usize;
+        c.record_every = every;
+        let (sim, s) = run(&c);
+        let tr = sim.trace();
+        let col = |n: &str| tr.column_by_name(n).unwrap();
+        let (t, x_dot, x_dot_hat) = (col("t"), col("x_dot"), col("x_dot_hat"));
+        let settle = c.measurement.settle_time;
+        let at_samples = t
+            .iter()
+            .zip(x_dot.iter().zip(x_dot_hat))
+            .filter(|(t, _)| **t >= settle - 1e-12)
+            .map(|(_, (x, xh))| (xh - x).abs())
+            .fold(0.0, f64::max);
+        let last = (x_dot_hat.last().unwrap() - x_dot.last().unwrap()).abs();
+        let reported = s.max_abs_estimation_error.unwrap();
+        assert!(
+            (reported - at_samples).abs() <= 1e-12 * at_samples,
+            "{estimator}: reported {reported}, at the samples {at_samples}"
+        );
+        assert!(last <= reported, "{estimator}: the last row counts");
+    }
+}
+
+/// Issue 24, item 8: under position measurement the trace's `sigma` is the law's `sigma_hat`
+/// (of the estimate) and `sigma_true` is of the state, which the theorems bound:
+/// `sigma_hat - sigma = (x_hat' - x') + s_1 (x_hat - x)` in every row.
+#[test]
+fn the_trace_has_the_true_sigma_beside_the_estimated_one() {
+    let c = preset("example1-estimated", &[("t_end", json!(1.0))]);
+    let s1 = c.controller.s[0];
+    let (sim, _) = run(&c);
+    let tr = sim.trace();
+    let col = |n: &str| tr.column_by_name(n).unwrap();
+    let (sigma, truth) = (col("sigma"), col("sigma_true"));
+    let (x, x_hat, x_dot, x_dot_hat) = (col("x"), col("x_hat"), col("x_dot"), col("x_dot_hat"));
+    let mut apart: f64 = 0.0;
+    for i in 0..sigma.len() {
+        let want = (x_dot_hat[i] - x_dot[i]) + s1 * (x_hat[i] - x[i]);
+        let got = sigma[i] - truth[i];
+        assert!(
+            (got - want).abs() <= 1e-9 * (1.0 + sigma[i].abs()),
+            "row {i}: sigma_hat - sigma {got}, from the estimates {want}"
+        );
+        apart = apart.max(got.abs());
+    }
+    assert!(apart > 0.0, "the estimate is not the state");
+    let (truth_run, _) = run(&preset("example1", &[("t_end", json!(1.0))]));
+    assert!(
+        truth_run.trace().column_by_name("sigma_true").is_none(),
+        "with the state measured sigma is the true sigma"
+    );
+}

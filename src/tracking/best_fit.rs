@@ -83,6 +83,12 @@ pub fn best_fit(
     Some([fit(&b[0], bounds[0]), fit(&b[1], bounds[1])])
 }
 
+/// `x` with `a x = b` for the symmetric positive definite `m x m` matrix `a` (row major); None
+/// when the factorisation fails.
+pub(crate) fn solve_spd(a: &[f64], m: usize, b: &[f64]) -> Option<Vec<f64>> {
+    cholesky(a, m).map(|l| solve(&l, m, b))
+}
+
 /// The lower Cholesky factor of the symmetric positive definite `m x m` matrix `a` (row major).
 fn cholesky(a: &[f64], m: usize) -> Option<Vec<f64>> {
     let mut l = vec![0.0; m * m];

@@ -167,6 +167,9 @@ pub struct TrackingModel {
     pub theta_bounds: [[f64; 2]; 2],
     /// `eps` of the Theorem bound (31)/(49): the sum of the `eps_i` in use.
     pub eps_total: f64,
+    /// `d_f` of (21) and `d_g` of (40): the approximation errors the gains are sized for
+    /// (`d_g` unused by controller I; both unused by the ideal law).
+    pub d_fg: [f64; 2],
     /// Names of the fuzzy inputs (`x`, `x'`), for messages.
     pub input_names: Vec<String>,
     /// Domain of the fuzzy input `x'`, where the learned curve is drawn.
@@ -360,6 +363,7 @@ impl TrackingConfig {
             theta0: [c.theta_f0, c.theta_g0],
             theta_bounds: [c.theta_f_bounds, c.theta_g_bounds],
             eps_total,
+            d_fg: [c.d_f, c.d_g],
             input_names,
             x_dot_domain,
             domains: [self.fuzzy.inputs[0].domain, self.fuzzy.inputs[1].domain],

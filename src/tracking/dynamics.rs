@@ -144,10 +144,13 @@ impl Dynamics {
             x_dot: x[1],
             x_d: xd[0],
             e: e[0],
+            // What the law sees (sigma_hat of the estimate under position measurement);
+            // under a hold, of the current state as the law would see it.
             sigma: match held {
-                Some(_) => self.surface.sigma(&e),
+                Some(_) => self.surface.sigma(&ec),
                 None => out.sigma,
             },
+            sigma_true: self.surface.sigma(&e),
             u,
             k_s: out.k_s,
             eta,

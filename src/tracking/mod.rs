@@ -19,6 +19,7 @@ pub mod signals;
 pub mod simulation;
 pub mod sliding_surface;
 pub mod summary;
+pub mod worst_case_fit;
 
 pub use config::TrackingConfig;
 pub use simulation::{LearnedCurve, TrackingSim};

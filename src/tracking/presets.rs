@@ -155,7 +155,9 @@ pub fn pendulum() -> TrackingConfig {
         theta_g_bounds: [1.0, 2.0],
         theta_f0: 0.0,
         theta_g0: 1.5,
-        d_f: 2.0,
+        // The best fit's worst-case error of f over the sets' domains is 2.80 (Lawson's
+        // algorithm, at least 2.79): d_f = 2 broke (21); 3 meets it (issue 24).
+        d_f: 3.0,
         d_g: 0.3,
         d: 0.5,
         eps1: 1.0,
@@ -169,12 +171,18 @@ pub fn pendulum() -> TrackingConfig {
 }
 
 /// `base` with a normalised Gaussian RBF network on a 3 x 4 grid over the fuzzy domains
-/// (x at -2, 0, 2; x' at -30, -10, 10, 30): twelve units, as many as Example 1's rules,
-/// widths one grid spacing.
+/// (x at -2, 0, 2; x' at -30, -10, 10, 30): twelve units, as many as Example 1's rules.
+///
+/// Sized from the accuracy (21) needs, as Sanner and Slotine size theirs: f = -50 atan(5 x')
+/// turns from -39 to +39 between x' = -0.2 and 0.2, and a normalised network turns between
+/// two centres over about width^2 / spacing. With widths of one spacing (2, 20) the best fit's
+/// worst-case error is 62 > d_f = 50 and (21) fails; widths (2, 2) turn it at x' = 0, midway
+/// between -10 and 10, and bring it to 4.7 (docs/tracking-lab.md has the table).
 fn with_rbf(mut c: TrackingConfig) -> TrackingConfig {
     c.approximator = ApproximatorConfig {
         kind: ApproximatorKind::Rbf,
         grid: vec![3, 4],
+        widths: vec![2.0, 2.0],
         ..ApproximatorConfig::default()
     };
     c
@@ -190,16 +198,19 @@ pub fn example2_rbf() -> TrackingConfig {
     with_rbf(example2())
 }
 
-/// Example 2 with a self-organising RBF network: one unit at the initial state, a new one
-/// where the state is more than one width (1 rad, 10 rad/s) from every centre while
-/// |e| > 1e-4 rad, at most 24.
+/// Example 2 with a self-organising RBF network: two units at x = 0, x' = -1 and 1, either
+/// side of the rest state where f turns, widths 2 rad and 1 rad/s; a new unit where the state
+/// is more than five widths from every centre while |e| > 1e-4 rad, at most 24. (One unit at
+/// the rest state, widths (1, 10) and one width apart, as before issue 24, left the best fit
+/// 62.7 from f, above d_f = 50.)
 pub fn example2_self_organising() -> TrackingConfig {
     let mut c = example2();
     c.approximator = ApproximatorConfig {
         kind: ApproximatorKind::SelfOrganising,
-        widths: vec![1.0, 10.0],
+        centres: vec![vec![0.0, -1.0], vec![0.0, 1.0]],
+        widths: vec![2.0, 1.0],
         max_units: 24,
-        grow_distance: 1.0,
+        grow_distance: 5.0,
         grow_error: 1e-4,
         ..ApproximatorConfig::default()
     };

@@ -14,6 +14,7 @@ use crate::tracking::estimation::{Estimation, EstimatorKind, SlidingEstimator};
 use crate::tracking::signals::HeldLevel;
 
 mod adaptive;
+mod fit_quality;
 mod learning;
 mod reading;
 mod retune;
@@ -84,6 +85,15 @@ pub struct TrackingSim {
     theta_star: Option<[Vec<f64>; 2]>,
     /// `||theta(0) - theta*||`.
     param_error_initial: Option<f64>,
+    /// The best fit's worst-case errors of `f` and `g` (see [`crate::tracking::worst_case_fit`]).
+    worst_case: Option<(
+        crate::tracking::worst_case_fit::WorstCase,
+        Option<crate::tracking::worst_case_fit::WorstCase>,
+    )>,
+    /// The final learned `f` over the visited states, at the end.
+    learned: Option<fit_quality::Learned>,
+    /// `d_f` of (21), `d_g` of (40).
+    d_fg: [f64; 2],
     /// The sensor, the estimator and its state, when the controllers see only the position.
     estimation: Option<(Estimation, SlidingEstimator)>,
     /// The latest sensor reading.
@@ -126,6 +136,7 @@ impl TrackingSim {
             theta0,
             theta_bounds,
             eps_total,
+            d_fg,
             input_names,
             x_dot_domain,
             grows,
@@ -158,7 +169,7 @@ impl TrackingSim {
             names.push("param_error".to_string());
         }
         if estimation.is_some() {
-            names.extend(["y", "x_hat", "x_dot_hat"].map(String::from));
+            names.extend(["sigma_true", "y", "x_hat", "x_dot_hat"].map(String::from));
         }
         if grows {
             names.push("units".to_string());
@@ -184,6 +195,9 @@ impl TrackingSim {
             added: Vec::new(),
             theta_star,
             param_error_initial: None,
+            worst_case: None,
+            learned: None,
+            d_fg,
             reading: x0[0],
             max_estimation_error: None,
             config: None,
@@ -251,6 +265,10 @@ impl TrackingSim {
             Err(e) => sim.diverge_no_rule(e),
         }
         sim.param_error_initial = sim.param_error();
+        // A growing network's best fit is over the units it ends with.
+        if !sim.run.grows {
+            sim.compute_worst_case();
+        }
         if let Some((_, est)) = &sim.estimation {
             sim.reading = est.z0;
             sim.dyn_.estimate = Some([est.z0, est.z1]);
@@ -285,15 +303,12 @@ impl TrackingSim {
         est.step(y, e.tau, known);
         self.reading = y;
         self.dyn_.estimate = Some([est.z0, est.z1]);
-    }
-
-    /// Keeps the largest `|x'_hat - x'|` from the settling time on (`x_dot` the truth at `t`).
-    fn note_estimation_error(&mut self, t: f64, x_dot: f64) {
-        let Some((e, est)) = &self.estimation else {
-            return;
-        };
-        if t >= e.settle_time {
-            let err = (est.z1 - x_dot).abs();
+        // `max_abs_estimation_error`: the new estimate against the truth at the sample, from
+        // the settling time on (the hold between two samples is the sampling's, not the
+        // estimator's).
+        let t = index as f64 * e.tau;
+        if t >= e.settle_time * (1.0 - 1e-12) {
+            let err = (est.z1 - self.y[1]).abs();
             self.max_estimation_error = Some(self.max_estimation_error.map_or(err, |m| m.max(err)));
         }
     }
@@ -340,7 +355,7 @@ impl TrackingSim {
         let estimate = self
             .estimation
             .as_ref()
-            .map(|(_, est)| [self.reading, est.z0, est.z1])
+            .map(|(_, est)| [s.sigma_true, self.reading, est.z0, est.z1])
             .into_iter()
             .flatten();
         self.trace.push_row(
@@ -468,7 +483,6 @@ impl TrackingSim {
                 );
             }
             self.metrics.on_step(&s, dt);
-            self.note_estimation_error(s.t, s.x_dot);
             if self.step == self.next_record {
                 self.next_record += self.run.record_every;
                 self.record(&s);
@@ -526,6 +540,14 @@ impl TrackingSim {
     #[inline(never)]
     fn finish(&mut self) {
         let t = self.time();
+        // The sensor's last sample, when the run ends on one: the last row sees it, as every
+        // row on a sample instant does.
+        if let Some((e, _)) = self.estimation.as_ref() {
+            let index = (t / e.tau).round();
+            if index >= 1.0 && (index * e.tau - t).abs() <= 1e-9 * e.tau {
+                self.take_reading(index as u64);
+            }
+        }
         let s = if self.adaptive.is_some() {
             self.observe_at(t, None)
         } else {
@@ -536,6 +558,10 @@ impl TrackingSim {
             self.record(&s);
             self.last = s;
         }
+        if self.run.grows {
+            self.compute_worst_case();
+        }
+        self.compute_learned();
     }
 
     /// Steps until the simulated time has grown by `seconds` (or the run ends); returns the

@@ -17,8 +17,11 @@ pub struct Sample {
     pub x_d: f64,
     /// `e = x - x_d`.
     pub e: f64,
-    /// `sigma = s e`.
+    /// `sigma = s e` as the law sees it: of the estimate (`sigma_hat`) when only the
+    /// position is measured.
     pub sigma: f64,
+    /// `sigma = s e` of the true state, about which Theorems 1 and 2 bound.
+    pub sigma_true: f64,
     /// Control applied, after the actuator limit.
     pub u: f64,
     /// Robust gain `k_s` in use.
@@ -91,6 +94,23 @@ pub struct TrackingSummary {
     /// Largest `|x'_hat - x'|` of the estimator from `measurement.settle_time` on (null when
     /// the controllers see the state).
     pub max_abs_estimation_error: Option<f64>,
+    /// The best fit's worst-case error `max |f - theta^T xi|` over the operating region (the
+    /// fuzzy inputs' domains, on a 401 x 401 grid) of the parameters Lawson's algorithm finds
+    /// (see [`crate::tracking::worst_case_fit`]): the `d_f` that (21) needs at least; null for
+    /// the ideal law, a network of more than 64 units, and a growing network before its end.
+    pub best_fit_max_error: Option<f64>,
+    /// A lower bound of the same: no parameters within the bounds do better.
+    pub best_fit_max_error_lower: Option<f64>,
+    /// The same for `g` against `d_g` of (40) (controller II only).
+    pub best_fit_max_error_g: Option<f64>,
+    /// Assumption (21) (and (40) under controller II): `holds` when the best fit is within
+    /// `d_f` (`d_g`), `fails` when even the lower bound exceeds it, so that the bound (31)/(49)
+    /// is not guaranteed, `not_shown` between; null with `best_fit_max_error`.
+    pub assumption_21: Option<crate::tracking::worst_case_fit::Assumption>,
+    /// RMS of the final `theta_f^T xi - f` over the recorded states (null before the end).
+    pub learned_f_rms_error: Option<f64>,
+    /// RMS of `f` over the same states.
+    pub f_rms_visited: Option<f64>,
     /// Time at which the run diverged, s; null when it did not.
     pub diverged_at_s: Option<f64>,
     /// What diverged (`x`, `x'`, `regressor`, ...); null when the run did not diverge.
@@ -206,6 +226,12 @@ impl Metrics {
             param_error_initial: None,
             param_error_final: None,
             max_abs_estimation_error: None,
+            best_fit_max_error: None,
+            best_fit_max_error_lower: None,
+            best_fit_max_error_g: None,
+            assumption_21: None,
+            learned_f_rms_error: None,
+            f_rms_visited: None,
             diverged_at_s: None,
             diverged_variable: None,
         }

@@ -106,6 +106,20 @@ test('approximators side by side: the units plane, the growth chart and one summ
   await page.close();
 });
 
+test('assumption (21) is named on the page: it holds for the sized RBF preset and fails with widths of one spacing', async () => {
+  const { page, errors } = await open(run.browser, `${run.url}?lab=tracking&preset=example1-rbf&t_end=0.2`);
+  const value = (key) => page.textContent(`#summary tr[data-key="${key}"] td.value`);
+  await page.waitForFunction(() => document.querySelector('#summary tr[data-key="assumption_21"] td.value')?.textContent === 'holds');
+  assert.ok(Number(await value('best_fit_max_error')) < 25, await value('best_fit_max_error'));
+  await page.close();
+  const wide = await open(run.browser, `${run.url}?lab=tracking&preset=example1-rbf&t_end=0.2&approximator.widths=${encodeURIComponent('[2,20]')}`);
+  await wide.page.waitForFunction(() => /^fails/.test(document.querySelector('#summary tr[data-key="assumption_21"] td.value')?.textContent ?? ''));
+  assert.ok(Number(await wide.page.textContent('#summary tr[data-key="best_fit_max_error_lower"] td.value')) > 50);
+  assert.match(await wide.page.textContent('#status'), /assumption \(21\) fails: no fit comes closer to f than 6\d\.?\d* \(d_f = 50\.?0*\)/);
+  assert.deepEqual([...errors, ...wide.errors], []);
+  await wide.page.close();
+});
+
 test('the epsilon sweep draws the error falling and the gain rising as eps shrinks', async () => {
   const { page, errors } = await open(run.browser, `${run.url}?lab=tracking&preset=example1&t_end=1`);
   await page.click('#sweep');
@@ -135,6 +149,11 @@ test('an estimated preset charts the estimate against the truth and its error', 
   const titles = await page.$$eval('#charts .u-title', (ts) => ts.map((t) => t.textContent));
   assert.ok(titles.some((t) => t.startsWith('x′ and its sliding-mode estimate')), titles.join(' | '));
   assert.ok(titles.includes('Estimation error x̂′ − x′'));
+  // The law's σ̂ beside the true σ, and the bound said to be about the true σ.
+  const sigma = titles.find((t) => t.startsWith('σ̂'));
+  assert.match(sigma ?? '', /true σ.*about the true σ/, titles.join(' | '));
+  const legend = await page.$$eval('#charts .u-legend .u-label', (ls) => ls.map((l) => l.textContent.trim()));
+  assert.ok(legend.includes('true σ'), legend.join(' | '));
   assert.match(await page.textContent('#summary tr[data-key="max_abs_estimation_error"] td.value'), /^\d/);
   assert.deepEqual(errors, []);
   await page.close();

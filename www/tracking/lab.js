@@ -21,8 +21,8 @@ const SUMMARY_ROWS = [
   ['rms_e', 'rms e', 'rad'],
   ['max_abs_u', 'max |u|', ''],
   ['control_energy', '∫u² dt', ''],
-  ['max_abs_sigma', 'max |σ|', ''],
-  ['envelope_violations', 'envelope violations (31)/(49)', 'samples'],
+  ['max_abs_sigma', 'max |σ| (σ̂ when x′ is estimated)', ''],
+  ['envelope_violations', 'envelope violations (31)/(49) (of σ̂ when x′ is estimated)', 'samples'],
   ['envelope_min_margin', 'min envelope margin', ''],
   ['diverged_at_s', 'diverged at', 's'],
   ['envelope_peak_ratio', 'peak σ² / bound', ''],
@@ -30,11 +30,24 @@ const SUMMARY_ROWS = [
   ['param_error_final', '‖θ − θ*‖ at the end', ''],
   ['max_k_s', 'max k_s', ''],
   ['max_abs_estimation_error', 'max |x̂′ − x′| after settling', 'rad/s'],
+  ['assumption_21', 'assumption (21): best fit within d_f', ''],
+  ['best_fit_max_error', 'best fit\'s worst-case |f − θ*ᵀξ| over the region', ''],
+  ['best_fit_max_error_lower', '… no θ in the bounds does better than', ''],
+  ['best_fit_max_error_g', 'best fit\'s worst-case |g − θ_g*ᵀξ| (against d_g)', ''],
+  ['learned_f_rms_error', 'rms of learned f − f over the visited states', ''],
+  ['f_rms_visited', 'rms of f over the same states', ''],
   ['units_final', 'units at the end', ''],
   ['steps', 'steps', ''],
   ['rejected_steps', 'rejected steps', ''],
   ['smallest_step_s', 'smallest step', 's'],
 ];
+
+// What assumption (21) (with (40) under controller II) says of the approximator in use.
+const ASSUMPTION = {
+  holds: 'holds',
+  fails: 'fails: the bound (31)/(49) is not guaranteed',
+  not_shown: 'not shown (d_f lies between the bounds on the best fit)',
+};
 
 /** The fuzzy rule grid's centres, for the units view (a network's come from the run). */
 function ruleCentres(config) {
@@ -108,8 +121,16 @@ export const trackingLab = {
       add('e', { title: 'Tracking error e = x − x_d', yLabel: 'rad',
         series: [{ label: `e ${others.length ? label[runs[0].key] ?? '' : ''}` }, ...others.map((r) => ({ label: `e ${label[r.key]}`, color: colours[r.key], dash: [5, 3] }))] });
       add('u', { title: 'Control u', yLabel: 'u', series: [{ label: 'u' }] });
-      add('sigma', { title: 'σ and the Theorem bound ±√(e^(−2μt)σ(0)² + ε/μ)', yLabel: 'σ',
-        series: [{ label: 'σ' }, { label: '+bound', color: colour('muted'), dash: [4, 4] }, { label: '−bound', color: colour('muted'), dash: [4, 4] }] });
+      const boundSeries = [{ label: '+bound', color: colour('muted'), dash: [4, 4] }, { label: '−bound', color: colour('muted'), dash: [4, 4] }];
+      // Under position measurement the law's σ is σ̂, of the estimate; the Theorems bound the
+      // true σ, which the trace carries beside it.
+      if (columns.includes('sigma_true')) {
+        add('sigma', { title: 'σ̂ (the law\'s, from the estimate), the true σ and the Theorem bound ±√(e^(−2μt)σ(0)² + ε/μ), which is about the true σ and assumes the state is measured', yLabel: 'σ',
+          series: [{ label: 'σ̂' }, { label: 'true σ', color: colour('fg'), dash: [2, 2] }, ...boundSeries] });
+      } else {
+        add('sigma', { title: 'σ and the Theorem bound ±√(e^(−2μt)σ(0)² + ε/μ)', yLabel: 'σ', series: [{ label: 'σ' }, ...boundSeries] });
+      }
+      c.sigmaTrue = columns.includes('sigma_true');
       if (thetaF.length) add('thetaF', { title: 'Adaptation parameters θ_f (25)', yLabel: 'θ_f', series: thetaF.map((n, i) => ({ label: n.replace('theta_f', 'θ'), color: PALETTE[i % 12] })) });
       if (thetaG.length) add('thetaG', { title: 'Adaptation parameters θ_g', yLabel: 'θ_g', series: thetaG.map((n, i) => ({ label: n.replace('theta_g', 'θ'), color: PALETTE[i % 12] })) });
       // The learned functions of the charted run, and of each compared one.
@@ -155,7 +176,7 @@ export const trackingLab = {
 
     /** One value column per run, the charted one first, then one per kept run. */
     function renderSummary(runs, pins = []) {
-      const values = [...runs, ...pins].map(({ summary: s }) => ({ ...s, diverged_at_s: s.outcome?.status === 'diverged' ? s.outcome.at_s : null }));
+      const values = [...runs, ...pins].map(({ summary: s }) => ({ ...s, diverged_at_s: s.outcome?.status === 'diverged' ? s.outcome.at_s : null, assumption_21: ASSUMPTION[s.assumption_21] ?? s.assumption_21 }));
       const names = [...runs.map((r) => (runs.length > 1 ? label[r.key] : 'this run')), ...pins.map((p) => `kept ${p.n}`)];
       const head = names.length > 1
         ? [el('tr', { className: 'runs' }, el('th'), ...names.map((n) => el('th', { textContent: n })), el('th'))]
@@ -187,7 +208,8 @@ export const trackingLab = {
           x: (x) => [x.get('t'), x.get('x'), x.get('x_d')],
           e: (x) => [x.get('t'), x.get('e')],
           u: (x) => [x.get('t'), x.get('u')],
-          sigma: (x) => [x.get('t'), x.get('sigma'), ...bounds(x)],
+          // A kept run that measured the state: its σ is the true σ.
+          sigma: (x) => [x.get('t'), x.get('sigma'), ...(charts.sigmaTrue ? [x.get('sigma_true') ?? x.get('sigma')] : []), ...bounds(x)],
           thetaF: (x) => [x.get('t'), ...theta(x, 'theta_f')],
           thetaG: (x) => [x.get('t'), ...theta(x, 'theta_g')],
           units: (x) => [x.get('t'), x.get('units')],
@@ -224,7 +246,13 @@ export const trackingLab = {
         if (!run) return '';
         const o = run.summary?.outcome;
         const end = o?.status === 'diverged' ? ` · diverged at t = ${fmt(o.at_s)} s (${o.variable})` : run.finished ? ' · done' : '';
-        return `t = ${run.time.toFixed(2)} s of ${run.tEnd} s${end}`;
+        const s = run.summary;
+        const dF = state.config?.controller?.d_f;
+        const broken = s?.assumption_21 !== 'fails' ? ''
+          : s.best_fit_max_error_lower > dF
+            ? ` · assumption (21) fails: no fit comes closer to f than ${fmt(s.best_fit_max_error_lower, 3)} (d_f = ${fmt(dF, 3)}), so the Theorem's bound is not guaranteed`
+            : ` · assumption (40) fails: the best fit of g is off by ${fmt(s.best_fit_max_error_g, 3)} (d_g = ${fmt(state.config?.controller?.d_g, 3)}), so the Theorem's bound is not guaranteed`;
+        return `t = ${run.time.toFixed(2)} s of ${run.tEnd} s${end}${broken}`;
       },
     };
   },

@@ -171,7 +171,6 @@ impl TrackingSim {
             let period = e.sensor.period_steps as f64 * dt;
             if t >= next_reading as f64 * period * (1.0 - 1e-12) {
                 self.take_reading(next_reading);
-                self.note_estimation_error(t, self.y[1]);
                 next_reading += 1;
             }
             end = end.min(next_reading as f64 * period);
@@ -335,8 +334,6 @@ impl TrackingSim {
             }
             self.metrics.add_energy(h * sum);
             self.metrics.on_step_maxima(&s);
-            // The estimate against the truth over the sensor period, up to the next reading.
-            self.note_estimation_error(s.t, s.x_dot);
             self.last = s;
         }
         let done = a.t >= self.run.t_end * (1.0 - 1e-12);

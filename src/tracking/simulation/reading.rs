@@ -142,6 +142,7 @@ impl TrackingSim {
         s.param_error_initial = self.param_error_initial;
         s.param_error_final = self.param_error();
         s.max_abs_estimation_error = self.max_estimation_error;
+        self.fill_fit_quality(&mut s);
         if matches!(self.controller, Controller::Ideal(_)) {
             // The ideal law has no envelope to keep: its bound is its own exact solution.
             s.envelope_violations = None;

@@ -71,6 +71,7 @@ impl TrackingSim {
         }
         self.mu = model.mu;
         self.eps_total = model.eps_total;
+        self.d_fg = model.d_fg;
         self.run.t_end = model.t_end;
         self.total_steps = super::steps_for(model.t_end, self.run.dt);
         self.dyn_.held_w = Default::default();
