@@ -22,8 +22,8 @@ fn presets_one_line_each() {
     // The three first, the tracking lab's 15 further presets; 7 surfaces x 7 controllers x 2
     // vehicle forms, 7 surfaces x 2 laws with the predictor, one named for its realistic
     // sensors and one with ideal ones, the split road twice, MathWorks twice; 3 VSS plants x
-    // 4 laws.
-    assert_eq!(names.len(), 3 + 15 + 98 + 14 + 2 + 4 + 12);
+    // 4 laws and the two-input plant with 2.
+    assert_eq!(names.len(), 3 + 15 + 98 + 14 + 2 + 4 + 12 + 2);
     for n in [
         "vss-dc-motor-gao",
         "abs-dry-smc",
@@ -257,7 +257,7 @@ fn schema_lists_every_lab_or_one() {
     assert_eq!(smclab(&["schema", "nope"]).status.code(), Some(2));
     let out = smclab(&["presets", "--lab", "vss", "--json"]);
     let list: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert_eq!(list.as_array().unwrap().len(), 12);
+    assert_eq!(list.as_array().unwrap().len(), 14);
 }
 
 #[test]

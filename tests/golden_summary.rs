@@ -38,6 +38,15 @@ fn vss_dc_motor_gao_matches_the_golden_summary() {
 }
 
 #[test]
+fn vss_two_input_gao_matches_the_golden_summary() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/golden/vss-two-input-gao.summary.json"
+    );
+    assert_golden(path, &summary_of("vss-two-input-gao"));
+}
+
+#[test]
 fn abs_dry_smc_matches_the_golden_summary() {
     assert_golden(common::GOLDEN_ABS, &summary_of("abs-dry-smc"));
 }

@@ -40,14 +40,15 @@ fn equivalent_control_reaches_in_one_step_and_stays_with_a_linear_law() {
             assert!(v.abs() < 1e-12 * sigma[0].abs(), "{plant}: sigma_{k} = {v}");
         }
         // On the surface u_k = -(S B)^-1 S A x_k is one fixed row times x_k: linear in x.
-        let n = s.surface.len();
+        let surface = s.surface.vector().unwrap();
+        let n = surface.len();
         let xs: Vec<&[f64]> = (1..=n).map(|i| column(&sim, &format!("x{i}"))).collect();
         let u = column(&sim, "u");
         let sa: Vec<f64> = (0..n)
-            .map(|j| (0..n).map(|i| s.surface[i] * s.a_discrete[i][j]).sum())
+            .map(|j| (0..n).map(|i| surface[i] * s.a_discrete[i][j]).sum())
             .collect();
         for k in 1..u.len() - 1 {
-            let lin: f64 = -(0..n).map(|j| sa[j] * xs[j][k]).sum::<f64>() / s.sb;
+            let lin: f64 = -(0..n).map(|j| sa[j] * xs[j][k]).sum::<f64>() / s.sb.scalar().unwrap();
             assert!(
                 (u[k] - lin).abs() <= 1e-9 * (1.0 + lin.abs()),
                 "{plant} k={k}"
@@ -121,11 +122,12 @@ fn continuous_equivalent_control_never_reaches_and_switching_does() {
         );
         let c = sim.continuous_trace().unwrap();
         let eq = c.column_by_name("eq_sigma").unwrap();
-        assert!(eq.iter().all(|v| (v - s.sigma0).abs() <= 1e-9));
+        let sigma0 = s.sigma0.scalar().unwrap();
+        assert!(eq.iter().all(|v| (v - sigma0).abs() <= 1e-9));
         // sigma' = -k (S B_c) sgn(sigma): zero at |sigma_0| / (k |S B_c|), then held there.
         let k = cfg.continuous.k;
         let sbc = 1.0; // every preset plant has S B_c = 1 by Ackermann's formula
-        let expect = s.sigma0.abs() / (k * sbc);
+        let expect = sigma0.abs() / (k * sbc);
         let t_reach = s.reaching_time_s.unwrap();
         assert!(
             (t_reach - expect).abs() < 0.01,
@@ -247,7 +249,8 @@ fn a_matched_disturbance_keeps_gao_near_the_surface_and_the_limit_bounds_u() {
     let (_, s) = run("vss-double-integrator-gao", &edits);
     assert!(s.max_abs_u <= 5.0);
     assert!(s.reaching_step.is_some());
-    assert!(s.sigma_final.abs() < 0.05, "{}", s.sigma_final);
+    let last = s.sigma_final.scalar().unwrap();
+    assert!(last.abs() < 0.05, "{last}");
 }
 
 #[test]
@@ -264,7 +267,8 @@ fn a_singular_s_b_c_leaves_the_continuous_companion_out_and_the_discrete_law_run
     assert_eq!(s.continuous_outcome, None);
     let why = s.continuous_left_out.expect("a reason");
     assert!(why.contains("S B_c") && why.contains("singular"), "{why}");
-    assert!((s.sb - 0.01f64.powi(2) / 2.0).abs() < 1e-15, "{}", s.sb);
+    let sb = s.sb.scalar().unwrap();
+    assert!((sb - 0.01f64.powi(2) / 2.0).abs() < 1e-15, "{sb}");
     assert_eq!(s.reaching_step, Some(1));
     assert!(sim.continuous_trace().is_none());
     // The sampling zero at -1: u_eq rings from step to step (alternating sign).
@@ -291,4 +295,147 @@ fn a_singular_s_b_c_leaves_the_continuous_companion_out_and_the_discrete_law_run
         Some(smclab::outcome::Outcome::Completed)
     );
     assert_eq!(s.continuous_left_out, None);
+}
+
+/// Issue 24, item 11: the equivalent control (4) in matrix form, u_eq = -(S B)^-1 S A x,
+/// puts every component of sigma on zero in one step on the two-input plant, and the
+/// continuous u_eq(t) keeps sigma where it starts while the switching run reaches zero at
+/// max_i |sigma_i(0)| / k (each sigma_i' = -k sgn(sigma_i)).
+#[test]
+fn two_inputs_the_equivalent_control_zeroes_both_sigmas_in_one_step() {
+    let (sim, s) = run("vss-two-input-eq", &[]);
+    assert_eq!(s.inputs, 2);
+    assert_eq!(s.reaching_step, Some(1));
+    let sigma0 = s.sigma0.vector().unwrap().to_vec();
+    let size0 = sigma0.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    for name in ["sigma1", "sigma2"] {
+        let sigma = column(&sim, name);
+        for (k, v) in sigma.iter().enumerate().skip(1) {
+            assert!(v.abs() < 1e-12 * size0, "{name}_{k} = {v}");
+        }
+    }
+    // S B = I for the regular-form surface on (A_c, B_c); the discrete S B is near T I.
+    let sb = s.sb.rows().unwrap();
+    assert!(
+        (sb[0][0] - 0.01).abs() < 2e-4 && sb[0][1].abs() < 1e-5,
+        "{sb:?}"
+    );
+    assert!(column(&sim, "u1").len() == 401 && column(&sim, "u2").len() == 401);
+    assert!(s.sigma_drift.unwrap() <= 1e-9, "{:?}", s.sigma_drift);
+    let t = s.reaching_time_s.unwrap();
+    assert!(
+        (t - size0 / 1.0).abs() < 0.01,
+        "reached at {t}, expected {size0}"
+    );
+    // The sliding motion has the placed poles: on S x = 0, p1' = -2 p1 and p2' = -3 p2 (the
+    // regular form decouples the two carts here), so from k = 1 p1 falls by e^(-2 T) a step
+    // and p2 by e^(-3 T), to the discretisation's O(T^2).
+    let (p1, p2) = (column(&sim, "x1"), column(&sim, "x3"));
+    for k in 5..50 {
+        assert!((p1[k + 1] / p1[k] - (-0.02f64).exp()).abs() < 1e-3, "k {k}");
+        assert!((p2[k + 1] / p2[k] - (-0.03f64).exp()).abs() < 1e-3, "k {k}");
+    }
+}
+
+/// Gao's law per component: each sigma_i follows its own recursion from sigma_i(0), the
+/// run counts the crossing when the last component has crossed, and after it every
+/// component stays in the band eps T / (1 - q T).
+#[test]
+fn two_inputs_gao_holds_each_component_in_the_band() {
+    let (sim, s) = run("vss-two-input-gao", &[]);
+    let (q, eps, t) = (5.0, 1.0, 0.01);
+    let band = eps * t / (1.0 - q * t);
+    let mut last = 0;
+    for (i, name) in ["sigma1", "sigma2"].into_iter().enumerate() {
+        let sigma = column(&sim, name);
+        let s0 = s.sigma0.vector().unwrap()[i];
+        assert!((sigma[0] - s0).abs() < 1e-15);
+        let (mut r, mut k) = (s0, 0);
+        while r * s0 > 0.0 {
+            r = (1.0 - q * t) * r - eps * t * r.signum();
+            k += 1;
+        }
+        let crossing = (1..sigma.len()).find(|&j| sigma[j] * s0 <= 0.0).unwrap();
+        assert_eq!(crossing, k, "{name}");
+        for (j, v) in sigma.iter().enumerate().skip(crossing) {
+            assert!(v.abs() <= band * (1.0 + 1e-9), "{name}_{j} = {v}");
+        }
+        last = last.max(k);
+    }
+    assert_eq!(s.first_crossing_step, Some(last));
+    assert!(s.band_halfwidth_measured.unwrap() <= band * (1.0 + 1e-9));
+    assert!((s.band_halfwidth_predicted.unwrap() - band).abs() < 1e-15);
+}
+
+#[test]
+fn two_inputs_bad_shapes_and_a_singular_s_b_give_named_errors() {
+    type Case<'a> = (&'a [(&'a str, serde_json::Value)], &'a str);
+    let cases: &[Case] = &[
+        (
+            &[(
+                "surface.s",
+                json!([[1.0, 0.0, 0.0, 0.0], [2.0, 0.0, 0.0, 0.0]]),
+            )],
+            "surface.s must make the m x m S B invertible, got S B = [[",
+        ),
+        (
+            &[("surface.s", json!([1.0, 0.0, 0.0, 0.0]))],
+            "surface.s must have m = 2 rows of n = 4 entries (one per input), got one row",
+        ),
+        (
+            &[("surface.s", json!([[1.0, 0.0, 0.0, 0.0]]))],
+            "surface.s must have m = 2 rows (one per input), got 1",
+        ),
+        (
+            &[("surface.s", json!([[1.0, 0.0, 0.0, 0.0], [0.0, 1.0]]))],
+            "surface.s.1 must have 4 entries",
+        ),
+        (
+            &[(
+                "plant.b",
+                json!([[0.0, 0.0], [1.0], [0.0, 0.0], [0.0, 2.0]]),
+            )],
+            "plant.b.1 must have 2 entries (one per input, as row 0), got 1",
+        ),
+        (
+            &[("plant.b", json!([[0.0, 0.0], [1.0, 0.0]]))],
+            "plant.b must have 4 rows (the state dimension), got 2",
+        ),
+        (
+            &[("plant.b", json!(vec![vec![1.0, 0.0, 0.0, 0.0, 0.0]; 4]))],
+            "plant.b must have 1 to n = 4 columns (one per input), got 5",
+        ),
+        (
+            &[("surface.sliding_poles", json!([-1.0]))],
+            "surface.sliding_poles must list n - m = 2 poles, got 1",
+        ),
+        (
+            &[(
+                "plant.b",
+                json!([[0.0, 0.0], [1.0, 2.0], [0.0, 0.0], [0.0, 0.0]]),
+            )],
+            "surface.sliding_poles cannot be placed: B must have independent columns",
+        ),
+    ];
+    for (edits, want) in cases {
+        let got = match config("vss-two-input-eq", edits) {
+            Err(e) => e,
+            Ok(c) => VssSim::new(&c).expect_err("must be rejected").to_string(),
+        };
+        assert!(got.starts_with(want), "got `{got}`, want `{want}`");
+    }
+    // A given two-row S runs; a matched disturbance acts along B 1.
+    let (_, s) = run(
+        "vss-two-input-gao",
+        &[
+            (
+                "surface.s",
+                json!([[2.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.5, 0.5]]),
+            ),
+            ("disturbance.kind", json!("random")),
+            ("disturbance.amplitude", json!(0.001)),
+        ],
+    );
+    assert_eq!(s.outcome, smclab::outcome::Outcome::Completed);
+    assert!(s.reaching_step.is_some());
 }

@@ -130,6 +130,31 @@ fn vss_preset_through_wasm_matches_the_native_run() {
 }
 
 #[wasm_bindgen_test]
+fn a_two_input_vss_preset_through_wasm_matches_the_native_run() {
+    let mut sim = Simulation::new(config_js("vss-two-input-gao", &[])).unwrap();
+    sim.run();
+    let got: serde_json::Value = serde_wasm_bindgen::from_value(sim.summary().unwrap()).unwrap();
+    let want: serde_json::Value =
+        serde_json::from_str(include_str!("golden/vss-two-input-gao.summary.json")).unwrap();
+    let d = max_rel_diff(&got, &want);
+    assert!(d < 1e-9, "relative difference {d}: {got}");
+    assert_eq!(got["inputs"], 2);
+    assert_eq!(got["sigma0"].as_array().unwrap().len(), 2);
+    let names = sim.trace_columns(0);
+    for c in ["sigma1", "sigma2", "u1", "u2", "kotta_lo2"] {
+        assert!(names.iter().any(|n| n == c), "{c} in {names:?}");
+    }
+    let e = Simulation::new(config_js(
+        "vss-two-input-eq",
+        &[("surface.s", serde_json::json!([1.0, 0.0, 0.0, 0.0]))],
+    ))
+    .err()
+    .map(message)
+    .unwrap();
+    assert!(e.starts_with("surface.s must have m = 2 rows"), "{e}");
+}
+
+#[wasm_bindgen_test]
 fn advance_steps_in_real_time_slices_and_columns_copy_out() {
     let mut sim = Simulation::new(config_js("example2", &[("t_end", 0.2.into())])).unwrap();
     let steps = sim.advance(0.05);

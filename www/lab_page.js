@@ -14,6 +14,8 @@ import { mountTheoryPanel } from './theory/panel.js';
 /** A number for the summary tables: integers as they are, others to `digits` figures. */
 export function fmt(v, digits = 4) {
   if (v === null || v === undefined || Number.isNaN(v)) return '—';
+  // A vector (several inputs' σ) or a matrix, entry by entry.
+  if (Array.isArray(v)) return `[${v.map((x) => fmt(x, digits)).join(', ')}]`;
   if (typeof v !== 'number') return String(v);
   if (Number.isInteger(v)) return String(v);
   return Math.abs(v) >= 1e4 || (Math.abs(v) < 1e-3 && v !== 0) ? v.toExponential(3) : v.toPrecision(digits);

@@ -47,6 +47,7 @@ pub fn group_of(name: &str) -> &'static str {
         return match rest.split_once('-').map_or(rest, |(p, _)| p) {
             "double" => "Double integrator",
             "dc" => "DC motor position loop",
+            "two" => "Two inputs: two carts on a spring",
             _ => "Open-loop unstable third order",
         };
     }
@@ -276,6 +277,21 @@ pub fn all() -> Vec<Preset> {
                 format!("vss-{plant}-{law}"),
                 format!("Discrete VSS lab: {} with {what}", vss::plant(plant).0.name),
                 LabConfig::Vss(vss::preset(plant, kind)),
+            ));
+        }
+    }
+    for (plant, laws) in vss::MULTI_INPUT {
+        for (law, kind) in laws.iter().copied() {
+            let what = match law {
+                "eq" => "the equivalent control (4) in matrix form, both sigmas zero in one step",
+                _ => "Gao's reaching law per component, a quasi-sliding band",
+            };
+            out.push(preset(
+                format!("vss-{plant}-{law}"),
+                format!(
+                    "Discrete VSS lab: two carts on a spring (4th order, two inputs) with {what}"
+                ),
+                LabConfig::Vss(vss::two_input(kind)),
             ));
         }
     }

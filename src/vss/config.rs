@@ -3,7 +3,9 @@
 use serde::{Deserialize, Serialize};
 
 use super::controller::{VssController, VssLaw};
-use super::matrix::{ackermann_surface, mat, norm1, vec, zoh, MAX_N, MAX_ZOH_NORM};
+use super::matrix::{
+    ackermann_surface, column, inverse, mat, norm1, rows, vec, zoh_inputs, MAX_N, MAX_ZOH_NORM,
+};
 use super::plant::LinearPlant;
 use super::switching_surface::SwitchingSurface;
 use crate::error::{check, ConfigError};
@@ -40,19 +42,40 @@ pub struct VssPlantConfig {
     pub name: String,
     /// `A` (row-major, `n x n`, `n` from 2 to 4).
     pub a: Vec<Vec<f64>>,
-    /// `B` (`n` entries, one input).
-    pub b: Vec<f64>,
+    /// `B`: `n` entries for one input, or `n` rows of `m` entries for `m <= n` inputs.
+    pub b: VectorOrRows,
     /// True when `(A, B)` is already discrete; false for `(A_c, B_c)` discretised at `T`.
     pub discrete: bool,
 }
 
-/// `S` given, or designed by Ackermann's formula from the poles of the sliding motion.
+/// A vector (one input's `B`, one surface's `S`) or a matrix as its rows.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(
+    untagged,
+    expecting = "a list of numbers, or a matrix as a list of rows of numbers"
+)]
+pub enum VectorOrRows {
+    /// One input: `n` entries.
+    Vector(Vec<f64>),
+    /// The rows of a matrix.
+    Rows(Vec<Vec<f64>>),
+}
+
+impl From<Vec<f64>> for VectorOrRows {
+    fn from(v: Vec<f64>) -> Self {
+        VectorOrRows::Vector(v)
+    }
+}
+
+/// `S` given, or designed from the poles of the sliding motion: by Ackermann's formula for
+/// one input, by the regular form for more ([`super::regular_form`]).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SurfaceConfig {
-    /// `S` (`n` entries), or null to design it from `sliding_poles`.
-    pub s: Option<Vec<f64>>,
-    /// The `n - 1` poles of the sliding motion, continuous-time (1/s): placed on `(A_c, B_c)`,
+    /// `S`: `n` entries for one input, `m` rows of `n` for `m` inputs; or null to design it
+    /// from `sliding_poles`.
+    pub s: Option<VectorOrRows>,
+    /// The `n - m` poles of the sliding motion, continuous-time (1/s): placed on `(A_c, B_c)`,
     /// or at `z = e^{p T}` on a discrete plant.
     pub sliding_poles: Vec<f64>,
 }
@@ -145,7 +168,8 @@ pub struct VssModel {
     pub x0: glam::DVec4,
     /// The disturbance's kind.
     pub disturbance_kind: VssDisturbanceKind,
-    /// The disturbance direction times its amplitude (zero for none).
+    /// The disturbance direction times its amplitude (zero for none; along `B 1` when
+    /// matched).
     pub disturbance: glam::DVec4,
     /// The continuous runs, when on: RK4 steps per period and the switching gain `k`.
     pub continuous: Option<(usize, f64)>,
@@ -162,9 +186,113 @@ pub const SINGULAR_SB: f64 = 1e-9;
 /// A run stops as diverged when a state component's magnitude exceeds this (or is not finite).
 pub const DIVERGENCE_LIMIT: f64 = 1e100;
 
-/// Trace columns of the discrete run besides the state, and of the continuous runs besides
-/// their two states.
-pub const TRACE_COLUMNS: [usize; 2] = [8, 3];
+/// Trace columns of the discrete run besides the state (`k, t`, `band`, and per input
+/// `sigma, u, u_eq, kotta_lo, kotta_hi`), and of the continuous runs besides their two states
+/// (`t` and each run's `sigma`), with `m` inputs.
+pub fn trace_columns(m: usize) -> [usize; 2] {
+    [3 + 5 * m, 1 + 2 * m]
+}
+
+/// `B` as a matrix of `n` rows (its columns the inputs) and the number of inputs `m`.
+fn input_matrix(
+    field: &str,
+    b: &VectorOrRows,
+    n: usize,
+) -> Result<(glam::DMat4, usize), ConfigError> {
+    match b {
+        VectorOrRows::Vector(v) => {
+            check_vector(field, v, n)?;
+            Ok((column(vec(v)), 1))
+        }
+        VectorOrRows::Rows(r) => {
+            if r.len() != n {
+                return Err(ConfigError::new(
+                    field,
+                    format!("must have {n} rows (the state dimension), got {}", r.len()),
+                ));
+            }
+            let m = r[0].len();
+            if !(1..=n).contains(&m) {
+                return Err(ConfigError::new(
+                    field,
+                    format!("must have 1 to n = {n} columns (one per input), got {m}"),
+                ));
+            }
+            for (i, row) in r.iter().enumerate() {
+                if row.len() != m {
+                    return Err(ConfigError::new(
+                        format!("{field}.{i}"),
+                        format!(
+                            "must have {m} entries (one per input, as row 0), got {}",
+                            row.len()
+                        ),
+                    ));
+                }
+                for (j, &x) in row.iter().enumerate() {
+                    check::finite(&format!("{field}.{i}.{j}"), x)?;
+                }
+            }
+            Ok((mat(r), m))
+        }
+    }
+}
+
+/// `S` of `m` rows of `n` entries (a vector for one input).
+fn surface_matrix(s: &VectorOrRows, n: usize, m: usize) -> Result<SwitchingSurface, ConfigError> {
+    let field = "surface.s";
+    match s {
+        VectorOrRows::Vector(v) if m == 1 => {
+            check_vector(field, v, n)?;
+            Ok(SwitchingSurface::row(vec(v)))
+        }
+        VectorOrRows::Vector(_) => Err(ConfigError::new(
+            field,
+            format!("must have m = {m} rows of n = {n} entries (one per input), got one row"),
+        )),
+        VectorOrRows::Rows(r) => {
+            if r.len() != m {
+                return Err(ConfigError::new(
+                    field,
+                    format!("must have m = {m} rows (one per input), got {}", r.len()),
+                ));
+            }
+            for (i, row) in r.iter().enumerate() {
+                check_vector(&format!("{field}.{i}"), row, n)?;
+            }
+            Ok(SwitchingSurface { s: mat(r), m })
+        }
+    }
+}
+
+/// The largest entry's magnitude of the `rows x cols` block of `a`.
+fn largest(a: &glam::DMat4, rows: usize, cols: usize) -> f64 {
+    (0..cols)
+        .flat_map(|j| (0..rows).map(move |i| a.col(j)[i].abs()))
+        .fold(0.0, f64::max)
+}
+
+/// `(S B)^-1` when the `m x m` `S B` is regular: `|det(S B)| > tol (|S| |B|)^m` (largest
+/// entries).
+fn regular_inverse(sb: &glam::DMat4, m: usize, tol: f64, scale: f64) -> Option<glam::DMat4> {
+    let mut padded = *sb;
+    for i in m..MAX_N {
+        padded.col_mut(i)[i] = 1.0;
+    }
+    let det = padded.determinant();
+    if !det.is_finite() || det.abs() <= tol * scale.powi(m as i32) {
+        return None;
+    }
+    inverse(sb, m)
+}
+
+/// `S B` for a message: a number for one input, rows for more.
+fn shown(sb: &glam::DMat4, m: usize) -> String {
+    if m == 1 {
+        format!("{}", sb.col(0)[0])
+    } else {
+        format!("{:?}", rows(sb, m))
+    }
+}
 
 fn check_vector(field: &str, v: &[f64], n: usize) -> Result<(), ConfigError> {
     if v.len() != n {
@@ -210,12 +338,12 @@ impl VssConfig {
         for (i, row) in self.plant.a.iter().enumerate() {
             check_vector(&format!("plant.a.{i}"), row, n)?;
         }
-        check_vector("plant.b", &self.plant.b, n)?;
+        let (bc, m) = input_matrix("plant.b", &self.plant.b, n)?;
         check_vector("x0", &self.x0, n)?;
         for (i, &x) in self.x0.iter().enumerate() {
             check::within(&format!("x0.{i}"), x, -DIVERGENCE_LIMIT, DIVERGENCE_LIMIT)?;
         }
-        let (ac, bc) = (mat(&self.plant.a), vec(&self.plant.b));
+        let ac = mat(&self.plant.a);
         if !self.plant.discrete && norm1(&ac) * t > MAX_ZOH_NORM {
             return Err(ConfigError::new(
                 "period",
@@ -225,66 +353,81 @@ impl VssConfig {
                 ),
             ));
         }
-        check::trace_memory("steps", self.steps as f64 + 1.0, TRACE_COLUMNS[0] + n)?;
+        check::trace_memory("steps", self.steps as f64 + 1.0, trace_columns(m)[0] + n)?;
         let plant = if self.plant.discrete {
             LinearPlant {
                 n,
+                m,
                 a: ac,
                 b: bc,
                 continuous: None,
             }
         } else {
-            let (a, b) = zoh(ac, bc, t, n);
+            let (a, b) = zoh_inputs(ac, bc, t, n);
             LinearPlant {
                 n,
+                m,
                 a,
                 b,
                 continuous: Some((ac, bc)),
             }
         };
-        let s = match &self.surface.s {
-            Some(s) => {
-                check_vector("surface.s", s, n)?;
-                vec(s)
-            }
+        let surface = match &self.surface.s {
+            Some(s) => surface_matrix(s, n, m)?,
             None => {
                 let p = &self.surface.sliding_poles;
-                if p.len() != n - 1 {
+                if p.len() != n - m {
+                    let what = if m == 1 { "n - 1" } else { "n - m" };
                     return Err(ConfigError::new(
                         "surface.sliding_poles",
-                        format!("must list n - 1 = {} poles, got {}", n - 1, p.len()),
+                        format!("must list {what} = {} poles, got {}", n - m, p.len()),
                     ));
                 }
                 for (i, &v) in p.iter().enumerate() {
                     check::finite(&format!("surface.sliding_poles.{i}"), v)?;
                 }
-                let designed = match plant.continuous {
-                    Some((ac, bc)) => ackermann_surface(ac, bc, n, p),
-                    None => {
-                        let z: Vec<f64> = p.iter().map(|&v| libm::exp(v * t)).collect();
-                        ackermann_surface(plant.a, plant.b, n, &z)
-                    }
+                let (a, b, poles) = match plant.continuous {
+                    Some((ac, bc)) => (ac, bc, p.clone()),
+                    None => (
+                        plant.a,
+                        plant.b,
+                        p.iter().map(|&v| libm::exp(v * t)).collect(),
+                    ),
                 };
-                designed.ok_or_else(|| {
-                    ConfigError::new(
-                        "surface.sliding_poles",
-                        "cannot be placed: (A, B) is not controllable",
-                    )
-                })?
+                let placed = |why: &str| {
+                    ConfigError::new("surface.sliding_poles", format!("cannot be placed: {why}"))
+                };
+                if m == 1 {
+                    let s = ackermann_surface(a, b.col(0), n, &poles)
+                        .ok_or_else(|| placed("(A, B) is not controllable"))?;
+                    SwitchingSurface::row(s)
+                } else {
+                    let s = super::regular_form::regular_form_surface(a, b, n, m, &poles)
+                        .map_err(placed)?;
+                    SwitchingSurface { s, m }
+                }
             }
         };
-        let surface = SwitchingSurface { s };
-        let sb = s.dot(plant.b);
-        let scale = s.abs().max_element() * plant.b.abs().max_element();
-        if sb.is_nan() || sb.abs() <= 1e-12 * scale {
+        let s = surface.s;
+        let sb = s * plant.b;
+        let scale = |b: &glam::DMat4| largest(&s, m, n) * largest(b, n, m);
+        let Some(sb_inv) = regular_inverse(&sb, m, 1e-12, scale(&plant.b)) else {
             return Err(ConfigError::new(
                 "surface.s",
-                format!(
-                    "must make S B invertible, got S B = {sb} (S = {:?})",
-                    &s.to_array()[..n]
-                ),
+                if m == 1 {
+                    format!(
+                        "must make S B invertible, got S B = {} (S = {:?})",
+                        shown(&sb, 1),
+                        &s.row(0).to_array()[..n]
+                    )
+                } else {
+                    format!(
+                        "must make the m x m S B invertible, got S B = {}",
+                        shown(&sb, m)
+                    )
+                },
             ));
-        }
+        };
         let c = &self.controller;
         let law = match c.kind {
             VssKind::Equivalent => VssLaw::Equivalent,
@@ -308,11 +451,11 @@ impl VssConfig {
                         "must be equivalent or gao on a discrete plant: the sampled laws need the continuous (A_c, B_c)",
                     ));
                 };
-                let sbc = s.dot(bc);
-                if sbc.abs() <= 1e-12 * s.abs().max_element() * bc.abs().max_element() {
+                let sbc = s * bc;
+                if regular_inverse(&sbc, m, 1e-12, scale(&bc)).is_none() {
                     return Err(ConfigError::new(
                         "surface.s",
-                        format!("must make S B_c invertible, got S B_c = {sbc}"),
+                        format!("must make S B_c invertible, got S B_c = {}", shown(&sbc, m)),
                     ));
                 }
                 VssLaw::Sampled {
@@ -332,8 +475,9 @@ impl VssConfig {
         };
         let d = &self.disturbance;
         check::non_negative("disturbance.amplitude", d.amplitude)?;
+        // Matched: in the range of B, along B 1 (every input's column at once).
         let direction = if d.matched {
-            plant.b
+            plant.b * glam::DVec4::from_array(std::array::from_fn(|i| f64::from(u8::from(i < m))))
         } else {
             check_vector("disturbance.direction", &d.direction, n)?;
             vec(&d.direction)
@@ -359,22 +503,31 @@ impl VssConfig {
             check::trace_memory(
                 "continuous.substeps",
                 self.steps as f64 * self.continuous.substeps as f64 + 1.0,
-                TRACE_COLUMNS[1] + 2 * n,
+                trace_columns(m)[1] + 2 * n,
             )?;
             check::non_negative("continuous.k", self.continuous.k)?;
         }
-        let controller = VssController::new(law, surface, &plant, t, u_max);
+        let controller = VssController::new(law, surface, &plant, t, u_max, sb_inv);
         // The continuous companion needs an invertible S B_c of its own; without one it is
         // left out with the reason, and the discrete laws (which need only S B) still run.
         let continuous_left_out = match (self.continuous.enabled, plant.continuous) {
             (true, Some((_, bc))) => {
-                let sbc = s.dot(bc);
-                let scale = s.abs().max_element() * bc.abs().max_element();
-                (sbc.is_nan() || sbc.abs() <= SINGULAR_SB * scale).then(|| {
-                    format!(
-                        "S B_c = {sbc:e} is singular (|S B_c| <= {SINGULAR_SB:e} |S| |B_c|): the continuous u_eq(t) (7) is not defined"
-                    )
-                })
+                let sbc = s * bc;
+                regular_inverse(&sbc, m, SINGULAR_SB, scale(&bc))
+                    .is_none()
+                    .then(|| {
+                        if m == 1 {
+                            format!(
+                                "S B_c = {:e} is singular (|S B_c| <= {SINGULAR_SB:e} |S| |B_c|): the continuous u_eq(t) (7) is not defined",
+                                sbc.col(0)[0]
+                            )
+                        } else {
+                            format!(
+                                "S B_c = {} is singular (|det| <= {SINGULAR_SB:e} (|S| |B_c|)^m): the continuous u_eq(t) (7) is not defined",
+                                shown(&sbc, m)
+                            )
+                        }
+                    })
             }
             _ => None,
         };

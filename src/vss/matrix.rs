@@ -27,6 +27,11 @@ pub fn vec(v: &[f64]) -> DVec4 {
     DVec4::from_array(a)
 }
 
+/// The matrix whose first column is `v` (a single input's `B`), zeros elsewhere.
+pub fn column(v: DVec4) -> DMat4 {
+    DMat4::from_cols(v, DVec4::ZERO, DVec4::ZERO, DVec4::ZERO)
+}
+
 /// Entry `(i, j)` of `m`.
 pub fn at(m: &DMat4, i: usize, j: usize) -> f64 {
     m.col(j)[i]
@@ -66,6 +71,18 @@ pub fn norm1(a: &DMat4) -> f64 {
 /// The caller keeps `||A||_1 T` within [`MAX_ZOH_NORM`] (see [`norm1`]), so the squarings
 /// are at most 11; the count is capped at 64 whatever the input.
 pub fn zoh(a: DMat4, b: DVec4, t: f64, n: usize) -> (DMat4, DVec4) {
+    let (phi, psi) = phi_psi(a, t, n);
+    (phi, psi * b)
+}
+
+/// [`zoh`] of every input at once: `B`'s columns are the inputs.
+pub fn zoh_inputs(a: DMat4, b: DMat4, t: f64, n: usize) -> (DMat4, DMat4) {
+    let (phi, psi) = phi_psi(a, t, n);
+    (phi, psi * b)
+}
+
+/// `(e^{A T}, integral_0^T e^{A s} ds)` by scaling and squaring (see [`zoh`]).
+fn phi_psi(a: DMat4, t: f64, n: usize) -> (DMat4, DMat4) {
     let norm = norm1(&a) * t;
     let squarings = if norm > 0.5 {
         ((norm / 0.5).log2().ceil() as u32).min(64)
@@ -88,7 +105,7 @@ pub fn zoh(a: DMat4, b: DVec4, t: f64, n: usize) -> (DMat4, DVec4) {
         psi = (id + phi) * psi;
         phi = phi * phi;
     }
-    (phi, psi * b)
+    (phi, psi)
 }
 
 /// The inverse of the `n x n` block of `m`, or `None` when it is singular (to 1e-12 relative).

@@ -6,6 +6,7 @@ pub mod controller;
 pub mod matrix;
 pub mod plant;
 pub mod presets;
+pub mod regular_form;
 mod retune;
 pub mod schema;
 pub mod simulation;

@@ -37,20 +37,23 @@ pub fn schema() -> LabSchema {
         field("steps", "steps", FieldKind::Integer)
             .within(1.0, 1e6)
             .group(p),
+        // The sliding motion has n - m poles: as many fields as the list holds (the page keeps
+        // it n - m long when A or B changes).
         number("surface.sliding_poles.0", "pole 1")
             .unit("1/s")
+            .when(vec![min_len("surface.sliding_poles", 1)])
             .group(p)
-            .help("a pole of the sliding motion (Ackermann); used when S is empty"),
+            .help("a pole of the sliding motion (Ackermann, or the regular form for m > 1 inputs); used when S is empty"),
         number("surface.sliding_poles.1", "pole 2")
             .unit("1/s")
-            .when(order(3))
+            .when(vec![min_len("surface.sliding_poles", 2)])
             .group(p),
         number("surface.sliding_poles.2", "pole 3")
             .unit("1/s")
-            .when(order(4))
+            .when(vec![min_len("surface.sliding_poles", 3)])
             .group(p),
         json("surface.sliding_poles", "sliding poles")
-            .help("the n - 1 poles of the sliding motion, 1/s"),
+            .help("the n - m poles of the sliding motion, 1/s (m inputs)"),
         number("x0.0", "x_1(0)").group(p),
         number("x0.1", "x_2(0)").group(p),
         number("x0.2", "x_3(0)").when(order(3)).group(p),
@@ -61,10 +64,10 @@ pub fn schema() -> LabSchema {
             .help("A as rows, n x n with n from 2 to 4, e.g. [[0,1],[0,0]]"),
         json("plant.b", "B")
             .group(m)
-            .help("B, n entries, e.g. [0,1]"),
+            .help("B: n entries for one input, e.g. [0,1]; or n rows of m for m inputs, e.g. [[0,0],[1,0],[0,0],[0,2]]"),
         json("surface.s", "S")
             .group(m)
-            .help("S, n entries, e.g. [2,1]; null to place the sliding poles"),
+            .help("S: n entries for one input, e.g. [2,1]; m rows of n for m inputs; null to place the sliding poles"),
         field("plant.discrete", "A, B are", FieldKind::Bool)
             .bool_labels("discrete (no ZOH)", "continuous (ZOH at T)")
             .group(m),

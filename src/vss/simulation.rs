@@ -2,7 +2,7 @@
 //! continuous-time counterpart (6)-(7) integrated with RK4 under `u_eq(t)` alone and under
 //! `u_eq(t) - k sgn(sigma)`.
 
-use glam::DVec4;
+use glam::{DMat4, DVec4};
 use serde::Serialize;
 
 use super::config::{VssConfig, VssDisturbanceKind, VssModel, DIVERGENCE_LIMIT};
@@ -14,18 +14,71 @@ use crate::outcome::Outcome;
 use crate::rng::uniform_pm1;
 use crate::trace::Trace;
 
-/// Summary metrics of a run.
+/// A number, a vector or a matrix by rows: what is a number with one input is a vector (or a
+/// matrix) with more.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum Numbers {
+    /// One number.
+    Scalar(f64),
+    /// A vector.
+    Vector(Vec<f64>),
+    /// A matrix, by rows.
+    Rows(Vec<Vec<f64>>),
+}
+
+impl Numbers {
+    /// The number, when it is one.
+    pub fn scalar(&self) -> Option<f64> {
+        match self {
+            Numbers::Scalar(v) => Some(*v),
+            _ => None,
+        }
+    }
+
+    /// The vector, when it is one.
+    pub fn vector(&self) -> Option<&[f64]> {
+        match self {
+            Numbers::Vector(v) => Some(v),
+            _ => None,
+        }
+    }
+
+    /// The rows, when it is a matrix.
+    pub fn rows(&self) -> Option<&[Vec<f64>]> {
+        match self {
+            Numbers::Rows(r) => Some(r),
+            _ => None,
+        }
+    }
+
+    /// `sigma`: a number with one input, a vector of `m` with more.
+    fn of(v: DVec4, m: usize) -> Self {
+        if m == 1 {
+            Numbers::Scalar(v[0])
+        } else {
+            Numbers::Vector(v.to_array()[..m].to_vec())
+        }
+    }
+}
+
+/// Summary metrics of a run. With `m > 1` inputs each criterion on `sigma` holds for every
+/// component: a step counts once the last component has met it, and a size is the largest
+/// component's (`|sigma|` is then `max_i |sigma_i|`).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct VssSummary {
     /// How the run ended (or `running`).
     pub outcome: Outcome,
-    /// `sigma_0`.
-    pub sigma0: f64,
-    /// First `k` with `|sigma_k|` inside the band (Gao's, or the boundary layer of the
-    /// saturation law), zero to round-off (1e-12 `|sigma_0|`), or of the other sign than
-    /// `sigma_0`; null if never.
+    /// Inputs `m` (the columns of `B`, the rows of `S`).
+    pub inputs: usize,
+    /// `sigma_0`: a number with one input, `m` numbers with more.
+    pub sigma0: Numbers,
+    /// First `k` by which every component of `sigma` has been inside the band (Gao's, or the
+    /// boundary layer of the saturation law), zero to round-off (1e-12 `|sigma_0|`), or of the
+    /// other sign than at `k = 0`; null if never.
     pub reaching_step: Option<usize>,
-    /// First `k >= 1` with `sigma_k sigma_0 <= 0`; null if never.
+    /// First `k >= 1` by which every component has had `sigma_k,i sigma_0,i <= 0`; null if
+    /// never.
     pub first_crossing_step: Option<usize>,
     /// Largest `|sigma_k|` over `k > k_r`, the steps after the reaching step `k_r` (the final
     /// state's `sigma_N` included); null before reaching.
@@ -36,10 +89,10 @@ pub struct VssSummary {
     /// over `k > k_r + 2` (so that `u_{k-2}` is past the reaching step too; a period-2
     /// oscillation of amplitude `a` gives `a`, a smooth `u` gives `O(T^2)`); null before.
     pub u_chatter_amplitude: Option<f64>,
-    /// Largest `|u_k|` over every step `k = 0 .. N - 1`.
+    /// Largest `|u_k|` (of any input) over every step `k = 0 .. N - 1`.
     pub max_abs_u: f64,
     /// `sigma` at the last step.
-    pub sigma_final: f64,
+    pub sigma_final: Numbers,
     /// How the continuous companion (6)-(7) ran: `completed`, `diverged` (the discrete laws
     /// go on), `running`; null when it is not run (off, or left out: see
     /// `continuous_left_out`).
@@ -50,18 +103,18 @@ pub struct VssSummary {
     /// Continuous `u_eq(t)` alone: the largest `|sigma(t) - sigma(0)|` over its whole run (up
     /// to its divergence, if it diverged); null when not run.
     pub sigma_drift: Option<f64>,
-    /// Continuous `u_eq(t) - k sgn(sigma)`: the first time `sigma` reaches zero (crosses it,
-    /// or comes within `2 k |S B_c| h` of it, the resolution of RK4 on a relay with step `h`);
-    /// null when not run or never.
+    /// Continuous `u_eq(t) - (S B_c)^-1 k sgn(sigma)`: the first time by which every
+    /// component of `sigma` has reached zero (crossed it, or come within `2 k h` of it, the
+    /// resolution of RK4 on a relay with step `h`); null when not run or never.
     pub reaching_time_s: Option<f64>,
-    /// The surface `S` in use.
-    pub surface: Vec<f64>,
-    /// `S B` of the discrete plant.
-    pub sb: f64,
+    /// The surface `S` in use: `n` numbers with one input, `m` rows of `n` with more.
+    pub surface: Numbers,
+    /// `S B` of the discrete plant: a number, or the `m x m` matrix.
+    pub sb: Numbers,
     /// The discrete `A` and `B` in use.
     pub a_discrete: Vec<Vec<f64>>,
-    /// The discrete `B`.
-    pub b_discrete: Vec<f64>,
+    /// The discrete `B`: `n` numbers, or `n` rows of `m`.
+    pub b_discrete: Numbers,
     /// Steps taken.
     pub steps: usize,
 }
@@ -78,12 +131,19 @@ pub struct VssSim {
     controller: VssController,
     disturbance: DVec4,
     n: usize,
+    m: usize,
     k: usize,
     x: DVec4,
-    prev_u: [Option<f64>; 2],
+    prev_u: [Option<DVec4>; 2],
     trace: Trace,
     continuous: Option<Continuous>,
     summary: VssSummary,
+    /// `sigma_0`, and per component whether it has crossed zero and reached the band.
+    sigma0: DVec4,
+    crossed: [bool; 4],
+    reached: [bool; 4],
+    /// The continuous switching run's components that have reached zero.
+    reached_continuous: [bool; 4],
     band: Option<f64>,
     /// The configuration it runs, when started from one (a live change compares with it).
     config: Option<Box<VssConfig>>,
@@ -92,8 +152,8 @@ pub struct VssSim {
 /// The two continuous runs.
 #[derive(Clone, Debug)]
 struct Continuous {
-    a: glam::DMat4,
-    b: DVec4,
+    a: DMat4,
+    b: DMat4,
     rk: Rk4,
     eq: Vec<f64>,
     sw: Vec<f64>,
@@ -104,50 +164,67 @@ struct Continuous {
     trace: Trace,
 }
 
-/// `S A` (as a row) and `S B` of the continuous plant: the gains of `u_eq` (7), formed once
-/// a period rather than in every stage.
-fn surface_gains(a: &glam::DMat4, b: DVec4, s: DVec4) -> (DVec4, f64) {
-    let sa = DVec4::new(
-        s.dot(a.x_axis),
-        s.dot(a.y_axis),
-        s.dot(a.z_axis),
-        s.dot(a.w_axis),
-    );
-    (sa, s.dot(b))
+/// `(S B_c)^-1` and `S A_c`: the gains of `u_eq` (7), formed once rather than in every stage;
+/// None when `S B_c` is singular.
+fn surface_gains(a: &DMat4, b: &DMat4, s: &DMat4, m: usize) -> Option<(DMat4, DMat4)> {
+    super::matrix::inverse(&(*s * *b), m).map(|inv| (inv, *s * *a))
 }
 
-/// The right-hand side of (6) under `u_eq(t) = -(S A x) / (S B)` (7), with `- k sgn(sigma)`
-/// when `k > 0`; `(sa, sb)` from [`surface_gains`].
+/// The right-hand side of (6) under `u_eq(t) = -(S B)^-1 S A x` (7), with
+/// `- (S B)^-1 k sgn(sigma)` when `k > 0`; `(sb_inv, sa)` from [`surface_gains`].
+#[allow(clippy::too_many_arguments)]
 fn continuous_rhs(
-    a: &glam::DMat4,
-    b: DVec4,
-    s: DVec4,
-    (sa, sb): (DVec4, f64),
+    a: &DMat4,
+    b: &DMat4,
+    s: &DMat4,
+    (sb_inv, sa): (DMat4, DMat4),
+    m: usize,
     k: f64,
     x: &[f64],
     dx: &mut [f64],
 ) {
     let xv = super::matrix::vec(x);
-    let sigma = s.dot(xv);
-    let mut u = -sa.dot(xv) / sb;
-    if k > 0.0 && sigma != 0.0 {
-        u -= k * sigma.signum();
+    let mut u = -(sb_inv * (sa * xv));
+    if k > 0.0 {
+        let sigma = *s * xv;
+        let sgn = DVec4::from_array(std::array::from_fn(|i| {
+            if i < m && sigma[i] != 0.0 {
+                sigma[i].signum()
+            } else {
+                0.0
+            }
+        }));
+        u -= sb_inv * (sgn * k);
     }
-    let d = *a * xv + b * u;
+    let d = *a * xv + *b * u;
     for (i, v) in dx.iter_mut().enumerate() {
         *v = d[i];
     }
 }
 
+/// The column names of `sigma`, `u`, ... for `m` inputs: `name` with one, `name1 ..` with more.
+fn per_input(name: &str, m: usize) -> Vec<String> {
+    if m == 1 {
+        vec![name.to_string()]
+    } else {
+        (1..=m).map(|i| format!("{name}{i}")).collect()
+    }
+}
+
+/// The largest magnitude of the first `m` components.
+fn largest(v: DVec4, m: usize) -> f64 {
+    (0..m).map(|i| v[i].abs()).fold(0.0, f64::max)
+}
+
 impl Continuous {
-    fn record(&mut self, s: DVec4) {
-        let sig = |x: &[f64]| s.dot(super::matrix::vec(x));
+    fn record(&mut self, s: &DMat4, m: usize) {
+        let sig = |x: &[f64]| *s * super::matrix::vec(x);
         let (sig_eq, sig_sw) = (sig(&self.eq), sig(&self.sw));
         let row = std::iter::once(self.t)
             .chain(self.eq.iter().copied())
-            .chain(std::iter::once(sig_eq))
+            .chain(sig_eq.to_array().into_iter().take(m))
             .chain(self.sw.iter().copied())
-            .chain(std::iter::once(sig_sw));
+            .chain(sig_sw.to_array().into_iter().take(m));
         self.trace.push_row(row);
     }
 }
@@ -184,7 +261,7 @@ impl VssSim {
     }
 
     /// Sets up the run of a validated model at `k = 0`.
-    pub fn from_model(m: VssModel) -> Self {
+    pub fn from_model(model: VssModel) -> Self {
         let VssModel {
             period,
             steps,
@@ -196,18 +273,22 @@ impl VssSim {
             disturbance,
             continuous,
             continuous_left_out,
-        } = m;
-        let n = plant.n;
+        } = model;
+        let (n, m) = (plant.n, plant.m);
         let xs: Vec<String> = (1..=n).map(|i| format!("x{i}")).collect();
         let mut names: Vec<String> = vec!["k".into(), "t".into()];
         names.extend(xs.iter().cloned());
-        names.extend(["sigma", "u", "u_eq", "kotta_lo", "kotta_hi", "band"].map(String::from));
+        for name in ["sigma", "u", "u_eq", "kotta_lo", "kotta_hi"] {
+            names.extend(per_input(name, m));
+        }
+        names.push("band".into());
+        let s = controller.surface.s;
         let continuous = continuous.and_then(|(substeps, k)| {
             let (a, b) = plant.continuous?;
             let mut cn: Vec<String> = vec!["t".into()];
             for run in ["eq", "sw"] {
                 cn.extend(xs.iter().map(|x| format!("{run}_{x}")));
-                cn.push(format!("{run}_sigma"));
+                cn.extend(per_input(&format!("{run}_sigma"), m));
             }
             let x: Vec<f64> = x0.to_array()[..n].to_vec();
             let mut c = Continuous {
@@ -222,28 +303,49 @@ impl VssSim {
                 t: 0.0,
                 trace: Trace::new(cn),
             };
-            c.record(controller.surface.s);
+            c.record(&s, m);
             Some(c)
         });
         let band = controller.reaching_band();
+        let sigma0 = controller.surface.sigma(x0);
+        let matrix = |a: &DMat4, r: usize, c: usize| {
+            Numbers::Rows(
+                (0..r)
+                    .map(|i| (0..c).map(|j| a.col(j)[i]).collect())
+                    .collect(),
+            )
+        };
         let summary = VssSummary {
             outcome: Outcome::Running,
-            sigma0: controller.surface.sigma(x0),
+            inputs: m,
+            sigma0: Numbers::of(sigma0, m),
             reaching_step: None,
             first_crossing_step: None,
             band_halfwidth_measured: None,
             band_halfwidth_predicted: controller.predicted_band(),
             u_chatter_amplitude: None,
             max_abs_u: 0.0,
-            sigma_final: controller.surface.sigma(x0),
+            sigma_final: Numbers::of(sigma0, m),
             continuous_outcome: continuous.as_ref().map(|_| Outcome::Running),
             continuous_left_out,
             sigma_drift: continuous.as_ref().map(|_| 0.0),
             reaching_time_s: None,
-            surface: controller.surface.s.to_array()[..n].to_vec(),
-            sb: controller.sb(),
+            surface: if m == 1 {
+                Numbers::Vector(s.row(0).to_array()[..n].to_vec())
+            } else {
+                matrix(&s, m, n)
+            },
+            sb: if m == 1 {
+                Numbers::Scalar(controller.sb().col(0)[0])
+            } else {
+                matrix(&controller.sb(), m, m)
+            },
             a_discrete: super::matrix::rows(&plant.a, n),
-            b_discrete: plant.b.to_array()[..n].to_vec(),
+            b_discrete: if m == 1 {
+                Numbers::Vector(plant.b.col(0).to_array()[..n].to_vec())
+            } else {
+                matrix(&plant.b, n, m)
+            },
             steps: 0,
         };
         Self {
@@ -256,12 +358,17 @@ impl VssSim {
             controller,
             disturbance,
             n,
+            m,
             k: 0,
             x: x0,
             prev_u: [None, None],
             trace: Trace::new(names),
             continuous,
             summary,
+            sigma0,
+            crossed: [false; 4],
+            reached: [false; 4],
+            reached_continuous: [false; 4],
             band,
             config: None,
         }
@@ -275,6 +382,11 @@ impl VssSim {
     /// Number of discrete steps of the run.
     pub fn steps(&self) -> usize {
         self.steps
+    }
+
+    /// Inputs `m`.
+    pub fn inputs(&self) -> usize {
+        self.m
     }
 
     /// How the run ended, or `Running`.
@@ -319,46 +431,56 @@ impl VssSim {
         }
     }
 
-    fn account(&mut self, k: usize, sigma: f64, u: Option<f64>) {
+    fn account(&mut self, k: usize, sigma: DVec4, u: Option<DVec4>) {
+        let m = self.m;
+        let s0 = self.sigma0;
+        let size0 = largest(s0, m);
         let s = &mut self.summary;
-        let s0 = s.sigma0;
-        if k >= 1 && s.first_crossing_step.is_none() && sigma * s0 <= 0.0 {
-            s.first_crossing_step = Some(k);
+        if k >= 1 && s.first_crossing_step.is_none() {
+            for i in 0..m {
+                self.crossed[i] |= sigma[i] * s0[i] <= 0.0;
+            }
+            if self.crossed[..m].iter().all(|c| *c) {
+                s.first_crossing_step = Some(k);
+            }
         }
-        let reached = s.reaching_step.is_some();
-        if !reached {
-            let inside = self.band.is_some_and(|b| sigma.abs() <= b);
-            if inside || sigma.abs() <= 1e-12 * s0.abs() || sigma * s0 < 0.0 {
+        if s.reaching_step.is_none() {
+            for i in 0..m {
+                let inside = self.band.is_some_and(|b| sigma[i].abs() <= b);
+                self.reached[i] |=
+                    inside || sigma[i].abs() <= 1e-12 * size0 || sigma[i] * s0[i] < 0.0;
+            }
+            if self.reached[..m].iter().all(|r| *r) {
                 s.reaching_step = Some(k);
             }
         } else {
-            s.band_halfwidth_measured =
-                Some(s.band_halfwidth_measured.unwrap_or(0.0).max(sigma.abs()));
+            s.band_halfwidth_measured = Some(
+                s.band_halfwidth_measured
+                    .unwrap_or(0.0)
+                    .max(largest(sigma, m)),
+            );
         }
         if let Some(u) = u {
-            s.max_abs_u = s.max_abs_u.max(u.abs());
+            s.max_abs_u = s.max_abs_u.max(largest(u, m));
             if let ([Some(p1), Some(p2)], Some(r)) = (self.prev_u, s.reaching_step) {
                 if k > r + 2 {
-                    let c = (u - 2.0 * p1 + p2).abs() / 4.0;
+                    let c = largest(u - p1 * 2.0 + p2, m) / 4.0;
                     s.u_chatter_amplitude = Some(s.u_chatter_amplitude.unwrap_or(0.0).max(c));
                 }
             }
             self.prev_u = [Some(u), self.prev_u[0]];
         }
-        s.sigma_final = sigma;
+        s.sigma_final = Numbers::of(sigma, m);
     }
 
-    fn record(&mut self, sigma: f64, u: f64, u_eq: f64, kotta: [f64; 2]) {
+    fn record(&mut self, sigma: DVec4, u: DVec4, u_eq: DVec4, kotta: [DVec4; 2]) {
+        let m = self.m;
         let mut row = vec![self.k as f64, self.time()];
         row.extend(&self.x.to_array()[..self.n]);
-        row.extend([
-            sigma,
-            u,
-            u_eq,
-            kotta[0],
-            kotta[1],
-            self.band.unwrap_or(f64::NAN),
-        ]);
+        for v in [sigma, u, u_eq, kotta[0], kotta[1]] {
+            row.extend(&v.to_array()[..m]);
+        }
+        row.push(self.band.unwrap_or(f64::NAN));
         self.trace.push_row(row);
     }
 
@@ -381,56 +503,70 @@ impl VssSim {
             self.diverge(format!("x{}", i + 1));
             return;
         }
-        let mut failure = None;
-        let companion_on = matches!(self.summary.continuous_outcome, Some(Outcome::Running));
-        if let (Some(c), true) = (self.continuous.as_mut(), companion_on) {
-            let s = self.controller.surface.s;
-            let s0 = self.summary.sigma0;
-            let gains = surface_gains(&c.a, c.b, s);
-            for _ in 0..c.substeps {
-                let (a, b, k) = (c.a, c.b, c.k);
-                c.rk.step(c.t, c.h, &mut c.eq, |_, _, x, dx| {
-                    continuous_rhs(&a, b, s, gains, 0.0, x, dx)
-                });
-                c.rk.step(c.t, c.h, &mut c.sw, |_, _, x, dx| {
-                    continuous_rhs(&a, b, s, gains, k, x, dx)
-                });
-                c.t += c.h;
-                failure = bad(&c.eq)
-                    .map(|i| format!("continuous u_eq run x{}", i + 1))
-                    .or_else(|| bad(&c.sw).map(|i| format!("continuous switching run x{}", i + 1)));
-                if failure.is_some() {
-                    c.record(s);
-                    break;
-                }
-                let sig_eq = s.dot(super::matrix::vec(&c.eq));
-                let sig_sw = s.dot(super::matrix::vec(&c.sw));
-                let drift = &mut self.summary.sigma_drift;
-                *drift = Some(drift.unwrap_or(0.0).max((sig_eq - s0).abs()));
-                // RK4 on a relay settles within a few k |S B_c| h of zero without crossing it:
-                // that is zero to the integrator's resolution.
-                let resolution = 2.0 * c.k * s.dot(c.b).abs() * c.h;
-                if self.summary.reaching_time_s.is_none()
-                    && (sig_sw * s0 <= 0.0 || sig_sw.abs() <= resolution.max(1e-9 * s0.abs()))
-                {
-                    self.summary.reaching_time_s = Some(c.t);
-                }
-                c.record(s);
-            }
-        }
-        // A failure of the companion ends the companion, never the discrete laws.
-        if let (Some(variable), Some(c)) = (failure, self.continuous.as_ref()) {
-            self.summary.continuous_outcome = Some(Outcome::Diverged {
-                at_s: c.t,
-                variable,
-            });
-        }
+        self.continuous_period(bad);
         if self.finished() {
             let sigma = self.controller.surface.sigma(self.x);
             self.account(self.k, sigma, None);
             let ueq = self.controller.equivalent(self.x);
             let kotta = self.controller.kotta(self.x);
-            self.record(sigma, f64::NAN, ueq, kotta);
+            self.record(sigma, DVec4::splat(f64::NAN), ueq, kotta);
+        }
+    }
+
+    /// The continuous runs over one sampling period; a failure ends them, never the discrete
+    /// laws.
+    fn continuous_period(&mut self, bad: impl Fn(&[f64]) -> Option<usize>) {
+        let m = self.m;
+        let companion_on = matches!(self.summary.continuous_outcome, Some(Outcome::Running));
+        let (Some(c), true) = (self.continuous.as_mut(), companion_on) else {
+            return;
+        };
+        let s = self.controller.surface.s;
+        let s0 = self.sigma0;
+        let size0 = largest(s0, m);
+        let Some(gains) = surface_gains(&c.a, &c.b, &s, m) else {
+            return;
+        };
+        let mut failure = None;
+        for _ in 0..c.substeps {
+            let (a, b, k) = (c.a, c.b, c.k);
+            c.rk.step(c.t, c.h, &mut c.eq, |_, _, x, dx| {
+                continuous_rhs(&a, &b, &s, gains, m, 0.0, x, dx)
+            });
+            c.rk.step(c.t, c.h, &mut c.sw, |_, _, x, dx| {
+                continuous_rhs(&a, &b, &s, gains, m, k, x, dx)
+            });
+            c.t += c.h;
+            failure = bad(&c.eq)
+                .map(|i| format!("continuous u_eq run x{}", i + 1))
+                .or_else(|| bad(&c.sw).map(|i| format!("continuous switching run x{}", i + 1)));
+            if failure.is_some() {
+                c.record(&s, m);
+                break;
+            }
+            let sig_eq = s * super::matrix::vec(&c.eq);
+            let sig_sw = s * super::matrix::vec(&c.sw);
+            let drift = &mut self.summary.sigma_drift;
+            *drift = Some(drift.unwrap_or(0.0).max(largest(sig_eq - s0, m)));
+            // RK4 on the relay sigma_i' = -k sgn(sigma_i) settles within a few k h of zero
+            // without crossing it: that is zero to the integrator's resolution.
+            let resolution = (2.0 * c.k * c.h).max(1e-9 * size0);
+            for i in 0..m {
+                self.reached_continuous[i] |=
+                    sig_sw[i] * s0[i] <= 0.0 || sig_sw[i].abs() <= resolution;
+            }
+            if self.summary.reaching_time_s.is_none()
+                && self.reached_continuous[..m].iter().all(|r| *r)
+            {
+                self.summary.reaching_time_s = Some(c.t);
+            }
+            c.record(&s, m);
+        }
+        if let Some(variable) = failure {
+            self.summary.continuous_outcome = Some(Outcome::Diverged {
+                at_s: c.t,
+                variable,
+            });
         }
     }
 
@@ -441,7 +577,8 @@ impl VssSim {
             variable,
         });
         let sigma = self.controller.surface.sigma(self.x);
-        self.record(sigma, f64::NAN, f64::NAN, [f64::NAN; 2]);
+        let nan = DVec4::splat(f64::NAN);
+        self.record(sigma, nan, nan, [nan; 2]);
     }
 
     /// Steps until time has grown by `seconds` (whole periods) or the run ends.

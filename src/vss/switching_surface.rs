@@ -1,29 +1,42 @@
-//! The switching surface `sigma = S x` (2) of the discrete VSS lab, a row vector `S`.
+//! The switching surface `sigma = S x` (2) of the discrete VSS lab: `S` has one row per input
+//! (`m x n`), so `sigma` has `m` components.
 
-use glam::DVec4;
+use glam::{DMat4, DVec4};
 
-/// `sigma(x) = S x = 0` (2), single input.
+/// `sigma(x) = S x = 0` (2).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SwitchingSurface {
-    /// The row `S`, padded with zeros beyond `n`.
-    pub s: DVec4,
+    /// `S`: its first `m` rows, padded with zeros (rows beyond `m`, columns beyond `n`).
+    pub s: DMat4,
+    /// Inputs `m`: the rows of `S` in use.
+    pub m: usize,
 }
 
 impl SwitchingSurface {
-    /// `sigma = S x` (2).
-    #[inline]
-    pub fn sigma(&self, x: DVec4) -> f64 {
-        self.s.dot(x)
+    /// A single-input surface from its row `s`.
+    pub fn row(s: DVec4) -> Self {
+        Self {
+            s: DMat4::from_cols_array_2d(&std::array::from_fn(|j| {
+                std::array::from_fn(|i| if i == 0 { s[j] } else { 0.0 })
+            })),
+            m: 1,
+        }
     }
 
-    /// `S M` for a matrix `M` given by its columns' dot products: `(S A)_j = S . A_col_j`.
+    /// `sigma = S x` (2): `m` components, zeros beyond.
     #[inline]
-    pub fn times(&self, m: &glam::DMat4) -> DVec4 {
-        DVec4::new(
-            self.s.dot(m.x_axis),
-            self.s.dot(m.y_axis),
-            self.s.dot(m.z_axis),
-            self.s.dot(m.w_axis),
-        )
+    pub fn sigma(&self, x: DVec4) -> DVec4 {
+        self.s * x
+    }
+
+    /// `S M`.
+    #[inline]
+    pub fn times(&self, m: &DMat4) -> DMat4 {
+        self.s * *m
+    }
+
+    /// Row `i` of `S`.
+    pub fn row_of(&self, i: usize) -> DVec4 {
+        self.s.row(i)
     }
 }

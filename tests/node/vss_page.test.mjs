@@ -103,3 +103,19 @@ test('the phase plane legend sits below the plot, off the trajectories', async (
   assert.ok(m.legendTop < m.height, JSON.stringify(m));
   await page.close();
 });
+
+test('two inputs: both σ components per law, u per input with Kotta\'s box, both switching lines (issue 24)', async () => {
+  const { page, errors } = await open(run.browser, `${run.url}?lab=vss&preset=vss-two-input-eq`);
+  await page.waitForFunction(() => document.querySelector('#status')?.textContent.includes('done'));
+  assert.equal(await cell(page, 'equivalent', 1), '1', 'u_eq reaches both σ in one step');
+  const titles = await page.$$eval('#charts .u-title', (ts) => ts.map((t) => t.textContent));
+  assert.ok(titles.some((t) => /2 components, one per input/.test(t)), titles.join(' | '));
+  assert.ok(titles.some((t) => /per input/.test(t) && t.startsWith('u_k')), titles.join(' | '));
+  const legend = await page.$$eval('#charts .u-legend .u-label', (ls) => ls.map((l) => l.textContent.trim()));
+  for (const l of ['u_eq (4) σ1', 'u_eq (4) σ2', 'u1_k', 'u2_k', 'Kotta low2']) assert.ok(legend.includes(l), `${l} in ${legend.join(' | ')}`);
+  assert.match(await page.textContent('.plane-host'), /switching lines of the 2 rows of S/);
+  // σ final is the vector of both components.
+  assert.match(await cell(page, 'equivalent', 6), /^\[.*, .*\]$/);
+  assert.deepEqual(errors, []);
+  await page.close();
+});

@@ -22,9 +22,12 @@ export const vssLab = {
   adjust(candidate, path) {
     if (!MATRIX_PATHS.includes(path) || !Array.isArray(candidate.plant.a)) return candidate;
     const n = candidate.plant.a.length;
+    // Inputs: B's columns when it is a matrix (rows of m), one when it is a vector.
+    const b = candidate.plant.b;
+    const m = Array.isArray(b) && Array.isArray(b[0]) ? b[0].length : 1;
     const fit = (v, len, fill) => Array.from({ length: len }, (_, i) => (Array.isArray(v) ? v[i] : undefined) ?? fill);
     let c = withPath(candidate, 'x0', fit(candidate.x0, n, 0));
-    c = withPath(c, 'surface.sliding_poles', fit(candidate.surface.sliding_poles, Math.max(0, n - 1), -2));
+    c = withPath(c, 'surface.sliding_poles', fit(candidate.surface.sliding_poles, Math.max(0, n - m), -2));
     c = withPath(c, 'disturbance.direction', fit(candidate.disturbance.direction, n, 0));
     if (c.plant.discrete) c = withPath(c, 'continuous.enabled', false);
     return c;
@@ -54,17 +57,22 @@ export const vssLab = {
       if (last) draw(last);
     });
 
-    function build(runs, config) {
+    function build(runs, config, m) {
       if (charts) for (const c of charts.all) c.destroy();
       const c = { all: [] };
       const add = (key, opts) => { c[key] = makeChart(chartHost, opts); c.all.push(c[key]); };
-      add('sigma', { title: 'σ_k = S x_k with the band', xLabel: 'k', yLabel: 'σ', time: false,
-        series: [...runs.map((r, i) => ({ label: label[r.key], color: colours[r.key], width: i === 0 ? 2 : 1 })),
+      // With m inputs: one σ_i per law and component, σ_1 solid, σ_2 dashed, ...
+      const comp = (i) => (m === 1 ? '' : ` σ${i + 1}`);
+      const dashes = [undefined, [6, 3], [2, 2], [8, 2, 2, 2]];
+      add('sigma', { title: m === 1 ? 'σ_k = S x_k with the band' : `σ_k = S x_k (${m} components, one per input) with the band`, xLabel: 'k', yLabel: 'σ', time: false,
+        series: [...runs.flatMap((r, j) => Array.from({ length: m }, (_, i) => ({ label: `${label[r.key]}${comp(i)}`, color: colours[r.key], width: j === 0 ? 2 : 1, dash: dashes[i] }))),
           { label: '+band', color: colour('muted'), dash: [4, 4] }, { label: '−band', color: colour('muted'), dash: [4, 4] }] });
-      const uTitle = config.controller.kind === 'equivalent' ? "u_k = u_eq (4) and Kotta's bounds" : `u_k of ${label[config.controller.kind]}, u_eq (4) and Kotta's bounds`;
+      const of = config.controller.kind === 'equivalent' ? 'u_k = u_eq (4)' : `u_k of ${label[config.controller.kind]}, u_eq (4)`;
+      const uTitle = m === 1 ? `${of} and Kotta's bounds` : `${of} and Kotta's bounds, per input (the box around |S B (u − u_eq)| < |σ|)`;
+      const sub = (i) => (m === 1 ? '' : `${i + 1}`);
       add('u', { title: uTitle, xLabel: 'k', yLabel: 'u', time: false,
-        series: [{ label: 'u_k', color: colours[config.controller.kind], width: 2 }, { label: 'u_eq', color: colour('fg'), dash: [5, 4] },
-          { label: 'Kotta low', color: '#2ca02c', dash: [2, 3] }, { label: 'Kotta high', color: '#2ca02c', dash: [2, 3] }] });
+        series: Array.from({ length: m }, (_, i) => [{ label: `u${sub(i)}_k`, color: colours[config.controller.kind], width: 2, dash: dashes[i] }, { label: `u_eq${sub(i)}`, color: colour('fg'), dash: [5, 4] },
+          { label: `Kotta low${sub(i)}`, color: '#2ca02c', dash: [2, 3] }, { label: `Kotta high${sub(i)}`, color: '#2ca02c', dash: [2, 3] }]).flat() });
       charts = c;
     }
 
@@ -118,13 +126,16 @@ export const vssLab = {
       const runs = state.runs;
       const focus = runs[0];
       const config = state.config;
-      const n = focus.summary.surface.length;
+      const m = focus.summary.inputs ?? 1;
+      const surface = m === 1 ? [focus.summary.surface] : focus.summary.surface;
+      const n = surface[0].length;
       pairs(n);
-      const shape = `${runs.map((r) => r.key).join(',')}|${config.controller.kind}`;
+      const shape = `${runs.map((r) => r.key).join(',')}|${config.controller.kind}|${m}`;
       if (shape !== built) {
-        build(runs, config);
+        build(runs, config, m);
         built = shape;
       }
+      const names = (name) => (m === 1 ? [name] : Array.from({ length: m }, (_, i) => `${name}${i + 1}`));
       const [i, j] = pair;
       const xi = `x${i + 1}`;
       const xj = `x${j + 1}`;
@@ -139,13 +150,16 @@ export const vssLab = {
         const pb = p.buffers[0];
         if (pb.has(xi) && pb.has(xj)) lines.push({ label: `kept ${p.n}`, colour: p.colour, xs: pb.get(xi), ys: pb.get(xj), dash: p.dash, faded: true });
       }
-      plane.draw(lines, focus.summary.surface, pair);
+      plane.draw(lines, surface, pair);
       const fb = focus.buffers[0];
       const band = fb.get('band');
       const len = Math.min(...runs.map((r) => r.buffers[0].length));
-      charts.sigma.set([fb.get('k').subarray(0, len), ...runs.map((r) => r.buffers[0].get('sigma').subarray(0, len)),
-        band.subarray(0, len), band.subarray(0, len).map((v) => -v)], null, pinned(state, 'sigma', (x) => [x.get('k'), x.get('sigma')]));
-      charts.u.set([fb.get('k'), fb.get('u'), fb.get('u_eq'), fb.get('kotta_lo'), fb.get('kotta_hi')], null, pinned(state, 'u', (x) => [x.get('k'), x.get('u')]));
+      // A kept run shows its first component (a kept run of one input has only that).
+      const first = (x, name) => x.get(name) ?? x.get(`${name}1`);
+      charts.sigma.set([fb.get('k').subarray(0, len), ...runs.flatMap((r) => names('sigma').map((c) => r.buffers[0].get(c).subarray(0, len))),
+        band.subarray(0, len), band.subarray(0, len).map((v) => -v)], null, pinned(state, 'sigma', (x) => [x.get('k'), first(x, 'sigma')]));
+      const perInput = Array.from({ length: m }, (_, i) => ['u', 'u_eq', 'kotta_lo', 'kotta_hi'].map((c) => fb.get(names(c)[i]))).flat();
+      charts.u.set([fb.get('k'), ...perInput], null, pinned(state, 'u', (x) => [x.get('k'), first(x, 'u')]));
       renderSummary(runs, state.pins);
     }
 

@@ -22,10 +22,13 @@ export function makePhasePlane(host, onPick) {
     onPick(view.toData(ev.clientX - r.left, ev.clientY - r.top));
   });
 
-  /** `runs`: [{label, colour, xs, ys, dots, dash, faded}], `s`: surface row, `pair`: [i, j]. */
+  /** `runs`: [{label, colour, xs, ys, dots, dash, faded}], `s`: the rows of S, `pair`: [i, j]. */
   function draw(runs, s, pair) {
     const [i, j] = pair;
-    caption.textContent = `Phase plane x${i + 1}–x${j + 1} with the switching line S x = 0`;
+    const surfaceRows = Array.isArray(s[0]) ? s : [s];
+    caption.textContent = surfaceRows.length === 1
+      ? `Phase plane x${i + 1}–x${j + 1} with the switching line S x = 0`
+      : `Phase plane x${i + 1}–x${j + 1} with the switching lines of the ${surfaceRows.length} rows of S (solid the first, dashed the others; the other coordinates at 0)`;
     const w = Math.max(300, box.clientWidth - 8 || 500);
     // The legend goes below the plot, in as many columns of 200 px as fit, so it never
     // covers a trajectory.
@@ -64,19 +67,25 @@ export function makePhasePlane(host, onPick) {
     g.strokeStyle = colour('muted');
     if (x0 < 0 && x1 > 0) { g.beginPath(); g.moveTo(X(0), t); g.lineTo(X(0), b); g.stroke(); }
     if (y0 < 0 && y1 > 0) { g.beginPath(); g.moveTo(l, Y(0)); g.lineTo(r, Y(0)); g.stroke(); }
-    // The switching line s_i x_i + s_j x_j = 0.
+    // The switching line s_i x_i + s_j x_j = 0 of each row of S (one per input; a row
+    // without x_i and x_j has no line in this plane).
     g.save();
     g.beginPath(); g.rect(l, t, r - l, b - t); g.clip();
     g.strokeStyle = colour('fg');
     g.lineWidth = 2.5;
-    g.beginPath();
-    if (Math.abs(s[j]) > 1e-12) {
-      g.moveTo(X(x0), Y((-s[i] * x0) / s[j]));
-      g.lineTo(X(x1), Y((-s[i] * x1) / s[j]));
-    } else {
-      g.moveTo(X(0), t); g.lineTo(X(0), b);
-    }
-    g.stroke();
+    surfaceRows.forEach((row, q) => {
+      if (Math.abs(row[i]) <= 1e-12 && Math.abs(row[j]) <= 1e-12) return;
+      g.setLineDash(q ? [8, 4] : []);
+      g.beginPath();
+      if (Math.abs(row[j]) > 1e-12) {
+        g.moveTo(X(x0), Y((-row[i] * x0) / row[j]));
+        g.lineTo(X(x1), Y((-row[i] * x1) / row[j]));
+      } else {
+        g.moveTo(X(0), t); g.lineTo(X(0), b);
+      }
+      g.stroke();
+    });
+    g.setLineDash([]);
     g.lineWidth = 1;
     for (const run of runs) {
       // A kept run is drawn faded.
