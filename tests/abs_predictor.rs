@@ -1,7 +1,7 @@
 //! Delay compensation (issue 11, part 3): the sliding-mode and the fuzzy law fed the wheel
 //! predicted over the transport delay. On the true state, at T_d = 50 ms it brings both
-//! within 5 % of ideal on wet asphalt and snow, and within 1 % of the dead time's floor on dry
-//! asphalt; on no surface does it cost more than half a per cent. With realistic sensors it
+//! within 5 % of ideal on wet asphalt and snow, and within 3 % of the dead time's bound (which
+//! no law can beat) on dry asphalt; on no surface does it cost more than half a per cent. With realistic sensors it
 //! needs its slope regressed, and the low-speed hold brings wet asphalt within 5 %.
 
 mod common;
@@ -41,18 +41,56 @@ fn the_prediction_brings_a_50_ms_delay_within_5_percent_on_wet_asphalt_and_snow(
     }
 }
 
+/// Issue 24, item 1: the dead time's bound depends on the plant alone. Nothing acts before
+/// T_d, so without drag or rolling resistance the car covers v0 T_d at full speed first:
+/// (ideal + v0 T_d) / ideal, 1.041 on dry asphalt at 50 ms. (The floor before issue 24 was one
+/// law's 5 ms run plus v0 x 45 ms, 1.061, which carried that law's own losses.)
 #[test]
-fn on_dry_asphalt_the_prediction_comes_within_1_percent_of_the_dead_times_floor() {
-    // Nothing the controller does acts before T_d: against the run at 5 ms, the car covers
-    // v0 (50 - 5) ms more at full speed, 1.25 m, 3.7 % of the 33.6 m ideal. That floor is
-    // above the issue's 5 %.
-    let config = abs_preset("abs-dry-smc-ideal", &[]);
-    let (_, at_5ms) = run_abs(&config);
+fn the_dead_time_bound_is_the_plants_and_no_run_beats_it() {
+    let config = abs_preset("abs-dry-smc-predictor", &[("sensors", json!("ideal"))]);
+    let (_, s) = run_abs(&config);
     let v0 = config.v0_kmh / 3.6;
-    let floor = (at_5ms.stopping_distance_m.unwrap() + v0 * 0.045) / at_5ms.ideal_distance_m;
-    assert!(floor > 1.05, "floor {floor}");
+    let by_hand = (s.ideal_distance_m + v0 * config.brake.delay) / s.ideal_distance_m;
+    assert!(
+        (s.dead_time_bound_ratio - by_hand).abs() < 1e-9,
+        "{} against {by_hand}",
+        s.dead_time_bound_ratio
+    );
+    assert!((s.dead_time_bound_ratio - 1.0413).abs() < 5e-4);
+    // No law beats it: every predictor preset, both delays, and a car with drag, rolling
+    // resistance and a grade (where the bound integrates the resistances over T_d).
+    let mut checked = 0;
+    for (short, _) in smclab::abs::presets::SURFACE_NAMES {
+        for law in ["smc", "fuzzy"] {
+            for edits in [
+                vec![],
+                vec![("brake.delay", json!(0.005))],
+                vec![
+                    ("vehicle.drag_area", json!(0.7)),
+                    ("vehicle.rolling_resistance", json!(0.015)),
+                    ("vehicle.grade", json!(0.05)),
+                ],
+            ] {
+                let c = abs_preset(&format!("abs-{short}-{law}-predictor"), &edits);
+                let (_, s) = run_abs(&c);
+                let d = s.stopping_distance_m.unwrap();
+                assert!(
+                    d >= s.dead_time_bound_m && s.dead_time_bound_m > s.ideal_distance_m,
+                    "abs-{short}-{law}-predictor {edits:?}: {d} below the bound {}",
+                    s.dead_time_bound_m
+                );
+                checked += 1;
+            }
+        }
+    }
+    assert_eq!(checked, 42);
+    // The prediction on dry asphalt: 1.068 on the true state, 2.6 % above the bound.
     let with = ratio("abs-dry-smc", "asphalt_dry", 0.05, true);
-    assert!(with < floor + 0.01, "{with} against the floor {floor}");
+    assert!(
+        with < s.dead_time_bound_ratio + 0.03,
+        "{with} against the bound {}",
+        s.dead_time_bound_ratio
+    );
     // The fuzzy law without the prediction loses 70 %; with it, 9 %.
     let (without, with) = (
         ratio("abs-dry-fuzzy", "asphalt_dry", 0.05, false),

@@ -93,20 +93,36 @@ impl Road {
     /// `v^2(x) = (v_s^2 + a/b) exp(-2 b (x - x_s)) - a/b`, or `v_s^2 - 2 a (x - x_s)` without
     /// drag. Infinite when the car never slows to `v_stop` (no grip, or downhill beyond it).
     pub fn ideal_distance(&self, v0: f64, v_stop: f64, decel: impl Fn(f64) -> [f64; 2]) -> f64 {
+        self.ideal_distance_from(0.0, v0, v_stop, decel)
+    }
+
+    /// [`Self::ideal_distance`] from position `x0` (m) at speed `v0`: the position where the
+    /// car reaches `v_stop`.
+    pub fn ideal_distance_from(
+        &self,
+        x0: f64,
+        v0: f64,
+        v_stop: f64,
+        decel: impl Fn(f64) -> [f64; 2],
+    ) -> f64 {
         let target = v_stop * v_stop;
         let mut v2 = v0 * v0;
         for (i, s) in self.segments.iter().enumerate() {
-            let [a, b] = decel(s.table.peak().1);
             let end = self.segments.get(i + 1).map_or(f64::INFINITY, |n| n.from_m);
+            if end <= x0 {
+                continue;
+            }
+            let start = s.from_m.max(x0);
+            let [a, b] = decel(s.table.peak().1);
             if let Some(dx) = distance_to(v2, target, a, b) {
-                if s.from_m + dx <= end {
-                    return s.from_m + dx;
+                if start + dx <= end {
+                    return start + dx;
                 }
             }
             if end.is_infinite() {
                 break;
             }
-            v2 = speed_sq_after(v2, a, b, end - s.from_m);
+            v2 = speed_sq_after(v2, a, b, end - start);
         }
         f64::INFINITY
     }

@@ -53,6 +53,12 @@ pub struct AbsSummary {
     pub ideal_distance_m: f64,
     /// `stopping_distance_m / ideal_distance_m`; null when the car has not stopped.
     pub ratio_to_ideal: Option<f64>,
+    /// The least distance any law can stop in with the run's transport delay `T_d`: for `T_d`
+    /// the car slows by its resistances alone (no command acts before), then at best as in
+    /// `ideal_distance_m`. A bound of the plant, not of the law.
+    pub dead_time_bound_m: f64,
+    /// `dead_time_bound_m / ideal_distance_m`: the ratio no law can beat at this `T_d`.
+    pub dead_time_bound_ratio: f64,
     /// The transport delay in integration steps (`brake.delay / dt`, a whole number).
     pub delay_steps: usize,
     /// The largest error of the estimated vehicle speed at a controller sample while ABS was

@@ -216,6 +216,7 @@ impl Lab for AbsSim {
         serde_json::json!({
             "segments": self.road().views(),
             "ideal_distance_m": self.ideal_distance(),
+            "dead_time_bound_m": self.dead_time_bound(),
         })
     }
     fn as_any(&self) -> &dyn Any {

@@ -25,6 +25,15 @@ test('the ABS tab loads with every lane stopped and its distance shown', async (
   await page.close();
 });
 
+test('at a 50 ms delay the status line gives the dead time\'s bound, which no law beats (issue 24)', async () => {
+  const { page, errors } = await open(run.browser, `${run.url}?lab=abs&preset=abs-dry-smc-predictor`);
+  await page.waitForFunction(() => /no law below/.test(document.querySelector('#status')?.textContent ?? ''));
+  assert.match(await page.textContent('#status'), /ideal 33\.6 m · no law below 35\.0 m with the 50 ms delay \(×1\.041\)/);
+  for (const v of Object.values(await distances(page))) if (/ m$/.test(v)) assert.ok(parseFloat(v) >= 35.0, v);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test('play moves the cars and the lanes fill in their distances as they stop', async () => {
   const { page, errors } = await open(run.browser, `${run.url}?lab=abs&preset=abs-wet-fuzzy&lanes=none,fuzzy`);
   await page.click('#reset');

@@ -279,7 +279,10 @@ export const absLab = {
         if (!runs.length || !runs[0].info) return '';
         const t = Math.max(...runs.map((r) => r.time));
         const done = runs.every((r) => r.finished);
-        return `t = ${t.toFixed(2)} s · ideal ${runs[0].info.ideal_distance_m.toFixed(1)} m${done ? ' · done' : ''}`;
+        // The dead time's bound when the delay costs a visible amount: no law stops shorter.
+        const { ideal_distance_m: ideal, dead_time_bound_m: bound } = runs[0].info;
+        const floor = bound > ideal * 1.01 ? ` · no law below ${bound.toFixed(1)} m with the ${fmt(state.config.brake.delay * 1000, 3)} ms delay (×${(bound / ideal).toFixed(3)})` : '';
+        return `t = ${t.toFixed(2)} s · ideal ${ideal.toFixed(1)} m${floor}${done ? ' · done' : ''}`;
       },
     };
   },

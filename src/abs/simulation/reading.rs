@@ -103,6 +103,42 @@ impl AbsSim {
             .ideal_distance(self.v0, self.run.stop_speed, decel)
     }
 
+    /// The least distance any law can stop in, given the transport delay: no command acts
+    /// before `T_d`, so for `T_d` the car slows by its drag, rolling resistance and grade
+    /// alone (integrated exactly in `v^2` over the distance), and from there at best as in
+    /// [`Self::ideal_distance`]. It depends on the plant alone, not on the law.
+    pub fn dead_time_bound(&self) -> f64 {
+        let v = &self.model.vehicle;
+        let decel = |mu: f64| {
+            let a = v.forces([mu, mu], 0.0).decel;
+            [a, (v.forces([mu, mu], 1.0).decel - a).max(0.0)]
+        };
+        let delay = self.run.delay_steps as f64 * self.run.dt;
+        // d(v^2)/dt = -2 v (a + b v^2) with no grip: RK4 in time over T_d, x' = v.
+        let [a, b] = decel(0.0);
+        let (mut x, mut s) = (0.0, self.v0);
+        let n = 1000;
+        let h = delay / n as f64;
+        let f = |v: f64| -(a + b * v * v);
+        for _ in 0..n {
+            if s <= 0.0 {
+                break;
+            }
+            let (k1, l1) = (f(s), s);
+            let (k2, l2) = (f(s + 0.5 * h * k1), s + 0.5 * h * k1);
+            let (k3, l3) = (f(s + 0.5 * h * k2), s + 0.5 * h * k2);
+            let (k4, l4) = (f(s + h * k3), s + h * k3);
+            s += h * (k1 + 2.0 * k2 + 2.0 * k3 + k4) / 6.0;
+            x += h * (l1 + 2.0 * l2 + 2.0 * l3 + l4) / 6.0;
+        }
+        if s <= self.run.stop_speed {
+            return x;
+        }
+        self.model
+            .road
+            .ideal_distance_from(x, s, self.run.stop_speed, decel)
+    }
+
     /// The Burckhardt curve each wheel's identification has fitted so far (None for a law
     /// that does not fit).
     pub fn fitted_curves(&self) -> Vec<Option<crate::abs::curve_fit::FittedCurve>> {
@@ -130,6 +166,7 @@ impl AbsSim {
             })
             .collect();
         let ideal = self.ideal_distance();
+        let bound = self.dead_time_bound();
         let n = wheels.len() as f64;
         let stopped = self.stopped.then_some(self.y[0]);
         AbsSummary {
@@ -140,6 +177,8 @@ impl AbsSim {
             stopping_time_s: self.stopped.then(|| self.time()),
             ideal_distance_m: ideal,
             ratio_to_ideal: stopped.map(|d| d / ideal),
+            dead_time_bound_m: bound,
+            dead_time_bound_ratio: bound / ideal,
             delay_steps: self.run.delay_steps,
             estimated_speed_max_error: self.max_speed_error,
             lock_slip: LOCK_SLIP,
