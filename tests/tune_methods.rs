@@ -70,3 +70,35 @@ fn both_beat_random_search_at_equal_evaluations_and_refuse_a_population_below_4(
     .unwrap();
     assert_eq!(spec.method, Method::DifferentialEvolution);
 }
+
+/// Issue 24, item 9: the genetic algorithm with extended line recombination and self-adaptive
+/// mutation meets the issue's targets at the same budgets: the 4-d sphere at or below 1e-8 and
+/// Rosenbrock at or below 1e-3 (median of seeds 1 to 5). Measured: sphere 1.4e-15 (3.4e-17 to
+/// 1.9e-14), Rosenbrock 2.0e-10 (8.4e-12 to 4.9e-7); with SBX and polynomial mutation before,
+/// 2.3e-5 and 4.0e-2.
+#[test]
+fn the_genetic_algorithm_meets_the_issues_targets_on_both_test_functions() {
+    let sphere = best_costs("tune-sphere-4d", Method::Ga);
+    assert!(sphere[2] <= 1e-8, "{sphere:?}");
+    let rosenbrock = best_costs("tune-rosenbrock-4d", Method::Ga);
+    assert!(rosenbrock[2] <= 1e-3, "{rosenbrock:?}");
+    assert!(
+        sphere[4] <= 1e-8 && rosenbrock[4] <= 1e-3,
+        "every seed: {sphere:?} {rosenbrock:?}"
+    );
+    let random = best_costs("tune-rosenbrock-4d", Method::Random);
+    assert!(
+        rosenbrock[4] < random[0],
+        "{rosenbrock:?} against {random:?}"
+    );
+}
+
+/// On `tune-example1-gains` (108 evaluations of 2 s of Example 1) the genetic algorithm beats
+/// random search at equal evaluations on the median of seeds 1 to 5 (measured: 1.177e-8, from
+/// 1.038e-8 to 1.265e-8, against random's 1.361e-8, from 1.295e-8 to 1.687e-8).
+#[test]
+fn the_genetic_algorithm_beats_random_search_on_the_examples_gains() {
+    let ga = best_costs("tune-example1-gains", Method::Ga);
+    let random = best_costs("tune-example1-gains", Method::Random);
+    assert!(ga[2] < random[2], "GA {ga:?} against random {random:?}");
+}

@@ -86,8 +86,9 @@ enum Command {
         /// tracking, abs or vss; all labs when absent.
         lab: Option<String>,
     },
-    /// Tune a configuration by a genetic algorithm (or random search): the best genes, the
-    /// best configuration and the cost history as JSON on stdout, progress on stderr.
+    /// Tune a configuration by a genetic algorithm, differential evolution, CMA-ES or random
+    /// search (the spec's `method`): the best genes, the best configuration and the cost
+    /// history as JSON on stdout, progress on stderr.
     Tune {
         /// A tuning spec file (JSON) or a built-in spec: tune-sphere-4d,
         /// tune-rosenbrock-4d, tune-example1-gains, tune-abs-fuzzy-scaling,

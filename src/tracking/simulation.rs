@@ -112,6 +112,10 @@ impl TrackingSim {
     /// Validates `config` and sets up the run at `t = 0`.
     pub fn new(config: &TrackingConfig) -> Result<Self, ConfigError> {
         let mut sim = Self::from_model(config.build()?);
+        // A growing network's best fit is over the units it ends with (at the end).
+        if !sim.run.grows {
+            sim.compute_worst_case_for(config);
+        }
         sim.config = Some(Box::new(config.clone()));
         Ok(sim)
     }
@@ -265,10 +269,6 @@ impl TrackingSim {
             Err(e) => sim.diverge_no_rule(e),
         }
         sim.param_error_initial = sim.param_error();
-        // A growing network's best fit is over the units it ends with.
-        if !sim.run.grows {
-            sim.compute_worst_case();
-        }
         if let Some((_, est)) = &sim.estimation {
             sim.reading = est.z0;
             sim.dyn_.estimate = Some([est.z0, est.z1]);

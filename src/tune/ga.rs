@@ -1,8 +1,17 @@
-//! A real-coded genetic algorithm: binary tournament selection, simulated binary crossover
-//! (SBX, Deb and Agrawal, "Simulated binary crossover for continuous search space", Complex
-//! Systems 9, 1995), polynomial mutation (Deb and Goyal 1996), elitism, and every gene kept in
-//! its bounds. Every random draw is a counter-based value of (seed, generation, individual,
-//! purpose), so a run is the same for a seed whatever evaluates the costs and in what order.
+//! A real-coded genetic algorithm: binary tournament selection, extended line recombination
+//! (the breeder genetic algorithm's crossover, Mühlenbein and Schlierkamp-Voosen 1993),
+//! self-adaptive Gaussian mutation (each individual carries its own step,
+//! inherited and perturbed log-normally, Schwefel's rule as real-coded GAs take it over from
+//! evolution strategies: Bäck, *Evolutionary Algorithms in Theory and Practice*, 1996),
+//! elitism, and every gene kept in its bounds. Every random draw is a counter-based value of
+//! (seed, generation, individual, purpose), so a run is the same for a seed whatever evaluates
+//! the costs and in what order.
+//!
+//! Until issue 24 the crossover was simulated binary crossover (SBX, Deb and Agrawal 1995) and
+//! the mutation Deb and Goyal's polynomial one, whose fixed distribution cannot shrink with
+//! the distance to the optimum: on the 4-d sphere it stopped at 2.3e-5 and on Rosenbrock at
+//! 4.0e-2 (medians of seeds 1-5 at 4,040 and 40,100 evaluations), against 1.0e-15 and
+//! 1.9e-10 now.
 
 use crate::rng::uniform_pm1;
 
@@ -17,12 +26,11 @@ pub struct GaSettings {
     pub elites: usize,
     /// Probability that a pair is crossed.
     pub crossover: f64,
-    /// SBX distribution index (larger: children nearer their parents).
-    pub eta_crossover: f64,
-    /// Polynomial-mutation distribution index.
-    pub eta_mutation: f64,
-    /// Probability that a gene mutates (1 / genes when None).
-    pub mutation: Option<f64>,
+    /// How far beyond its parents extended line recombination may place a child, as a share
+    /// of their distance at each end.
+    pub line_extension: f64,
+    /// The first mutation step of every individual, in unit coordinates.
+    pub initial_step: f64,
     /// Seed of every draw.
     pub seed: u64,
     /// An individual to start from (unit genes): the base configuration's own values, so
@@ -37,9 +45,8 @@ impl Default for GaSettings {
             generations: 30,
             elites: 2,
             crossover: 0.9,
-            eta_crossover: 15.0,
-            eta_mutation: 20.0,
-            mutation: None,
+            line_extension: 0.5,
+            initial_step: 0.1,
             seed: 1,
             start: None,
         }
@@ -127,12 +134,48 @@ const INIT: u64 = 1;
 const TOURNAMENT: u64 = 2;
 const CROSS: u64 = 3;
 const MUTATE: u64 = 4;
+const STEP: u64 = 5;
 
 /// A uniform draw in [0, 1) for (generation, individual, purpose, index).
 fn draw(seed: u64, generation: usize, individual: usize, purpose: u64, index: usize) -> f64 {
     let stream = purpose << 32 | generation as u64;
     let i = (individual as u64) << 20 | index as u64;
     0.5 * (uniform_pm1(seed, stream, i) + 1.0)
+}
+
+/// A standard normal draw for (generation, individual, purpose, index). The normal draw
+/// takes two uniform streams, `stream` and `stream + 1`: the streams are doubled so that a
+/// generation's second is not the next generation's first.
+fn gauss(seed: u64, generation: usize, individual: usize, purpose: u64, index: usize) -> f64 {
+    let stream = (purpose << 32 | generation as u64) << 1;
+    crate::rng::normal(seed, stream, (individual as u64) << 20 | index as u64)
+}
+
+/// The learning rate `tau` of the steps for a run of `generations`: selection drifts a
+/// step's logarithm by about `tau` a generation, so `tau = 80 / generations` lets the steps
+/// cover the same span of scales over any budget (within [0.01, 1]). A short run adapts
+/// fast (the 4-d sphere, 100 generations: 0.8); a long one slowly, which keeps the
+/// population spread along a curved valley (Rosenbrock, 400 generations: 0.2; 60 and 80 over
+/// the generations met the targets on every seed, 40 and 100 did not).
+pub fn learning_rate(generations: usize) -> f64 {
+    (80.0 / generations.max(1) as f64).clamp(0.01, 1.0)
+}
+
+/// Self-adaptive Gaussian mutation of `genes` (in [0, 1]) with the parents' step `parent`:
+/// the child's step is `parent exp(tau z0)` (within [1e-12, 0.5]) and every gene moves by
+/// `step z_g`, then is clamped; `z` are standard normal draws. Returns the child's step.
+pub fn self_adaptive_mutation(
+    genes: &mut [f64],
+    parent: f64,
+    tau: f64,
+    z: impl Fn(usize) -> f64,
+) -> f64 {
+    // libm's exp, as the rest of the draws: the CLI and the page's wasm take the same steps.
+    let step = (parent * libm::exp(tau * z(0))).clamp(1e-12, 0.5);
+    for (g, x) in genes.iter_mut().enumerate() {
+        *x = (*x + step * z(g + 1)).clamp(0.0, 1.0);
+    }
+    step
 }
 
 /// The algorithm as a state: [`Ga::ask`] gives the generation to evaluate, [`Ga::tell`]
@@ -143,6 +186,8 @@ pub struct Ga {
     s: GaSettings,
     genes: usize,
     pop: Vec<Vec<f64>>,
+    /// Each individual's own mutation step, in unit coordinates.
+    steps: Vec<f64>,
     generation: usize,
     progress: Progress,
     done: bool,
@@ -159,10 +204,12 @@ impl Ga {
         if let Some(start) = &s.start {
             pop[0] = start.iter().map(|u| u.clamp(0.0, 1.0)).collect();
         }
+        let steps = vec![s.initial_step; pop.len()];
         Self {
             s: s.clone(),
             genes,
             pop,
+            steps,
             generation: 0,
             progress: Progress::new(genes),
             done: false,
@@ -186,22 +233,22 @@ impl Ga {
             self.done = true;
         } else {
             self.generation += 1;
-            self.pop = self.breed(&costs);
+            (self.pop, self.steps) = self.breed(&costs);
         }
         r
     }
 
-    /// The next generation from this one and its costs.
-    fn breed(&self, costs: &[f64]) -> Vec<Vec<f64>> {
+    /// The next generation from this one and its costs, with each individual's step: the
+    /// elites pass unchanged, and each pair of tournament winners is crossed and its children
+    /// mutated with the geometric mean of the parents' steps.
+    fn breed(&self, costs: &[f64]) -> (Vec<Vec<f64>>, Vec<f64>) {
         let (s, genes, generation, pop) = (&self.s, self.genes, self.generation, &self.pop);
         let n = pop.len();
-        let p_mut = s.mutation.unwrap_or(1.0 / genes.max(1) as f64);
+        let tau = learning_rate(s.generations);
         let order = ranking(costs);
-        let mut next: Vec<Vec<f64>> = order
-            .iter()
-            .take(s.elites.min(n))
-            .map(|&i| pop[i].clone())
-            .collect();
+        let elites = s.elites.min(n);
+        let mut next: Vec<Vec<f64>> = order.iter().take(elites).map(|&i| pop[i].clone()).collect();
+        let mut steps: Vec<f64> = order.iter().take(elites).map(|&i| self.steps[i]).collect();
         let mut k = 0;
         while next.len() < n {
             let pick = |j: usize| {
@@ -214,32 +261,34 @@ impl Ga {
                     b
                 }
             };
-            let (pa, pb) = (&pop[pick(0)], &pop[pick(1)]);
+            let (ia, ib) = (pick(0), pick(1));
+            let (pa, pb) = (&pop[ia], &pop[ib]);
             let (mut c1, mut c2) = (pa.clone(), pb.clone());
             if draw(s.seed, generation, k, CROSS, 0) < s.crossover {
-                for g in 0..genes {
-                    let u = draw(s.seed, generation, k, CROSS, g + 1);
-                    let (x1, x2) = sbx(pa[g], pb[g], u, s.eta_crossover);
-                    c1[g] = x1;
-                    c2[g] = x2;
+                for (c, child) in [&mut c1, &mut c2].into_iter().enumerate() {
+                    let u = draw(s.seed, generation, k, CROSS, c + 1);
+                    line_recombination(child, pa, pb, u, s.line_extension);
                 }
             }
-            for (c, child) in [&mut c1, &mut c2].into_iter().enumerate() {
-                for (g, x) in child.iter_mut().enumerate() {
-                    let idx = 2 * (c * genes + g);
-                    if draw(s.seed, generation, k, MUTATE, idx) < p_mut {
-                        let u = draw(s.seed, generation, k, MUTATE, idx + 1);
-                        *x = polynomial_mutation(*x, u, s.eta_mutation);
+            let parent = (self.steps[ia] * self.steps[ib]).sqrt();
+            for (c, child) in [c1, c2].into_iter().enumerate() {
+                if next.len() == n {
+                    break;
+                }
+                let mut child = child;
+                let z = |g: usize| {
+                    if g == 0 {
+                        gauss(s.seed, generation, k, STEP, c)
+                    } else {
+                        gauss(s.seed, generation, k, MUTATE, c * genes + g - 1)
                     }
-                }
-            }
-            next.push(c1);
-            if next.len() < n {
-                next.push(c2);
+                };
+                steps.push(self_adaptive_mutation(&mut child, parent, tau, z));
+                next.push(child);
             }
             k += 1;
         }
-        next
+        (next, steps)
     }
 
     /// The best so far and the history.
@@ -265,30 +314,17 @@ pub fn minimise(
     ga.result()
 }
 
-/// Simulated binary crossover of one gene pair in [0, 1] for the uniform draw `u`: children
-/// spread about the parents' mean as the parents are apart, `beta = (2u)^(1/(eta+1))` or
-/// `(1/(2(1-u)))^(1/(eta+1))`; then clamped to [0, 1].
-pub fn sbx(x1: f64, x2: f64, u: f64, eta: f64) -> (f64, f64) {
-    let beta = if u <= 0.5 {
-        (2.0 * u).powf(1.0 / (eta + 1.0))
-    } else {
-        (1.0 / (2.0 * (1.0 - u))).powf(1.0 / (eta + 1.0))
-    };
-    let mean = 0.5 * (x1 + x2);
-    let half = 0.5 * beta * (x2 - x1);
-    ((mean - half).clamp(0.0, 1.0), (mean + half).clamp(0.0, 1.0))
-}
-
-/// Polynomial mutation of a gene in [0, 1] for the uniform draw `u`: a shift `delta` in
-/// [-1, 1] with density peaked at 0, `(2u)^(1/(eta+1)) - 1` or `1 - (2(1-u))^(1/(eta+1))`,
-/// then clamped.
-pub fn polynomial_mutation(x: f64, u: f64, eta: f64) -> f64 {
-    let delta = if u < 0.5 {
-        (2.0 * u).powf(1.0 / (eta + 1.0)) - 1.0
-    } else {
-        1.0 - (2.0 * (1.0 - u)).powf(1.0 / (eta + 1.0))
-    };
-    (x + delta).clamp(0.0, 1.0)
+/// Extended line recombination (Mühlenbein and Schlierkamp-Voosen, "Predictive models for the
+/// breeder genetic algorithm", Evolutionary Computation 1(1), 1993): the child on the line
+/// through its parents, `pa + alpha (pb - pa)` with `alpha = -d + (1 + 2d) u` for the uniform
+/// draw `u`, so it may fall up to `d` of their distance beyond either; then clamped to [0, 1].
+/// Along the line, not gene by gene, it does not depend on the coordinates: in a curved
+/// valley the good parents lie along the valley, and so do their children.
+pub fn line_recombination(child: &mut [f64], pa: &[f64], pb: &[f64], u: f64, d: f64) {
+    let alpha = -d + (1.0 + 2.0 * d) * u;
+    for ((c, a), b) in child.iter_mut().zip(pa).zip(pb) {
+        *c = (a + alpha * (b - a)).clamp(0.0, 1.0);
+    }
 }
 
 /// The first `n` of `costs`, a cost that is not a number or is missing counted as the worst.
@@ -340,27 +376,59 @@ mod tests {
     use super::*;
 
     #[test]
-    fn sbx_keeps_the_parents_mean_and_spreads_with_their_distance() {
-        for u in [0.1, 0.5, 0.9] {
-            let (a, b) = sbx(0.3, 0.5, u, 15.0);
-            assert!((a + b - 0.8).abs() < 1e-12);
-        }
-        // u = 0.5: beta = 1, the children are the parents.
-        let (a, b) = sbx(0.3, 0.5, 0.5, 15.0);
-        assert!((a - 0.3).abs() < 1e-12 && (b - 0.5).abs() < 1e-12);
-        assert_eq!(sbx(0.0, 1.0, 0.999, 2.0), (0.0, 1.0));
+    fn line_recombination_stays_on_the_parents_line_within_its_extension() {
+        let (pa, pb) = ([0.2, 0.4], [0.6, 0.2]);
+        let mut c = [0.0; 2];
+        // u = 0 and 1: d beyond either parent; u = 1/2: their midpoint.
+        line_recombination(&mut c, &pa, &pb, 0.0, 0.5);
+        assert!(
+            (c[0] - 0.0).abs() < 1e-15 && (c[1] - 0.5).abs() < 1e-15,
+            "{c:?}"
+        );
+        line_recombination(&mut c, &pa, &pb, 0.5, 0.5);
+        assert!(
+            (c[0] - 0.4).abs() < 1e-15 && (c[1] - 0.3).abs() < 1e-15,
+            "{c:?}"
+        );
+        line_recombination(&mut c, &pa, &pb, 1.0, 0.5);
+        assert!(
+            (c[0] - 0.8).abs() < 1e-15 && (c[1] - 0.1).abs() < 1e-15,
+            "{c:?}"
+        );
+        // Clamped into [0, 1].
+        line_recombination(&mut c, &[0.9, 0.5], &[1.0, 0.5], 1.0, 2.0);
+        assert_eq!(c, [1.0, 0.5]);
     }
 
     #[test]
-    fn mutation_stays_in_bounds_and_is_small_for_a_large_index() {
-        for k in 0..1000 {
-            let u = k as f64 / 1000.0;
-            let y = polynomial_mutation(0.5, u, 20.0);
-            assert!((0.0..=1.0).contains(&y));
-            if (0.05..0.95).contains(&u) {
-                assert!((y - 0.5).abs() < 0.15, "{u}: {y}");
+    fn the_mutation_keeps_the_genes_in_bounds_and_its_step_follows_the_draw() {
+        let mut x = vec![0.5, 0.99, 0.01];
+        // z0 = 0: the child keeps the parents' step; genes move by step z.
+        let step = self_adaptive_mutation(&mut x, 0.1, 0.6, |g| [0.0, 1.0, 1.0, -1.0][g]);
+        assert_eq!(step, 0.1);
+        assert!(
+            (x[0] - 0.6).abs() < 1e-15 && x[1] == 1.0 && x[2] == 0.0,
+            "{x:?}"
+        );
+        // A draw z0 halves or doubles the step by exp(tau z0), within its limits.
+        let mut y = vec![0.5];
+        let s = self_adaptive_mutation(&mut y, 0.1, 0.6, |g| {
+            if g == 0 {
+                -(2f64.ln()) / 0.6
+            } else {
+                0.0
             }
-        }
+        });
+        assert!((s - 0.05).abs() < 1e-15, "{s}");
+        assert_eq!(
+            self_adaptive_mutation(&mut y, 0.4, 1.0, |g| if g == 0 { 5.0 } else { 0.0 }),
+            0.5
+        );
+        // The learning rate: 80 / generations within [0.01, 1].
+        assert_eq!(learning_rate(100), 0.8);
+        assert_eq!(learning_rate(400), 0.2);
+        assert_eq!(learning_rate(8), 1.0);
+        assert_eq!(learning_rate(100_000), 0.01);
     }
 
     #[test]

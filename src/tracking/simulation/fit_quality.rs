@@ -3,6 +3,7 @@
 //! the learned `f` against the true one over the states the run visited.
 
 use super::TrackingSim;
+use crate::tracking::config::TrackingConfig;
 use crate::tracking::summary::TrackingSummary;
 use crate::tracking::worst_case_fit::{both, worst_case_fit, Assumption, WorstCase};
 
@@ -13,7 +14,46 @@ pub(super) struct Learned {
     pub f_rms: f64,
 }
 
+/// The worst-case fits of the last configurations, by what they depend on (the plant, the
+/// sets, the approximator, the law and the parameters' bounds): a tuning or a sweep that
+/// changes only gains builds the same fit hundreds of times, and a slider on the page
+/// rebuilds the run at every step of a drag.
+type Fit = Option<(WorstCase, Option<WorstCase>)>;
+static FITS: std::sync::Mutex<Vec<(String, Fit)>> = std::sync::Mutex::new(Vec::new());
+
+/// Configurations whose fit [`FITS`] keeps.
+const KEPT_FITS: usize = 16;
+
 impl TrackingSim {
+    /// [`Self::compute_worst_case`] for a run of `config`, from [`FITS`] when it has it.
+    pub(super) fn compute_worst_case_for(&mut self, config: &TrackingConfig) {
+        let c = &config.controller;
+        let key = serde_json::to_string(&(
+            &config.plant,
+            &config.fuzzy,
+            &config.approximator,
+            c.kind,
+            c.theta_f_bounds,
+            c.theta_g_bounds,
+        ))
+        .unwrap_or_default();
+        let cached = FITS
+            .lock()
+            .ok()
+            .and_then(|f| f.iter().find(|(k, _)| *k == key).map(|(_, v)| *v));
+        if let Some(fit) = cached {
+            self.worst_case = fit;
+            return;
+        }
+        self.compute_worst_case();
+        if let Ok(mut fits) = FITS.lock() {
+            if fits.len() >= KEPT_FITS {
+                fits.remove(0);
+            }
+            fits.push((key, self.worst_case));
+        }
+    }
+
     /// The bounds on the best fit's worst-case errors of `f` and `g` by the units in use.
     pub(super) fn compute_worst_case(&mut self) {
         let (domains, bounds) = (self.run.domains, self.bounds);
