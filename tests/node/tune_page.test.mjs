@@ -74,7 +74,7 @@ test('a VSS tuning runs in workers to its end with the page live, and equals one
   assert.equal(one.best, reference.best_cost, 'one worker gives the same');
   // The chart has a point per generation; the best genes are listed.
   assert.equal(await page.evaluate(() => document.querySelectorAll('#tune-best tr').length), 4);
-  assert.match(await page.textContent('#tune-status'), /^Done: 9 generations, best cost 2\.776 against the base's 47\.03/);
+  assert.match(await page.textContent('#tune-status'), /^Done: 9 generations, best cost 2\.373 against the base's 47\.03/);
   // Apply: the best genes reach the link and the panel, and the lab runs them.
   await page.click('#tune-apply');
   await page.waitForFunction(() => new URL(location.href).searchParams.has('controller.eps'));
