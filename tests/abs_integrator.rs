@@ -124,7 +124,13 @@ fn with_realistic_sensors_both_integrators_stop_within_1_5_percent_of_the_fine_r
     // speed and RK4 at dt was up to 4.4 % off; now RK4 at dt is within 0.6 % and
     // Dormand-Prince within 1.2 % (its steps move the controller's samples of a tone wheel by
     // fractions of an edge).
-    let names = common::preset_names("abs");
+    // The mismatch presets are left out: with the controller's model 10 % off their stops
+    // are chaotic (the fuzzy law's from 1.42 to 1.99 x ideal over sensor seeds 1-3, and 42 %
+    // apart between dt and dt / 10); tests/abs_model_error.rs checks what they show.
+    let names: Vec<String> = common::preset_names("abs")
+        .into_iter()
+        .filter(|n| !n.ends_with("-mismatch"))
+        .collect();
     let gaps: Vec<(String, f64, f64)> = names
         .par_iter()
         .map(|name| {

@@ -13,10 +13,13 @@ use serde_json::json;
 use smclab::abs::config::AbsKind;
 
 /// The quarter-car presets with ABS on and realistic sensors (the `-ideal` preset reads
-/// the true state, the MathWorks pair too).
+/// the true state, the MathWorks pair too), but for the mismatch presets, which show what a
+/// controller's model 10 % off costs (tests/abs_model_error.rs): with the wheel radius 10 %
+/// high the reference speed from the wheels is 10 % high too.
 fn sensed_presets() -> Vec<String> {
     common::preset_names("abs")
         .into_iter()
+        .filter(|n| !n.ends_with("-mismatch"))
         .filter(|n| {
             let c = abs_preset(n, &[]);
             c.controller.kind != AbsKind::None

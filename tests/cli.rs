@@ -21,9 +21,9 @@ fn presets_one_line_each() {
     assert_eq!(names[..3], ["example1", "example2", "pendulum"]);
     // The three first, the tracking lab's 15 further presets; 7 surfaces x 7 controllers x 2
     // vehicle forms, 7 surfaces x 2 laws with the predictor, one named for its realistic
-    // sensors and one with ideal ones, the split road twice, MathWorks twice; 3 VSS plants x
-    // 4 laws and the two-input plant with 2.
-    assert_eq!(names.len(), 3 + 15 + 98 + 14 + 2 + 4 + 12 + 2);
+    // sensors and one with ideal ones, the split road twice, MathWorks twice, six laws under
+    // a 10 % model mismatch; 3 VSS plants x 4 laws and the two-input plant with 2.
+    assert_eq!(names.len(), 3 + 15 + 98 + 14 + 2 + 4 + 6 + 12 + 2);
     for n in [
         "vss-dc-motor-gao",
         "abs-dry-smc",

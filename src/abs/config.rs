@@ -49,6 +49,10 @@ pub struct AbsConfig {
     /// Fixed-step RK4 at `dt`, or the error-controlled Dormand-Prince 5(4).
     #[serde(default)]
     pub integrator: crate::integrator::IntegratorConfig,
+    /// How the controller's model of the plant is wrong, and whether it has pressure sensors
+    /// (absent: exact, with sensors).
+    #[serde(default)]
+    pub model_error: super::model_error::ModelErrorConfig,
 }
 
 /// Vehicle parameters; the fields a form does not use are kept.
@@ -203,6 +207,8 @@ pub struct AbsModel {
     pub sensors: SensorsConfig,
     /// The error-controlled integrator's tolerances; None for fixed-step RK4.
     pub tolerances: Option<crate::integrator::Tolerances>,
+    /// What the controller believes of the plant.
+    pub model_error: super::model_error::ModelError,
 }
 
 /// Most road segments.
@@ -288,6 +294,7 @@ impl AbsConfig {
         let tolerances = self.integrator.build()?;
         Ok(AbsModel {
             tolerances,
+            model_error: self.model_error.build()?,
             driver: Driver {
                 pressure: self.driver.pressure,
                 ramp_time: self.driver.ramp_time,

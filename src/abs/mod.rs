@@ -9,6 +9,7 @@ pub mod controller_config;
 pub mod curve_fit;
 pub mod friction;
 pub mod low_speed_hold;
+pub mod model_error;
 pub mod predictor;
 pub mod presets;
 pub mod road;

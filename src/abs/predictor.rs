@@ -172,6 +172,12 @@ impl Predictor {
         }
     }
 
+    /// The pressure the commands that have arrived built in the brake's model, bar: what a
+    /// unit without a pressure sensor reads.
+    pub fn modelled_pressure(&self) -> f64 {
+        self.p_model
+    }
+
     /// Notes the command just issued: it joins the commands in flight, and the oldest
     /// arrives at the brake (its valve rate, for a rate command, builds up over the period)
     /// and moves the brake's model over the period.

@@ -84,6 +84,7 @@ pub fn base(surface: &str, kind: AbsKind) -> AbsConfig {
         // `ideal` gives them the true state, for teaching the laws alone.
         sensors: SensorsConfig::realistic(),
         integrator: Default::default(),
+        model_error: Default::default(),
     }
 }
 
@@ -106,6 +107,21 @@ pub fn predicted(surface: &str, kind: AbsKind) -> AbsConfig {
     c.controller.hold_speed = PREDICTED_HOLD_SPEED;
     c
 }
+
+/// `abs-dry-<law>-mismatch`: [`base`] with the controller's model of the plant 10 % high on
+/// every parameter it uses (wheel radius, wheel inertia, brake gain, brake lag, transport
+/// delay and the car's mass; [`crate::abs::model_error`]); docs/abs-sensors.md gives each
+/// error's cost alone.
+pub fn mismatched(surface: &str, kind: AbsKind) -> AbsConfig {
+    let mut c = base(surface, kind);
+    let e = &mut c.model_error;
+    (e.radius, e.inertia, e.brake_gain, e.lag, e.delay, e.mass) =
+        (MISMATCH, MISMATCH, MISMATCH, MISMATCH, MISMATCH, MISMATCH);
+    c
+}
+
+/// The model error of the mismatch presets, per cent.
+pub const MISMATCH: f64 = 10.0;
 
 /// The low-speed hold's speed in the presets with realistic sensors, m/s: below it the tone
 /// wheels' edges come more than 13 ms apart (docs/abs-lab.md).

@@ -10,6 +10,7 @@ const LAW: &str = "Controller (charted lane)";
 const RUN: &str = "Run";
 const VEHICLE: &str = "Vehicle";
 const SENSORS: &str = "Sensors";
+const MODEL: &str = "The controller's model";
 /// The ABS laws with their labels, in the order the page lists its lanes.
 pub const CONTROLLERS: &[(&str, &str)] = &[
     ("none", "no ABS"),
@@ -359,6 +360,7 @@ pub fn schema() -> LabSchema {
     ];
     let mut fields = fields;
     fields.extend(sensors());
+    fields.extend(model_error());
     fields.extend(crate::integrator::choice::schema_fields(RUN));
     LabSchema {
         lab: "abs",
@@ -439,8 +441,71 @@ fn sensors() -> Vec<Field> {
             .within(0.0, 1000.0)
             .when(real())
             .help("below this pressure on every wheel the wheels count as rolling freely"),
+        number("sensors.tooth_spacing_error", "tooth spacing")
+            .within(0.0, 0.4)
+            .when(real())
+            .group(g)
+            .help("each tooth off its nominal angle by a fixed pattern of at most this share of the pitch"),
+        field("sensors.accel_sees_grade", "accelerometer", FieldKind::Bool)
+            .bool_labels("fixed to the body: reads the grade and the pitch", "reads the deceleration alone")
+            .when(real())
+            .group(g),
+        number("sensors.pitch_per_decel", "pitch")
+            .unit("rad/(m/s²)")
+            .within(0.0, 0.01)
+            .when(vec![is("sensors.mode", &["realistic"]), crate::form::is_true("sensors.accel_sees_grade")])
+            .group(g)
+            .help("the body's nose-down pitch per m/s² of deceleration (about 0.001)"),
         field("sensors.seed", "sensor seed", FieldKind::Integer)
             .within(0.0, 9.007e15)
             .when(real()),
+    ]
+}
+
+/// The controller's model of the plant: the per-cent errors of what it believes, and its
+/// pressure sensors ([`crate::abs::model_error`]).
+fn model_error() -> Vec<Field> {
+    let g = MODEL;
+    let pc = |path: &'static str, label: &'static str, help: &'static str| {
+        number(path, label)
+            .unit("%")
+            .within(-50.0, 100.0)
+            .group(g)
+            .help(help)
+    };
+    vec![
+        pc(
+            "model_error.radius",
+            "R error",
+            "the wheel radius the controller believes, off by this much",
+        ),
+        pc(
+            "model_error.inertia",
+            "J error",
+            "the wheel inertia it believes",
+        ),
+        pc(
+            "model_error.brake_gain",
+            "K_b error",
+            "the brake's torque per bar it believes",
+        ),
+        pc(
+            "model_error.lag",
+            "τ error",
+            "the brake lag its predictor and brake model use",
+        ),
+        pc(
+            "model_error.delay",
+            "T_d error",
+            "the transport delay its predictor and brake model use",
+        ),
+        pc(
+            "model_error.mass",
+            "mass error",
+            "the car's mass, for the normal loads it computes",
+        ),
+        field("model_error.pressure_sensor", "pressure", FieldKind::Bool)
+            .bool_labels("a sensor on each wheel", "none: its own model of the brake")
+            .group(g),
     ]
 }

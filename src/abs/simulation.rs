@@ -56,6 +56,11 @@ pub struct AbsSim {
     holds: Vec<Option<LowSpeedHold>>,
     /// The realistic sensors (None: the laws see the truth).
     sensors: Option<Sensors>,
+    /// What the unit believes of the plant (its laws, predictor and filters use it).
+    belief: Belief,
+    /// Per wheel, the unit's own model of its brake when it has no pressure sensor: the
+    /// commands through the believed delay and lag.
+    pressure_models: Vec<Option<Predictor>>,
     /// The largest `|v_ref - v|` at a controller sample while ABS was active, m/s.
     max_speed_error: Option<f64>,
     current: Vec<Command>,
@@ -81,6 +86,17 @@ pub struct AbsSim {
     clock: Option<f64>,
 }
 
+/// The plant as the unit believes it ([`crate::abs::model_error`]).
+#[derive(Clone, Debug)]
+struct Belief {
+    /// The vehicle with the believed wheel radius and mass.
+    vehicle: crate::abs::vehicle::Vehicle,
+    /// The wheel unit's believed inertia, kg m^2.
+    inertia: f64,
+    /// The believed brake gains of a unit, N m/bar.
+    gain: [f64; 2],
+}
+
 impl AbsSim {
     /// Validates `config` and sets up the run at `t = 0`.
     pub fn new(config: &AbsConfig) -> Result<Self, ConfigError> {
@@ -103,6 +119,16 @@ impl AbsSim {
             road: m.road,
             brake: m.brake,
         };
+        let e = m.model_error;
+        let mut believed = model.vehicle.clone();
+        believed.wheel_radius *= e.radius;
+        believed.mass *= e.mass;
+        let belief = Belief {
+            vehicle: believed,
+            inertia: model.inertia * e.inertia,
+            gain: model.gain.map(|g| g * e.brake_gain),
+        };
+        let (believed_lag, believed_delay) = (lag * e.lag, m.delay_steps as f64 * m.dt * e.delay);
         let v0 = m.v0;
         let len = GLOBAL + PER_WHEEL * wheels;
         let mut y = vec![0.0; len];
@@ -143,14 +169,14 @@ impl AbsSim {
             delay: (0..wheels)
                 .map(|_| DelayLine::new(m.delay_steps, idle))
                 .collect(),
+            // The prediction runs on the believed delay and lag.
             predictors: (0..wheels)
                 .map(|_| {
-                    let delay = m.delay_steps as f64 * m.dt;
                     m.predictor.then(|| {
                         Predictor::new(
-                            delay,
+                            believed_delay,
                             m.controller_period,
-                            lag,
+                            believed_lag,
                             0.0,
                             m.predictor_slope,
                             m.predictor_slope_window,
@@ -158,15 +184,38 @@ impl AbsSim {
                     })
                 })
                 .collect(),
+            pressure_models: (0..wheels)
+                .map(|_| {
+                    (!e.pressure_sensor).then(|| {
+                        Predictor::new(
+                            believed_delay,
+                            m.controller_period,
+                            believed_lag,
+                            0.0,
+                            0.0,
+                            0.0,
+                        )
+                    })
+                })
+                .collect(),
             holds: (0..wheels).map(|_| m.hold.map(LowSpeedHold::new)).collect(),
+            // The sensors' filters run on the believed wheel; without pressure sensors they
+            // read the unit's brake model, which has no noise.
             sensors: Sensors::new(
-                &m.sensors,
+                &{
+                    let mut c = m.sensors.clone();
+                    if !e.pressure_sensor {
+                        c.pressure_noise = 0.0;
+                    }
+                    c
+                },
                 wheels,
                 (v0 / model.vehicle.wheel_radius).min(model.omega_max),
                 v0,
-                model.inertia,
-                &model.gain,
+                belief.inertia,
+                &belief.gain,
             ),
+            belief,
             max_speed_error: None,
             current: vec![idle; wheels],
             applied: vec![idle; wheels],
@@ -226,7 +275,12 @@ impl AbsSim {
             (v, v_dot, omega, omega_dot, pressure) =
                 (r.v, r.v_dot, r.omega, r.omega_dot, r.pressure);
         }
-        let r = self.model.vehicle.wheel_radius;
+        if let Some(p) = &self.pressure_models[w] {
+            pressure = p.modelled_pressure();
+        }
+        // The unit's own wheel: its radius, inertia, brake gain and loads as it believes them.
+        let b = &self.belief;
+        let r = b.vehicle.wheel_radius;
         let s = slip(v, omega, r);
         Measurement {
             t: self.time(),
@@ -239,9 +293,9 @@ impl AbsSim {
             pressure,
             driver: upper,
             radius: r,
-            inertia: self.model.inertia,
-            gain: self.model.gain[w],
-            normal_load: self.model.vehicle.normal_loads(-v_dot, v)[w],
+            inertia: b.inertia,
+            gain: b.gain[w],
+            normal_load: b.vehicle.normal_loads(-v_dot, v)[w],
             period: self.run.controller_period,
         }
     }
@@ -358,10 +412,15 @@ impl AbsSim {
     fn sample_controllers(&mut self, t: f64) {
         let upper = self.run.driver.pressure_at(t);
         let period = self.run.controller_period;
-        let p = self.wheel_states(1);
+        let mut p = self.wheel_states(1);
+        for (p, m) in p.iter_mut().zip(&self.pressure_models) {
+            if let Some(m) = m {
+                *p = m.modelled_pressure();
+            }
+        }
         if let Some(s) = &mut self.sensors {
             let p = &p[..self.model.wheels];
-            let v_ref = s.sample(t, period, -self.last.decel, p, &self.model.vehicle);
+            let v_ref = s.sample(t, period, -self.last.decel, p, &self.belief.vehicle);
             if v_ref >= self.run.cut_out_speed {
                 let err = (v_ref - self.y[1]).abs();
                 self.max_speed_error = Some(self.max_speed_error.map_or(err, |m| m.max(err)));
@@ -381,6 +440,9 @@ impl AbsSim {
                 (Some(h), true) => h.command(&m, v_seen, || law.command(&m)),
             };
             if let Some(p) = &mut self.predictors[w] {
+                p.push(self.current[w]);
+            }
+            if let Some(p) = &mut self.pressure_models[w] {
                 p.push(self.current[w]);
             }
         }

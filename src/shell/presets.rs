@@ -58,6 +58,9 @@ pub fn group_of(name: &str) -> &'static str {
         if rest.ends_with("-predictor") {
             return "Delay compensation, T_d = 50 ms";
         }
+        if rest.ends_with("-mismatch") {
+            return "The controller's model 10 % off";
+        }
         if rest.ends_with("-sensed") || rest.ends_with("-ideal") {
             return "Realistic and ideal sensors";
         }
@@ -233,6 +236,16 @@ pub fn all() -> Vec<Preset> {
                 LabConfig::Abs(abs::predicted(surface, kind)),
             ));
         }
+    }
+    for (ctrl, kind) in abs::CONTROLLER_NAMES.iter().skip(1).copied() {
+        out.push(preset(
+            format!("abs-dry-{ctrl}-mismatch"),
+            format!(
+                "ABS lab: quarter car from 100 km/h on asphalt dry, {}, the controller's model of the plant 10 % high (R, J, K_b, tau, T_d, mass)",
+                abs_description(kind)
+            ),
+            LabConfig::Abs(abs::mismatched("asphalt_dry", kind)),
+        ));
     }
     out.push(preset(
         "abs-dry-smc-sensed",

@@ -95,6 +95,7 @@ impl Sensors {
                         TONE + 2 * w as u64,
                         omega0,
                     )
+                    .with_spacing_error(c.tooth_spacing_error)
                 })
                 .collect(),
             reference: ReferenceSpeed::new(
@@ -142,7 +143,17 @@ impl Sensors {
         let k = self.samples;
         self.samples += 1;
         let c = &self.config;
-        self.accel = v_dot + c.accel_bias + c.accel_noise * normal(c.seed, ACCEL, k);
+        // A body-fixed accelerometer reads specific force: along the road, `v_dot + g
+        // sin(theta)` with theta the axis's tilt uphill, the grade's `atan(grade)` less the
+        // body's nose-down pitch under braking (at rest on a hill it reads the hill; braking
+        // on the flat it reads more deceleration than there is).
+        let tilt = if c.accel_sees_grade {
+            let pitch = c.pitch_per_decel * (-v_dot).max(0.0);
+            vehicle.g * libm::sin(libm::atan(vehicle.grade) - pitch)
+        } else {
+            0.0
+        };
+        self.accel = v_dot + tilt + c.accel_bias + c.accel_noise * normal(c.seed, ACCEL, k);
         for (w, (read, &p)) in self.pressure.iter_mut().zip(p).enumerate() {
             let noise = c.pressure_noise * normal(c.seed, PRESSURE + 2 * w as u64, k);
             // Unclamped: a sensor's noise is as likely below zero as above, and the wheels'

@@ -50,6 +50,16 @@ pub struct SensorsConfig {
     /// accelerometer's bias from the car's deceleration under the observed tyre forces, s
     /// (0: not learnt).
     pub bias_filter: f64,
+    /// Tooth-spacing error of the tone wheels: each tooth's edge sits off its nominal angle by
+    /// a fixed pattern (the same every revolution, seeded per wheel) of at most this share of
+    /// the pitch; the unit still divides the nominal pitch by the interval.
+    pub tooth_spacing_error: f64,
+    /// The accelerometer is fixed to the body, so it reads gravity's share along the road's
+    /// grade and the body's pitch as deceleration (false: it reads the deceleration alone).
+    pub accel_sees_grade: bool,
+    /// The body's pitch under braking, rad per m/s^2 of deceleration (nose down; about 0.01
+    /// rad at 1 g for a passenger car): with `accel_sees_grade`, `g sin(pitch)` more.
+    pub pitch_per_decel: f64,
     /// Seed of the sensors' noise.
     pub seed: u64,
 }
@@ -63,7 +73,8 @@ impl Default for SensorsConfig {
 impl SensorsConfig {
     /// The realistic defaults: 48 teeth, 2 us edge jitter, a 5 ms acceleration filter, an
     /// accelerometer with 0.05 m/s^2 noise and 0.05 m/s^2 bias, 0.5 bar pressure noise; the
-    /// wheel observer on (3000 N m/s^(1/2)) and the bias learnt over 0.3 s.
+    /// wheel observer on (3000 N m/s^(1/2)) and the bias learnt over 0.3 s; evenly spaced
+    /// teeth and an accelerometer that sees neither grade nor pitch.
     pub fn realistic() -> Self {
         Self {
             mode: SensorMode::Realistic,
@@ -78,6 +89,9 @@ impl SensorsConfig {
             wheel_observer: true,
             observer_torque_noise: 3e3,
             bias_filter: 0.3,
+            tooth_spacing_error: 0.0,
+            accel_sees_grade: false,
+            pitch_per_decel: 0.0,
             seed: 1,
         }
     }
@@ -117,6 +131,13 @@ impl SensorsConfig {
             1e8,
         )?;
         check::within(&f("bias_filter"), self.bias_filter, 0.0, 100.0)?;
+        check::within(
+            &f("tooth_spacing_error"),
+            self.tooth_spacing_error,
+            0.0,
+            0.4,
+        )?;
+        check::within(&f("pitch_per_decel"), self.pitch_per_decel, 0.0, 0.01)?;
         check::within(
             &f("free_rolling_pressure"),
             self.free_rolling_pressure,

@@ -11,6 +11,8 @@ use crate::rng::normal;
 pub struct ToneWheel {
     /// Tooth pitch `2 pi / teeth`, rad.
     pitch: f64,
+    /// Each tooth's offset from its nominal angle, rad (a fixed pattern; empty for none).
+    offsets: Vec<f64>,
     /// Standard deviation of an edge time, s.
     jitter: f64,
     /// Time constant of the acceleration filter, s.
@@ -37,6 +39,7 @@ impl ToneWheel {
         let pitch = std::f64::consts::TAU / f64::from(teeth);
         Self {
             pitch,
+            offsets: Vec::new(),
             jitter,
             filter,
             seed,
@@ -55,6 +58,37 @@ impl ToneWheel {
         }
     }
 
+    /// The same sensor with its teeth off their nominal angles by a fixed pattern of at most
+    /// `error` of the pitch (uniform, seeded by `seed` and the wheel's `stream`; tooth 0, the
+    /// reference, exact): the pattern repeats every revolution, as a machined wheel's does.
+    pub fn with_spacing_error(mut self, error: f64) -> Self {
+        if error > 0.0 {
+            let teeth = (std::f64::consts::TAU / self.pitch).round() as u64;
+            self.offsets = (0..teeth)
+                .map(|k| {
+                    if k == 0 {
+                        0.0
+                    } else {
+                        // A stream of its own, apart from the jitter's two.
+                        let stream = self.stream | 1 << 40;
+                        error * self.pitch * crate::rng::uniform_pm1(self.seed, stream, k)
+                    }
+                })
+                .collect();
+            self.next_edge = self.pitch + self.offsets[1 % self.offsets.len()];
+        }
+        self
+    }
+
+    /// The angle of edge number `k` (from 1), rad.
+    fn edge_angle(&self, k: u64) -> f64 {
+        let nominal = k as f64 * self.pitch;
+        match self.offsets.len() {
+            0 => nominal,
+            n => nominal + self.offsets[(k % n as u64) as usize],
+        }
+    }
+
     /// Advances the wheel over a step from `t` to `t + dt` in which its speed went from
     /// `omega0` to `omega1` (the angle by the trapezoid rule), registering every edge passed:
     /// its time by linear interpolation of the angle over the step, plus jitter.
@@ -67,7 +101,12 @@ impl ToneWheel {
             // An edge is never seen before the last one.
             let edge = (at + jitter).max(self.last_edge + 1e-9);
             self.edge(edge);
-            self.next_edge += self.pitch;
+            // Evenly spaced teeth add the pitch (as before the spacing error, to the bit).
+            self.next_edge = if self.offsets.is_empty() {
+                self.next_edge + self.pitch
+            } else {
+                self.edge_angle(self.edges + 1)
+            };
         }
         self.angle = end;
     }
@@ -153,6 +192,43 @@ mod tests {
             let t = k as f64 * dt;
             w.advance(t, dt, omega(t), omega(t + dt));
         }
+    }
+
+    #[test]
+    fn a_spacing_error_reads_a_pattern_that_repeats_every_revolution() {
+        // 48 teeth, no jitter, a constant 90 rad/s: each interval reads
+        // pitch / ((pitch + d_k+1 - d_k) / omega), off by at most 2 x 2 % of the speed, and the
+        // readings repeat tooth for tooth one revolution (48 edges) later.
+        let omega = 90.0;
+        let mut w = ToneWheel::new(48, 0.0, 0.005, 7, 120, omega).with_spacing_error(0.02);
+        let mut readings = Vec::new();
+        let dt = 1e-5;
+        let mut t = 0.0;
+        while readings.len() < 3 * 48 {
+            let before = w.edges();
+            w.advance(t, dt, omega, omega);
+            if w.edges() > before {
+                readings.push(w.interval().1);
+            }
+            t += dt;
+        }
+        let worst = readings
+            .iter()
+            .map(|r| (r / omega - 1.0).abs())
+            .fold(0.0, f64::max);
+        assert!(worst > 0.005 && worst < 0.042, "{worst}");
+        for k in 48..readings.len() - 1 {
+            assert!(
+                (readings[k] - readings[k - 48]).abs() < 1e-6 * omega,
+                "edge {k}: {} against {}",
+                readings[k],
+                readings[k - 48]
+            );
+        }
+        // Without the error every interval reads the speed.
+        let mut exact = ToneWheel::new(48, 0.0, 0.005, 7, 120, omega).with_spacing_error(0.0);
+        run(&mut exact, |_| omega, 0.2, dt);
+        assert!((exact.interval().1 / omega - 1.0).abs() < 1e-3);
     }
 
     #[test]
