@@ -10,6 +10,7 @@ pub mod regular_form;
 mod retune;
 pub mod schema;
 pub mod simulation;
+pub mod summary;
 pub mod switching_surface;
 
 pub use retune::LIVE;

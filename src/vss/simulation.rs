@@ -3,121 +3,19 @@
 //! `u_eq(t) - k sgn(sigma)`.
 
 use glam::{DMat4, DVec4};
-use serde::Serialize;
 
 use super::config::{VssConfig, VssDisturbanceKind, VssModel, DIVERGENCE_LIMIT};
 use super::controller::VssController;
 use super::plant::LinearPlant;
+pub use super::summary::{Numbers, VssSummary};
 use crate::error::ConfigError;
 use crate::integrator::Rk4;
 use crate::outcome::Outcome;
 use crate::rng::uniform_pm1;
 use crate::trace::Trace;
 
-/// A number, a vector or a matrix by rows: what is a number with one input is a vector (or a
-/// matrix) with more.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-#[serde(untagged)]
-pub enum Numbers {
-    /// One number.
-    Scalar(f64),
-    /// A vector.
-    Vector(Vec<f64>),
-    /// A matrix, by rows.
-    Rows(Vec<Vec<f64>>),
-}
-
-impl Numbers {
-    /// The number, when it is one.
-    pub fn scalar(&self) -> Option<f64> {
-        match self {
-            Numbers::Scalar(v) => Some(*v),
-            _ => None,
-        }
-    }
-
-    /// The vector, when it is one.
-    pub fn vector(&self) -> Option<&[f64]> {
-        match self {
-            Numbers::Vector(v) => Some(v),
-            _ => None,
-        }
-    }
-
-    /// The rows, when it is a matrix.
-    pub fn rows(&self) -> Option<&[Vec<f64>]> {
-        match self {
-            Numbers::Rows(r) => Some(r),
-            _ => None,
-        }
-    }
-
-    /// `sigma`: a number with one input, a vector of `m` with more.
-    fn of(v: DVec4, m: usize) -> Self {
-        if m == 1 {
-            Numbers::Scalar(v[0])
-        } else {
-            Numbers::Vector(v.to_array()[..m].to_vec())
-        }
-    }
-}
-
-/// Summary metrics of a run. With `m > 1` inputs each criterion on `sigma` holds for every
-/// component: a step counts once the last component has met it, and a size is the largest
-/// component's (`|sigma|` is then `max_i |sigma_i|`).
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct VssSummary {
-    /// How the run ended (or `running`).
-    pub outcome: Outcome,
-    /// Inputs `m` (the columns of `B`, the rows of `S`).
-    pub inputs: usize,
-    /// `sigma_0`: a number with one input, `m` numbers with more.
-    pub sigma0: Numbers,
-    /// First `k` by which every component of `sigma` has been inside the band (Gao's, or the
-    /// boundary layer of the saturation law), zero to round-off (1e-12 `|sigma_0|`), or of the
-    /// other sign than at `k = 0`; null if never.
-    pub reaching_step: Option<usize>,
-    /// First `k >= 1` by which every component has had `sigma_k,i sigma_0,i <= 0`; null if
-    /// never.
-    pub first_crossing_step: Option<usize>,
-    /// Largest `|sigma_k|` over `k > k_r`, the steps after the reaching step `k_r` (the final
-    /// state's `sigma_N` included); null before reaching.
-    pub band_halfwidth_measured: Option<f64>,
-    /// Gao's `eps T / (1 - qT)`, for that law.
-    pub band_halfwidth_predicted: Option<f64>,
-    /// Half the zig-zag of `u` after reaching: the largest `|u_k - 2 u_{k-1} + u_{k-2}| / 4`
-    /// over `k > k_r + 2` (so that `u_{k-2}` is past the reaching step too; a period-2
-    /// oscillation of amplitude `a` gives `a`, a smooth `u` gives `O(T^2)`); null before.
-    pub u_chatter_amplitude: Option<f64>,
-    /// Largest `|u_k|` (of any input) over every step `k = 0 .. N - 1`.
-    pub max_abs_u: f64,
-    /// `sigma` at the last step.
-    pub sigma_final: Numbers,
-    /// How the continuous companion (6)-(7) ran: `completed`, `diverged` (the discrete laws
-    /// go on), `running`; null when it is not run (off, or left out: see
-    /// `continuous_left_out`).
-    pub continuous_outcome: Option<Outcome>,
-    /// Why the continuous companion was left out although asked for (a singular `S B_c`);
-    /// null otherwise.
-    pub continuous_left_out: Option<String>,
-    /// Continuous `u_eq(t)` alone: the largest `|sigma(t) - sigma(0)|` over its whole run (up
-    /// to its divergence, if it diverged); null when not run.
-    pub sigma_drift: Option<f64>,
-    /// Continuous `u_eq(t) - (S B_c)^-1 k sgn(sigma)`: the first time by which every
-    /// component of `sigma` has reached zero (crossed it, or come within `2 k h` of it, the
-    /// resolution of RK4 on a relay with step `h`); null when not run or never.
-    pub reaching_time_s: Option<f64>,
-    /// The surface `S` in use: `n` numbers with one input, `m` rows of `n` with more.
-    pub surface: Numbers,
-    /// `S B` of the discrete plant: a number, or the `m x m` matrix.
-    pub sb: Numbers,
-    /// The discrete `A` and `B` in use.
-    pub a_discrete: Vec<Vec<f64>>,
-    /// The discrete `B`: `n` numbers, or `n` rows of `m`.
-    pub b_discrete: Numbers,
-    /// Steps taken.
-    pub steps: usize,
-}
+mod continuous;
+use continuous::Continuous;
 
 /// A run in progress.
 #[derive(Clone, Debug)]
@@ -149,59 +47,6 @@ pub struct VssSim {
     config: Option<Box<VssConfig>>,
 }
 
-/// The two continuous runs.
-#[derive(Clone, Debug)]
-struct Continuous {
-    a: DMat4,
-    b: DMat4,
-    rk: Rk4,
-    eq: Vec<f64>,
-    sw: Vec<f64>,
-    k: f64,
-    h: f64,
-    substeps: usize,
-    t: f64,
-    trace: Trace,
-}
-
-/// `(S B_c)^-1` and `S A_c`: the gains of `u_eq` (7), formed once rather than in every stage;
-/// None when `S B_c` is singular.
-fn surface_gains(a: &DMat4, b: &DMat4, s: &DMat4, m: usize) -> Option<(DMat4, DMat4)> {
-    super::matrix::inverse(&(*s * *b), m).map(|inv| (inv, *s * *a))
-}
-
-/// The right-hand side of (6) under `u_eq(t) = -(S B)^-1 S A x` (7), with
-/// `- (S B)^-1 k sgn(sigma)` when `k > 0`; `(sb_inv, sa)` from [`surface_gains`].
-#[allow(clippy::too_many_arguments)]
-fn continuous_rhs(
-    a: &DMat4,
-    b: &DMat4,
-    s: &DMat4,
-    (sb_inv, sa): (DMat4, DMat4),
-    m: usize,
-    k: f64,
-    x: &[f64],
-    dx: &mut [f64],
-) {
-    let xv = super::matrix::vec(x);
-    let mut u = -(sb_inv * (sa * xv));
-    if k > 0.0 {
-        let sigma = *s * xv;
-        let sgn = DVec4::from_array(std::array::from_fn(|i| {
-            if i < m && sigma[i] != 0.0 {
-                sigma[i].signum()
-            } else {
-                0.0
-            }
-        }));
-        u -= sb_inv * (sgn * k);
-    }
-    let d = *a * xv + *b * u;
-    for (i, v) in dx.iter_mut().enumerate() {
-        *v = d[i];
-    }
-}
-
 /// The column names of `sigma`, `u`, ... for `m` inputs: `name` with one, `name1 ..` with more.
 fn per_input(name: &str, m: usize) -> Vec<String> {
     if m == 1 {
@@ -214,19 +59,6 @@ fn per_input(name: &str, m: usize) -> Vec<String> {
 /// The largest magnitude of the first `m` components.
 fn largest(v: DVec4, m: usize) -> f64 {
     (0..m).map(|i| v[i].abs()).fold(0.0, f64::max)
-}
-
-impl Continuous {
-    fn record(&mut self, s: &DMat4, m: usize) {
-        let sig = |x: &[f64]| *s * super::matrix::vec(x);
-        let (sig_eq, sig_sw) = (sig(&self.eq), sig(&self.sw));
-        let row = std::iter::once(self.t)
-            .chain(self.eq.iter().copied())
-            .chain(sig_eq.to_array().into_iter().take(m))
-            .chain(self.sw.iter().copied())
-            .chain(sig_sw.to_array().into_iter().take(m));
-        self.trace.push_row(row);
-    }
 }
 
 impl VssSim {
@@ -510,63 +342,6 @@ impl VssSim {
             let ueq = self.controller.equivalent(self.x);
             let kotta = self.controller.kotta(self.x);
             self.record(sigma, DVec4::splat(f64::NAN), ueq, kotta);
-        }
-    }
-
-    /// The continuous runs over one sampling period; a failure ends them, never the discrete
-    /// laws.
-    fn continuous_period(&mut self, bad: impl Fn(&[f64]) -> Option<usize>) {
-        let m = self.m;
-        let companion_on = matches!(self.summary.continuous_outcome, Some(Outcome::Running));
-        let (Some(c), true) = (self.continuous.as_mut(), companion_on) else {
-            return;
-        };
-        let s = self.controller.surface.s;
-        let s0 = self.sigma0;
-        let size0 = largest(s0, m);
-        let Some(gains) = surface_gains(&c.a, &c.b, &s, m) else {
-            return;
-        };
-        let mut failure = None;
-        for _ in 0..c.substeps {
-            let (a, b, k) = (c.a, c.b, c.k);
-            c.rk.step(c.t, c.h, &mut c.eq, |_, _, x, dx| {
-                continuous_rhs(&a, &b, &s, gains, m, 0.0, x, dx)
-            });
-            c.rk.step(c.t, c.h, &mut c.sw, |_, _, x, dx| {
-                continuous_rhs(&a, &b, &s, gains, m, k, x, dx)
-            });
-            c.t += c.h;
-            failure = bad(&c.eq)
-                .map(|i| format!("continuous u_eq run x{}", i + 1))
-                .or_else(|| bad(&c.sw).map(|i| format!("continuous switching run x{}", i + 1)));
-            if failure.is_some() {
-                c.record(&s, m);
-                break;
-            }
-            let sig_eq = s * super::matrix::vec(&c.eq);
-            let sig_sw = s * super::matrix::vec(&c.sw);
-            let drift = &mut self.summary.sigma_drift;
-            *drift = Some(drift.unwrap_or(0.0).max(largest(sig_eq - s0, m)));
-            // RK4 on the relay sigma_i' = -k sgn(sigma_i) settles within a few k h of zero
-            // without crossing it: that is zero to the integrator's resolution.
-            let resolution = (2.0 * c.k * c.h).max(1e-9 * size0);
-            for i in 0..m {
-                self.reached_continuous[i] |=
-                    sig_sw[i] * s0[i] <= 0.0 || sig_sw[i].abs() <= resolution;
-            }
-            if self.summary.reaching_time_s.is_none()
-                && self.reached_continuous[..m].iter().all(|r| *r)
-            {
-                self.summary.reaching_time_s = Some(c.t);
-            }
-            c.record(&s, m);
-        }
-        if let Some(variable) = failure {
-            self.summary.continuous_outcome = Some(Outcome::Diverged {
-                at_s: c.t,
-                variable,
-            });
         }
     }
 
