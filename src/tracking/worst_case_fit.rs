@@ -263,9 +263,10 @@ fn regressor_into(
     Some(())
 }
 
-/// `grid` points of the interval `d`, evenly spaced, ends included.
-fn along(d: [f64; 2], grid: usize, k: usize) -> f64 {
-    d[0] + (d[1] - d[0]) * k as f64 / (grid - 1) as f64
+/// The `n x n` grid of `domains`, evenly spaced, ends included, row by row.
+fn grid(domains: [[f64; 2]; 2], n: usize) -> impl Iterator<Item = [f64; 2]> {
+    let along = move |d: [f64; 2], k: usize| d[0] + (d[1] - d[0]) * k as f64 / (n - 1) as f64;
+    (0..n).flat_map(move |i| (0..n).map(move |k| [along(domains[0], i), along(domains[1], k)]))
 }
 
 /// The bounds on the smallest worst-case error of `f`, and of `g` when `with_g`, by `approx`
@@ -291,15 +292,9 @@ pub fn worst_case_fit(
     let mut reg = approx.regressor();
     let mut fit_xi = Vec::with_capacity(FIT_GRID * FIT_GRID * m);
     let mut fit_points = Vec::with_capacity(FIT_GRID * FIT_GRID);
-    for i in 0..FIT_GRID {
-        for k in 0..FIT_GRID {
-            let x = [
-                along(domains[0], FIT_GRID, i),
-                along(domains[1], FIT_GRID, k),
-            ];
-            regressor_into(approx, &mut reg, &x, m, &mut fit_xi)?;
-            fit_points.push(x);
-        }
+    for x in grid(domains, FIT_GRID) {
+        regressor_into(approx, &mut reg, &x, m, &mut fit_xi)?;
+        fit_points.push(x);
     }
     let n = (fit_points.len() + ROUNDS * (EXCHANGED + CLIMBS)) as f64;
     let passes = ((WORK / (n * (m * (m + 1) / 2) as f64)) as usize).clamp(3, PASSES);
@@ -333,16 +328,9 @@ pub fn worst_case_fit(
                 regressor_into(approx, &mut reg, x, m, &mut row)?;
                 Some((value(x) - dot(&row, &theta)).abs())
             };
-            let mut grid = Vec::with_capacity(EVAL_GRID * EVAL_GRID);
-            for i in 0..EVAL_GRID {
-                for k in 0..EVAL_GRID {
-                    let x = [
-                        along(domains[0], EVAL_GRID, i),
-                        along(domains[1], EVAL_GRID, k),
-                    ];
-                    grid.push((error(&x)?, x));
-                }
-            }
+            let mut grid: Vec<(f64, [f64; 2])> = grid(domains, EVAL_GRID)
+                .map(|x| error(&x).map(|e| (e, x)))
+                .collect::<Option<_>>()?;
             let worst_first = |a: &(f64, [f64; 2]), b: &(f64, [f64; 2])| b.0.total_cmp(&a.0);
             let take = EXCHANGED.min(grid.len() - 1);
             grid.select_nth_unstable_by(take, worst_first);

@@ -5,7 +5,7 @@
 use super::TrackingSim;
 use crate::tracking::config::TrackingConfig;
 use crate::tracking::summary::TrackingSummary;
-use crate::tracking::worst_case_fit::{both, worst_case_fit, Assumption, WorstCase};
+use crate::tracking::worst_case_fit::{both, worst_case_fit, WorstCase};
 
 /// The learned `f` over the visited states: the RMS of `theta_f^T xi - f` and of `f`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -117,10 +117,5 @@ impl TrackingSim {
     /// (None for the ideal law, a network over 64 units, or a growing network before its end).
     pub fn worst_case(&self) -> Option<(WorstCase, Option<WorstCase>)> {
         self.worst_case
-    }
-
-    /// Assumption (21) (with (40) for controller II) for the approximator in use.
-    pub fn assumption_21(&self) -> Option<Assumption> {
-        self.summary().assumption_21
     }
 }
