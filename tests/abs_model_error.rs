@@ -97,8 +97,9 @@ fn the_wheel_radius_is_the_error_that_matters() {
     }
     let r = median(&[("model_error.radius", json!(10))]);
     assert!(r > exact + 0.4, "radius: {r} against {exact}");
-    // Behind the predictor the delay and the lag do count, a little: T_d 10 % short costs
-    // 0.3 %, the brake gain 10 % high 0.9 %.
+    // Behind the predictor (with the anticipating start) T_d 10 % short costs nothing
+    // measurable (1.0655 against 1.0661, median of seeds 1-3; 0.3 % before the start planned
+    // the build-up), the brake gain 10 % high 0.5 % (1.0709).
     let pred = |edits: &[(&str, serde_json::Value)]| {
         let mut r = ratios("abs-dry-smc-predictor", edits);
         r.sort_by(f64::total_cmp);
@@ -107,12 +108,9 @@ fn the_wheel_radius_is_the_error_that_matters() {
     let base = pred(&[]);
     let short = pred(&[("model_error.delay", json!(-10))]);
     let gain = pred(&[("model_error.brake_gain", json!(10))]);
+    assert!((short - base).abs() < 0.003, "{short} against {base}");
     assert!(
-        short > base && short < base + 0.01,
-        "{short} against {base}"
-    );
-    assert!(
-        gain > base + 0.005 && gain < base + 0.02,
+        gain > base + 0.003 && gain < base + 0.02,
         "{gain} against {base}"
     );
 }

@@ -61,30 +61,42 @@ fn abs_table_prints_every_surface_and_controller() {
     }
 }
 
-#[test]
-fn abs_table_with_the_predictor_reports_the_50_ms_targets() {
-    // With realistic sensors at T_d = 50 ms the best law is within issue 24's 6 % on wet
-    // asphalt (1.051) and snow (1.023); dry asphalt (1.080) is not yet (issue 24, item 1).
-    let out = smclab(&["abs-table", "--predictor"]);
+/// The `id` row's ratio to ideal on each surface of `smclab abs-table --predictor` with the
+/// sensors `sensors`, after checking the table's shape.
+fn predicted_id_ratios(sensors: &str) -> Vec<(String, f64)> {
+    let out = smclab(&["abs-table", "--predictor", "--sensors", sensors]);
     assert!(out.status.success());
     let rows: Vec<serde_json::Value> = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(rows.len(), 49);
-    let best = |surface: &str| {
-        rows.iter()
-            .filter(|r| r["surface"] == surface && r["controller"] != "none")
-            .map(|r| r["ratio_to_ideal"].as_f64().unwrap())
-            .fold(f64::INFINITY, f64::min)
-    };
     for r in &rows {
         assert_eq!(r["delay_s"], 0.05);
         let slip_law =
             ["fuzzy", "smc", "search", "id"].contains(&r["controller"].as_str().unwrap());
         assert_eq!(r["predictor"], slip_law, "{r}");
     }
-    assert!(best("asphalt_wet") < 1.06, "{}", best("asphalt_wet"));
-    assert!(best("snow") < 1.06, "{}", best("snow"));
-    let dry = best("asphalt_dry");
-    assert!(dry > 1.06 && dry < 1.085, "{dry}");
+    rows.iter()
+        .filter(|r| r["controller"] == "id")
+        .map(|r| {
+            let s = r["surface"].as_str().unwrap().to_string();
+            (s, r["ratio_to_ideal"].as_f64().unwrap())
+        })
+        .collect()
+}
+
+#[test]
+fn abs_table_with_the_predictor_reports_the_50_ms_targets() {
+    // Issue 24, item 1: at T_d = 50 ms surface identification behind the prediction, with the
+    // anticipating start, stops within 5 % of ideal on dry and wet asphalt and snow on the
+    // true state (1.049, 1.034, 1.017; the dead time alone bounds dry asphalt at 1.041) and
+    // within 6 % with realistic sensors (1.055, 1.042, 1.022). Before: 1.066 / 1.041 / 1.013
+    // and 1.080 / 1.051 / 1.023.
+    for (sensors, limit) in [("ideal", 1.05), ("realistic", 1.06)] {
+        let ratios = predicted_id_ratios(sensors);
+        for surface in ["asphalt_dry", "asphalt_wet", "snow"] {
+            let r = ratios.iter().find(|(s, _)| s == surface).unwrap().1;
+            assert!(r < limit, "{sensors} {surface}: {r}");
+        }
+    }
 }
 
 #[test]

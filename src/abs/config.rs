@@ -201,6 +201,8 @@ pub struct AbsModel {
     pub predictor_slope: f64,
     /// The predictor's slope regression window, s (0: successive differences).
     pub predictor_slope_window: f64,
+    /// The anticipating start's friction guess, when on.
+    pub start_mu: Option<f64>,
     /// The low-speed pressure hold, when on.
     pub hold: Option<super::low_speed_hold::HoldSettings>,
     /// What the laws sense.
@@ -323,6 +325,7 @@ impl AbsConfig {
                 None if self.sensors.is_ideal() => 0.0,
                 None => SENSED_SLOPE_WINDOW,
             },
+            start_mu: self.controller.start_mu(self.brake.delay)?,
             hold: self.controller.hold()?,
             sensors: {
                 self.sensors.validate()?;

@@ -131,6 +131,11 @@ pub struct AbsControllerConfig {
     /// realistic ones, whose successive differences are mostly noise.
     #[serde(default)]
     pub predictor_slope_window: Option<f64>,
+    /// The anticipating start ([`crate::abs::anticipating_start`]): the first commands of a
+    /// stop build the pressure at the driver's rate up to the pressure this friction needs,
+    /// before the slip law takes over (None: the law from the first sample).
+    #[serde(default)]
+    pub start_mu: Option<f64>,
     /// The low-speed pressure hold ([`crate::abs::low_speed_hold`]): below this speed, m/s,
     /// the law hands over to a held pressure (0: off).
     #[serde(default)]
@@ -199,6 +204,7 @@ impl Default for AbsControllerConfig {
             predictor: false,
             predictor_slope: default_predictor_slope(),
             predictor_slope_window: None,
+            start_mu: None,
             hold_speed: 0.0,
             hold_fraction: default_hold_fraction(),
             hold_release_slip: default_hold_release_slip(),
@@ -234,6 +240,31 @@ impl AbsControllerConfig {
         };
         // Without ABS there is no law to hand over from: the driver's pressure goes through.
         Ok((speed > 0.0 && c.kind != AbsKind::None).then_some(settings))
+    }
+
+    /// The anticipating start's friction guess, for the slip laws (None for the others); with a
+    /// transport delay it needs the predictor (it plans on the pressure predicted for when a command lands).
+    pub(super) fn start_mu(&self, delay: f64) -> Result<Option<f64>, ConfigError> {
+        let c = self;
+        let Some(mu) = c.start_mu else {
+            return Ok(None);
+        };
+        let mu = check::within("controller.start_mu", mu, 0.01, 2.0)?;
+        // Only a slip law has a start to plan (as the hold, it is off for the others: the
+        // page's lanes switch `kind` and keep the rest).
+        if !c.kind.is_slip_law() {
+            return Ok(None);
+        }
+        if delay > 0.0 && !c.predictor {
+            return Err(ConfigError::new(
+                "controller.start_mu",
+                format!(
+                    "needs controller.predictor with a transport delay (brake.delay = {delay} s): \
+                     the start plans on the pressure predicted for when its command lands"
+                ),
+            ));
+        }
+        Ok(Some(mu))
     }
 
     /// The predictor setting, for the slip laws (the valve laws' rate

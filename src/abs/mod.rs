@@ -2,6 +2,7 @@
 //! hydraulics with transport delay, and ABS controllers from plain rules to sliding mode with
 //! surface identification.
 
+pub mod anticipating_start;
 pub mod brake;
 pub mod config;
 pub mod controller;

@@ -83,6 +83,18 @@ impl Predictor {
     /// force and vehicle speed as they will be when a command issued now takes effect. Each
     /// call also updates the slope estimate from `m`.
     pub fn predict(&mut self, m: &Measurement) -> Measurement {
+        self.predict_on(m, None)
+    }
+
+    /// [`Self::predict`] along a friction curve the law believes, `mu(lambda)` (an identified
+    /// surface or a fitted Burckhardt curve), when it has one: the predicted force moves by
+    /// `N (mu(lambda) - mu(lambda_0))` from the measured one instead of along the local slope,
+    /// so a slip predicted past the curve's peak is predicted to lose force, as it will.
+    pub fn predict_on(
+        &mut self,
+        m: &Measurement,
+        curve: Option<&dyn Fn(f64) -> f64>,
+    ) -> Measurement {
         let h = m.period;
         self.driver = m.driver;
         let force0 = m.tire_force();
@@ -133,7 +145,10 @@ impl Predictor {
             } else {
                 0.0
             };
-            force = force0 + self.slope * (slip - m.slip);
+            force = match curve {
+                Some(mu) => force0 + m.normal_load * (mu(slip) - mu(m.slip)),
+                None => force0 + self.slope * (slip - m.slip),
+            };
         }
         let omega = omega.max(0.0);
         let omega_dot = (force * m.radius - m.gain * p) / m.inertia;

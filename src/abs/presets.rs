@@ -104,6 +104,7 @@ pub fn predicted(surface: &str, kind: AbsKind) -> AbsConfig {
     let mut c = base(surface, kind);
     c.brake.delay = PREDICTED_DELAY;
     c.controller.predictor = true;
+    c.controller.start_mu = predicted_start(kind);
     c.controller.hold_speed = PREDICTED_HOLD_SPEED;
     c
 }
@@ -139,6 +140,17 @@ pub fn sensed_hold_speed(kind: AbsKind) -> f64 {
         AbsKind::Fuzzy | AbsKind::OptimumSearch => SENSED_HOLD_SPEED_FUZZY,
         _ => SENSED_HOLD_SPEED,
     }
+}
+
+/// The anticipating start's planning friction in the predictor presets
+/// ([`crate::abs::anticipating_start`]; docs/abs-lab.md has the scan).
+pub const PREDICTED_START_MU: f64 = 1.35;
+
+/// The anticipating start of a predictor preset: on for the laws that command a pressure;
+/// off for the fuzzy law, whose valve rates take the planned overshoot back too slowly on
+/// snow and ice (its wheel locked there for 16-43 ms with the start).
+pub fn predicted_start(kind: AbsKind) -> Option<f64> {
+    (kind != AbsKind::Fuzzy).then_some(PREDICTED_START_MU)
 }
 
 /// The transport delay of the predictor presets, s.

@@ -253,6 +253,14 @@ pub fn schema() -> LabSchema {
             .help("the slope from a regression over this window (0: successive samples; none: 0 with ideal sensors, 0.03 s with realistic ones)")
             .when(vec![is_true("controller.predictor")])
             .group(l),
+        field("controller.start_mu", "start plans μ", FieldKind::Optional)
+            .within(0.01, 2.0)
+            .help("the anticipating start: the first commands build the pressure at the driver's rate up to μ N R / K_b, then the slip law takes over (none: the law from the first sample; with a delay it needs the prediction)")
+            .when(vec![is(
+                "controller.kind",
+                &["sliding_mode", "fuzzy", "optimum_search", "surface_id"],
+            )])
+            .group(l),
         number("controller.hold_speed", "hold below")
             .unit("m/s")
             .within(0.0, 30.0)

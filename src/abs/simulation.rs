@@ -2,6 +2,7 @@
 //! and the tire slip, with the controllers sampled at their own period and their commands
 //! passed through the transport delay. Deterministic for a given configuration.
 
+use super::anticipating_start::AnticipatingStart;
 use super::brake::{Command, DelayLine};
 use super::config::{AbsConfig, AbsModel, Driver};
 use super::controller::{AbsController, Measurement};
@@ -54,6 +55,8 @@ pub struct AbsSim {
     predictors: Vec<Option<Predictor>>,
     /// Per wheel, the low-speed pressure hold, when in use.
     holds: Vec<Option<LowSpeedHold>>,
+    /// Each unit's anticipating start, when on.
+    starts: Vec<Option<AnticipatingStart>>,
     /// The realistic sensors (None: the laws see the truth).
     sensors: Option<Sensors>,
     /// What the unit believes of the plant (its laws, predictor and filters use it).
@@ -199,6 +202,9 @@ impl AbsSim {
                 })
                 .collect(),
             holds: (0..wheels).map(|_| m.hold.map(LowSpeedHold::new)).collect(),
+            starts: (0..wheels)
+                .map(|_| m.start_mu.map(AnticipatingStart::new))
+                .collect(),
             // The sensors' filters run on the believed wheel; without pressure sensors they
             // read the unit's brake model, which has no noise.
             sensors: Sensors::new(
@@ -429,16 +435,24 @@ impl AbsSim {
         let active = self.abs_active();
         let v_seen = self.speed_seen();
         for w in 0..self.model.wheels {
-            let mut m = self.measurement(w, upper);
-            if let Some(p) = &mut self.predictors[w] {
-                m = p.predict(&m);
-            }
+            let measured = self.measurement(w, upper);
             let law = &mut self.controllers[w];
+            let m = match &mut self.predictors[w] {
+                Some(p) => {
+                    let believed = law.believed_mu(measured.slip).is_some();
+                    let curve = |s: f64| law.believed_mu(s).unwrap_or(0.0);
+                    p.predict_on(&measured, believed.then_some(&curve as &dyn Fn(f64) -> f64))
+                }
+                None => measured,
+            };
             self.current[w] = match (&mut self.holds[w], active) {
                 (_, false) => Command::Pressure(upper),
-                (None, true) => law.command(&m),
-                (Some(h), true) => h.command(&m, v_seen, || law.command(&m)),
+                (None, true) => law.command_predicted(&measured, &m),
+                (Some(h), true) => h.command(&m, v_seen, || law.command_predicted(&measured, &m)),
             };
+            if let (Some(s), true) = (&mut self.starts[w], active) {
+                self.current[w] = s.command(&m, self.current[w]);
+            }
             if let Some(p) = &mut self.predictors[w] {
                 p.push(self.current[w]);
             }

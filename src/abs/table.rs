@@ -6,7 +6,8 @@
 use serde::Serialize;
 
 use super::presets::{
-    base, ideal_sensing, CONTROLLER_NAMES, PREDICTED_DELAY, PREDICTED_HOLD_SPEED, SURFACE_NAMES,
+    base, ideal_sensing, predicted_start, CONTROLLER_NAMES, PREDICTED_DELAY, PREDICTED_HOLD_SPEED,
+    SURFACE_NAMES,
 };
 use super::sensors::SensorMode;
 use super::simulation::AbsSim;
@@ -47,6 +48,7 @@ pub fn abs_table(sensors: SensorMode, predictor: bool) -> Vec<TableRow> {
                 config.brake.delay = PREDICTED_DELAY;
                 if kind.is_slip_law() {
                     config.controller.predictor = true;
+                    config.controller.start_mu = predicted_start(kind);
                     if sensors == SensorMode::Realistic {
                         config.controller.hold_speed = PREDICTED_HOLD_SPEED;
                     }

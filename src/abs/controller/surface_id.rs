@@ -4,7 +4,7 @@
 
 use super::fuzzy::FuzzyAbs;
 use super::sliding_mode::SlidingModeAbs;
-use super::{AbsLaw, Measurement};
+use super::{AbsLaw, LearningLaw, Measurement};
 use crate::abs::brake::Command;
 use crate::abs::curve_fit::{CurveFit, FittedCurve};
 use crate::abs::friction::{FrictionTable, SURFACES};
@@ -132,6 +132,24 @@ impl SurfaceId {
         self.set_target(target);
     }
 
+    /// The friction curve the law believes, `mu(lambda)`: the fitted Burckhardt curve once
+    /// the fit has its first 20 samples, or the identified surface's table; before either,
+    /// the candidate surface that fits the samples best so far (None before any sample).
+    pub fn believed_mu(&self, slip: f64) -> Option<f64> {
+        if let Some(fit) = &self.fit {
+            if fit.curve.samples() >= 20 {
+                if let Some(c) = fit.curve.best() {
+                    return Some(crate::abs::friction::burckhardt(c.coefficients, slip));
+                }
+            }
+        }
+        let k = match (self.fit.is_none(), self.best) {
+            (true, Some(b)) => b,
+            _ => self.best_fitting()?.0,
+        };
+        Some(self.candidates[k].mu(slip))
+    }
+
     /// The surface identified so far.
     pub fn identified(&self) -> Option<&'static str> {
         self.best.map(|k| SURFACES[k].name)
@@ -142,33 +160,32 @@ impl SurfaceId {
         self.mu
     }
 
-    /// Takes in one sample; returns the identified surface's index (catalogue method).
+    /// Takes in one sample; returns the identified surface's index (catalogue method). Either
+    /// method keeps the candidates' misfits: the surface that fits best so far is the
+    /// prediction's curve until the method has chosen ([`Self::believed_mu`]).
     pub fn observe(&mut self, m: &Measurement) -> Option<usize> {
+        let usable = m.slip >= self.min_slip && m.slip <= 0.95 && m.v >= 1.0;
+        if usable {
+            let mu = m.mu_estimate();
+            let beta = libm::exp(-m.period / self.forgetting);
+            for (r, table) in self.misfit.iter_mut().zip(&self.candidates) {
+                let d = mu - table.mu(m.slip);
+                *r = beta * *r + d * d;
+            }
+            self.samples += 1;
+        }
         if self.fit.is_some() {
             self.observe_fit(m);
             return None;
         }
-        if m.slip < self.min_slip || m.slip > 0.95 || m.v < 1.0 {
+        if !usable {
             return self.best;
         }
-        let mu = m.mu_estimate();
-        self.mu = Some(mu);
-        let beta = libm::exp(-m.period / self.forgetting);
-        for (r, table) in self.misfit.iter_mut().zip(&self.candidates) {
-            let d = mu - table.mu(m.slip);
-            *r = beta * *r + d * d;
-        }
-        self.samples += 1;
+        self.mu = Some(m.mu_estimate());
         if self.samples < MIN_SAMPLES {
             return self.best;
         }
-        let (k, r) = self
-            .misfit
-            .iter()
-            .copied()
-            .enumerate()
-            .min_by(|a, b| a.1.total_cmp(&b.1))
-            .expect("candidates");
+        let (k, r) = self.best_fitting().expect("candidates");
         let switch = match self.best {
             None => true,
             Some(b) => b != k && r < 0.7 * self.misfit[b],
@@ -179,21 +196,43 @@ impl SurfaceId {
         }
         self.best
     }
+
+    /// The candidate of least misfit so far and its misfit (None before any usable sample).
+    fn best_fitting(&self) -> Option<(usize, f64)> {
+        if self.samples == 0 {
+            return None;
+        }
+        self.misfit
+            .iter()
+            .copied()
+            .enumerate()
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+    }
 }
 
 impl AbsLaw for SurfaceId {
     fn command(&mut self, m: &Measurement) -> Command {
-        self.observe(m);
-        match &mut self.inner {
-            InnerLaw::Fuzzy(f) => f.command(m),
-            InnerLaw::SlidingMode(s) => s.command(m),
-        }
+        self.learn(m);
+        self.act(m)
     }
 
     fn target_slip(&self) -> Option<f64> {
         match &self.inner {
             InnerLaw::Fuzzy(f) => f.target_slip(),
             InnerLaw::SlidingMode(s) => s.target_slip(),
+        }
+    }
+}
+
+impl LearningLaw for SurfaceId {
+    fn learn(&mut self, m: &Measurement) {
+        self.observe(m);
+    }
+
+    fn act(&mut self, m: &Measurement) -> Command {
+        match &mut self.inner {
+            InnerLaw::Fuzzy(f) => f.command(m),
+            InnerLaw::SlidingMode(s) => s.command(m),
         }
     }
 }
