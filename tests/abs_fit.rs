@@ -133,3 +133,78 @@ fn the_fit_settings_have_named_errors() {
     assert!(refuse("controller.id_method", json!("guess"))
         .starts_with("controller.id_method is invalid: unknown variant `guess`"));
 }
+
+/// Issue 24, item 3: identification by fit is the default. On the issue's Burckhardt road
+/// (c1 0.7, c2 8, c3 0.1, outside the catalogue) `abs-dry-id` as it stands stops within 3 %
+/// (1.015 on the true state, 1.022-1.027 over sensor seeds 1-5), where the catalogue alone
+/// stops at 1.40-1.43.
+#[test]
+fn the_fit_is_the_default_and_stops_on_a_road_outside_the_catalogue() {
+    let road = road_of([0.7, 8.0, 0.1]);
+    let run = |edits: &[(&str, Value)]| {
+        let mut e = vec![
+            ("road.0.surface", json!("table")),
+            ("road.0.table", road.clone()),
+        ];
+        e.extend_from_slice(edits);
+        run_abs(&abs_preset("abs-dry-id", &e)).1
+    };
+    for seed in 1..=5 {
+        let s = run(&[("sensors.seed", json!(seed))]);
+        let ratio = s.ratio_to_ideal.unwrap();
+        assert!(ratio < 1.03, "seed {seed}: {ratio}");
+        assert_eq!(s.wheels[0].fit_steers, Some(true));
+    }
+    let catalogue = run(&[("controller.id_method", json!("catalogue"))]);
+    assert!(catalogue.ratio_to_ideal.unwrap() > 1.3);
+    assert_eq!(catalogue.wheels[0].fit_steers, None);
+}
+
+/// On the catalogue's own roads the fit leaves the steering to the table it cannot beat: every
+/// identification preset (seven surfaces, quarter car and two-axle car) over sensor seeds 1-3
+/// stops within half a per cent of the catalogue method (the largest gap, snow seed 1: 1.0081
+/// against 1.0053) and keeps its wheels rolling.
+#[test]
+fn on_the_catalogue_roads_the_default_fit_keeps_the_catalogues_stops() {
+    let surfaces = [
+        "dry",
+        "wet",
+        "concrete",
+        "cobble-dry",
+        "cobble-wet",
+        "snow",
+        "ice",
+    ];
+    for surface in surfaces {
+        for form in ["", "-2axle"] {
+            let preset = format!("abs-{surface}-id{form}");
+            for seed in 1..=3 {
+                let run = |method: &str| {
+                    let edits = [
+                        ("sensors.seed", json!(seed)),
+                        ("controller.id_method", json!(method)),
+                    ];
+                    run_abs(&abs_preset(&preset, &edits)).1
+                };
+                let (fit, catalogue) = (run("fit"), run("catalogue"));
+                let (a, b) = (
+                    fit.ratio_to_ideal.unwrap(),
+                    catalogue.ratio_to_ideal.unwrap(),
+                );
+                assert!(
+                    a < b + 0.005,
+                    "{preset} seed {seed}: fit {a}, catalogue {b}"
+                );
+                assert!(
+                    fit.lock_time_s.is_none_or(|t| t <= 0.01),
+                    "{preset} seed {seed}: lock {:?}",
+                    fit.lock_time_s
+                );
+            }
+        }
+    }
+    assert_eq!(
+        abs_preset("abs-dry-id", &[]).controller.id_method,
+        smclab::abs::controller_config::IdMethod::Fit
+    );
+}

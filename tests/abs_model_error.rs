@@ -57,14 +57,26 @@ fn an_exact_model_is_the_run_without_one_and_bad_errors_are_named() {
 }
 
 /// The mismatch presets: with every model parameter 10 % high, the optimum search, which
-/// finds the friction peak itself, stays within 10 % of ideal; every law that aims at a slip
-/// computed with the believed wheel radius loses more than 30 %.
+/// finds the friction peak itself, stays within 10 % of ideal; identification by fit (the
+/// default), which learns the curve in the slip it computes, within 15 % (1.104-1.126); every
+/// law that aims at a fixed or catalogued slip computed with the believed wheel radius loses
+/// more than 30 % (identification by the catalogue alone 1.33-2.68).
 #[test]
 fn under_a_10_percent_mismatch_only_the_optimum_search_keeps_its_stop() {
     for (law, _) in smclab::abs::presets::CONTROLLER_NAMES.iter().skip(1) {
         let r = ratios(&format!("abs-dry-{law}-mismatch"), &[]);
         if *law == "search" {
             assert!(r.iter().all(|v| *v < 1.1), "{law}: {r:?}");
+        } else if *law == "id" {
+            assert!(r.iter().all(|v| *v > 1.05 && *v < 1.15), "{law}: {r:?}");
+            let catalogue = ratios(
+                "abs-dry-id-mismatch",
+                &[("controller.id_method", json!("catalogue"))],
+            );
+            assert!(
+                catalogue.iter().all(|v| *v > 1.3),
+                "catalogue: {catalogue:?}"
+            );
         } else {
             assert!(r.iter().all(|v| *v > 1.3), "{law}: {r:?}");
         }

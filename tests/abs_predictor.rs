@@ -218,11 +218,12 @@ fn sensed_run(
 #[test]
 fn the_low_speed_hold_keeps_the_sensed_wheel_rolling_and_brings_wet_asphalt_within_5_percent() {
     let hold = smclab::abs::presets::PREDICTED_HOLD_SPEED;
-    // Without the hold the identifying law's wheel locks near 3 m/s and stays locked to the
-    // cut-out (the observer's tyre torque goes stale once the tone wheel is silent); with it
-    // the wheel rolls on at 95 % of the average pressure.
-    let without = sensed_run("asphalt_wet", "surface_id", true, None, 0.0, 1);
-    let with = sensed_run("asphalt_wet", "surface_id", true, None, hold, 1);
+    // Without the hold the sliding-mode law's wheel locks near 3 m/s and stays locked to the
+    // cut-out (the observer's tyre torque goes stale once the tone wheel is silent; so did
+    // identification by the catalogue's, 117 ms); with it the wheel rolls on at 95 % of the
+    // average pressure.
+    let without = sensed_run("asphalt_wet", "sliding_mode", true, None, 0.0, 1);
+    let with = sensed_run("asphalt_wet", "sliding_mode", true, None, hold, 1);
     assert!(
         without.lock_time_s.unwrap() > 0.1,
         "{:?}",

@@ -87,8 +87,8 @@ fn predicted_id_ratios(sensors: &str) -> Vec<(String, f64)> {
 fn abs_table_with_the_predictor_reports_the_50_ms_targets() {
     // Issue 24, item 1: at T_d = 50 ms surface identification behind the prediction, with the
     // anticipating start, stops within 5 % of ideal on dry and wet asphalt and snow on the
-    // true state (1.049, 1.034, 1.017; the dead time alone bounds dry asphalt at 1.041) and
-    // within 6 % with realistic sensors (1.055, 1.042, 1.022). Before: 1.066 / 1.041 / 1.013
+    // true state (1.049, 1.035, 1.019; the dead time alone bounds dry asphalt at 1.041) and
+    // within 6 % with realistic sensors (1.054, 1.046, 1.022). Before: 1.066 / 1.041 / 1.013
     // and 1.080 / 1.051 / 1.023.
     for (sensors, limit) in [("ideal", 1.05), ("realistic", 1.06)] {
         let ratios = predicted_id_ratios(sensors);

@@ -58,8 +58,12 @@ pub enum InnerKind {
 pub enum IdMethod {
     /// The best match among the seven built-in surfaces.
     Catalogue,
-    /// An online fit of the Burckhardt curve (any road), with a dither of the target slip.
+    /// An online fit of the Burckhardt curve (any road), with a dither of the target slip,
+    /// steering while it fits the samples clearly better than every built-in surface, the
+    /// best built-in surface steering otherwise (the default).
     Fit,
+    /// The online fit alone, steering from its first 20 samples whatever its misfit.
+    FitOnly,
 }
 
 /// Controller parameters; the fields of the other kinds are kept, so a switch of `kind`
@@ -157,7 +161,7 @@ fn default_hold_release_slip() -> f64 {
 }
 
 fn default_id_method() -> IdMethod {
-    IdMethod::Catalogue
+    IdMethod::Fit
 }
 
 fn default_id_dither() -> f64 {
@@ -352,11 +356,12 @@ impl AbsControllerConfig {
                     check::positive(&f("id_forgetting"), c.id_forgetting)?,
                     check::within(&f("id_min_slip"), c.id_min_slip, 0.0, 0.5)?,
                 );
-                if c.id_method == IdMethod::Fit {
+                if c.id_method != IdMethod::Catalogue {
                     id = id.with_fit(
                         check::within(&f("id_dither"), c.id_dither, 0.0, 0.2)?,
                         check::within(&f("id_dither_hz"), c.id_dither_hz, 0.01, 100.0)?,
                         check::within(&f("id_fit_forgetting"), c.id_fit_forgetting, 1e-3, 100.0)?,
+                        c.id_method == IdMethod::Fit,
                     );
                 }
                 AbsController::SurfaceId(Box::new(id))

@@ -144,7 +144,7 @@ pub fn sensed_hold_speed(kind: AbsKind) -> f64 {
 
 /// The anticipating start's planning friction in the predictor presets
 /// ([`crate::abs::anticipating_start`]; docs/abs-lab.md has the scan).
-pub const PREDICTED_START_MU: f64 = 1.35;
+pub const PREDICTED_START_MU: f64 = 1.3;
 
 /// The anticipating start of a predictor preset: on for the laws that command a pressure;
 /// off for the fuzzy law, whose valve rates take the planned overshoot back too slowly on

@@ -56,7 +56,7 @@ fn identification() -> Vec<Condition> {
 fn fitting() -> Vec<Condition> {
     vec![
         is("controller.kind", &["surface_id"]),
-        is("controller.id_method", &["fit"]),
+        is("controller.id_method", &["fit", "fit_only"]),
     ]
 }
 
@@ -227,10 +227,10 @@ pub fn schema() -> LabSchema {
             .positive()
             .when(vec![
                 is("controller.kind", &["surface_id"]),
-                is("controller.id_method", &["catalogue"]),
+                is("controller.id_method", &["catalogue", "fit"]),
             ])
             .group(l)
-            .help("forgetting time of the catalogue's misfit sums"),
+            .help("forgetting time of the catalogue's misfit sums (the fit compares its own with them on the same time)"),
         number("controller.id_min_slip", "least slip")
             .within(0.0, 0.5)
             .when(identification()),
@@ -280,7 +280,8 @@ pub fn schema() -> LabSchema {
         field("controller.id_method", "identify by", FieldKind::Select)
             .options(&[
                 ("catalogue", "the 7 built-in surfaces"),
-                ("fit", "Burckhardt fit (any road)"),
+                ("fit", "Burckhardt fit against the 7 (any road)"),
+                ("fit_only", "Burckhardt fit alone"),
             ])
             .when(identification())
             .group(l),

@@ -32,6 +32,10 @@ pub struct WheelSummary {
     pub fitted_curve: Option<[f64; 3]>,
     /// The optimum slip of the fitted curve, when it fits.
     pub fitted_optimum_slip: Option<f64>,
+    /// Identification by fit: true when the fitted curve steered the target at the end, false
+    /// when the nearest built-in surface did (`identified_surface`); null for the catalogue
+    /// method and the other laws.
+    pub fit_steers: Option<bool>,
     /// When the low-speed hold took over this wheel, s; null when it did not (or is off).
     pub hold_since_s: Option<f64>,
 }
@@ -151,6 +155,7 @@ impl WheelMetrics {
             final_target_slip: None,
             fitted_curve: None,
             fitted_optimum_slip: None,
+            fit_steers: None,
             hold_since_s: None,
         }
     }

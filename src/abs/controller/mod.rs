@@ -179,6 +179,14 @@ impl AbsController {
         }
     }
 
+    /// Whether the fitted curve steers the target, for identification by fit.
+    pub fn fit_steers(&self) -> Option<bool> {
+        match self {
+            AbsController::SurfaceId(c) => c.fit_steers(),
+            _ => None,
+        }
+    }
+
     /// The surface identified, when the controller identifies one.
     pub fn identified(&self) -> Option<&'static str> {
         match self {

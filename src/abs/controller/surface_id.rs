@@ -27,7 +27,18 @@ struct FitMethod {
     forgetting: f64,
     /// The target before the first fit.
     start: f64,
+    /// The fitted curve's forgetting sum of squared a-priori errors, on the catalogue's
+    /// forgetting time (so that it compares with the candidates' misfits).
+    misfit: f64,
+    /// The fitted curve is preferred to the catalogue's best candidate (selection mode).
+    chosen: bool,
+    /// Select between the fit and the catalogue by their misfits (false: always the fit).
+    select: bool,
 }
+
+/// The fitted curve takes over from the catalogue's best candidate once its misfit is below
+/// this share of the candidate's, and hands back once it is no better than the candidate.
+const FIT_MARGIN: f64 = 0.5;
 
 /// The slip law whose target the identification sets.
 #[derive(Clone, Debug)]
@@ -80,13 +91,20 @@ impl SurfaceId {
 
     /// The fit method instead of the catalogue: the target slip follows the optimum of the
     /// Burckhardt curve fitted so far (within `[0.03, 0.6]`), plus `dither sin(2 pi hz t)`.
-    pub fn with_fit(mut self, dither: f64, hz: f64, forgetting: f64) -> Self {
+    /// With `select`, the fitted curve steers only while its a-priori misfit is below half the
+    /// best candidate surface's ([`FIT_MARGIN`], on the catalogue's forgetting time), and the
+    /// candidate's peak steers otherwise: on a catalogue road the fit must beat the table that
+    /// is the road, off the catalogue it does so at once.
+    pub fn with_fit(mut self, dither: f64, hz: f64, forgetting: f64, select: bool) -> Self {
         self.fit = Some(FitMethod {
             curve: CurveFit::new([0.03, 0.6]),
             dither,
             hz,
             forgetting,
             start: self.target(),
+            misfit: 0.0,
+            chosen: false,
+            select,
         });
         self
     }
@@ -110,9 +128,11 @@ impl SurfaceId {
         }
     }
 
-    /// The fit method's sample: the curve updated, the target moved.
-    fn observe_fit(&mut self, m: &Measurement) {
-        let usable = m.slip >= self.min_slip && m.slip <= 0.95 && m.v >= 1.0;
+    /// The fit method's sample: the curve updated (its a-priori misfit first, with the
+    /// catalogue's factor `beta_catalogue`), the choice between the fit and the catalogue
+    /// made, the target moved.
+    fn observe_fit(&mut self, m: &Measurement, usable: bool, beta_catalogue: f64) {
+        let best_candidate = self.best_fitting();
         let Some(fit) = self.fit.as_mut() else {
             return;
         };
@@ -120,27 +140,56 @@ impl SurfaceId {
         if usable {
             let mu = m.mu_estimate();
             self.mu = Some(mu);
+            if let Some(c) = fit.curve.best() {
+                let e = mu - crate::abs::friction::burckhardt(c.coefficients, m.slip);
+                fit.misfit = beta_catalogue * fit.misfit + e * e;
+            }
             fit.curve.update(m.slip, mu, beta);
         }
-        // The first 20 samples only explore around the starting target.
-        let centre = match fit.curve.best() {
-            Some(c) if fit.curve.samples() >= 20 => c.optimum_slip,
-            _ => fit.start,
+        let fitted = fit.curve.best().filter(|_| fit.curve.samples() >= 20);
+        fit.chosen = match (fit.select, fitted, best_candidate) {
+            (false, Some(_), _) => true,
+            (true, Some(_), Some((_, r))) if self.samples >= MIN_SAMPLES => {
+                if fit.chosen {
+                    fit.misfit < r
+                } else {
+                    fit.misfit < FIT_MARGIN * r
+                }
+            }
+            _ => false,
         };
-        let wave = libm::sin(2.0 * std::f64::consts::PI * fit.hz * m.t);
-        let target = (centre + fit.dither * wave).clamp(0.02, 0.95);
+        let target = match (fit.chosen, fitted) {
+            (true, Some(c)) => {
+                let wave = libm::sin(2.0 * std::f64::consts::PI * fit.hz * m.t);
+                (c.optimum_slip + fit.dither * wave).clamp(0.02, 0.95)
+            }
+            // The catalogue's best candidate, once there is a choice to make.
+            (false, Some(_)) if fit.select && self.samples >= MIN_SAMPLES => match best_candidate {
+                Some((k, _)) => self.candidates[k].peak().0,
+                None => fit.start,
+            },
+            // The first 20 samples only explore around the starting target.
+            _ => {
+                let wave = libm::sin(2.0 * std::f64::consts::PI * fit.hz * m.t);
+                (fit.start + fit.dither * wave).clamp(0.02, 0.95)
+            }
+        };
         self.set_target(target);
     }
 
-    /// The friction curve the law believes, `mu(lambda)`: the fitted Burckhardt curve once
-    /// the fit has its first 20 samples, or the identified surface's table; before either,
-    /// the candidate surface that fits the samples best so far (None before any sample).
+    /// True while the fit method steers by its fitted curve (rather than by the catalogue's
+    /// best candidate, in selection).
+    fn fit_chosen(&self) -> bool {
+        self.fit_steers() == Some(true)
+    }
+
+    /// The friction curve the law believes, `mu(lambda)`: the fitted Burckhardt curve while
+    /// the fit steers, or the identified surface's table; before either, the candidate
+    /// surface that fits the samples best so far (None before any sample).
     pub fn believed_mu(&self, slip: f64) -> Option<f64> {
-        if let Some(fit) = &self.fit {
-            if fit.curve.samples() >= 20 {
-                if let Some(c) = fit.curve.best() {
-                    return Some(crate::abs::friction::burckhardt(c.coefficients, slip));
-                }
+        if self.fit_chosen() {
+            if let Some(c) = self.fit.as_ref().and_then(|f| f.curve.best()) {
+                return Some(crate::abs::friction::burckhardt(c.coefficients, slip));
             }
         }
         let k = match (self.fit.is_none(), self.best) {
@@ -150,9 +199,22 @@ impl SurfaceId {
         Some(self.candidates[k].mu(slip))
     }
 
-    /// The surface identified so far.
+    /// The surface identified so far: the catalogue's choice, or with the (selecting) fit
+    /// method the nearest built-in surface, whether or not it steers (None for the fit alone).
     pub fn identified(&self) -> Option<&'static str> {
-        self.best.map(|k| SURFACES[k].name)
+        match &self.fit {
+            None => self.best.map(|k| SURFACES[k].name),
+            Some(f) if f.select && self.samples >= MIN_SAMPLES => {
+                self.best_fitting().map(|(k, _)| SURFACES[k].name)
+            }
+            Some(_) => None,
+        }
+    }
+
+    /// With the fit method, whether the fitted curve steers the target now (false: the
+    /// nearest built-in surface does); None for the catalogue method.
+    pub fn fit_steers(&self) -> Option<bool> {
+        self.fit.as_ref().map(|f| f.chosen)
     }
 
     /// The last friction estimate used.
@@ -175,7 +237,7 @@ impl SurfaceId {
             self.samples += 1;
         }
         if self.fit.is_some() {
-            self.observe_fit(m);
+            self.observe_fit(m, usable, libm::exp(-m.period / self.forgetting));
             return None;
         }
         if !usable {
@@ -254,7 +316,7 @@ mod tests {
             boundary: 0.05,
         };
         let mut id =
-            SurfaceId::new(InnerLaw::SlidingMode(inner), 0.2, 0.02).with_fit(0.05, 4.0, 0.2);
+            SurfaceId::new(InnerLaw::SlidingMode(inner), 0.2, 0.02).with_fit(0.05, 4.0, 0.2, true);
         let mut m = wheel(20.0, 0.15);
         m.omega_dot = 0.0;
         // The wheel follows the target exactly: the slip is where the law last aimed.
@@ -266,7 +328,56 @@ mod tests {
         }
         let fitted = id.fitted().unwrap();
         assert!((fitted.optimum_slip - 0.275).abs() < 0.03, "{fitted:?}");
-        assert_eq!(id.identified(), None);
+        // The fit beats every built-in surface here: it steers, and the nearest surface is
+        // only named.
+        assert_eq!(id.fit_steers(), Some(true));
+        assert!(id.identified().is_some());
+    }
+
+    #[test]
+    fn on_a_catalogue_road_the_fit_leaves_the_steering_to_the_table() {
+        // Samples from the snow table itself: no Burckhardt curve fits them better than the
+        // table, so the table's peak steers, without a dither.
+        let inner = SlidingModeAbs {
+            target: 0.15,
+            target_rate: 0.0,
+            gain: 40.0,
+            boundary: 0.05,
+        };
+        let mut id =
+            SurfaceId::new(InnerLaw::SlidingMode(inner), 0.2, 0.02).with_fit(0.05, 4.0, 1.0, true);
+        let snow = FrictionTable::builtin(5);
+        let mut m = wheel(20.0, 0.05);
+        m.omega_dot = 0.0;
+        for k in 0..400 {
+            m.t = k as f64 * 1e-3;
+            m.slip = 0.03 + 0.0015 * (k % 100) as f64;
+            m.pressure = snow.mu(m.slip) * m.normal_load * m.radius / m.gain;
+            id.observe(&m);
+        }
+        assert_eq!(id.fit_steers(), Some(false));
+        assert_eq!(id.identified(), Some("snow"));
+        assert_eq!(id.target_slip(), Some(snow.peak().0));
+        // The fit alone steers whatever its misfit.
+        let mut alone = SurfaceId::new(InnerLaw::SlidingMode(inner_law()), 0.2, 0.02)
+            .with_fit(0.05, 4.0, 1.0, false);
+        for k in 0..400 {
+            m.t = k as f64 * 1e-3;
+            m.slip = 0.03 + 0.0015 * (k % 100) as f64;
+            m.pressure = snow.mu(m.slip) * m.normal_load * m.radius / m.gain;
+            alone.observe(&m);
+        }
+        assert_eq!(alone.fit_steers(), Some(true));
+        assert_eq!(alone.identified(), None);
+    }
+
+    fn inner_law() -> SlidingModeAbs {
+        SlidingModeAbs {
+            target: 0.15,
+            target_rate: 0.0,
+            gain: 40.0,
+            boundary: 0.05,
+        }
     }
 
     #[test]

@@ -162,6 +162,7 @@ impl AbsSim {
                 let fitted = c.fitted();
                 s.fitted_curve = fitted.map(|f| f.coefficients);
                 s.fitted_optimum_slip = fitted.map(|f| f.optimum_slip);
+                s.fit_steers = c.fit_steers();
                 s
             })
             .collect();
