@@ -85,7 +85,7 @@ test('the delay sweep draws stopping distance against delay, with the predictor 
 test('identification by fit draws the fitted curve over the true one', async () => {
   const base = `${run.url}?lab=abs&preset=abs-dry-smc&controller.kind=surface_id&lanes=surface_id`;
   const curve = (page) => page.evaluate(() => document.querySelector('#mu-slip').toDataURL());
-  const catalogue = await open(run.browser, base);
+  const catalogue = await open(run.browser, `${base}&controller.id_method=catalogue`);
   const without = await curve(catalogue.page);
   assert.deepEqual(catalogue.errors, []);
   await catalogue.page.close();
