@@ -4,9 +4,10 @@
 use std::io::Write;
 use std::process::{Command, Stdio};
 
+/// The batch's stdout for `input`, with `--keep-going` (some inputs hold bad lines on purpose).
 fn batch(input: &str, threads: &str) -> String {
     let mut child = Command::new(env!("CARGO_BIN_EXE_smclab"))
-        .args(["batch", "--threads", threads])
+        .args(["batch", "--keep-going", "--threads", threads])
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
         .spawn()
@@ -95,4 +96,180 @@ fn a_sweep_split_over_processes_and_merged_equals_one_process() {
     }
     assert_eq!(whole.lines().count(), lines.len());
     assert_eq!(merged, whole);
+}
+
+/// The batch's output, stderr and exit code for the raw bytes `input`.
+fn batch_raw(input: &[u8], args: &[&str]) -> (String, String, Option<i32>) {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_smclab"))
+        .arg("batch")
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("starts");
+    let mut stdin = child.stdin.take().unwrap();
+    let input = input.to_vec();
+    let writer = std::thread::spawn(move || {
+        let _ = stdin.write_all(&input);
+    });
+    let out = child.wait_with_output().unwrap();
+    writer.join().unwrap();
+    (
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+        out.status.code(),
+    )
+}
+
+/// Issue 25, item 2: a line that is not UTF-8 is that line's error, and a line past the limit
+/// is refused while it is read; the other lines run.
+#[test]
+fn an_unreadable_line_is_its_own_error_and_the_others_run() {
+    let mut input = b"{\"preset\":\"vss-dc-motor-gao\"}\n\xe9\n".to_vec();
+    // A line of 17 MiB, past the 16 MiB limit.
+    input.extend(std::iter::repeat_n(b' ', 17 << 20));
+    input.extend(b"\n{\"preset\":\"vss-dc-motor-gao\"}\n");
+    let (out, err, code) = batch_raw(&input, &[]);
+    let lines: Vec<serde_json::Value> = out
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(lines.len(), 4, "{err}");
+    assert_eq!(lines[0]["outcome"]["status"], "completed");
+    assert_eq!(
+        lines[1]["error"],
+        "line 2: not UTF-8 text (byte 0xe9 at byte 0)"
+    );
+    assert!(
+        lines[2]["error"]
+            .as_str()
+            .unwrap()
+            .starts_with("line 3: longer than the limit of 16 MiB"),
+        "{}",
+        lines[2]
+    );
+    assert_eq!(lines[3], lines[0]);
+    assert_eq!(code, Some(2));
+    assert!(err.contains("4 lines: 2 completed, 2 failed"), "{err}");
+}
+
+/// Issue 25, item 3: the exit code says how the lines ended, with a count on stderr.
+#[test]
+fn the_exit_code_counts_failed_and_diverged_lines() {
+    let ok = r#"{"preset": "example1", "set": {"t_end": 0.1}}"#;
+    let diverges = r#"{"preset": "example1", "set": {"dt": 0.001}}"#;
+    let limit = r#"{"preset": "abs-dry-smc", "set": {"driver.pressure": 0, "t_max": 1}}"#;
+    let run = |lines: &[&str], args: &[&str]| batch_raw((lines.join("\n") + "\n").as_bytes(), args);
+    assert_eq!(run(&[ok, ok], &[]).2, Some(0));
+    let (_, err, code) = run(&[ok, limit], &[]);
+    assert_eq!(code, Some(4), "{err}");
+    let (_, err, code) = run(&[ok, diverges, limit], &[]);
+    assert_eq!(code, Some(3));
+    assert!(
+        err.contains("3 lines: 1 completed, 1 diverged, 1 stopped at a limit"),
+        "{err}"
+    );
+    let (_, err, code) = run(&["nonsense", diverges], &[]);
+    assert_eq!(code, Some(2));
+    assert!(err.contains("1 failed, 1 diverged"), "{err}");
+    assert_eq!(run(&["nonsense", diverges], &["--keep-going"]).2, Some(0));
+    // Every line failing is no success either.
+    assert_eq!(run(&["x", "y"], &[]).2, Some(2));
+}
+
+/// 400 short runs, as the issue's (example1 for 1 s, seeds 1-400).
+fn four_hundred() -> Vec<u8> {
+    (1..=400)
+        .map(|i| format!("{{\"preset\":\"example1\",\"set\":{{\"t_end\":1,\"seed\":{i}}}}}\n"))
+        .collect::<String>()
+        .into_bytes()
+}
+
+/// Starts a batch of `input` on two threads, waits until `lines` results are out, sends
+/// `signal` and returns what was written, the stderr and the exit status.
+#[cfg(unix)]
+fn killed_after(
+    input: Vec<u8>,
+    lines: usize,
+    signal: &str,
+) -> (String, String, std::process::ExitStatus) {
+    use std::io::Read;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_smclab"))
+        .args(["batch", "--threads", "2"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("starts");
+    let mut stdin = child.stdin.take().unwrap();
+    let writer = std::thread::spawn(move || {
+        let _ = stdin.write_all(&input);
+    });
+    let mut stdout = child.stdout.take().unwrap();
+    let mut out = Vec::new();
+    let mut buf = [0u8; 4096];
+    while out.iter().filter(|&&b| b == b'\n').count() < lines {
+        let n = stdout.read(&mut buf).unwrap();
+        assert!(n > 0, "the batch ended before {lines} lines");
+        out.extend_from_slice(&buf[..n]);
+    }
+    let status = Command::new("kill")
+        .args([signal, &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(status.success());
+    stdout.read_to_end(&mut out).unwrap();
+    let mut err = String::new();
+    child
+        .stderr
+        .take()
+        .unwrap()
+        .read_to_string(&mut err)
+        .unwrap();
+    let status = child.wait().unwrap();
+    writer.join().unwrap();
+    (String::from_utf8(out).unwrap(), err, status)
+}
+
+/// Issue 25, item 1: a batch killed midway leaves the completed prefix on stdout, each line
+/// whole; after SIGTERM the runs in flight are written as cut, in their places, and the batch
+/// exits 143.
+#[cfg(unix)]
+#[test]
+fn a_killed_batch_keeps_what_it_finished() {
+    let input = four_hundred();
+    let (full, _, code) = batch_raw(&input, &["--threads", "2"]);
+    assert_eq!(code, Some(0));
+    let full: Vec<&str> = full.lines().collect();
+    assert_eq!(full.len(), 400);
+    // SIGKILL: nothing can run after it; what was flushed is a prefix of the whole run.
+    let (out, _, status) = killed_after(input.clone(), 20, "-KILL");
+    assert!(!status.success());
+    assert!(out.ends_with('\n'), "a line cut short");
+    let got: Vec<&str> = out.lines().collect();
+    assert!(got.len() >= 20 && got.len() < 400, "{}", got.len());
+    assert_eq!(got, full[..got.len()]);
+    // SIGTERM: the completed prefix, then the cut lines, nothing after them.
+    let (out, err, status) = killed_after(input, 20, "-TERM");
+    assert_eq!(status.code(), Some(143), "{err}");
+    let got: Vec<serde_json::Value> = out
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    let done = got.iter().take_while(|v| v.get("cut").is_none()).count();
+    assert!(done >= 20, "{done}");
+    for (g, f) in got.iter().zip(&full).take(done) {
+        assert_eq!(*g, serde_json::from_str::<serde_json::Value>(f).unwrap());
+    }
+    assert!(got.len() > done, "the runs in flight are named as cut");
+    for v in &got[done..] {
+        assert_eq!(v["cut"], "SIGTERM", "{v}");
+        assert!(v["error"]
+            .as_str()
+            .unwrap()
+            .starts_with("cut: the batch was stopped by SIGTERM"));
+    }
+    assert!(err.contains("stopped by SIGTERM"), "{err}");
+    assert!(err.contains(&format!("{done} completed")), "{err}");
 }

@@ -1,6 +1,7 @@
 //! The command line: the subcommands, their parsing (clap's derive API) and the runs they
 //! make; `lesson` and the pooled commands (`tune`, `batch`) have files of their own.
 
+mod batch;
 mod lesson;
 mod pooled;
 
@@ -103,11 +104,18 @@ enum Command {
     },
     /// Run many configurations: JSON Lines on stdin, each a configuration or `{"preset":
     /// name, "set": {path: value}}`; one line on stdout each, the summary or `{"error":
-    /// message}`, in input order, the runs in parallel.
+    /// message}`, in input order, each written as soon as it and the lines before it are
+    /// done, the runs in parallel. Exit 0 when every line completed, 2 when a line failed,
+    /// else 3 when a run diverged, else 4 when one stopped at a limit; 128 + the signal's
+    /// number after SIGTERM or SIGINT (the runs in flight written as cut). A count on stderr.
     Batch {
         /// Threads running the configurations (all cores when absent).
         #[arg(long)]
         threads: Option<usize>,
+        /// Exit 0 whenever every line was answered, failed and diverged lines included (each
+        /// line still says how it ended); every line runs either way.
+        #[arg(long)]
+        keep_going: bool,
     },
     /// List the lessons: id, lab and title (JSON with --json, the whole lessons).
     Lessons {
@@ -247,7 +255,10 @@ fn run(command: Command) -> Result<u8, Failure> {
             solution,
             set,
         } => return lesson::lesson(&source, step, solution, &set),
-        Command::Batch { threads } => return pooled::batch(threads),
+        Command::Batch {
+            threads,
+            keep_going,
+        } => return batch::batch(threads, keep_going),
         Command::AbsTable { sensors, predictor } => {
             let mode = if sensors == "ideal" {
                 smclab::abs::sensors::SensorMode::Ideal

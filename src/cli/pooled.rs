@@ -1,12 +1,6 @@
-//! The subcommands that run many configurations on a thread pool: `smclab tune` and
-//! `smclab batch`.
+//! `smclab tune` on a thread pool, and the pool it shares with `smclab batch` (`batch.rs`).
 
 use std::io::Write;
-
-use serde_json::Value;
-use smclab::error::cut;
-use smclab::shell::config::{set_path, LabConfig};
-use smclab::shell::{json_in, presets, LabRun};
 
 use super::{apply_sets, json_text, load_json, out, Closed, Failure};
 
@@ -69,74 +63,8 @@ pub(super) fn tune(source: &str, set: &[String], threads: Option<usize>) -> Resu
     Ok(0)
 }
 
-/// Lines read and run at a time: memory stays bounded however long the input.
-const BATCH_CHUNK: usize = 4096;
-
-/// `smclab batch`: chunks of input lines run on a pool, printed in order.
-pub(super) fn batch(threads: Option<usize>) -> Result<u8, Failure> {
-    use rayon::prelude::*;
-    use std::io::BufRead;
-    let pool = pool(threads)?;
-    let stdin = std::io::stdin();
-    let mut lines = stdin.lock().lines();
-    loop {
-        let mut chunk = Vec::with_capacity(BATCH_CHUNK);
-        for line in lines.by_ref().take(BATCH_CHUNK) {
-            chunk.push(line.map_err(|e| Failure(format!("stdin: {e}"), 2))?);
-        }
-        if chunk.is_empty() {
-            return Ok(0);
-        }
-        let out_lines: Vec<String> =
-            pool.install(|| chunk.par_iter().map(|l| batch_line(l)).collect());
-        let mut stdout = std::io::stdout().lock();
-        for l in out_lines {
-            if writeln!(stdout, "{l}").is_err() {
-                return Ok(0);
-            }
-        }
-        let _ = stdout.flush();
-    }
-}
-
-/// One batch line's output: the summary, or `{"error": message}`.
-fn batch_line(line: &str) -> String {
-    let summary = (|| -> Result<Value, String> {
-        let v = json_in::from_text(line).map_err(|e| format!("the line {e}"))?;
-        let config = match v.get("preset") {
-            Some(name) => {
-                let name = name.as_str().ok_or("preset must be a name")?;
-                let mut c = presets::find(name)
-                    .ok_or_else(|| {
-                        format!("preset: no preset called \"{}\"", cut(name.to_string(), 60))
-                    })?
-                    .config
-                    .to_value();
-                if let Some(set) = v.get("set") {
-                    let set = set
-                        .as_object()
-                        .ok_or("set must be an object of path: value")?;
-                    for (path, value) in set {
-                        set_path(&mut c, path, value.clone()).map_err(|e| e.to_string())?;
-                    }
-                }
-                c
-            }
-            None => v,
-        };
-        let config = LabConfig::from_value(config).map_err(|e| e.to_string())?;
-        let mut run = LabRun::new(&config).map_err(|e| e.to_string())?;
-        run.run();
-        Ok(run.summary())
-    })();
-    match summary {
-        Ok(s) => s.to_string(),
-        Err(e) => serde_json::json!({ "error": cut(e, 2000) }).to_string(),
-    }
-}
-
 /// A rayon pool of `threads` (all cores when None).
-fn pool(threads: Option<usize>) -> Result<rayon::ThreadPool, Failure> {
+pub(super) fn pool(threads: Option<usize>) -> Result<rayon::ThreadPool, Failure> {
     if threads == Some(0) {
         return Err(Failure("--threads must be at least 1, got 0".into(), 2));
     }
