@@ -56,9 +56,20 @@ impl fmt::Display for ConfigError {
 
 impl std::error::Error for ConfigError {}
 
+/// A number as a message shows it: as Rust prints it, but in exponent form when that would run
+/// to many digits (|v| >= 1e15 or below 1e-9), so `1e300` reads `1e300`, not 301 digits.
+pub fn num(v: f64) -> String {
+    let a = v.abs();
+    if v.is_finite() && v != 0.0 && !(1e-9..1e15).contains(&a) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
 /// Checks for numeric fields, each returning an error that names the field and the value.
 pub mod check {
-    use super::ConfigError;
+    use super::{num, ConfigError};
 
     /// `value` must be finite.
     #[inline(never)]
@@ -68,7 +79,7 @@ pub mod check {
         } else {
             Err(ConfigError::new(
                 field,
-                format!("must be finite, got {value}"),
+                format!("must be finite, got {}", num(value)),
             ))
         }
     }
@@ -79,7 +90,10 @@ pub mod check {
         if value.is_finite() && value > 0.0 {
             Ok(value)
         } else {
-            Err(ConfigError::new(field, format!("must be > 0, got {value}")))
+            Err(ConfigError::new(
+                field,
+                format!("must be > 0, got {}", num(value)),
+            ))
         }
     }
 
@@ -91,7 +105,7 @@ pub mod check {
         } else {
             Err(ConfigError::new(
                 field,
-                format!("must be >= 0, got {value}"),
+                format!("must be >= 0, got {}", num(value)),
             ))
         }
     }
@@ -104,7 +118,7 @@ pub mod check {
         } else {
             Err(ConfigError::new(
                 field,
-                format!("must be in [{lo}, {hi}], got {value}"),
+                format!("must be in [{}, {}], got {}", num(lo), num(hi), num(value)),
             ))
         }
     }
@@ -136,16 +150,36 @@ pub mod check {
         }
     }
 
-    /// `steps` (computed in `f64`) must be at most [`MAX_STEPS`].
+    /// The longest run time of [`MAX_STEPS`] steps of `dt`, rounded down to a nanosecond (so
+    /// that `5e7 x 2e-5` reads 1000, not 1000.0000000000001).
+    pub fn fitting_time(dt: f64) -> f64 {
+        (MAX_STEPS * dt * 1e9).floor() / 1e9
+    }
+
+    /// `steps` (computed in `f64`) must be at most [`MAX_STEPS`]; `fits` says what setting
+    /// would fit (`"t_end at most 1000 s fits at dt = 2e-5 s"`), or is empty.
     #[inline(never)]
-    pub fn step_count(field: &str, steps: f64, what: &str) -> Result<(), ConfigError> {
+    pub fn step_count(field: &str, steps: f64, what: &str, fits: &str) -> Result<(), ConfigError> {
         if steps <= MAX_STEPS {
             Ok(())
         } else {
+            // Whole steps as an integer while they are one (5.0005e7 would show as 5.000e7,
+            // as if it were the limit).
+            let got = if steps < 1e15 {
+                format!("{}", steps.ceil())
+            } else {
+                num(steps)
+            };
+            let fits = if fits.is_empty() {
+                String::new()
+            } else {
+                format!("; {fits}")
+            };
             Err(ConfigError::new(
                 field,
                 format!(
-                    "must give at most {MAX_STEPS:.0e} integration steps ({what}), got {steps:.3e}"
+                    "must give at most {} integration steps ({what}), got {got}{fits}",
+                    MAX_STEPS as u64
                 ),
             ))
         }

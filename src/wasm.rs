@@ -41,9 +41,116 @@ fn to_js<T: Serialize>(value: &T) -> Result<JsValue, JsValue> {
 }
 
 fn parse(config: JsValue) -> Result<LabConfig, JsValue> {
+    count_road(&config)?;
     let value = json_in::read(serde_wasm_bindgen::Deserializer::from(config))
         .map_err(|e| error(e.or_message("configuration is not a plain object")))?;
     LabConfig::from_value(value).map_err(error)
+}
+
+/// An ABS road longer than [`crate::abs::config::MAX_SEGMENTS`] is refused before any of it is
+/// read (reading 10^6 segments object by object took minutes).
+fn count_road(config: &JsValue) -> Result<(), JsValue> {
+    if !config.is_object() {
+        return Ok(());
+    }
+    let road = Reflect::get(config, &"road".into()).map_err(|e| unreadable(&e))?;
+    if !js_sys::Array::is_array(&road) {
+        return Ok(());
+    }
+    let n = Reflect::get(&road, &"length".into())
+        .map_err(|e| unreadable(&e))?
+        .as_f64()
+        .unwrap_or(0.0);
+    let max = crate::abs::config::MAX_SEGMENTS;
+    if n > max as f64 {
+        return Err(error(ConfigError::new(
+            "road",
+            format!("must list 1 to {max} segments, got {n}"),
+        )));
+    }
+    Ok(())
+}
+
+/// A thrown JS value (a getter's or a Proxy's) as our error.
+fn unreadable(e: &JsValue) -> JsValue {
+    let message = e
+        .dyn_ref::<js_sys::Error>()
+        .map(|e| String::from(e.message()))
+        .or_else(|| e.as_string())
+        .unwrap_or_else(|| "a value that is not an Error".to_string());
+    plain(&format!(
+        "configuration cannot be read: {}",
+        crate::error::cut(message, 200)
+    ))
+}
+
+/// `config` as plain data, through `JSON.stringify`, which runs its getters and Proxy traps
+/// inside JS and reports what they throw as an error. A method that borrows its object
+/// (`retune`) must read its argument so: an exception thrown through the wasm frames would
+/// skip the release of the borrow, and every later call on the object would fail with
+/// "recursive use of an object detected".
+fn parse_plain(config: &JsValue) -> Result<LabConfig, JsValue> {
+    let text = js_sys::JSON::stringify(config).map_err(|e| unreadable(&e))?;
+    let text = text
+        .as_string()
+        .ok_or_else(|| plain("configuration is not a plain object"))?;
+    let value = json_in::from_text(&text).map_err(error)?;
+    LabConfig::from_value(value).map_err(error)
+}
+
+/// A JS array (or `Float64Array`) of numbers, read index by index with `Reflect` (a throwing
+/// getter is an error, not an exception through wasm); `what` names it in the errors.
+fn numbers(v: &JsValue, what: &str) -> Result<Vec<f64>, JsValue> {
+    if let Some(a) = v.dyn_ref::<Float64Array>() {
+        return Ok(a.to_vec());
+    }
+    list(v, what, "numbers", |x| x.as_f64().filter(|x| !x.is_nan()))
+}
+
+/// A JS array of strings (see [`numbers`]).
+fn strings(v: &JsValue, what: &str) -> Result<Vec<String>, JsValue> {
+    list(v, what, "strings", |x| x.as_string())
+}
+
+/// Most elements of an array argument.
+const MAX_ARGUMENT_LEN: f64 = 1e6;
+
+fn list<T>(
+    v: &JsValue,
+    what: &str,
+    of: &str,
+    read: impl Fn(&JsValue) -> Option<T>,
+) -> Result<Vec<T>, JsValue> {
+    let wrong = |got: String| plain(&format!("{what} must be an array of {of}, got {got}"));
+    if !js_sys::Array::is_array(v) {
+        return Err(wrong(type_of(v)));
+    }
+    let n = Reflect::get(v, &"length".into())
+        .map_err(|e| unreadable(&e))?
+        .as_f64()
+        .unwrap_or(0.0);
+    if n > MAX_ARGUMENT_LEN {
+        return Err(plain(&format!(
+            "{what} must have at most {MAX_ARGUMENT_LEN:e} elements, got {n:e}"
+        )));
+    }
+    (0..n as u32)
+        .map(|i| {
+            let x = Reflect::get_u32(v, i).map_err(|e| unreadable(&e))?;
+            read(&x).ok_or_else(|| wrong(format!("{} at index {i}", type_of(&x))))
+        })
+        .collect()
+}
+
+/// `typeof v`, with `null` and arrays named.
+fn type_of(v: &JsValue) -> String {
+    if v.is_null() {
+        "null".to_string()
+    } else if js_sys::Array::is_array(v) {
+        "an array".to_string()
+    } else {
+        v.js_typeof().as_string().unwrap_or_default()
+    }
 }
 
 /// Every preset as `{name, description, config}`.
@@ -56,7 +163,17 @@ pub fn presets() -> Result<JsValue, JsValue> {
 /// undefined: `{lab, title, fields: [{path, label, unit, kind, min?, max?, options?,
 /// used_when?, group?, help?}]}`.
 #[wasm_bindgen]
-pub fn schema(lab: Option<String>) -> Result<JsValue, JsValue> {
+pub fn schema(lab: JsValue) -> Result<JsValue, JsValue> {
+    let lab = match lab.as_string() {
+        Some(name) => Some(name),
+        None if lab.is_undefined() || lab.is_null() => None,
+        None => {
+            return Err(plain(&format!(
+                "lab must be one of tracking, abs, vss (or left out for every lab), got {}",
+                type_of(&lab)
+            )))
+        }
+    };
     match lab {
         None => to_js(&crate::shell::schema::all()),
         Some(name) => match crate::shell::schema::lab(&name) {
@@ -87,11 +204,8 @@ pub fn read_lesson(lesson: JsValue) -> Result<JsValue, JsValue> {
 /// A goal checked on a run's summary, with `changed` the paths changed from the step's
 /// settings: `{met, conditions: [{key, value, op, target, met}], outside}`.
 #[wasm_bindgen(js_name = checkGoal)]
-pub fn check_goal(
-    goal: JsValue,
-    summary: JsValue,
-    changed: Vec<String>,
-) -> Result<JsValue, JsValue> {
+pub fn check_goal(goal: JsValue, summary: JsValue, changed: JsValue) -> Result<JsValue, JsValue> {
+    let changed = strings(&changed, "changed")?;
     let read = |v: JsValue, what: &str| {
         json_in::read(serde_wasm_bindgen::Deserializer::from(v))
             .map_err(|e| error(e.or_message(what)))
@@ -120,7 +234,8 @@ fn parse_abs(config: JsValue) -> Result<AbsConfig, JsValue> {
 /// ABS lab: the stopping distance (m, NaN when not stopped) for each brake delay (s). The
 /// work cap: `delays.length * t_max / dt` at most 5e7 integration steps, else an error.
 #[wasm_bindgen(js_name = absDelaySweep)]
-pub fn abs_delay_sweep(config: JsValue, delays: Vec<f64>) -> Result<Float64Array, JsValue> {
+pub fn abs_delay_sweep(config: JsValue, delays: JsValue) -> Result<Float64Array, JsValue> {
+    let delays = numbers(&delays, "delays")?;
     let c = parse_abs(config)?;
     crate::abs::sweep::delay_sweep(&c, &delays)
         .map(|d| copy(&d))
@@ -163,7 +278,7 @@ impl Simulation {
     /// disturbance, the reference: the schema's `live` fields); throws the named error, the
     /// run as it was, for a field that needs a restart or an invalid value.
     pub fn retune(&mut self, config: JsValue) -> Result<(), JsValue> {
-        self.inner.retune(&parse(config)?).map_err(error)
+        self.inner.retune(&parse_plain(&config)?).map_err(error)
     }
 
     /// Steps until simulated time has grown by `seconds` or the run ends; returns the steps.
@@ -389,18 +504,27 @@ impl Tuner {
     }
 
     /// The cost of one individual's unit genes (infinite for genes that do not validate).
-    pub fn cost(&self, unit: Vec<f64>) -> f64 {
+    pub fn cost(&self, unit: JsValue) -> Result<f64, JsValue> {
+        let unit = numbers(&unit, "unit")?;
         if unit.len() != self.genes() {
-            return f64::INFINITY;
+            return Ok(f64::INFINITY);
         }
-        self.tuning.cost(&unit)
+        Ok(self.tuning.cost(&unit))
     }
 
     /// Takes the costs of the last `ask()`, in order; returns the generation's record
     /// `{generation, best, mean, evaluations}`. Throws when the tuning is done.
-    pub fn tell(&mut self, costs: Vec<f64>) -> Result<JsValue, JsValue> {
+    pub fn tell(&mut self, costs: JsValue) -> Result<JsValue, JsValue> {
+        let costs = numbers(&costs, "costs")?;
         if self.done() {
             return Err(plain("the tuning is done: nothing was asked"));
+        }
+        let asked = self.optimiser.ask().map_or(0, |p| p.len());
+        if costs.len() != asked {
+            return Err(plain(&format!(
+                "costs must hold one cost for each of the {asked} individuals asked, got {}",
+                costs.len()
+            )));
         }
         to_js(&self.optimiser.tell(&costs))
     }
@@ -412,7 +536,15 @@ impl Tuner {
     }
 
     /// The values (not unit coordinates) of unit genes `unit`.
-    pub fn values(&self, unit: Vec<f64>) -> Vec<f64> {
-        self.tuning.values(&unit)
+    pub fn values(&self, unit: JsValue) -> Result<Vec<f64>, JsValue> {
+        let unit = numbers(&unit, "unit")?;
+        if unit.len() != self.genes() {
+            return Err(plain(&format!(
+                "unit must hold {} genes, got {}",
+                self.genes(),
+                unit.len()
+            )));
+        }
+        Ok(self.tuning.values(&unit))
     }
 }

@@ -196,7 +196,10 @@ fn item_08_the_sweep_has_a_work_cap() {
     );
     let e = smclab::abs::sweep::delay_sweep(&c, &[0.0, 0.01, 0.02]).unwrap_err();
     assert_eq!(e.field, "delays");
-    assert!(e.message.contains("at most 5e7 integration steps"), "{e}");
+    assert!(
+        e.message.contains("at most 50000000 integration steps"),
+        "{e}"
+    );
     let e = refusal("abs-dry-smc", &[("t_max", json!(1e6))]);
     assert_eq!(e.field, "t_max");
     let short = common::abs_preset(

@@ -531,3 +531,32 @@ fn csv_continuous_writes_the_vss_companion_and_refuses_a_run_without_one() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Issue 25, item 7: numbers in messages in exponent form when long, the step cap's message
+/// with the steps and the time that fits, and a controller period past the run refused.
+#[test]
+fn messages_say_the_steps_that_fit_and_keep_huge_numbers_short() {
+    let err = |args: &[&str]| {
+        let out = smclab(args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        String::from_utf8(out.stderr).unwrap()
+    };
+    assert_eq!(
+        err(&["run", "example1", "--set", "t_end=1000.1"]).trim(),
+        "smclab: dt must give at most 50000000 integration steps (t_end/dt), got 50005000; \
+         t_end at most 1000 s fits at dt = 0.00002 s"
+    );
+    assert_eq!(
+        err(&["run", "abs-dry-smc", "--set", "controller_period=1e300"]).trim(),
+        "smclab: controller_period must be at most t_max (120 s), got 1e300: the controller \
+         would never act"
+    );
+    assert_eq!(
+        err(&["run", "example1", "--set", "controller.gamma_f=-1e300"]).trim(),
+        "smclab: controller.gamma_f must be > 0, got -1e300"
+    );
+    assert_eq!(
+        err(&["run", "abs-dry-smc", "--set", "dt=1e300"]).trim(),
+        "smclab: dt must be in [0.000001, 0.001], got 1e300"
+    );
+}

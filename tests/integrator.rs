@@ -202,12 +202,12 @@ fn the_tolerances_are_validated_by_name() {
         (
             "integrator.rtol",
             json!(0),
-            "integrator.rtol must be in [0.000000000001, 0.01], got 0",
+            "integrator.rtol must be in [1e-12, 0.01], got 0",
         ),
         (
             "integrator.atol",
             json!(2),
-            "integrator.atol must be in [0.00000000000001, 1], got 2",
+            "integrator.atol must be in [1e-14, 1], got 2",
         ),
     ] {
         let mut v = smclab::shell::presets::find("example2")

@@ -25,6 +25,12 @@ fn config_js(name: &str, edits: &[(&str, serde_json::Value)]) -> JsValue {
         .unwrap()
 }
 
+/// A JS array of `v`'s values (numbers or strings), as the page passes them.
+fn js_array<T: Serialize>(v: &[T]) -> JsValue {
+    v.serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+        .unwrap()
+}
+
 fn message(e: JsValue) -> String {
     js_sys::Error::from(e).message().into()
 }
@@ -285,14 +291,15 @@ fn the_delay_sweep_has_a_work_cap() {
         "abs-dry-smc",
         &[("driver.pressure", 0.0.into()), ("t_max", 5000.0.into())],
     );
-    let e = abs_delay_sweep(cfg, vec![0.0, 0.01]).expect_err("refused");
+    let e = abs_delay_sweep(cfg, js_array(&[0.0, 0.01])).expect_err("refused");
     assert_eq!(field(&e), "delays");
 }
 
 /// The form schema comes from Rust, with the lock threshold in the ABS summary.
 #[wasm_bindgen_test]
 fn schema_and_summary_facts_come_from_rust() {
-    let all: serde_json::Value = serde_wasm_bindgen::from_value(schema(None).unwrap()).unwrap();
+    let all: serde_json::Value =
+        serde_wasm_bindgen::from_value(schema(JsValue::UNDEFINED).unwrap()).unwrap();
     let labs: Vec<&str> = all
         .as_array()
         .unwrap()
@@ -301,7 +308,7 @@ fn schema_and_summary_facts_come_from_rust() {
         .collect();
     assert_eq!(labs, ["tracking", "abs", "vss"]);
     let abs: serde_json::Value =
-        serde_wasm_bindgen::from_value(schema(Some("abs".into())).unwrap()).unwrap();
+        serde_wasm_bindgen::from_value(schema("abs".into()).unwrap()).unwrap();
     let kind = abs["fields"]
         .as_array()
         .unwrap()
@@ -309,7 +316,11 @@ fn schema_and_summary_facts_come_from_rust() {
         .find(|f| f["path"] == "controller.kind")
         .unwrap();
     assert_eq!(kind["options"].as_array().unwrap().len(), 7);
-    assert!(schema(Some("nope".into())).is_err());
+    assert!(schema("nope".into()).is_err());
+    // Issue 25, item 6: an argument of the wrong type is a named error, never a trap.
+    let e = schema(js_sys::Object::new().into()).expect_err("refused");
+    assert!(message(e).starts_with("lab must be one of tracking, abs, vss"));
+    assert!(schema(JsValue::NULL).is_ok());
     let mut sim = Simulation::new(config_js("abs-dry-smc", &[])).unwrap();
     sim.run();
     let s: serde_json::Value = serde_wasm_bindgen::from_value(sim.summary().unwrap()).unwrap();
@@ -406,14 +417,14 @@ fn a_tuning_driven_by_ask_and_tell_gives_the_natives_result() {
         let flat = tuner.ask().to_vec();
         let costs: Vec<f64> = flat
             .chunks(genes)
-            .map(|x| worker.cost(x.to_vec()))
+            .map(|x| worker.cost(js_array(x)).unwrap())
             .collect();
-        tuner.tell(costs).unwrap();
+        tuner.tell(js_array(&costs)).unwrap();
         generations += 1;
     }
     assert_eq!(generations, 16);
     assert!(
-        tuner.tell(vec![]).is_err(),
+        tuner.tell(js_array::<f64>(&[])).is_err(),
         "telling a finished tuning throws"
     );
     let result: serde_json::Value =
@@ -451,7 +462,10 @@ fn lessons_reach_js_and_a_goal_is_checked_on_a_wasm_summary() {
         sim.summary().unwrap()
     };
     let report = |summary, changed: Vec<String>| -> serde_json::Value {
-        serde_wasm_bindgen::from_value(check_goal(goal.clone(), summary, changed).unwrap()).unwrap()
+        serde_wasm_bindgen::from_value(
+            check_goal(goal.clone(), summary, js_array(&changed)).unwrap(),
+        )
+        .unwrap()
     };
     assert_eq!(report(run(&[]), vec![])["met"], false);
     let solved = report(

@@ -40,7 +40,28 @@ export function diffPaths(base, config, prefix = '', out = {}) {
   return out;
 }
 
-/** Reads `file` as JSON: `{config}` or `{error}` naming the file. */
+/** The deepest nesting of lists and objects the module takes, as the CLI
+ * (`shell::json_in::MAX_DEPTH`). */
+export const MAX_DEPTH = 64;
+
+/** The nesting depth of the parsed JSON `value` (a scalar 0, `[]` 1, `[[1]]` 2), walked
+ * without recursion and given up once past `limit`: a file of 100,000 nested `[` must not
+ * reach postMessage, whose structured clone recurses until the stack overflows. */
+export function jsonDepth(value, limit = Infinity) {
+  let max = 0;
+  const stack = [[value, 0]];
+  while (stack.length) {
+    const [v, d] = stack.pop();
+    if (!v || typeof v !== 'object') continue;
+    if (d + 1 > max) max = d + 1;
+    if (max > limit) return max;
+    for (const child of Object.values(v)) stack.push([child, d + 1]);
+  }
+  return max;
+}
+
+/** Reads `file` as JSON: `{config}` or `{error}` naming the file, its size or its depth (both
+ * checked here, on the main thread, before anything is posted to a worker). */
 export async function readConfigFile(file) {
   let text;
   try {
@@ -52,8 +73,13 @@ export async function readConfigFile(file) {
   try {
     const config = JSON.parse(text);
     if (!config || typeof config !== 'object' || Array.isArray(config)) return { error: `${file.name} is not a configuration object` };
+    if (jsonDepth(config, MAX_DEPTH) > MAX_DEPTH) {
+      return { error: `${file.name} is nested deeper than ${MAX_DEPTH} levels of lists and objects: not a configuration (the settings on screen are kept)` };
+    }
     return { config };
   } catch (e) {
+    // JSON.parse itself may overflow its stack on deep nesting: a RangeError, named so.
+    if (e instanceof RangeError) return { error: `${file.name} is nested too deeply to read: not a configuration (the settings on screen are kept)` };
     return { error: `${file.name} is not valid JSON: ${e.message}` };
   }
 }

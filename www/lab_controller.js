@@ -300,7 +300,7 @@ export function createLabController({ lab, engine, presets, schema, location, vi
    * and says why. */
   function importConfig(config, source = 'the file') {
     if (config?.lab !== lab.name) {
-      say(`${source} holds a ${config?.lab ?? 'unnamed'} configuration, not one of the ${lab.name} lab: open that lab to load it.`);
+      say(`${source} holds ${/^[aeiou]/i.test(config?.lab ?? 'unnamed') ? 'an' : 'a'} ${config?.lab ?? 'unnamed'} configuration, not one of the ${lab.name} lab: open that lab to load it.`);
       return;
     }
     const base = presetOf(state.preset)?.config ?? state.config;

@@ -228,7 +228,11 @@ fn whole_multiple(field: &str, period: f64, dt: f64) -> Result<usize, ConfigErro
     if n.round() < 1.0 || (n - n.round()).abs() > 1e-6 * n.max(1.0) {
         return Err(ConfigError::new(
             field,
-            format!("must be a whole multiple of dt ({dt}), got {period}"),
+            format!(
+                "must be a whole multiple of dt ({}), got {}",
+                crate::error::num(dt),
+                crate::error::num(period)
+            ),
         ));
     }
     Ok(n.round() as usize)
@@ -241,7 +245,12 @@ impl AbsConfig {
         check::within("dt", self.dt, 1e-6, 1e-3)?;
         check::positive("t_max", self.t_max)?;
         let steps = self.t_max / self.dt;
-        check::step_count("t_max", steps, "t_max/dt")?;
+        let fits = format!(
+            "t_max at most {} s fits at dt = {} s",
+            crate::error::num(check::fitting_time(self.dt)),
+            crate::error::num(self.dt)
+        );
+        check::step_count("t_max", steps, "t_max/dt", &fits)?;
         if self.record_every == 0 {
             return Err(ConfigError::new("record_every", "must be >= 1, got 0"));
         }
@@ -258,6 +267,16 @@ impl AbsConfig {
         check::non_negative("cut_out_speed", self.cut_out_speed)?;
         check::within("stop_speed", self.stop_speed, 1e-6, v0)?;
         check::positive("controller_period", self.controller_period)?;
+        if self.controller_period > self.t_max {
+            return Err(ConfigError::new(
+                "controller_period",
+                format!(
+                    "must be at most t_max ({} s), got {}: the controller would never act",
+                    crate::error::num(self.t_max),
+                    crate::error::num(self.controller_period)
+                ),
+            ));
+        }
         let hold_steps = whole_multiple("controller_period", self.controller_period, self.dt)?;
         let vehicle = self.vehicle.build()?;
         let road = build_road(&self.road)?;

@@ -12,7 +12,12 @@ use crate::error::{check, ConfigError};
 /// [`check::MAX_STEPS`] integration steps, or the call is refused before it starts.
 pub fn delay_sweep(config: &AbsConfig, delays: &[f64]) -> Result<Vec<f64>, ConfigError> {
     let steps = delays.len() as f64 * (config.t_max / config.dt);
-    check::step_count("delays", steps, "delays x t_max/dt")?;
+    let fits = format!(
+        "{} delays fit at t_max = {} s",
+        (check::MAX_STEPS / (config.t_max / config.dt)).floor(),
+        crate::error::num(config.t_max)
+    );
+    check::step_count("delays", steps, "delays x t_max/dt", &fits)?;
     delays
         .iter()
         .map(|&d| {

@@ -48,7 +48,7 @@ pub fn scale_sweep(
         steps += run.t_end() / run.step_seconds();
         runs.push((*f, run));
     }
-    check::step_count("factors", steps, "the sweep's runs together")?;
+    check::step_count("factors", steps, "the sweep's runs together", "")?;
     Ok(runs
         .into_iter()
         .map(|(f, mut run)| {

@@ -202,7 +202,12 @@ impl TrackingConfig {
             ));
         }
         let steps = self.t_end / self.dt;
-        check::step_count("dt", steps, "t_end/dt")?;
+        let fits = format!(
+            "t_end at most {} s fits at dt = {} s",
+            crate::error::num(check::fitting_time(self.dt)),
+            crate::error::num(self.dt)
+        );
+        check::step_count("dt", steps, "t_end/dt", &fits)?;
         if self.record_every == 0 {
             return Err(ConfigError::new("record_every", "must be >= 1, got 0"));
         }

@@ -2,7 +2,7 @@
 // configuration differs from the preset it is kept on.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { diffPaths, fileName, traceCsv } from '../../www/export.js';
+import { diffPaths, fileName, jsonDepth, MAX_DEPTH, readConfigFile, traceCsv } from '../../www/export.js';
 import { applyOverrides } from '../../www/config_edit.js';
 import { TraceBuffer } from '../../www/trace_buffer.js';
 
@@ -37,4 +37,21 @@ test('Up and Down step a number by a tenth of its order of magnitude, within its
   assert.equal(stepValue({ kind: 'integer', min: 1 }, '1', -1), 1);
   assert.equal(stepValue({ kind: 'number', max: 400 }, '399', 1, 10), 400);
   assert.equal(stepValue({ kind: 'number' }, 'abc', 1), null);
+});
+
+test('a loaded file deeper than the module takes is refused before it is posted', async () => {
+  assert.equal(jsonDepth(1), 0);
+  assert.equal(jsonDepth([]), 1);
+  assert.equal(jsonDepth({ a: [[1]] }), 3);
+  const nest = (n) => `${'['.repeat(n)}1${']'.repeat(n)}`;
+  // The CLI's rule: 64 levels in all, the file's own object the first.
+  const file = (name, text) => ({ name, text: async () => text });
+  const ok = await readConfigFile(file('ok.json', `{"a":${nest(MAX_DEPTH - 1)}}`));
+  assert.ok(ok.config, ok.error);
+  const deep = await readConfigFile(file('deep.json', `{"a":${nest(MAX_DEPTH)}}`));
+  assert.match(deep.error, /^deep\.json is nested deeper than 64 levels/);
+  // 100,000 levels: walked without recursion (or refused by the parser itself), never thrown.
+  const huge = await readConfigFile(file('huge.json', `{"a":${nest(100000)}}`));
+  assert.match(huge.error, /^huge\.json is nested (deeper than 64 levels|too deeply)/);
+  assert.equal(jsonDepth(JSON.parse(nest(100000)), 64), 65, 'given up past the limit');
 });

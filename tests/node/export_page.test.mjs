@@ -78,7 +78,24 @@ test('a configuration file loads, and a bad one is refused by name with the sett
   writeFileSync(join(dir, 'vss.json'), JSON.stringify({ lab: 'vss' }));
   await page.setInputFiles('#import-file', join(dir, 'vss.json'));
   await page.waitForFunction(() => /vss\.json holds a vss configuration, not one of the tracking lab/.test(document.querySelector('#config-error').textContent));
+  writeFileSync(join(dir, 'abs.json'), JSON.stringify({ lab: 'abs' }));
+  await page.setInputFiles('#import-file', join(dir, 'abs.json'));
+  await page.waitForFunction(() => /abs\.json holds an abs configuration, not one of the tracking lab/.test(document.querySelector('#config-error').textContent));
   assert.equal(new URL(page.url()).searchParams.get('controller.mu'), '123');
+  // Issue 25, item 4: a file nested 100,000 deep is refused by name on the main thread,
+  // before anything is posted (the structured clone of postMessage recursed and stopped the
+  // page); the settings stay and the page runs on.
+  const deep = `{"lab":"tracking","controller":{"mu":${'['.repeat(100000)}1${']'.repeat(100000)}}}`;
+  writeFileSync(join(dir, 'deep.json'), deep);
+  await page.setInputFiles('#import-file', join(dir, 'deep.json'));
+  await page.waitForFunction(() => /deep\.json is nested (deeper than 64 levels|too deeply)/.test(document.querySelector('#config-error').textContent));
+  assert.equal(await page.inputValue('.field[data-path="controller.mu"] input'), '123');
+  await page.fill('.field[data-path="controller.mu"] input', '124');
+  await page.press('.field[data-path="controller.mu"] input', 'Enter');
+  await page.waitForFunction(() => new URL(location.href).searchParams.get('controller.mu') === '124');
+  await page.click('#instant');
+  await waitDone(page);
+  assert.doesNotMatch(await page.textContent('body'), /The page stopped/);
   assert.deepEqual(errors, []);
   await page.close();
 });
