@@ -24,6 +24,13 @@ if [ ! -f node_modules/.package-lock.json ] || [ package-lock.json -nt node_modu
   npm ci --no-audit --no-fund
 fi
 
+# The cluster recipes of docs/scaling.md run in the tests: Dask on a local cluster.
+if ! .venv-scaling/bin/python -c "import dask.bag, distributed" 2>/dev/null; then
+  echo "setup: installing dask and distributed into .venv-scaling (scripts/scaling-requirements.txt)"
+  python3 -m venv .venv-scaling
+  .venv-scaling/bin/pip install -q -r scripts/scaling-requirements.txt
+fi
+
 if [ "${1:-}" = "--browser" ]; then
   if ! command -v chromium >/dev/null || ! command -v chromedriver >/dev/null; then
     echo "setup: installing Debian's chromium and chromium-driver"
