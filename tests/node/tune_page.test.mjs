@@ -131,3 +131,20 @@ test('the ABS tab tunes the fuzzy scaling gains of the report', async () => {
   assert.deepEqual(errors, []);
   await page.close();
 });
+
+test('the Tune panel runs at most one worker a core, and says so when asked for more', async () => {
+  const { page, errors } = await open(run.browser, `${run.url}?lab=tracking&preset=example1`);
+  await page.click('#tune > summary');
+  const cores = await page.evaluate(() => navigator.hardwareConcurrency);
+  assert.equal(Number(await page.getAttribute('#tune-workers', 'max')), cores);
+  assert.equal(Number(await page.inputValue('#tune-workers')), cores);
+  await page.fill('#tune-workers', '32');
+  await page.click('#tune-start');
+  assert.match(await page.textContent('#tune-status'), new RegExp(`^Starting ${cores} workers \\(asked 32; the browser reports ${cores} cores`));
+  assert.equal(Number(await page.inputValue('#tune-workers')), cores);
+  await page.waitForFunction(() => Number(document.querySelector('#tune').dataset.generations) >= 1, null, { timeout: 60000 });
+  await page.click('#tune-start'); // Cancel
+  assert.equal(await page.getAttribute('#tune', 'data-state'), 'cancelled');
+  assert.deepEqual(errors, []);
+  await page.close();
+});
