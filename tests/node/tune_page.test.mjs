@@ -140,7 +140,7 @@ test('the Tune panel runs at most one worker a core, and says so when asked for 
   assert.equal(Number(await page.inputValue('#tune-workers')), cores);
   await page.fill('#tune-workers', '32');
   await page.click('#tune-start');
-  assert.match(await page.textContent('#tune-status'), new RegExp(`^Starting ${cores} workers \\(asked 32; the browser reports ${cores} cores`));
+  assert.equal(await page.textContent('#tune-workers-note'), `${cores}, not 32: the browser reports ${cores} cores, and more workers would only share them`);
   assert.equal(Number(await page.inputValue('#tune-workers')), cores);
   await page.waitForFunction(() => Number(document.querySelector('#tune').dataset.generations) >= 1, null, { timeout: 60000 });
   await page.click('#tune-start'); // Cancel

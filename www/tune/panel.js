@@ -35,6 +35,7 @@ export function mountTunePanel(host, { controller, engine, specs, fields }) {
   // At most one worker a core: more would only share the cores and cost each a wasm module.
   const cores = poolSize();
   const workersInput = el('input', { id: 'tune-workers', type: 'number', min: 1, max: cores, step: 1, value: String(cores) });
+  const workersNote = el('span', { id: 'tune-workers-note', className: 'hint', role: 'status' });
   const startBtn = el('button', { id: 'tune-start', type: 'button', textContent: 'Start tuning' });
   const applyBtn = el('button', { id: 'tune-apply', type: 'button', textContent: 'Apply the best', disabled: true });
   const bar = el('progress', { id: 'tune-progress', max: 1, value: 0 });
@@ -48,7 +49,7 @@ export function mountTunePanel(host, { controller, engine, specs, fields }) {
     el('p', { className: 'hint', textContent: 'Pick the genes and their bounds, the cost and the algorithm\'s settings; the evaluations run in parallel workers, so the page stays live. "Apply the best" loads the best genes into the lab.' }),
     el('div', { className: 'tune-top' },
       el('label', {}, 'Spec ', specSelect), el('label', {}, 'Base ', baseSelect),
-      el('label', { title: `parallel workers, at most one a core (the browser reports ${cores})` }, 'Workers ', workersInput),
+      el('label', { title: `parallel workers, at most one a core (the browser reports ${cores})` }, 'Workers ', workersInput), workersNote,
       startBtn, applyBtn, bar),
     error,
     el('div', { className: 'tune-body' }, formHost, el('div', { className: 'tune-out' }, chartHost, status, best)));
@@ -128,9 +129,10 @@ export function mountTunePanel(host, { controller, engine, specs, fields }) {
     const asked = poolSize(workersInput.value);
     const workers = Math.min(asked, cores);
     workersInput.value = String(workers);
-    status.textContent = asked > workers
-      ? `Starting ${workers} workers (asked ${asked}; the browser reports ${cores} cores, and more workers would only share them)…`
-      : `Starting ${workers} workers…`;
+    workersNote.textContent = asked > workers
+      ? `${workers}, not ${asked}: the browser reports ${cores} cores, and more workers would only share them`
+      : '';
+    status.textContent = `Starting ${workers} workers…`;
     const generations = spec.generations + 1;
     let told = 0;
     rate = 0;
