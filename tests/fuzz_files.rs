@@ -4,6 +4,9 @@
 //! binary itself. Whatever a file holds, the answer is a named error or a run, never a panic.
 //! The counts are in docs/testing.md.
 
+mod common;
+
+use common::paths;
 use std::process::Command;
 
 use proptest::prelude::*;
@@ -91,27 +94,6 @@ fn value() -> impl Strategy<Value = Value> {
     ]
 }
 
-/// Every path of `v` (leaves and inner nodes).
-fn paths(v: &Value, prefix: &str, out: &mut Vec<String>) {
-    let mut visit = |k: String, x: &Value| {
-        let p = if prefix.is_empty() {
-            k
-        } else {
-            format!("{prefix}.{k}")
-        };
-        out.push(p.clone());
-        paths(x, &p, out);
-    };
-    match v {
-        Value::Object(m) => m.iter().for_each(|(k, x)| visit(k.clone(), x)),
-        Value::Array(a) => a
-            .iter()
-            .enumerate()
-            .for_each(|(i, x)| visit(i.to_string(), x)),
-        _ => {}
-    }
-}
-
 /// `v` with up to three fields replaced.
 fn value_edits(mut v: Value, edits: &[(prop::sample::Index, Value)]) -> Value {
     for (i, x) in edits {
@@ -137,9 +119,7 @@ fn lesson_texts() -> Vec<&'static str> {
 fn spec_texts() -> Vec<String> {
     smclab::tune::builtin::NAMES
         .iter()
-        .map(|n| {
-            serde_json::to_string_pretty(&smclab::tune::builtin::find(n).unwrap()).unwrap()
-        })
+        .map(|n| serde_json::to_string_pretty(&smclab::tune::builtin::find(n).unwrap()).unwrap())
         .collect()
 }
 

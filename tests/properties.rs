@@ -3,6 +3,9 @@
 //! panic. CI tries a fixed number of cases with a fixed seed ([`CASES`] per property); the
 //! wasm API gets the same treatment in tests/wasm_api.rs.
 
+mod common;
+
+use common::paths;
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed};
 use serde_json::{json, Value};
@@ -42,27 +45,6 @@ const PRESETS: [&str; 15] = [
     "vss-unstable3-sat",
     "vss-dc-motor-gao",
 ];
-
-/// Every path of `v`, leaves and inner nodes.
-fn paths(v: &Value, prefix: &str, out: &mut Vec<String>) {
-    let mut visit = |k: String, x: &Value| {
-        let p = if prefix.is_empty() {
-            k
-        } else {
-            format!("{prefix}.{k}")
-        };
-        out.push(p.clone());
-        paths(x, &p, out);
-    };
-    match v {
-        Value::Object(m) => m.iter().for_each(|(k, x)| visit(k.clone(), x)),
-        Value::Array(a) => a
-            .iter()
-            .enumerate()
-            .for_each(|(i, x)| visit(i.to_string(), x)),
-        _ => {}
-    }
-}
 
 /// Numbers a person or a crafted link might type.
 fn number() -> impl Strategy<Value = Value> {

@@ -147,3 +147,25 @@ pub fn preset_names(lab: &str) -> Vec<String> {
         .map(|p| p.name)
         .collect()
 }
+
+/// Every dotted path of `v`, leaves and inner nodes (the property tests' edit targets).
+pub fn paths(v: &serde_json::Value, prefix: &str, out: &mut Vec<String>) {
+    use serde_json::Value;
+    let mut visit = |k: String, x: &Value| {
+        let p = if prefix.is_empty() {
+            k
+        } else {
+            format!("{prefix}.{k}")
+        };
+        out.push(p.clone());
+        paths(x, &p, out);
+    };
+    match v {
+        Value::Object(m) => m.iter().for_each(|(k, x)| visit(k.clone(), x)),
+        Value::Array(a) => a
+            .iter()
+            .enumerate()
+            .for_each(|(i, x)| visit(i.to_string(), x)),
+        _ => {}
+    }
+}

@@ -309,12 +309,7 @@ mod tests {
     fn the_fit_method_steers_to_an_off_catalogue_optimum() {
         // The road outside the catalogue: optimum slip 0.275.
         let c = [0.9, 12.0, 0.4];
-        let inner = SlidingModeAbs {
-            target: 0.15,
-            target_rate: 0.0,
-            gain: 40.0,
-            boundary: 0.05,
-        };
+        let inner = inner_law();
         let mut id =
             SurfaceId::new(InnerLaw::SlidingMode(inner), 0.2, 0.02).with_fit(0.05, 4.0, 0.2, true);
         let mut m = wheel(20.0, 0.15);
@@ -338,12 +333,7 @@ mod tests {
     fn on_a_catalogue_road_the_fit_leaves_the_steering_to_the_table() {
         // Samples from the snow table itself: no Burckhardt curve fits them better than the
         // table, so the table's peak steers, without a dither.
-        let inner = SlidingModeAbs {
-            target: 0.15,
-            target_rate: 0.0,
-            gain: 40.0,
-            boundary: 0.05,
-        };
+        let inner = inner_law();
         let mut id =
             SurfaceId::new(InnerLaw::SlidingMode(inner), 0.2, 0.02).with_fit(0.05, 4.0, 1.0, true);
         let snow = FrictionTable::builtin(5);
