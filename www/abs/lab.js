@@ -161,8 +161,11 @@ export const absLab = {
           row.append(el('td', { className: 'value speed-error', textContent: e === null || e === undefined ? '—' : `${fmt(e, 3)} m/s` }));
         }
         if (fitted) {
-          const slips = (s.wheels ?? []).map((w) => w.fitted_optimum_slip).filter((v) => v !== null && v !== undefined);
-          row.append(el('td', { className: 'value fitted-optimum', textContent: slips.length ? slips.map((v) => fmt(v, 3)).join(' / ') : '—' }));
+          // Each wheel's fitted optimum, and the built-in surface when its table steered
+          // instead (identification by fit hands over to the catalogue it cannot beat).
+          const slips = (s.wheels ?? []).filter((w) => w.fitted_optimum_slip !== null && w.fitted_optimum_slip !== undefined)
+            .map((w) => `${fmt(w.fitted_optimum_slip, 3)}${w.fit_steers === false && w.identified_surface ? ` (${w.identified_surface} steers)` : ''}`);
+          row.append(el('td', { className: 'value fitted-optimum', textContent: slips.length ? slips.join(' / ') : '—' }));
         }
         if (held) {
           const since = holdSince(s);
