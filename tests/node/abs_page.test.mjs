@@ -97,6 +97,8 @@ test('identification by fit draws the fitted curve over the true one', async () 
   // The summary table lists the fitted optimum slip (dry asphalt's optimum is near 0.17).
   const optimum = parseFloat(await page.textContent('#summary td.fitted-optimum'));
   assert.ok(optimum > 0.1 && optimum < 0.25, String(optimum));
+  // On dry asphalt, a catalogue road, the fit leaves the steering to the table and says so.
+  assert.match(await page.textContent('#summary td.fitted-optimum'), /\(asphalt_dry steers\)/);
   assert.deepEqual(errors, []);
   await page.close();
 });
