@@ -5,14 +5,12 @@
 //! `Error`s whose message names the field, the value and the rule, with the field's path in
 //! their `field` property. Nothing here panics on bad input.
 
-use js_sys::{Float64Array, Object, Reflect};
+use js_sys::{Float64Array, Reflect};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-use crate::abs::{AbsConfig, AbsSim};
 use crate::error::ConfigError;
 use crate::shell::{json_in, LabConfig, LabRun};
-use crate::tracking::TrackingSim;
 
 /// Installs a panic hook that writes the panic message to the console, so a bug shows up as
 /// a readable message (the page shows it too) instead of a bare `unreachable`.
@@ -224,34 +222,6 @@ pub fn validate(config: JsValue) -> Result<(), JsValue> {
     parse(config)?.validate().map_err(error)
 }
 
-fn parse_abs(config: JsValue) -> Result<AbsConfig, JsValue> {
-    match parse(config)? {
-        LabConfig::Abs(c) => Ok(c),
-        _ => Err(plain("lab must be \"abs\" for this function")),
-    }
-}
-
-/// ABS lab: the stopping distance (m, NaN when not stopped) for each brake delay (s). The
-/// work cap: `delays.length * t_max / dt` at most 5e7 integration steps, else an error.
-#[wasm_bindgen(js_name = absDelaySweep)]
-pub fn abs_delay_sweep(config: JsValue, delays: JsValue) -> Result<Float64Array, JsValue> {
-    let delays = numbers(&delays, "delays")?;
-    let c = parse_abs(config)?;
-    crate::abs::sweep::delay_sweep(&c, &delays)
-        .map(|d| copy(&d))
-        .map_err(error)
-}
-
-/// ABS lab: the road's segments with their friction tables and the ideal distance:
-/// `{segments: [{from_m, name, slip, mu, peak_slip, peak_mu}], ideal_distance_m}`.
-#[wasm_bindgen(js_name = absRoad)]
-pub fn abs_road(config: JsValue) -> Result<JsValue, JsValue> {
-    let c = parse_abs(config)?;
-    let model = c.build().map_err(error)?;
-    let sim = AbsSim::from_model(model);
-    to_js(&crate::shell::Lab::info(&sim))
-}
-
 /// A run of any lab, stepped from JS.
 #[wasm_bindgen]
 pub struct Simulation {
@@ -389,60 +359,6 @@ impl Simulation {
     /// What does not change during the run (the ABS lab's road and ideal distance), or null.
     pub fn info(&self) -> Result<JsValue, JsValue> {
         to_js(&self.inner.info())
-    }
-
-    /// ABS lab: the position (m) and speed (m/s) now, `[x, v]`; empty for other labs.
-    #[wasm_bindgen(js_name = positionSpeed)]
-    pub fn position_speed(&self) -> Float64Array {
-        match self.inner.downcast_ref::<AbsSim>() {
-            Some(s) => {
-                let (x, v) = s.position_speed();
-                copy(&[x, v])
-            }
-            None => copy(&[]),
-        }
-    }
-
-    /// The current `theta_f` (empty unless a tracking run adapts it).
-    #[wasm_bindgen(js_name = thetaF)]
-    pub fn theta_f(&self) -> Float64Array {
-        copy(
-            self.inner
-                .downcast_ref::<TrackingSim>()
-                .map_or(&[], |s| s.theta_f()),
-        )
-    }
-
-    /// The current `theta_g` (empty unless controller II).
-    #[wasm_bindgen(js_name = thetaG)]
-    pub fn theta_g(&self) -> Float64Array {
-        copy(
-            self.inner
-                .downcast_ref::<TrackingSim>()
-                .map_or(&[], |s| s.theta_g()),
-        )
-    }
-
-    /// The true `f`, `g` and their fuzzy estimates along `x'` at the current `x`:
-    /// `{x, xDot, fTrue, fHat, gTrue, gHat}` with `Float64Array` fields.
-    #[wasm_bindgen(js_name = learnedCurve)]
-    pub fn learned_curve(&mut self, points: usize) -> Result<Object, JsValue> {
-        let Some(sim) = self.inner.downcast_mut::<TrackingSim>() else {
-            return Err(plain("learnedCurve is for the tracking lab"));
-        };
-        let c = sim.learned_curve(points);
-        let o = Object::new();
-        for (k, v) in [
-            ("xDot", &c.x_dot),
-            ("fTrue", &c.f_true),
-            ("fHat", &c.f_hat),
-            ("gTrue", &c.g_true),
-            ("gHat", &c.g_hat),
-        ] {
-            Reflect::set(&o, &JsValue::from_str(k), &copy(v).into())?;
-        }
-        Reflect::set(&o, &"x".into(), &JsValue::from_f64(c.x))?;
-        Ok(o)
     }
 }
 

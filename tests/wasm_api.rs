@@ -7,8 +7,7 @@ mod common;
 use common::max_rel_diff;
 use serde::Serialize;
 use smclab::wasm::{
-    abs_delay_sweep, check_goal, lessons, presets, read_lesson, schema, tuning_specs, validate,
-    Simulation, Tuner,
+    check_goal, lessons, presets, read_lesson, schema, tuning_specs, validate, Simulation, Tuner,
 };
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::wasm_bindgen_test;
@@ -90,8 +89,10 @@ fn abs_preset_through_wasm_matches_the_native_golden_summary() {
         serde_json::from_str(include_str!("golden/abs-dry-smc.summary.json")).unwrap();
     let d = max_rel_diff(&got, &want);
     assert!(d < 1e-9, "relative difference {d}: {got}");
-    let xv = sim.position_speed();
-    assert!((xv.get_index(0) - got["stopping_distance_m"].as_f64().unwrap()).abs() < 1e-12);
+    // The generic snapshot carries the car's position: at the stop, the stopping distance.
+    let snap: serde_json::Value = serde_wasm_bindgen::from_value(sim.snapshot().unwrap()).unwrap();
+    let x = snap["x"].as_f64().unwrap_or_else(|| panic!("{snap}"));
+    assert!((x - got["stopping_distance_m"].as_f64().unwrap()).abs() < 1e-12);
     let e = Simulation::new(config_js(
         "abs-dry-smc",
         &[("road.0.surface", "gravel".into())],
@@ -175,7 +176,9 @@ fn advance_steps_in_real_time_slices_and_columns_copy_out() {
     assert!((t.get_index(0) - 10.0 * 50.0 * 2e-5).abs() < 1e-12);
     sim.run();
     assert!(sim.finished());
-    assert_eq!(sim.theta_g().length(), 12);
+    // θ_g is in the trace, one column a rule (12 for example2).
+    let theta_g = sim.columns().iter().filter(|c| c.starts_with("theta_g")).count();
+    assert_eq!(theta_g, 12);
 }
 
 #[wasm_bindgen_test]
@@ -284,15 +287,17 @@ fn nan_is_refused_by_name() {
     assert_eq!(field(&e), "brake.rate_limit.0");
 }
 
-/// Issue 9, item 8: the delay sweep of a car that never stops is refused by the work cap.
+/// Issue 9, item 8: a run of a car that never stops is refused by the work cap (the delay
+/// sweep is a sweep of such runs, each refused the same way; issue 26 dropped the module's own
+/// `absDelaySweep`).
 #[wasm_bindgen_test]
-fn the_delay_sweep_has_a_work_cap() {
+fn a_run_past_the_work_cap_is_refused() {
     let cfg = config_js(
         "abs-dry-smc",
-        &[("driver.pressure", 0.0.into()), ("t_max", 5000.0.into())],
+        &[("driver.pressure", 0.0.into()), ("t_max", 6000.0.into())],
     );
-    let e = abs_delay_sweep(cfg, js_array(&[0.0, 0.01])).expect_err("refused");
-    assert_eq!(field(&e), "delays");
+    let e = Simulation::new(cfg).err().expect("refused");
+    assert_eq!(field(&e), "t_max");
 }
 
 /// The form schema comes from Rust, with the lock threshold in the ABS summary.

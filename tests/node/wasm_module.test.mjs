@@ -37,9 +37,11 @@ test('arguments of the wrong type are named errors, never a trap', () => {
   assert.throws(() => smc.schema(5), /got number/);
   assert.equal(smc.schema().length, 3);
   assert.equal(smc.schema('abs').lab, 'abs');
-  const abs = preset('abs-dry-smc');
-  assert.throws(() => smc.absDelaySweep(abs, {}), /delays must be an array of numbers, got object/);
-  assert.throws(() => smc.absDelaySweep(abs, [0.01, 'x']), /delays must be an array of numbers, got string at index 1/);
+  const tuner = new smc.Tuner(smc.tuningSpecs()['tune-sphere-4d']);
+  assert.throws(() => tuner.cost({}), /unit must be an array of numbers, got object/);
+  assert.throws(() => tuner.cost([0.5, 'x', 0.5, 0.5]), /unit must be an array of numbers, got string at index 1/);
+  assert.throws(() => tuner.tell([1, 2]), /costs must hold one cost for each of the 40 individuals asked, got 2/);
+  assert.equal(tuner.cost([0.5, 0.5, 0.5, 0.5]), 0);
   const lesson = smc.lessons().find((l) => l.id === 'vss-gao-band');
   const sim = new smc.Simulation(preset('vss-double-integrator-gao'));
   sim.run();
@@ -50,7 +52,7 @@ test('arguments of the wrong type are named errors, never a trap', () => {
 test('a road of 10^6 segments is refused before it is read', () => {
   const abs = preset('abs-dry-smc');
   const road = new Array(1_000_000).fill(abs.road[0]);
-  for (const call of [() => new smc.Simulation({ ...abs, road }), () => smc.validate({ ...abs, road }), () => smc.absRoad({ ...abs, road })]) {
+  for (const call of [() => new smc.Simulation({ ...abs, road }), () => smc.validate({ ...abs, road })]) {
     assert.throws(call, /road must list 1 to 1000 segments, got 1000000/);
   }
   // A road whose length getter throws is named too.
