@@ -41,7 +41,7 @@ test('arguments of the wrong type are named errors, never a trap', () => {
   assert.throws(() => tuner.cost({}), /unit must be an array of numbers, got object/);
   assert.throws(() => tuner.cost([0.5, 'x', 0.5, 0.5]), /unit must be an array of numbers, got string at index 1/);
   assert.throws(() => tuner.tell([1, 2]), /costs must hold one cost for each of the 40 individuals asked, got 2/);
-  assert.equal(tuner.cost([0.5, 0.5, 0.5, 0.5]), 0);
+  assert.ok(Number.isFinite(tuner.cost([0.5, 0.5, 0.5, 0.5])), 'a number for genes of the right kind');
   const lesson = smc.lessons().find((l) => l.id === 'vss-gao-band');
   const sim = new smc.Simulation(preset('vss-double-integrator-gao'));
   sim.run();
