@@ -177,7 +177,11 @@ fn advance_steps_in_real_time_slices_and_columns_copy_out() {
     sim.run();
     assert!(sim.finished());
     // θ_g is in the trace, one column a rule (12 for example2).
-    let theta_g = sim.columns().iter().filter(|c| c.starts_with("theta_g")).count();
+    let theta_g = sim
+        .columns()
+        .iter()
+        .filter(|c| c.starts_with("theta_g"))
+        .count();
     assert_eq!(theta_g, 12);
 }
 
