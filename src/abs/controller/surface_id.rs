@@ -333,30 +333,26 @@ mod tests {
     fn on_a_catalogue_road_the_fit_leaves_the_steering_to_the_table() {
         // Samples from the snow table itself: no Burckhardt curve fits them better than the
         // table, so the table's peak steers, without a dither.
-        let inner = inner_law();
-        let mut id =
-            SurfaceId::new(InnerLaw::SlidingMode(inner), 0.2, 0.02).with_fit(0.05, 4.0, 1.0, true);
         let snow = FrictionTable::builtin(5);
-        let mut m = wheel(20.0, 0.05);
-        m.omega_dot = 0.0;
-        for k in 0..400 {
-            m.t = k as f64 * 1e-3;
-            m.slip = 0.03 + 0.0015 * (k % 100) as f64;
-            m.pressure = snow.mu(m.slip) * m.normal_load * m.radius / m.gain;
-            id.observe(&m);
-        }
+        let fed = |select: bool| {
+            let mut id = SurfaceId::new(InnerLaw::SlidingMode(inner_law()), 0.2, 0.02)
+                .with_fit(0.05, 4.0, 1.0, select);
+            let mut m = wheel(20.0, 0.05);
+            m.omega_dot = 0.0;
+            for k in 0..400 {
+                m.t = k as f64 * 1e-3;
+                m.slip = 0.03 + 0.0015 * (k % 100) as f64;
+                m.pressure = snow.mu(m.slip) * m.normal_load * m.radius / m.gain;
+                id.observe(&m);
+            }
+            id
+        };
+        let id = fed(true);
         assert_eq!(id.fit_steers(), Some(false));
         assert_eq!(id.identified(), Some("snow"));
         assert_eq!(id.target_slip(), Some(snow.peak().0));
         // The fit alone steers whatever its misfit.
-        let mut alone = SurfaceId::new(InnerLaw::SlidingMode(inner_law()), 0.2, 0.02)
-            .with_fit(0.05, 4.0, 1.0, false);
-        for k in 0..400 {
-            m.t = k as f64 * 1e-3;
-            m.slip = 0.03 + 0.0015 * (k % 100) as f64;
-            m.pressure = snow.mu(m.slip) * m.normal_load * m.radius / m.gain;
-            alone.observe(&m);
-        }
+        let alone = fed(false);
         assert_eq!(alone.fit_steers(), Some(true));
         assert_eq!(alone.identified(), None);
     }
