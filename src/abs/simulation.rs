@@ -439,9 +439,9 @@ impl AbsSim {
             let law = &mut self.controllers[w];
             let m = match &mut self.predictors[w] {
                 Some(p) => {
-                    let believed = law.believed_mu(measured.slip).is_some();
-                    let curve = |s: f64| law.believed_mu(s).unwrap_or(0.0);
-                    p.predict_on(&measured, believed.then_some(&curve as &dyn Fn(f64) -> f64))
+                    let believed = law.believed_curve();
+                    let curve = believed.map(|c| move |s: f64| c.mu(s));
+                    p.predict_on(&measured, curve.as_ref().map(|f| f as &dyn Fn(f64) -> f64))
                 }
                 None => measured,
             };

@@ -14,7 +14,7 @@ pub use fuzzy::{FuzzyAbs, DEFAULT_TABLE};
 pub use optimum_search::OptimumSearch;
 pub use rule_based::{Phase, RuleBased};
 pub use sliding_mode::SlidingModeAbs;
-pub use surface_id::{InnerLaw, SurfaceId};
+pub use surface_id::{BelievedCurve, InnerLaw, SurfaceId};
 
 use super::brake::Command;
 
@@ -171,10 +171,10 @@ impl AbsController {
         }
     }
 
-    /// The friction the law believes the road gives at `slip`, when it has identified a curve.
-    pub fn believed_mu(&self, slip: f64) -> Option<f64> {
+    /// The friction curve the law believes the road has, when it has identified one.
+    pub fn believed_curve(&self) -> Option<BelievedCurve<'_>> {
         match self {
-            AbsController::SurfaceId(c) => c.believed_mu(slip),
+            AbsController::SurfaceId(c) => c.believed_curve(),
             _ => None,
         }
     }

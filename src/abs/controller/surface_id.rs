@@ -40,6 +40,25 @@ struct FitMethod {
 /// this share of the candidate's, and hands back once it is no better than the candidate.
 const FIT_MARGIN: f64 = 0.5;
 
+/// A friction curve a law believes, `mu(lambda)` ([`SurfaceId::believed_curve`]).
+#[derive(Clone, Copy, Debug)]
+pub enum BelievedCurve<'a> {
+    /// A fitted Burckhardt curve `[c1, c2, c3]`.
+    Burckhardt([f64; 3]),
+    /// A built-in surface's table.
+    Table(&'a FrictionTable),
+}
+
+impl BelievedCurve<'_> {
+    /// The friction at `slip`.
+    pub fn mu(&self, slip: f64) -> f64 {
+        match self {
+            BelievedCurve::Burckhardt(c) => crate::abs::friction::burckhardt(*c, slip),
+            BelievedCurve::Table(t) => t.mu(slip),
+        }
+    }
+}
+
 /// The slip law whose target the identification sets.
 #[derive(Clone, Debug)]
 pub enum InnerLaw {
@@ -183,20 +202,20 @@ impl SurfaceId {
         self.fit_steers() == Some(true)
     }
 
-    /// The friction curve the law believes, `mu(lambda)`: the fitted Burckhardt curve while
-    /// the fit steers, or the identified surface's table; before either, the candidate
-    /// surface that fits the samples best so far (None before any sample).
-    pub fn believed_mu(&self, slip: f64) -> Option<f64> {
+    /// The friction curve the law believes: the fitted Burckhardt curve while the fit steers,
+    /// or the identified surface's table; before either, the candidate surface that fits the
+    /// samples best so far (None before any sample). Resolved once, evaluated at many slips.
+    pub fn believed_curve(&self) -> Option<BelievedCurve<'_>> {
         if self.fit_chosen() {
             if let Some(c) = self.fit.as_ref().and_then(|f| f.curve.best()) {
-                return Some(crate::abs::friction::burckhardt(c.coefficients, slip));
+                return Some(BelievedCurve::Burckhardt(c.coefficients));
             }
         }
         let k = match (self.fit.is_none(), self.best) {
             (true, Some(b)) => b,
             _ => self.best_fitting()?.0,
         };
-        Some(self.candidates[k].mu(slip))
+        Some(BelievedCurve::Table(&self.candidates[k]))
     }
 
     /// The surface identified so far: the catalogue's choice, or with the (selecting) fit
@@ -224,7 +243,7 @@ impl SurfaceId {
 
     /// Takes in one sample; returns the identified surface's index (catalogue method). Either
     /// method keeps the candidates' misfits: the surface that fits best so far is the
-    /// prediction's curve until the method has chosen ([`Self::believed_mu`]).
+    /// prediction's curve until the method has chosen ([`Self::believed_curve`]).
     pub fn observe(&mut self, m: &Measurement) -> Option<usize> {
         let usable = m.slip >= self.min_slip && m.slip <= 0.95 && m.v >= 1.0;
         if usable {
