@@ -98,8 +98,12 @@ fn a_sweep_split_over_processes_and_merged_equals_one_process() {
     assert_eq!(merged, whole);
 }
 
-/// The batch's output, stderr and exit code for the raw bytes `input`.
-fn batch_raw(input: &[u8], args: &[&str]) -> (String, String, Option<i32>) {
+/// `smclab batch ARGS` started with every pipe, and a thread writing `input` to its stdin
+/// (so that a large input cannot block against a full stdout).
+fn spawn_batch(
+    input: Vec<u8>,
+    args: &[&str],
+) -> (std::process::Child, std::thread::JoinHandle<()>) {
     let mut child = Command::new(env!("CARGO_BIN_EXE_smclab"))
         .arg("batch")
         .args(args)
@@ -109,10 +113,15 @@ fn batch_raw(input: &[u8], args: &[&str]) -> (String, String, Option<i32>) {
         .spawn()
         .expect("starts");
     let mut stdin = child.stdin.take().unwrap();
-    let input = input.to_vec();
     let writer = std::thread::spawn(move || {
         let _ = stdin.write_all(&input);
     });
+    (child, writer)
+}
+
+/// The batch's output, stderr and exit code for the raw bytes `input`.
+fn batch_raw(input: &[u8], args: &[&str]) -> (String, String, Option<i32>) {
+    let (child, writer) = spawn_batch(input.to_vec(), args);
     let out = child.wait_with_output().unwrap();
     writer.join().unwrap();
     (
@@ -195,17 +204,7 @@ fn killed_after(
     signal: &str,
 ) -> (String, String, std::process::ExitStatus) {
     use std::io::Read;
-    let mut child = Command::new(env!("CARGO_BIN_EXE_smclab"))
-        .args(["batch", "--threads", "2"])
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("starts");
-    let mut stdin = child.stdin.take().unwrap();
-    let writer = std::thread::spawn(move || {
-        let _ = stdin.write_all(&input);
-    });
+    let (mut child, writer) = spawn_batch(input, &["--threads", "2"]);
     let mut stdout = child.stdout.take().unwrap();
     let mut out = Vec::new();
     let mut buf = [0u8; 4096];
