@@ -84,7 +84,7 @@ pub struct Field {
     #[serde(skip_serializing_if = "str::is_empty")]
     pub help: &'static str,
     /// True when a running simulation takes a change of it from its current state (see
-    /// [`crate::shell::live`]); a change of any other field restarts the run.
+    /// [`crate::lab::live`]); a change of any other field restarts the run.
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub live: bool,
 }

@@ -21,10 +21,12 @@
 //! decimated) -> summary metrics and an [`outcome::Outcome`].
 #![warn(missing_docs)]
 
+pub mod basis;
 pub mod error;
 pub mod form;
 pub mod fuzzy;
 pub mod integrator;
+pub mod lab;
 pub mod lesson;
 pub mod neural;
 pub mod outcome;

@@ -167,7 +167,8 @@ pub fn schema(lab: JsValue) -> Result<JsValue, JsValue> {
         None if lab.is_undefined() || lab.is_null() => None,
         None => {
             return Err(plain(&format!(
-                "lab must be one of tracking, abs, vss (or left out for every lab), got {}",
+                "lab must be one of {} (or left out for every lab), got {}",
+                crate::shell::schema::LABS.join(", "),
                 type_of(&lab)
             )))
         }
@@ -177,7 +178,8 @@ pub fn schema(lab: JsValue) -> Result<JsValue, JsValue> {
         Some(name) => match crate::shell::schema::lab(&name) {
             Some(s) => to_js(&s),
             None => Err(plain(&format!(
-                "lab must be one of tracking, abs, vss, got {}",
+                "lab must be one of {}, got {}",
+                crate::shell::schema::LABS.join(", "),
                 crate::error::cut(name, 40)
             ))),
         },
@@ -248,7 +250,10 @@ impl Simulation {
     /// disturbance, the reference: the schema's `live` fields); throws the named error, the
     /// run as it was, for a field that needs a restart or an invalid value.
     pub fn retune(&mut self, config: JsValue) -> Result<(), JsValue> {
-        self.inner.retune(&parse_plain(&config)?).map_err(error)
+        self.inner
+            .retune(&parse_plain(&config)?)
+            .map(|_| ())
+            .map_err(error)
     }
 
     /// Steps until simulated time has grown by `seconds` or the run ends; returns the steps.

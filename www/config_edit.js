@@ -53,3 +53,15 @@ export function fieldOfMessage(message, paths) {
   }
   return best;
 }
+
+/** The leaf paths at which `config` differs from `base`, with their values: objects are
+ * walked, arrays and scalars compared whole (the Rust twin is `lab::live::changed_paths`). */
+export function diffPaths(base, config, prefix = '', out = {}) {
+  for (const [k, v] of Object.entries(config ?? {})) {
+    const path = prefix ? `${prefix}.${k}` : k;
+    const b = base?.[k];
+    if (v && typeof v === 'object' && !Array.isArray(v) && b && typeof b === 'object' && !Array.isArray(b)) diffPaths(b, v, path, out);
+    else if (JSON.stringify(v) !== JSON.stringify(b)) out[path] = v;
+  }
+  return out;
+}

@@ -28,18 +28,6 @@ export function download(name, data, type = 'text/plain') {
 /** A file's name for the preset `preset` with extension `ext`. */
 export const fileName = (preset, ext) => `smclab-${String(preset).replace(/[^A-Za-z0-9_-]+/g, '-')}.${ext}`;
 
-/** The leaf paths at which `config` differs from `base`, with their values: objects are
- * walked, arrays and scalars compared whole. */
-export function diffPaths(base, config, prefix = '', out = {}) {
-  for (const [k, v] of Object.entries(config ?? {})) {
-    const path = prefix ? `${prefix}.${k}` : k;
-    const b = base?.[k];
-    if (v && typeof v === 'object' && !Array.isArray(v) && b && typeof b === 'object' && !Array.isArray(b)) diffPaths(b, v, path, out);
-    else if (JSON.stringify(v) !== JSON.stringify(b)) out[path] = v;
-  }
-  return out;
-}
-
 /** The deepest nesting of lists and objects the module takes, as the CLI
  * (`shell::json_in::MAX_DEPTH`). */
 export const MAX_DEPTH = 64;

@@ -3,8 +3,7 @@
 // -> validate -> run cycle through the simulation engine. A lab only declares its runs and
 // its views. No DOM here: the page passes a `view` of callbacks, so node tests drive it.
 
-import { applyOverrides, getPath, withPath } from './config_edit.js';
-import { diffPaths } from './export.js';
+import { applyOverrides, diffPaths, getPath, withPath } from './config_edit.js';
 import { formatState, readState } from './url_state.js';
 import { TraceBuffer } from './trace_buffer.js';
 import { copyBuffer, MAX_PINS, pinLabel, pinStyle } from './pins.js';

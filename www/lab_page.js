@@ -11,16 +11,6 @@ import { setIconLabel } from './icons.js';
 import { mountLessonPanel } from './lessons/panel.js';
 import { mountTheoryPanel } from './theory/panel.js';
 
-/** A number for the summary tables: integers as they are, others to `digits` figures. */
-export function fmt(v, digits = 4) {
-  if (v === null || v === undefined || Number.isNaN(v)) return '—';
-  // A vector (several inputs' σ) or a matrix, entry by entry.
-  if (Array.isArray(v)) return `[${v.map((x) => fmt(x, digits)).join(', ')}]`;
-  if (typeof v !== 'number') return String(v);
-  if (Number.isInteger(v)) return String(v);
-  return Math.abs(v) >= 1e4 || (Math.abs(v) < 1e-3 && v !== 0) ? v.toExponential(3) : v.toPrecision(digits);
-}
-
 /** A preset's human name: its description without the lab's prefix, capitalised. */
 export function humanName(p) {
   const text = String(p.description ?? p.name).replace(/^[A-Za-z ]+ lab(, |: )/, '');
@@ -276,7 +266,7 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {},
   pinList.setAttribute('aria-label', 'kept runs');
   // The theory of the lab, closed unless the link opens it.
   const theoryHost = el('div', { className: 'theory-host' });
-  theory = mountTheoryPanel(theoryHost, { lab: lab.name, panelHost, sideBox, open: controller.state.panels.theory,
+  theory = mountTheoryPanel(theoryHost, { content: lab.theory, panelHost, sideBox, open: controller.state.panels.theory,
     onToggle: (open) => { if (open !== controller.state.panels.theory) controller.setPanels({ theory: open }); } });
   results.prepend(viewError, lessonPanel.el, theoryHost, pinList);
   function renderPins(pins) {

@@ -10,11 +10,10 @@ import { createEngine } from './engine/client.js';
 import { makeChart } from './charts.js';
 import { mountLab } from './lab_page.js';
 import { formatState, readState } from './url_state.js';
-import { trackingLab } from './tracking/lab.js';
-import { absLab } from './abs/lab.js';
-import { vssLab } from './vss/lab.js';
+import * as labPages from './labs.js';
 
-const LABS = { tracking: trackingLab, abs: absLab, vss: vssLab };
+/** The page of each lab, by name. */
+const PAGES = Object.fromEntries(Object.values(labPages).map((p) => [p.name, p]));
 
 function showFatal(message) {
   const el = document.getElementById('fatal');
@@ -25,14 +24,31 @@ function showFatal(message) {
 window.addEventListener('error', (ev) => showFatal(`The page stopped: ${ev.message}. Reload the page to start again.`));
 window.addEventListener('unhandledrejection', (ev) => showFatal(`The page stopped: ${ev.reason}`));
 
+/** The lab tabs, one per lab of the module (its schema's title), the lab on the page marked. */
+function drawTabs(schema, lab) {
+  const nav = document.querySelector('nav.tabs');
+  nav.replaceChildren(...schema.map((s) => {
+    const a = document.createElement('a');
+    a.href = `?lab=${s.lab}`;
+    a.className = `tab${s.lab === lab ? ' active' : ''}`;
+    a.dataset.lab = s.lab;
+    a.textContent = s.title;
+    if (s.lab === lab) a.setAttribute('aria-current', 'page');
+    return a;
+  }));
+}
+
 async function boot() {
-  const { lab, embed } = readState(window.location.search);
+  const { embed } = readState(window.location.search);
   document.body.classList.toggle('embed', embed);
-  for (const tab of document.querySelectorAll('.tab')) tab.classList.toggle('active', tab.dataset.lab === lab);
   const bytes = await (await fetch(wasmUrl)).arrayBuffer();
   const module = await WebAssembly.compile(bytes);
   const engine = createEngine({ module, createWorker: () => new SimWorker({ name: 'smclab' }) });
   const { presets, schema, tuningSpecs, lessons } = await engine.ready;
+  // The labs are the module's; a link to no such lab opens the first.
+  const { lab } = readState(window.location.search, null, schema.map((s) => s.lab));
+  drawTabs(schema, lab);
+  if (!PAGES[lab]) throw new Error(`the module has a lab "${lab}" for which the page has no view (www/labs.js lists the pages)`);
   // A link to another lab's lesson opens that lab.
   const wanted = readState(window.location.search).lesson;
   const lesson = wanted && lessons.find((l) => l.id === wanted.id);
@@ -51,7 +67,7 @@ async function boot() {
   const app = document.getElementById('app');
   app.replaceChildren();
   // For tests and embedding pages: the lab's controller, the engine, and the chart maker.
-  window.smclab = { controller: mountLab(app, { lab: LABS[lab], engine, presets, schema, tuningSpecs, lessons }), engine, makeChart };
+  window.smclab = { controller: mountLab(app, { lab: PAGES[lab], engine, presets, schema, tuningSpecs, lessons }), engine, makeChart };
 }
 
 boot().catch((e) => showFatal(`The simulator could not start: ${e.message ?? e}`));

@@ -6,7 +6,6 @@
 import { FORBIDDEN_KEYS } from './config_edit.js';
 
 const RESERVED = new Set(['lab', 'preset', 'embed', 'lanes', 'speed', 'present', 'panel', 'tune', 'lesson', 'step', 'theory']);
-export const LABS = ['tracking', 'abs', 'vss'];
 
 /** Longest value a link may carry for one field, characters. */
 export const MAX_VALUE_CHARS = 4000;
@@ -41,10 +40,14 @@ export function knownPath(path, fields) {
  * query string (`panels`: `{params, tune, theory}`, the open state of the parameter panel, the
  * Tune panel and the theory panel). With
  * `fields` (the schema's fields of the lab on the page), paths it does not know are left
- * out and listed in `refused`. */
-export function readState(search, fields = null) {
+ * out and listed in `refused`. With `labs` (the module's lab names, the first the default), a
+ * lab it does not name opens the first; without, `lab` is the link's when it is shaped as a
+ * name, else null. */
+export function readState(search, fields = null, labs = null) {
   const params = new URLSearchParams(search);
-  const lab = LABS.includes(params.get('lab')) ? params.get('lab') : 'tracking';
+  const asked = params.get('lab');
+  const named = asked && /^[a-z][a-z0-9_]{0,31}$/.test(asked) ? asked : null;
+  const lab = labs ? (labs.includes(named) ? named : labs[0]) : named;
   const overrides = {};
   const refused = [];
   let count = 0;

@@ -4,11 +4,13 @@
 
 pub mod anticipating_start;
 pub mod brake;
+pub mod catalogue;
 pub mod config;
 pub mod controller;
 pub mod controller_config;
 pub mod curve_fit;
 pub mod friction;
+pub mod lab;
 pub mod low_speed_hold;
 pub mod model_error;
 pub mod predictor;
@@ -23,5 +25,6 @@ pub mod table;
 pub mod vehicle;
 
 pub use config::AbsConfig;
+pub use lab::AbsLab;
 pub use simulation::AbsSim;
 pub use summary::AbsSummary;

@@ -203,7 +203,8 @@ fn run(command: Command) -> Result<u8, Failure> {
                 if schema::lab(l).is_none() {
                     return Err(Failure(
                         format!(
-                            "--lab must be one of tracking, abs, vss, got `{}`",
+                            "--lab must be one of {}, got `{}`",
+                            schema::LABS.join(", "),
                             cut(l.clone(), 40)
                         ),
                         2,
@@ -228,7 +229,8 @@ fn run(command: Command) -> Result<u8, Failure> {
                 None => {
                     return Err(Failure(
                         format!(
-                            "the lab must be one of tracking, abs, vss, got `{}`",
+                            "the lab must be one of {}, got `{}`",
+                            schema::LABS.join(", "),
                             cut(name, 40)
                         ),
                         2,

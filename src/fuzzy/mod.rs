@@ -1,20 +1,15 @@
-//! Fuzzy logic systems: membership functions, partitions, the rule grid and its regressor.
+//! Fuzzy logic systems: membership functions, partitions and the rule grid, firing into the
+//! shared regressor of [`crate::basis`].
 
-pub mod block;
 pub mod config;
-pub mod firing;
 pub mod membership;
 pub mod partition;
-pub mod regressor;
 pub mod system;
 
-pub use block::Block2;
 pub use config::{FuzzyConfig, InputConfig};
-pub use firing::Firing;
 pub use membership::Membership;
 pub use partition::Partition;
-pub use regressor::Regressor;
-pub use system::{FuzzySystem, NoRuleFires};
+pub use system::FuzzySystem;
 
 /// The sets of the report's Examples 1 and 2: `x` with N, P (shoulder triangles at -1.5,
 /// 1.5) and `x'` with LN .. LP (centres -20, -5, -0.5, 0.5, 5, 20), for the tests.

@@ -1,21 +1,11 @@
 //! Fuzzy logic system with product inference and the center-average defuzzifier, (11)-(13).
 
-use super::block::Block2;
-use super::firing::Firing;
 use super::partition::{fire_shoulder_triangle, Partition};
-use super::regressor::Regressor;
+use crate::basis::Regressor;
+use crate::basis::{Block2, Firing, NoRuleFires};
 
 /// Most inputs a fuzzy system may have (the rule grid grows as the product of set counts).
 pub const MAX_INPUTS: usize = 4;
-
-/// Error raised when no rule fires at a point (outside every set's support).
-#[derive(Clone, Debug, PartialEq)]
-pub struct NoRuleFires {
-    /// Index of the input none of whose sets fires.
-    pub input: usize,
-    /// The value of that input.
-    pub value: f64,
-}
 
 /// A fuzzy logic system on the full rule grid of its input partitions.
 ///
@@ -318,5 +308,43 @@ mod tests {
                 value: 3.0
             })
         );
+    }
+
+    /// The Example sets, as shoulder-triangle partitions or as explicit sets.
+    fn partitions(shoulder: bool) -> Vec<Partition> {
+        let mut p = crate::fuzzy::example_partitions();
+        if !shoulder {
+            for input in &mut p {
+                input.centres = None;
+            }
+        }
+        p
+    }
+
+    #[test]
+    fn the_block_is_the_normalised_product_rule() {
+        let mut fast = FuzzySystem::new(partitions(true));
+        let mut generic = FuzzySystem::new(partitions(false));
+        let (mut a, mut b) = (fast.regressor(), generic.regressor());
+        for i in 0..=80 {
+            for k in 0..=240 {
+                let v = [-2.0 + 0.05 * i as f64, -30.0 + 0.25 * k as f64];
+                let Firing::Block(block) = fast.fire(&v, &mut a).unwrap() else {
+                    panic!("two shoulder-triangle inputs fire as a block");
+                };
+                let Firing::Sparse(xi) = generic.fire(&v, &mut b).unwrap() else {
+                    panic!("explicit sets fire through the regressor");
+                };
+                // The block's positive entries are the generic rules, to a rounding.
+                let firing: Vec<_> = block.pairs().into_iter().filter(|p| p.1 > 0.0).collect();
+                assert_eq!(firing.len(), xi.firing_count(), "at {v:?}");
+                for ((r, w), (rg, wg)) in firing.iter().zip(xi.firing()) {
+                    assert_eq!(*r, rg, "at {v:?}");
+                    assert!((w - wg).abs() < 4.0 * f64::EPSILON, "at {v:?}: {w} {wg}");
+                }
+                let sum: f64 = block.xi.iter().sum();
+                assert!((sum - 1.0).abs() < 4.0 * f64::EPSILON);
+            }
+        }
     }
 }

@@ -178,13 +178,7 @@ pub fn changed_outside(only: &[String], changed: &[String]) -> Vec<String> {
     }
     changed
         .iter()
-        .filter(|p| {
-            !only.iter().any(|o| {
-                *p == o
-                    || p.strip_prefix(o.as_str())
-                        .is_some_and(|r| r.starts_with('.'))
-            })
-        })
+        .filter(|p| !crate::lab::live::is_live(only, p))
         .cloned()
         .collect()
 }

@@ -94,7 +94,11 @@ impl Lesson {
         let Some(form) = schema::lab(&self.lab) else {
             return Err(ConfigError::new(
                 "lab",
-                format!("must be one of tracking, abs, vss, got {:?}", self.lab),
+                format!(
+                    "must be one of {}, got {:?}",
+                    schema::LABS.join(", "),
+                    self.lab
+                ),
             ));
         };
         for (name, text) in [("title", &self.title), ("topic", &self.topic)] {

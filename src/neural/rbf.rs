@@ -5,7 +5,7 @@
 //! Networks 3(6), 1992, use such units with a sliding-mode robust term and the same Lyapunov
 //! argument.
 
-use crate::fuzzy::{NoRuleFires, Regressor};
+use crate::basis::{NoRuleFires, Regressor};
 
 /// Where the units sit.
 #[derive(Clone, Debug, PartialEq)]

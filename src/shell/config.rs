@@ -1,29 +1,15 @@
-//! One configuration type for every lab, read from JSON with errors that name the field.
+//! The one configuration type of every lab ([`LabConfig`], declared by the registry), read
+//! from JSON with errors that name the field, and the dotted-path edits of `--set`.
 
-use serde::{Deserialize, Serialize};
 use serde_json::Value;
 
-use super::lab::Lab;
-use crate::abs::{AbsConfig, AbsSim};
+pub use super::registry::LabConfig;
+use super::registry::LABS;
 use crate::error::ConfigError;
-use crate::tracking::{TrackingConfig, TrackingSim};
-use crate::vss::{VssConfig, VssSim};
-
-/// A run of one of the labs; in JSON the field `"lab"` says which (`"tracking"`, `"abs"`).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "lab", rename_all = "snake_case")]
-#[allow(clippy::large_enum_variant)] // made once per run; boxing would only add noise
-pub enum LabConfig {
-    /// Tracking lab (report section 4).
-    Tracking(TrackingConfig),
-    /// ABS lab (report section 3).
-    Abs(AbsConfig),
-    /// Discrete VSS lab (report section 2).
-    Vss(VssConfig),
-}
 
 impl LabConfig {
-    /// Reads a configuration from a JSON value. A missing `"lab"` means `"tracking"`.
+    /// Reads a configuration from a JSON value. A missing `"lab"` means the registry's first
+    /// lab (`"tracking"`).
     /// Type errors and unknown fields name the field's dotted path.
     pub fn from_value(mut value: Value) -> Result<Self, ConfigError> {
         let Some(obj) = value.as_object_mut() else {
@@ -33,53 +19,24 @@ impl LabConfig {
             ));
         };
         let lab = match obj.remove("lab") {
-            None => "tracking".to_string(),
+            None => LABS[0].to_string(),
             Some(Value::String(s)) => s,
             Some(other) => {
                 return Err(ConfigError::new(
                     "lab",
                     format!(
-                        "must be a string naming the lab (\"tracking\", \"abs\" or \"vss\"), got {other}"
+                        "must be a string naming the lab ({}), got {other}",
+                        quoted(LABS)
                     ),
                 ))
             }
         };
-        match lab.as_str() {
-            "tracking" => Ok(LabConfig::Tracking(deserialize(value)?)),
-            "abs" => Ok(LabConfig::Abs(deserialize(value)?)),
-            "vss" => Ok(LabConfig::Vss(deserialize(value)?)),
-            other => Err(ConfigError::new(
+        LabConfig::read_as(&lab, value).unwrap_or_else(|| {
+            Err(ConfigError::new(
                 "lab",
-                format!("must be one of \"tracking\", \"abs\", \"vss\", got \"{other}\""),
-            )),
-        }
-    }
-
-    /// The lab's name (`tracking`, `abs`, `vss`).
-    pub fn lab(&self) -> &'static str {
-        match self {
-            LabConfig::Tracking(_) => "tracking",
-            LabConfig::Abs(_) => "abs",
-            LabConfig::Vss(_) => "vss",
-        }
-    }
-
-    /// Validates the configuration into its complete model and sets up the run at `t = 0`.
-    pub fn start(&self) -> Result<Box<dyn Lab>, ConfigError> {
-        Ok(match self {
-            LabConfig::Tracking(c) => Box::new(TrackingSim::new(c)?),
-            LabConfig::Abs(c) => Box::new(AbsSim::from_model(c.build()?)),
-            LabConfig::Vss(c) => Box::new(VssSim::new(c)?),
+                format!("must be one of {}, got \"{lab}\"", quoted(LABS)),
+            ))
         })
-    }
-
-    /// Validates the configuration without running it (or allocating its trace).
-    pub fn validate(&self) -> Result<(), ConfigError> {
-        match self {
-            LabConfig::Tracking(c) => c.build().map(|_| ()),
-            LabConfig::Abs(c) => c.build().map(|_| ()),
-            LabConfig::Vss(c) => c.build().map(|_| ()),
-        }
     }
 
     /// Reads a configuration from JSON text (a leading byte-order mark is skipped; nesting
@@ -92,6 +49,15 @@ impl LabConfig {
     pub fn to_value(&self) -> Value {
         serde_json::to_value(self).expect("configurations serialise")
     }
+}
+
+/// `"tracking", "abs", "vss"`: the names quoted, for messages.
+fn quoted(names: &[&str]) -> String {
+    names
+        .iter()
+        .map(|n| format!("\"{n}\""))
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 /// Deserialises `value` into `T`, turning serde's error into one that names the field path

@@ -1,17 +1,17 @@
-//! The shell over the labs: one configuration type that names its lab, the [`Lab`] trait
-//! that every simulation implements, the preset registry, the form schema and the bounded
-//! JSON reader. The CLI and the wasm binding use this module and nothing below it directly.
+//! The shell over the labs: the registry that lists them ([`registry`]), the one
+//! configuration type that names its lab, the preset list, the form schemas, the run behind
+//! one interface and the bounded JSON reader. The CLI, the wasm binding, the tuner and the
+//! lessons use this module; what a lab is lives below the labs, in [`crate::lab`].
 
 pub mod config;
 pub mod field_path;
 pub mod json_in;
-pub mod lab;
-pub mod live;
 pub mod presets;
+pub mod registry;
 pub mod run;
 pub mod schema;
 pub mod sweep;
 
+pub use crate::lab::Lab;
 pub use config::LabConfig;
-pub use lab::Lab;
 pub use run::LabRun;

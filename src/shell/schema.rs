@@ -2,23 +2,11 @@
 
 use crate::form::{Field, LabSchema};
 
-/// Names of the labs, in the order the page shows their tabs.
-pub const LABS: [&str; 3] = ["tracking", "abs", "vss"];
+pub use super::registry::LABS;
 
-/// The schema of lab `name`, if there is such a lab.
+/// The schema of lab `name` with its live fields marked, if there is such a lab.
 pub fn lab(name: &str) -> Option<LabSchema> {
-    let mut schema = match name {
-        "tracking" => crate::tracking::schema::schema(),
-        "abs" => crate::abs::schema::schema(),
-        "vss" => crate::vss::schema::schema(),
-        _ => return None,
-    };
-    // The fields a running simulation takes live, from the lab's own list.
-    let live = crate::shell::live::live_paths(name);
-    for f in &mut schema.fields {
-        f.live = crate::shell::live::is_live(live, f.path);
-    }
-    Some(schema)
+    super::registry::schema(name)
 }
 
 /// Every lab's schema.

@@ -5,8 +5,9 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::basis::{Firing, NoRuleFires, Regressor};
 use crate::error::{check, ConfigError};
-use crate::fuzzy::{Firing, FuzzyConfig, FuzzySystem, NoRuleFires, Regressor};
+use crate::fuzzy::{FuzzyConfig, FuzzySystem};
 use crate::neural::{Growth, Layout, RbfNetwork};
 
 /// Most units of a network (the parameter vectors' length).

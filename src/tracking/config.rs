@@ -185,6 +185,9 @@ pub struct TrackingModel {
     pub estimation: Option<Estimation>,
     /// The error-controlled integrator's tolerances; None for fixed-step RK4.
     pub tolerances: Option<Tolerances>,
+    /// What the best fit's worst case depends on (the plant, the sets, the approximator, the
+    /// law and the parameters' bounds), the key under which a run keeps it for the next.
+    pub fit_key: String,
 }
 
 /// Columns of the tracking trace besides the parameters.
@@ -348,6 +351,7 @@ impl TrackingConfig {
         };
         let tolerances = self.integrator.build()?;
         Ok(TrackingModel {
+            fit_key: self.fit_key(),
             tolerances,
             estimation,
             modified_sigma: matches!(limit, Some(l) if l.mode == AntiWindup::Modified),
@@ -377,6 +381,22 @@ impl TrackingConfig {
                 crate::tracking::approximator::ApproximatorKind::SelfOrganising
             ),
         })
+    }
+}
+
+impl TrackingConfig {
+    /// See [`TrackingModel::fit_key`].
+    fn fit_key(&self) -> String {
+        let c = &self.controller;
+        serde_json::to_string(&(
+            &self.plant,
+            &self.fuzzy,
+            &self.approximator,
+            c.kind,
+            c.theta_f_bounds,
+            c.theta_g_bounds,
+        ))
+        .unwrap_or_default()
     }
 }
 

@@ -7,7 +7,7 @@ use super::controller::{
 use super::plant::Plant;
 use super::reference::Reference;
 use super::summary::Sample;
-use crate::fuzzy::NoRuleFires;
+use crate::basis::NoRuleFires;
 use crate::integrator::{SparseTailRk4, StageHead, StageTail, Touched};
 use crate::tracking::signals::{HeldLevel, Signal};
 use crate::tracking::sliding_surface::SlidingSurface;

@@ -6,10 +6,12 @@
 
 pub mod approximator;
 pub mod best_fit;
+pub mod catalogue;
 pub mod config;
 pub mod controller;
 mod dynamics;
 pub mod estimation;
+pub mod lab;
 pub mod plant;
 pub mod presets;
 pub mod projection;
@@ -22,5 +24,6 @@ pub mod summary;
 pub mod worst_case_fit;
 
 pub use config::TrackingConfig;
+pub use lab::TrackingLab;
 pub use simulation::{LearnedCurve, TrackingSim};
 pub use summary::TrackingSummary;

@@ -6,8 +6,8 @@ use super::controller::anti_windup::Unlimited;
 use super::controller::{Adapted, ControlOutput, Controller};
 use super::dynamics::{integrate, Dynamics, Held, THETA};
 use super::summary::{theorem_bound, Metrics, Sample};
+use crate::basis::NoRuleFires;
 use crate::error::ConfigError;
-use crate::fuzzy::NoRuleFires;
 use crate::integrator::{SparseTailRk4, Touched};
 use crate::trace::Trace;
 use crate::tracking::estimation::{Estimation, EstimatorKind, SlidingEstimator};
@@ -19,7 +19,6 @@ mod learning;
 mod reading;
 mod retune;
 pub use learning::LearnedCurve;
-pub use retune::LIVE;
 
 /// The fixed steps of `dt` that reach `t_end` (at least one).
 fn steps_for(t_end: f64, dt: f64) -> u64 {
@@ -78,7 +77,7 @@ pub struct TrackingSim {
     last: Sample,
     diverged: Option<Divergence>,
     /// Scratch regressor for estimates outside a step (learned curves, a new unit's start).
-    xi: Option<crate::fuzzy::Regressor>,
+    xi: Option<crate::basis::Regressor>,
     /// Times at which a self-organising network added a unit, s.
     added: Vec<f64>,
     /// `[theta_f*, theta_g*]` over the units in use (see [`crate::tracking::best_fit`]).
@@ -100,8 +99,6 @@ pub struct TrackingSim {
     reading: f64,
     /// Largest `|x'_hat - x'|` from the settling time on.
     max_estimation_error: Option<f64>,
-    /// The configuration it runs, when started from one (a live change compares with it).
-    config: Option<Box<TrackingConfig>>,
     /// Time from which the Theorem envelope runs (0, or the last live change of mu or eps).
     bound_from: f64,
     /// The error-controlled integration, when the run uses it (None: fixed-step RK4).
@@ -109,15 +106,9 @@ pub struct TrackingSim {
 }
 
 impl TrackingSim {
-    /// Validates `config` and sets up the run at `t = 0`.
+    /// Validates `config` and sets up the run at `t = 0`: [`Self::from_model`] of its model.
     pub fn new(config: &TrackingConfig) -> Result<Self, ConfigError> {
-        let mut sim = Self::from_model(config.build()?);
-        // A growing network's best fit is over the units it ends with (at the end).
-        if !sim.run.grows {
-            sim.compute_worst_case_for(config);
-        }
-        sim.config = Some(Box::new(config.clone()));
-        Ok(sim)
+        Ok(Self::from_model(config.build()?))
     }
 
     /// Sets up the run of a validated model at `t = 0`.
@@ -148,6 +139,7 @@ impl TrackingSim {
             modified_sigma,
             estimation,
             tolerances,
+            fit_key,
         } = model;
         let len = THETA + params[0] + params[1];
         // theta_f and theta_g share the fuzzy sets, so both are as long as the rule count.
@@ -204,7 +196,6 @@ impl TrackingSim {
             d_fg,
             reading: x0[0],
             max_estimation_error: None,
-            config: None,
             bound_from: 0.0,
             adaptive: tolerances.map(|tol| {
                 Box::new(adaptive::Adaptive::new(
@@ -272,6 +263,10 @@ impl TrackingSim {
         if let Some((_, est)) = &sim.estimation {
             sim.reading = est.z0;
             sim.dyn_.estimate = Some([est.z0, est.z1]);
+        }
+        // A growing network's best fit is over the units it ends with (at the end).
+        if !sim.run.grows {
+            sim.compute_worst_case_for(&fit_key);
         }
         sim
     }

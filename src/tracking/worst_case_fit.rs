@@ -247,7 +247,7 @@ fn weighted_box_least_squares(
 /// The regressor of `approx` at `x`, dense over its `m` units, added to `out`.
 fn regressor_into(
     approx: &mut Approximator,
-    reg: &mut crate::fuzzy::Regressor,
+    reg: &mut crate::basis::Regressor,
     x: &[f64; 2],
     m: usize,
     out: &mut Vec<f64>,

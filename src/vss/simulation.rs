@@ -43,8 +43,6 @@ pub struct VssSim {
     /// The continuous switching run's components that have reached zero.
     reached_continuous: [bool; 4],
     band: Option<f64>,
-    /// The configuration it runs, when started from one (a live change compares with it).
-    config: Option<Box<VssConfig>>,
 }
 
 /// The column names of `sigma`, `u`, ... for `m` inputs: `name` with one, `name1 ..` with more.
@@ -62,25 +60,16 @@ fn largest(v: DVec4, m: usize) -> f64 {
 }
 
 impl VssSim {
-    /// Validates `config` and sets up the run at `k = 0`.
+    /// Validates `config` and sets up the run at `k = 0`: [`Self::from_model`] of its model.
     pub fn new(config: &VssConfig) -> Result<Self, ConfigError> {
-        let mut sim = Self::from_model(config.build()?);
-        sim.config = Some(Box::new(config.clone()));
-        Ok(sim)
+        Ok(Self::from_model(config.build()?))
     }
 
-    /// The configuration it runs, when started from one.
-    pub(super) fn config(&self) -> Option<&VssConfig> {
-        self.config.as_deref()
-    }
-
-    pub(super) fn set_config(&mut self, config: VssConfig) {
-        self.config = Some(Box::new(config));
-    }
-
-    /// The live parts of `m` (the law, the disturbance, the steps, the continuous runs' gain)
-    /// from step k on; the state, the trace and the summary so far carry on.
-    pub(super) fn take_live(&mut self, m: VssModel) {
+    /// Takes the live parts of `m` (the law, the disturbance, the steps, the continuous runs'
+    /// gain), built from a configuration that differs from the running one at
+    /// [`super::lab::LIVE`] paths alone, from step k on; the state, the trace and the summary
+    /// so far carry on.
+    pub fn retune(&mut self, m: VssModel) {
         self.band = m.controller.reaching_band();
         self.summary.band_halfwidth_predicted = m.controller.predicted_band();
         self.controller = m.controller;
@@ -202,7 +191,6 @@ impl VssSim {
             reached: [false; 4],
             reached_continuous: [false; 4],
             band,
-            config: None,
         }
     }
 

@@ -2,7 +2,8 @@
 // configuration differs from the preset it is kept on.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { diffPaths, fileName, jsonDepth, MAX_DEPTH, readConfigFile, traceCsv } from '../../www/export.js';
+import { fileName, jsonDepth, MAX_DEPTH, readConfigFile, traceCsv } from '../../www/export.js';
+import { diffPaths } from '../../www/config_edit.js';
 import { applyOverrides } from '../../www/config_edit.js';
 import { TraceBuffer } from '../../www/trace_buffer.js';
 

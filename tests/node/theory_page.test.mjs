@@ -6,14 +6,19 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import { start, open } from './browser.mjs';
-import { THEORY, fieldPaths } from '../../www/theory/panel.js';
+import { fieldPaths } from '../../www/theory/panel.js';
+import * as labPages from '../../www/labs.js';
 
 let run;
 before(async () => { run = await start(); });
 after(async () => { await run?.close(); });
 
-test('every symbol of every lab\'s theory names a field of that lab\'s schema', () => {
-  for (const [lab, content] of Object.entries(THEORY)) {
+test('every lab of the module has a page with a theory whose every symbol names a field of that lab\'s schema', () => {
+  const pages = Object.fromEntries(Object.values(labPages).map((p) => [p.name, p]));
+  const labs = JSON.parse(execFileSync('target/release/smclab', ['schema'], { encoding: 'utf8' })).map((s) => s.lab);
+  assert.deepEqual(Object.keys(pages).sort(), [...labs].sort(), 'www/labs.js lists a page for each lab of the module, and no other');
+  for (const lab of labs) {
+    const content = pages[lab].theory;
     const schema = JSON.parse(execFileSync('target/release/smclab', ['schema', lab], { encoding: 'utf8' }));
     const paths = new Set(schema.fields.map((f) => f.path));
     const used = fieldPaths(content);

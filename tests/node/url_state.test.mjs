@@ -11,7 +11,7 @@ test('URL state round-trips lab, preset, embed and typed overrides', () => {
   };
   const back = readState(formatState(state));
   assert.deepEqual(back, { ...state, present: false, panels: { params: true, tune: false, theory: false }, lanes: null, speed: null, lesson: null, refused: [] });
-  assert.deepEqual(readState(''), { lab: 'tracking', preset: null, embed: false, present: false, panels: { params: true, tune: false, theory: false }, overrides: {}, lanes: null, speed: null, lesson: null, refused: [] });
+  assert.deepEqual(readState('', null, ['tracking', 'abs']), { lab: 'tracking', preset: null, embed: false, present: false, panels: { params: true, tune: false, theory: false }, overrides: {}, lanes: null, speed: null, lesson: null, refused: [] });
   const abs = { lab: 'abs', preset: 'abs-dry-smc', embed: false, overrides: { 'brake.delay': 0.02 }, lanes: 'none,fuzzy', speed: 10 };
   assert.deepEqual(readState(formatState(abs)), { ...abs, present: false, panels: { params: true, tune: false, theory: false }, lanes: ['none', 'fuzzy'], lesson: null, refused: [] });
   assert.deepEqual(readState(formatState({ ...abs, panels: { params: false, tune: true, theory: true } })).panels, { params: false, tune: true, theory: true });
@@ -54,7 +54,13 @@ test('links are data: prototype keys, unknown paths and oversized values are ref
   assert.equal(s.refused.length, 4);
   assert.equal({}.polluted, undefined);
   assert.equal(knownPath('road.__proto__', fields), false);
-  assert.equal(readState('?lab=<script>').lab, 'tracking');
+  // The labs are the module's: a link to none of them opens the first; without the list, a
+  // name-shaped lab is read as it is and anything else as none.
+  assert.equal(readState('?lab=<script>', null, ['tracking', 'abs']).lab, 'tracking');
+  assert.equal(readState('?lab=abs', null, ['tracking', 'abs']).lab, 'abs');
+  assert.equal(readState('?lab=vehicle', null, ['tracking', 'abs']).lab, 'tracking');
+  assert.equal(readState('?lab=<script>').lab, null);
+  assert.equal(readState('?lab=vehicle').lab, 'vehicle');
 });
 
 test('paths with prototype keys are refused when read or written', () => {

@@ -5,12 +5,13 @@
 import { colour } from '../theme.js';
 import { withPath } from '../config_edit.js';
 import { el, inUse } from '../form.js';
-import { fmt } from '../lab_page.js';
+import { fmt } from '../format.js';
 import { makeChart, PALETTE } from '../charts.js';
 import { makeSweepRunner } from '../sweep.js';
 import { makeRoadView } from './road_view.js';
 import { makeMuSlipView } from './mu_slip_view.js';
 import { pinned } from '../pins.js';
+import theory from './theory.js';
 
 const DELAYS_MS = [0, 5, 10, 15, 20, 25, 30, 35, 40, 45, 50];
 const FUZZY_LABELS = ['NB', 'NS', 'ZE', 'PS', 'PB'];
@@ -18,6 +19,7 @@ const DEFAULT_TABLE = [[0, 0], [0.15, 0.9], [1, 0.7]];
 
 export const absLab = {
   name: 'abs',
+  theory,
   defaultPreset: 'abs-dry-smc',
   speeds: [0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50],
   choices: { legend: 'Lanes', field: 'controller.kind', defaults: ['none', 'bang_bang', 'fuzzy', 'sliding_mode', 'surface_id'] },

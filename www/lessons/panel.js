@@ -3,9 +3,8 @@
 // predict, the run, what to look for, and its goal checked from the run's summary by the
 // module's checkGoal (the CLI's `smclab lesson` check). The lesson and step ride in the link.
 import { el } from '../form.js';
-import { applyOverrides } from '../config_edit.js';
-import { diffPaths } from '../export.js';
-import { fmt } from '../lab_page.js';
+import { applyOverrides, diffPaths } from '../config_edit.js';
+import { fmt } from '../format.js';
 
 const LAB_NAMES = { tracking: 'Tracking lab', abs: 'ABS lab', vss: 'Discrete VSS lab' };
 

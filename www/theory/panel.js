@@ -3,11 +3,6 @@
 // tied to a parameter (\F{symbol}{path} in the equations) lights up its field when hovered or
 // focused, and the field lights up its symbols; clicking a symbol goes to the field.
 import { el } from '../form.js';
-import tracking from './tracking.js';
-import abs from './abs.js';
-import vss from './vss.js';
-
-export const THEORY = { tracking, abs, vss };
 
 /** KaTeX options: \F{symbol}{path} becomes a span with data-field="path" (\htmlData is
  * trusted for that alone). */
@@ -27,10 +22,10 @@ export function fieldPaths(content) {
 /** The equation's TeX with its number as a tag (`25), (27` shows "(25), (27)"). */
 const withTag = (e) => (e.tag ? `${e.tex} \\tag{${e.tag.replaceAll('–', '--')}}` : e.tex);
 
-/** Mounts the panel in `host` (closed unless `open`); `panelHost` holds the parameter fields,
- * `onToggle(open)` is told when it opens or closes. */
-export function mountTheoryPanel(host, { lab, panelHost, sideBox, open = false, onToggle }) {
-  const content = THEORY[lab];
+/** Mounts the panel of `content` (the lab's theory: `{intro, equations}`, from its folder) in
+ * `host` (closed unless `open`); `panelHost` holds the parameter fields, `onToggle(open)` is
+ * told when it opens or closes. */
+export function mountTheoryPanel(host, { content, panelHost, sideBox, open = false, onToggle }) {
   if (!content) return null;
   const body = el('div', { className: 'theory-body' });
   const box = el('details', { className: 'theory-box', id: 'theory', open }, el('summary', { textContent: 'Theory: the equations' }), body);

@@ -2,12 +2,13 @@
 // Theorem bound, the θ components and the learned functions. The page shell does the rest.
 import { colour } from '../theme.js';
 import { el } from '../form.js';
-import { fmt } from '../lab_page.js';
+import { fmt } from '../format.js';
 import { makeChart, PALETTE } from '../charts.js';
 import { makeSweepRunner } from '../sweep.js';
 import { withPath } from '../config_edit.js';
 import { makeUnitsView } from './units_view.js';
 import { pinned } from '../pins.js';
+import theory from './theory.js';
 
 const WINDOW_S = 2; // seconds of history shown while playing
 const TRAIL_ROWS = 300; // recorded rows of the state's trail in the units view
@@ -57,6 +58,7 @@ function ruleCentres(config) {
 
 export const trackingLab = {
   name: 'tracking',
+  theory,
   defaultPreset: 'example1',
   speeds: [0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50, 100],
   // Other approximators, or other protections under an actuator limit, on the same reference

@@ -8,11 +8,10 @@ import { el } from '../form.js';
 import { makeChart } from '../charts.js';
 import { poolSize } from '../engine/tune_client.js';
 import { specForm } from './spec_form.js';
+import { fmt } from '../format.js';
 
-const num = (v) => {
-  if (v === null || v === undefined || !Number.isFinite(v)) return '—';
-  return Math.abs(v) >= 1e4 || (Math.abs(v) < 1e-3 && v !== 0) ? v.toExponential(3) : v.toPrecision(4);
-};
+/** A cost or a gene: a non-finite one (a run that diverged) as a dash. */
+const num = (v) => (Number.isFinite(v) ? fmt(v) : '—');
 /** How often the progress bar and the status line are redrawn, ms. */
 const PROGRESS_MS = 250;
 

@@ -4,16 +4,18 @@
 import { colour } from '../theme.js';
 import { withPath } from '../config_edit.js';
 import { el } from '../form.js';
-import { fmt } from '../lab_page.js';
+import { fmt } from '../format.js';
 import { makeChart } from '../charts.js';
 import { makePhasePlane } from './phase_plane.js';
 import { pinned } from '../pins.js';
+import theory from './theory.js';
 
 const MATRIX_PATHS = ['plant.a', 'plant.b', 'surface.s', 'plant.discrete'];
 const SIZED = ['x0', 'surface.sliding_poles', 'disturbance.direction', 'continuous.enabled'];
 
 export const vssLab = {
   name: 'vss',
+  theory,
   defaultPreset: 'vss-double-integrator-gao',
   speeds: [0.1, 0.25, 0.5, 1, 2, 5, 10],
   choices: { legend: 'Laws overlaid', field: 'controller.kind', defaults: ['equivalent', 'gao', 'sampled_sign', 'sampled_sat'] },

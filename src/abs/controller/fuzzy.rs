@@ -3,7 +3,8 @@
 
 use super::{AbsLaw, Measurement};
 use crate::abs::brake::Command;
-use crate::fuzzy::{FuzzySystem, Partition, Regressor};
+use crate::basis::Regressor;
+use crate::fuzzy::{FuzzySystem, Partition};
 
 /// Labels of the five sets of each input and of the table's rows and columns.
 pub const LABELS: [&str; 5] = ["NB", "NS", "ZE", "PS", "PB"];

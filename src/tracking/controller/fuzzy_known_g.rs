@@ -5,7 +5,7 @@ use super::gains::KnownGGain;
 use super::{
     AdaptationRates, AdaptiveLaw, ControlInput, ControlOutput, Params, RuleMarks, TrackingLaw,
 };
-use crate::fuzzy::{Firing, NoRuleFires, Regressor};
+use crate::basis::{Firing, NoRuleFires, Regressor};
 use crate::tracking::approximator::Approximator;
 use crate::tracking::plant::Plant;
 use crate::tracking::sliding_surface::SlidingSurface;

@@ -1,7 +1,7 @@
 //! The ideal law (17), which knows the true `f` and `g`: the baseline the fuzzy laws approach.
 
 use super::{AdaptationRates, ControlInput, ControlOutput, Params, RuleMarks, TrackingLaw};
-use crate::fuzzy::NoRuleFires;
+use crate::basis::NoRuleFires;
 use crate::tracking::plant::Plant;
 use crate::tracking::sliding_surface::SlidingSurface;
 

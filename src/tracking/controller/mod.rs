@@ -13,7 +13,7 @@ pub use fuzzy_unknown_g::FuzzyUnknownG;
 pub use ideal::IdealLaw;
 
 use super::plant::Plant;
-use crate::fuzzy::NoRuleFires;
+use crate::basis::NoRuleFires;
 use crate::tracking::projection::proj;
 
 /// Read access to a parameter vector `theta`, one rule at a time: the laws read `theta_i`

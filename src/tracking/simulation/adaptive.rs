@@ -11,7 +11,7 @@
 //! at the steps' ends), so they do not depend on where the steps fell.
 
 use super::{TrackingSim, THETA};
-use crate::fuzzy::NoRuleFires;
+use crate::basis::NoRuleFires;
 use crate::integrator::dormand_prince::{Failure, B};
 use crate::integrator::{DormandPrince, Tolerances, Touched};
 use crate::tracking::controller::anti_windup::{chi_step, Unlimited};

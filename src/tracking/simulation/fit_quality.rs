@@ -3,7 +3,6 @@
 //! the learned `f` against the true one over the states the run visited.
 
 use super::TrackingSim;
-use crate::tracking::config::TrackingConfig;
 use crate::tracking::summary::TrackingSummary;
 use crate::tracking::worst_case_fit::{both, worst_case_fit, WorstCase};
 
@@ -25,18 +24,9 @@ static FITS: std::sync::Mutex<Vec<(String, Fit)>> = std::sync::Mutex::new(Vec::n
 const KEPT_FITS: usize = 16;
 
 impl TrackingSim {
-    /// [`Self::compute_worst_case`] for a run of `config`, from [`FITS`] when it has it.
-    pub(super) fn compute_worst_case_for(&mut self, config: &TrackingConfig) {
-        let c = &config.controller;
-        let key = serde_json::to_string(&(
-            &config.plant,
-            &config.fuzzy,
-            &config.approximator,
-            c.kind,
-            c.theta_f_bounds,
-            c.theta_g_bounds,
-        ))
-        .unwrap_or_default();
+    /// [`Self::compute_worst_case`] for a run whose fit depends on `key`, from [`FITS`] when it
+    /// has it.
+    pub(super) fn compute_worst_case_for(&mut self, key: &str) {
         let cached = FITS
             .lock()
             .ok()
@@ -50,7 +40,7 @@ impl TrackingSim {
             if fits.len() >= KEPT_FITS {
                 fits.remove(0);
             }
-            fits.push((key, self.worst_case));
+            fits.push((key.to_string(), self.worst_case));
         }
     }
 

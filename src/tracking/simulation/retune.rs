@@ -3,47 +3,18 @@
 //! estimator's), so a student sees the loop answer the change.
 
 use super::TrackingSim;
-use crate::error::ConfigError;
-use crate::shell::live::live_changes;
-use crate::tracking::config::TrackingConfig;
-
-/// The fields a running tracking simulation takes without a restart (a path holds the paths
-/// inside it). The rest (the law, the plant, the approximator, the sensor, the step, the
-/// parameters' start and bounds) shape the state itself and need a restart.
-pub const LIVE: [&str; 17] = [
-    "controller.mu",
-    "controller.s",
-    "controller.gamma_f",
-    "controller.gamma_g",
-    "controller.d_f",
-    "controller.d_g",
-    "controller.g_lower",
-    "controller.eps1",
-    "controller.eps2",
-    "controller.eps3",
-    "controller.eps4",
-    "controller.d",
-    "controller.u_max",
-    "controller.anti_windup",
-    "disturbance",
-    "reference",
-    "t_end",
-];
+use crate::tracking::config::TrackingModel;
 
 impl TrackingSim {
-    /// Takes `config`'s settings from the current state on. Refused, with the simulation as
-    /// it was, when `config` is invalid or changes a field outside [`LIVE`].
+    /// Takes the settings of `model`, built from a configuration that differs from the
+    /// running one at [`crate::tracking::lab::LIVE`] paths alone (the lab's session checks that), from the current
+    /// state on.
     ///
-    /// The law, the disturbance and the reference are rebuilt from `config`; the state `y`
+    /// The law, the disturbance and the reference come from `model`; the state `y`
     /// (plant, reference model, theta), the estimator, a network's units, the trace and the
     /// metrics carry on. The envelope of Theorem 1/2 restarts at this instant from the
     /// current sigma, since (31)/(49) hold from the time mu and eps were last set.
-    pub fn retune(&mut self, config: &TrackingConfig) -> Result<(), ConfigError> {
-        let changed = live_changes(self.config.as_deref(), config, &LIVE)?;
-        if changed.is_empty() {
-            return Ok(());
-        }
-        let model = config.build()?;
+    pub fn retune(&mut self, model: TrackingModel) {
         let units = self.controller.approximator().map(|a| a.units());
         let mut law = model.controller;
         // The units the new law's gains were folded with (a network's first ones).
@@ -83,7 +54,5 @@ impl TrackingSim {
         // The envelope from now, from the current sigma on the new surface.
         self.sigma0 = self.observe().map_or(self.last.sigma, |s| s.sigma);
         self.bound_from = self.time();
-        self.config = Some(Box::new(config.clone()));
-        Ok(())
     }
 }

@@ -1,6 +1,7 @@
 //! Live changes: the settings a running simulation takes from its current state, without a
 //! restart (a gain, the disturbance, the reference), and the check that a new configuration
-//! differs from the running one in those alone.
+//! differs from the running one in those alone. The [`super::Session`] that runs a lab holds
+//! its configuration and asks these.
 
 use serde_json::Value;
 
@@ -37,35 +38,21 @@ fn walk(a: &Value, b: &Value, prefix: &str, out: &mut Vec<String>) {
     }
 }
 
-/// The paths lab `lab` takes while running (empty for a lab that restarts on any change).
-pub fn live_paths(lab: &str) -> &'static [&'static str] {
-    match lab {
-        "tracking" => &crate::tracking::simulation::LIVE,
-        "vss" => &crate::vss::LIVE,
-        _ => &[],
-    }
-}
-
 /// True when `path` is one of `live` or lies inside one (`reference` holds `reference.kind`).
-pub fn is_live(live: &[&str], path: &str) -> bool {
-    live.iter()
-        .any(|l| path == *l || path.strip_prefix(l).is_some_and(|r| r.starts_with('.')))
+pub fn is_live<S: AsRef<str>>(live: &[S], path: &str) -> bool {
+    live.iter().any(|l| {
+        let l = l.as_ref();
+        path == l || path.strip_prefix(l).is_some_and(|r| r.starts_with('.'))
+    })
 }
 
 /// The paths at which the running configuration `old` and `new` differ, when they are all
-/// `live`; an error naming the first other field that changed, or saying that a run started
-/// without a configuration (`old` None) cannot change.
+/// `live`; an error naming the first other field that changed.
 pub fn live_changes<T: serde::Serialize>(
-    old: Option<&T>,
+    old: &T,
     new: &T,
     live: &[&str],
 ) -> Result<Vec<String>, ConfigError> {
-    let Some(old) = old else {
-        return Err(ConfigError::new(
-            "",
-            "this run was not started from a configuration, so it cannot change while running",
-        ));
-    };
     let to_value = |c: &T| serde_json::to_value(c).map_err(|e| ConfigError::new("", e.to_string()));
     check_live(&to_value(old)?, &to_value(new)?, live)
 }

@@ -1,4 +1,5 @@
-//! The regressor `xi` of a fuzzy logic system (13), stored sparsely: only firing rules.
+//! The regressor `xi` of an approximator `theta^T xi` (13) (a fuzzy system, an RBF network),
+//! stored sparsely: only the firing rules or units.
 
 use super::block::Block2;
 
@@ -42,7 +43,7 @@ impl Regressor {
     /// The two-input product rule (12): every pair of firing sets `(s0, g0)` of input 1 and
     /// `(s1, g1)` of input 2 fires rule `s0 stride + s1` with `g0 g1`, normalised.
     #[inline(always)]
-    pub(super) fn set_product(&mut self, a: &[(usize, f64)], b: &[(usize, f64)], stride: usize) {
+    pub(crate) fn set_product(&mut self, a: &[(usize, f64)], b: &[(usize, f64)], stride: usize) {
         let n = a.len() * b.len();
         let pairs = &mut self.pairs[..n];
         let mut k = 0;
@@ -94,7 +95,7 @@ impl Regressor {
 
     /// The firing rules of `block`: those with a positive `xi`.
     #[inline]
-    pub(super) fn set_block(&mut self, block: &Block2) {
+    pub(crate) fn set_block(&mut self, block: &Block2) {
         let mut k = 0;
         for (rule, xi) in block.pairs() {
             if xi > 0.0 {
