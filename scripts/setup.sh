@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Installs what the build and the tests need and is missing: the wasm32 target, the
-# wasm-bindgen CLI of the version Cargo.lock pins, the npm packages and, with --browser,
-# Debian's Chromium and ChromeDriver for the browser tests. Safe to run again: each step is
-# skipped when already done.
+# Installs what the build and the tests need and is missing: the wasm32 target, rustfmt and
+# clippy, the wasm-bindgen CLI of the version Cargo.lock pins, the npm packages and, with
+# --browser, Debian's Chromium and ChromeDriver for the browser tests. Safe to run again:
+# each step is skipped when already done.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -10,6 +10,13 @@ if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
   echo "setup: adding the wasm32-unknown-unknown target"
   rustup target add wasm32-unknown-unknown
 fi
+
+for component in rustfmt clippy; do
+  if ! rustup component list --installed | grep -q "^$component"; then
+    echo "setup: adding the $component component (the test command runs the linters)"
+    rustup component add "$component"
+  fi
+done
 
 want=$(awk '$0 == "name = \"wasm-bindgen\"" { getline; gsub(/"/, "", $3); print $3; exit }' Cargo.lock)
 have=$(wasm-bindgen --version 2>/dev/null | awk '{ print $2 }' || true)

@@ -6,6 +6,11 @@ cd "$(dirname "$0")/.."
 export NO_COLOR=1
 bash scripts/setup.sh --browser
 
+echo "== the house's habits: formatting, lints and docs, warnings denied"
+cargo fmt --check
+cargo clippy --release --all-targets -- -D warnings
+RUSTDOCFLAGS="-D warnings" cargo doc --release --no-deps
+
 echo "== native tests (cargo test --release)"
 cargo test --release
 

@@ -13,11 +13,19 @@ fn layers() -> BTreeMap<String, (usize, bool)> {
     let text = std::fs::read_to_string("tests/layers.json").expect("tests/layers.json");
     let v: Value = serde_json::from_str(&text).expect("layers.json is JSON");
     let mut out = BTreeMap::new();
-    for (i, layer) in v["rust"].as_array().expect("a rust list").iter().enumerate() {
+    for (i, layer) in v["rust"]
+        .as_array()
+        .expect("a rust list")
+        .iter()
+        .enumerate()
+    {
         let apart = layer["apart"].as_bool().unwrap_or(false);
         for m in layer["modules"].as_array().expect("modules") {
             let name = m.as_str().expect("a module name").to_string();
-            assert!(out.insert(name.clone(), (i, apart)).is_none(), "{name} twice");
+            assert!(
+                out.insert(name.clone(), (i, apart)).is_none(),
+                "{name} twice"
+            );
         }
     }
     out
@@ -141,4 +149,30 @@ fn the_reader_finds_paths_and_skips_comments_and_tests() {
     let text = "use crate::lab::Lab;\n// crate::shell\nlet x = smclab::tune::x(crate::ConfigError::new);\n#[cfg(test)]\nuse crate::cli;";
     let found: Vec<String> = imports(text).into_iter().collect();
     assert_eq!(found, ["error", "lab", "tune"]);
+}
+
+#[test]
+fn one_module_style_a_folder_with_mod_rs_never_a_file_beside_a_folder() {
+    fn walk(dir: &Path, wrong: &mut Vec<String>) {
+        for entry in std::fs::read_dir(dir).expect("a readable directory") {
+            let path = entry.expect("an entry").path();
+            if path.is_dir() {
+                if path.with_extension("rs").exists() {
+                    wrong.push(format!(
+                        "{} beside {}/: move it to {}/mod.rs",
+                        path.with_extension("rs").display(),
+                        path.display(),
+                        path.display()
+                    ));
+                }
+                if !path.join("mod.rs").exists() {
+                    wrong.push(format!("{}/ has no mod.rs", path.display()));
+                }
+                walk(&path, wrong);
+            }
+        }
+    }
+    let mut wrong = Vec::new();
+    walk(Path::new("src"), &mut wrong);
+    assert!(wrong.is_empty(), "{}", wrong.join("\n"));
 }

@@ -2,7 +2,7 @@
 //! its field's path (`plant.a.2.0`, `road.0.table`): the job `serde_path_to_error` did, in a
 //! form that cost the wasm module 66 kB less (1,196 -> 1,130 kB, docs/speed.md).
 //!
-//! [`Tracked`] reads a [`Value`] as `serde_json`'s own reader does, with one difference: entering a
+//! `Tracked` reads a [`Value`] as `serde_json`'s own reader does, with one difference: entering a
 //! map's value, a list's entry or an enum's variant pushes its key, index or name onto one
 //! shared path, and leaving it without an error pops it. When a read fails, the path holds
 //! where. `serde_path_to_error` instead wraps every visitor, which adds to the code the derived

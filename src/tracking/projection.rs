@@ -6,6 +6,15 @@
 /// A fixed-step integrator lands on a bound only approximately, so "on the bound" is
 /// `theta_i <= lower` (or `>= upper`); the simulation clamps each parameter to its bounds after
 /// every step, which is the exact solution of (14) once a bound is reached within the step.
+///
+/// ```
+/// use smclab::tracking::projection::proj;
+/// // Inside the bounds the rate passes; on a bound only a rate back inside does.
+/// assert_eq!(proj(0.5, -3.0, 0.0, 1.0), -3.0);
+/// assert_eq!(proj(1.0, 3.0, 0.0, 1.0), 0.0);
+/// assert_eq!(proj(1.0, -3.0, 0.0, 1.0), -3.0);
+/// assert_eq!(proj(0.0, -3.0, 0.0, 1.0), 0.0);
+/// ```
 #[inline]
 pub fn proj(theta: f64, alpha: f64, lower: f64, upper: f64) -> f64 {
     if (theta <= lower && alpha < 0.0) || (theta >= upper && alpha > 0.0) {

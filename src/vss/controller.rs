@@ -120,7 +120,20 @@ impl VssController {
         self.sb
     }
 
-    /// `u_eq,k = -(S B)^-1 S A x` (4) at `x`.
+    /// `u_eq,k = -(S B)^-1 S A x` (4) at `x`: the input that puts `x_{k+1}` on the surface.
+    ///
+    /// ```
+    /// use glam::DVec4;
+    /// use smclab::vss::presets::preset;
+    /// use smclab::vss::config::VssKind;
+    /// let model = preset("double-integrator", VssKind::Equivalent).build().unwrap();
+    /// let (p, c) = (&model.plant, &model.controller);
+    /// let x = DVec4::new(1.0, -0.5, 0.0, 0.0);
+    /// let u = c.equivalent(x);
+    /// // sigma_{k+1} = S (A x + B u_eq) = 0, to rounding.
+    /// let sigma_next = c.surface.sigma(p.a * x + p.b * u);
+    /// assert!(sigma_next.length() < 1e-12, "{sigma_next}");
+    /// ```
     pub fn equivalent(&self, x: DVec4) -> DVec4 {
         -(self.sb_inv * (self.sa * x))
     }

@@ -1,5 +1,5 @@
 //! ABS controllers, one per wheel unit, behind one interface: none, bang-bang, rule-based
-//! (Figure 4), fuzzy ([25]), sliding mode ([24], [13]), sliding-mode optimum search ([3]),
+//! (Figure 4), fuzzy (\[25\]), sliding mode (\[24\], \[13\]), sliding-mode optimum search (\[3\]),
 //! and road-surface identification around the fuzzy or sliding-mode law.
 
 mod bang_bang;

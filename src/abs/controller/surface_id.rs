@@ -111,7 +111,7 @@ impl SurfaceId {
     /// The fit method instead of the catalogue: the target slip follows the optimum of the
     /// Burckhardt curve fitted so far (within `[0.03, 0.6]`), plus `dither sin(2 pi hz t)`.
     /// With `select`, the fitted curve steers only while its a-priori misfit is below half the
-    /// best candidate surface's ([`FIT_MARGIN`], on the catalogue's forgetting time), and the
+    /// best candidate surface's (`FIT_MARGIN`, on the catalogue's forgetting time), and the
     /// candidate's peak steers otherwise: on a catalogue road the fit must beat the table that
     /// is the road, off the catalogue it does so at once.
     pub fn with_fit(mut self, dither: f64, hz: f64, forgetting: f64, select: bool) -> Self {

@@ -7,6 +7,14 @@
 ///
 /// `disturbance` is `Some((d, eps3))` when a disturbance is modelled, `None` for `eta = 0`
 /// (the report's Example 1, where eps3 is not needed).
+///
+/// ```
+/// use smclab::tracking::controller::gains::k_s_known_g;
+/// // d_f = 2, eps1 = 1, h = 4, eps2 = 2: 4/4 + 16/8 = 3; a disturbance d = 3, eps3 = 1.5
+/// // adds 9/6 = 1.5.
+/// assert_eq!(k_s_known_g(2.0, 1.0, 4.0, 2.0, None), 3.0);
+/// assert_eq!(k_s_known_g(2.0, 1.0, 4.0, 2.0, Some((3.0, 1.5))), 4.5);
+/// ```
 #[inline]
 pub fn k_s_known_g(d_f: f64, eps1: f64, h: f64, eps2: f64, disturbance: Option<(f64, f64)>) -> f64 {
     let mut k = d_f * d_f / (4.0 * eps1) + h * h / (4.0 * eps2);
@@ -36,6 +44,13 @@ pub struct UnknownGTerms {
 
 /// `k_s` of controller II (50):
 /// `(1/g) ((d_f^2 + u_a^2 d_g^2)/(2 eps1) + h_f^2/(4 eps2) + h_g^2/(4 eps3) + d^2/(4 eps4))`.
+///
+/// ```
+/// use smclab::tracking::controller::gains::{k_s_unknown_g, UnknownGTerms};
+/// let t = UnknownGTerms { d_f: 1.0, d_g: 0.5, h_f: 2.0, h_g: 1.0, u_a: 2.0, g_lower: 2.0 };
+/// // ((1 + 4 * 0.25)/2 + 4/4 + 1/4 + 16/16) / 2 = (1 + 1 + 0.25 + 1) / 2 = 1.625
+/// assert_eq!(k_s_unknown_g(&t, [1.0, 1.0, 1.0], Some((4.0, 4.0))), 1.625);
+/// ```
 #[inline]
 pub fn k_s_unknown_g(t: &UnknownGTerms, eps: [f64; 3], disturbance: Option<(f64, f64)>) -> f64 {
     let [eps1, eps2, eps3] = eps;

@@ -19,6 +19,14 @@ pub const SLIP_SPEED_FLOOR: f64 = 0.01;
 
 /// Slip (8), `lambda = (v - omega R) / v`, computed safely: the denominator is the larger of
 /// `v`, `omega R` and [`SLIP_SPEED_FLOOR`], and the result is clamped to `[0, 1]` (braking).
+///
+/// ```
+/// use smclab::abs::simulation::slip;
+/// // 20 m/s over the road, the wheel's rim at 60 rad/s x 0.3 m = 18 m/s: slip 0.1.
+/// assert!((slip(20.0, 60.0, 0.3) - 0.1).abs() < 1e-15);
+/// assert_eq!(slip(20.0, 0.0, 0.3), 1.0); // locked
+/// assert_eq!(slip(0.0, 0.0, 0.3), 0.0); // at rest: no division by zero
+/// ```
 #[inline]
 pub fn slip(v: f64, omega: f64, radius: f64) -> f64 {
     let wr = omega * radius;
