@@ -205,6 +205,6 @@ fn on_the_catalogue_roads_the_default_fit_keeps_the_catalogues_stops() {
     }
     assert_eq!(
         abs_preset("abs-dry-id", &[]).controller.id_method,
-        smclab::abs::controller_config::IdMethod::Fit
+        smclab::abs::config::IdMethod::Fit
     );
 }

@@ -30,7 +30,12 @@ fn check(
     let s = sim.summary();
     prop_assume!(s.assumption_21 == Some(Assumption::Holds));
     prop_assert_eq!(sim.outcome(), Outcome::Completed, "{:?}", edits);
-    prop_assert_eq!(s.envelope_violations, Some(0), "{:?}: sigma left (31)/(49)", edits);
+    prop_assert_eq!(
+        s.envelope_violations,
+        Some(0),
+        "{:?}: sigma left (31)/(49)",
+        edits
+    );
     let trace = sim.trace();
     let mut columns = 0;
     for (i, col) in trace.names().iter().enumerate() {

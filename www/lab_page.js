@@ -259,6 +259,7 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {},
   window.addEventListener('resize', () => { dirty = true; });
 
   const lessonPanel = mountLessonPanel({ results, toolbar, after: presetLabel, controller, engine, lessons, lab: lab.name,
+    labs: schema.map((s) => ({ lab: s.lab, title: s.title })),
     presets: controller.presets, say: (text) => view.general(text) });
   const viewError = el('p', { className: 'view-error', id: 'view-error', role: 'alert', hidden: true });
   // The kept runs: each with its style, its settings and a button that removes it.

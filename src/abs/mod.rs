@@ -7,7 +7,6 @@ pub mod brake;
 pub mod catalogue;
 pub mod config;
 pub mod controller;
-pub mod controller_config;
 pub mod curve_fit;
 pub mod friction;
 pub mod lab;

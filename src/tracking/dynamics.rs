@@ -2,7 +2,7 @@
 //! evaluated at one RK4 stage, and one RK4 step of it.
 
 use super::controller::{
-    AdaptationRates, ControlInput, ControlOutput, Params, RuleMarks, TrackingLaw,
+    AdaptationRates, ControlInput, ControlOutput, Params, RuleMarks, TrackingLaw, WithLaw,
 };
 use super::plant::Plant;
 use super::reference::Reference;
@@ -221,13 +221,48 @@ impl RuleMarks for Touched {
     }
 }
 
-/// One RK4 step of the closed loop under `law`: keeps the stage-0 sample in `first` and the
-/// first failure in `failure` (zeroing that stage's derivative), and clamps the parameters
-/// that moved into `bounds` (one box a group). False when a parameter that moved was not
-/// finite.
+/// One RK4 step of the closed loop from `t0` over `dt`, run on a law by
+/// [`crate::tracking::controller::Controller::with_law`]: keeps the stage-0 sample in `first`
+/// and the first failure in `failure` (zeroing that stage's derivative), and clamps the
+/// parameters that moved into `bounds` (one box a group). Its result is false when a
+/// parameter that moved was not finite.
+pub(super) struct Rk4Step<'a> {
+    pub dyn_: &'a mut Dynamics,
+    pub rk: &'a mut SparseTailRk4<THETA>,
+    pub t0: f64,
+    pub dt: f64,
+    pub y: &'a mut [f64],
+    /// The held controller output, in sampled mode.
+    pub held: Option<&'a Held>,
+    pub bounds: &'a [[f64; 2]],
+    pub first: &'a mut Option<Sample>,
+    pub failure: &'a mut Option<NoRuleFires>,
+}
+
+impl WithLaw for Rk4Step<'_> {
+    type Out = bool;
+
+    #[inline(always)]
+    fn with<L: TrackingLaw>(self, law: &mut L) -> bool {
+        integrate(
+            self.dyn_,
+            law,
+            self.rk,
+            self.t0,
+            self.dt,
+            self.y,
+            self.held,
+            self.bounds,
+            self.first,
+            self.failure,
+        )
+    }
+}
+
+/// [`Rk4Step`] on `law`: one function a law, called once a step.
 #[inline(never)]
 #[allow(clippy::too_many_arguments)]
-pub(super) fn integrate<L: TrackingLaw>(
+fn integrate<L: TrackingLaw>(
     dyn_: &mut Dynamics,
     law: &mut L,
     rk: &mut SparseTailRk4<THETA>,

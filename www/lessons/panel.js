@@ -6,7 +6,6 @@ import { el } from '../form.js';
 import { applyOverrides, diffPaths } from '../config_edit.js';
 import { fmt } from '../format.js';
 
-const LAB_NAMES = { tracking: 'Tracking lab', abs: 'ABS lab', vss: 'Discrete VSS lab' };
 
 const show = (v) => (typeof v === 'string' ? v : JSON.stringify(v));
 
@@ -22,9 +21,10 @@ export function goalText(report) {
 
 /**
  * Mounts the picker in `toolbar` (after `after`); the page places the panel (`el`).
- * `lessons`: every lab's; `presets`: this lab's. Returns `{el, update(state), load(lesson), redraw()}`.
+ * `lessons`: every lab's, listed under `labs` (the module's `{lab, title}`); `presets`: this
+ * lab's. Returns `{el, update(state), load(lesson), redraw()}`.
  */
-export function mountLessonPanel({ results, toolbar, after, controller, engine, lessons, lab, presets, say }) {
+export function mountLessonPanel({ results, toolbar, after, controller, engine, lessons, lab, labs = [], presets, say }) {
   const all = [...lessons];
   const picker = el('select', { id: 'lesson', title: 'guided lessons: a preset, a question, the run, a goal' });
   const label = el('label', { className: 'lesson-picker' }, 'Lesson ', picker);
@@ -36,7 +36,8 @@ export function mountLessonPanel({ results, toolbar, after, controller, engine, 
 
   function fillPicker() {
     picker.replaceChildren(el('option', { value: '', textContent: 'none' }));
-    for (const [key, name] of Object.entries(LAB_NAMES)) {
+    // The lessons under their labs' titles, in the module's order of labs.
+    for (const { lab: key, title: name } of labs) {
       const mine = all.filter((l) => l.lab === key);
       if (!mine.length) continue;
       const g = el('optgroup', { label: name });

@@ -1,4 +1,15 @@
 //! Tracking controllers: the ideal law (17), controller I (27) and controller II (44).
+//!
+//! **Read [`textbook`] first.** It writes each law as the report does: the dense regressor
+//! (12), `u_a` and the control law (27)/(42)-(44), `k_s` of (33)/(50) from [`gains`], the
+//! adaptation laws (25)/(48) through the projection (14)-(16), in plain loops with no folding.
+//! The files beside it are the same laws in the form the inner loop runs: `fuzzy_known_g.rs`
+//! and `fuzzy_unknown_g.rs` fold the constants of `k_s` once, read only the rules that fire
+//! (the sparse regressor or the 2 x 2 block of [`crate::basis`]) and write the adaptation
+//! rates in the same pass; `dense.rs` is their loop over every unit for a network. A
+//! randomized test in `textbook.rs` holds the fast laws to the textbook ones. This module
+//! holds what they share: the [`TrackingLaw`] interface, the [`Controller`] that dispatches
+//! to the law in use once a step ([`Controller::with_law`]) and the anti-windup protections.
 
 pub mod anti_windup;
 mod dense;
@@ -251,8 +262,62 @@ impl Controller {
     }
 }
 
+/// An operation on the law in the form a step's stages evaluate it (one RK4 step, one
+/// controller sample, one right-hand side): [`Controller::with_law`] runs it on the law's own
+/// type, so each law compiles its own copy and the stages make no call through a vtable.
+pub trait WithLaw {
+    /// What the operation returns.
+    type Out;
+    /// Runs the operation on `law`.
+    fn with<L: TrackingLaw>(self, law: &mut L) -> Self::Out;
+}
+
+impl Controller {
+    /// Runs `op` on the law as its stages evaluate it: the ideal law as it is; an adaptive law
+    /// with its adaptation's reading of `sigma` fixed (the anti-windup protection, or none)
+    /// and, when `DENSE` and its approximator asks for it, over the dense regressor. One match
+    /// a step, then the law's own type in every stage.
+    #[inline(always)]
+    pub fn with_law<const DENSE: bool, W: WithLaw>(&mut self, op: W) -> W::Out {
+        match self {
+            Controller::Ideal(c) => op.with(c),
+            Controller::FuzzyKnownG(c) => {
+                let (limit, dense) = (c.limit, DENSE && c.approx.dense());
+                with_adapted(c, limit, dense, op)
+            }
+            Controller::FuzzyUnknownG(c) => {
+                let (limit, dense) = (c.limit, DENSE && c.approx.dense());
+                with_adapted(c, limit, dense, op)
+            }
+        }
+    }
+}
+
+/// `op` on the adaptive `law` with its reading of `sigma` (`limit`) and regressor (`dense`).
+#[inline(always)]
+fn with_adapted<L: AdaptiveLaw, W: WithLaw>(
+    law: &mut L,
+    limit: Option<anti_windup::Limit>,
+    dense: bool,
+    op: W,
+) -> W::Out {
+    use anti_windup::Unlimited;
+    match (limit, dense) {
+        (None, true) => op.with(&mut Adapted::<_, _, true> {
+            law,
+            adapt: Unlimited,
+        }),
+        (None, false) => op.with(&mut Adapted::<_, _, false> {
+            law,
+            adapt: Unlimited,
+        }),
+        (Some(l), true) => op.with(&mut Adapted::<_, _, true> { law, adapt: l }),
+        (Some(l), false) => op.with(&mut Adapted::<_, _, false> { law, adapt: l }),
+    }
+}
+
 /// Static dispatch to the law in use; the simulation matches once per step instead and calls
-/// the law's own type.
+/// the law's own type ([`Controller::with_law`]).
 impl TrackingLaw for Controller {
     #[inline]
     fn evaluate<P: Params, M: RuleMarks>(

@@ -14,45 +14,12 @@ use super::{TrackingSim, THETA};
 use crate::basis::NoRuleFires;
 use crate::integrator::dormand_prince::{Failure, B};
 use crate::integrator::{DormandPrince, Tolerances, Touched};
-use crate::tracking::controller::anti_windup::{chi_step, Unlimited};
-use crate::tracking::controller::{Adapted, Controller, TrackingLaw};
+use crate::tracking::controller::anti_windup::chi_step;
+use crate::tracking::controller::{TrackingLaw, WithLaw};
 use crate::tracking::dynamics::{Dynamics, Held};
 use crate::tracking::reference::Reference;
 use crate::tracking::signals::Signal;
 use crate::tracking::summary::Sample;
-
-/// Runs `$body` with `$law` bound to the controller's law in the form its stages evaluate:
-/// the ideal law, or an adaptive law with its adaptation's reading of sigma.
-macro_rules! with_law {
-    ($controller:expr, $law:ident => $body:expr) => {
-        match $controller {
-            Controller::Ideal(c) => {
-                let $law = c;
-                $body
-            }
-            Controller::FuzzyKnownG(c) => with_law!(@adaptive c, $law => $body),
-            Controller::FuzzyUnknownG(c) => with_law!(@adaptive c, $law => $body),
-        }
-    };
-    // The sparse regressor only: the right-hand side zeroes the whole rate vector at each
-    // evaluation, so the dense stage's gain does not carry over, and one version a law keeps
-    // the module small.
-    (@adaptive $c:ident, $law:ident => $body:expr) => {{
-        match $c.limit {
-            None => {
-                let $law = &mut Adapted::<_, _, false> {
-                    law: $c,
-                    adapt: Unlimited,
-                };
-                $body
-            }
-            Some(l) => {
-                let $law = &mut Adapted::<_, _, false> { law: $c, adapt: l };
-                $body
-            }
-        }
-    }};
-}
 
 /// The right-hand side as the step sees it.
 type Rhs<'a> = dyn FnMut(f64, &[f64], &mut [f64]) -> Result<(), NoRuleFires> + 'a;
@@ -156,6 +123,103 @@ fn rhs<L: TrackingLaw>(
     )
 }
 
+/// A controller sample at `(t, y, theta)` under a law (sampled mode).
+struct SampleController<'a> {
+    dyn_: &'a mut Dynamics,
+    t: f64,
+    y: crate::integrator::StageHead<'a, THETA>,
+    theta: crate::integrator::StageTail<'a>,
+    scratch: &'a mut Touched,
+    held: &'a mut Held,
+}
+
+impl WithLaw for SampleController<'_> {
+    type Out = Result<(), NoRuleFires>;
+    fn with<L: TrackingLaw>(self, law: &mut L) -> Self::Out {
+        self.dyn_
+            .sample_controller(law, self.t, self.y, self.theta, self.scratch, self.held)
+    }
+}
+
+/// The right-hand side [`rhs`] at `(t, y)` under a law, and its sample.
+struct Evaluate<'a> {
+    dyn_: &'a mut Dynamics,
+    rk: &'a crate::integrator::SparseTailRk4<THETA>,
+    t: f64,
+    y: &'a [f64],
+    dy: &'a mut [f64],
+    scratch: &'a mut Touched,
+    held: Option<&'a Held>,
+}
+
+impl WithLaw for Evaluate<'_> {
+    type Out = Result<Sample, NoRuleFires>;
+    fn with<L: TrackingLaw>(self, law: &mut L) -> Self::Out {
+        rhs(
+            self.dyn_,
+            law,
+            self.rk,
+            self.t,
+            self.y,
+            self.dy,
+            self.scratch,
+            self.held,
+        )
+    }
+}
+
+/// One Dormand-Prince step from `t` towards `seg_end` under a law, keeping the first and last
+/// samples and `u` at the last six evaluations (after an accepted step, its stages 2 to 7).
+/// The step itself is compiled once, for a right-hand side behind a pointer; each law
+/// compiles only its evaluation.
+struct DpStep<'a> {
+    dyn_: &'a mut Dynamics,
+    rk: &'a crate::integrator::SparseTailRk4<THETA>,
+    scratch: &'a mut Touched,
+    held: Option<&'a Held>,
+    t0: f64,
+    seg_end: f64,
+    dp: &'a mut DormandPrince,
+    t: &'a mut f64,
+    y: &'a mut [f64],
+    start_sample: &'a mut Option<Sample>,
+    end_sample: &'a mut Option<Sample>,
+    stage_u: &'a mut [f64; 6],
+    evaluations: &'a mut usize,
+}
+
+impl WithLaw for DpStep<'_> {
+    type Out = Result<f64, Failure<NoRuleFires>>;
+    fn with<L: TrackingLaw>(self, law: &mut L) -> Self::Out {
+        let DpStep {
+            dyn_,
+            rk,
+            scratch,
+            held,
+            t0,
+            seg_end,
+            dp,
+            t,
+            y,
+            start_sample,
+            end_sample,
+            stage_u,
+            evaluations,
+        } = self;
+        let mut f = |t: f64, y: &[f64], dy: &mut [f64]| {
+            let s = rhs(dyn_, &mut *law, rk, t, y, dy, scratch, held)?;
+            if t == t0 {
+                start_sample.get_or_insert(s);
+            }
+            stage_u[*evaluations % 6] = s.u;
+            *evaluations += 1;
+            *end_sample = Some(s);
+            Ok(())
+        };
+        dp.step(t, y, seg_end, &mut f as &mut Rhs)
+    }
+}
+
 impl TrackingSim {
     /// Sets up the next smooth segment at the current time: the sensor's reading and the
     /// controller's sample when one is due, the levels of `w` and `eta` over the segment, and
@@ -180,14 +244,14 @@ impl TrackingSim {
             let due = next_sample as f64 * period;
             if t >= due * (1.0 - 1e-12) - 1e-15 {
                 let (y_head, theta) = self.rk.at_rest(&self.y);
-                let result = with_law!(&mut self.controller, law => self.dyn_.sample_controller(
-                    law,
+                let result = self.controller.with_law::<false, _>(SampleController {
+                    dyn_: &mut self.dyn_,
                     t,
-                    y_head,
+                    y: y_head,
                     theta,
-                    &mut self.scratch,
-                    &mut self.held,
-                ));
+                    scratch: &mut self.scratch,
+                    held: &mut self.held,
+                });
                 if let Err(e) = result {
                     self.diverge_no_rule(e);
                     return;
@@ -240,20 +304,20 @@ impl TrackingSim {
         let (mut stage_u, mut evaluations) = ([0.0f64; 6], 0usize);
         let dp = &mut a.dp;
         let t = &mut a.t;
-        // The step itself is compiled once, for a right-hand side behind a pointer; each law
-        // compiles only its evaluation.
-        let result = with_law!(&mut self.controller, law => {
-            let mut f = |t: f64, y: &[f64], dy: &mut [f64]| {
-                let s = rhs(dyn_, &mut *law, rk, t, y, dy, scratch, held)?;
-                if t == t0 {
-                    start_sample.get_or_insert(s);
-                }
-                stage_u[evaluations % 6] = s.u;
-                evaluations += 1;
-                end_sample = Some(s);
-                Ok(())
-            };
-            dp.step(t, y, seg_end, &mut f as &mut Rhs)
+        let result = self.controller.with_law::<false, _>(DpStep {
+            dyn_,
+            rk,
+            scratch,
+            held,
+            t0,
+            seg_end,
+            dp,
+            t,
+            y,
+            start_sample: &mut start_sample,
+            end_sample: &mut end_sample,
+            stage_u: &mut stage_u,
+            evaluations: &mut evaluations,
         });
         let h = match result {
             Ok(h) => h,
@@ -364,6 +428,14 @@ impl TrackingSim {
         let held = self.hold_steps.map(|_| &self.held);
         let y = y.unwrap_or(&self.y);
         let (dyn_, rk, scratch, dy) = (&mut self.dyn_, &self.rk, &mut self.scratch, &mut self.dy);
-        with_law!(&mut self.controller, law => rhs(dyn_, law, rk, t, y, dy, scratch, held))
+        self.controller.with_law::<false, _>(Evaluate {
+            dyn_,
+            rk,
+            t,
+            y,
+            dy,
+            scratch,
+            held,
+        })
     }
 }

@@ -2,9 +2,8 @@
 //! states, deterministic for a given configuration.
 
 use super::config::{TrackingConfig, TrackingModel};
-use super::controller::anti_windup::Unlimited;
-use super::controller::{Adapted, ControlOutput, Controller};
-use super::dynamics::{integrate, Dynamics, Held, THETA};
+use super::controller::{ControlOutput, Controller};
+use super::dynamics::{Dynamics, Held, Rk4Step, THETA};
 use super::summary::{theorem_bound, Metrics, Sample};
 use crate::basis::NoRuleFires;
 use crate::error::ConfigError;
@@ -105,6 +104,41 @@ pub struct TrackingSim {
     adaptive: Option<Box<adaptive::Adaptive>>,
 }
 
+/// The state vector at `t = 0`: `[x, x', (chi, integrals...)]` of the head, then every
+/// component of `theta_f` and of `theta_g` at its start value.
+fn initial_state(x0: [f64; 2], params: [usize; 2], theta0: [f64; 2]) -> Vec<f64> {
+    // theta_f and theta_g share the fuzzy sets, so both are as long as the rule count.
+    debug_assert!(params[1] == 0 || params[1] == params[0]);
+    let mut y = vec![0.0; THETA + params[0] + params[1]];
+    y[0] = x0[0];
+    y[1] = x0[1];
+    y[THETA..THETA + params[0]].fill(theta0[0]);
+    y[THETA + params[0]..].fill(theta0[1]);
+    y
+}
+
+/// The trace's columns: the signals, then what the run has (the distance to the best fit,
+/// the estimator's, a growing network's unit count), then the parameters.
+fn trace_columns(best_fit: bool, estimated: bool, grows: bool, params: [usize; 2]) -> Vec<String> {
+    let mut names: Vec<String> = [
+        "t", "x", "x_dot", "x_d", "e", "sigma", "u", "k_s", "eta", "bound",
+    ]
+    .map(String::from)
+    .to_vec();
+    if best_fit {
+        names.push("param_error".to_string());
+    }
+    if estimated {
+        names.extend(["sigma_true", "y", "x_hat", "x_dot_hat"].map(String::from));
+    }
+    if grows {
+        names.push("units".to_string());
+    }
+    names.extend((1..=params[0]).map(|i| format!("theta_f{i}")));
+    names.extend((1..=params[1]).map(|i| format!("theta_g{i}")));
+    names
+}
+
 impl TrackingSim {
     /// Validates `config` and sets up the run at `t = 0`: [`Self::from_model`] of its model.
     pub fn new(config: &TrackingConfig) -> Result<Self, ConfigError> {
@@ -141,39 +175,17 @@ impl TrackingSim {
             tolerances,
             fit_key,
         } = model;
-        let len = THETA + params[0] + params[1];
-        // theta_f and theta_g share the fuzzy sets, so both are as long as the rule count.
-        debug_assert!(params[1] == 0 || params[1] == params[0]);
+        let y = initial_state(x0, params, theta0);
+        let len = y.len();
         let groups = usize::from(params[0] > 0) + usize::from(params[1] > 0);
-        let mut y = vec![0.0; len];
-        y[0] = x0[0];
-        y[1] = x0[1];
-        y[THETA..THETA + params[0]].fill(theta0[0]);
-        y[THETA + params[0]..].fill(theta0[1]);
-        let mut names: Vec<String> = [
-            "t", "x", "x_dot", "x_d", "e", "sigma", "u", "k_s", "eta", "bound",
-        ]
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
         let mut controller = controller;
         let theta_star = match controller.approximator_mut() {
             Some(a) => crate::tracking::best_fit::best_fit(a, &plant, domains, theta_bounds),
             None => None,
         };
-        if theta_star.is_some() {
-            names.push("param_error".to_string());
-        }
-        if estimation.is_some() {
-            names.extend(["sigma_true", "y", "x_hat", "x_dot_hat"].map(String::from));
-        }
-        if grows {
-            names.push("units".to_string());
-        }
-        names.extend((1..=params[0]).map(|i| format!("theta_f{i}")));
-        names.extend((1..=params[1]).map(|i| format!("theta_g{i}")));
         let total_steps = steps_for(t_end, dt);
-        let mut trace = Trace::new(names);
+        let columns = trace_columns(theta_star.is_some(), estimation.is_some(), grows, params);
+        let mut trace = Trace::new(columns);
         trace.reserve((total_steps / record_every as u64 + 2) as usize);
         let mut sim = Self {
             run: RunSettings {
@@ -252,23 +264,29 @@ impl TrackingSim {
             last: Sample::default(),
             diverged: None,
         };
-        match sim.observe() {
-            Ok(s) => {
-                sim.sigma0 = s.sigma;
-                sim.last = s;
-            }
-            Err(e) => sim.diverge_no_rule(e),
-        }
-        sim.param_error_initial = sim.param_error();
-        if let Some((_, est)) = &sim.estimation {
-            sim.reading = est.z0;
-            sim.dyn_.estimate = Some([est.z0, est.z1]);
-        }
-        // A growing network's best fit is over the units it ends with (at the end).
-        if !sim.run.grows {
-            sim.compute_worst_case_for(&fit_key);
-        }
+        sim.at_start(&fit_key);
         sim
+    }
+
+    /// What the run knows at `t = 0` once built: the first sample (sigma_0 of the envelope),
+    /// the initial parameter error, the estimator's first reading and, but for a growing
+    /// network (whose best fit is over the units it ends with), the best fit's worst case.
+    fn at_start(&mut self, fit_key: &str) {
+        match self.observe() {
+            Ok(s) => {
+                self.sigma0 = s.sigma;
+                self.last = s;
+            }
+            Err(e) => self.diverge_no_rule(e),
+        }
+        self.param_error_initial = self.param_error();
+        if let Some((_, est)) = &self.estimation {
+            self.reading = est.z0;
+            self.dyn_.estimate = Some([est.z0, est.z1]);
+        }
+        if !self.run.grows {
+            self.compute_worst_case_for(fit_key);
+        }
     }
 
     /// The sensor's next reading and the estimator's step, at the sensor's period: the
@@ -413,59 +431,20 @@ impl TrackingSim {
             // The row is this instant's: its parameters before the step moves them.
             self.keep_row_theta(None);
         }
-        let mut first = None;
-        let mut failure = None;
-        let held = self.hold_steps.map(|_| &self.held);
-        let (dyn_, rk, y) = (&mut self.dyn_, &mut self.rk, &mut self.y);
-        let bounds = &self.bounds;
-        // One RK4 step under `law`.
-        macro_rules! integrate_with {
-            ($law:expr) => {
-                integrate(
-                    dyn_,
-                    $law,
-                    rk,
-                    t0,
-                    dt,
-                    y,
-                    held,
-                    bounds,
-                    &mut first,
-                    &mut failure,
-                )
-            };
-        }
-        // One RK4 step of the adaptive law `c` with its adaptation reading sigma through
-        // `adapt`, over the dense regressor or the sparse one: four compiled stages a law.
-        macro_rules! stage {
-            ($c:expr, $adapt:expr, $dense:literal) => {{
-                let law = &mut Adapted::<_, _, $dense> {
-                    law: $c,
-                    adapt: $adapt,
-                };
-                integrate_with!(law)
-            }};
-        }
-        macro_rules! adaptive {
-            ($c:expr) => {{
-                let c = $c;
-                let dense = c.approx.dense();
-                match c.limit {
-                    None if dense => stage!(c, Unlimited, true),
-                    None => stage!(c, Unlimited, false),
-                    Some(l) if dense => stage!(c, l, true),
-                    Some(l) => stage!(c, l, false),
-                }
-            }};
-        }
-        // One match a step, then the law's own type in every stage.
-        let tail_finite = match &mut self.controller {
-            Controller::Ideal(c) => integrate_with!(c),
-            // And once a step the adaptation's reading of sigma and the choice of the dense
-            // regressor: each stage runs one version.
-            Controller::FuzzyKnownG(c) => adaptive!(c),
-            Controller::FuzzyUnknownG(c) => adaptive!(c),
-        };
+        let (mut first, mut failure) = (None, None);
+        // One match a step, then the law's own type in every stage (RK4 (the integrator's
+        // `step`) on the closed loop of `Dynamics::eval`).
+        let tail_finite = self.controller.with_law::<true, _>(Rk4Step {
+            dyn_: &mut self.dyn_,
+            rk: &mut self.rk,
+            t0,
+            dt,
+            y: &mut self.y,
+            held: self.hold_steps.map(|_| &self.held),
+            bounds: &self.bounds,
+            first: &mut first,
+            failure: &mut failure,
+        });
         if let Some(s) = first {
             if self.run.modified_sigma {
                 // chi' = -(mu + k_s) chi + g_hat (u_applied - u_commanded), held over the step.

@@ -3,12 +3,12 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::config::BrakeConfig;
-use super::controller::{
+use super::BrakeConfig;
+use crate::abs::controller::{
     AbsController, BangBang, FuzzyAbs, InnerLaw, OptimumSearch, Phase, RuleBased, SlidingModeAbs,
     SurfaceId, DEFAULT_TABLE,
 };
-use super::low_speed_hold::HoldSettings;
+use crate::abs::low_speed_hold::HoldSettings;
 use crate::error::{check, ConfigError};
 
 /// Which ABS law.
