@@ -23,6 +23,20 @@ pub enum Outcome {
         /// What left its range (`x`, `x'`, `state`, `regressor (...)`, `x3`, ...).
         variable: String,
     },
+    /// A fixed step left its method's region of stability on the loop's stiff mode: from here
+    /// on the numbers would be the method's, not the model's, so the run stopped there.
+    StepPastStabilityLimit {
+        /// Time of detection, s.
+        at_s: f64,
+        /// The method (`rk4`).
+        method: String,
+        /// `|lambda| dt` the step reached, `lambda` the stiff mode's rate.
+        lambda_dt: f64,
+        /// The method's limit on the negative real axis (2.785 for RK4).
+        limit: f64,
+        /// The largest step inside the limit at that instant, s.
+        dt_max: f64,
+    },
     /// The run was ended by a limit before its natural end (the ABS lab's `t_max` before the
     /// car stopped, or a caller's work cap).
     StoppedAtLimit {
@@ -34,13 +48,14 @@ pub enum Outcome {
 }
 
 impl Outcome {
-    /// The CLI's exit code for this outcome: 0 completed, 3 diverged, 4 stopped at a limit
+    /// The CLI's exit code for this outcome: 0 completed, 3 diverged or a step past its
+    /// method's stability limit (the numbers past it are not the model's), 4 stopped at a limit
     /// (and 4 for a run still going, which the CLI never reports). Bad input exits with 2
     /// before any run.
     pub fn exit_code(&self) -> u8 {
         match self {
             Outcome::Completed => 0,
-            Outcome::Diverged { .. } => 3,
+            Outcome::Diverged { .. } | Outcome::StepPastStabilityLimit { .. } => 3,
             Outcome::StoppedAtLimit { .. } | Outcome::Running => 4,
         }
     }

@@ -268,7 +268,9 @@ fn item_11_numeric_honesty() {
     let out = smclab(&["run", "example1", "--set", "dt=0.001"]);
     assert_eq!(out.status.code(), Some(3));
     let s: Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert_eq!(s["outcome"]["status"], "diverged");
+    // The step is past RK4's stability limit on the sigma mode (issue 27): the guard names
+    // it before the state blows up, as the divergence it would become.
+    assert_eq!(s["outcome"]["status"], "step_past_stability_limit");
     assert!(s["outcome"]["at_s"].as_f64().unwrap() < 0.5);
     assert_eq!(
         s["max_abs_e_after_0_5s"],

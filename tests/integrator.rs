@@ -140,6 +140,30 @@ fn the_rows_sit_at_the_fixed_steps_times() {
 }
 
 #[test]
+fn the_last_row_reads_the_levels_at_t_end_as_the_fixed_step_does() {
+    // t_end = 10 s is the start of a reference level (and of a held disturbance level): the
+    // last row reads the new ones, as the fixed step's last row and every row on a level's
+    // start do. It once read the last segment's (u = -0.0085 for example1, against -2.80).
+    for name in ["example1", "example2"] {
+        let (fixed, _) = run(&preset(name, &[]));
+        let (dp, _) = run(&preset(
+            name,
+            &[("integrator.method", json!("dormand_prince"))],
+        ));
+        for col in ["t", "x_d", "u", "eta"] {
+            let (a, b) = (
+                *fixed.trace().column_by_name(col).unwrap().last().unwrap(),
+                *dp.trace().column_by_name(col).unwrap().last().unwrap(),
+            );
+            assert!(
+                (a - b).abs() <= 1e-3 * a.abs().max(1e-3),
+                "{name}: last {col} {a} (RK4) against {b}"
+            );
+        }
+    }
+}
+
+#[test]
 fn a_row_holds_its_own_instants_parameters() {
     // Under either integrator a row's theta columns and parameter error are those of its
     // time. They once came from the step's end (fixed step) or from the state the step
@@ -251,4 +275,41 @@ fn under_sensor_noise_the_estimators_peak_error_is_within_the_fixed_steps_own_sp
     assert!(hi > 1.2 * lo, "{fixed:?}");
     let a = peak(&[("integrator.method", json!("dormand_prince"))]);
     assert!(a >= lo && a <= hi, "{a} outside {fixed:?}");
+}
+
+#[test]
+fn the_control_energy_is_each_methods_own_quadrature_within_1e_3_and_never_negative() {
+    // RK4's weights on its four stages, and Dormand-Prince with the energy as one more state
+    // under its error control. It was a left rectangle sum under RK4 (3e-3 off on the
+    // pendulum) and the pair's fifth-order sum with its negative weight b_5 under
+    // Dormand-Prince (example2 at rtol 1e-3: -13.09, later -0.64).
+    let names = common::preset_names("tracking");
+    let failures: Vec<String> = names
+        .par_iter()
+        .flat_map(|name| {
+            let want = fine(name).control_energy;
+            let fixed = run(&preset(name, &[])).1.control_energy;
+            let dp = adaptive(name).control_energy;
+            let loose = run(&preset(
+                name,
+                &[
+                    ("integrator.method", json!("dormand_prince")),
+                    ("integrator.rtol", json!(1e-3)),
+                ],
+            ))
+            .1
+            .control_energy;
+            let mut out = Vec::new();
+            for (what, got) in [("RK4 at dt", fixed), ("Dormand-Prince", dp)] {
+                if (got - want).abs() > 1e-3 * want {
+                    out.push(format!("{name}: {what} {got} against {want} at dt/10"));
+                }
+            }
+            if loose.is_nan() || loose < 0.0 {
+                out.push(format!("{name}: {loose} at rtol 1e-3"));
+            }
+            out
+        })
+        .collect();
+    assert!(failures.is_empty(), "{failures:#?}");
 }

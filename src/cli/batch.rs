@@ -395,7 +395,7 @@ fn batch_line(line: &str, stop: &Stop) -> (String, Ending) {
     }
     let ending = match run.outcome() {
         Outcome::Completed => Ending::Completed,
-        Outcome::Diverged { .. } => Ending::Diverged,
+        Outcome::Diverged { .. } | Outcome::StepPastStabilityLimit { .. } => Ending::Diverged,
         Outcome::StoppedAtLimit { .. } | Outcome::Running => Ending::StoppedAtLimit,
     };
     (run.summary().to_string(), ending)

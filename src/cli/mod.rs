@@ -277,11 +277,25 @@ fn run(command: Command) -> Result<u8, Failure> {
         } => {
             let mut value = load(&source)?;
             apply_sets(&mut value, &set)?;
-            let rows: Vec<Value> = smclab::shell::sweep::scale_sweep(&value, &scale, &factors)?
+            let runs = smclab::shell::sweep::scale_sweep(&value, &scale, &factors)?;
+            // The sweep's exit code is its worst run's, each run that did not complete named.
+            let mut code = 0;
+            for (factor, _, outcome) in &runs {
+                if *outcome != smclab::outcome::Outcome::Completed {
+                    let _ = writeln!(
+                        std::io::stderr(),
+                        "smclab: factor {factor}: {}",
+                        serde_json::to_string(outcome).unwrap_or_default()
+                    );
+                }
+                code = code.max(outcome.exit_code());
+            }
+            let rows: Vec<Value> = runs
                 .into_iter()
-                .map(|(factor, summary)| serde_json::json!({"factor": factor, "summary": summary}))
+                .map(|(factor, summary, _)| serde_json::json!({"factor": factor, "summary": summary}))
                 .collect();
-            out(&json_text(&rows))
+            let (Ok(()) | Err(Closed)) = out(&json_text(&rows));
+            return Ok(code);
         }
         Command::Run {
             source,
@@ -421,11 +435,26 @@ fn run_config(
     }
     let _ = out(&sim.summary().to_string());
     let outcome = sim.outcome();
-    if let smclab::outcome::Outcome::Diverged { at_s, variable } = &outcome {
-        let _ = writeln!(
-            std::io::stderr(),
-            "smclab: the run diverged at t = {at_s} s ({variable})"
-        );
+    match &outcome {
+        smclab::outcome::Outcome::Diverged { at_s, variable } => {
+            let _ = writeln!(
+                std::io::stderr(),
+                "smclab: the run diverged at t = {at_s} s ({variable})"
+            );
+        }
+        smclab::outcome::Outcome::StepPastStabilityLimit {
+            at_s,
+            method,
+            lambda_dt,
+            limit,
+            dt_max,
+        } => {
+            let _ = writeln!(
+                std::io::stderr(),
+                "smclab: the run stopped at t = {at_s} s: the step is past {method}'s stability limit on the sigma mode (|lambda| dt = {lambda_dt:.4} > {limit:.4}, which needs dt <= {dt_max:.3e} s at that instant); take a smaller dt or the error-controlled integrator"
+            );
+        }
+        _ => {}
     }
     Ok(outcome.exit_code())
 }

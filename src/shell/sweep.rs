@@ -7,17 +7,18 @@ use super::config::{set_path, LabConfig};
 use super::run::LabRun;
 use crate::error::{check, ConfigError};
 use crate::form::value_at;
+use crate::outcome::Outcome;
 
 /// Most factors of one sweep.
 pub const MAX_FACTORS: usize = 64;
 
-/// `(factor, summary)` for each of `factors`, with every field of `paths` of `base` multiplied
-/// by it. The work cap: the runs' steps together at most [`check::MAX_STEPS`].
+/// `(factor, summary, outcome)` for each of `factors`, with every field of `paths` of `base`
+/// multiplied by it. The work cap: the runs' steps together at most [`check::MAX_STEPS`].
 pub fn scale_sweep(
     base: &Value,
     paths: &[String],
     factors: &[f64],
-) -> Result<Vec<(f64, Value)>, ConfigError> {
+) -> Result<Vec<(f64, Value, Outcome)>, ConfigError> {
     if factors.is_empty() || factors.len() > MAX_FACTORS {
         return Err(ConfigError::new(
             "factors",
@@ -53,7 +54,7 @@ pub fn scale_sweep(
         .into_iter()
         .map(|(f, mut run)| {
             run.run();
-            (f, run.summary())
+            (f, run.summary(), run.outcome())
         })
         .collect())
 }

@@ -237,6 +237,9 @@ pub(super) struct Rk4Step<'a> {
     pub bounds: &'a [[f64; 2]],
     pub first: &'a mut Option<Sample>,
     pub failure: &'a mut Option<NoRuleFires>,
+    /// `sum_i b_i u_i^2` over the step's four stages (RK4's weights `1/6, 1/3, 1/3, 1/6`):
+    /// the control energy of the step is `dt` times it, by the method's own quadrature.
+    pub u2: &'a mut f64,
 }
 
 impl WithLaw for Rk4Step<'_> {
@@ -255,6 +258,7 @@ impl WithLaw for Rk4Step<'_> {
             self.bounds,
             self.first,
             self.failure,
+            self.u2,
         )
     }
 }
@@ -273,6 +277,7 @@ fn integrate<L: TrackingLaw>(
     bounds: &[[f64; 2]],
     first: &mut Option<Sample>,
     failure: &mut Option<NoRuleFires>,
+    u2: &mut f64,
 ) -> bool {
     // Two instances, so that the continuous one has no hold test in its stages. The stage
     // evaluation stays one function called four times: inlined four times it ran slower
@@ -286,7 +291,7 @@ fn integrate<L: TrackingLaw>(
             bounds,
             |stage, t, y, theta, dh, rates, touched| {
                 let result = dyn_.eval(law, t, y, theta, dh, rates, touched, Some(h));
-                keep(stage, result, dh, rates, first, failure)
+                keep(stage, result, dh, rates, first, failure, u2)
             },
         ),
         None => rk.step(
@@ -297,13 +302,16 @@ fn integrate<L: TrackingLaw>(
             bounds,
             |stage, t, y, theta, dh, rates, touched| {
                 let result = dyn_.eval(law, t, y, theta, dh, rates, touched, None);
-                keep(stage, result, dh, rates, first, failure)
+                keep(stage, result, dh, rates, first, failure, u2)
             },
         ),
     }
 }
 
-/// Keeps a stage's result: the sample of stage 0, or the first failure (zeroing that stage's
+/// RK4's weights `b_i`, all positive: its quadrature of `u^2` never falls.
+const RK4_WEIGHTS: [f64; 4] = [1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0];
+
+/// Keeps a stage's result (and its `b_i u_i^2`): the sample of stage 0, or the first failure (zeroing that stage's
 /// derivative, head and tail: a dense stage writes its whole tail, and a failed one wrote
 /// none of it).
 #[inline(always)]
@@ -314,9 +322,11 @@ fn keep(
     rates: &mut [f64],
     first: &mut Option<Sample>,
     failure: &mut Option<NoRuleFires>,
+    u2: &mut f64,
 ) {
     match result {
         Ok(s) => {
+            *u2 += RK4_WEIGHTS[stage] * s.u * s.u;
             if stage == 0 {
                 *first = Some(s);
             }

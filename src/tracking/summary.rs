@@ -71,6 +71,11 @@ pub struct TrackingSummary {
     pub envelope_peak_ratio: Option<f64>,
     /// Largest robust gain `k_s` of (33)/(50) over the run (0 for the ideal law).
     pub max_k_s: f64,
+    /// Largest `|lambda| dt` of the loop's stiff sigma mode over the fixed steps, against
+    /// RK4's stability limit 2.785 (`lambda`: `mu + k_s` for controller I, `g (mu / g_lower +
+    /// k_s)` for controller II); null under the error-controlled integrator or in sampled
+    /// mode, where the fixed step does not set it.
+    pub max_lambda_dt: Option<f64>,
     /// Final `theta_f` (null for the ideal law, or when a component is not finite).
     pub theta_f_final: Option<Vec<f64>>,
     /// Final `theta_g` (null unless controller II, or when a component is not finite).
@@ -158,7 +163,9 @@ impl Default for Metrics {
 pub const SETTLE_TIME: f64 = 0.5;
 
 impl Metrics {
-    /// Accounts for one integration step that starts at sample `s` and lasts `dt`.
+    /// Accounts for one integration step that starts at sample `s` and lasts `dt`, its
+    /// energy by the left rectangle rule (the integrators add theirs by
+    /// [`Metrics::add_energy`]).
     #[inline]
     pub fn on_step(&mut self, s: &Sample, dt: f64) {
         self.on_step_maxima(s);
@@ -216,6 +223,7 @@ impl Metrics {
             envelope_min_margin: any.then_some(self.min_margin),
             envelope_peak_ratio: any.then_some(self.peak_ratio),
             max_k_s: self.max_k_s,
+            max_lambda_dt: None,
             theta_f_final: None,
             theta_g_final: None,
             steps: 0,

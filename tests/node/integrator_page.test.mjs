@@ -75,3 +75,16 @@ test('a Dormand-Prince run plays at the speed asked, not at its steps\' pace', a
   assert.deepEqual(errors, []);
   await page.close();
 });
+
+test('a step past RK4\'s stability limit stops the run and says so by name, with the step it needs', async () => {
+  const eps = 'controller.eps1=12.5&controller.eps2=25&controller.eps3=12.5&controller.eps4=12.5';
+  const { page, errors } = await open(run.browser, `${run.url}?lab=tracking&preset=example2&t_end=4&${eps}`);
+  await page.waitForFunction(() => /stability limit/.test(document.querySelector('#status')?.textContent ?? ''), null, { timeout: 60000 });
+  const status = await page.textContent('#status');
+  assert.match(status, /stopped at t = 3\.\d+ s: the step is past RK4's stability limit on the σ mode \(\|λ\| dt = 2\.78\d+ > 2\.7853, which needs dt ≤ 2\.0+e-5 s\)/);
+  assert.ok(await page.$eval('#summary', (t) => t.classList.contains('diverged')));
+  const lambda = Number(await page.textContent('#summary tr[data-key="max_lambda_dt"] td.value'));
+  assert.ok(lambda > 2.785, String(lambda));
+  assert.deepEqual(errors, []);
+  await page.close();
+});

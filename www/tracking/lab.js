@@ -30,6 +30,7 @@ const SUMMARY_ROWS = [
   ['param_error_initial', '‖θ − θ*‖ at t = 0', ''],
   ['param_error_final', '‖θ − θ*‖ at the end', ''],
   ['max_k_s', 'max k_s', ''],
+  ['max_lambda_dt', 'max |λ| dt of the σ mode (RK4 stable below 2.785)', ''],
   ['max_abs_estimation_error', 'max |x̂′ − x′| after settling', 'rad/s'],
   ['assumption_21', 'assumption (21): best fit within d_f', ''],
   ['best_fit_max_error', 'best fit\'s worst-case |f − θ*ᵀξ| over the region', ''],
@@ -189,7 +190,7 @@ export const trackingLab = {
         row.dataset.key = key;
         return row;
       }));
-      summaryTable.classList.toggle('diverged', runs[0].summary.outcome?.status === 'diverged');
+      summaryTable.classList.toggle('diverged', ['diverged', 'step_past_stability_limit'].includes(runs[0].summary.outcome?.status));
     }
 
     return {
@@ -247,7 +248,10 @@ export const trackingLab = {
         const run = state.runs[0];
         if (!run) return '';
         const o = run.summary?.outcome;
-        const end = o?.status === 'diverged' ? ` · diverged at t = ${fmt(o.at_s)} s (${o.variable})` : run.finished ? ' · done' : '';
+        const end = o?.status === 'diverged' ? ` · diverged at t = ${fmt(o.at_s)} s (${o.variable})`
+          : o?.status === 'step_past_stability_limit'
+            ? ` · stopped at t = ${fmt(o.at_s)} s: the step is past RK4's stability limit on the σ mode (|λ| dt = ${fmt(o.lambda_dt, 5)} > ${fmt(o.limit, 5)}, which needs dt ≤ ${fmt(o.dt_max, 3)} s); take a smaller dt or the error-controlled integrator`
+            : run.finished ? ' · done' : '';
         const s = run.summary;
         const dF = state.config?.controller?.d_f;
         const broken = s?.assumption_21 !== 'fails' ? ''

@@ -42,6 +42,11 @@ pub struct FuzzyUnknownG {
 }
 
 impl FuzzyUnknownG {
+    /// `mu / g_lower` of (44).
+    pub fn mu_over_g_lower(&self) -> f64 {
+        self.mu_over_g_lower
+    }
+
     /// Controller II on `fuzzy`: `d_fg = [d_f, d_g]` of (21), (40), `eps = [eps1, eps2, eps3]`
     /// of (50), `disturbance = Some((d, eps4))` when its term is in use, and `g_lower`.
     #[allow(clippy::too_many_arguments)]

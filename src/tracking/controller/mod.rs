@@ -252,6 +252,23 @@ impl Controller {
         }
     }
 
+    /// The rate `-lambda` at which the law pulls `sigma` back, `d(sigma')/d(sigma)` of the
+    /// closed loop through `u`, at a sample with robust gain `k_s` on a plant whose `g` is
+    /// `g`: the loop's one stiff mode, real. `mu` for the ideal law (17) (`sigma' = -mu
+    /// sigma`), `mu + k_s` for controller I ((27) with (32): `g u` carries `-(mu + k_s)
+    /// sigma`), `g (mu / g_lower + k_s)` for controller II ((44), (47)). Zero while the
+    /// actuator saturates, when `u` does not follow `sigma`.
+    pub fn sigma_gain(&self, k_s: f64, g: f64, saturated: bool) -> f64 {
+        if saturated {
+            return 0.0;
+        }
+        match self {
+            Controller::Ideal(c) => c.mu,
+            Controller::FuzzyKnownG(c) => c.mu + k_s,
+            Controller::FuzzyUnknownG(c) => g * (c.mu_over_g_lower() + k_s),
+        }
+    }
+
     /// A self-organising network grew from `from` to `to` units: the law refolds k_s.
     pub fn units_changed(&mut self, from: usize, to: usize) {
         match self {

@@ -12,7 +12,7 @@
 
 use super::{TrackingSim, THETA};
 use crate::basis::NoRuleFires;
-use crate::integrator::dormand_prince::{Failure, B};
+use crate::integrator::dormand_prince::Failure;
 use crate::integrator::{DormandPrince, Tolerances, Touched};
 use crate::tracking::controller::anti_windup::chi_step;
 use crate::tracking::controller::{TrackingLaw, WithLaw};
@@ -38,8 +38,13 @@ pub(super) struct Adaptive {
     /// The next controller sample (sampled mode) and sensor reading, by number.
     next_sample: u64,
     next_reading: u64,
-    /// Scratch: a state from the dense output.
+    /// Scratch: a state from the dense output (with the energy last).
     y_row: Vec<f64>,
+    /// The state the method integrates: the run's, then the control energy `int u^2 dt` as
+    /// one more component, so that the error control keeps the energy to its tolerance too.
+    y_e: Vec<f64>,
+    /// The control energy so far, never falling.
+    energy: f64,
 }
 
 /// The longest step, in `dt`, of a run with a process updated once a step: within 1 % of
@@ -77,14 +82,16 @@ impl Adaptive {
     ) -> Self {
         let h_max = if per_step { PER_STEP_MAX * dt } else { t_end };
         Self {
-            dp: DormandPrince::new(len, tol, dt, h_max),
+            dp: DormandPrince::new(len + 1, tol, dt, h_max),
             t: 0.0,
             seg_end: 0.0,
             next_row: 0,
             row_dt,
             next_sample: 0,
             next_reading: 1,
-            y_row: vec![0.0; len],
+            y_row: vec![0.0; len + 1],
+            y_e: vec![0.0; len + 1],
+            energy: 0.0,
         }
     }
 
@@ -184,8 +191,6 @@ struct DpStep<'a> {
     y: &'a mut [f64],
     start_sample: &'a mut Option<Sample>,
     end_sample: &'a mut Option<Sample>,
-    stage_u: &'a mut [f64; 6],
-    evaluations: &'a mut usize,
 }
 
 impl WithLaw for DpStep<'_> {
@@ -203,16 +208,15 @@ impl WithLaw for DpStep<'_> {
             y,
             start_sample,
             end_sample,
-            stage_u,
-            evaluations,
         } = self;
+        let n = y.len() - 1;
         let mut f = |t: f64, y: &[f64], dy: &mut [f64]| {
-            let s = rhs(dyn_, &mut *law, rk, t, y, dy, scratch, held)?;
+            let s = rhs(dyn_, &mut *law, rk, t, &y[..n], &mut dy[..n], scratch, held)?;
+            // The energy's own derivative: (int u^2 dt)' = u^2.
+            dy[n] = s.u * s.u;
             if t == t0 {
                 start_sample.get_or_insert(s);
             }
-            stage_u[*evaluations % 6] = s.u;
-            *evaluations += 1;
             *end_sample = Some(s);
             Ok(())
         };
@@ -296,12 +300,14 @@ impl TrackingSim {
             a.next_row += 1;
         }
         let held = self.hold_steps.map(|_| &self.held);
-        let (dyn_, rk, y, scratch) = (&mut self.dyn_, &self.rk, &mut self.y, &mut self.scratch);
+        let n = self.y.len();
+        a.y_e[..n].copy_from_slice(&self.y);
+        a.y_e[n] = a.energy;
+        let (dyn_, rk, scratch) = (&mut self.dyn_, &self.rk, &mut self.scratch);
+        let y = &mut a.y_e;
         let seg_end = a.seg_end;
         let mut end_sample = None;
         let mut start_sample = None;
-        // u at the last six evaluations: after an accepted step, its stages 2 to 7.
-        let (mut stage_u, mut evaluations) = ([0.0f64; 6], 0usize);
         let dp = &mut a.dp;
         let t = &mut a.t;
         let result = self.controller.with_law::<false, _>(DpStep {
@@ -316,11 +322,12 @@ impl TrackingSim {
             y,
             start_sample: &mut start_sample,
             end_sample: &mut end_sample,
-            stage_u: &mut stage_u,
-            evaluations: &mut evaluations,
         });
         let h = match result {
-            Ok(h) => h,
+            Ok(h) => {
+                self.y.copy_from_slice(&a.y_e[..n]);
+                h
+            }
             Err(Failure::Rhs(e)) => {
                 // A self-organising network covers only where the state has been: a long
                 // step's stages may leave it before the growth at a step's end can follow.
@@ -341,6 +348,7 @@ impl TrackingSim {
                 self.diverged = Some(super::Divergence {
                     at_s: t,
                     variable: "step (below the smallest the tolerances allow)".to_string(),
+                    step: None,
                 });
                 return;
             }
@@ -351,8 +359,8 @@ impl TrackingSim {
             let tr = a.row_time();
             let mut y_row = std::mem::take(&mut a.y_row);
             if a.dp.dense(tr, &mut y_row) {
-                if let Ok(s) = self.observe_at(tr, Some(&y_row)) {
-                    self.keep_row_theta(Some(&y_row));
+                if let Ok(s) = self.observe_at(tr, Some(&y_row[..n])) {
+                    self.keep_row_theta(Some(&y_row[..n]));
                     self.record(&s);
                     self.metrics.on_step_maxima(&s);
                 }
@@ -385,18 +393,13 @@ impl TrackingSim {
         }
         if let Some(mut s) = end_sample {
             s.t = a.t;
-            // The control energy by the pair's own fifth-order quadrature over the step,
-            // h sum_i b_i u_i^2 on its stages: u at its start (its first stage after a
-            // breakpoint, or the last step's end) and at the stages of the accepted try.
-            let u0 = start_sample.map_or(self.last.u, |s0| s0.u);
-            let mut sum = B[0] * u0 * u0;
-            if evaluations >= 6 {
-                for (j, b) in B.iter().enumerate().take(6).skip(1) {
-                    let u = stage_u[(evaluations - 7 + j) % 6];
-                    sum += b * u * u;
-                }
-            }
-            self.metrics.add_energy(h * sum);
+            // The control energy, integrated as a state of the method under its error
+            // control. Its fifth-order update h sum_i b_i u_i^2 has a negative weight (b_5),
+            // so a step is not kept from lowering it: a fall, within the tolerance, is
+            // dropped, and the energy never falls nor goes below zero.
+            let e = a.y_e[n].max(a.energy);
+            self.metrics.add_energy(e - a.energy);
+            a.energy = e;
             self.metrics.on_step_maxima(&s);
             self.last = s;
         }

@@ -31,7 +31,23 @@ pub struct Divergence {
     pub at_s: f64,
     /// The variable (`x`, `x'`, `regressor`, `state`).
     pub variable: String,
+    /// Set when it was not the state but the fixed step that left its range: `|lambda| dt`
+    /// past RK4's stability limit on the sigma mode.
+    pub step: Option<StepPastLimit>,
 }
+
+/// A fixed step past RK4's stability limit on the loop's stiff sigma mode.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepPastLimit {
+    /// `|lambda| dt` reached.
+    pub lambda_dt: f64,
+    /// The largest step inside the limit then, s.
+    pub dt_max: f64,
+}
+
+/// RK4's stability limit on the negative real axis: `|1 + z + z^2/2 + z^3/6 + z^4/24| <= 1`
+/// for real `z = lambda dt` in `[-2.7853, 0]`.
+pub const RK4_REAL_LIMIT: f64 = 2.785_293_563_405_282;
 
 /// What the run reads besides the dynamics and the controller (from [`TrackingModel`]).
 #[derive(Clone, Debug)]
@@ -100,6 +116,8 @@ pub struct TrackingSim {
     max_estimation_error: Option<f64>,
     /// Time from which the Theorem envelope runs (0, or the last live change of mu or eps).
     bound_from: f64,
+    /// Largest `|lambda| dt` of the sigma mode over the fixed steps so far.
+    max_lambda_dt: f64,
     /// The error-controlled integration, when the run uses it (None: fixed-step RK4).
     adaptive: Option<Box<adaptive::Adaptive>>,
 }
@@ -209,6 +227,7 @@ impl TrackingSim {
             reading: x0[0],
             max_estimation_error: None,
             bound_from: 0.0,
+            max_lambda_dt: 0.0,
             adaptive: tolerances.map(|tol| {
                 Box::new(adaptive::Adaptive::new(
                     len,
@@ -392,6 +411,7 @@ impl TrackingSim {
         self.diverged = Some(Divergence {
             at_s: self.time(),
             variable: format!("regressor (no rule fires at {name} = {})", e.value),
+            step: None,
         });
     }
 
@@ -431,7 +451,7 @@ impl TrackingSim {
             // The row is this instant's: its parameters before the step moves them.
             self.keep_row_theta(None);
         }
-        let (mut first, mut failure) = (None, None);
+        let (mut first, mut failure, mut u2) = (None, None, 0.0);
         // One match a step, then the law's own type in every stage (RK4 (the integrator's
         // `step`) on the closed loop of `Dynamics::eval`).
         let tail_finite = self.controller.with_law::<true, _>(Rk4Step {
@@ -444,8 +464,12 @@ impl TrackingSim {
             bounds: &self.bounds,
             first: &mut first,
             failure: &mut failure,
+            u2: &mut u2,
         });
         if let Some(s) = first {
+            if self.hold_steps.is_none() && self.past_stability_limit(&s, t0) {
+                return;
+            }
             if self.run.modified_sigma {
                 // chi' = -(mu + k_s) chi + g_hat (u_applied - u_commanded), held over the step.
                 self.dyn_.chi = crate::tracking::controller::anti_windup::chi_step(
@@ -456,7 +480,9 @@ impl TrackingSim {
                     s.u - s.u_cmd,
                 );
             }
-            self.metrics.on_step(&s, dt);
+            self.metrics.on_step_maxima(&s);
+            // The step's control energy by RK4's own quadrature on its stages.
+            self.metrics.add_energy(dt * u2);
             if self.step == self.next_record {
                 self.next_record += self.run.record_every;
                 self.record(&s);
@@ -502,10 +528,34 @@ impl TrackingSim {
         false
     }
 
+    /// The stability guard of the fixed step in continuous mode: `|lambda| dt` of the sigma
+    /// mode at this step's first stage ([`Controller::sigma_gain`]) against
+    /// [`RK4_REAL_LIMIT`]. Past it the run stops with the step named, at `t0`, before the
+    /// step's results are kept; the largest `|lambda| dt` is kept for the summary.
+    fn past_stability_limit(&mut self, s: &Sample, t0: f64) -> bool {
+        let g = self.dyn_.plant.g(&[s.x, s.x_dot]);
+        let gain = self.controller.sigma_gain(s.k_s, g, s.u != s.u_cmd);
+        let lambda_dt = gain * self.run.dt;
+        self.max_lambda_dt = self.max_lambda_dt.max(lambda_dt);
+        if lambda_dt <= RK4_REAL_LIMIT {
+            return false;
+        }
+        self.diverged = Some(Divergence {
+            at_s: t0,
+            variable: "step (past RK4's stability limit on the sigma mode)".to_string(),
+            step: Some(StepPastLimit {
+                lambda_dt,
+                dt_max: RK4_REAL_LIMIT / gain,
+            }),
+        });
+        true
+    }
+
     fn diverge(&mut self, variable: &str) {
         self.diverged = Some(Divergence {
             at_s: self.time(),
             variable: variable.to_string(),
+            step: None,
         });
     }
 
@@ -523,6 +573,12 @@ impl TrackingSim {
             }
         }
         let s = if self.adaptive.is_some() {
+            // The levels at t_end as the fixed step's last row and every row on a level's
+            // start read them (the new level: they hold from their start on), not the last
+            // segment's.
+            self.dyn_.held_w = Default::default();
+            self.dyn_.held_eta = Default::default();
+            self.dyn_.begin_step(t + 0.5 * self.run.dt);
             self.observe_at(t, None)
         } else {
             self.observe()

@@ -110,6 +110,17 @@ impl TrackingSim {
     /// How the run ended, or `Running`.
     pub fn outcome(&self) -> Outcome {
         match &self.diverged {
+            Some(Divergence {
+                at_s,
+                step: Some(p),
+                ..
+            }) => Outcome::StepPastStabilityLimit {
+                at_s: *at_s,
+                method: "rk4".to_string(),
+                lambda_dt: p.lambda_dt,
+                limit: super::RK4_REAL_LIMIT,
+                dt_max: p.dt_max,
+            },
             Some(d) => Outcome::Diverged {
                 at_s: d.at_s,
                 variable: d.variable.clone(),
@@ -136,8 +147,12 @@ impl TrackingSim {
             None => s.smallest_step_s = (self.step > 0).then_some(self.run.dt),
         }
         s.sim_time_s = self.time();
-        s.diverged_at_s = self.diverged.as_ref().map(|d| d.at_s);
-        s.diverged_variable = self.diverged.as_ref().map(|d| d.variable.clone());
+        // A step past its limit is not a divergence of the model: the outcome names it.
+        let diverged = self.diverged.as_ref().filter(|d| d.step.is_none());
+        s.diverged_at_s = diverged.map(|d| d.at_s);
+        s.diverged_variable = diverged.map(|d| d.variable.clone());
+        s.max_lambda_dt = (self.adaptive.is_none() && self.hold_steps.is_none() && self.step > 0)
+            .then_some(self.max_lambda_dt);
         s.units_final = self.run.grows.then(|| self.units());
         s.param_error_initial = self.param_error_initial;
         s.param_error_final = self.param_error();
