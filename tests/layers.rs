@@ -176,3 +176,39 @@ fn one_module_style_a_folder_with_mod_rs_never_a_file_beside_a_folder() {
     walk(Path::new("src"), &mut wrong);
     assert!(wrong.is_empty(), "{}", wrong.join("\n"));
 }
+
+#[test]
+fn a_lab_is_named_only_in_its_folder_and_its_line_of_the_registry() {
+    // Outside its own folder (and the unit tests), a lab's definition is named by the
+    // registry's one line alone: adding a lab touches its folder and that line. The doors and
+    // the applications reach a lab through the shell, by the registry's list.
+    let mut files = Vec::new();
+    rust_files(Path::new("src"), &mut files);
+    let text_of = |f: &PathBuf| std::fs::read_to_string(f).expect("a readable file");
+    let registry = Path::new("src/shell/registry.rs");
+    let defs: Vec<(String, String)> = {
+        let text = text_of(&registry.to_path_buf());
+        let body = text.split("labs! {").nth(1).expect("the registry's list");
+        body.lines()
+            .filter_map(|l| l.trim().split_once("=> crate::"))
+            .map(|(_, path)| {
+                let path = path.trim_end_matches(',');
+                let (folder, def) = path.split_once("::").expect("crate::lab::Def");
+                (folder.to_string(), def.to_string())
+            })
+            .collect()
+    };
+    assert!(defs.len() >= 3, "{defs:?}");
+    let mut wrong = Vec::new();
+    for file in &files {
+        let code = text_of(file);
+        let code = code.split("#[cfg(test)]").next().unwrap_or("");
+        for (folder, def) in &defs {
+            let own = file.starts_with(Path::new("src").join(folder));
+            if !own && file.as_path() != registry && code.contains(def.as_str()) {
+                wrong.push(format!("{} names {def}", file.display()));
+            }
+        }
+    }
+    assert!(wrong.is_empty(), "{}", wrong.join("\n"));
+}

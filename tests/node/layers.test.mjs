@@ -89,3 +89,19 @@ test('no file of www/ imports from a higher layer, from another module of a laye
   assert.ok(graph.get('tracking/lab.js').includes('charts.js'));
   assert.ok(graph.get('labs.js').includes('abs/lab.js'));
 });
+
+test('a lab page is named only in its folder and its line of www/labs.js', () => {
+  const lines = readFileSync(join(WWW, 'labs.js'), 'utf8').split('\n').filter((l) => l.startsWith('export '));
+  const pages = lines.map((l) => l.match(/^export \{ (\w+) \} from '\.\/(\w+)\/lab\.js';$/)).filter(Boolean).map((m) => ({ name: m[1], folder: `${m[2]}/` }));
+  assert.equal(pages.length, lines.length, 'each line of www/labs.js exports one page from its folder');
+  assert.ok(pages.length >= 3);
+  const wrong = [];
+  for (const file of files()) {
+    if (file === 'labs.js') continue;
+    const text = readFileSync(join(WWW, file), 'utf8');
+    for (const { name, folder } of pages) {
+      if (!file.startsWith(folder) && new RegExp(`\\b${name}\\b`).test(text)) wrong.push(`${file} names ${name}`);
+    }
+  }
+  assert.deepEqual(wrong, []);
+});
