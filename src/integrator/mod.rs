@@ -2,10 +2,13 @@
 //!
 //! [`Rk4`] is the dense scheme; [`SparseTailRk4`] is the same scheme for a state whose tail
 //! (the adaptation parameters) has a derivative that is zero outside a few entries per step.
-//! [`DormandPrince`] is the error-controlled 5(4) pair with dense output (issue 14).
+//! [`DormandPrince`] is the error-controlled 5(4) pair with dense output (issue 14), and
+//! [`rosenbrock::Ros34pw2`] the linearly implicit, error-controlled Rosenbrock-W method for
+//! a loop with a stiff mode (issue 27).
 
 pub mod choice;
 pub mod dormand_prince;
+pub mod rosenbrock;
 mod sparse_tail;
 
 pub use choice::{IntegratorConfig, Method};

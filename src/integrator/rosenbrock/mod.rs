@@ -1,0 +1,471 @@
+//! ROS34PW2, a linearly implicit, error-controlled Rosenbrock-W method (issue 27, item 1):
+//! four stages, order 3 with an embedded order-2 solution, L-stable, and a W-method, so it
+//! keeps its order with any matrix in place of the Jacobian. J. Rang and L. Angermann, "New
+//! Rosenbrock W-methods of order 3 for partial differential algebraic equations of index 1",
+//! *BIT Numerical Mathematics* 45 (2005) 761-787, the method ROS34PW2 of their Table 4.
+//!
+//! In the standard form (E. Hairer and G. Wanner, *Solving Ordinary Differential Equations
+//! II*, 2nd ed., Springer 1996, section IV.7, (7.4)) a step from `(t, y)` of length `h` is
+//!
+//! ```text
+//! (I - h gamma W) k_i = h f(t + alpha_i h, y + sum_{j<i} alpha_ij k_j) + h W sum_{j<i} gamma_ij k_j
+//! y_new = y + sum_i b_i k_i,  error = sum_i (b_i - b^_i) k_i
+//! ```
+//!
+//! with `W` any matrix (the Jacobian, a part of it, or a lagged one); `textbook.rs` writes
+//! exactly that. This file runs the same method in the transformed variables `u = Gamma k`
+//! of Hairer and Wanner (7.8), which need no product with `W`: only the solve of
+//! `(I / (h gamma) - W) u_i = r_i`, which the caller provides (for the tracking loop, whose one
+//! stiff mode is known in closed form, a 2 x 2 block). A randomized test holds the two forms
+//! to each other.
+
+#[cfg(test)]
+mod textbook;
+
+use super::dormand_prince::{Failure, Stats, Tolerances};
+
+/// `gamma`, the diagonal of the stage matrix.
+#[allow(clippy::excessive_precision)] // the digits as published
+pub const GAMMA: f64 = 4.358_665_215_084_590e-1;
+
+/// `alpha_ij` (strictly lower triangular), Rang and Angermann's Table 4.
+#[allow(clippy::excessive_precision)] // the digits as published
+pub const ALPHA: [[f64; 4]; 4] = [
+    [0.0; 4],
+    [8.717_330_430_169_180e-1, 0.0, 0.0, 0.0],
+    [
+        8.445_706_001_536_942e-1,
+        -1.129_906_423_648_418_5e-1,
+        0.0,
+        0.0,
+    ],
+    [0.0, 0.0, 1.0, 0.0],
+];
+
+/// `gamma_ij` below the diagonal (the diagonal is [`GAMMA`]).
+#[allow(clippy::excessive_precision)] // the digits as published
+pub const GAMMA_IJ: [[f64; 4]; 4] = [
+    [0.0; 4],
+    [-8.717_330_430_169_180e-1, 0.0, 0.0, 0.0],
+    [
+        -9.033_805_701_304_408e-1,
+        5.418_067_238_809_533e-2,
+        0.0,
+        0.0,
+    ],
+    [
+        2.421_238_070_609_535e-1,
+        -1.223_250_583_904_514_7,
+        5.452_602_553_351_021e-1,
+        0.0,
+    ],
+];
+
+/// The weights `b_i` of the order-3 solution (the last row of `alpha + gamma`: stiffly
+/// accurate).
+#[allow(clippy::excessive_precision)] // the digits as published
+pub const B: [f64; 4] = [
+    2.421_238_070_609_535e-1,
+    -1.223_250_583_904_514_7,
+    1.545_260_255_335_102,
+    4.358_665_215_084_590e-1,
+];
+
+/// The weights `b^_i` of the embedded order-2 solution.
+#[allow(clippy::excessive_precision)] // the digits as published
+pub const B_HAT: [f64; 4] = [
+    3.781_090_314_581_937e-1,
+    -9.604_229_221_242_318e-2,
+    5.0e-1,
+    2.179_332_607_542_295e-1,
+];
+
+/// `alpha_i = sum_j alpha_ij`: where stage `i` evaluates `f`, as a fraction of the step.
+pub fn stage_times() -> [f64; 4] {
+    std::array::from_fn(|i| ALPHA[i].iter().sum())
+}
+
+/// The transformed coefficients of Hairer and Wanner (7.8)-(7.9): with `Gamma` the full stage
+/// matrix, `a = alpha Gamma^-1`, `c = diag(1/gamma) - Gamma^-1`, `m = b Gamma^-1` and
+/// `m^ = b^ Gamma^-1`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Transformed {
+    a: [[f64; 4]; 4],
+    c: [[f64; 4]; 4],
+    m: [f64; 4],
+    m_hat: [f64; 4],
+}
+
+impl Transformed {
+    // The matrix formulas by index, as written.
+    #[allow(clippy::needless_range_loop)]
+    fn new() -> Self {
+        // Gamma is lower triangular: its inverse by forward substitution, column by column.
+        let g = |i: usize, j: usize| if i == j { GAMMA } else { GAMMA_IJ[i][j] };
+        let mut inv = [[0.0; 4]; 4];
+        for col in 0..4 {
+            for i in 0..4 {
+                let e = if i == col { 1.0 } else { 0.0 };
+                let s: f64 = (0..i).map(|j| g(i, j) * inv[j][col]).sum();
+                inv[i][col] = (e - s) / g(i, i);
+            }
+        }
+        let times = |row: &[f64; 4]| -> [f64; 4] {
+            std::array::from_fn(|col| (0..4).map(|j| row[j] * inv[j][col]).sum())
+        };
+        let mut a = [[0.0; 4]; 4];
+        let mut c = [[0.0; 4]; 4];
+        for i in 0..4 {
+            a[i] = times(&ALPHA[i]);
+            for j in 0..i {
+                c[i][j] = -inv[i][j];
+            }
+        }
+        Self {
+            a,
+            c,
+            m: times(&B),
+            m_hat: times(&B_HAT),
+        }
+    }
+}
+
+/// ROS34PW2 for `y' = f(t, y)` on a state of fixed length; the buffers are allocated once.
+#[derive(Clone, Debug)]
+pub struct Ros34pw2 {
+    tol: Tolerances,
+    h_max: f64,
+    min_step: f64,
+    /// The next step to try.
+    h: f64,
+    co: Transformed,
+    alpha: [f64; 4],
+    /// The stages `u_i`; `f0` is `f(t, y)` at the step's start, `f1` at its end (the next
+    /// step's first stage unless a breakpoint came between).
+    u: [Vec<f64>; 4],
+    f0: Vec<f64>,
+    f1: Vec<f64>,
+    y_stage: Vec<f64>,
+    y_new: Vec<f64>,
+    y_old: Vec<f64>,
+    /// True when `f0` holds `f(t, y)` for the state the next step starts from.
+    fresh: bool,
+    /// The last accepted step's start and length, for the dense output.
+    last: Option<(f64, f64)>,
+    stats: Stats,
+}
+
+impl Ros34pw2 {
+    /// Buffers for `len` components, tolerances `tol`, a first step `h0` and the largest step
+    /// `h_max` (s).
+    pub fn new(len: usize, tol: Tolerances, h0: f64, h_max: f64) -> Self {
+        Self {
+            tol,
+            h_max,
+            min_step: 1e-14 * h_max.max(1.0),
+            h: h0.min(h_max),
+            co: Transformed::new(),
+            alpha: stage_times(),
+            u: std::array::from_fn(|_| vec![0.0; len]),
+            f0: vec![0.0; len],
+            f1: vec![0.0; len],
+            y_stage: vec![0.0; len],
+            y_new: vec![0.0; len],
+            y_old: vec![0.0; len],
+            fresh: false,
+            last: None,
+            stats: Stats {
+                steps: 0,
+                rejected: 0,
+                evaluations: 0,
+                smallest: f64::INFINITY,
+            },
+        }
+    }
+
+    /// What it did so far.
+    pub fn stats(&self) -> Stats {
+        self.stats
+    }
+
+    /// The step it will try next, s.
+    pub fn next_step(&self) -> f64 {
+        self.h
+    }
+
+    /// After a breakpoint (the right-hand side jumps): the next step evaluates its first
+    /// stage afresh.
+    pub fn restart(&mut self) {
+        self.fresh = false;
+    }
+
+    /// One accepted step from `*t` towards `t_stop` (never past it): `y` and `*t` advance and
+    /// the step's length is returned; rejected tries are redone smaller inside. `f(t, y, dy)`
+    /// writes the derivative or refuses the state; `solve(t, y, inv_h_gamma, x)` overwrites
+    /// `x` with the solution of `(inv_h_gamma I - W) x' = x` for the step's matrix `W` at
+    /// `(t, y)`, the step's start.
+    #[allow(clippy::needless_range_loop)]
+    pub fn step<F, S, Er>(
+        &mut self,
+        t: &mut f64,
+        y: &mut [f64],
+        t_stop: f64,
+        mut f: F,
+        mut solve: S,
+    ) -> Result<f64, Failure<Er>>
+    where
+        F: FnMut(f64, &[f64], &mut [f64]) -> Result<(), Er>,
+        S: FnMut(f64, &[f64], f64, &mut [f64]),
+    {
+        if !self.fresh {
+            f(*t, y, &mut self.f0).map_err(Failure::Rhs)?;
+            self.stats.evaluations += 1;
+            self.fresh = true;
+        }
+        let n = y.len();
+        loop {
+            let room = t_stop - *t;
+            let cut = 1.01 * self.h >= room;
+            let h = if cut { room } else { self.h };
+            if h < self.min_step && !cut {
+                return Err(Failure::StepTooSmall { t: *t });
+            }
+            let inv_hg = 1.0 / (h * GAMMA);
+            for s in 0..4 {
+                // r_s = f(t + alpha_s h, y + sum_j a_sj u_j) + sum_j (c_sj / h) u_j.
+                let (done, rest) = self.u.split_at_mut(s);
+                let us = &mut rest[0];
+                if s == 0 {
+                    us.copy_from_slice(&self.f0);
+                } else {
+                    self.y_stage.copy_from_slice(y);
+                    for (j, uj) in done.iter().enumerate() {
+                        let a = self.co.a[s][j];
+                        if a != 0.0 {
+                            for (o, &v) in self.y_stage.iter_mut().zip(uj) {
+                                *o += a * v;
+                            }
+                        }
+                    }
+                    let ts = if self.alpha[s] == 1.0 && cut {
+                        before(t_stop)
+                    } else {
+                        *t + self.alpha[s] * h
+                    };
+                    f(ts, &self.y_stage, us).map_err(Failure::Rhs)?;
+                    self.stats.evaluations += 1;
+                    for (j, uj) in done.iter().enumerate() {
+                        let c = self.co.c[s][j] / h;
+                        for (o, &v) in us.iter_mut().zip(uj) {
+                            *o += c * v;
+                        }
+                    }
+                }
+                solve(*t, y, inv_hg, us);
+            }
+            // y_new = y + sum m_i u_i; the error sum (m_i - m^_i) u_i.
+            let mut sum = 0.0;
+            for i in 0..n {
+                let mut yn = y[i];
+                let mut e = 0.0;
+                for s in 0..4 {
+                    yn += self.co.m[s] * self.u[s][i];
+                    e += (self.co.m[s] - self.co.m_hat[s]) * self.u[s][i];
+                }
+                self.y_new[i] = yn;
+                let sc = self.tol.atol + self.tol.rtol * y[i].abs().max(yn.abs());
+                sum += (e / sc) * (e / sc);
+            }
+            let err = (sum / n.max(1) as f64).sqrt();
+            if err <= 1.0 || h <= self.min_step {
+                // f at the new state (just before a breakpoint when the step stops at one):
+                // the dense output's end slope, and the next step's first stage.
+                let t_new = if cut { t_stop } else { *t + h };
+                let t_eval = if cut { before(t_stop) } else { t_new };
+                f(t_eval, &self.y_new, &mut self.f1).map_err(Failure::Rhs)?;
+                self.stats.evaluations += 1;
+                self.y_old.copy_from_slice(y);
+                self.last = Some((*t, h));
+                y.copy_from_slice(&self.y_new);
+                *t = t_new;
+                std::mem::swap(&mut self.f0, &mut self.f1);
+                // f0 is now f at the new state; f1 the old start's, for the dense output.
+                self.fresh = !cut;
+                self.stats.steps += 1;
+                if !cut {
+                    self.stats.smallest = self.stats.smallest.min(h);
+                }
+                let fac = (libm::pow(err.max(1e-10), 1.0 / 3.0) / 0.9).clamp(0.2, 5.0);
+                let next = (h / fac).min(self.h_max);
+                self.h = if cut { next.max(self.h) } else { next };
+                return Ok(h);
+            }
+            self.stats.rejected += 1;
+            let fac = (libm::pow(err, 1.0 / 3.0) / 0.9).min(5.0);
+            self.h = h / fac;
+        }
+    }
+
+    /// The solution at `t` inside the last accepted step, by the cubic Hermite interpolant on
+    /// its ends' states and slopes (order 3, as the method), into `out`; false when `t` is
+    /// outside it.
+    pub fn dense(&self, t: f64, out: &mut [f64]) -> bool {
+        let Some((t0, h)) = self.last else {
+            return false;
+        };
+        if !(t >= t0 && t <= t0 + h) {
+            return false;
+        }
+        let s = (t - t0) / h;
+        let (h00, h10) = (
+            (1.0 + 2.0 * s) * (1.0 - s) * (1.0 - s),
+            s * (1.0 - s) * (1.0 - s),
+        );
+        let (h01, h11) = (s * s * (3.0 - 2.0 * s), s * s * (s - 1.0));
+        // After the swap f1 holds the start's slope and f0 the end's.
+        for (i, o) in out.iter_mut().enumerate() {
+            *o = h00 * self.y_old[i]
+                + h10 * h * self.f1[i]
+                + h01 * self.y_new[i]
+                + h11 * h * self.f0[i];
+        }
+        true
+    }
+}
+
+/// The largest time below `t`: a stage at a breakpoint is evaluated on the side the step
+/// lies on.
+fn before(t: f64) -> f64 {
+    if t > 0.0 {
+        f64::from_bits(t.to_bits() - 1)
+    } else {
+        t - f64::MIN_POSITIVE
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `(inv_h_gamma I - diag(w)) x' = x`, for a diagonal `W`.
+    fn diagonal(w: Vec<f64>) -> impl FnMut(f64, &[f64], f64, &mut [f64]) {
+        move |_, _, inv, x: &mut [f64]| {
+            for (xi, wi) in x.iter_mut().zip(&w) {
+                *xi /= inv - wi;
+            }
+        }
+    }
+
+    #[test]
+    fn the_coefficients_meet_the_order_conditions() {
+        let g = |i: usize, j: usize| if i == j { GAMMA } else { GAMMA_IJ[i][j] };
+        let beta: Vec<f64> = (0..4)
+            .map(|i| (0..=i).map(|j| ALPHA[i][j] + g(i, j)).sum())
+            .collect();
+        let a = stage_times();
+        for (w, order) in [(B, 3), (B_HAT, 2)] {
+            let sum: f64 = w.iter().sum();
+            assert!((sum - 1.0).abs() < 1e-14, "order 1: {sum}");
+            // Order 2: sum b_i beta'_i = 1/2 - gamma, with beta'_i = sum_j (alpha_ij + gamma_ij).
+            let bp: Vec<f64> = (0..4).map(|i| beta[i] - GAMMA).collect();
+            let o2: f64 = (0..4).map(|i| w[i] * bp[i]).sum();
+            assert!((o2 - (0.5 - GAMMA)).abs() < 1e-13, "order 2: {o2}");
+            if order == 3 {
+                // Order 3 (W-method conditions include the classical ones): sum b_i alpha_i^2
+                // = 1/3.
+                let o3: f64 = (0..4).map(|i| w[i] * a[i] * a[i]).sum();
+                assert!((o3 - 1.0 / 3.0).abs() < 1e-13, "order 3: {o3}");
+                // And sum b_i beta_ij beta'_j = 1/6 - gamma + gamma^2 (beta_ij = alpha_ij
+                // + gamma_ij below the diagonal).
+                let o3b: f64 = (0..4)
+                    .map(|i| {
+                        w[i] * (0..i)
+                            .map(|j| (ALPHA[i][j] + GAMMA_IJ[i][j]) * bp[j])
+                            .sum::<f64>()
+                    })
+                    .sum();
+                let want = 1.0 / 6.0 - GAMMA + GAMMA * GAMMA;
+                assert!((o3b - want).abs() < 1e-13, "order 3: {o3b} against {want}");
+            }
+        }
+        // Stiffly accurate: the weights are the last row of alpha + gamma.
+        for j in 0..4 {
+            assert!((B[j] - (ALPHA[3][j] + g(3, j))).abs() < 1e-15);
+        }
+    }
+
+    #[test]
+    fn a_very_stiff_problem_takes_a_few_steps_and_meets_its_tolerance() {
+        // Prothero-Robinson: y' = lambda (y - sin t) + cos t, y(0) = 0, exact y = sin t, with
+        // lambda = -1e6: an explicit method needs about 1e6 steps a second of it.
+        let lambda = -1e6;
+        let mut ros = Ros34pw2::new(
+            1,
+            Tolerances {
+                rtol: 1e-6,
+                atol: 1e-9,
+            },
+            1e-3,
+            1.0,
+        );
+        let (mut t, mut y) = (0.0, vec![0.0]);
+        while t < 10.0 {
+            ros.step(
+                &mut t,
+                &mut y,
+                10.0,
+                |t, y, dy: &mut [f64]| -> Result<(), ()> {
+                    dy[0] = lambda * (y[0] - t.sin()) + t.cos();
+                    Ok(())
+                },
+                diagonal(vec![lambda]),
+            )
+            .unwrap();
+        }
+        assert!((y[0] - 10f64.sin()).abs() < 1e-5, "{}", y[0]);
+        assert!(ros.stats().steps < 2_000, "{:?}", ros.stats());
+    }
+
+    #[test]
+    fn a_wrong_matrix_keeps_the_accuracy_on_a_mild_problem() {
+        // A W-method: with W = 0 (explicit), W = the Jacobian or W = twice it, the same
+        // tolerance gives the same accuracy on the nonstiff y' = -y + sin(3 t) (only the steps
+        // differ).
+        let exact = |t: f64| {
+            // y = C e^-t + (sin 3t - 3 cos 3t) / 10, y(0) = 1.
+            let c = 1.0 + 0.3;
+            c * (-t).exp() + ((3.0 * t).sin() - 3.0 * (3.0 * t).cos()) / 10.0
+        };
+        for w in [0.0, -1.0, -2.0] {
+            let mut ros = Ros34pw2::new(
+                1,
+                Tolerances {
+                    rtol: 1e-8,
+                    atol: 1e-10,
+                },
+                1e-3,
+                1.0,
+            );
+            let (mut t, mut y) = (0.0, vec![1.0]);
+            while t < 5.0 {
+                ros.step(
+                    &mut t,
+                    &mut y,
+                    5.0,
+                    |t, y, dy: &mut [f64]| -> Result<(), ()> {
+                        dy[0] = -y[0] + (3.0 * t).sin();
+                        Ok(())
+                    },
+                    diagonal(vec![w]),
+                )
+                .unwrap();
+            }
+            assert!((y[0] - exact(5.0)).abs() < 1e-6, "W = {w}: {}", y[0]);
+            // The dense output inside the last step is within the tolerance too.
+            let (t0, h) = ros.last.unwrap();
+            let mut out = [0.0];
+            assert!(ros.dense(t0 + 0.5 * h, &mut out));
+            assert!((out[0] - exact(t0 + 0.5 * h)).abs() < 1e-6);
+        }
+    }
+}
