@@ -313,3 +313,56 @@ fn the_control_energy_is_each_methods_own_quadrature_within_1e_3_and_never_negat
         .collect();
     assert!(failures.is_empty(), "{failures:#?}");
 }
+
+#[test]
+fn the_rosenbrock_method_runs_the_reports_examples_within_1_percent_in_a_tenth_of_the_steps() {
+    // ROS34PW2 with the sigma mode's row in its matrix (issue 27), at rtol 1e-5, on the
+    // report's examples: the headline metrics within 1 % of RK4 at dt/10, in at most a tenth
+    // of RK4's steps at dt. (Not yet on every preset: the persistently exciting references
+    // take it hundreds of thousands of steps, and the estimated presets are 1.3 % off; the
+    // tolerance acts on the plant's states, not on e, until issue 27's item 2.)
+    let failures: Vec<String> = ["example1", "example2", "pendulum"]
+        .par_iter()
+        .flat_map(|name| {
+            let c = preset(
+                name,
+                &[
+                    ("integrator.method", json!("rosenbrock")),
+                    ("integrator.rtol", json!(1e-5)),
+                ],
+            );
+            let (_, r) = run(&c);
+            let f = fine(name);
+            let mut out = Vec::new();
+            if r.outcome != f.outcome {
+                out.push(format!("{name}: {:?} against {:?}", r.outcome, f.outcome));
+            }
+            if r.steps * 100 > f.steps {
+                out.push(format!(
+                    "{name}: {} steps against {} at dt/10",
+                    r.steps, f.steps
+                ));
+            }
+            for ((key, x), (_, y)) in headline(&r, false).into_iter().zip(headline(&f, false)) {
+                match (x, y) {
+                    (Some(x), Some(y)) if (x - y).abs() <= 0.01 * y.abs() => {}
+                    (None, None) => {}
+                    _ => out.push(format!("{name}: {key} {x:?} against {y:?}")),
+                }
+            }
+            out
+        })
+        .collect();
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+#[test]
+fn the_abs_lab_refuses_the_rosenbrock_method_by_name() {
+    let c = common::abs_preset("abs-dry-smc", &[]);
+    let mut v = serde_json::to_value(&c).unwrap();
+    v["integrator"] = json!({"method": "rosenbrock"});
+    let c: smclab::abs::AbsConfig = serde_json::from_value(v).unwrap();
+    let e = c.build().unwrap_err();
+    assert_eq!(e.field, "integrator.method");
+    assert!(e.to_string().contains("tracking lab's"), "{e}");
+}

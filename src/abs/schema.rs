@@ -370,7 +370,7 @@ pub fn schema() -> LabSchema {
     let mut fields = fields;
     fields.extend(sensors());
     fields.extend(model_error());
-    fields.extend(crate::integrator::choice::schema_fields(RUN));
+    fields.extend(crate::integrator::choice::schema_fields(RUN, false));
     LabSchema {
         lab: "abs",
         title: "ABS lab",

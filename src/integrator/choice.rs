@@ -18,6 +18,9 @@ pub enum Method {
     /// Dormand-Prince 5(4), its step chosen by the tolerances; `dt` is then only the first
     /// step tried and the trace's time base (`record_every` steps of `dt` a row).
     DormandPrince,
+    /// ROS34PW2, linearly implicit and error-controlled: the tracking lab's stiff sigma mode
+    /// taken implicitly (issue 27); the same tolerances.
+    Rosenbrock,
 }
 
 /// The integrator and its tolerances (read by the error-controlled method only).
@@ -65,24 +68,30 @@ impl IntegratorConfig {
     pub fn build(&self) -> Result<Option<Tolerances>, ConfigError> {
         check::within("integrator.rtol", self.rtol, 1e-12, 1e-2)?;
         check::within("integrator.atol", self.atol, 1e-14, 1.0)?;
-        Ok(
-            (self.method == Method::DormandPrince).then_some(Tolerances {
-                rtol: self.rtol,
-                atol: self.atol,
-            }),
-        )
+        Ok((self.method != Method::Rk4).then_some(Tolerances {
+            rtol: self.rtol,
+            atol: self.atol,
+        }))
     }
 }
 
-/// The integrator's form fields, in `group` (the tolerances shown for Dormand-Prince only).
-pub fn schema_fields(group: &'static str) -> Vec<Field> {
-    let adaptive = || vec![is("integrator.method", &["dormand_prince"])];
+/// The integrator's form fields, in `group` (the tolerances shown for the error-controlled
+/// methods only); `implicit` offers the Rosenbrock-W method (the tracking lab's).
+pub fn schema_fields(group: &'static str, implicit: bool) -> Vec<Field> {
+    let adaptive = || vec![is("integrator.method", &["dormand_prince", "rosenbrock"])];
+    let mut options = vec![
+        ("rk4", "RK4, fixed step dt"),
+        ("dormand_prince", "Dormand-Prince 5(4), error-controlled"),
+    ];
+    if implicit {
+        options.push((
+            "rosenbrock",
+            "Rosenbrock-W ROS34PW2, linearly implicit, error-controlled",
+        ));
+    }
     vec![
         field("integrator.method", "integrator", FieldKind::Select)
-            .options(&[
-                ("rk4", "RK4, fixed step dt"),
-                ("dormand_prince", "Dormand-Prince 5(4), error-controlled"),
-            ])
+            .options(&options)
             .group(group)
             .help("fixed-step RK4 (the report's figures) or an adaptive step to a tolerance"),
         number("integrator.rtol", "rtol")

@@ -384,7 +384,7 @@ pub fn schema() -> LabSchema {
     ]);
     fields.extend(approximator());
     fields.extend(measurement());
-    fields.extend(crate::integrator::choice::schema_fields(RUN));
+    fields.extend(crate::integrator::choice::schema_fields(RUN, true));
     LabSchema {
         lab: "tracking",
         title: "Tracking lab",

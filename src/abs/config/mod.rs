@@ -216,6 +216,12 @@ impl AbsConfig {
         let v = &self.vehicle;
         check::non_negative("vehicle.relaxation_length", v.relaxation_length)?;
         check::positive("vehicle.omega_max", v.omega_max)?;
+        if self.integrator.method == crate::integrator::Method::Rosenbrock {
+            return Err(ConfigError::new(
+                "integrator.method",
+                "must be rk4 or dormand_prince in the ABS lab, got rosenbrock (the linearly implicit method is the tracking lab's, for its stiff sigma mode)",
+            ));
+        }
         let tolerances = self.integrator.build()?;
         Ok(AbsModel {
             tolerances,

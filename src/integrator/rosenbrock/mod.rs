@@ -193,6 +193,11 @@ impl Ros34pw2 {
         self.h
     }
 
+    /// Caps the next step at `h` (the caller saw a try fail where a smaller one may not).
+    pub fn limit_next_step(&mut self, h: f64) {
+        self.h = self.h.min(h);
+    }
+
     /// After a breakpoint (the right-hand side jumps): the next step evaluates its first
     /// stage afresh.
     pub fn restart(&mut self) {

@@ -185,6 +185,8 @@ pub struct TrackingModel {
     pub estimation: Option<Estimation>,
     /// The error-controlled integrator's tolerances; None for fixed-step RK4.
     pub tolerances: Option<Tolerances>,
+    /// True for the linearly implicit method (ROS34PW2) in place of Dormand-Prince.
+    pub implicit: bool,
     /// What the best fit's worst case depends on (the plant, the sets, the approximator, the
     /// law and the parameters' bounds), the key under which a run keeps it for the next.
     pub fit_key: String,
@@ -350,9 +352,11 @@ impl TrackingConfig {
             _ => self.measurement.build(self.dt, self.seed)?,
         };
         let tolerances = self.integrator.build()?;
+        let implicit = self.integrator.method == crate::integrator::Method::Rosenbrock;
         Ok(TrackingModel {
             fit_key: self.fit_key(),
             tolerances,
+            implicit,
             estimation,
             modified_sigma: matches!(limit, Some(l) if l.mode == AntiWindup::Modified),
             t_end: self.t_end,

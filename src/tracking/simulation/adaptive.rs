@@ -13,6 +13,7 @@
 use super::{TrackingSim, THETA};
 use crate::basis::NoRuleFires;
 use crate::integrator::dormand_prince::Failure;
+use crate::integrator::rosenbrock::Ros34pw2;
 use crate::integrator::{DormandPrince, Tolerances, Touched};
 use crate::tracking::controller::anti_windup::chi_step;
 use crate::tracking::controller::{TrackingLaw, WithLaw};
@@ -27,7 +28,7 @@ type Rhs<'a> = dyn FnMut(f64, &[f64], &mut [f64]) -> Result<(), NoRuleFires> + '
 /// The state of the error-controlled integration.
 #[derive(Clone, Debug)]
 pub(super) struct Adaptive {
-    pub(super) dp: DormandPrince,
+    pub(super) dp: Stepper,
     /// The time, s.
     pub(super) t: f64,
     /// The end of the smooth segment being integrated (the next breakpoint), s.
@@ -68,12 +69,80 @@ fn next_switch(signal: &Signal, t: f64) -> f64 {
     }
 }
 
+/// The error-controlled method: Dormand-Prince 5(4), or ROS34PW2 with the sigma mode's row
+/// of the Jacobian in its matrix.
+#[derive(Clone, Debug)]
+pub(super) enum Stepper {
+    Explicit(DormandPrince),
+    Implicit(Ros34pw2),
+}
+
+impl Stepper {
+    pub(super) fn restart(&mut self) {
+        match self {
+            Stepper::Explicit(m) => m.restart(),
+            Stepper::Implicit(m) => m.restart(),
+        }
+    }
+    pub(super) fn next_step(&self) -> f64 {
+        match self {
+            Stepper::Explicit(m) => m.next_step(),
+            Stepper::Implicit(m) => m.next_step(),
+        }
+    }
+    pub(super) fn limit_next_step(&mut self, h: f64) {
+        match self {
+            Stepper::Explicit(m) => m.limit_next_step(h),
+            Stepper::Implicit(m) => m.limit_next_step(h),
+        }
+    }
+    pub(super) fn dense(&self, t: f64, out: &mut [f64]) -> bool {
+        match self {
+            Stepper::Explicit(m) => m.dense(t, out),
+            Stepper::Implicit(m) => m.dense(t, out),
+        }
+    }
+    pub(super) fn stats(&self) -> crate::integrator::dormand_prince::Stats {
+        match self {
+            Stepper::Explicit(m) => m.stats(),
+            Stepper::Implicit(m) => m.stats(),
+        }
+    }
+
+    /// One accepted step; `row` is the matrix's one nonzero row, the Jacobian of `x''` in
+    /// `(x, x', x_d, x_d')` from the sigma mode (`-lambda s_1, -lambda, lambda s_1, lambda`),
+    /// for the implicit method: its solve is then `x_i = b_i h gamma` on every other row and
+    /// `(b_1 + row . x) / (1 / (h gamma) - row_1)` on `x'`.
+    fn step(
+        &mut self,
+        t: &mut f64,
+        y: &mut [f64],
+        t_stop: f64,
+        f: &mut Rhs,
+        row: [f64; 4],
+    ) -> Result<f64, Failure<NoRuleFires>> {
+        match self {
+            Stepper::Explicit(m) => m.step(t, y, t_stop, f),
+            Stepper::Implicit(m) => m.step(t, y, t_stop, f, |_, _, inv, x: &mut [f64]| {
+                for (i, v) in x.iter_mut().enumerate() {
+                    if i != 1 {
+                        *v /= inv;
+                    }
+                }
+                let coupled = row[0] * x[0] + row[2] * x[2] + row[3] * x[3];
+                x[1] = (x[1] + coupled) / (inv - row[1]);
+            }),
+        }
+    }
+}
+
 impl Adaptive {
     /// The integration of a state of `len` components from `t = 0` with tolerances `tol`,
     /// first trying a step of `dt`; rows every `row_dt` seconds. A growing network (`grows`) takes steps of at most a row, so that its growth, checked
     /// at each step's end, follows the state as closely as the rows show it.
     pub(super) fn new(
         len: usize,
+        implicit: bool,
         tol: Tolerances,
         dt: f64,
         row_dt: f64,
@@ -82,7 +151,11 @@ impl Adaptive {
     ) -> Self {
         let h_max = if per_step { PER_STEP_MAX * dt } else { t_end };
         Self {
-            dp: DormandPrince::new(len + 1, tol, dt, h_max),
+            dp: if implicit {
+                Stepper::Implicit(Ros34pw2::new(len + 1, tol, dt, h_max))
+            } else {
+                Stepper::Explicit(DormandPrince::new(len + 1, tol, dt, h_max))
+            },
             t: 0.0,
             seg_end: 0.0,
             next_row: 0,
@@ -186,7 +259,9 @@ struct DpStep<'a> {
     held: Option<&'a Held>,
     t0: f64,
     seg_end: f64,
-    dp: &'a mut DormandPrince,
+    dp: &'a mut Stepper,
+    /// The implicit method's matrix row (see [`Stepper::step`]).
+    row: [f64; 4],
     t: &'a mut f64,
     y: &'a mut [f64],
     start_sample: &'a mut Option<Sample>,
@@ -204,6 +279,7 @@ impl WithLaw for DpStep<'_> {
             t0,
             seg_end,
             dp,
+            row,
             t,
             y,
             start_sample,
@@ -220,7 +296,7 @@ impl WithLaw for DpStep<'_> {
             *end_sample = Some(s);
             Ok(())
         };
-        dp.step(t, y, seg_end, &mut f as &mut Rhs)
+        dp.step(t, y, seg_end, &mut f, row)
     }
 }
 
@@ -299,6 +375,7 @@ impl TrackingSim {
             }
             a.next_row += 1;
         }
+        let row = self.sigma_row();
         let held = self.hold_steps.map(|_| &self.held);
         let n = self.y.len();
         a.y_e[..n].copy_from_slice(&self.y);
@@ -311,6 +388,7 @@ impl TrackingSim {
         let dp = &mut a.dp;
         let t = &mut a.t;
         let result = self.controller.with_law::<false, _>(DpStep {
+            row,
             dyn_,
             rk,
             scratch,
@@ -423,6 +501,27 @@ impl TrackingSim {
         if done {
             self.finish();
         }
+    }
+
+    /// The Jacobian row of `x''` over `(x, x', x_d, x_d')` through the sigma feedback, at
+    /// the last sample: `x'' = ... - lambda sigma`, `sigma = (x' - x_d') + s_1 (x - x_d)`.
+    /// Zero where `u` does not follow the state within a step (a held sample, the
+    /// estimator's held reading).
+    fn sigma_row(&self) -> [f64; 4] {
+        if self.hold_steps.is_some() || self.estimation.is_some() {
+            return [0.0; 4];
+        }
+        let s = &self.last;
+        let g = self.dyn_.plant.g(&[s.x, s.x_dot]);
+        let lambda = self.controller.sigma_gain(s.k_s, g, s.u != s.u_cmd);
+        let s1 = self
+            .dyn_
+            .surface
+            .coefficients()
+            .first()
+            .copied()
+            .unwrap_or(0.0);
+        [-lambda * s1, -lambda, lambda * s1, lambda]
     }
 
     /// The sample at `(t, y)` (the current state when `y` is None) under the current

@@ -191,6 +191,7 @@ impl TrackingSim {
             modified_sigma,
             estimation,
             tolerances,
+            implicit,
             fit_key,
         } = model;
         let y = initial_state(x0, params, theta0);
@@ -231,6 +232,7 @@ impl TrackingSim {
             adaptive: tolerances.map(|tol| {
                 Box::new(adaptive::Adaptive::new(
                     len,
+                    implicit,
                     tol,
                     dt,
                     dt * record_every as f64,
