@@ -73,8 +73,8 @@ fn next_switch(signal: &Signal, t: f64) -> f64 {
 /// of the Jacobian in its matrix.
 #[derive(Clone, Debug)]
 pub(super) enum Stepper {
-    Explicit(DormandPrince),
-    Implicit(Ros34pw2),
+    Explicit(Box<DormandPrince>),
+    Implicit(Box<Ros34pw2>),
 }
 
 impl Stepper {
@@ -152,9 +152,9 @@ impl Adaptive {
         let h_max = if per_step { PER_STEP_MAX * dt } else { t_end };
         Self {
             dp: if implicit {
-                Stepper::Implicit(Ros34pw2::new(len + 1, tol, dt, h_max))
+                Stepper::Implicit(Box::new(Ros34pw2::new(len + 1, tol, dt, h_max)))
             } else {
-                Stepper::Explicit(DormandPrince::new(len + 1, tol, dt, h_max))
+                Stepper::Explicit(Box::new(DormandPrince::new(len + 1, tol, dt, h_max)))
             },
             t: 0.0,
             seg_end: 0.0,
