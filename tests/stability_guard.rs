@@ -109,6 +109,28 @@ fn example2_with_the_epsilons_at_a_quarter_stops_by_name_and_a_quarter_of_the_st
     assert_eq!(sim.outcome(), Outcome::Completed);
     assert!(s.max_lambda_dt.unwrap() < RK4_REAL_LIMIT);
     assert_eq!(s.envelope_violations, Some(0));
+    // The linearly implicit method takes the stiff mode at the preset's own dt: the same
+    // answer in about a hundredth of the steps of RK4 at 5e-6.
+    let mut edits = quarter(2e-5, 4.0);
+    edits.push(("integrator.method", json!("rosenbrock")));
+    edits.push(("integrator.rtol", json!(1e-5)));
+    let mut ros = TrackingSim::new(&common::preset("example2", &edits)).unwrap();
+    ros.run();
+    let r = ros.summary();
+    assert_eq!(ros.outcome(), Outcome::Completed);
+    assert_eq!(r.envelope_violations, Some(0));
+    assert!(
+        r.steps * 50 < s.steps,
+        "{} steps against {}",
+        r.steps,
+        s.steps
+    );
+    assert!((r.control_energy - s.control_energy).abs() < 1e-3 * s.control_energy);
+    let (re, se) = (
+        r.max_abs_e_after_0_5s.unwrap(),
+        s.max_abs_e_after_0_5s.unwrap(),
+    );
+    assert!((re - se).abs() < 1e-3 * se, "{re} against {se}");
 }
 
 #[test]

@@ -520,3 +520,29 @@ fn a_running_simulation_takes_a_live_change_and_refuses_a_restart_field() {
     sim.run();
     assert!(sim.finished());
 }
+
+#[wasm_bindgen_test]
+fn a_step_past_rk4s_stability_limit_is_named_in_the_outcome_and_rosenbrock_runs_it() {
+    // Issue 27: Example 2 with its epsilons at a quarter, through the binding as the page
+    // runs it: the fixed step stops by name; the linearly implicit method runs to the end.
+    let quarter = [
+        ("t_end", serde_json::json!(4.0)),
+        ("controller.eps1", serde_json::json!(12.5)),
+        ("controller.eps2", serde_json::json!(25.0)),
+        ("controller.eps3", serde_json::json!(12.5)),
+        ("controller.eps4", serde_json::json!(12.5)),
+    ];
+    let mut sim = Simulation::new(config_js("example2", &quarter)).unwrap();
+    sim.run();
+    let s: serde_json::Value = serde_wasm_bindgen::from_value(sim.summary().unwrap()).unwrap();
+    assert_eq!(s["outcome"]["status"], "step_past_stability_limit");
+    assert!(s["outcome"]["lambda_dt"].as_f64().unwrap() > 2.785);
+    let mut edits = quarter.to_vec();
+    edits.push(("integrator.method", serde_json::json!("rosenbrock")));
+    edits.push(("integrator.rtol", serde_json::json!(1e-5)));
+    let mut sim = Simulation::new(config_js("example2", &edits)).unwrap();
+    sim.run();
+    let s: serde_json::Value = serde_wasm_bindgen::from_value(sim.summary().unwrap()).unwrap();
+    assert_eq!(s["outcome"]["status"], "completed");
+    assert_eq!(s["envelope_violations"], 0);
+}
