@@ -83,8 +83,9 @@ test('a step past RK4\'s stability limit stops the run and says so by name, with
   const status = await page.textContent('#status');
   assert.match(status, /stopped at t = 3\.\d+ s: the step is past RK4's stability limit on the σ mode \(\|λ\| dt = 2\.78\d+ > 2\.7853, which needs dt ≤ 2\.0+e-5 s\)/);
   assert.ok(await page.$eval('#summary', (t) => t.classList.contains('diverged')));
+  // The table shows four figures: the limit itself, 2.785, or more.
   const lambda = Number(await page.textContent('#summary tr[data-key="max_lambda_dt"] td.value'));
-  assert.ok(lambda > 2.785, String(lambda));
+  assert.ok(lambda >= 2.785, String(lambda));
   assert.deepEqual(errors, []);
   await page.close();
 });
