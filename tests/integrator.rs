@@ -52,6 +52,38 @@ fn headline(s: &TrackingSummary, noisy: bool) -> Vec<(&'static str, Option<f64>)
     ]
 }
 
+/// What keeps the run `got` of preset `name` from standing for `fine` (RK4 at dt/10): another
+/// outcome, more than `1 / ratio` of fine's steps, or a headline metric more than 1 % off.
+fn against_fine(
+    name: &str,
+    got: &TrackingSummary,
+    fine: &TrackingSummary,
+    noisy: bool,
+    ratio: u64,
+) -> Vec<String> {
+    let mut out = Vec::new();
+    if got.outcome != fine.outcome {
+        out.push(format!(
+            "{name}: {:?} against {:?}",
+            got.outcome, fine.outcome
+        ));
+    }
+    if got.steps * ratio > fine.steps {
+        out.push(format!(
+            "{name}: {} steps against {} at dt/10",
+            got.steps, fine.steps
+        ));
+    }
+    for ((key, x), (_, y)) in headline(got, noisy).into_iter().zip(headline(fine, noisy)) {
+        match (x, y) {
+            (Some(x), Some(y)) if (x - y).abs() <= 0.01 * y.abs() => {}
+            (None, None) => {}
+            _ => out.push(format!("{name}: {key} {x:?} against {y:?}")),
+        }
+    }
+    out
+}
+
 #[test]
 fn every_tracking_preset_is_within_1_percent_of_a_tenth_of_the_fixed_step() {
     let names = common::preset_names("tracking");
@@ -59,27 +91,9 @@ fn every_tracking_preset_is_within_1_percent_of_a_tenth_of_the_fixed_step() {
     let failures: Vec<String> = names
         .par_iter()
         .flat_map(|name| {
-            let (a, f) = (adaptive(name), fine(name));
             let noisy = preset(name, &[]).measurement.noise > 0.0;
-            let mut out = Vec::new();
-            if a.outcome != f.outcome {
-                out.push(format!("{name}: {:?} against {:?}", a.outcome, f.outcome));
-            }
             // At least four times fewer steps than the fixed step at dt (a tenth of fine's).
-            if a.steps * 40 > f.steps {
-                out.push(format!(
-                    "{name}: {} steps against {} at dt/10",
-                    a.steps, f.steps
-                ));
-            }
-            for ((key, x), (_, y)) in headline(&a, noisy).into_iter().zip(headline(&f, noisy)) {
-                match (x, y) {
-                    (Some(x), Some(y)) if (x - y).abs() <= 0.01 * y.abs() => {}
-                    (None, None) => {}
-                    _ => out.push(format!("{name}: {key} {x:?} against {y:?}")),
-                }
-            }
-            out
+            against_fine(name, &adaptive(name), &fine(name), noisy, 40)
         })
         .collect();
     assert!(failures.is_empty(), "{failures:#?}");
@@ -345,26 +359,7 @@ fn the_rosenbrock_method_runs_the_reports_examples_within_1_percent_in_a_tenth_o
                     ("integrator.rtol", json!(1e-5)),
                 ],
             );
-            let (_, r) = run(&c);
-            let f = fine(name);
-            let mut out = Vec::new();
-            if r.outcome != f.outcome {
-                out.push(format!("{name}: {:?} against {:?}", r.outcome, f.outcome));
-            }
-            if r.steps * 100 > f.steps {
-                out.push(format!(
-                    "{name}: {} steps against {} at dt/10",
-                    r.steps, f.steps
-                ));
-            }
-            for ((key, x), (_, y)) in headline(&r, false).into_iter().zip(headline(&f, false)) {
-                match (x, y) {
-                    (Some(x), Some(y)) if (x - y).abs() <= 0.01 * y.abs() => {}
-                    (None, None) => {}
-                    _ => out.push(format!("{name}: {key} {x:?} against {y:?}")),
-                }
-            }
-            out
+            against_fine(name, &run(&c).1, &fine(name), false, 100)
         })
         .collect();
     assert!(failures.is_empty(), "{failures:#?}");
