@@ -11,10 +11,17 @@ use serde_json::json;
 use smclab::shell::config::LabConfig;
 use smclab::tracking::{TrackingSim, TrackingSummary};
 
+/// Dormand-Prince at its classic tolerances, 1e-8 and 1e-10 (the lab's 2e-5 on `e` and `u`
+/// holds the plotted rows to 1e-3: tests/plotted_accuracy.rs; the noisy estimated Example 2
+/// then moves by 2.4 % in max |e|, a reading one quantum either side of an encoder edge).
 fn adaptive(name: &str) -> TrackingSummary {
     run(&preset(
         name,
-        &[("integrator.method", json!("dormand_prince"))],
+        &[
+            ("integrator.method", json!("dormand_prince")),
+            ("integrator.rtol", json!(1e-8)),
+            ("integrator.atol", json!(1e-10)),
+        ],
     ))
     .1
 }
@@ -102,7 +109,7 @@ fn every_tracking_preset_is_within_1_percent_of_a_tenth_of_the_fixed_step() {
 #[test]
 fn the_summary_reports_steps_rejections_and_the_smallest_step() {
     let a = adaptive("example2");
-    assert!(a.steps > 1_000 && a.steps < 50_000, "{}", a.steps);
+    assert!(a.steps > 1_000 && a.steps < 100_000, "{}", a.steps);
     assert!(
         a.rejected_steps > 0 && a.rejected_steps < a.steps,
         "{}",

@@ -25,6 +25,7 @@ fn quarter(dt: f64, t_end: f64) -> Vec<(&'static str, Value)> {
     let mut edits: Vec<(&str, Value)> = QUARTER.iter().map(|(p, v)| (*p, json!(v))).collect();
     edits.push(("dt", json!(dt)));
     edits.push(("t_end", json!(t_end)));
+    edits.push(("integrator.method", json!("rk4")));
     edits
 }
 
@@ -49,6 +50,7 @@ fn the_ideal_law_stops_just_past_mu_dt_at_the_limit_and_runs_just_inside() {
         let config = common::preset(
             "example1",
             &[
+                ("integrator.method", json!("rk4")),
                 ("controller.kind", json!("ideal")),
                 ("controller.mu", json!(mu)),
                 ("t_end", json!(0.05)),
@@ -109,18 +111,18 @@ fn example2_with_the_epsilons_at_a_quarter_stops_by_name_and_a_quarter_of_the_st
     assert_eq!(sim.outcome(), Outcome::Completed);
     assert!(s.max_lambda_dt.unwrap() < RK4_REAL_LIMIT);
     assert_eq!(s.envelope_violations, Some(0));
-    // The linearly implicit method takes the stiff mode at the preset's own dt: the same
-    // answer in about a hundredth of the steps of RK4 at 5e-6.
+    // The linearly implicit method takes the stiff mode in its stride: at the lab's
+    // tolerances the same answer (energy 4.37999 against 4.38000) in a fortieth of the steps
+    // of RK4 at 5e-6 (18,039 against 800,000).
     let mut edits = quarter(2e-5, 4.0);
     edits.push(("integrator.method", json!("rosenbrock")));
-    edits.push(("integrator.rtol", json!(1e-5)));
     let mut ros = TrackingSim::new(&common::preset("example2", &edits)).unwrap();
     ros.run();
     let r = ros.summary();
     assert_eq!(ros.outcome(), Outcome::Completed);
     assert_eq!(r.envelope_violations, Some(0));
     assert!(
-        r.steps * 50 < s.steps,
+        r.steps * 40 < s.steps,
         "{} steps against {}",
         r.steps,
         s.steps
@@ -140,6 +142,8 @@ fn every_tracking_preset_stays_inside_the_limit() {
             continue;
         };
         c.t_end = c.t_end.min(2.0);
+        // Each preset's fixed step, as the report runs it (the default is ROS34PW2).
+        c.integrator.method = smclab::integrator::Method::Rk4;
         let mut sim = TrackingSim::new(&c).unwrap();
         sim.run();
         assert!(
@@ -158,7 +162,14 @@ fn every_tracking_preset_stays_inside_the_limit() {
 fn the_cli_exits_3_and_the_sweep_names_the_factor() {
     let bin = env!("CARGO_BIN_EXE_smclab");
     let mut run = Command::new(bin);
-    run.args(["run", "example2", "--set", "t_end=4"]);
+    run.args([
+        "run",
+        "example2",
+        "--set",
+        "t_end=4",
+        "--set",
+        "integrator.method=rk4",
+    ]);
     for (p, v) in QUARTER {
         run.args(["--set", &format!("{p}={v}")]);
     }
@@ -181,6 +192,8 @@ fn the_cli_exits_3_and_the_sweep_names_the_factor() {
             "0.25,1",
             "--set",
             "t_end=4",
+            "--set",
+            "integrator.method=rk4",
         ])
         .output()
         .unwrap();

@@ -1,6 +1,7 @@
-//! Which integrator a run uses: fixed-step RK4 at the run's `dt`, or Dormand-Prince 5(4)
-//! with error control (issue 14). Seeing the step size matter is itself a lesson, so the
-//! fixed step stays an option.
+//! Which integrator a run uses: fixed-step RK4 at the run's `dt`, Dormand-Prince 5(4) with
+//! error control (issue 14), or the linearly implicit ROS34PW2 (issue 27), the tracking lab's
+//! coming default. Seeing the step size matter is itself a lesson,
+//! so the fixed step stays an option (and the ABS lab's default).
 
 use serde::{Deserialize, Serialize};
 
@@ -27,7 +28,7 @@ pub enum Method {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct IntegratorConfig {
-    /// `rk4` or `dormand_prince`.
+    /// `rk4`, `dormand_prince` or `rosenbrock`.
     #[serde(default)]
     pub method: Method,
     /// Relative tolerance of a step.
@@ -43,6 +44,15 @@ pub struct IntegratorConfig {
 pub const DEFAULT_RTOL: f64 = 1e-8;
 /// The default absolute tolerance.
 pub const DEFAULT_ATOL: f64 = 1e-10;
+
+/// The tracking lab's relative tolerance, measured on `e`, `e'` and `u` against their peaks
+/// (issue 27, item 2): every tracking preset's `e(t)` and `u(t)` within 1e-3 of their peak
+/// of RK4 at `dt / 10` under ROS34PW2 (tests/plotted_accuracy.rs). The worst is where the
+/// actuator's limit lets go of `u` inside a step (a kink the error estimate does not see):
+/// the pendulum's anti-windup run at 0.09 s, 2.0e-3 at 3e-5 and 2.1e-4 at 2e-5.
+pub const TRACKING_RTOL: f64 = 2e-5;
+/// The tracking lab's absolute tolerance (where a peak is still zero).
+pub const TRACKING_ATOL: f64 = 1e-9;
 
 fn default_rtol() -> f64 {
     DEFAULT_RTOL
@@ -63,6 +73,17 @@ impl Default for IntegratorConfig {
 }
 
 impl IntegratorConfig {
+    /// The tracking lab's default: fixed-step RK4, and for the error-controlled methods
+    /// [`TRACKING_RTOL`] and [`TRACKING_ATOL`], measured on what is plotted (issue 27, item
+    /// 2).
+    pub fn tracking() -> Self {
+        Self {
+            method: Method::Rk4,
+            rtol: TRACKING_RTOL,
+            atol: TRACKING_ATOL,
+        }
+    }
+
     /// Checks the tolerances (under either method, so a setting kept for later is valid);
     /// `Some` tolerances for the error-controlled method, None for the fixed step.
     pub fn build(&self) -> Result<Option<Tolerances>, ConfigError> {
@@ -93,12 +114,20 @@ pub fn schema_fields(group: &'static str, implicit: bool) -> Vec<Field> {
         field("integrator.method", "integrator", FieldKind::Select)
             .options(&options)
             .group(group)
-            .help("fixed-step RK4 (the report's figures) or an adaptive step to a tolerance"),
+            .help(if implicit {
+                "fixed-step RK4 at dt (the report's figures), or ROS34PW2 or Dormand-Prince to a tolerance on e and u"
+            } else {
+                "fixed-step RK4 (the report's figures) or an adaptive step to a tolerance"
+            }),
         number("integrator.rtol", "rtol")
             .within(1e-12, 1e-2)
             .when(adaptive())
             .group(group)
-            .help("relative tolerance of a step"),
+            .help(if implicit {
+                "relative tolerance of a step, on e, e' and u against their peaks"
+            } else {
+                "relative tolerance of a step"
+            }),
         number("integrator.atol", "atol")
             .within(1e-14, 1.0)
             .when(adaptive())

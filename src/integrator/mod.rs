@@ -8,11 +8,13 @@
 
 pub mod choice;
 pub mod dormand_prince;
+pub mod error_norm;
 pub mod rosenbrock;
 mod sparse_tail;
 
 pub use choice::{IntegratorConfig, Method};
 pub use dormand_prince::{DormandPrince, Tolerances};
+pub use error_norm::{ErrorNorm, Rms};
 pub use sparse_tail::{SparseTailRk4, StageHead, StageTail, Touched};
 
 /// Classical fourth-order Runge-Kutta for `y' = f(t, y)` on a state of fixed length.

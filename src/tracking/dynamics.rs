@@ -66,6 +66,14 @@ impl Dynamics {
             .then(|| self.held_eta.at(&self.disturbance, t_mid));
     }
 
+    /// `[x_d, x_d', x_d'']` at stage time `t` from the reference model's state `r`, under
+    /// the step's input level.
+    #[inline(always)]
+    pub(super) fn desired_at(&self, t: f64, r: [f64; 2]) -> [f64; 3] {
+        let w = self.step_w.unwrap_or_else(|| self.reference.input(t));
+        self.reference.desired(t, r, w)
+    }
+
     /// Writes the state derivative at stage time `t` (inside the step set up by
     /// [`Self::begin_step`]) and returns the sample at that instant. The stage state is `y`
     /// (`[x, x', x_d, x_d']`) with the parameters in `theta`; its derivative is `head`, and
@@ -90,8 +98,7 @@ impl Dynamics {
         // The plant's f and g depend on the state alone: issued first, they overlap with the
         // controller's dependency chain.
         let (f, g) = (self.plant.f(&x), self.plant.g(&x));
-        let w = self.step_w.unwrap_or_else(|| self.reference.input(t));
-        let xd = self.reference.desired(t, [y[2], y[3]], w);
+        let xd = self.desired_at(t, [y[2], y[3]]);
         let e = [x[0] - xd[0], x[1] - xd[1]];
         // What the controller sees: the state, or the estimate (the plant moves on the truth).
         let (xc, ec) = match self.estimate {

@@ -73,7 +73,7 @@ pub fn example1() -> TrackingConfig {
         fuzzy: figure5_sets(),
         approximator: Default::default(),
         measurement: Default::default(),
-        integrator: Default::default(),
+        integrator: crate::integrator::IntegratorConfig::tracking(),
         controller: ControllerConfig {
             kind: ControllerKind::FuzzyKnownG,
             mu: 250.0,

@@ -80,6 +80,10 @@ pub struct TrackingSummary {
     pub theta_f_final: Option<Vec<f64>>,
     /// Final `theta_g` (null unless controller II, or when a component is not finite).
     pub theta_g_final: Option<Vec<f64>>,
+    /// The integrator that ran: `rk4`, `rosenbrock`, or `dormand_prince` (also where
+    /// `rosenbrock` was asked for a loop whose `u` is held between samples or readings: it
+    /// has no stiff sigma mode there).
+    pub integrator: crate::integrator::Method,
     /// Integration steps taken (accepted, under the error-controlled method).
     pub steps: u64,
     /// Steps the error control rejected and redid shorter (0 under fixed-step RK4).
@@ -226,6 +230,7 @@ impl Metrics {
             max_lambda_dt: None,
             theta_f_final: None,
             theta_g_final: None,
+            integrator: crate::integrator::Method::Rk4,
             steps: 0,
             rejected_steps: 0,
             smallest_step_s: None,

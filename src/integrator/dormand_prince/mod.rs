@@ -12,6 +12,8 @@
 //! control) are the caller's breakpoints: [`DormandPrince::step`] never steps past `t_stop`,
 //! and [`DormandPrince::restart`] drops the first-same-as-last stage after one.
 
+use super::error_norm::{ErrorNorm, Rms};
+
 /// The nodes `c_i` of the tableau.
 const C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
 
@@ -75,7 +77,7 @@ const D: [f64; 7] = [
     69997945.0 / 29380423.0,
 ];
 
-/// The error a step may make: component i within `atol + rtol |y_i|`.
+/// The error a step may make: component i within `atol + rtol |y_i|` (under [`Rms`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Tolerances {
     /// Relative tolerance.
@@ -124,6 +126,8 @@ pub struct DormandPrince {
     k: [Vec<f64>; 7],
     y_stage: Vec<f64>,
     y_new: Vec<f64>,
+    /// The error estimate of the step just tried.
+    err: Vec<f64>,
     /// The last accepted step, for the dense output: its start, its length and its start
     /// state.
     last: Option<(f64, f64)>,
@@ -149,6 +153,7 @@ impl DormandPrince {
             k: std::array::from_fn(|_| vec![0.0; len]),
             y_stage: vec![0.0; len],
             y_new: vec![0.0; len],
+            err: vec![0.0; len],
             last: None,
             y_old: vec![0.0; len],
             fsal: false,
@@ -186,15 +191,30 @@ impl DormandPrince {
 
     /// One accepted step from `*t` towards `t_stop` (never past it): `y` and `*t` advance and
     /// the step's length is returned. Rejected tries are redone smaller inside. `f(t, y, dy)`
-    /// writes the derivative, or refuses the state.
-    // The loops run over the stages' parallel vectors by index, as the formulas do.
-    #[allow(clippy::needless_range_loop)]
+    /// writes the derivative, or refuses the state. The error is measured by [`Rms`].
     pub fn step<F, Er>(
         &mut self,
         t: &mut f64,
         y: &mut [f64],
         t_stop: f64,
+        f: F,
+    ) -> Result<f64, Failure<Er>>
+    where
+        F: FnMut(f64, &[f64], &mut [f64]) -> Result<(), Er>,
+    {
+        self.step_measured(t, y, t_stop, f, &mut Rms)
+    }
+
+    /// [`Self::step`] with the step's error measured by `norm`.
+    // The loops run over the stages' parallel vectors by index, as the formulas do.
+    #[allow(clippy::needless_range_loop)]
+    pub fn step_measured<F, Er, N: ErrorNorm + ?Sized>(
+        &mut self,
+        t: &mut f64,
+        y: &mut [f64],
+        t_stop: f64,
         mut f: F,
+        norm: &mut N,
     ) -> Result<f64, Failure<Er>>
     where
         F: FnMut(f64, &[f64], &mut [f64]) -> Result<(), Er>,
@@ -242,7 +262,7 @@ impl DormandPrince {
                 f(ts, &self.y_stage, &mut self.k[s]).map_err(Failure::Rhs)?;
                 self.stats.evaluations += 1;
             }
-            let err = self.error_norm(y, h);
+            let err = self.error_norm(y, h, norm);
             if err <= 1.0 || h <= self.min_step {
                 self.accept(t, y, h, err, cut);
                 if cut {
@@ -259,26 +279,21 @@ impl DormandPrince {
         }
     }
 
-    /// The scaled error of the step just tried: `sqrt(mean((h sum_j e_j k_j,i / sc_i)^2))`,
-    /// `sc_i = atol + rtol max(|y_i|, |y_new_i|)` (Hairer et al. (4.11)).
-    #[allow(clippy::needless_range_loop)]
-    fn error_norm(&self, y: &[f64], h: f64) -> f64 {
-        let n = y.len();
+    /// The scaled error of the step just tried: the estimate `h sum_j e_j k_j,i` measured
+    /// by `norm` (with [`Rms`], Hairer et al. (4.11)).
+    fn error_norm<N: ErrorNorm + ?Sized>(&mut self, y: &[f64], h: f64, norm: &mut N) -> f64 {
         let [k1, _, k3, k4, k5, k6, k7] = &self.k;
-        let mut sum = 0.0;
         // e_i = sum_j (b_j - b*_j) k_j,i (E[1] = 0).
-        for (i, (&yi, &yn)) in y.iter().zip(&self.y_new).enumerate() {
-            let e = E[0] * k1[i]
-                + E[2] * k3[i]
-                + E[3] * k4[i]
-                + E[4] * k5[i]
-                + E[5] * k6[i]
-                + E[6] * k7[i];
-            let sc = self.tol.atol + self.tol.rtol * yi.abs().max(yn.abs());
-            let r = h * e / sc;
-            sum += r * r;
+        for (i, e) in self.err.iter_mut().enumerate() {
+            *e = h
+                * (E[0] * k1[i]
+                    + E[2] * k3[i]
+                    + E[3] * k4[i]
+                    + E[4] * k5[i]
+                    + E[5] * k6[i]
+                    + E[6] * k7[i]);
         }
-        (sum / n.max(1) as f64).sqrt()
+        norm.norm(&self.tol, y, &self.y_new, &self.err)
     }
 
     fn accept(&mut self, t: &mut f64, y: &mut [f64], h: f64, err: f64, cut: bool) {

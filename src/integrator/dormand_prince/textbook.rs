@@ -85,7 +85,7 @@ fn the_fast_step_agrees_with_the_textbook_step_on_random_problems() {
             dp.k[s].copy_from_slice(k);
         }
         dp.y_new.copy_from_slice(&tb.y5);
-        let err = dp.error_norm(&y0, h);
+        let err = dp.error_norm(&y0, h, &mut crate::integrator::Rms);
         assert!(
             (err - tb.err).abs() <= 1e-12 * tb.err.max(1.0),
             "{err} {}",

@@ -23,6 +23,7 @@
 mod textbook;
 
 use super::dormand_prince::{Failure, Stats, Tolerances};
+use super::error_norm::{ErrorNorm, Rms};
 
 /// `gamma`, the diagonal of the stage matrix.
 #[allow(clippy::excessive_precision)] // the digits as published
@@ -148,6 +149,8 @@ pub struct Ros34pw2 {
     y_stage: Vec<f64>,
     y_new: Vec<f64>,
     y_old: Vec<f64>,
+    /// The error estimate of the step just tried.
+    err: Vec<f64>,
     /// True when `f0` holds `f(t, y)` for the state the next step starts from.
     fresh: bool,
     /// The last accepted step's start and length, for the dense output.
@@ -172,6 +175,7 @@ impl Ros34pw2 {
             y_stage: vec![0.0; len],
             y_new: vec![0.0; len],
             y_old: vec![0.0; len],
+            err: vec![0.0; len],
             fresh: false,
             last: None,
             stats: Stats {
@@ -208,15 +212,32 @@ impl Ros34pw2 {
     /// the step's length is returned; rejected tries are redone smaller inside. `f(t, y, dy)`
     /// writes the derivative or refuses the state; `solve(t, y, inv_h_gamma, x)` overwrites
     /// `x` with the solution of `(inv_h_gamma I - W) x' = x` for the step's matrix `W` at
-    /// `(t, y)`, the step's start.
-    #[allow(clippy::needless_range_loop)]
+    /// `(t, y)`, the step's start. The error is measured by [`Rms`].
     pub fn step<F, S, Er>(
+        &mut self,
+        t: &mut f64,
+        y: &mut [f64],
+        t_stop: f64,
+        f: F,
+        solve: S,
+    ) -> Result<f64, Failure<Er>>
+    where
+        F: FnMut(f64, &[f64], &mut [f64]) -> Result<(), Er>,
+        S: FnMut(f64, &[f64], f64, &mut [f64]),
+    {
+        self.step_measured(t, y, t_stop, f, solve, &mut Rms)
+    }
+
+    /// [`Self::step`] with the step's error measured by `norm`.
+    #[allow(clippy::needless_range_loop)]
+    pub fn step_measured<F, S, Er, N: ErrorNorm + ?Sized>(
         &mut self,
         t: &mut f64,
         y: &mut [f64],
         t_stop: f64,
         mut f: F,
         mut solve: S,
+        norm: &mut N,
     ) -> Result<f64, Failure<Er>>
     where
         F: FnMut(f64, &[f64], &mut [f64]) -> Result<(), Er>,
@@ -269,7 +290,6 @@ impl Ros34pw2 {
                 solve(*t, y, inv_hg, us);
             }
             // y_new = y + sum m_i u_i; the error sum (m_i - m^_i) u_i.
-            let mut sum = 0.0;
             for i in 0..n {
                 let mut yn = y[i];
                 let mut e = 0.0;
@@ -278,10 +298,9 @@ impl Ros34pw2 {
                     e += (self.co.m[s] - self.co.m_hat[s]) * self.u[s][i];
                 }
                 self.y_new[i] = yn;
-                let sc = self.tol.atol + self.tol.rtol * y[i].abs().max(yn.abs());
-                sum += (e / sc) * (e / sc);
+                self.err[i] = e;
             }
-            let err = (sum / n.max(1) as f64).sqrt();
+            let err = norm.norm(&self.tol, y, &self.y_new, &self.err);
             if err <= 1.0 || h <= self.min_step {
                 // f at the new state (just before a breakpoint when the step stops at one):
                 // the dense output's end slope, and the next step's first stage.

@@ -51,8 +51,9 @@ pub struct TrackingConfig {
     pub measurement: MeasurementConfig,
     /// The controller.
     pub controller: ControllerConfig,
-    /// Fixed-step RK4 at `dt`, or the error-controlled Dormand-Prince 5(4).
-    #[serde(default)]
+    /// The integrator: fixed-step RK4 at `dt`, or ROS34PW2 or Dormand-Prince 5(4) to the
+    /// lab's tolerances (issue 27).
+    #[serde(default = "IntegratorConfig::tracking")]
     pub integrator: IntegratorConfig,
 }
 

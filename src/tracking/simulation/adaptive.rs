@@ -10,12 +10,12 @@
 //! step's continuous extension; the summary's maxima and energy are read at those rows (and
 //! at the steps' ends), so they do not depend on where the steps fell.
 
+use super::error_coordinates::TrackingErrorNorm;
 use super::{TrackingSim, THETA};
 use crate::basis::NoRuleFires;
 use crate::integrator::dormand_prince::Failure;
 use crate::integrator::rosenbrock::Ros34pw2;
 use crate::integrator::{DormandPrince, Tolerances, Touched};
-use crate::tracking::controller::anti_windup::chi_step;
 use crate::tracking::controller::{TrackingLaw, WithLaw};
 use crate::tracking::dynamics::{Dynamics, Held};
 use crate::tracking::reference::Reference;
@@ -39,19 +39,20 @@ pub(super) struct Adaptive {
     /// The next controller sample (sampled mode) and sensor reading, by number.
     next_sample: u64,
     next_reading: u64,
-    /// Scratch: a state from the dense output (with the energy last).
-    y_row: Vec<f64>,
-    /// The state the method integrates: the run's, then the control energy `int u^2 dt` as
-    /// one more component, so that the error control keeps the energy to its tolerance too.
+    /// Scratch: a state from the dense output (with `chi` and the energy last).
+    pub(super) y_row: Vec<f64>,
+    /// The state the method integrates: the run's in tracking-error coordinates, then the
+    /// modified sliding variable's `chi` and the control energy `int u^2 dt` as two more
+    /// components, so that the error control keeps them to its tolerance too.
     y_e: Vec<f64>,
     /// The control energy so far, never falling.
     energy: f64,
+    /// How a step's error is measured: on `e`, `e'` and `u` (issue 27, item 2).
+    norm: TrackingErrorNorm,
 }
 
-/// The longest step, in `dt`, of a run with a process updated once a step: within 1 % of
-/// the fixed step at `dt / 10` on the presets that have one (at 50 `dt` a network's final
-/// distance to theta* moved by 2.5 %, the modified sliding variable's by 4 %).
-pub(super) const PER_STEP_MAX: f64 = 10.0;
+/// The extra components after the run's state: `chi`, then the energy.
+const EXTRA: usize = 2;
 
 /// A time as a whole number of `period`s from zero, and the next such time after `t`.
 fn next_multiple(t: f64, period: f64) -> f64 {
@@ -67,6 +68,15 @@ fn next_switch(signal: &Signal, t: f64) -> f64 {
         Signal::Step { at, .. } if t < *at * (1.0 - 1e-12) => *at,
         _ => f64::INFINITY,
     }
+}
+
+/// The implicit method's matrix `W`: the row of `e''` over `(e, e')` from the sigma mode
+/// (`-lambda s_1, -lambda`), and `chi`'s decay rate on the diagonal (`chi' = -chi_rate chi +
+/// ...`); zero elsewhere.
+#[derive(Clone, Copy, Debug, Default)]
+struct Matrix {
+    row: [f64; 2],
+    chi_rate: f64,
 }
 
 /// The error-controlled method: Dormand-Prince 5(4), or ROS34PW2 with the sigma mode's row
@@ -102,6 +112,14 @@ impl Stepper {
             Stepper::Implicit(m) => m.dense(t, out),
         }
     }
+    /// The method, by its configuration name.
+    pub(super) fn method(&self) -> crate::integrator::Method {
+        match self {
+            Stepper::Explicit(_) => crate::integrator::Method::DormandPrince,
+            Stepper::Implicit(_) => crate::integrator::Method::Rosenbrock,
+        }
+    }
+
     pub(super) fn stats(&self) -> crate::integrator::dormand_prince::Stats {
         match self {
             Stepper::Explicit(m) => m.stats(),
@@ -109,37 +127,46 @@ impl Stepper {
         }
     }
 
-    /// One accepted step; `row` is the matrix's one nonzero row, the Jacobian of `x''` in
-    /// `(x, x', x_d, x_d')` from the sigma mode (`-lambda s_1, -lambda, lambda s_1, lambda`),
-    /// for the implicit method: its solve is then `x_i = b_i h gamma` on every other row and
-    /// `(b_1 + row . x) / (1 / (h gamma) - row_1)` on `x'`.
+    /// One accepted step in the tracking-error coordinates `[e, e', r_1, r_2, ..]`; for the
+    /// implicit method the solve with the matrix `w` is `x_i = b_i h gamma` on every row but
+    /// two: `(b_1 + row_0 x_0) / (1 / (h gamma) - row_1)` on `e'` and
+    /// `b_chi / (1 / (h gamma) + chi_rate)` on `chi`.
     fn step(
         &mut self,
         t: &mut f64,
         y: &mut [f64],
         t_stop: f64,
         f: &mut Rhs,
-        row: [f64; 4],
+        w: Matrix,
+        norm: &mut TrackingErrorNorm,
     ) -> Result<f64, Failure<NoRuleFires>> {
+        let chi = y.len() - EXTRA;
         match self {
-            Stepper::Explicit(m) => m.step(t, y, t_stop, f),
-            Stepper::Implicit(m) => m.step(t, y, t_stop, f, |_, _, inv, x: &mut [f64]| {
-                for (i, v) in x.iter_mut().enumerate() {
-                    if i != 1 {
-                        *v /= inv;
+            Stepper::Explicit(m) => m.step_measured(t, y, t_stop, f, norm),
+            Stepper::Implicit(m) => m.step_measured(
+                t,
+                y,
+                t_stop,
+                f,
+                |_, _, inv, x: &mut [f64]| {
+                    for (i, v) in x.iter_mut().enumerate() {
+                        if i != 1 {
+                            *v /= inv;
+                        }
                     }
-                }
-                let coupled = row[0] * x[0] + row[2] * x[2] + row[3] * x[3];
-                x[1] = (x[1] + coupled) / (inv - row[1]);
-            }),
+                    x[chi] *= inv / (inv + w.chi_rate);
+                    x[1] = (x[1] + w.row[0] * x[0]) / (inv - w.row[1]);
+                },
+                norm,
+            ),
         }
     }
 }
 
 impl Adaptive {
     /// The integration of a state of `len` components from `t = 0` with tolerances `tol`,
-    /// first trying a step of `dt`; rows every `row_dt` seconds. A growing network (`grows`) takes steps of at most a row, so that its growth, checked
-    /// at each step's end, follows the state as closely as the rows show it.
+    /// first trying a step of `dt`; rows every `row_dt` seconds. (A growing network's growth
+    /// is found inside a step: `growth_event.rs`.)
     pub(super) fn new(
         len: usize,
         implicit: bool,
@@ -147,14 +174,13 @@ impl Adaptive {
         dt: f64,
         row_dt: f64,
         t_end: f64,
-        per_step: bool,
     ) -> Self {
-        let h_max = if per_step { PER_STEP_MAX * dt } else { t_end };
+        let h_max = t_end;
         Self {
             dp: if implicit {
-                Stepper::Implicit(Box::new(Ros34pw2::new(len + 1, tol, dt, h_max)))
+                Stepper::Implicit(Box::new(Ros34pw2::new(len + EXTRA, tol, dt, h_max)))
             } else {
-                Stepper::Explicit(Box::new(DormandPrince::new(len + 1, tol, dt, h_max)))
+                Stepper::Explicit(Box::new(DormandPrince::new(len + EXTRA, tol, dt, h_max)))
             },
             t: 0.0,
             seg_end: 0.0,
@@ -162,9 +188,10 @@ impl Adaptive {
             row_dt,
             next_sample: 0,
             next_reading: 1,
-            y_row: vec![0.0; len + 1],
-            y_e: vec![0.0; len + 1],
+            y_row: vec![0.0; len + EXTRA],
+            y_e: vec![0.0; len + EXTRA],
             energy: 0.0,
+            norm: TrackingErrorNorm::default(),
         }
     }
 
@@ -201,6 +228,58 @@ fn rhs<L: TrackingLaw>(
         touched,
         held,
     )
+}
+
+/// [`rhs`] in the tracking-error coordinates the error-controlled methods integrate (issue 27,
+/// item 2): `z = [e, e', r_1, r_2, theta..]` with `e = x - x_d(t, r)`, so `e'' = x'' - x_d''`.
+/// A method's error then falls on `e` itself: for a reference given in closed form (a sine),
+/// `x` is a large oscillation and `e` a small one, and the step is set by the small one.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn rhs_tracking<L: TrackingLaw>(
+    dyn_: &mut Dynamics,
+    law: &mut L,
+    rest: &crate::integrator::SparseTailRk4<THETA>,
+    t: f64,
+    z: &[f64],
+    dz: &mut [f64],
+    touched: &mut Touched,
+    held: Option<&Held>,
+) -> Result<Sample, NoRuleFires> {
+    let xd = dyn_.desired_at(t, [z[2], z[3]]);
+    let head = [z[0] + xd[0], z[1] + xd[1], z[2], z[3]];
+    let (dhead, rates) = dz.split_at_mut(THETA);
+    rates.fill(0.0);
+    touched.clear();
+    let (_, theta) = rest.at_rest(z);
+    let dhead: &mut [f64; THETA] = dhead.try_into().expect("the derivative has its head");
+    let s = dyn_.eval(
+        law,
+        t,
+        crate::integrator::StageHead::new(&head, &[0.0; THETA], 0.0),
+        theta,
+        dhead,
+        rates,
+        touched,
+        held,
+    )?;
+    dhead[0] -= xd[1];
+    dhead[1] -= xd[2];
+    Ok(s)
+}
+
+/// `[x, x']` of the tracking-error coordinates `[e, e', r_1, r_2]` at `t`, in place, or back.
+pub(super) fn to_state(dyn_: &Dynamics, t: f64, z: &mut [f64]) {
+    let xd = dyn_.desired_at(t, [z[2], z[3]]);
+    z[0] += xd[0];
+    z[1] += xd[1];
+}
+
+/// `[e, e']` of the state `[x, x', r_1, r_2]` at `t`, in place.
+pub(super) fn to_error(dyn_: &Dynamics, t: f64, y: &mut [f64]) {
+    let xd = dyn_.desired_at(t, [y[2], y[3]]);
+    y[0] -= xd[0];
+    y[1] -= xd[1];
 }
 
 /// A controller sample at `(t, y, theta)` under a law (sampled mode).
@@ -257,14 +336,15 @@ struct DpStep<'a> {
     rk: &'a crate::integrator::SparseTailRk4<THETA>,
     scratch: &'a mut Touched,
     held: Option<&'a Held>,
-    t0: f64,
     seg_end: f64,
     dp: &'a mut Stepper,
-    /// The implicit method's matrix row (see [`Stepper::step`]).
-    row: [f64; 4],
+    /// The implicit method's matrix (see [`Stepper::step`]).
+    w: Matrix,
+    /// `mu`, for `chi`'s decay rate `mu + k_s`; None without the modified sliding variable.
+    chi_mu: Option<f64>,
+    norm: &'a mut TrackingErrorNorm,
     t: &'a mut f64,
     y: &'a mut [f64],
-    start_sample: &'a mut Option<Sample>,
     end_sample: &'a mut Option<Sample>,
 }
 
@@ -276,27 +356,34 @@ impl WithLaw for DpStep<'_> {
             rk,
             scratch,
             held,
-            t0,
             seg_end,
             dp,
-            row,
+            w,
+            chi_mu,
+            norm,
             t,
             y,
-            start_sample,
             end_sample,
         } = self;
-        let n = y.len() - 1;
-        let mut f = |t: f64, y: &[f64], dy: &mut [f64]| {
-            let s = rhs(dyn_, &mut *law, rk, t, &y[..n], &mut dy[..n], scratch, held)?;
-            // The energy's own derivative: (int u^2 dt)' = u^2.
-            dy[n] = s.u * s.u;
-            if t == t0 {
-                start_sample.get_or_insert(s);
+        let n = y.len() - EXTRA;
+        let mut f = |t: f64, z: &[f64], dz: &mut [f64]| {
+            if chi_mu.is_some() {
+                dyn_.chi = z[n];
             }
+            let s = rhs_tracking(dyn_, &mut *law, rk, t, &z[..n], &mut dz[..n], scratch, held)?;
+            // The saturation's part of sigma, anti-windup's (chi) (the fixed step's
+            // `chi_step` holds its input over a step; here it is a state of the method):
+            // chi' = -(mu + k_s) chi + g_hat (u_applied - u_commanded).
+            dz[n] = match chi_mu {
+                Some(mu) => -(mu + s.k_s) * z[n] + s.g_hat * (s.u - s.u_cmd),
+                None => 0.0,
+            };
+            // The energy's own derivative: (int u^2 dt)' = u^2.
+            dz[n + 1] = s.u * s.u;
             *end_sample = Some(s);
             Ok(())
         };
-        dp.step(t, y, seg_end, &mut f, row)
+        dp.step(t, y, seg_end, &mut f, w, norm)
     }
 }
 
@@ -369,42 +456,58 @@ impl TrackingSim {
         // A row due now is recorded from the state itself.
         if a.row_time() <= t0 * (1.0 + 1e-12) + 1e-15 && t0 < self.run.t_end {
             if let Ok(s) = self.observe_at(t0, None) {
+                let mut z = [self.y[0], self.y[1], self.y[2], self.y[3]];
+                to_error(&self.dyn_, t0, &mut z);
+                a.norm.reach(z[0], z[1], s.u);
                 self.keep_row_theta(None);
                 self.record(&s);
                 self.metrics.on_step_maxima(&s);
             }
             a.next_row += 1;
         }
-        let row = self.sigma_row();
+        let (row, du_dsigma) = self.sigma_row();
+        a.norm.du_dsigma = du_dsigma;
+        a.norm.s1 = self.surface_s1();
         let held = self.hold_steps.map(|_| &self.held);
         let n = self.y.len();
         a.y_e[..n].copy_from_slice(&self.y);
-        a.y_e[n] = a.energy;
+        to_error(&self.dyn_, t0, &mut a.y_e);
+        a.y_e[n] = self.dyn_.chi;
+        a.y_e[n + 1] = a.energy;
+        let chi_mu = self.run.modified_sigma.then_some(self.mu);
+        let chi_rate = chi_mu.map_or(0.0, |mu| mu + self.last.k_s);
         let (dyn_, rk, scratch) = (&mut self.dyn_, &self.rk, &mut self.scratch);
         let y = &mut a.y_e;
         let seg_end = a.seg_end;
         let mut end_sample = None;
-        let mut start_sample = None;
         let dp = &mut a.dp;
         let t = &mut a.t;
         let result = self.controller.with_law::<false, _>(DpStep {
-            row,
+            w: Matrix { row, chi_rate },
+            chi_mu,
+            norm: &mut a.norm,
             dyn_,
             rk,
             scratch,
             held,
-            t0,
             seg_end,
             dp,
             t,
             y,
-            start_sample: &mut start_sample,
             end_sample: &mut end_sample,
         });
-        let h = match result {
-            Ok(h) => {
+        match result {
+            Ok(_) => {
                 self.y.copy_from_slice(&a.y_e[..n]);
-                h
+                to_state(&self.dyn_, a.t, &mut self.y);
+                if chi_mu.is_some() {
+                    self.dyn_.chi = a.y_e[n];
+                }
+                if self.run.grows {
+                    if let Some(ts) = self.first_growth(&mut a, t0) {
+                        self.cut_back(&mut a, ts, &mut end_sample);
+                    }
+                }
             }
             Err(Failure::Rhs(e)) => {
                 // A self-organising network covers only where the state has been: a long
@@ -437,6 +540,7 @@ impl TrackingSim {
             let tr = a.row_time();
             let mut y_row = std::mem::take(&mut a.y_row);
             if a.dp.dense(tr, &mut y_row) {
+                to_state(&self.dyn_, tr, &mut y_row);
                 if let Ok(s) = self.observe_at(tr, Some(&y_row[..n])) {
                     self.keep_row_theta(Some(&y_row[..n]));
                     self.record(&s);
@@ -462,22 +566,16 @@ impl TrackingSim {
         if clamped {
             a.dp.restart();
         }
-        if self.run.modified_sigma {
-            // The step's first stage is its start (evaluated afresh: chi changed after the
-            // last step, which restarted the integration).
-            let s = start_sample.unwrap_or(self.last);
-            self.dyn_.chi = chi_step(self.dyn_.chi, self.mu + s.k_s, h, s.g_hat, s.u - s.u_cmd);
-            a.dp.restart();
-        }
         if let Some(mut s) = end_sample {
             s.t = a.t;
             // The control energy, integrated as a state of the method under its error
             // control. Its fifth-order update h sum_i b_i u_i^2 has a negative weight (b_5),
             // so a step is not kept from lowering it: a fall, within the tolerance, is
             // dropped, and the energy never falls nor goes below zero.
-            let e = a.y_e[n].max(a.energy);
+            let e = a.y_e[n + 1].max(a.energy);
             self.metrics.add_energy(e - a.energy);
             a.energy = e;
+            a.norm.reach(a.y_e[0], a.y_e[1], s.u);
             self.metrics.on_step_maxima(&s);
             self.last = s;
         }
@@ -503,25 +601,49 @@ impl TrackingSim {
         }
     }
 
-    /// The Jacobian row of `x''` over `(x, x', x_d, x_d')` through the sigma feedback, at
-    /// the last sample: `x'' = ... - lambda sigma`, `sigma = (x' - x_d') + s_1 (x - x_d)`.
-    /// Zero where `u` does not follow the state within a step (a held sample, the
-    /// estimator's held reading).
-    fn sigma_row(&self) -> [f64; 4] {
+    /// Cuts the step just taken back to `ts` inside it (where a network grows): the state,
+    /// `chi` and the energy from the continuous extension, and the sample there.
+    fn cut_back(&mut self, a: &mut Adaptive, ts: f64, end_sample: &mut Option<Sample>) {
+        let n = self.y.len();
+        let mut z = std::mem::take(&mut a.y_row);
+        if a.dp.dense(ts, &mut z) {
+            a.y_e.copy_from_slice(&z);
+            a.t = ts;
+            self.y.copy_from_slice(&z[..n]);
+            to_state(&self.dyn_, ts, &mut self.y);
+            if self.run.modified_sigma {
+                self.dyn_.chi = z[n];
+            }
+            *end_sample = self.observe_at(ts, None).ok();
+            // The method's last slope is at the step's end, not here.
+            a.dp.restart();
+        }
+        a.y_row = z;
+    }
+
+    /// The Jacobian row of `e''` over `(e, e')` through the sigma feedback, at the last
+    /// sample: `e'' = ... - lambda sigma`, `sigma = e' + s_1 e`; and `lambda / g`, the
+    /// control's change per unit sigma. Zero where `u` does not follow the state within a
+    /// step (a held sample, the estimator's held reading).
+    fn sigma_row(&self) -> ([f64; 2], f64) {
         if self.hold_steps.is_some() || self.estimation.is_some() {
-            return [0.0; 4];
+            return ([0.0; 2], 0.0);
         }
         let s = &self.last;
         let g = self.dyn_.plant.g(&[s.x, s.x_dot]);
         let lambda = self.controller.sigma_gain(s.k_s, g, s.u != s.u_cmd);
-        let s1 = self
-            .dyn_
+        let du_dsigma = if g != 0.0 { (lambda / g).abs() } else { 0.0 };
+        ([-lambda * self.surface_s1(), -lambda], du_dsigma)
+    }
+
+    /// The sliding surface's `s_1` (`sigma = e' + s_1 e`).
+    fn surface_s1(&self) -> f64 {
+        self.dyn_
             .surface
             .coefficients()
             .first()
             .copied()
-            .unwrap_or(0.0);
-        [-lambda * s1, -lambda, lambda * s1, lambda]
+            .unwrap_or(0.0)
     }
 
     /// The sample at `(t, y)` (the current state when `y` is None) under the current

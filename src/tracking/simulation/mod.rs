@@ -13,7 +13,9 @@ use crate::tracking::estimation::{Estimation, EstimatorKind, SlidingEstimator};
 use crate::tracking::signals::HeldLevel;
 
 mod adaptive;
+mod error_coordinates;
 mod fit_quality;
+mod growth_event;
 mod learning;
 mod reading;
 mod retune;
@@ -221,12 +223,14 @@ impl TrackingSim {
             adaptive: tolerances.map(|tol| {
                 Box::new(adaptive::Adaptive::new(
                     len,
-                    implicit,
+                    // Where u is held between samples or readings the loop has no stiff
+                    // sigma mode (the matrix row is zero): Dormand-Prince, of order 5, is
+                    // then the better method for the same tolerances.
+                    implicit && hold_steps.is_none() && estimation.is_none(),
                     tol,
                     dt,
                     dt * record_every as f64,
                     t_end,
-                    grows || modified_sigma,
                 ))
             }),
             estimation: estimation.map(|e| {

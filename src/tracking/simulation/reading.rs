@@ -140,6 +140,7 @@ impl TrackingSim {
         s.steps = self.step;
         match &self.adaptive {
             Some(a) => {
+                s.integrator = a.dp.method();
                 let stats = a.dp.stats();
                 s.rejected_steps = stats.rejected;
                 s.smallest_step_s = stats.smallest.is_finite().then_some(stats.smallest);

@@ -1,0 +1,135 @@
+//! The tracking run's step error, measured on what the page plots (issue 27, item 2): the
+//! tracking error `e = x - x_d`, its rate `e'` and the control `u`, each against the largest
+//! value it has reached, so that a tolerance `rtol` means `e(t)` within about `rtol max |e|`
+//! and `u(t)` within about `rtol max |u|`.
+//!
+//! The method integrates `z = [e, e', r_1, r_2, theta.., energy]` (`adaptive::rhs_tracking`),
+//! so its error estimate falls on `e` and `e'` directly; the control's follows from them:
+//!
+//! ```text
+//! err_u = (lambda / g) err_sigma,   err_sigma = err_e' + s_1 err_e
+//! ```
+//!
+//! with `lambda` the gain of the sigma mode (`e'' = ... - lambda sigma`, the closed form of
+//! `Controller::sigma_gain`) and `g` the plant's gain, so that `lambda / g` is `-du/dsigma`:
+//! zero when `u` does not follow the state within a step (held, saturated, from the
+//! estimator's held reading). The reference model's states, the parameters and the energy keep
+//! the textbook measure ([`Rms`](crate::integrator::Rms)); the step's error is the largest of
+//! the three plotted ratios and that root mean square, so no plotted quantity is averaged away
+//! among the parameters.
+
+use crate::integrator::error_norm::sum_of_squares;
+use crate::integrator::{ErrorNorm, Tolerances};
+
+/// The measure, with the running peaks it scales by.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub(super) struct TrackingErrorNorm {
+    /// `lambda / g`, the control's change per unit `sigma`, at the step's start.
+    pub(super) du_dsigma: f64,
+    /// The surface's `s_1` (`sigma = e' + s_1 e`).
+    pub(super) s1: f64,
+    /// `max |e|`, `max |e'|` and `max |u|` so far.
+    peak_e: f64,
+    peak_e_dot: f64,
+    peak_u: f64,
+}
+
+impl TrackingErrorNorm {
+    /// A measure for the surface coefficient `s1`.
+    #[cfg(test)]
+    pub(super) fn new(s1: f64) -> Self {
+        Self {
+            s1,
+            ..Self::default()
+        }
+    }
+
+    /// Takes in the tracking error `e`, its rate `e_dot` and the control `u` of an instant
+    /// the run has reached.
+    pub(super) fn reach(&mut self, e: f64, e_dot: f64, u: f64) {
+        if e.is_finite() && e_dot.is_finite() {
+            self.peak_e = self.peak_e.max(e.abs());
+            self.peak_e_dot = self.peak_e_dot.max(e_dot.abs());
+        }
+        if u.is_finite() {
+            self.peak_u = self.peak_u.max(u.abs());
+        }
+    }
+}
+
+/// `|err| / (atol + rtol max(|a|, |b|, peak))`.
+fn ratio(tol: &Tolerances, err: f64, a: f64, b: f64, peak: f64) -> f64 {
+    err.abs() / (tol.atol + tol.rtol * a.abs().max(b.abs()).max(peak))
+}
+
+impl ErrorNorm for TrackingErrorNorm {
+    fn norm(&mut self, tol: &Tolerances, y: &[f64], y_new: &[f64], err: &[f64]) -> f64 {
+        let (err_e, err_e_dot) = (err[0], err[1]);
+        let err_u = self.du_dsigma * (err_e_dot + self.s1 * err_e);
+        let e = ratio(tol, err_e, y[0], y_new[0], self.peak_e);
+        let e_dot = ratio(tol, err_e_dot, y[1], y_new[1], self.peak_e_dot);
+        // The control's own scale is its peak alone: u is not a state, its values at the
+        // step's ends are not at hand.
+        let u = ratio(tol, err_u, 0.0, 0.0, self.peak_u);
+        let rest = sum_of_squares(tol, &y[2..], &y_new[2..], &err[2..]);
+        let rms = (rest / (y.len() - 2).max(1) as f64).sqrt();
+        e.max(e_dot).max(u).max(rms)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    // An absolute part too small to move the ratios.
+    const TOL: Tolerances = Tolerances {
+        rtol: 1e-3,
+        atol: 1e-30,
+    };
+
+    #[test]
+    fn the_tracking_error_is_measured_against_its_own_peak_not_the_reference() {
+        let mut n = TrackingErrorNorm::new(10.0);
+        n.reach(1e-2, 0.0, 0.0);
+        // e within 1e-3 of its 1e-2 peak: a whole tolerance, however large x_d (r_1) is.
+        let z = [0.0, 0.0, 100.0, 0.0];
+        let r = n.norm(&TOL, &z, &z, &[1e-5, 0.0, 0.0, 0.0]);
+        assert!((r - 1.0).abs() < 1e-9, "{r}");
+        // The reference model's own error is relative to its own size: 1e-1 on 100 is a
+        // tolerance, in the mean square over r_1 and r_2.
+        let r = n.norm(&TOL, &z, &z, &[0.0, 0.0, 1e-1, 0.0]);
+        assert!((r - 0.5f64.sqrt()).abs() < 1e-9, "{r}");
+    }
+
+    #[test]
+    fn the_control_weighs_the_sigma_error_by_lambda_over_g() {
+        let mut n = TrackingErrorNorm::new(10.0);
+        n.du_dsigma = 40.0;
+        n.reach(0.0, 0.0, 2.0);
+        // err_sigma = 1e-6 + 10 * 0 = 1e-6: err_u = 4e-5 against 1e-3 * 2, 0.02 (e' is 1e-3
+        // of its own scale) ...
+        let y = [0.0, 1.0, 0.0, 0.0];
+        let r = n.norm(&TOL, &y, &y, &[0.0, 1e-6, 0.0, 0.0]);
+        assert!((r - 0.02).abs() < 1e-12, "{r}");
+        // ... and 5e-5 on e' is 2e-3 on u: twice the tolerance.
+        let r = n.norm(&TOL, &y, &y, &[0.0, 5e-5, 0.0, 0.0]);
+        assert!((r - 1.0).abs() < 1e-9, "{r}");
+    }
+
+    #[test]
+    fn the_parameters_keep_the_textbook_measure_and_a_plotted_ratio_is_not_averaged_away() {
+        let mut n = TrackingErrorNorm::new(1.0);
+        n.reach(1.0, 1.0, 1.0);
+        let mut y = vec![0.0; 4 + 96];
+        y[4..].fill(1.0);
+        let mut err = vec![0.0; 100];
+        // A whole tolerance on e among 100 components: still 1.
+        err[0] = 1e-3;
+        assert!((n.norm(&TOL, &y, &y, &err) - 1.0).abs() < 1e-9);
+        // Every parameter a tolerance off: the mean square over the 98 others is about 1.
+        err[0] = 0.0;
+        err[4..].fill(1e-3);
+        let r = n.norm(&TOL, &y, &y, &err);
+        assert!((r - (96.0f64 / 98.0).sqrt()).abs() < 1e-9, "{r}");
+    }
+}
