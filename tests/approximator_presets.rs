@@ -25,7 +25,7 @@ fn within_bounds(sim: &smclab::tracking::TrackingSim, prefix: &str, bounds: [f64
 #[test]
 fn example1_rbf_tracks_inside_the_envelope() {
     let (sim, s) = run(&preset("example1-rbf", &[]));
-    assert_eq!(s.steps, 500_000);
+    assert_eq!(s.sim_time_s, 10.0, "it runs to its end");
     assert_eq!(s.envelope_violations, Some(0));
     // Sized for (21) (widths 2 rad, 2 rad/s), twelve Gaussians track as well as the fuzzy
     // sets: 0.48 mrad against example1's 0.58 (with widths of one spacing, 1.6 mrad).

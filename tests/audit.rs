@@ -265,7 +265,14 @@ fn item_10_cli_input_handling() {
 /// unfinished stop has no stopping distance; absurd initial values are refused.
 #[test]
 fn item_11_numeric_honesty() {
-    let out = smclab(&["run", "example1", "--set", "dt=0.001"]);
+    let out = smclab(&[
+        "run",
+        "example1",
+        "--set",
+        "dt=0.001",
+        "--set",
+        "integrator.method=rk4",
+    ]);
     assert_eq!(out.status.code(), Some(3));
     let s: Value = serde_json::from_slice(&out.stdout).unwrap();
     // The step is past RK4's stability limit on the sigma mode (issue 27): the guard names

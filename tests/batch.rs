@@ -167,7 +167,7 @@ fn an_unreadable_line_is_its_own_error_and_the_others_run() {
 #[test]
 fn the_exit_code_counts_failed_and_diverged_lines() {
     let ok = r#"{"preset": "example1", "set": {"t_end": 0.1}}"#;
-    let diverges = r#"{"preset": "example1", "set": {"dt": 0.001}}"#;
+    let diverges = r#"{"preset": "example1", "set": {"dt": 0.001, "integrator.method": "rk4"}}"#;
     let limit = r#"{"preset": "abs-dry-smc", "set": {"driver.pressure": 0, "t_max": 1}}"#;
     let run = |lines: &[&str], args: &[&str]| batch_raw((lines.join("\n") + "\n").as_bytes(), args);
     assert_eq!(run(&[ok, ok], &[]).2, Some(0));
@@ -190,7 +190,12 @@ fn the_exit_code_counts_failed_and_diverged_lines() {
 /// 400 short runs, as the issue's (example1 for 1 s, seeds 1-400).
 fn four_hundred() -> Vec<u8> {
     (1..=400)
-        .map(|i| format!("{{\"preset\":\"example1\",\"set\":{{\"t_end\":1,\"seed\":{i}}}}}\n"))
+        .map(|i| {
+            // The fixed step, so that a run takes long enough for the signal to cut some.
+            format!(
+                "{{\"preset\":\"example1\",\"set\":{{\"t_end\":1,\"seed\":{i},\"integrator.method\":\"rk4\"}}}}\n"
+            )
+        })
         .collect::<String>()
         .into_bytes()
 }

@@ -112,6 +112,8 @@ fn run_prints_the_summary_as_one_json_object() {
         "reference.levels=[1,-1,0.5]",
         "--set",
         "disturbance.kind=\"none\"",
+        "--set",
+        "integrator.method=rk4",
     ]);
     assert!(
         out.status.success(),

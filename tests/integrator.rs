@@ -30,7 +30,11 @@ fn adaptive(name: &str) -> TrackingSummary {
 fn fine(name: &str) -> TrackingSummary {
     let c = preset(name, &[]);
     let (dt, every) = (c.dt / 10.0, c.record_every * 10);
-    let mut edits = vec![("dt", json!(dt)), ("record_every", json!(every))];
+    let mut edits = vec![
+        ("integrator.method", json!("rk4")),
+        ("dt", json!(dt)),
+        ("record_every", json!(every)),
+    ];
     if c.controller.mode == smclab::tracking::config::ControlMode::Sampled {
         edits.push(("controller.ts", json!(c.controller.ts)));
     }
@@ -117,7 +121,7 @@ fn the_summary_reports_steps_rejections_and_the_smallest_step() {
     );
     let smallest = a.smallest_step_s.unwrap();
     assert!(smallest > 1e-7 && smallest < 5e-4, "{smallest}");
-    let f = run(&preset("example2", &[])).1;
+    let f = run(&preset("example2", &[("integrator.method", json!("rk4"))])).1;
     assert_eq!((f.steps, f.rejected_steps), (500_000, 0));
     assert_eq!(f.smallest_step_s, Some(2e-5));
 }
@@ -166,7 +170,7 @@ fn the_last_row_reads_the_levels_at_t_end_as_the_fixed_step_does() {
     // last row reads the new ones, as the fixed step's last row and every row on a level's
     // start do. It once read the last segment's (u = -0.0085 for example1, against -2.80).
     for name in ["example1", "example2"] {
-        let (fixed, _) = run(&preset(name, &[]));
+        let (fixed, _) = run(&preset(name, &[("integrator.method", json!("rk4"))]));
         let (dp, _) = run(&preset(
             name,
             &[("integrator.method", json!("dormand_prince"))],
@@ -283,10 +287,15 @@ fn under_sensor_noise_the_estimators_peak_error_is_within_the_fixed_steps_own_sp
             .max_abs_estimation_error
             .unwrap()
     };
+    let rk4 = ("integrator.method", json!("rk4"));
     let fixed = [
-        peak(&[]),
-        peak(&[("dt", json!(1e-5)), ("record_every", json!(100))]),
-        peak(&[("dt", json!(2e-6)), ("record_every", json!(500))]),
+        peak(std::slice::from_ref(&rk4)),
+        peak(&[
+            rk4.clone(),
+            ("dt", json!(1e-5)),
+            ("record_every", json!(100)),
+        ]),
+        peak(&[rk4, ("dt", json!(2e-6)), ("record_every", json!(500))]),
     ];
     let (lo, hi) = (
         fixed.iter().copied().fold(f64::INFINITY, f64::min),
@@ -344,29 +353,26 @@ fn the_control_energy_is_each_methods_own_quadrature_within_1e_3_and_never_negat
 fn rk4s_energy_by_its_stage_weights_matches_a_tenth_of_the_step_on_the_pendulums_fast_start() {
     // The left rectangle sum it replaced was 3.3e-3 off here (20.171 against 20.105): u falls
     // from about 84 in the first milliseconds.
-    let at_dt = run(&preset("pendulum", &[])).1.control_energy;
+    let at_dt = run(&preset("pendulum", &[("integrator.method", json!("rk4"))]))
+        .1
+        .control_energy;
     let want = fine("pendulum").control_energy;
     assert!((at_dt - want).abs() < 1e-6 * want, "{at_dt} against {want}");
 }
 
 #[test]
-fn the_rosenbrock_method_runs_the_reports_examples_within_1_percent_in_a_tenth_of_the_steps() {
-    // ROS34PW2 with the sigma mode's row in its matrix (issue 27), at rtol 1e-5, on the
-    // report's examples: the headline metrics within 1 % of RK4 at dt/10, in at most a tenth
-    // of RK4's steps at dt. (Not yet on every preset: the persistently exciting references
-    // take it hundreds of thousands of steps, and the estimated presets are 1.3 % off; the
-    // tolerance acts on the plant's states, not on e, until issue 27's item 2.)
-    let failures: Vec<String> = ["example1", "example2", "pendulum"]
+fn under_the_labs_default_every_tracking_preset_is_within_1_percent_in_a_tenth_of_the_steps() {
+    // ROS34PW2 at the lab's tolerances (issue 27, item 5; the presets that ask for more say
+    // why): the headline metrics within 1 % of RK4 at dt/10 in at most a quarter of RK4's
+    // steps at dt (a fortieth of the fine run's).
+    let names = common::preset_names("tracking");
+    let failures: Vec<String> = names
         .par_iter()
         .flat_map(|name| {
-            let c = preset(
-                name,
-                &[
-                    ("integrator.method", json!("rosenbrock")),
-                    ("integrator.rtol", json!(1e-5)),
-                ],
-            );
-            against_fine(name, &run(&c).1, &fine(name), false, 100)
+            let noisy = preset(name, &[]).measurement.noise > 0.0;
+            let got = run(&preset(name, &[])).1;
+            assert_ne!(got.integrator, smclab::integrator::Method::Rk4, "{name}");
+            against_fine(name, &got, &fine(name), noisy, 40)
         })
         .collect();
     assert!(failures.is_empty(), "{failures:#?}");

@@ -10,7 +10,7 @@ use smclab::fuzzy::FuzzyConfig;
 fn example1_tracks_within_a_milliradian_inside_the_envelope() {
     let (_, s) = run(&preset("example1", &[]));
     assert_eq!(s.diverged_at_s, None);
-    assert_eq!(s.steps, 500_000);
+    assert_eq!(s.sim_time_s, 10.0, "it runs to its end");
     assert!(
         s.max_abs_e_after_0_5s.unwrap() < 1e-3,
         "{:?}",

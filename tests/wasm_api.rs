@@ -163,7 +163,12 @@ fn a_two_input_vss_preset_through_wasm_matches_the_native_run() {
 
 #[wasm_bindgen_test]
 fn advance_steps_in_real_time_slices_and_columns_copy_out() {
-    let mut sim = Simulation::new(config_js("example2", &[("t_end", 0.2.into())])).unwrap();
+    // The fixed step, whose steps in a slice are known (the lab's default is ROS34PW2).
+    let mut sim = Simulation::new(config_js(
+        "example2",
+        &[("t_end", 0.2.into()), ("integrator.method", "rk4".into())],
+    ))
+    .unwrap();
     let steps = sim.advance(0.05);
     assert_eq!(steps, 2500.0);
     assert!((sim.time() - 0.05).abs() < 1e-12);
@@ -532,14 +537,15 @@ fn a_step_past_rk4s_stability_limit_is_named_in_the_outcome_and_rosenbrock_runs_
         ("controller.eps3", serde_json::json!(12.5)),
         ("controller.eps4", serde_json::json!(12.5)),
     ];
-    let mut sim = Simulation::new(config_js("example2", &quarter)).unwrap();
+    let mut fixed = quarter.to_vec();
+    fixed.push(("integrator.method", serde_json::json!("rk4")));
+    let mut sim = Simulation::new(config_js("example2", &fixed)).unwrap();
     sim.run();
     let s: serde_json::Value = serde_wasm_bindgen::from_value(sim.summary().unwrap()).unwrap();
     assert_eq!(s["outcome"]["status"], "step_past_stability_limit");
     assert!(s["outcome"]["lambda_dt"].as_f64().unwrap() > 2.785);
     let mut edits = quarter.to_vec();
     edits.push(("integrator.method", serde_json::json!("rosenbrock")));
-    edits.push(("integrator.rtol", serde_json::json!(1e-5)));
     let mut sim = Simulation::new(config_js("example2", &edits)).unwrap();
     sim.run();
     let s: serde_json::Value = serde_wasm_bindgen::from_value(sim.summary().unwrap()).unwrap();

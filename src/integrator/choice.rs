@@ -1,6 +1,6 @@
 //! Which integrator a run uses: fixed-step RK4 at the run's `dt`, Dormand-Prince 5(4) with
 //! error control (issue 14), or the linearly implicit ROS34PW2 (issue 27), the tracking lab's
-//! coming default. Seeing the step size matter is itself a lesson,
+//! default. Seeing the step size matter is itself a lesson,
 //! so the fixed step stays an option (and the ABS lab's default).
 
 use serde::{Deserialize, Serialize};
@@ -73,12 +73,11 @@ impl Default for IntegratorConfig {
 }
 
 impl IntegratorConfig {
-    /// The tracking lab's default: fixed-step RK4, and for the error-controlled methods
-    /// [`TRACKING_RTOL`] and [`TRACKING_ATOL`], measured on what is plotted (issue 27, item
-    /// 2).
+    /// The tracking lab's default (issue 27, item 5): ROS34PW2 at [`TRACKING_RTOL`] and
+    /// [`TRACKING_ATOL`], measured on what is plotted (item 2).
     pub fn tracking() -> Self {
         Self {
-            method: Method::Rk4,
+            method: Method::Rosenbrock,
             rtol: TRACKING_RTOL,
             atol: TRACKING_ATOL,
         }
@@ -115,7 +114,7 @@ pub fn schema_fields(group: &'static str, implicit: bool) -> Vec<Field> {
             .options(&options)
             .group(group)
             .help(if implicit {
-                "fixed-step RK4 at dt (the report's figures), or ROS34PW2 or Dormand-Prince to a tolerance on e and u"
+                "ROS34PW2 to a tolerance on e and u (the default), fixed-step RK4 at dt (the report's figures), or Dormand-Prince"
             } else {
                 "fixed-step RK4 (the report's figures) or an adaptive step to a tolerance"
             }),

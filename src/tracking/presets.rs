@@ -254,6 +254,11 @@ pub fn theorem_ii() -> TrackingConfig {
     ];
     c.plant.basis_g = 100.0;
     c.controller.gamma_f = 5e4;
+    // Its point is where theta ends after 20 s: ||theta - theta*|| is a small difference of
+    // large parameters under a large gain, and sigma's errors add up in it. At the lab's 2e-5
+    // it ends 1.6 % from RK4 at dt/10, at 5e-6 within 0.5 % (11,320 steps against RK4's
+    // 1,000,000; tests/integrator.rs).
+    c.integrator.rtol = 5e-6;
     c
 }
 
@@ -324,6 +329,13 @@ fn estimated(mut c: TrackingConfig) -> TrackingConfig {
         gain: 2000.0,
         settle_time: 0.5,
     };
+    // Behind the estimator u is held between readings: the loop has no stiff sigma mode, the
+    // integrator runs Dormand-Prince, and its steps are set by the sensor's period (one a
+    // reading, 1e-4 s) whatever the tolerance, so the tight 1e-8 costs nothing (100,059 steps
+    // against 100,001 at 2e-5) and keeps a reading one quantum either side of an encoder edge
+    // where RK4 at dt/10 puts it (Example 2's max |e| 2.4 % off at 2e-5).
+    c.integrator.rtol = 1e-8;
+    c.integrator.atol = 1e-10;
     let k = &mut c.controller;
     k.eps1 *= 10.0;
     k.eps2 *= 10.0;

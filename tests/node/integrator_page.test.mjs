@@ -1,7 +1,8 @@
-// Browser test of the error-controlled integrator on the page (issue 14, part 1): the
-// integrator is a field of the tracking form, described by the schema; choosing
-// Dormand-Prince re-runs in a small fraction of RK4's steps, the summary shows the steps,
-// rejections and smallest step, the tolerances appear only for it, and the link keeps it.
+// Browser test of the integrators on the page (issues 14 and 27): the integrator is a field
+// of the tracking form, described by the schema; ROS34PW2, the default, and Dormand-Prince run
+// in a small fraction of RK4's steps, the summary shows the steps, rejections and smallest
+// step, the tolerances appear only for the error-controlled methods, and the link keeps the
+// choice.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { start, open, summary, waitDone } from './browser.mjs';
@@ -12,13 +13,23 @@ after(async () => { await run?.close(); });
 
 const field = (path) => `.field[data-path="${path}"]`;
 
-test('choosing Dormand-Prince re-runs example2 in a fraction of the steps; the link keeps it', async () => {
+test('the tracking lab runs ROS34PW2 by default; RK4 and Dormand-Prince are one choice away and the link keeps them', async () => {
   const { page, errors } = await open(run.browser, `${run.url}?preset=example2`);
   await waitDone(page);
+  const ros = await summary(page);
+  assert.equal(ros.integrator, 'rosenbrock');
+  const rosSteps = Number(ros.steps.replace(/[^0-9]/g, ''));
+  assert.ok(rosSteps > 1000 && rosSteps < 100000, ros.steps);
+  assert.equal(await page.isVisible(`${field('integrator.rtol')} input`), true);
+  assert.doesNotMatch(page.url(), /integrator\.method=/);
+  await page.selectOption(`${field('integrator.method')} select`, 'rk4');
+  await page.waitForFunction(() => document.querySelector('#summary tr[data-key="steps"] td.value').textContent === '500000');
+  await waitDone(page);
   const fixed = await summary(page);
-  assert.equal(fixed.steps, '500000');
+  assert.equal(fixed.integrator, 'rk4');
   assert.equal(fixed.rejected_steps, '0');
   assert.equal(await page.isVisible(`${field('integrator.rtol')} input`), false);
+  assert.match(page.url(), /integrator\.method=rk4/);
   await page.selectOption(`${field('integrator.method')} select`, 'dormand_prince');
   await page.waitForFunction(() => document.querySelector('#summary tr[data-key="steps"] td.value').textContent !== '500000');
   await waitDone(page);
@@ -78,7 +89,7 @@ test('a Dormand-Prince run plays at the speed asked, not at its steps\' pace', a
 
 test('a step past RK4\'s stability limit stops the run and says so by name, with the step it needs', async () => {
   const eps = 'controller.eps1=12.5&controller.eps2=25&controller.eps3=12.5&controller.eps4=12.5';
-  const { page, errors } = await open(run.browser, `${run.url}?lab=tracking&preset=example2&t_end=4&${eps}`);
+  const { page, errors } = await open(run.browser, `${run.url}?lab=tracking&preset=example2&t_end=4&integrator.method=rk4&${eps}`);
   await page.waitForFunction(() => /stability limit/.test(document.querySelector('#status')?.textContent ?? ''), null, { timeout: 60000 });
   const status = await page.textContent('#status');
   assert.match(status, /stopped at t = 3\.\d+ s: the step is past RK4's stability limit on the σ mode \(\|λ\| dt = 2\.78\d+ > 2\.7853, which needs dt ≤ 2\.0+e-5 s\)/);

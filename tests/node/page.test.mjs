@@ -44,7 +44,7 @@ test('changing gamma_f re-runs at once and changes the summary; the URL keeps it
   await waitDone(page);
   const second = await summary(page);
   assert.notEqual(second.rms_e, first.rms_e);
-  assert.equal(second.steps, '500000');
+  assert.equal(second.integrator, 'rosenbrock');
   const url = page.url();
   assert.match(url, /controller\.gamma_f=500/);
   // A copied link reopens the same run.

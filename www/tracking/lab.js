@@ -39,6 +39,7 @@ const SUMMARY_ROWS = [
   ['learned_f_rms_error', 'rms of learned f − f over the visited states', ''],
   ['f_rms_visited', 'rms of f over the same states', ''],
   ['units_final', 'units at the end', ''],
+  ['integrator', 'integrator that ran', ''],
   ['steps', 'steps', ''],
   ['rejected_steps', 'rejected steps', ''],
   ['smallest_step_s', 'smallest step', 's'],

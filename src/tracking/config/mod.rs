@@ -51,8 +51,8 @@ pub struct TrackingConfig {
     pub measurement: MeasurementConfig,
     /// The controller.
     pub controller: ControllerConfig,
-    /// The integrator: fixed-step RK4 at `dt`, or ROS34PW2 or Dormand-Prince 5(4) to the
-    /// lab's tolerances (issue 27).
+    /// The integrator: ROS34PW2 to the lab's tolerances (the default), fixed-step RK4 at
+    /// `dt`, or Dormand-Prince 5(4) (issue 27).
     #[serde(default = "IntegratorConfig::tracking")]
     pub integrator: IntegratorConfig,
 }

@@ -468,6 +468,15 @@ impl TrackingSim {
         let (row, du_dsigma) = self.sigma_row();
         a.norm.du_dsigma = du_dsigma;
         a.norm.s1 = self.surface_s1();
+        a.norm.star.clear();
+        if let Some(star) = &self.theta_star {
+            for (g, star) in star.iter().enumerate().take(self.dyn_.groups) {
+                let at = THETA + g * self.m[0];
+                a.norm
+                    .star
+                    .extend(star.iter().enumerate().map(|(i, &v)| (at + i, v)));
+            }
+        }
         let held = self.hold_steps.map(|_| &self.held);
         let n = self.y.len();
         a.y_e[..n].copy_from_slice(&self.y);
@@ -541,6 +550,9 @@ impl TrackingSim {
             let mut y_row = std::mem::take(&mut a.y_row);
             if a.dp.dense(tr, &mut y_row) {
                 to_state(&self.dyn_, tr, &mut y_row);
+                // The projection keeps theta in its box; an interpolant's overshoot past a
+                // bound between two steps that rest on it is not shown.
+                self.clamp_theta(&mut y_row[..n]);
                 if let Ok(s) = self.observe_at(tr, Some(&y_row[..n])) {
                     self.keep_row_theta(Some(&y_row[..n]));
                     self.record(&s);
@@ -552,17 +564,9 @@ impl TrackingSim {
         }
         // The projection keeps theta inside its box in continuous time; a step's overshoot
         // of a bound does not stay.
-        let mut clamped = false;
-        for g in 0..self.dyn_.groups {
-            let [lo, hi] = self.bounds[g];
-            for v in &mut self.y[THETA + g * self.m[0]..][..self.m[0]] {
-                let c = v.clamp(lo, hi);
-                if c != *v {
-                    *v = c;
-                    clamped = true;
-                }
-            }
-        }
+        let mut y = std::mem::take(&mut self.y);
+        let clamped = self.clamp_theta(&mut y);
+        self.y = y;
         if clamped {
             a.dp.restart();
         }
@@ -599,6 +603,23 @@ impl TrackingSim {
         if done {
             self.finish();
         }
+    }
+
+    /// Puts the parameters of the state `y` back inside their projection box; whether any
+    /// was outside.
+    fn clamp_theta(&self, y: &mut [f64]) -> bool {
+        let mut clamped = false;
+        for g in 0..self.dyn_.groups {
+            let [lo, hi] = self.bounds[g];
+            for v in &mut y[THETA + g * self.m[0]..][..self.m[0]] {
+                let c = v.clamp(lo, hi);
+                if c != *v {
+                    *v = c;
+                    clamped = true;
+                }
+            }
+        }
+        clamped
     }
 
     /// Cuts the step just taken back to `ts` inside it (where a network grows): the state,

@@ -13,10 +13,14 @@
 //! with `lambda` the gain of the sigma mode (`e'' = ... - lambda sigma`, the closed form of
 //! `Controller::sigma_gain`) and `g` the plant's gain, so that `lambda / g` is `-du/dsigma`:
 //! zero when `u` does not follow the state within a step (held, saturated, from the
-//! estimator's held reading). The reference model's states, the parameters and the energy keep
-//! the textbook measure ([`Rms`](crate::integrator::Rms)); the step's error is the largest of
-//! the three plotted ratios and that root mean square, so no plotted quantity is averaged away
-//! among the parameters.
+//! estimator's held reading). Where the best fit `theta*` is known, the parameters' distance
+//! to it, `p = ||theta - theta*||` (the trace's `param_error`), is measured too, against its
+//! own value: `err_p = |(theta - theta*) . err_theta| / p` (a small difference of large
+//! parameters, it was 5 % off at the end of Theorem 1(ii)'s run under the parameters' own
+//! measure). The reference model's states, the parameters and the energy keep the textbook
+//! measure ([`Rms`](crate::integrator::Rms)); the step's error is the largest of the plotted
+//! ratios and that root mean square, so no plotted quantity is averaged away among the
+//! parameters.
 
 use crate::integrator::error_norm::sum_of_squares;
 use crate::integrator::{ErrorNorm, Tolerances};
@@ -32,6 +36,9 @@ pub(super) struct TrackingErrorNorm {
     peak_e: f64,
     peak_e_dot: f64,
     peak_u: f64,
+    /// `(index in the state, theta*_i)` of the parameters compared with the best fit; empty
+    /// when it is not known.
+    pub(super) star: Vec<(usize, f64)>,
 }
 
 impl TrackingErrorNorm {
@@ -71,9 +78,31 @@ impl ErrorNorm for TrackingErrorNorm {
         // The control's own scale is its peak alone: u is not a state, its values at the
         // step's ends are not at hand.
         let u = ratio(tol, err_u, 0.0, 0.0, self.peak_u);
+        let p = self.param_ratio(tol, y, y_new, err);
         let rest = sum_of_squares(tol, &y[2..], &y_new[2..], &err[2..]);
         let rms = (rest / (y.len() - 2).max(1) as f64).sqrt();
-        e.max(e_dot).max(u).max(rms)
+        e.max(e_dot).max(u).max(p).max(rms)
+    }
+}
+
+impl TrackingErrorNorm {
+    /// The error of `||theta - theta*||` against its value (zero without `theta*`).
+    fn param_ratio(&self, tol: &Tolerances, y: &[f64], y_new: &[f64], err: &[f64]) -> f64 {
+        if self.star.is_empty() {
+            return 0.0;
+        }
+        let (mut d0, mut d1, mut dot) = (0.0, 0.0, 0.0);
+        for &(i, s) in &self.star {
+            let (a, b) = (y[i] - s, y_new[i] - s);
+            d0 += a * a;
+            d1 += b * b;
+            dot += b * err[i];
+        }
+        if d1 == 0.0 {
+            return 0.0;
+        }
+        let err_p = dot.abs() / d1.sqrt();
+        err_p / (tol.atol + tol.rtol * d0.sqrt().max(d1.sqrt()))
     }
 }
 
@@ -114,6 +143,21 @@ mod tests {
         // ... and 5e-5 on e' is 2e-3 on u: twice the tolerance.
         let r = n.norm(&TOL, &y, &y, &[0.0, 5e-5, 0.0, 0.0]);
         assert!((r - 1.0).abs() < 1e-9, "{r}");
+    }
+
+    #[test]
+    fn the_distance_to_the_best_fit_is_measured_against_itself() {
+        let mut n = TrackingErrorNorm::new(1.0);
+        n.reach(1.0, 1.0, 1.0);
+        n.star = vec![(4, 100.0), (5, 100.0)];
+        // theta = (103, 104): p = 5; an error of (3e-3, 4e-3) along theta - theta* moves p
+        // by 5e-3, a tolerance of it, though only 4e-5 of the parameters themselves.
+        let y = [0.0, 0.0, 0.0, 0.0, 103.0, 104.0];
+        let r = n.norm(&TOL, &y, &y, &[0.0, 0.0, 0.0, 0.0, 3e-3, 4e-3]);
+        assert!((r - 1.0).abs() < 1e-9, "{r}");
+        // Across it, p does not move.
+        let r = n.norm(&TOL, &y, &y, &[0.0, 0.0, 0.0, 0.0, 4e-3, -3e-3]);
+        assert!(r < 0.1, "{r}");
     }
 
     #[test]
