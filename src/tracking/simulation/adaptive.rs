@@ -11,6 +11,7 @@
 //! at the steps' ends), so they do not depend on where the steps fell.
 
 use super::error_coordinates::TrackingErrorNorm;
+use super::stepper::{Matrix, Stepper, EXTRA};
 use super::{TrackingSim, THETA};
 use crate::basis::NoRuleFires;
 use crate::integrator::dormand_prince::Failure;
@@ -21,9 +22,6 @@ use crate::tracking::dynamics::{Dynamics, Held};
 use crate::tracking::reference::Reference;
 use crate::tracking::signals::Signal;
 use crate::tracking::summary::Sample;
-
-/// The right-hand side as the step sees it.
-type Rhs<'a> = dyn FnMut(f64, &[f64], &mut [f64]) -> Result<(), NoRuleFires> + 'a;
 
 /// The state of the error-controlled integration.
 #[derive(Clone, Debug)]
@@ -51,9 +49,6 @@ pub(super) struct Adaptive {
     norm: TrackingErrorNorm,
 }
 
-/// The extra components after the run's state: `chi`, then the energy.
-const EXTRA: usize = 2;
-
 /// A time as a whole number of `period`s from zero, and the next such time after `t`.
 fn next_multiple(t: f64, period: f64) -> f64 {
     let k = (t / period * (1.0 + 1e-12)).floor() + 1.0;
@@ -67,99 +62,6 @@ fn next_switch(signal: &Signal, t: f64) -> f64 {
         Signal::Levels { period, .. } => next_multiple(t, *period),
         Signal::Step { at, .. } if t < *at * (1.0 - 1e-12) => *at,
         _ => f64::INFINITY,
-    }
-}
-
-/// The implicit method's matrix `W`: the row of `e''` over `(e, e')` from the sigma mode
-/// (`-lambda s_1, -lambda`), and `chi`'s decay rate on the diagonal (`chi' = -chi_rate chi +
-/// ...`); zero elsewhere.
-#[derive(Clone, Copy, Debug, Default)]
-struct Matrix {
-    row: [f64; 2],
-    chi_rate: f64,
-}
-
-/// The error-controlled method: Dormand-Prince 5(4), or ROS34PW2 with the sigma mode's row
-/// of the Jacobian in its matrix.
-#[derive(Clone, Debug)]
-pub(super) enum Stepper {
-    Explicit(Box<DormandPrince>),
-    Implicit(Box<Ros34pw2>),
-}
-
-impl Stepper {
-    pub(super) fn restart(&mut self) {
-        match self {
-            Stepper::Explicit(m) => m.restart(),
-            Stepper::Implicit(m) => m.restart(),
-        }
-    }
-    pub(super) fn next_step(&self) -> f64 {
-        match self {
-            Stepper::Explicit(m) => m.next_step(),
-            Stepper::Implicit(m) => m.next_step(),
-        }
-    }
-    pub(super) fn limit_next_step(&mut self, h: f64) {
-        match self {
-            Stepper::Explicit(m) => m.limit_next_step(h),
-            Stepper::Implicit(m) => m.limit_next_step(h),
-        }
-    }
-    pub(super) fn dense(&self, t: f64, out: &mut [f64]) -> bool {
-        match self {
-            Stepper::Explicit(m) => m.dense(t, out),
-            Stepper::Implicit(m) => m.dense(t, out),
-        }
-    }
-    /// The method, by its configuration name.
-    pub(super) fn method(&self) -> crate::integrator::Method {
-        match self {
-            Stepper::Explicit(_) => crate::integrator::Method::DormandPrince,
-            Stepper::Implicit(_) => crate::integrator::Method::Rosenbrock,
-        }
-    }
-
-    pub(super) fn stats(&self) -> crate::integrator::dormand_prince::Stats {
-        match self {
-            Stepper::Explicit(m) => m.stats(),
-            Stepper::Implicit(m) => m.stats(),
-        }
-    }
-
-    /// One accepted step in the tracking-error coordinates `[e, e', r_1, r_2, ..]`; for the
-    /// implicit method the solve with the matrix `w` is `x_i = b_i h gamma` on every row but
-    /// two: `(b_1 + row_0 x_0) / (1 / (h gamma) - row_1)` on `e'` and
-    /// `b_chi / (1 / (h gamma) + chi_rate)` on `chi`.
-    fn step(
-        &mut self,
-        t: &mut f64,
-        y: &mut [f64],
-        t_stop: f64,
-        f: &mut Rhs,
-        w: Matrix,
-        norm: &mut TrackingErrorNorm,
-    ) -> Result<f64, Failure<NoRuleFires>> {
-        let chi = y.len() - EXTRA;
-        match self {
-            Stepper::Explicit(m) => m.step_measured(t, y, t_stop, f, norm),
-            Stepper::Implicit(m) => m.step_measured(
-                t,
-                y,
-                t_stop,
-                f,
-                |_, _, inv, x: &mut [f64]| {
-                    for (i, v) in x.iter_mut().enumerate() {
-                        if i != 1 {
-                            *v /= inv;
-                        }
-                    }
-                    x[chi] *= inv / (inv + w.chi_rate);
-                    x[1] = (x[1] + w.row[0] * x[0]) / (inv - w.row[1]);
-                },
-                norm,
-            ),
-        }
     }
 }
 

@@ -20,6 +20,7 @@ mod learning;
 mod reading;
 mod retune;
 mod stability;
+mod stepper;
 pub use learning::LearnedCurve;
 pub use stability::{StepPastLimit, RK4_REAL_LIMIT};
 
