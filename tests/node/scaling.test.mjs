@@ -37,7 +37,8 @@ before(() => {
   env = { ...process.env, PATH: `${join(dir, 'bin')}:${process.env.PATH}` };
   // A small sweep of the doc's kind over three labs, with a bad line among them.
   const lines = [];
-  for (let i = 0; i < 40; i++) lines.push(JSON.stringify({ preset: 'example2', set: { t_end: 0.2, 'controller.gamma_f': 100 + 20 * i, seed: i } }));
+  // The fixed step, so that a task takes long enough for the kill below to cut it.
+  for (let i = 0; i < 40; i++) lines.push(JSON.stringify({ preset: 'example2', set: { t_end: 0.2, 'controller.gamma_f': 100 + 20 * i, seed: i, 'integrator.method': 'rk4' } }));
   for (let i = 0; i < 6; i++) lines.push(JSON.stringify({ preset: 'abs-dry-smc', set: { v0_kmh: 20 + 5 * i } }));
   lines.push(JSON.stringify({ preset: 'vss-dc-motor-gao' }));
   lines.push('{"preset": "example1", "set": {"dt": -1}}');
