@@ -94,11 +94,30 @@ impl Dynamics {
         held: Option<&Held>,
     ) -> Result<Sample, NoRuleFires> {
         let y = y.get();
+        let xd = self.desired_at(t, [y[2], y[3]]);
+        self.eval_desired(law, t, y, xd, theta, head, rates, touched, held)
+    }
+
+    /// [`Self::eval`] on the stage state `y` with `[x_d, x_d', x_d'']` already read at `t`
+    /// (the error-controlled methods read it once to leave their tracking-error coordinates).
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn eval_desired<L: TrackingLaw>(
+        &mut self,
+        law: &mut L,
+        t: f64,
+        y: [f64; THETA],
+        xd: [f64; 3],
+        theta: StageTail,
+        head: &mut [f64; THETA],
+        rates: &mut [f64],
+        touched: &mut Touched,
+        held: Option<&Held>,
+    ) -> Result<Sample, NoRuleFires> {
         let x = [y[0], y[1]];
         // The plant's f and g depend on the state alone: issued first, they overlap with the
         // controller's dependency chain.
         let (f, g) = (self.plant.f(&x), self.plant.g(&x));
-        let xd = self.desired_at(t, [y[2], y[3]]);
         let e = [x[0] - xd[0], x[1] - xd[1]];
         // What the controller sees: the state, or the estimate (the plant moves on the truth).
         let (xc, ec) = match self.estimate {

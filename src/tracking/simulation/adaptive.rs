@@ -155,16 +155,7 @@ fn rhs_tracking<L: TrackingLaw>(
     touched.clear();
     let (_, theta) = rest.at_rest(z);
     let dhead: &mut [f64; THETA] = dhead.try_into().expect("the derivative has its head");
-    let s = dyn_.eval(
-        law,
-        t,
-        crate::integrator::StageHead::new(&head, &[0.0; THETA], 0.0),
-        theta,
-        dhead,
-        rates,
-        touched,
-        held,
-    )?;
+    let s = dyn_.eval_desired(law, t, head, xd, theta, dhead, rates, touched, held)?;
     dhead[0] -= xd[1];
     dhead[1] -= xd[2];
     Ok(s)
