@@ -5,9 +5,17 @@
 //! wasm figures come from `npm run bench`. The presets run in turn within each round, so each
 //! network's ratio is also taken round by round (the median of those ratios), which a drift of
 //! the machine's speed does not move. `SMCLAB_BENCH_ONLY=<preset>` runs that one alone
-//! (for an instruction count with `SMCLAB_BENCH_RUNS=1`).
+//! (for an instruction count with `SMCLAB_BENCH_RUNS=1`), `SMCLAB_BENCH_ONLY=c-loop` the
+//! comparison with the C loop alone.
+//!
+//! Example 2 is also run beside a hand-written C loop of the same closed loop
+//! (`benches/c_loop/example2.c`, issue 27's item 7: at least 0.95 of its speed), round by
+//! round, after checking that both give the same summary.
 
 use std::time::Instant;
+
+#[path = "c_loop/mod.rs"]
+mod c_loop;
 
 use smclab::shell::config::LabConfig;
 use smclab::tracking::{TrackingConfig, TrackingSim};
@@ -28,10 +36,14 @@ fn rate(config: &TrackingConfig) -> f64 {
     sim.summary().steps as f64 / secs
 }
 
+/// The preset under fixed-step RK4 (the lab's default is the error-controlled ROS34PW2,
+/// whose steps are not these).
 fn config(preset: &str) -> TrackingConfig {
-    let LabConfig::Tracking(config) = smclab::shell::presets::find(preset).unwrap().config else {
+    let LabConfig::Tracking(mut config) = smclab::shell::presets::find(preset).unwrap().config
+    else {
         unreachable!("{preset} is a tracking preset")
     };
+    config.integrator.method = smclab::integrator::Method::Rk4;
     config
 }
 
@@ -88,6 +100,44 @@ fn abs_rates(runs: usize) -> [Vec<f64>; 2] {
     rates
 }
 
+/// Example 2 under RK4 beside the C loop, `runs` rounds: the lab's and the C loop's
+/// milliseconds, round by round.
+fn against_c(runs: usize) -> Result<[Vec<f64>; 2], String> {
+    let exe = c_loop::build()?;
+    let config = config("example2");
+    let (mut lab, mut c) = (Vec::new(), Vec::new());
+    for _ in 0..runs {
+        let mut sim = TrackingSim::new(&config).unwrap();
+        let start = Instant::now();
+        sim.run();
+        lab.push(start.elapsed().as_secs_f64() * 1e3);
+        let (ms, summary) = c_loop::run(&exe, config.record_every);
+        c_loop::check(&summary, &serde_json::to_value(sim.summary()).unwrap())?;
+        c.push(ms);
+    }
+    let _ = std::fs::remove_file(exe);
+    Ok([lab, c])
+}
+
+fn print_against_c(runs: usize) {
+    match against_c(runs) {
+        Ok([lab, c]) => {
+            let ratios: Vec<f64> = c.iter().zip(&lab).map(|(c, l)| c / l).collect();
+            println!(
+                "example2 native against the hand-written C loop: lab {:.1} ms, C {:.1} ms \
+                 (medians); the lab at {:.2} x the C loop's speed round by round (range {:.2} \
+                 to {:.2}; target at least 0.95)",
+                median(&lab),
+                median(&c),
+                median(&ratios),
+                ratios.iter().copied().fold(f64::INFINITY, f64::min),
+                ratios.iter().copied().fold(0.0, f64::max),
+            );
+        }
+        Err(why) => println!("example2 against the C loop: not measured ({why})"),
+    }
+}
+
 fn main() {
     let runs = std::env::var("SMCLAB_BENCH_RUNS")
         .ok()
@@ -95,6 +145,10 @@ fn main() {
         .filter(|&n: &usize| n > 0)
         .unwrap_or(RUNS);
     if let Ok(only) = std::env::var("SMCLAB_BENCH_ONLY") {
+        if only == "c-loop" {
+            print_against_c(runs);
+            return;
+        }
         let rates = measure(&[&only], runs);
         println!("{only} native: {}", range(&rates[0]));
         return;
@@ -117,6 +171,7 @@ fn main() {
             median(&ratios)
         );
     }
+    print_against_c(runs);
     let [ideal, sensed] = abs_rates(runs);
     println!(
         "abs-dry-smc-ideal native (ideal sensors): {}",

@@ -4,7 +4,15 @@
 // each round, so a network's ratio to the fuzzy figure is also taken round by round (the
 // median of those ratios), which a drift of the machine's speed over the minute does not
 // move. `npm run bench` runs it; `SMCLAB_BENCH_ONLY=1` runs the fuzzy preset alone.
+//
+// Issue 27's figures: Example 2 under RK4 beside the hand-written C loop of the same closed
+// loop (benches/c_loop/example2.c, compiled natively at -O2; target: the wasm run at least 0.7
+// of its speed), and the bare runs of example1, example2 and pendulum under the lab's default
+// integrator (targets 5, 10 and 5 ms); the module's gzip size (target at most 450 kB).
+import { execFileSync } from 'node:child_process';
 import { readFile } from 'node:fs/promises';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import { performance } from 'node:perf_hooks';
 import { brotliCompressSync, constants, gzipSync } from 'node:zlib';
 import { initSync, presets, Simulation } from '../www/pkg/smclab.js';
@@ -13,6 +21,8 @@ const RUNS = 9;
 const TARGET = 2.5e6;
 const NETWORK_TARGET = 0.5;
 const NETWORKS = process.env.SMCLAB_BENCH_ONLY ? [] : ['example2-rbf', 'example2-self-organising'];
+const GZIP_TARGET = 450e3;
+const BARE_TARGETS = { example1: 5, example2: 10, pendulum: 5 };
 
 initSync({ module: await readFile(new URL('../www/pkg/smclab_bg.wasm', import.meta.url)) });
 
@@ -28,7 +38,13 @@ function rate(config) {
 
 const median = (v) => [...v].sort((a, b) => a - b)[v.length >> 1];
 const names = ['example2', ...NETWORKS];
-const configs = names.map((n) => presets().find((p) => p.name === n).config);
+/** The preset's configuration under fixed-step RK4 (the lab's default is ROS34PW2). */
+const rk4 = (name) => {
+  const config = structuredClone(presets().find((p) => p.name === name).config);
+  config.integrator.method = 'rk4';
+  return config;
+};
+const configs = names.map(rk4);
 const rates = names.map(() => []);
 for (let round = 0; round < RUNS; round++) {
   configs.forEach((c, i) => rates[i].push(rate(c)));
@@ -43,9 +59,10 @@ console.log(
   `example2 wasm (node ${process.version}): median ${m(fuzzy)} M steps/s over ${RUNS} runs ` +
     `(min ${m(Math.min(...rates[0]))}, max ${m(Math.max(...rates[0]))}); ${(fuzzy / TARGET).toFixed(2)} x the 2.5 M steps/s target; module ${(size / 1024).toFixed(0)} KiB`,
 );
-// Issue 14's budget for the module: 300 kB, 120 kB gzipped.
+// The module's size: issue 27 holds its gzip size at 450 kB (the 300 kB goal is withdrawn).
 const brotli = brotliCompressSync(wasm, { params: { [constants.BROTLI_PARAM_QUALITY]: 11 } }).length;
-console.log(`wasm module: ${kB(size)} (budget 300 kB), gzip -9 ${kB(gzipSync(wasm, { level: 9 }).length)} (budget 120 kB), brotli ${kB(brotli)}`);
+const gzip = gzipSync(wasm, { level: 9 }).length;
+console.log(`wasm module: ${kB(size)}, gzip -9 ${kB(gzip)} (target at most ${kB(GZIP_TARGET)}: ${gzip <= GZIP_TARGET ? 'met' : 'NOT met'}), brotli ${kB(brotli)}`);
 NETWORKS.forEach((name, k) => {
   const r = rates[k + 1];
   const ratio = median(r.map((v, i) => v / rates[0][i]));
@@ -63,4 +80,57 @@ if (!process.env.SMCLAB_BENCH_ONLY) {
   const [ideal, sensed] = absRates.map(median);
   console.log(`abs-dry-smc-ideal wasm (ideal sensors): median ${m(ideal)} M steps/s`);
   console.log(`abs-dry-smc wasm (realistic sensors): median ${m(sensed)} M steps/s; ${(sensed / ideal).toFixed(2)} x the ideal figure (target: at least 2/3)`);
+}
+
+// The bare run under the lab's default integrator: construction to summary, as a re-run costs
+// the worker before the page draws anything.
+for (const [name, target] of Object.entries(BARE_TARGETS)) {
+  const config = presets().find((p) => p.name === name).config;
+  const ms = [];
+  let summary;
+  for (let round = 0; round < RUNS; round++) {
+    const start = performance.now();
+    const sim = new Simulation(config);
+    sim.run();
+    summary = sim.summary();
+    ms.push(performance.now() - start);
+    sim.free();
+  }
+  const med = median(ms);
+  console.log(`${name} wasm bare run (${summary.integrator}, ${summary.steps} steps): median ${med.toFixed(2)} ms (min ${Math.min(...ms).toFixed(2)}); target at most ${target} ms: ${med <= target ? 'met' : 'NOT met'}`);
+}
+
+// Example 2 under RK4 in the wasm module beside the hand-written C loop, natively, round by
+// round, once both are seen to give the same summary.
+{
+  const exe = join(tmpdir(), `smclab-c-loop-${process.pid}`);
+  let built = true;
+  try {
+    execFileSync(process.env.CC ?? 'cc', ['-O2', '-o', exe, new URL('c_loop/example2.c', import.meta.url).pathname, '-lm']);
+  } catch (e) {
+    built = false;
+    console.log(`example2 against the C loop: not measured (no C compiler: ${e.message.split('\n')[0]})`);
+  }
+  if (built) {
+    const config = rk4('example2');
+    const ratios = [];
+    const [lab, c] = [[], []];
+    for (let round = 0; round < RUNS; round++) {
+      const sim = new Simulation(config);
+      const start = performance.now();
+      sim.run();
+      lab.push(performance.now() - start);
+      const summary = sim.summary();
+      sim.free();
+      const out = JSON.parse(execFileSync(exe, ['2', String(config.record_every)], { encoding: 'utf8' }));
+      for (const key of ['max_abs_e', 'max_abs_u', 'max_k_s', 'control_energy', 'rms_e', 'steps']) {
+        if (!(Math.abs(out[key] - summary[key]) <= 1e-9 * Math.abs(summary[key]))) throw new Error(`the C loop's ${key} ${out[key]} is not the lab's ${summary[key]}`);
+      }
+      c.push(out.ms[1]);
+      ratios.push(out.ms[1] / lab.at(-1));
+    }
+    const r = median(ratios);
+    console.log(`example2 wasm against the hand-written C loop (native): wasm ${median(lab).toFixed(1)} ms, C ${median(c).toFixed(1)} ms (medians); wasm at ${r.toFixed(2)} x the C loop's speed round by round (range ${Math.min(...ratios).toFixed(2)} to ${Math.max(...ratios).toFixed(2)}; target at least 0.7: ${r >= 0.7 ? 'met' : 'NOT met'})`);
+    execFileSync('rm', ['-f', exe]);
+  }
 }

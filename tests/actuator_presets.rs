@@ -26,8 +26,8 @@ fn the_protections_stop_the_parameters_winding_up() {
     let unlimited = free.theta_f_final.unwrap();
     let (off_sim, off) = run(&preset("example1-limited-off", &[]));
     assert!(
-        rows_near_the_bound(&off_sim) > 1000,
-        "the laws as written wind up to the bound"
+        rows_near_the_bound(&off_sim) * 10 > off_sim.trace().len(),
+        "the laws as written wind up to the bound (over a tenth of the run)"
     );
     for name in ["example1-limited-freeze", "example1-limited-modified"] {
         let (sim, s) = run(&preset(name, &[]));
@@ -108,8 +108,8 @@ fn on_the_limited_pendulum_the_protections_lower_the_error_and_stay_off_the_boun
     let bounds = ([-20.0, 20.0], [1.0, 2.0]);
     let (off_sim, off) = run(&preset("pendulum-limited-off", &[]));
     let [off_rows, _] = bound_contacts(&off_sim, bounds.0, bounds.1);
-    // As written, some component is within 1 % of a bound in most recorded rows (5,583 of
-    // 10,001 rows; on a bound in 1,246: the docs' figures).
+    // As written, some component is within 1 % of a bound in most recorded rows (1,116 of
+    // 2,001 rows; on a bound in 224: the docs' figures).
     let rows = off_sim.trace().len();
     assert!(
         off_rows > rows / 2,

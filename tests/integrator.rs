@@ -156,11 +156,13 @@ fn the_rows_sit_at_the_fixed_steps_times() {
         "example2",
         &[("integrator.method", json!("dormand_prince"))],
     );
+    let row = c.dt * c.record_every as f64;
     let (sim, _) = run(&c);
     let t = sim.trace().column_by_name("t").unwrap();
-    assert_eq!(t.len(), 10_001);
+    // 2,000 rows and the initial one: the charts' resolution over the 10 s.
+    assert_eq!(t.len(), 2_001);
     for (k, &tk) in t.iter().enumerate() {
-        assert!((tk - k as f64 * 1e-3).abs() < 1e-12, "row {k} at {tk}");
+        assert!((tk - k as f64 * row).abs() < 1e-12, "row {k} at {tk}");
     }
 }
 

@@ -38,7 +38,9 @@ pub fn example1() -> TrackingConfig {
     TrackingConfig {
         t_end: 10.0,
         dt: 2e-5,
-        record_every: 50,
+        // 2,000 rows over the 10 s: the charts' resolution (a row every 5 ms, from the
+        // dense output under the error-controlled method); the maxima use every step.
+        record_every: 250,
         seed: 1,
         divergence_limit: 1e4,
         plant: PlantConfig {
@@ -229,6 +231,7 @@ fn rich_reference(c: &mut TrackingConfig) {
 pub fn convergence_rich() -> TrackingConfig {
     let mut c = example1();
     c.t_end = 20.0;
+    c.record_every = 500;
     rich_reference(&mut c);
     c
 }
@@ -238,6 +241,7 @@ pub fn convergence_rich() -> TrackingConfig {
 pub fn convergence_poor() -> TrackingConfig {
     let mut c = example1();
     c.t_end = 20.0;
+    c.record_every = 500;
     c.reference.kind = ReferenceKind::Sines;
     c.reference.sines = vec![[0.5, 0.3]];
     c
@@ -271,7 +275,7 @@ pub fn envelope_tight() -> TrackingConfig {
     c.plant.x0 = [0.5, 0.0];
     c.controller.eps1 = 1000.0;
     c.controller.eps2 = 1000.0;
-    c.record_every = 5;
+    c.record_every = 50;
     c
 }
 
