@@ -4,8 +4,11 @@
 // - playing at x1: the frame rate and the longest frame over 3 s of Example 2;
 // - top speed: the simulated seconds per real second of each lab's default preset with a long
 //   T at the lab's top speed.
-// Targets (issue 14): re-run within 16 ms (tracking, VSS) and 100 ms (every preset), the first
-// chart within 50 ms, 60 fps with no frame over 50 ms, x100. `npm run bench` runs it.
+// Targets: re-run within 33 ms for every tracking and VSS preset, 100 ms for abs-dry-smc and
+// 500 ms for dry-to-ice with its 7 lanes (issue 27); the first chart within 50 ms, 60 fps with
+// no frame over 50 ms, x100 (issue 14). `npm run bench` runs it.
+import { readFile } from 'node:fs/promises';
+import { initSync, presets } from '../www/pkg/smclab.js';
 import { start } from '../tests/node/browser.mjs';
 
 const EDITS = 5;
@@ -46,27 +49,41 @@ async function rerun(p, path, values) {
   return { first: median(first), done: median(done) };
 }
 
+// Issue 27's targets: every tracking and VSS preset re-run within 33 ms (a frame at 30 fps),
+// `abs-dry-smc` within 100 ms, `dry-to-ice` with all 7 lanes within 500 ms.
+initSync({ module: await readFile(new URL('../www/pkg/smclab_bg.wasm', import.meta.url)) });
+const TARGETS = { tracking: 33, vss: 33 };
+const cases = [];
+for (const { name, config } of presets()) {
+  if (config.lab === 'tracking') cases.push([`?lab=tracking&preset=${name}`, 'controller.mu', [0.8 * config.controller.mu, config.controller.mu], name, TARGETS.tracking]);
+  else if (config.lab === 'vss') cases.push([`?lab=vss&preset=${name}`, 'seed', [config.seed + 1, config.seed], `${name} (its laws)`, TARGETS.vss]);
+}
 const rows = [];
-for (const [query, path, values, label] of [
-  ['?lab=tracking&preset=example1', 'controller.mu', [200, 250], 'example1'],
-  ['?lab=tracking&preset=example2', 'controller.mu', [200, 250], 'example2'],
-  ['?lab=tracking&preset=pendulum', 'controller.mu', [8, 10], 'pendulum'],
-  ['?lab=vss&preset=vss-double-integrator-gao', 'controller.q', [4, 5], 'vss-double-integrator-gao (4 laws)'],
-  ['?lab=abs&preset=abs-dry-smc', 'controller.smc_gain', [40, 50], 'abs-dry-smc (default lanes)'],
-  ['?lab=abs&preset=dry-to-ice&lanes=none,bang_bang,rule_based,fuzzy,sliding_mode,optimum_search,surface_id', 'controller.smc_gain', [40, 50], 'dry-to-ice, all lanes'],
-  // The same under the error-controlled integrator (docs/integration.md).
-  ['?lab=tracking&preset=example1&integrator.method=dormand_prince', 'controller.mu', [200, 250], 'example1, Dormand-Prince'],
-  ['?lab=tracking&preset=example2&integrator.method=dormand_prince', 'controller.mu', [200, 250], 'example2, Dormand-Prince'],
-  ['?lab=tracking&preset=pendulum&integrator.method=dormand_prince', 'controller.mu', [8, 10], 'pendulum, Dormand-Prince'],
+const missed = [];
+let targeted = 0;
+// `SMCLAB_BENCH_ONLY=<text>`: only the re-runs whose label contains it, and nothing else.
+const only = process.env.SMCLAB_BENCH_ONLY;
+for (const [query, path, values, label, target] of [
+  ...cases,
+  ['?lab=abs&preset=abs-dry-smc', 'controller.smc_gain', [40, 50], 'abs-dry-smc (default lanes)', 100],
+  ['?lab=abs&preset=dry-to-ice&lanes=none,bang_bang,rule_based,fuzzy,sliding_mode,optimum_search,surface_id', 'controller.smc_gain', [40, 50], 'dry-to-ice, all lanes', 500],
+  // The fixed step, for comparison (docs/integration.md), and the ABS lab's error control.
+  ['?lab=tracking&preset=example1&integrator.method=rk4', 'controller.mu', [200, 250], 'example1, RK4'],
+  ['?lab=tracking&preset=example2&integrator.method=rk4', 'controller.mu', [200, 250], 'example2, RK4'],
+  ['?lab=tracking&preset=pendulum&integrator.method=rk4', 'controller.mu', [8, 10], 'pendulum, RK4'],
   ['?lab=abs&preset=abs-dry-smc&integrator.method=dormand_prince', 'controller.smc_gain', [40, 50], 'abs-dry-smc (default lanes), Dormand-Prince'],
   ['?lab=abs&preset=dry-to-ice&lanes=none,bang_bang,rule_based,fuzzy,sliding_mode,optimum_search,surface_id&integrator.method=dormand_prince', 'controller.smc_gain', [40, 50], 'dry-to-ice, all lanes, Dormand-Prince'],
-]) {
+].filter(([, , , label]) => !only || label.includes(only))) {
   const p = await page(query);
   const r = await rerun(p, path, values);
-  rows.push(`${label}: re-run ${r.done.toFixed(0)} ms, first chunk on screen ${r.first.toFixed(0)} ms (medians of ${EDITS} edits)`);
+  const verdict = target === undefined ? '' : `; target at most ${target} ms: ${r.done <= target ? 'met' : 'NOT met'}`;
+  if (target !== undefined) targeted += 1;
+  if (target !== undefined && r.done > target) missed.push(label);
+  rows.push(`${label}: re-run ${r.done.toFixed(0)} ms, first chunk on screen ${r.first.toFixed(0)} ms (medians of ${EDITS} edits)${verdict}`);
   await p.close();
 }
 
+if (!only) {
 // Playing Example 2 at x1 for 3 s: frame intervals.
 {
   const p = await page('?lab=tracking&preset=example2');
@@ -93,7 +110,7 @@ for (const [query, label] of [
   ['?lab=tracking&preset=example2&t_end=200&speed=100', 'example2, T = 200 s, x100'],
   ['?lab=vss&preset=vss-double-integrator-gao&steps=40000&speed=10', 'vss-double-integrator-gao, 40,000 steps, x10'],
   ['?lab=abs&preset=abs-snow-smc&speed=10', 'abs-snow-smc, x10'],
-  ['?lab=tracking&preset=example2&t_end=200&speed=100&integrator.method=dormand_prince', 'example2, T = 200 s, x100, Dormand-Prince'],
+  ['?lab=tracking&preset=example2&t_end=200&speed=100&integrator.method=rk4', 'example2, T = 200 s, x100, RK4'],
   ['?lab=abs&preset=abs-snow-smc&speed=10&integrator.method=dormand_prince', 'abs-snow-smc, x10, Dormand-Prince'],
 ]) {
   const p = await page(query);
@@ -116,5 +133,7 @@ for (const [query, label] of [
   rows.push(`${label}: ${rate.toFixed(1)} simulated s per real s`);
   await p.close();
 }
+}
 for (const r of rows) console.log(`page: ${r}`);
+console.log(`page: re-run targets missed by ${missed.length} of ${targeted} presets${missed.length ? `: ${missed.join(', ')}` : ''}`);
 await run.close();

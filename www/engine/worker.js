@@ -28,6 +28,11 @@ import { handleTuning } from './tuning.js';
 const SLICE_MS = 12; // work per slice before the worker reads its messages again
 const FIRST_SLICE_MIN_MS = 2; // the least first slice of a run to its end
 const MAX_FIRST_STEPS = 200;
+// A run to its end posts its first chunk after about two slices (a run done by then is drawn
+// once), and later chunks at most every 50 ms: the main thread draws every chunk it gets, and
+// one it has drawn fewer of is free to draw the last as soon as it comes (issue 27, item 6).
+const FIRST_POST_MS = 24;
+const POST_EVERY_MS = 50;
 
 /** The module's pure functions the page may call. */
 const CALLS = { checkGoal, readLesson };
@@ -125,20 +130,30 @@ function slice(job, budget, seconds) {
   }
 }
 
-/** Runs `job` to its end in slices, posting a chunk after each. The first chunk comes after
- * a first slice, not at t = 0: a run that ends within it is drawn once, and the page does not
- * spend a frame drawing an empty run while the worker finishes it. The first slice ends one
- * slice after the job arrived (`received`), its set-up included, so that many lanes still
- * show within the first chart's budget. */
+/** Runs `job` to its end in slices, reading its messages between them, and posts a chunk
+ * when the job is done, [`FIRST_POST_MS`] after it arrived (`received`, its set-up included)
+ * and then every [`POST_EVERY_MS`]. The first chunk does not come at t = 0: a run that ends
+ * within it is drawn once, and the page does not spend a frame drawing an empty run while the
+ * worker finishes it. The first slice ends one slice after the job arrived, so that many
+ * lanes still show within the first chart's budget. */
 async function runToEnd(job, received) {
   let budget = Math.max(FIRST_SLICE_MIN_MS, SLICE_MS - (performance.now() - received));
-  do {
+  let next = received + FIRST_POST_MS;
+  for (;;) {
     slice(job, budget);
     budget = SLICE_MS;
     if (current !== job) return;
-    post(job);
+    const done = job.runs.every((r) => r.sim.finished());
+    // A slice's slack: a post due within a millisecond or two goes now, not a slice later.
+    const now = performance.now();
+    if (done || now >= next - 2) {
+      post(job);
+      next = now + POST_EVERY_MS;
+    }
+    if (done) return;
     await yieldNow();
-  } while (current === job && !job.runs.every((r) => r.sim.finished()));
+    if (current !== job) return;
+  }
 }
 
 function start(msg) {
