@@ -197,7 +197,14 @@ fn a_row_holds_its_own_instants_parameters() {
     // started at (rows inside an error-controlled step): theta_f3 then differed between the
     // two by 3e-3 over example1's first 0.3 s, and the first row was not theta_0.
     let rows = |method: &str| {
-        let (sim, _) = run(&preset("example1", &[("integrator.method", json!(method))]));
+        let (sim, _) = run(&preset(
+            "example1",
+            &[
+                ("integrator.method", json!(method)),
+                // The tolerance at which the 3e-3 was seen (the lab's is looser since).
+                ("integrator.rtol", json!(2e-5)),
+            ],
+        ));
         let names: Vec<String> = sim.trace().names().to_vec();
         let cols: Vec<Vec<f64>> = names
             .iter()
@@ -210,8 +217,10 @@ fn a_row_holds_its_own_instants_parameters() {
     assert!(fixed.len() > 10, "{} columns", fixed.len());
     let c = preset("example1", &[]);
     let theta0 = c.controller.theta_f0;
+    // The rows of the first 0.3 s.
+    let first = (0.3 / (c.dt * c.record_every as f64)).round() as usize;
     for (a, b) in fixed.iter().zip(&adaptive) {
-        for k in 0..300 {
+        for k in 0..=first {
             assert!(
                 (a[k] - b[k]).abs() < 1e-6,
                 "row {k}: {} against {}",

@@ -67,7 +67,9 @@ fn at_the_tracking_tolerances_every_presets_e_and_u_are_within_1e_3_of_a_tenth_o
         .par_iter()
         .map(|name| {
             let fine = rk4(name, 10.0, &[]);
-            let got = rosenbrock(name, TRACKING_RTOL, TRACKING_ATOL);
+            // The preset as the lab runs it: ROS34PW2 at its tolerances (the lab's, but for
+            // theorem-ii's tighter one, and a fifth of them under an actuator limit).
+            let got = run(&preset(name, &[])).0;
             (
                 name.clone(),
                 sensitive(name, &fine),

@@ -174,11 +174,12 @@ fn advance_steps_in_real_time_slices_and_columns_copy_out() {
     assert!((sim.time() - 0.05).abs() < 1e-12);
     let cols = sim.columns();
     assert_eq!(cols[0], "t");
+    // 2,500 steps of 2e-5 s, a row every 250: rows 0 to 9.
     let rows = sim.rows();
-    assert_eq!(rows, 50);
-    let t = sim.column(0, 10);
-    assert_eq!(t.length() as usize, rows - 10);
-    assert!((t.get_index(0) - 10.0 * 50.0 * 2e-5).abs() < 1e-12);
+    assert_eq!(rows, 10);
+    let t = sim.column(0, 4);
+    assert_eq!(t.length() as usize, rows - 4);
+    assert!((t.get_index(0) - 4.0 * 250.0 * 2e-5).abs() < 1e-12);
     sim.run();
     assert!(sim.finished());
     // θ_g is in the trace, one column a rule (12 for example2).

@@ -47,10 +47,16 @@ pub const DEFAULT_ATOL: f64 = 1e-10;
 
 /// The tracking lab's relative tolerance, measured on `e`, `e'` and `u` against their peaks
 /// (issue 27, item 2): every tracking preset's `e(t)` and `u(t)` within 1e-3 of their peak
-/// of RK4 at `dt / 10` under ROS34PW2 (tests/plotted_accuracy.rs). The worst is where the
-/// actuator's limit lets go of `u` inside a step (a kink the error estimate does not see):
-/// the pendulum's anti-windup run at 0.09 s, 2.0e-3 at 3e-5 and 2.1e-4 at 2e-5.
-pub const TRACKING_RTOL: f64 = 2e-5;
+/// of RK4 at `dt / 10` under ROS34PW2 (tests/plotted_accuracy.rs); the worst without an
+/// actuator limit is `convergence-rich`'s `e`, 4.8e-4. Under a limit the error control runs at
+/// [`LIMITED_RTOL_DIVISOR`] times less.
+pub const TRACKING_RTOL: f64 = 1e-4;
+/// Under an actuator limit (`controller.u_max`) the tracking lab's error control runs at
+/// `rtol / 5`: where the limit lets go of `u` inside a step the law has a kink that the error
+/// estimate does not see. At 1e-4 itself `example1-limited-freeze`'s `u` is 1.9e-3 of its peak
+/// off, at 2e-5 1.2e-4 (the pendulum's anti-windup run at 0.09 s, 2.0e-3 at 3e-5 and 2.1e-4
+/// at 2e-5).
+pub const LIMITED_RTOL_DIVISOR: f64 = 5.0;
 /// The tracking lab's absolute tolerance (where a peak is still zero).
 pub const TRACKING_ATOL: f64 = 1e-9;
 
@@ -123,7 +129,7 @@ pub fn schema_fields(group: &'static str, implicit: bool) -> Vec<Field> {
             .when(adaptive())
             .group(group)
             .help(if implicit {
-                "relative tolerance of a step, on e, e' and u against their peaks"
+                "relative tolerance of a step, on e, e' and u against their peaks (a fifth of it under an actuator limit)"
             } else {
                 "relative tolerance of a step"
             }),

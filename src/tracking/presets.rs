@@ -259,9 +259,9 @@ pub fn theorem_ii() -> TrackingConfig {
     c.plant.basis_g = 100.0;
     c.controller.gamma_f = 5e4;
     // Its point is where theta ends after 20 s: ||theta - theta*|| is a small difference of
-    // large parameters under a large gain, and sigma's errors add up in it. At the lab's 2e-5
-    // it ends 1.6 % from RK4 at dt/10, at 5e-6 within 0.5 % (11,320 steps against RK4's
-    // 1,000,000; tests/integrator.rs).
+    // large parameters under a large gain, and sigma's errors add up in it. At 2e-5 (the
+    // lab's is 1e-4) it ends 1.6 % from RK4 at dt/10, at 5e-6 within 0.5 % (11,320 steps
+    // against RK4's 1,000,000; tests/integrator.rs).
     c.integrator.rtol = 5e-6;
     c
 }

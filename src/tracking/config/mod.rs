@@ -352,7 +352,15 @@ impl TrackingConfig {
             ControllerKind::Ideal => None,
             _ => self.measurement.build(self.dt, self.seed)?,
         };
-        let tolerances = self.integrator.build()?;
+        // Under an actuator limit the limit's kink inside a step needs a tighter tolerance for
+        // the same accuracy on u (integrator::choice::LIMITED_RTOL_DIVISOR).
+        let tolerances = self.integrator.build()?.map(|t| match c.u_max {
+            Some(_) => crate::integrator::Tolerances {
+                rtol: t.rtol / crate::integrator::choice::LIMITED_RTOL_DIVISOR,
+                ..t
+            },
+            None => t,
+        });
         let implicit = self.integrator.method == crate::integrator::Method::Rosenbrock;
         Ok(TrackingModel {
             fit_key: self.fit_key(),
