@@ -10,6 +10,7 @@
 // of its speed), and the bare runs of example1, example2 and pendulum under the lab's default
 // integrator (targets 5, 10 and 5 ms); the module's gzip size (target at most 450 kB).
 import { execFileSync } from 'node:child_process';
+import { rmSync } from 'node:fs';
 import { readFile } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -131,6 +132,6 @@ for (const [name, target] of Object.entries(BARE_TARGETS)) {
     }
     const r = median(ratios);
     console.log(`example2 wasm against the hand-written C loop (native): wasm ${median(lab).toFixed(1)} ms, C ${median(c).toFixed(1)} ms (medians); wasm at ${r.toFixed(2)} x the C loop's speed round by round (range ${Math.min(...ratios).toFixed(2)} to ${Math.max(...ratios).toFixed(2)}; target at least 0.7: ${r >= 0.7 ? 'met' : 'NOT met'})`);
-    execFileSync('rm', ['-f', exe]);
+    rmSync(exe, { force: true });
   }
 }
