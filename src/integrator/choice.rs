@@ -99,6 +99,19 @@ impl IntegratorConfig {
             atol: self.atol,
         }))
     }
+
+    /// [`Self::build`] for the tracking lab: under an actuator limit (`limited`) the relative
+    /// tolerance is divided by [`LIMITED_RTOL_DIVISOR`].
+    pub fn build_tracking(&self, limited: bool) -> Result<Option<Tolerances>, ConfigError> {
+        Ok(self.build()?.map(|t| Tolerances {
+            rtol: if limited {
+                t.rtol / LIMITED_RTOL_DIVISOR
+            } else {
+                t.rtol
+            },
+            ..t
+        }))
+    }
 }
 
 /// The integrator's form fields, in `group` (the tolerances shown for the error-controlled
@@ -138,4 +151,24 @@ pub fn schema_fields(group: &'static str, implicit: bool) -> Vec<Field> {
             .when(adaptive())
             .help("absolute tolerance of a step"),
     ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn under_an_actuator_limit_the_tracking_tolerance_is_a_fifth() {
+        let c = IntegratorConfig::tracking();
+        let free = c.build_tracking(false).unwrap().unwrap();
+        let limited = c.build_tracking(true).unwrap().unwrap();
+        assert_eq!(free.rtol, TRACKING_RTOL);
+        assert_eq!(limited.rtol, TRACKING_RTOL / 5.0);
+        assert_eq!(limited.atol, free.atol);
+        let rk4 = IntegratorConfig {
+            method: Method::Rk4,
+            ..c
+        };
+        assert!(rk4.build_tracking(true).unwrap().is_none());
+    }
 }

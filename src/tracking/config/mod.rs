@@ -353,14 +353,8 @@ impl TrackingConfig {
             _ => self.measurement.build(self.dt, self.seed)?,
         };
         // Under an actuator limit the limit's kink inside a step needs a tighter tolerance for
-        // the same accuracy on u (integrator::choice::LIMITED_RTOL_DIVISOR).
-        let tolerances = self.integrator.build()?.map(|t| match c.u_max {
-            Some(_) => crate::integrator::Tolerances {
-                rtol: t.rtol / crate::integrator::choice::LIMITED_RTOL_DIVISOR,
-                ..t
-            },
-            None => t,
-        });
+        // the same accuracy on u.
+        let tolerances = self.integrator.build_tracking(c.u_max.is_some())?;
         let implicit = self.integrator.method == crate::integrator::Method::Rosenbrock;
         Ok(TrackingModel {
             fit_key: self.fit_key(),
