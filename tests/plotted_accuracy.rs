@@ -1,5 +1,5 @@
 //! Issue 27, item 2: the error-controlled methods integrate the tracking loop in
-//! tracking-error coordinates and measure a step's error on `e`, `e'` and `u` against their
+//! tracking-error coordinates and measure a step's error on `e` and `u` against their
 //! peaks, so that a tolerance means that accuracy on what is plotted. At the tracking lab's
 //! tolerances every preset's `e(t)` and `u(t)` lie within 1e-3 of their peak of RK4 at
 //! `dt / 10`, at the trace's rows.

@@ -45,7 +45,8 @@ pub const DEFAULT_RTOL: f64 = 1e-8;
 /// The default absolute tolerance.
 pub const DEFAULT_ATOL: f64 = 1e-10;
 
-/// The tracking lab's relative tolerance, measured on `e`, `e'` and `u` against their peaks
+/// The tracking lab's relative tolerance, measured on `e` and `u` against their peaks (and
+/// `e'` where `u` does not follow `sigma`)
 /// (issue 27, item 2): every tracking preset's `e(t)` and `u(t)` within 1e-3 of their peak
 /// of RK4 at `dt / 10` under ROS34PW2 (tests/plotted_accuracy.rs); the worst without an
 /// actuator limit is `convergence-rich`'s `e`, 4.8e-4. Under a limit the error control runs at

@@ -45,7 +45,7 @@ pub(super) struct Adaptive {
     y_e: Vec<f64>,
     /// The control energy so far, never falling.
     energy: f64,
-    /// How a step's error is measured: on `e`, `e'` and `u` (issue 27, item 2).
+    /// How a step's error is measured: on `e` and `u` (issue 27, item 2).
     norm: TrackingErrorNorm,
 }
 

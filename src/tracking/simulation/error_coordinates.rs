@@ -1,7 +1,11 @@
 //! The tracking run's step error, measured on what the page plots (issue 27, item 2): the
-//! tracking error `e = x - x_d`, its rate `e'` and the control `u`, each against the largest
-//! value it has reached, so that a tolerance `rtol` means `e(t)` within about `rtol max |e|`
-//! and `u(t)` within about `rtol max |u|`.
+//! tracking error `e = x - x_d` and the control `u`, each against the largest value it has
+//! reached, so that a tolerance `rtol` means `e(t)` within about `rtol max |e|` and `u(t)`
+//! within about `rtol max |u|`. The rate `e'` is measured against its own peak only where
+//! `u` does not follow `sigma` (held, saturated): there nothing else carries `sigma`'s
+//! error. Elsewhere `u`'s measure holds `sigma`'s error at the scale it is plotted by; `e'`
+//! against its own peak asked about a third more steps for no plotted accuracy (Example 1
+//! 8,695 steps against 5,800, with `e` and `u` both within 4e-4 of their peak either way).
 //!
 //! The method integrates `z = [e, e', r_1, r_2, theta.., energy]` (`adaptive::rhs_tracking`),
 //! so its error estimate falls on `e` and `e'` directly; the control's follows from them:
@@ -81,6 +85,8 @@ impl ErrorNorm for TrackingErrorNorm {
         let p = self.param_ratio(tol, y, y_new, err);
         let rest = sum_of_squares(tol, &y[2..], &y_new[2..], &err[2..]);
         let rms = (rest / (y.len() - 2).max(1) as f64).sqrt();
+        // e' on its own only where u does not carry sigma.
+        let e_dot = if self.du_dsigma == 0.0 { e_dot } else { 0.0 };
         e.max(e_dot).max(u).max(p).max(rms)
     }
 }
@@ -143,6 +149,25 @@ mod tests {
         // ... and 5e-5 on e' is 2e-3 on u: twice the tolerance.
         let r = n.norm(&TOL, &y, &y, &[0.0, 5e-5, 0.0, 0.0]);
         assert!((r - 1.0).abs() < 1e-9, "{r}");
+    }
+
+    #[test]
+    fn the_rate_is_measured_on_its_own_only_where_the_control_does_not_follow_sigma() {
+        let mut n = TrackingErrorNorm::new(10.0);
+        n.du_dsigma = 40.0;
+        n.reach(0.0, 1.0, 2.0);
+        let y = [0.0, 1.0, 0.0, 0.0];
+        // 2e-3 on e' (two tolerances of its peak 1) is 8e-2 on u: u's 40 tolerances rule.
+        let r = n.norm(&TOL, &y, &y, &[0.0, 2e-3, 0.0, 0.0]);
+        assert!((r - 40.0).abs() < 1e-9, "{r}");
+        // 2e-5 on e' is 8e-4 on u, 0.4 of a tolerance, though 2e-5 of e''s own peak is not
+        // measured: the plotted u decides.
+        let r = n.norm(&TOL, &y, &y, &[0.0, 2e-5, 0.0, 0.0]);
+        assert!((r - 0.4).abs() < 1e-9, "{r}");
+        // Held or saturated, u does not move with sigma: e' is measured against its peak.
+        n.du_dsigma = 0.0;
+        let r = n.norm(&TOL, &y, &y, &[0.0, 2e-3, 0.0, 0.0]);
+        assert!((r - 2.0).abs() < 1e-9, "{r}");
     }
 
     #[test]
