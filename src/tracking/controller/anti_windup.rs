@@ -83,6 +83,18 @@ impl AdaptationSigma for Limit {
     }
 }
 
+/// A limit or none, tested where it is read: for the evaluations made once a row or a sample
+/// (`Controller::with_law_once`), which need not be compiled once for each.
+impl AdaptationSigma for Option<Limit> {
+    #[inline(always)]
+    fn of(&self, sigma: f64, u: f64, chi: f64) -> f64 {
+        match self {
+            Some(l) => l.adaptation_sigma(sigma, u, chi),
+            None => sigma,
+        }
+    }
+}
+
 /// `chi` one step `dt` on, with `chi' = -rate chi + g_hat du`, `rate = mu + k_s` and `du =
 /// u_applied - u_commanded` held over the step (its exact solution then).
 pub fn chi_step(chi: f64, rate: f64, dt: f64, g_hat: f64, du: f64) -> f64 {

@@ -310,6 +310,33 @@ impl Controller {
     }
 }
 
+impl Controller {
+    /// [`Self::with_law`] compiled once for each law: the law's own type, its limit tested
+    /// where it is read (a branch an evaluation) and the sparse regressor, instead of one copy
+    /// for each combination of limit and regressor. For the evaluations of a row, a sample and
+    /// the error-controlled methods' right-hand side (whose step is itself compiled once);
+    /// the fixed step's stages keep [`Self::with_law`] (the module's size, issue 27).
+    pub fn with_law_once<W: WithLaw>(&mut self, op: W) -> W::Out {
+        match self {
+            Controller::Ideal(c) => op.with(c),
+            Controller::FuzzyKnownG(c) => {
+                let limit = c.limit;
+                op.with(&mut Adapted::<_, _, false> {
+                    law: c,
+                    adapt: limit,
+                })
+            }
+            Controller::FuzzyUnknownG(c) => {
+                let limit = c.limit;
+                op.with(&mut Adapted::<_, _, false> {
+                    law: c,
+                    adapt: limit,
+                })
+            }
+        }
+    }
+}
+
 /// `op` on the adaptive `law` with its reading of `sigma` (`limit`) and regressor (`dense`).
 #[inline(always)]
 fn with_adapted<L: AdaptiveLaw, W: WithLaw>(

@@ -304,7 +304,7 @@ impl TrackingSim {
             let due = next_sample as f64 * period;
             if t >= due * (1.0 - 1e-12) - 1e-15 {
                 let (y_head, theta) = self.rk.at_rest(&self.y);
-                let result = self.controller.with_law::<false, _>(SampleController {
+                let result = self.controller.with_law_once(SampleController {
                     dyn_: &mut self.dyn_,
                     t,
                     y: y_head,
@@ -384,7 +384,7 @@ impl TrackingSim {
         let mut end_sample = None;
         let dp = &mut a.dp;
         let t = &mut a.t;
-        let result = self.controller.with_law::<false, _>(DpStep {
+        let result = self.controller.with_law_once(DpStep {
             w: Matrix { row, chi_rate },
             chi_mu,
             norm: &mut a.norm,
@@ -566,7 +566,7 @@ impl TrackingSim {
         let held = self.hold_steps.map(|_| &self.held);
         let y = y.unwrap_or(&self.y);
         let (dyn_, rk, scratch, dy) = (&mut self.dyn_, &self.rk, &mut self.scratch, &mut self.dy);
-        self.controller.with_law::<false, _>(Evaluate {
+        self.controller.with_law_once(Evaluate {
             dyn_,
             rk,
             t,
