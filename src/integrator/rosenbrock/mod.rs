@@ -319,14 +319,13 @@ impl Ros34pw2 {
                 if !cut {
                     self.stats.smallest = self.stats.smallest.min(h);
                 }
-                // err^(1/3) (the method's order 3) by the cube root, a tenth of pow's work.
-                let fac = (libm::cbrt(err.max(1e-10)) / 0.9).clamp(0.2, 5.0);
+                let fac = (libm::pow(err.max(1e-10), 1.0 / 3.0) / 0.9).clamp(0.2, 5.0);
                 let next = (h / fac).min(self.h_max);
                 self.h = if cut { next.max(self.h) } else { next };
                 return Ok(h);
             }
             self.stats.rejected += 1;
-            let fac = (libm::cbrt(err) / 0.9).min(5.0);
+            let fac = (libm::pow(err, 1.0 / 3.0) / 0.9).min(5.0);
             self.h = h / fac;
         }
     }
