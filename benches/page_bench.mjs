@@ -4,6 +4,8 @@
 // - playing at x1: the frame rate and the longest frame over 3 s of Example 2;
 // - top speed: the simulated seconds per real second of each lab's default preset with a long
 //   T at the lab's top speed.
+// - drag: a slider dragged over 30 moves a frame apart (issue 28), the ms from its last move to
+//   the whole run with the last value drawn, and how many runs the charts showed during it.
 // Targets: re-run within 33 ms for every tracking and VSS preset, 100 ms for abs-dry-smc and
 // 500 ms for dry-to-ice with its 7 lanes (issue 27); the first chart within 50 ms, 60 fps with
 // no frame over 50 ms, x100 (issue 14). `npm run bench` runs it.
@@ -80,6 +82,62 @@ for (const [query, path, values, label, target] of [
   if (target !== undefined) targeted += 1;
   if (target !== undefined && r.done > target) missed.push(label);
   rows.push(`${label}: re-run ${r.done.toFixed(0)} ms, first chunk on screen ${r.first.toFixed(0)} ms (medians of ${EDITS} edits)${verdict}`);
+  await p.close();
+}
+
+// Drag to drawn (issue 28): the slider of `path` moved by a position a frame, 30 moves, as a
+// hand drags it; from the last move to the whole run of its value on screen, and the runs
+// drawn while it moved (the page sends a move only when the last change is answered).
+async function dragLatency(p, path, dir) {
+  return p.evaluate(({ path, dir }) => new Promise((ok) => {
+    const c = window.smclab.controller;
+    const range = document.querySelector(`.slider[data-path="${path}"] input[type="range"]`);
+    const value = () => path.split('.').reduce((o, k) => o?.[k], c.state.config);
+    const seen = new Set();
+    let moves = 0;
+    let last = 0;
+    const move = () => {
+      range.value = String(Number(range.value) + dir);
+      range.dispatchEvent(new Event('input', { bubbles: true }));
+      last = performance.now();
+      moves += 1;
+      if (moves < 30) requestAnimationFrame(move);
+      else {
+        range.dispatchEvent(new Event('change', { bubbles: true }));
+        const want = Number(document.querySelector(`.field[data-path="${path}"] input`).value);
+        const poll = () => {
+          const s = c.state;
+          if (!c.busy() && value() === want && s.runs.length && s.runs.every((r) => r.finished)) {
+            requestAnimationFrame(() => ok({ ms: performance.now() - last, runs: seen.size }));
+          } else setTimeout(poll, 0);
+        };
+        poll();
+      }
+    };
+    const watch = () => {
+      if (c.state.runs.length && c.state.runs.every((r) => r.finished)) seen.add(value());
+      if (moves < 30) requestAnimationFrame(watch);
+    };
+    requestAnimationFrame(watch);
+    requestAnimationFrame(move);
+  }), { path, dir });
+}
+
+for (const [query, path, dir, label] of [
+  ['?lab=tracking&preset=example1', 'controller.mu', -1, 'example1, μ'],
+  ['?lab=tracking&preset=pendulum', 'controller.mu', -1, 'pendulum, μ'],
+  ['?lab=vss&preset=vss-double-integrator-gao', 'controller.q', -1, 'vss-double-integrator-gao, q'],
+  ['?lab=abs&preset=abs-dry-smc', 'v0_kmh', -1, 'abs-dry-smc (default lanes), v_0'],
+].filter(([, , , label]) => !only || `drag ${label}`.includes(only))) {
+  const p = await page(query);
+  const ms = [];
+  const runs = [];
+  for (let i = 0; i < 3; i++) {
+    const r = await dragLatency(p, path, i % 2 ? 1 : -1);
+    ms.push(r.ms);
+    runs.push(r.runs);
+  }
+  rows.push(`drag ${label}: last move to its whole run drawn ${median(ms).toFixed(0)} ms (median of 3 drags of 30 moves), ${median(runs)} whole runs drawn during a drag`);
   await p.close();
 }
 

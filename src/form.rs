@@ -87,6 +87,61 @@ pub struct Field {
     /// [`crate::lab::live`]); a change of any other field restarts the run.
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub live: bool,
+    /// The span of the range control the page draws beside the number box (issue 28): every
+    /// live number field of the panel has one, and a lab's key knobs.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub slider: Option<Slider>,
+    /// One of the lab's few key knobs (at most [`MAX_KEY_FIELDS`]), shown first; the panel
+    /// folds the others under "More".
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub key: bool,
+}
+
+/// The most key knobs a lab marks.
+pub const MAX_KEY_FIELDS: usize = 6;
+
+/// A range control's span: `[min, max]` within the field's bounds, on a logarithmic scale
+/// when `log` (a gain that matters by its order of magnitude; then `min > 0`).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Slider {
+    /// The left end.
+    pub min: f64,
+    /// The right end.
+    pub max: f64,
+    /// True for a logarithmic scale.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub log: bool,
+}
+
+impl Slider {
+    /// A linear span `[min, max]`.
+    pub const fn linear(min: f64, max: f64) -> Self {
+        Self {
+            min,
+            max,
+            log: false,
+        }
+    }
+    /// A logarithmic span `[min, max]`, `0 < min < max`.
+    pub const fn log(min: f64, max: f64) -> Self {
+        Self {
+            min,
+            max,
+            log: true,
+        }
+    }
+}
+
+/// What a lab shows, in one sentence, and where a newcomer begins: the lesson the page
+/// offers above the charts (issue 28, item 2).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct FirstStep {
+    /// One sentence on what the lab shows.
+    pub intro: &'static str,
+    /// The id of the lesson to start with (a built-in lesson of this lab).
+    pub lesson: &'static str,
+    /// The button's text.
+    pub action: &'static str,
 }
 
 /// The schema of one lab: its fields in panel order.
@@ -98,12 +153,33 @@ pub struct LabSchema {
     pub title: &'static str,
     /// Every field.
     pub fields: Vec<Field>,
+    /// What the lab shows and where to begin.
+    pub first_step: FirstStep,
 }
 
 impl LabSchema {
     /// The field at `path`.
     pub fn field(&self, path: &str) -> Option<&Field> {
         self.fields.iter().find(|f| f.path == path)
+    }
+
+    /// Gives the fields at the paths of `sliders` their range controls and marks those of
+    /// `key` as the lab's key knobs. A path that names no field is a mistake of the lab's
+    /// schema (a test runs every lab's).
+    pub fn with_controls(mut self, sliders: &[(&str, Slider)], key: &[&str]) -> Self {
+        for (path, s) in sliders {
+            match self.fields.iter_mut().find(|f| f.path == *path) {
+                Some(f) => f.slider = Some(*s),
+                None => debug_assert!(false, "{}: no field {path} for a slider", self.lab),
+            }
+        }
+        for path in key {
+            match self.fields.iter_mut().find(|f| f.path == *path) {
+                Some(f) => f.key = true,
+                None => debug_assert!(false, "{}: no key field {path}", self.lab),
+            }
+        }
+        self
     }
 }
 
@@ -123,6 +199,8 @@ pub fn field(path: &'static str, label: &'static str, kind: FieldKind) -> Field 
         group: None,
         help: "",
         live: false,
+        slider: None,
+        key: false,
     }
 }
 

@@ -1,7 +1,34 @@
 // The parameter panel, built from the lab's schema (wasm `schema()`): one labelled input per
 // field of a panel group, with its unit, shown only where the settings use it, and an error
-// line that shows the validation message beside the field it names.
+// line that shows the validation message beside the field it names. A field the schema gives
+// a `slider` has a range control under its box; the lab's `key` knobs come first and the
+// other groups fold under "More".
 import { getPath } from './config_edit.js';
+
+/** Positions of a range control, end to end: arrow keys move one (half a per cent of the
+ * span), Page Up and Page Down a tenth. */
+export const SLIDER_STEPS = 200;
+
+/** The position (0 to SLIDER_STEPS) of `value` on `slider` ({min, max, log}), clamped to
+ * its ends, and whether the value lies beyond them. */
+export function sliderPosition(slider, value) {
+  const { min, max, log } = slider;
+  const v = Number(value);
+  const f = log ? Math.log(v / min) / Math.log(max / min) : (v - min) / (max - min);
+  const beyond = !Number.isFinite(f) || f < -1e-9 || f > 1 + 1e-9;
+  const clamped = Number.isFinite(f) ? Math.min(1, Math.max(0, f)) : (v > max ? 1 : 0);
+  return { position: Math.round(clamped * SLIDER_STEPS), beyond };
+}
+
+/** The value at `position` of `slider`, to three significant digits (whole for an integer
+ * field), and exactly an end at the ends. */
+export function sliderValue(slider, position, kind = 'number') {
+  const { min, max, log } = slider;
+  const f = Math.min(1, Math.max(0, position / SLIDER_STEPS));
+  let v = f === 0 ? min : f === 1 ? max : log ? min * (max / min) ** f : min + (max - min) * f;
+  if (f > 0 && f < 1) v = Number(v.toPrecision(3));
+  return kind === 'integer' ? Math.round(v) : v;
+}
 
 /** `document.createElement(tag)` with `props` assigned and `children` appended. */
 export function el(tag, props = {}, ...children) {
@@ -78,15 +105,27 @@ function shown(field, value) {
   return String(value);
 }
 
-/** Builds the panel in `container` from `fields`; `onChange(path, value)` gets every entry. */
-export function buildPanel(container, fields, onChange) {
+/** Builds the panel in `container` from `fields`; `onChange(path, value, {push})` gets
+ * every entry (`push` false for the moves of a drag after its first, which replace the
+ * link's history entry instead of adding one). `busy()` tells whether the last change is
+ * still owed an answer: a drag sends its newest value once it is not, so the runs follow
+ * the slider without a queue. `more` opens the folded settings at the start;
+ * `onMore(open)` hears the fold. */
+export function buildPanel(container, fields, onChange, { busy = () => false, more = false, onMore = null } = {}) {
   const rows = new Map();
   const groups = new Map();
-  for (const f of fields.filter((x) => x.group)) {
-    if (!groups.has(f.group)) {
+  const shownFields = fields.filter((x) => x.group);
+  const keyBox = el('fieldset', { className: 'key-knobs' }, el('legend', { textContent: 'Key knobs' }));
+  const moreBox = el('details', { className: 'more', open: more }, el('summary', { textContent: 'More' }));
+  if (shownFields.some((f) => f.key)) container.append(keyBox, moreBox);
+  moreBox.addEventListener('toggle', () => onMore?.(moreBox.open));
+  const home = shownFields.some((f) => f.key) ? moreBox : container;
+  const keyGroups = new Map();
+  for (const f of shownFields) {
+    if (!f.key && !groups.has(f.group)) {
       const fs = el('fieldset', {}, el('legend', { textContent: f.group }));
       groups.set(f.group, fs);
-      container.append(fs);
+      home.append(fs);
     }
     let input;
     if (f.kind === 'select' || f.kind === 'bool') {
@@ -113,7 +152,19 @@ export function buildPanel(container, fields, onChange) {
       name, input, el('span', { className: 'unit', textContent: f.unit ?? '' }), restart, error);
     row.dataset.path = f.path;
     row.dataset.live = f.live ? '1' : '0';
-    groups.get(f.group).append(row);
+    if (f.key) {
+      // The key knobs under their groups' names, so that "amplitude" says whose.
+      if (!keyGroups.has(f.group)) {
+        const g = el('div', { className: 'key-group' }, el('p', { className: 'key-group-name', textContent: f.group }));
+        keyGroups.set(f.group, g);
+        keyBox.append(g);
+      }
+      keyGroups.get(f.group).append(row);
+    } else {
+      groups.get(f.group).append(row);
+    }
+    const slider = f.slider ? rangeControl(f, input, onChange, busy) : null;
+    if (slider) row.after(slider.box);
     let timer = null;
     const commit = () => {
       clearTimeout(timer);
@@ -139,7 +190,7 @@ export function buildPanel(container, fields, onChange) {
         timer = setTimeout(commit, 350);
       });
     }
-    rows.set(f.path, { field: f, row, input, error });
+    rows.set(f.path, { field: f, row, input, error, slider });
   }
 
   function setError(path, message) {
@@ -147,6 +198,8 @@ export function buildPanel(container, fields, onChange) {
     if (!r || r.row.hidden) return false;
     r.error.textContent = message;
     r.row.classList.add('invalid');
+    // A message beside a folded field unfolds it.
+    if (moreBox.contains(r.row)) moreBox.open = true;
     return true;
   }
 
@@ -159,13 +212,102 @@ export function buildPanel(container, fields, onChange) {
 
   /** Shows the values of `config`, except in fields that hold an invalid entry or the focus. */
   function refresh(config) {
-    for (const { field, row, input } of rows.values()) {
+    for (const { field, row, input, slider } of rows.values()) {
       row.hidden = !inUse(field, config);
+      if (slider) {
+        slider.box.hidden = row.hidden;
+        slider.show(getPath(config, field.path));
+      }
       if (row.classList.contains('invalid') || document.activeElement === input) continue;
       input.value = shown(field, getPath(config, field.path));
     }
-    for (const fs of groups.values()) fs.hidden = [...fs.querySelectorAll('.field')].every((r) => r.hidden);
+    for (const fs of [...groups.values(), ...keyGroups.values(), keyBox]) fs.hidden = [...fs.querySelectorAll('.field')].every((r) => r.hidden);
   }
 
-  return { setError, clearErrors, refresh, paths: [...rows.keys()] };
+  return {
+    setError,
+    clearErrors,
+    refresh,
+    paths: [...rows.keys()],
+    setMore(open) { moreBox.open = open; },
+  };
+}
+
+/** The range control of number field `f` beside its box `input`: dragging writes the box
+ * and sends the value (one change in flight at a time, the newest value last); the end of
+ * the drag sends the final one. */
+function rangeControl(f, input, onChange, busy) {
+  const range = el('input', { type: 'range', min: 0, max: SLIDER_STEPS, step: 1 });
+  range.name = `${f.path}.slider`;
+  const plain = f.label.replace(/[_{}]/g, '');
+  range.setAttribute('aria-label', `${plain}${f.unit ? `, ${f.unit}` : ''}: slider${f.slider.log ? ' (logarithmic)' : ''}`);
+  const box = el('div', { className: 'slider' }, range);
+  box.dataset.path = f.path;
+  const ends = (v) => `${v}${f.unit ? ` ${f.unit}` : ''}`;
+  range.title = `${ends(f.slider.min)} to ${ends(f.slider.max)}${f.slider.log ? ', logarithmic' : ''}`;
+  let dragging = false;
+  let first = true;
+  let owed = null; // the newest value of the drag, not yet sent
+  let scheduled = false;
+  let released = false;
+  const describe = (value) => {
+    if (value === null || value === undefined) {
+      range.setAttribute('aria-valuetext', 'none');
+      box.classList.add('beyond');
+      return;
+    }
+    const { beyond } = sliderPosition(f.slider, value);
+    range.setAttribute('aria-valuetext', `${ends(value)}${beyond ? ' (beyond the slider\'s span)' : ''}`);
+    box.classList.toggle('beyond', beyond);
+  };
+  const flush = () => {
+    scheduled = false;
+    if (owed === null) return;
+    if (busy(released)) {
+      scheduled = true;
+      requestAnimationFrame(flush);
+      return;
+    }
+    const v = owed;
+    owed = null;
+    onChange(f.path, v, { push: first });
+    first = false;
+    if (released) {
+      released = false;
+      dragging = false;
+      first = true;
+    }
+  };
+  range.addEventListener('input', () => {
+    dragging = true;
+    const v = sliderValue(f.slider, Number(range.value), f.kind);
+    input.value = String(v);
+    describe(v);
+    owed = v;
+    if (!scheduled) {
+      scheduled = true;
+      requestAnimationFrame(flush);
+    }
+  });
+  // The end of a drag (or a key's move): the next move is a new entry of the history, once
+  // the last value has gone.
+  range.addEventListener('change', () => {
+    if (owed === null) {
+      dragging = false;
+      first = true;
+    } else {
+      released = true;
+      if (!scheduled) flush();
+    }
+  });
+  return {
+    box,
+    /** Shows `value` (from the configuration) unless a drag holds the control. */
+    show(value) {
+      if (dragging && document.activeElement === range) return;
+      if (value === null || value === undefined) range.value = String(SLIDER_STEPS);
+      else range.value = String(sliderPosition(f.slider, value).position);
+      describe(value);
+    },
+  };
 }

@@ -215,8 +215,9 @@ export function createLabController({ lab, engine, presets, schema, location, vi
     apply(msg);
   }
 
-  /** A change of field `path` to `value` (from the panel, a canvas, a lab control). */
-  function edit(path, value) {
+  /** A change of field `path` to `value` (from the panel, a canvas, a lab control); `push`
+   * false replaces the link's history entry instead of adding one (a drag's later moves). */
+  function edit(path, value, { push = true } = {}) {
     const base = newest();
     let candidate;
     try {
@@ -229,8 +230,16 @@ export function createLabController({ lab, engine, presets, schema, location, vi
     const overrides = { ...base.overrides, [path]: value };
     // Fields the lab adjusted along with the edit are kept in the link too.
     for (const p of lab.adjusted?.(path) ?? []) overrides[p] = getPath(candidate, p);
-    if (live(path, candidate, overrides)) return;
-    submit(candidate, { overrides, path, play: state.playing, andPlay: state.playing, push: true });
+    if (live(path, candidate, overrides, push)) return;
+    submit(candidate, { overrides, path, play: state.playing, andPlay: state.playing, push });
+  }
+
+  /** True while the last change is owed an answer (a run not yet begun or, stopped, not yet
+   * run to its end; a live change not yet taken): a slider waits for it before it sends its
+   * newest value, so that each run a drag starts is drawn whole rather than cut off. For the
+   * `final` value of a drag a run under way does not count: that value replaces it at once. */
+  function busy(final = false) {
+    return state.pending.length > 0 || state.liveDraft !== null || (!final && state.running);
   }
 
   /** While the runs play, a change of a live field (the schema's `live`: a gain, the
@@ -238,7 +247,7 @@ export function createLabController({ lab, engine, presets, schema, location, vi
    * current state; returns false when the change needs a restart instead. A change the
    * worker refuses as needing a restart restarts; an invalid value is shown beside its field
    * and the runs play on as they were. */
-  function live(path, candidate, overrides) {
+  function live(path, candidate, overrides, push = true) {
     const field = fields.find((f) => f.path === path);
     const job = state.job;
     if (!field?.live || !state.playing || !state.play || !job?.retune || state.pending.length || state.draft) return false;
@@ -253,7 +262,7 @@ export function createLabController({ lab, engine, presets, schema, location, vi
       if (answer.ok) {
         state.config = candidate;
         state.overrides = overrides;
-        writeUrl(true);
+        writeUrl(push);
         const t = Math.max(0, ...state.runs.map((r) => r.time ?? 0));
         view.clearErrors();
         say(`${field.label.replace(/_/g, '')} changed at t = ${t.toFixed(3)} s, from the current state.`);
@@ -461,5 +470,5 @@ export function createLabController({ lab, engine, presets, schema, location, vi
   /** The runs of the settings on screen (the lanes of a sweep). */
   const runs = () => runsOf(state.config, state.lanes, groups, optionsOf);
 
-  return { state, fields, edit, keep, unpin, setLesson, loadPreset, importConfig, restore, setPresent, setPanels, play, reset, instant, cancel, setSpeed, setLanes, frame, start, runs, presets: list };
+  return { state, fields, edit, busy, keep, unpin, setLesson, loadPreset, importConfig, restore, setPresent, setPanels, play, reset, instant, cancel, setSpeed, setLanes, frame, start, runs, presets: list };
 }

@@ -159,13 +159,18 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {},
   }));
   for (const c of choices) side.append(c.box);
   side.append(panelHost);
-  panel = buildPanel(panelHost, fields, (path, value) => controller.edit(path, value));
+  panel = buildPanel(panelHost, fields, (path, value, opts) => controller.edit(path, value, opts), {
+    busy: (final) => controller.busy(final),
+    more: !!controller.state.panels.more,
+    onMore: (open) => { if (open !== !!controller.state.panels.more) controller.setPanels({ more: open }); },
+  });
   const views = lab.mount({ results, side, panelHost, extra, controller, engine, fields, options, colours });
   const tune = mountTunePanel(results, { controller, engine, specs: tuningSpecs, fields });
   let theory = null; // the theory panel, mounted with the page's other panels below
   // The open panels ride in the link.
   const showPanels = () => {
     sideBox.open = controller.state.panels.params;
+    panel.setMore(!!controller.state.panels.more);
     if (tune) tune.box.open = controller.state.panels.tune;
     if (theory) theory.box.open = !!controller.state.panels.theory;
   };
@@ -269,7 +274,15 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {},
   const theoryHost = el('div', { className: 'theory-host' });
   theory = mountTheoryPanel(theoryHost, { content: lab.theory, panelHost, sideBox, open: controller.state.panels.theory,
     onToggle: (open) => { if (open !== controller.state.panels.theory) controller.setPanels({ theory: open }); } });
-  results.prepend(viewError, lessonPanel.el, theoryHost, pinList);
+  // The first step (the schema's): what the lab shows, in a sentence, and a button that
+  // opens the lesson to begin with; shown while no lesson is open.
+  const first = schema.find((s) => s.lab === lab.name).first_step;
+  const startBtn = el('button', { type: 'button', id: 'first-step-start', className: 'first-step-start', textContent: first.action });
+  startBtn.addEventListener('click', () => lessonPanel.start(first.lesson));
+  const firstStep = el('section', { id: 'first-step', className: 'first-step' },
+    el('p', { className: 'first-step-intro', textContent: first.intro }), startBtn);
+  firstStep.setAttribute('aria-label', 'where to begin');
+  results.prepend(firstStep, viewError, lessonPanel.el, theoryHost, pinList);
   function renderPins(pins) {
     pinList.hidden = pins.length === 0;
     pinList.replaceChildren(...pins.map((p) => {
@@ -313,6 +326,7 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {},
       render(viewState);
       const s = controller.state;
       lessonPanel.update(s);
+      firstStep.hidden = !!s.lesson || s.embed;
       // Playing slower than asked (after a second to settle) is said plainly.
       playedFrames = s.playing ? playedFrames + 1 : 0;
       const behind = s.playing && playedFrames > 60 && s.effective < 0.8 * s.speed;

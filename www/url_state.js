@@ -37,8 +37,8 @@ export function knownPath(path, fields) {
 }
 
 /** Reads `{lab, preset, embed, present, panels, overrides, lanes, speed, lesson, refused}` from a
- * query string (`panels`: `{params, tune, theory}`, the open state of the parameter panel, the
- * Tune panel and the theory panel). With
+ * query string (`panels`: `{params, tune, theory, more}`, the open state of the parameter
+ * panel, the Tune panel, the theory panel and the panel's folded settings). With
  * `fields` (the schema's fields of the lab on the page), paths it does not know are left
  * out and listed in `refused`. With `labs` (the module's lab names, the first the default), a
  * lab it does not name opens the first; without, `lab` is the link's when it is shaped as a
@@ -72,7 +72,7 @@ export function readState(search, fields = null, labs = null) {
     preset: preset && preset.length <= 80 ? preset : null,
     embed: params.get('embed') === '1',
     present: params.get('present') === '1',
-    panels: { params: params.get('panel') !== '0', tune: params.get('tune') === '1', theory: params.get('theory') === '1' },
+    panels: { params: params.get('panel') !== '0', tune: params.get('tune') === '1', theory: params.get('theory') === '1', more: params.get('more') === '1' },
     overrides,
     lanes: lanes !== null && lanes.length <= 400 ? lanes.split(',').filter(Boolean) : null,
     speed: Number.isFinite(speed) && speed > 0 ? speed : null,
@@ -96,6 +96,7 @@ export function formatState({ lab, preset, embed, present = false, panels = null
   if (panels && !panels.params) params.set('panel', '0');
   if (panels?.tune) params.set('tune', '1');
   if (panels?.theory) params.set('theory', '1');
+  if (panels?.more) params.set('more', '1');
   if (lanes) params.set('lanes', lanes);
   if (speed !== 1) params.set('speed', String(speed));
   for (const [key, value] of Object.entries(overrides)) params.set(key, encodeValue(value));

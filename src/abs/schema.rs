@@ -2,7 +2,9 @@
 //! that use it (`smclab schema abs`, wasm `schema()`).
 
 use super::friction::SURFACES;
-use crate::form::{field, is, is_true, json, number, Condition, Field, FieldKind, LabSchema};
+use crate::form::{
+    field, is, is_true, json, number, Condition, Field, FieldKind, FirstStep, LabSchema, Slider,
+};
 
 const STOP: &str = "Stop";
 const BRAKE: &str = "Brake hydraulics";
@@ -375,8 +377,38 @@ pub fn schema() -> LabSchema {
         lab: "abs",
         title: "ABS lab",
         fields,
+        first_step: FirstStep {
+            intro: "A car brakes hard on a chosen road: without ABS its wheels lock and it slides; the fuzzy and sliding-mode laws hold each wheel near the peak of the road's friction curve and stop it shorter, despite the brake's lag and delay.",
+            lesson: "abs-why-abs",
+            action: "Start: why an anti-lock brake?",
+        },
     }
+    .with_controls(SLIDERS, KEY_FIELDS)
 }
+
+/// The range controls (issue 28). The lab takes no change while it runs, so a drag re-runs
+/// the stop from the start; these are the knobs a stop is most often varied by.
+const SLIDERS: &[(&str, Slider)] = &[
+    ("v0_kmh", Slider::linear(10.0, 250.0)),
+    ("driver.pressure", Slider::linear(0.0, 300.0)),
+    ("brake.delay", Slider::linear(0.0, 0.1)),
+    ("brake.lag", Slider::log(1e-3, 0.2)),
+    ("controller.target_slip", Slider::linear(0.02, 0.5)),
+    ("controller.smc_gain", Slider::log(0.5, 200.0)),
+    ("controller.smc_boundary", Slider::log(0.01, 1.0)),
+    ("vehicle.mass", Slider::log(100.0, 5e4)),
+];
+
+/// The lab's key knobs, shown first: the road, the law, the speed, the pedal, the delay and
+/// the target slip.
+const KEY_FIELDS: &[&str] = &[
+    "road.0.surface",
+    "controller.kind",
+    "v0_kmh",
+    "driver.pressure",
+    "brake.delay",
+    "controller.target_slip",
+];
 
 /// The sensors' fields: the mode, and the realistic sensors' settings.
 fn sensors() -> Vec<Field> {

@@ -1,7 +1,7 @@
 //! The tracking lab's form: every configuration field with its label, unit, bounds and the
 //! laws that use it (`smclab schema tracking`, wasm `schema()`).
 
-use crate::form::{field, is, json, number, Field, FieldKind, LabSchema};
+use crate::form::{field, is, json, number, Field, FieldKind, FirstStep, LabSchema, Slider};
 
 const CONTROLLER: &str = "Controller";
 const DISTURBANCE: &str = "Disturbance η";
@@ -389,5 +389,47 @@ pub fn schema() -> LabSchema {
         lab: "tracking",
         title: "Tracking lab",
         fields,
+        first_step: FirstStep {
+            intro: "A motor's shaft follows a reference while a fuzzy system learns the part of its dynamics the controller does not know, and a sliding surface with a robust term keeps the error inside the bound of Theorem 1.",
+            lesson: "tracking-adaptation",
+            action: "Start: what the fuzzy system learns",
+        },
     }
+    .with_controls(SLIDERS, KEY_FIELDS)
 }
+
+/// The range controls (issue 28): every live field of the panel, on the scale its effect
+/// reads best (a gain by its order of magnitude), spanning the presets' values.
+const SLIDERS: &[(&str, Slider)] = &[
+    ("controller.mu", Slider::log(1.0, 1e3)),
+    ("controller.s.0", Slider::log(1.0, 200.0)),
+    ("controller.gamma_f", Slider::log(10.0, 1e6)),
+    ("controller.gamma_g", Slider::log(1.0, 1e5)),
+    ("controller.d_f", Slider::log(0.1, 500.0)),
+    ("controller.d_g", Slider::log(0.01, 100.0)),
+    ("controller.g_lower", Slider::log(0.1, 500.0)),
+    ("controller.eps1", Slider::log(0.1, 1e4)),
+    ("controller.eps2", Slider::log(0.1, 1e4)),
+    ("controller.eps3", Slider::log(0.1, 1e4)),
+    ("controller.eps4", Slider::log(0.1, 1e4)),
+    ("controller.d", Slider::log(0.01, 1e3)),
+    ("controller.u_max", Slider::log(0.5, 100.0)),
+    ("disturbance.amplitude", Slider::linear(0.0, 200.0)),
+    ("disturbance.period", Slider::log(1e-3, 1.0)),
+    ("disturbance.omega", Slider::log(0.1, 100.0)),
+    ("reference.amplitude", Slider::linear(0.0, 2.0)),
+    ("reference.period", Slider::log(0.05, 10.0)),
+    ("reference.omega", Slider::log(0.05, 50.0)),
+    ("t_end", Slider::linear(0.5, 30.0)),
+];
+
+/// The lab's key knobs, shown first: the convergence rate, the adaptation gain, the
+/// robust term's attenuation, the disturbance, the reference and the actuator's limit.
+const KEY_FIELDS: &[&str] = &[
+    "controller.mu",
+    "controller.gamma_f",
+    "controller.eps1",
+    "disturbance.amplitude",
+    "reference.amplitude",
+    "controller.u_max",
+];

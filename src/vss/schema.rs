@@ -1,7 +1,9 @@
 //! The discrete VSS lab's form: every configuration field with its label, unit, bounds and
 //! the laws that use it (`smclab schema vss`, wasm `schema()`).
 
-use crate::form::{field, is, is_true, json, min_len, number, Field, FieldKind, LabSchema};
+use crate::form::{
+    field, is, is_true, json, min_len, number, Field, FieldKind, FirstStep, LabSchema, Slider,
+};
 
 const PLANT: &str = "Plant and surface";
 const MATRICES: &str = "Matrices";
@@ -127,5 +129,32 @@ pub fn schema() -> LabSchema {
         lab: "vss",
         title: "Discrete VSS lab",
         fields,
+        first_step: FirstStep {
+            intro: "A sampled plant is driven to its sliding surface one period at a time: the discrete equivalent control reaches it in one step, and the reaching laws show what a sampled sliding mode can and cannot do.",
+            lesson: "vss-equivalent-control",
+            action: "Start: the equivalent control",
+        },
     }
+    .with_controls(SLIDERS, KEY_FIELDS)
 }
+
+/// The range controls (issue 28): every live field of the panel.
+const SLIDERS: &[(&str, Slider)] = &[
+    ("steps", Slider::log(10.0, 1e4)),
+    ("controller.q", Slider::log(0.1, 100.0)),
+    ("controller.eps", Slider::log(0.01, 100.0)),
+    ("controller.k", Slider::log(0.1, 100.0)),
+    ("controller.boundary", Slider::log(1e-3, 10.0)),
+    ("controller.u_max", Slider::log(0.1, 100.0)),
+    ("disturbance.amplitude", Slider::linear(0.0, 0.1)),
+];
+
+/// The lab's key knobs, shown first: the law and its gains, and the disturbance.
+const KEY_FIELDS: &[&str] = &[
+    "controller.kind",
+    "controller.q",
+    "controller.eps",
+    "controller.k",
+    "controller.boundary",
+    "disturbance.amplitude",
+];

@@ -28,8 +28,9 @@ export async function start(prefix = '/') {
 
 /** Opens `url` in a new page, records console errors, Content-Security-Policy violations and
  * requests to other origins, and waits until the runs on screen are done (`until: 'done'`),
- * or only until the page shows a summary (`until: 'summary'`). */
-export async function open(browser, url, viewport = { width: 1400, height: 1000 }, { until = 'done' } = {}) {
+ * or only until the page shows a summary (`until: 'summary'`). With `more` (the default) the
+ * panel's folded settings are opened, so that a test may reach any field. */
+export async function open(browser, url, viewport = { width: 1400, height: 1000 }, { until = 'done', more = true } = {}) {
   const page = await browser.newPage({ viewport });
   await page.addInitScript(() => {
     window.__csp = [];
@@ -46,6 +47,7 @@ export async function open(browser, url, viewport = { width: 1400, height: 1000 
   });
   await page.goto(url);
   await page.waitForSelector('#summary td.value');
+  if (more) await page.evaluate(() => { for (const d of document.querySelectorAll('details.more')) d.open = true; });
   if (until === 'done') await waitDone(page);
   return { page, errors, foreign };
 }

@@ -56,3 +56,23 @@ test('a loaded file deeper than the module takes is refused before it is posted'
   assert.match(huge.error, /^huge\.json is nested (deeper than 64 levels|too deeply)/);
   assert.equal(jsonDepth(JSON.parse(nest(100000)), 64), 65, 'given up past the limit');
 });
+
+test('a slider maps its positions onto the span, linear or logarithmic, and back', async () => {
+  const { sliderPosition, sliderValue, SLIDER_STEPS } = await import('../../www/form.js');
+  const log = { min: 1, max: 1000, log: true };
+  const lin = { min: 0, max: 200 };
+  // The ends exactly; the middle of a log span is the geometric mean.
+  assert.equal(sliderValue(log, 0), 1);
+  assert.equal(sliderValue(log, SLIDER_STEPS), 1000);
+  assert.equal(sliderValue(log, SLIDER_STEPS / 2), 31.6);
+  assert.equal(sliderValue(lin, SLIDER_STEPS / 4), 50);
+  assert.equal(sliderValue({ min: 10, max: 1e4, log: true }, 101, 'integer'), 327);
+  // Back: every position's value sits at that position.
+  for (const s of [log, lin, { min: 0.01, max: 100, log: true }]) {
+    for (let p = 0; p <= SLIDER_STEPS; p++) assert.equal(sliderPosition(s, sliderValue(s, p)).position, p, `${JSON.stringify(s)} at ${p}`);
+  }
+  // A value beyond the span sits at its end and says so; one inside does not.
+  assert.deepEqual(sliderPosition(lin, 2033.7), { position: SLIDER_STEPS, beyond: true });
+  assert.deepEqual(sliderPosition(log, 0), { position: 0, beyond: true });
+  assert.deepEqual(sliderPosition(log, 250), { position: Math.round(200 * Math.log(250) / Math.log(1000)), beyond: false });
+});

@@ -10,11 +10,12 @@ test('URL state round-trips lab, preset, embed and typed overrides', () => {
     overrides: { 'controller.gamma_f': 2000, 'disturbance.kind': 'none', 'reference.levels': [1, -1, 0.5], 'controller.u_max': null },
   };
   const back = readState(formatState(state));
-  assert.deepEqual(back, { ...state, present: false, panels: { params: true, tune: false, theory: false }, lanes: null, speed: null, lesson: null, refused: [] });
-  assert.deepEqual(readState('', null, ['tracking', 'abs']), { lab: 'tracking', preset: null, embed: false, present: false, panels: { params: true, tune: false, theory: false }, overrides: {}, lanes: null, speed: null, lesson: null, refused: [] });
+  assert.deepEqual(back, { ...state, present: false, panels: { params: true, tune: false, theory: false, more: false }, lanes: null, speed: null, lesson: null, refused: [] });
+  assert.deepEqual(readState('', null, ['tracking', 'abs']), { lab: 'tracking', preset: null, embed: false, present: false, panels: { params: true, tune: false, theory: false, more: false }, overrides: {}, lanes: null, speed: null, lesson: null, refused: [] });
   const abs = { lab: 'abs', preset: 'abs-dry-smc', embed: false, overrides: { 'brake.delay': 0.02 }, lanes: 'none,fuzzy', speed: 10 };
-  assert.deepEqual(readState(formatState(abs)), { ...abs, present: false, panels: { params: true, tune: false, theory: false }, lanes: ['none', 'fuzzy'], lesson: null, refused: [] });
-  assert.deepEqual(readState(formatState({ ...abs, panels: { params: false, tune: true, theory: true } })).panels, { params: false, tune: true, theory: true });
+  assert.deepEqual(readState(formatState(abs)), { ...abs, present: false, panels: { params: true, tune: false, theory: false, more: false }, lanes: ['none', 'fuzzy'], lesson: null, refused: [] });
+  assert.deepEqual(readState(formatState({ ...abs, panels: { params: false, tune: true, theory: true } })).panels, { params: false, tune: true, theory: true, more: false });
+  assert.deepEqual(readState(formatState({ ...abs, panels: { params: true, tune: false, theory: false, more: true } })).panels, { params: true, tune: false, theory: false, more: true });
   assert.equal(readState(formatState({ ...abs, present: true })).present, true);
   // Speed 1 is the default and stays out of the link; a bad one is read as none.
   assert.equal(formatState({ ...abs, speed: 1 }).includes('speed'), false);

@@ -199,5 +199,5 @@ export function mountLessonPanel({ results, toolbar, after, controller, engine, 
     controller.setLesson(null, { write: false });
   }
   draw();
-  return { el: panel, update, load, redraw: draw };
+  return { el: panel, update, load, redraw: draw, start: (id) => open(id, 1) };
 }
