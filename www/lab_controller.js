@@ -402,7 +402,7 @@ export function createLabController({ lab, engine, presets, schema, location, vi
   /** Opens lesson step `{id, step}` (null closes the lesson). With `write`, the URL now;
    * else with the next run's (a step's preset, which pushes one history entry for both). */
   function setLesson(lesson, { write = true } = {}) {
-    state.lesson = lesson ? { id: lesson.id, step: lesson.step } : null;
+    state.lesson = lesson ? { id: lesson.id, step: lesson.step, ...(lesson.file ? { file: true } : {}) } : null;
     if (write) writeUrl(true);
   }
 

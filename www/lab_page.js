@@ -195,9 +195,11 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {},
   loadBtn.addEventListener('click', () => fileInput.click());
   linkBtn.addEventListener('click', async () => {
     const url = window.location.href;
+    // A lesson loaded from a file does not ride in a link: the link says so.
+    const note = controller.state.lesson?.file ? ` It names the lesson ${controller.state.lesson.id}, loaded from a file, which a link cannot carry: send the lesson's file with it.` : '';
     try {
       await navigator.clipboard.writeText(url);
-      view.general(`Link copied: ${url}`);
+      view.general(`Link copied: ${url}${note}`);
     } catch {
       // No clipboard (an insecure origin, a refused permission): show it to copy by hand.
       window.prompt('Copy this link:', url);
@@ -263,9 +265,11 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {},
   presetSelect.addEventListener('change', () => { view.clearErrors(); controller.loadPreset(presetSelect.value); });
   window.addEventListener('resize', () => { dirty = true; });
 
+  let firstStep = null; // the first step above the charts, below
   const lessonPanel = mountLessonPanel({ results, toolbar, after: presetLabel, controller, engine, lessons, lab: lab.name,
     labs: schema.map((s) => ({ lab: s.lab, title: s.title })),
-    presets: controller.presets, say: (text) => view.general(text) });
+    presets: controller.presets, say: (text) => view.general(text),
+    onDraw: (open) => { if (firstStep) firstStep.hidden = open || controller.state.embed; } });
   const viewError = el('p', { className: 'view-error', id: 'view-error', role: 'alert', hidden: true });
   // The kept runs: each with its style, its settings and a button that removes it.
   const pinList = el('ul', { className: 'pins', id: 'pins', hidden: true });
@@ -279,7 +283,7 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {},
   const first = schema.find((s) => s.lab === lab.name).first_step;
   const startBtn = el('button', { type: 'button', id: 'first-step-start', className: 'first-step-start', textContent: first.action });
   startBtn.addEventListener('click', () => lessonPanel.start(first.lesson));
-  const firstStep = el('section', { id: 'first-step', className: 'first-step' },
+  firstStep = el('section', { id: 'first-step', className: 'first-step', hidden: !lessonPanel.el.hidden || controller.state.embed },
     el('p', { className: 'first-step-intro', textContent: first.intro }), startBtn);
   firstStep.setAttribute('aria-label', 'where to begin');
   results.prepend(firstStep, viewError, lessonPanel.el, theoryHost, pinList);
@@ -326,7 +330,7 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {},
       render(viewState);
       const s = controller.state;
       lessonPanel.update(s);
-      firstStep.hidden = !!s.lesson || s.embed;
+      firstStep.hidden = !!s.lesson || s.embed || !lessonPanel.el.hidden;
       // Playing slower than asked (after a second to settle) is said plainly.
       playedFrames = s.playing ? playedFrames + 1 : 0;
       const behind = s.playing && playedFrames > 60 && s.effective < 0.8 * s.speed;

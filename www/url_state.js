@@ -5,7 +5,7 @@
 
 import { FORBIDDEN_KEYS } from './config_edit.js';
 
-const RESERVED = new Set(['lab', 'preset', 'embed', 'lanes', 'speed', 'present', 'panel', 'tune', 'lesson', 'step', 'theory']);
+const RESERVED = new Set(['lab', 'preset', 'embed', 'lanes', 'speed', 'present', 'panel', 'tune', 'lesson', 'step', 'theory', 'more', 'lessonfile']);
 
 /** Longest value a link may carry for one field, characters. */
 export const MAX_VALUE_CHARS = 4000;
@@ -77,7 +77,8 @@ export function readState(search, fields = null, labs = null) {
     lanes: lanes !== null && lanes.length <= 400 ? lanes.split(',').filter(Boolean) : null,
     speed: Number.isFinite(speed) && speed > 0 ? speed : null,
     // The open lesson and its step (counted from 1), as the lesson picker set them.
-    lesson: lesson && /^[a-z0-9-]{1,60}$/.test(lesson) ? { id: lesson, step: Number.isInteger(step) && step >= 1 && step <= 99 ? step : 1 } : null,
+    // `lessonfile=1`: the lesson was loaded from a file, which a link cannot carry.
+    lesson: lesson && /^[a-z0-9-]{1,60}$/.test(lesson) ? { id: lesson, step: Number.isInteger(step) && step >= 1 && step <= 99 ? step : 1, ...(params.get('lessonfile') === '1' ? { file: true } : {}) } : null,
     refused,
   };
 }
@@ -89,6 +90,7 @@ export function formatState({ lab, preset, embed, present = false, panels = null
   if (lesson) {
     params.set('lesson', lesson.id);
     params.set('step', String(lesson.step));
+    if (lesson.file) params.set('lessonfile', '1');
   }
   if (preset) params.set('preset', preset);
   if (embed) params.set('embed', '1');

@@ -16,6 +16,11 @@ after(async () => { await run?.close(); });
 
 const goal = (page, want) => page.waitForFunction((w) => document.querySelector('#lesson-panel')?.dataset.goal === w, want, { timeout: 30000 });
 const param = (page, key) => new URL(page.url()).searchParams.get(key);
+/** Writes a prediction for the open step and commits it, which runs the step. */
+const predict = async (page, text = 'It will settle.') => {
+  await page.fill('#lesson-guess', text);
+  await page.click('#lesson-commit');
+};
 const setField = async (page, path, value) => {
   await page.fill(`.field[data-path="${path}"] input`, value);
   await page.press(`.field[data-path="${path}"] input`, 'Enter');
@@ -44,15 +49,23 @@ test('steps ride in the link and the history; the picker opens and closes lesson
   await goal(page, 'unmet');
   await page.click('#lesson-next');
   await page.waitForFunction(() => new URL(location.href).searchParams.get('step') === '2');
-  // Step 2 carries its own settings into the link.
+  // Step 2 asks first: its settings wait for the prediction, then ride in the link.
+  assert.equal(param(page, 'disturbance.kind'), null);
+  await predict(page);
   await page.waitForFunction(() => new URL(location.href).searchParams.get('disturbance.kind') === 'constant');
   // Step 3, the last: S = [1, 0], whose continuous runs are left out with the reason.
   await page.click('#lesson-next');
   await page.waitForFunction(() => new URL(location.href).searchParams.get('step') === '3');
+  await predict(page);
   await page.waitForFunction(() => /left out: S B_c/.test(document.querySelector('#summary tr[data-key="continuous"]')?.textContent ?? ''));
   assert.equal(await page.isDisabled('#lesson-next'), true);
+  // Back: step 3's question, step 2 as run, step 2's question, step 1.
   await page.goBack();
-  await page.waitForFunction(() => new URL(location.href).searchParams.get('step') === '2');
+  await page.waitForFunction(() => new URL(location.href).searchParams.get('step') === '3');
+  await page.goBack();
+  await page.waitForFunction(() => new URL(location.href).searchParams.get('step') === '2' && new URL(location.href).searchParams.get('disturbance.kind') === 'constant');
+  await page.goBack();
+  await page.waitForFunction(() => new URL(location.href).searchParams.get('step') === '2' && !new URL(location.href).searchParams.get('disturbance.kind'));
   await page.goBack();
   await page.waitForFunction(() => new URL(location.href).searchParams.get('step') === '1');
   await page.waitForFunction(() => /Step 1 of 3/.test(document.querySelector('#lesson-panel h3').textContent));
@@ -95,6 +108,7 @@ test('a course author\'s lesson file loads, and a bad one is refused by name', a
   await page.waitForFunction(() => /bad\.json is not a valid lesson: steps\.0\.preset must name a preset of the vss lab/.test(document.querySelector('#config-error').textContent));
   await page.setInputFiles('#import-file', join(dir, 'mine.json'));
   await page.waitForFunction(() => document.querySelector('#lesson-panel h2')?.textContent === 'Lesson: My own band lesson');
+  await predict(page);
   await goal(page, 'unmet');
   assert.equal(await page.inputValue('#lesson'), 'my-band');
   assert.deepEqual(errors, []);

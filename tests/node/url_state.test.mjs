@@ -16,6 +16,9 @@ test('URL state round-trips lab, preset, embed and typed overrides', () => {
   assert.deepEqual(readState(formatState(abs)), { ...abs, present: false, panels: { params: true, tune: false, theory: false, more: false }, lanes: ['none', 'fuzzy'], lesson: null, refused: [] });
   assert.deepEqual(readState(formatState({ ...abs, panels: { params: false, tune: true, theory: true } })).panels, { params: false, tune: true, theory: true, more: false });
   assert.deepEqual(readState(formatState({ ...abs, panels: { params: true, tune: false, theory: false, more: true } })).panels, { params: true, tune: false, theory: false, more: true });
+  // A lesson loaded from a file is marked as such in the link (which cannot carry it).
+  assert.deepEqual(readState(formatState({ ...abs, lesson: { id: 'my-band', step: 2, file: true } })).lesson, { id: 'my-band', step: 2, file: true });
+  assert.deepEqual(readState('?lab=vss&more=1&lessonfile=1', [{ path: 'controller.q' }]).refused, []);
   assert.equal(readState(formatState({ ...abs, present: true })).present, true);
   // Speed 1 is the default and stays out of the link; a bad one is read as none.
   assert.equal(formatState({ ...abs, speed: 1 }).includes('speed'), false);
