@@ -169,30 +169,30 @@ export function makeChart(host, { title, xLabel = 't [s]', yLabel, series, time 
     out.toBlob((blob) => download(fileName(String(title ?? 'chart').slice(0, 60), 'png'), blob), 'image/png');
   });
   box.append(png);
-  // A text alternative for screen readers: what the chart shows, its series' ranges (redrawn
-  // at most once a second).
+  // A text alternative for screen readers: what the chart shows, its series' ranges and final
+  // values and the lab's key metric (`note`). Rewritten at most once a second, and once more
+  // after the last data (a run's end), so that it never stays at a first chunk.
   box.setAttribute('role', 'figure');
   box.setAttribute('aria-label', title ?? 'chart');
   const alt = document.createElement('p');
-  alt.className = 'sr-only';
+  alt.className = 'sr-only chart-alt';
   box.append(alt);
   let altAt = -Infinity;
+  let altTimer = null;
+  let latest = null;
+  let note = '';
   const describe = (data) => {
+    latest = data;
     const now = performance.now();
-    if (now - altAt < 1000) return;
+    if (now - altAt < 1000) {
+      altTimer ??= setTimeout(() => { altTimer = null; describe(latest); }, 1000 - (now - altAt));
+      return;
+    }
     altAt = now;
-    const range = (col) => {
-      let lo = Infinity;
-      let hi = -Infinity;
-      for (let i = 0; i < col.length; i++) if (Number.isFinite(col[i])) { lo = Math.min(lo, col[i]); hi = Math.max(hi, col[i]); }
-      return lo <= hi ? `from ${lo.toPrecision(3)} to ${hi.toPrecision(3)}` : 'no values';
-    };
-    const parts = series.map((s, i) => `${s.label} ${range(data[i + 1] ?? [])}`);
-    alt.textContent = `${title ?? 'Chart'}: ${xLabel} ${range(data[0] ?? [])}; ${parts.join('; ')}.`;
+    alt.textContent = describeData(title, xLabel, series, data, note);
   };
   const failed = document.createElement('p');
   failed.className = 'view-error';
-  failed.setAttribute('role', 'alert');
   failed.hidden = true;
   box.append(failed);
   const onResize = () => { try { plot.setSize({ width: width(box), height }); } catch (e) { console.error('chart', title, e); rebuild(); } };
@@ -229,10 +229,44 @@ export function makeChart(host, { title, xLabel = 't [s]', yLabel, series, time 
         rebuild();
       }
     },
+    /** The lab's key metric for the text alternative (`max |e| 8.6e-4 rad`). */
+    setNote(text) {
+      if (text === note) return;
+      note = text;
+      if (latest) alt.textContent = describeData(title, xLabel, series, latest, note);
+    },
+    /** The text alternative as it stands. */
+    get alt() { return alt.textContent; },
     destroy() {
       window.removeEventListener('resize', onResize);
+      clearTimeout(altTimer);
       plot.destroy();
       box.remove();
     },
   };
+}
+
+/** A chart's data in words: the x range, each series' range and last value, and `note`. */
+export function describeData(title, xLabel, series, data, note = '') {
+  const stats = (col) => {
+    let lo = Infinity;
+    let hi = -Infinity;
+    let last = null;
+    for (let i = 0; i < col.length; i++) {
+      if (Number.isFinite(col[i])) {
+        lo = Math.min(lo, col[i]);
+        hi = Math.max(hi, col[i]);
+        last = col[i];
+      }
+    }
+    return { lo, hi, last };
+  };
+  const p = (v) => Number(v).toPrecision(3);
+  const x = stats(data[0] ?? []);
+  const xs = x.lo <= x.hi ? `${xLabel} from ${p(x.lo)} to ${p(x.hi)}` : `${xLabel}: no values yet`;
+  const parts = series.map((s, i) => {
+    const c = stats(data[i + 1] ?? []);
+    return c.lo <= c.hi ? `${s.label} from ${p(c.lo)} to ${p(c.hi)}, at the end ${p(c.last)}` : `${s.label}: no values`;
+  });
+  return `${title ?? 'Chart'}: ${xs}; ${parts.join('; ')}.${note ? ` ${note}` : ''}`;
 }

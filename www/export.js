@@ -26,7 +26,11 @@ export function download(name, data, type = 'text/plain') {
 }
 
 /** A file's name for the preset `preset` with extension `ext`. */
-export const fileName = (preset, ext) => `smclab-${String(preset).replace(/[^A-Za-z0-9_-]+/g, '-')}.${ext}`;
+const GREEK = { α: 'alpha', β: 'beta', γ: 'gamma', δ: 'delta', ε: 'eps', ζ: 'zeta', η: 'eta', θ: 'theta', κ: 'kappa', λ: 'lambda', μ: 'mu', ν: 'nu', ξ: 'xi', π: 'pi', ρ: 'rho', σ: 'sigma', τ: 'tau', φ: 'phi', χ: 'chi', ψ: 'psi', ω: 'omega', Γ: 'Gamma', Δ: 'Delta', Θ: 'Theta', Λ: 'Lambda', Σ: 'Sigma', Φ: 'Phi', Ψ: 'Psi', Ω: 'Omega' };
+
+/** A safe file name for `preset` (or a chart's title): Greek letters spelled out (a chart of
+ * σ keeps "sigma"), anything else but letters, digits, `_` and `-` made a `-`. */
+export const fileName = (preset, ext) => `smclab-${String(preset).replace(/[α-ωΑ-Ω]/g, (c) => GREEK[c] ?? '-').replace(/[^A-Za-z0-9_-]+/g, '-')}.${ext}`;
 
 /** The deepest nesting of lists and objects the module takes, as the CLI
  * (`shell::json_in::MAX_DEPTH`). */

@@ -141,8 +141,10 @@ export function buildPanel(container, fields, onChange, { busy = () => false, mo
     }
     input.name = f.path;
     const name = el('span', { className: 'name' }, ...labelNodes(f.label));
-    const error = el('span', { className: 'error' });
-    error.setAttribute('role', 'alert');
+    // The message beside the field, tied to its input (the page's one live region, the
+    // status line, announces it).
+    const error = el('span', { className: 'error', id: `error-${f.path.replace(/[^A-Za-z0-9_-]/g, '-')}` });
+    input.setAttribute('aria-describedby', error.id);
     // While a run plays, a live field changes it from the current state; any other restarts
     // it, and says so beside the field.
     const restart = el('span', { className: 'restart-note', textContent: 'restarts' });
@@ -198,6 +200,7 @@ export function buildPanel(container, fields, onChange, { busy = () => false, mo
     if (!r || r.row.hidden) return false;
     r.error.textContent = message;
     r.row.classList.add('invalid');
+    r.input.setAttribute('aria-invalid', 'true');
     // A message beside a folded field unfolds it.
     if (moreBox.contains(r.row)) moreBox.open = true;
     return true;
@@ -207,6 +210,7 @@ export function buildPanel(container, fields, onChange, { busy = () => false, mo
     for (const r of rows.values()) {
       r.error.textContent = '';
       r.row.classList.remove('invalid');
+      r.input.removeAttribute('aria-invalid');
     }
   }
 

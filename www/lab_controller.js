@@ -82,6 +82,7 @@ export function createLabController({ lab, engine, presets, schema, location, vi
     job: null,
     lesson: link.lesson, // the open lesson: {id, step} (step from 1), or null
     pins: [], // kept runs: [{id, n, label, preset, overrides, key, buffers, summary, snapshot, colour, dash, cache}]
+    liveChanges: [], // the live changes of the run on screen: [{path, value, t}]
   };
   let owed = 0;
   let pinCount = 0;
@@ -204,6 +205,7 @@ export function createLabController({ lab, engine, presets, schema, location, vi
     state.running = !entry.play;
     state.startedAt = clock();
     state.runs = [];
+    state.liveChanges = []; // the live changes of this run: [{path, value, t}]
     state.skipped = (msg.skipped ?? []).map((s) => ({ key: s.key, text: `${labelOf(s.key)} left out: ${s.message}` }));
     owed = 0;
     lastSim = 0;
@@ -264,6 +266,7 @@ export function createLabController({ lab, engine, presets, schema, location, vi
         state.overrides = overrides;
         writeUrl(push);
         const t = Math.max(0, ...state.runs.map((r) => r.time ?? 0));
+        state.liveChanges.push({ path, value: getPath(candidate, path), t });
         view.clearErrors();
         say(`${field.label.replace(/_/g, '')} changed at t = ${t.toFixed(3)} s, from the current state.`);
         view.config(newest().config);
@@ -373,7 +376,7 @@ export function createLabController({ lab, engine, presets, schema, location, vi
     const pin = {
       id: `pin-${pinCount}`,
       n: pinCount,
-      label: pinLabel(state.preset, state.overrides, lane),
+      label: pinLabel(state.preset, state.overrides, lane, state.liveChanges),
       preset: state.preset,
       overrides: { ...state.overrides },
       key: run.key,

@@ -73,14 +73,18 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {},
   const toolbar = el('div', { className: 'toolbar' }, presetLabel, playBtn, resetBtn,
     instantBtn, el('label', {}, 'Speed ', speedSelect), extra, files, status, progressBox);
   const description = el('p', { id: 'preset-description', className: 'description' });
-  const generalError = el('p', { className: 'general-error', id: 'config-error', role: 'alert' });
+  // The status line: the page's one live region (polite), for notices and errors alike.
+  const generalError = el('p', { className: 'general-error', id: 'config-error', role: 'status' });
   const side = el('div', { className: 'panel-col' });
   const panelHost = el('aside', { className: 'panel', id: 'params' });
-  const results = el('div', { className: 'results' });
+  const results = el('div', { className: 'results', id: 'results', tabIndex: -1 });
+  results.setAttribute('aria-label', 'charts and results');
   // The panel folds away (on a phone or in an iframe the charts come first, the panel after).
   const sideBox = el('details', { className: 'panel-details', id: 'panel-details', open: true },
     el('summary', { textContent: 'Parameters' }), side);
-  const labRoot = el('div', { className: `lab ${lab.name}` }, toolbar, description, generalError,
+  // Embedded (the site's header hidden), the lab keeps a heading of its own.
+  const embedTitle = el('h1', { className: 'embed-title', textContent: `SMC Lab: ${schema.find((s) => s.lab === lab.name)?.title ?? lab.name}` });
+  const labRoot = el('div', { className: `lab ${lab.name}` }, embedTitle, toolbar, description, generalError,
     el('div', { className: 'lab-body' }, sideBox, results));
   root.append(labRoot);
 
@@ -106,8 +110,10 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {},
     },
     error(path, message) {
       const target = fieldOfMessage(message, panel.paths) ?? path;
-      if (panel.setError(target, message)) return true;
-      return views.error?.(target, message) ?? false;
+      const shown = panel.setError(target, message) || (views.error?.(target, message) ?? false);
+      // Beside its field, and said in the status line (the one live region).
+      if (shown) generalError.textContent = `Not applied: ${message}`;
+      return shown;
     },
     clearErrors() {
       panel.clearErrors();
@@ -247,8 +253,13 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {},
   window.addEventListener('keydown', (ev) => {
     if (ev.ctrlKey || ev.metaKey || ev.altKey || ev.repeat) return;
     const t = ev.target;
-    if (t && (t.isContentEditable || ['INPUT', 'SELECT', 'TEXTAREA', 'BUTTON'].includes(t.tagName))) return;
+    // Typing goes to the field; on a button, a slider or a fold the letters still work (Space
+    // is the control's own).
+    const typing = t && (t.isContentEditable || t.tagName === 'TEXTAREA' || t.tagName === 'SELECT' || (t.tagName === 'INPUT' && t.type !== 'range' && t.type !== 'checkbox'));
+    if (typing) return;
+    const own = t && (['BUTTON', 'SUMMARY', 'A'].includes(t.tagName) || t.tagName === 'INPUT');
     const key = ev.key.toLowerCase();
+    if (key === ' ' && own) return;
     if (key === ' ') controller.play();
     else if (key === 'r') controller.reset();
     else if (key === 'i') controller.instant();
@@ -270,7 +281,7 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {},
     labs: schema.map((s) => ({ lab: s.lab, title: s.title })),
     presets: controller.presets, say: (text) => view.general(text),
     onDraw: (open) => { if (firstStep) firstStep.hidden = open || controller.state.embed; } });
-  const viewError = el('p', { className: 'view-error', id: 'view-error', role: 'alert', hidden: true });
+  const viewError = el('p', { className: 'view-error', id: 'view-error', hidden: true });
   // The kept runs: each with its style, its settings and a button that removes it.
   const pinList = el('ul', { className: 'pins', id: 'pins', hidden: true });
   pinList.setAttribute('aria-label', 'kept runs');

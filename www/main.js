@@ -19,6 +19,8 @@ function showFatal(message) {
   const el = document.getElementById('fatal');
   el.textContent = message;
   el.hidden = false;
+  // Not a live region (the status line is the page's one): the focus takes the reader there.
+  el.focus();
 }
 
 window.addEventListener('error', (ev) => showFatal(`The page stopped: ${ev.message}. Reload the page to start again.`));
@@ -56,11 +58,14 @@ async function boot() {
     window.location.replace(`?lab=${lesson.lab}&lesson=${lesson.id}&step=${wanted.step}`);
     return;
   }
-  // A lesson's link without a preset starts on its step: the step's preset and settings.
+  // A lesson's link without a preset starts on its step: the step's preset and settings, or,
+  // for a step with a question, its preset alone (the settings wait for the prediction). The
+  // link's open panels stay.
   const params = new URLSearchParams(window.location.search);
   if (lesson && !params.has('preset')) {
     const step = lesson.steps[Math.min(wanted.step, lesson.steps.length) - 1];
-    const query = formatState({ lab, preset: step.preset, embed, present: params.get('present') === '1', overrides: step.set ?? {},
+    const { panels } = readState(window.location.search);
+    const query = formatState({ lab, preset: step.preset, embed, present: params.get('present') === '1', panels, overrides: step.predict ? {} : step.set ?? {},
       lesson: { id: lesson.id, step: Math.min(wanted.step, lesson.steps.length) } });
     window.history.replaceState(null, '', query);
   }

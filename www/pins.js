@@ -31,8 +31,14 @@ export function copyBuffer(buffer) {
 }
 
 /** A pin's settings in words: the preset and each changed field, `path = value`. */
-export function pinLabel(preset, overrides, laneLabel = '') {
-  const changes = Object.entries(overrides ?? {}).map(([p, v]) => `${p} = ${typeof v === 'string' ? v : JSON.stringify(v)}`);
+export function pinLabel(preset, overrides, laneLabel = '', liveChanges = []) {
+  const shown = (v) => (typeof v === 'string' ? v : JSON.stringify(v));
+  // A field changed while the run played is labelled with each change and its time, not as
+  // if the run had had it from t = 0.
+  const changes = Object.entries(overrides ?? {}).map(([p, v]) => {
+    const live = liveChanges.filter((c) => c.path === p);
+    return live.length ? `${p} = ${live.map((c) => `${shown(c.value)} from t = ${c.t.toFixed(3)} s`).join(', then ')}` : `${p} = ${shown(v)}`;
+  });
   return [preset, laneLabel, ...changes].filter(Boolean).join(' · ');
 }
 

@@ -30,6 +30,9 @@ test('a lesson step: its goal unmet at the start, met by the allowed change, ref
   const { page, errors } = await open(run.browser, `${run.url}?lab=vss&lesson=vss-gao-band&step=1`);
   assert.equal(await page.isVisible('#lesson-panel'), true);
   assert.equal(await page.inputValue('#lesson'), 'vss-gao-band');
+  // The question first: the goal waits for the prediction and the step's run.
+  assert.equal(await page.getAttribute('#lesson-panel', 'data-goal'), 'pending');
+  await predict(page);
   await goal(page, 'unmet');
   assert.match(await page.textContent('#goal-status'), /^Not yet: the measured band half-width is 0\.007567, it must be below 5\.000e-4\.$/);
   // What to look for shows once the step has run.
@@ -46,6 +49,7 @@ test('a lesson step: its goal unmet at the start, met by the allowed change, ref
 
 test('steps ride in the link and the history; the picker opens and closes lessons, and another lab\'s', async () => {
   const { page, errors } = await open(run.browser, `${run.url}?lab=vss&lesson=vss-equivalent-control`);
+  await predict(page);
   await goal(page, 'unmet');
   await page.click('#lesson-next');
   await page.waitForFunction(() => new URL(location.href).searchParams.get('step') === '2');
@@ -78,6 +82,7 @@ test('steps ride in the link and the history; the picker opens and closes lesson
   await page.waitForURL(/lab=abs/);
   await page.waitForSelector('#lesson-panel:not([hidden])');
   assert.equal(param(page, 'lesson'), 'abs-why-abs');
+  await predict(page);
   await goal(page, 'unmet');
   assert.deepEqual(errors, []);
   await page.close();
@@ -86,6 +91,7 @@ test('steps ride in the link and the history; the picker opens and closes lesson
 test('in every lab a lesson\'s solution reaches its goal on the page', async () => {
   for (const [lab, id, step] of [['tracking', 'tracking-limited', 1], ['abs', 'abs-target-slip', 1], ['vss', 'vss-sampled-sign', 1]]) {
     const { page, errors } = await open(run.browser, `${run.url}?lab=${lab}&lesson=${id}&step=${step}`);
+    await predict(page);
     await goal(page, 'unmet');
     await page.click('.lesson-solution summary');
     await page.click('#lesson-solution');

@@ -39,6 +39,9 @@ test('the first step opens a lesson whose question waits for a committed predict
   assert.equal(await page.evaluate((r) => window.smclab.controller.state.runs[0] === r || window.smclab.controller.state.runs[0]?.summary?.steps === r?.summary?.steps, runsBefore), true);
   assert.equal(await page.isVisible('#lesson-run'), false);
   assert.equal(await page.getAttribute('#lesson-panel', 'data-goal'), 'pending');
+  // What to look for would give the answer away: it waits for the run too.
+  await page.waitForTimeout(300);
+  assert.equal(await page.isVisible('#lesson-look'), false);
   await page.fill('#lesson-guess', 'x still follows x_d, a little worse.');
   assert.equal(await page.isDisabled('#lesson-commit'), false);
   await page.click('#lesson-commit');

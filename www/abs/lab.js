@@ -68,7 +68,7 @@ export const absLab = {
     const summaryTable = el('table', { id: 'summary', className: 'summary lanes-summary' });
     const sweepBtn = el('button', { id: 'sweep', type: 'button', textContent: 'Sweep delay 0–50 ms' });
     const sweepHost = el('section', { className: 'charts sweep', id: 'sweep-chart' });
-    results.append(roadHost, el('section', { className: 'summary-box' }, el('h2', { textContent: 'Stopping distances' }), summaryTable),
+    results.append(roadHost, el('section', { className: 'summary-box', tabIndex: 0, ariaLabel: 'summary' }, el('h2', { textContent: 'Stopping distances' }), summaryTable),
       chartHost, el('div', { className: 'toolbar' }, sweepBtn), sweepHost);
     const roadView = makeRoadView(roadHost);
     let charts = null;
@@ -83,7 +83,13 @@ export const absLab = {
       const rows = c.fuzzy_table.map((row, i) => el('tr', {}, el('th', { textContent: FUZZY_LABELS[i] }),
         ...row.map((v) => {
           const td = el('td', { textContent: v.toFixed(1) });
-          td.style.background = v > 0 ? `rgba(31,95,168,${0.15 + 0.5 * v})` : v < 0 ? `rgba(180,35,24,${0.15 - 0.5 * v})` : '#fff';
+          // An opaque tint of blue (applies) or red (releases) over white, under dark text in
+          // either theme: 4.5:1 and more at every value.
+          const a = 0.15 + 0.5 * Math.abs(v);
+          const [r, g, b] = v > 0 ? [31, 95, 168] : [180, 35, 24];
+          const mix = (c) => Math.round(255 + (c - 255) * (v === 0 ? 0 : a));
+          td.style.background = `rgb(${mix(r)}, ${mix(g)}, ${mix(b)})`;
+          td.style.color = '#111';
           return td;
         })));
       ruleBox.replaceChildren(el('summary', { textContent: 'Fuzzy rule table (Ṗ / Ṗmax)' }),
@@ -180,6 +186,9 @@ export const absLab = {
         return row;
       });
       summaryTable.replaceChildren(head, ...rows);
+      // The key metric in the charts' text alternatives and the μ-slip figure's description.
+      const note = `Stopping distances: ${runs.map((r) => `${label[r.key] ?? r.key} ${r.summary.stopping_distance_m === null ? (r.finished ? 'no stop' : 'not yet stopped') : `${fmt(r.summary.stopping_distance_m)} m`}`).join(', ')}.`;
+      for (const c of charts?.all ?? []) c.setNote?.(note);
     }
 
     const sweeper = makeSweepRunner(engine, sweepBtn, 'Sweep delay 0–50 ms');

@@ -11,6 +11,8 @@ export function makeMuSlipView(host) {
   title.textContent = 'μ–slip curve of the current surface, operating point and trail (dashed blue: the fitted curve)';
   const canvas = document.createElement('canvas');
   canvas.id = 'mu-slip';
+  canvas.setAttribute('role', 'img');
+  canvas.setAttribute('aria-label', 'μ–slip curve: no surface yet');
   box.append(title, canvas);
   host.append(box);
 
@@ -74,6 +76,16 @@ export function makeMuSlipView(host) {
       g.fillStyle = '#d62728';
       g.beginPath(); g.arc(X(last[0]), Y(last[1]), 5, 0, 2 * Math.PI); g.fill();
     }
+    canvas.setAttribute('aria-label', describeMuSlip(segment, last, fitted));
   }
   return { canvas, draw };
+}
+
+/** The μ-slip figure in words: the curve's peak, the operating point and the fitted optimum. */
+export function describeMuSlip(segment, last, fitted) {
+  const p = (v) => Number(v).toFixed(3);
+  const peak = Math.max(...segment.mu);
+  return `μ–slip curve of the current surface: μ rises to its peak ${p(peak)} at slip ${p(segment.peak_slip)} and falls to ${p(segment.mu[segment.mu.length - 1])} at slip ${p(segment.slip[segment.slip.length - 1])}.`
+    + (last ? ` The operating point is at slip ${p(last[0])}, μ ${p(last[1])}.` : '')
+    + (fitted ? ` The fitted curve's optimum slip is ${p(fitted.optimum_slip)}.` : '');
 }

@@ -155,7 +155,6 @@ export function mountLessonPanel({ results, toolbar, after, controller, engine, 
   }
 
   const status = el('p', { className: 'goal-status', id: 'goal-status' });
-  status.setAttribute('aria-live', 'polite');
 
   function draw() {
     const c = current();
@@ -207,7 +206,7 @@ export function mountLessonPanel({ results, toolbar, after, controller, engine, 
     if (step.look) parts.push(look);
     if (step.goal) {
       parts.push(el('div', { className: 'lesson-goal' }, el('p', {}, el('strong', { textContent: 'Goal. ' }), step.goal.text), status));
-      status.textContent = 'The goal is checked when the run ends.';
+      status.textContent = committed(lesson, n) ? 'The goal is checked when the run ends.' : 'The goal is checked once you have predicted and the step has run.';
       panel.dataset.goal = 'pending';
       if (Object.keys(step.solution ?? {}).length) {
         const apply = el('button', { type: 'button', id: 'lesson-solution', textContent: 'Apply this solution' });
@@ -242,6 +241,9 @@ export function mountLessonPanel({ results, toolbar, after, controller, engine, 
     if (!c) return;
     const run = state.runs[0];
     if (!run || !run.finished || state.pending.length || run === checked) return;
+    // A step with a question shows what to look for, and is judged, once the prediction is
+    // in and the step has run.
+    if (!committed(c.lesson, c.n)) return;
     checked = run;
     if (!seen) {
       seen = true;
@@ -269,6 +271,8 @@ export function mountLessonPanel({ results, toolbar, after, controller, engine, 
       status.classList.toggle('met', report.met);
       panel.dataset.goal = report.met ? 'met' : 'unmet';
       e.goal = { text: step.goal.text, met: report.met, report: goalText(report) };
+      // Said in the status line, the page's one live region.
+      say(`Lesson goal: ${status.textContent}`);
     }, (e) => {
       status.textContent = `The goal could not be checked: ${e.message}`;
       panel.dataset.goal = 'pending';

@@ -19,6 +19,11 @@ export function fieldPaths(content) {
   return [...new Set(content.equations.flatMap((e) => [...e.tex.matchAll(/\\F\{(?:[^{}]|\{[^{}]*\})*\}\{([^}]+)\}/g)].map((m) => m[1])))];
 }
 
+/** An equation's TeX as a screen reader's label: the field ties and the tag dropped. */
+export function readableTex(tex) {
+  return tex.replace(/\\F\{((?:[^{}]|\{[^{}]*\})*)\}\{[^}]+\}/g, '$1').replace(/\\tag\{[^}]*\}/g, '').replace(/\s+/g, ' ').trim();
+}
+
 /** The equation's TeX with its number as a tag (`25), (27` shows "(25), (27)"). */
 const withTag = (e) => (e.tag ? `${e.tex} \\tag{${e.tag.replaceAll('–', '--')}}` : e.tex);
 
@@ -44,6 +49,24 @@ export function mountTheoryPanel(host, { content, panelHost, sideBox, open = fal
     });
     const hint = el('p', { className: 'theory-hint', textContent: 'Hover a highlighted symbol to find its field in the parameter panel (click to go there); hover a field to find its symbols.' });
     body.replaceChildren(el('p', { className: 'theory-intro', textContent: content.intro }), hint, ...items);
+    // The rendering is what a screen reader meets (a group named by the equation's TeX, its
+    // text read as drawn), not KaTeX's MathML copy, which is hidden instead: so the tied
+    // symbols within it are neither hidden nor read twice, and each is a link to its field
+    // with a focus ring. A wide equation scrolls, by keyboard too.
+    for (const m of body.querySelectorAll('.katex')) {
+      const html = m.querySelector('.katex-html');
+      const mathml = m.querySelector('.katex-mathml');
+      const tex = m.querySelector('annotation')?.textContent ?? '';
+      if (!html) continue;
+      html.removeAttribute('aria-hidden');
+      html.setAttribute('role', 'group');
+      html.setAttribute('aria-label', `equation: ${readableTex(tex)}`);
+      mathml?.setAttribute('aria-hidden', 'true');
+    }
+    for (const box of body.querySelectorAll('.theory-math')) {
+      box.tabIndex = 0;
+      box.setAttribute('aria-label', 'equation (scrolls sideways when wide)');
+    }
     for (const s of body.querySelectorAll('[data-field]')) {
       s.tabIndex = 0;
       s.setAttribute('role', 'link');

@@ -82,7 +82,7 @@ export const trackingLab = {
     const summaryTable = el('table', { id: 'summary', className: 'summary' });
     const sweepBtn = el('button', { id: 'sweep', type: 'button' });
     const sweepHost = el('section', { className: 'charts sweep', id: 'sweep-chart' });
-    results.append(chartHost, el('section', { className: 'summary-box' }, el('h2', { textContent: 'Summary' }), summaryTable),
+    results.append(chartHost, el('section', { className: 'summary-box', tabIndex: 0, ariaLabel: 'summary' }, el('h2', { textContent: 'Summary' }), summaryTable),
       el('div', { className: 'toolbar' }, sweepBtn), sweepHost);
 
     // The epsilons' trade-off (33)/(50): every eps_i scaled together, the error against the gain.
@@ -192,6 +192,10 @@ export const trackingLab = {
         return row;
       }));
       summaryTable.classList.toggle('diverged', ['diverged', 'step_past_stability_limit'].includes(runs[0].summary.outcome?.status));
+      // The charts' text alternatives end on the run's key metric.
+      const s = runs[0].summary;
+      const ended = s.outcome?.status && s.outcome.status !== 'completed' && s.outcome.status !== 'running' ? ` The run ${s.outcome.status.replace(/_/g, ' ')} at t = ${fmt(s.outcome.at_s)} s.` : '';
+      for (const c of charts?.all ?? []) c.setNote?.(`Key metric: max |e| ${fmt(s.max_abs_e)} rad, rms e ${fmt(s.rms_e)} rad.${ended}`);
     }
 
     return {

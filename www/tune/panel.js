@@ -34,12 +34,12 @@ export function mountTunePanel(host, { controller, engine, specs, fields }) {
   // At most one worker a core: more would only share the cores and cost each a wasm module.
   const cores = poolSize();
   const workersInput = el('input', { id: 'tune-workers', type: 'number', min: 1, max: cores, step: 1, value: String(cores) });
-  const workersNote = el('span', { id: 'tune-workers-note', className: 'hint', role: 'status' });
+  const workersNote = el('span', { id: 'tune-workers-note', className: 'hint' });
   const startBtn = el('button', { id: 'tune-start', type: 'button', textContent: 'Start tuning' });
   const applyBtn = el('button', { id: 'tune-apply', type: 'button', textContent: 'Apply the best', disabled: true });
   const bar = el('progress', { id: 'tune-progress', max: 1, value: 0 });
   const status = el('p', { id: 'tune-status', className: 'tune-status', textContent: 'Not started.' });
-  const error = el('p', { id: 'tune-error', className: 'general-error', role: 'alert' });
+  const error = el('p', { id: 'tune-error', className: 'general-error' });
   const formHost = el('div', { className: 'tune-form' });
   const chartHost = el('div', { className: 'tune-chart' });
   const best = el('table', { id: 'tune-best', className: 'summary' });

@@ -43,8 +43,8 @@ export function specForm(host, spec, fields) {
       pathSelect.append(el('option', { value: f.path, textContent: `${f.label}${f.unit ? ` [${f.unit}]` : ''} · ${f.path}` }));
     }
     pathSelect.value = g.path;
-    const row = { g, pathSelect, min: entry('', g.min, { size: 7 }), max: entry('', g.max, { size: 7 }), log: el('input', { type: 'checkbox', checked: !!g.log }) };
     const remove = el('button', { type: 'button', textContent: '✕', title: 'remove this gene', className: 'icon' });
+    const row = { g, pathSelect, min: entry('', g.min, { size: 7 }), max: entry('', g.max, { size: 7 }), log: el('input', { type: 'checkbox', checked: !!g.log }), remove };
     const tr = el('tr', {}, el('td', {}, pathSelect), el('td', {}, row.min), el('td', {}, row.max), el('td', {}, row.log), el('td', {}, remove));
     row.tr = tr;
     remove.addEventListener('click', () => {
@@ -62,6 +62,12 @@ export function specForm(host, spec, fields) {
       r.pathSelect.dataset.spec = `genes.${i}.path`;
       r.min.dataset.spec = `genes.${i}.min`;
       r.max.dataset.spec = `genes.${i}.max`;
+      // Each entry of the table named for a screen reader: the gene and the column.
+      r.pathSelect.setAttribute('aria-label', `gene ${i + 1}: field`);
+      r.min.setAttribute('aria-label', `gene ${i + 1}: least value`);
+      r.max.setAttribute('aria-label', `gene ${i + 1}: largest value`);
+      r.log.setAttribute('aria-label', `gene ${i + 1}: on a log scale`);
+      r.remove.setAttribute('aria-label', `remove gene ${i + 1}`);
     });
   }
 
@@ -106,8 +112,10 @@ export function specForm(host, spec, fields) {
 
   host.replaceChildren(
     el('fieldset', {}, el('legend', { textContent: 'Genes' }),
-      el('table', { className: 'tune-genes', id: 'tune-genes' },
-        el('thead', {}, el('tr', {}, ...['field', 'min', 'max', 'log', ''].map((t) => el('th', { textContent: t })))), genesBody),
+      // The table scrolls inside its box on a narrow screen (by keyboard too).
+      el('div', { className: 'tune-genes-scroll', tabIndex: 0, ariaLabel: 'genes (scrolls sideways when narrow)' },
+        el('table', { className: 'tune-genes', id: 'tune-genes' },
+          el('thead', {}, el('tr', {}, ...['field', 'min', 'max', 'log'].map((t) => el('th', { textContent: t })), el('th', {}, el('span', { className: 'sr-only', textContent: 'remove' })))), genesBody)),
       addBtn),
     costBox, setBox, settingsBox);
 
@@ -164,7 +172,7 @@ export function specForm(host, spec, fields) {
       near.classList.add('invalid');
       near.title = message;
       near.closest('fieldset')?.querySelector('.tune-error')?.remove();
-      near.closest('fieldset')?.append(el('p', { className: 'tune-error', role: 'alert', textContent: message }));
+      near.closest('fieldset')?.append(el('p', { className: 'tune-error', textContent: message }));
       return true;
     },
     clearErrors() {

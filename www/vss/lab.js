@@ -43,7 +43,7 @@ export const vssLab = {
     const planeHost = el('section', { className: 'charts plane-host' });
     const chartHost = el('section', { className: 'charts', id: 'charts' });
     const summaryTable = el('table', { id: 'summary', className: 'summary lanes-summary' });
-    results.append(planeHost, el('section', { className: 'summary-box' }, el('h2', { textContent: 'Summary' }), summaryTable), chartHost);
+    results.append(planeHost, el('section', { className: 'summary-box', tabIndex: 0, ariaLabel: 'summary' }, el('h2', { textContent: 'Summary' }), summaryTable), chartHost);
     let pair = [0, 1];
     let charts = null;
     let built = '';
@@ -122,6 +122,9 @@ export const vssLab = {
       }
       const cont = continuousRow(runs[0].summary, cols.length);
       summaryTable.replaceChildren(head, ...rows, ...(cont ? [cont] : []));
+      const s = runs[0].summary;
+      const note = `Key metric (${label[runs[0].key] ?? runs[0].key}): the band half-width ${fmt(s.band_halfwidth_measured)} measured, ${fmt(s.band_halfwidth_predicted)} by Gao; reached at k = ${fmt(s.reaching_step)}.`;
+      for (const c of charts?.all ?? []) c.setNote?.(note);
     }
 
     function draw(state) {

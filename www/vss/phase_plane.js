@@ -12,6 +12,9 @@ export function makePhasePlane(host, onPick) {
   const canvas = document.createElement('canvas');
   canvas.id = 'phase-plane';
   canvas.title = 'click to set the initial state';
+  // What the plane shows, in words (rewritten with each drawing).
+  canvas.setAttribute('role', 'img');
+  canvas.setAttribute('aria-label', 'Phase plane: no trajectories yet');
   box.append(caption, canvas);
   host.append(box);
   let view = null; // {toData(px, py)}
@@ -111,9 +114,26 @@ export function makePhasePlane(host, onPick) {
       g.fillStyle = colour('fg');
       g.fillText(run.label, x + 15, y + 9);
     });
+    canvas.setAttribute('aria-label', describePlane(caption.textContent, runs, surfaceRows, pair));
     // For tests: where the plot ends and the legend starts, css px.
     canvas.dataset.plotBottom = String(b);
     canvas.dataset.legendTop = String(legendTop);
   }
   return { canvas, draw };
+}
+
+/** The phase plane in words: each trajectory's start, end and number of points, and the
+ * switching line. */
+export function describePlane(caption, runs, surfaceRows, [i, j]) {
+  const p = (v) => Number(v).toPrecision(3);
+  const finite = (r) => Array.from(r.xs, (x, k) => [x, r.ys[k]]).filter(([x, y]) => Number.isFinite(x) && Number.isFinite(y));
+  const parts = runs.map((r) => {
+    const pts = finite(r);
+    if (!pts.length) return `${r.label}: no points`;
+    const [a, b] = [pts[0], pts[pts.length - 1]];
+    return `${r.label}${r.faded ? ' (kept)' : ''}: ${pts.length} points from (${p(a[0])}, ${p(a[1])}) to (${p(b[0])}, ${p(b[1])})`;
+  });
+  const lines = surfaceRows.filter((row) => Math.abs(row[i]) > 1e-12 || Math.abs(row[j]) > 1e-12)
+    .map((row) => `${p(row[i])} x${i + 1} + ${p(row[j])} x${j + 1} = 0`);
+  return `${caption}. ${parts.join('; ')}.${lines.length ? ` Switching line${lines.length > 1 ? 's' : ''}: ${lines.join(', ')}.` : ''}`;
 }
