@@ -268,6 +268,13 @@ fn schema_lists_every_lab_or_one() {
         .find(|f| f["path"] == "controller.q")
         .unwrap();
     assert_eq!(q["used_when"][0][0]["one_of"][0], "gao");
+    // Issue 28: the slider, the key knob and the first step reach the CLI's schema too.
+    assert_eq!(
+        q["slider"],
+        serde_json::json!({"min": 0.1, "max": 100.0, "log": true})
+    );
+    assert_eq!(q["key"], true);
+    assert_eq!(vss["first_step"]["lesson"], "vss-equivalent-control");
     assert_eq!(smclab(&["schema", "nope"]).status.code(), Some(2));
     let out = smclab(&["presets", "--lab", "vss", "--json"]);
     let list: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();

@@ -222,7 +222,8 @@ export function buildPanel(container, fields, onChange, { busy = () => false, mo
         slider.box.hidden = row.hidden;
         slider.show(getPath(config, field.path));
       }
-      if (row.classList.contains('invalid') || document.activeElement === input) continue;
+      // A box being typed in, or whose slider is being dragged, keeps what it shows.
+      if (row.classList.contains('invalid') || document.activeElement === input || slider?.holding()) continue;
       input.value = shown(field, getPath(config, field.path));
     }
     for (const fs of [...groups.values(), ...keyGroups.values(), keyBox]) fs.hidden = [...fs.querySelectorAll('.field')].every((r) => r.hidden);
@@ -304,11 +305,13 @@ function rangeControl(f, input, onChange, busy) {
       if (!scheduled) flush();
     }
   });
+  const holding = () => dragging && document.activeElement === range;
   return {
     box,
+    holding,
     /** Shows `value` (from the configuration) unless a drag holds the control. */
     show(value) {
-      if (dragging && document.activeElement === range) return;
+      if (holding()) return;
       if (value === null || value === undefined) range.value = String(SLIDER_STEPS);
       else range.value = String(sliderPosition(f.slider, value).position);
       describe(value);
