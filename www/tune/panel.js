@@ -10,6 +10,13 @@ import { poolSize } from '../engine/tune_client.js';
 import { specForm } from './spec_form.js';
 import { fmt } from '../format.js';
 
+/** Says `text` in the page's status line, its one live region (the Tune panel's own error line
+ * is not one). */
+const announce = (text) => {
+  const line = document.getElementById('config-error');
+  if (line) line.textContent = text;
+};
+
 /** A cost or a gene: a non-finite one (a run that diverged) as a dash. */
 const num = (v) => (Number.isFinite(v) ? fmt(v) : '—');
 /** How often the progress bar and the status line are redrawn, ms. */
@@ -104,6 +111,7 @@ export function mountTunePanel(host, { controller, engine, specs, fields }) {
     const spec = form.spec();
     if (spec.error) {
       form.setError(spec.field, spec.error) || (error.textContent = spec.error);
+      announce(`Tuning not started: ${spec.error}`);
       return;
     }
     if (baseSelect.value === 'screen') spec.base = controller.state.config;
@@ -149,6 +157,7 @@ export function mountTunePanel(host, { controller, engine, specs, fields }) {
       workers,
       rejected: ({ message, field }) => {
         if (!form.setError(field, message)) error.textContent = message;
+        announce(`Tuning not started: ${message}`);
         finish('rejected', 'The spec was not valid.');
       },
       progress: ({ evaluations, total, perSecond }) => {
