@@ -324,22 +324,20 @@ fn schema_and_summary_facts_come_from_rust() {
     assert_eq!(labs, ["tracking", "abs", "vss"]);
     let abs: serde_json::Value =
         serde_wasm_bindgen::from_value(schema("abs".into()).unwrap()).unwrap();
-    let kind = abs["fields"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .find(|f| f["path"] == "controller.kind")
-        .unwrap();
+    let field = |path: &str| {
+        abs["fields"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|f| f["path"] == path)
+            .unwrap()
+            .clone()
+    };
+    let kind = field("controller.kind");
     assert_eq!(kind["options"].as_array().unwrap().len(), 7);
     // Issue 28: the key knobs, the sliders and the first step come from Rust too.
     assert_eq!(kind["key"], true);
-    let v0 = abs["fields"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .find(|f| f["path"] == "v0_kmh")
-        .unwrap();
-    assert_eq!(v0["slider"]["max"], 250.0);
+    assert_eq!(field("v0_kmh")["slider"]["max"], 250.0);
     assert_eq!(abs["first_step"]["lesson"], "abs-why-abs");
     assert!(schema("nope".into()).is_err());
     // Issue 25, item 6: an argument of the wrong type is a named error, never a trap.

@@ -277,10 +277,12 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {},
   window.addEventListener('resize', () => { dirty = true; });
 
   let firstStep = null; // the first step above the charts, below
+  // It gives way to an open lesson (the lesson panel says when it draws) and to embed mode.
+  const showFirstStep = () => { if (firstStep) firstStep.hidden = !lessonPanel.el.hidden || controller.state.embed; };
   const lessonPanel = mountLessonPanel({ results, toolbar, after: presetLabel, controller, engine, lessons, lab: lab.name,
     labs: schema.map((s) => ({ lab: s.lab, title: s.title })),
     presets: controller.presets, say: (text) => view.general(text),
-    onDraw: (open) => { if (firstStep) firstStep.hidden = open || controller.state.embed; } });
+    onDraw: () => showFirstStep() });
   const viewError = el('p', { className: 'view-error', id: 'view-error', hidden: true });
   // The kept runs: each with its style, its settings and a button that removes it.
   const pinList = el('ul', { className: 'pins', id: 'pins', hidden: true });
@@ -294,9 +296,10 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {},
   const first = schema.find((s) => s.lab === lab.name).first_step;
   const startBtn = el('button', { type: 'button', id: 'first-step-start', className: 'first-step-start', textContent: first.action });
   startBtn.addEventListener('click', () => lessonPanel.start(first.lesson));
-  firstStep = el('section', { id: 'first-step', className: 'first-step', hidden: !lessonPanel.el.hidden || controller.state.embed },
+  firstStep = el('section', { id: 'first-step', className: 'first-step' },
     el('p', { className: 'first-step-intro', textContent: first.intro }), startBtn);
   firstStep.setAttribute('aria-label', 'where to begin');
+  showFirstStep();
   results.prepend(firstStep, viewError, lessonPanel.el, theoryHost, pinList);
   function renderPins(pins) {
     pinList.hidden = pins.length === 0;
@@ -341,7 +344,6 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {},
       render(viewState);
       const s = controller.state;
       lessonPanel.update(s);
-      firstStep.hidden = !!s.lesson || s.embed || !lessonPanel.el.hidden;
       // Playing slower than asked (after a second to settle) is said plainly.
       playedFrames = s.playing ? playedFrames + 1 : 0;
       const behind = s.playing && playedFrames > 60 && s.effective < 0.8 * s.speed;
