@@ -42,6 +42,9 @@ pub mod abs;
 pub mod tracking;
 pub mod vss;
 
+// The test bed, above the labs: it uses their surfaces and brakes, and will carry their controllers.
+pub mod vehicle;
+
 pub mod shell;
 
 pub mod lesson;

@@ -30,6 +30,8 @@ pub enum Outcome {
         at_s: f64,
         /// The method (`rk4`).
         method: String,
+        /// The stiff mode (`sigma` in the tracking lab, `wheel spin` in the vehicle lab).
+        mode: String,
         /// `|lambda| dt` the step reached, `lambda` the stiff mode's rate.
         lambda_dt: f64,
         /// The method's limit on the negative real axis (2.785 for RK4).

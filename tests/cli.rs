@@ -22,8 +22,9 @@ fn presets_one_line_each() {
     // The three first, the tracking lab's 15 further presets; 7 surfaces x 7 controllers x 2
     // vehicle forms, 7 surfaces x 2 laws with the predictor, one named for its realistic
     // sensors and one with ideal ones, the split road twice, MathWorks twice, six laws under
-    // a 10 % model mismatch; 3 VSS plants x 4 laws and the two-input plant with 2.
-    assert_eq!(names.len(), 3 + 15 + 98 + 14 + 2 + 4 + 6 + 12 + 2);
+    // a 10 % model mismatch; 3 VSS plants x 4 laws and the two-input plant with 2; the vehicle
+    // test bed's 8 manoeuvres.
+    assert_eq!(names.len(), 3 + 15 + 98 + 14 + 2 + 4 + 6 + 12 + 2 + 8);
     for n in [
         "vss-dc-motor-gao",
         "abs-dry-smc",
@@ -258,7 +259,10 @@ fn schema_lists_every_lab_or_one() {
     let out = smclab(&["schema"]);
     assert!(out.status.success());
     let all: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert_eq!(all.as_array().unwrap().len(), 3);
+    assert_eq!(all.as_array().unwrap().len(), 4);
+    let out = smclab(&["schema", "vehicle"]);
+    let vehicle: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(vehicle["lab"], "vehicle");
     let out = smclab(&["schema", "vss"]);
     let vss: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let q = vss["fields"]

@@ -445,13 +445,19 @@ fn run_config(
         smclab::outcome::Outcome::StepPastStabilityLimit {
             at_s,
             method,
+            mode,
             lambda_dt,
             limit,
             dt_max,
         } => {
+            let fix = if mode == "sigma" {
+                "take a smaller dt or the error-controlled integrator"
+            } else {
+                "take a smaller dt"
+            };
             let _ = writeln!(
                 std::io::stderr(),
-                "smclab: the run stopped at t = {at_s} s: the step is past {method}'s stability limit on the sigma mode (|lambda| dt = {lambda_dt:.4} > {limit:.4}, which needs dt <= {dt_max:.3e} s at that instant); take a smaller dt or the error-controlled integrator"
+                "smclab: the run stopped at t = {at_s} s: the step is past {method}'s stability limit on the {mode} mode (|lambda| dt = {lambda_dt:.4} > {limit:.4}, which needs dt <= {dt_max:.3e} s at that instant); {fix}"
             );
         }
         _ => {}

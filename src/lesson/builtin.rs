@@ -4,7 +4,7 @@
 use super::Lesson;
 
 /// Each built-in lesson's id and file text, in the order the picker lists them.
-pub const FILES: [(&str, &str); 16] = [
+pub const FILES: [(&str, &str); 19] = [
     (
         "tracking-epsilons",
         include_str!("../../lessons/tracking-epsilons.json"),
@@ -65,6 +65,18 @@ pub const FILES: [(&str, &str); 16] = [
     (
         "vss-sampled-sign",
         include_str!("../../lessons/vss-sampled-sign.json"),
+    ),
+    (
+        "vehicle-understeer",
+        include_str!("../../lessons/vehicle-understeer.json"),
+    ),
+    (
+        "vehicle-split-mu",
+        include_str!("../../lessons/vehicle-split-mu.json"),
+    ),
+    (
+        "vehicle-sine-with-dwell",
+        include_str!("../../lessons/vehicle-sine-with-dwell.json"),
     ),
 ];
 

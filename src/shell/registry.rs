@@ -99,6 +99,8 @@ labs! {
     Abs => crate::abs::AbsLab,
     /// Discrete VSS lab (report section 2).
     Vss => crate::vss::VssLab,
+    /// The vehicle test bed (the report's ground vehicle).
+    Vehicle => crate::vehicle::VehicleLab,
 }
 
 #[cfg(test)]

@@ -117,6 +117,7 @@ impl TrackingSim {
             }) => Outcome::StepPastStabilityLimit {
                 at_s: *at_s,
                 method: "rk4".to_string(),
+                mode: "sigma".to_string(),
                 lambda_dt: p.lambda_dt,
                 limit: super::RK4_REAL_LIMIT,
                 dt_max: p.dt_max,

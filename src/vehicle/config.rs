@@ -1,0 +1,206 @@
+//! Configuration of a vehicle run: one JSON document, every field validated into the model.
+
+use serde::{Deserialize, Serialize};
+
+use super::body::Body;
+use super::car::CarParams;
+use super::driver::{DriverConfig, ManoeuvreConfig, ManoeuvreKind, Path};
+use super::iso3888::LaneLayout;
+use super::road::{FrictionMap, RoadConfig};
+use crate::abs::brake::BrakeParams;
+use crate::error::{check, ConfigError};
+
+/// A whole run of the vehicle lab.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VehicleConfig {
+    /// Integration step (classical RK4), s.
+    pub dt: f64,
+    /// A trace row every this many steps.
+    pub record_every: usize,
+    /// A braking run ends when the car's speed falls below this, m/s.
+    pub v_stop: f64,
+    /// The car.
+    #[serde(default)]
+    pub car: CarParams,
+    /// The road's friction map.
+    #[serde(default)]
+    pub road: RoadConfig,
+    /// Road grade, rad (uphill along x positive).
+    #[serde(default)]
+    pub grade: f64,
+    /// The manoeuvre.
+    #[serde(default)]
+    pub manoeuvre: ManoeuvreConfig,
+    /// The path-following driver.
+    #[serde(default)]
+    pub driver: DriverConfig,
+}
+
+impl Default for VehicleConfig {
+    fn default() -> Self {
+        Self {
+            dt: 2e-3,
+            record_every: 2,
+            v_stop: 1.0,
+            car: CarParams::default(),
+            road: RoadConfig::default(),
+            grade: 0.0,
+            manoeuvre: ManoeuvreConfig::default(),
+            driver: DriverConfig::default(),
+        }
+    }
+}
+
+/// A validated configuration: everything a run needs.
+#[derive(Clone, Debug)]
+pub struct VehicleModel {
+    /// The body, its road and its brakes.
+    pub body: Body,
+    /// The step, s.
+    pub dt: f64,
+    /// Steps of the longest run.
+    pub steps: u64,
+    /// A trace row every this many steps.
+    pub record_every: usize,
+    /// Brake transport delay in steps.
+    pub delay_steps: usize,
+    /// Braking ends below this speed, m/s.
+    pub v_stop: f64,
+    /// The manoeuvre.
+    pub manoeuvre: ManoeuvreConfig,
+    /// The path-following driver.
+    pub driver: DriverConfig,
+    /// The intended path.
+    pub path: Path,
+    /// The ISO 3888-2 lanes, for a lane change.
+    pub lanes: Option<LaneLayout>,
+    /// The sine with dwell: `A`, deg (given or measured), the shown amplitude and the series.
+    pub swd: Option<SwdPlan>,
+    /// The map, as the configuration gave it (for the page).
+    pub road_map: FrictionMap,
+}
+
+/// The sine with dwell's runs.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SwdPlan {
+    /// `A`, deg.
+    pub a_deg: f64,
+    /// Whether `A` was measured on this car (else given).
+    pub a_measured: bool,
+    /// The shown run's amplitude, deg.
+    pub shown_deg: f64,
+    /// The series' runs `(amplitude, left first)`, without the shown one; empty when the
+    /// series is off.
+    pub others: Vec<(f64, bool)>,
+}
+
+impl VehicleConfig {
+    /// Validates the configuration into the model, or the first error, naming its field.
+    pub fn build(&self) -> Result<VehicleModel, ConfigError> {
+        check::within("dt", self.dt, 1e-5, 5e-3)?;
+        if self.record_every == 0 || self.record_every > 1_000_000 {
+            return Err(ConfigError::new(
+                "record_every",
+                format!("must be in [1, 1000000], got {}", self.record_every),
+            ));
+        }
+        check::within("v_stop", self.v_stop, 0.1, 20.0)?;
+        check::within("grade", self.grade, -0.5, 0.5)?;
+        self.car.validate()?;
+        self.manoeuvre.validate()?;
+        check::within("driver.preview_s", self.driver.preview_s, 0.05, 5.0)?;
+        check::within("driver.lag_s", self.driver.lag_s, 0.0, 2.0)?;
+        check::within("driver.rate_deg_s", self.driver.rate_deg_s, 1.0, 5000.0)?;
+        let road = self.road.build()?;
+        let body = Body {
+            car: self.car.clone(),
+            road: road.clone(),
+            grade: self.grade,
+            brake: BrakeParams {
+                lag: self.car.brake_lag,
+                p_max: self.car.brake_p_max,
+                rate_limit: None,
+            },
+            brake_gain: self.car.brake_gain(),
+            wheels: self.car.wheel_positions(),
+            hold_gains: [4.0, 4.0],
+        };
+        let duration = self.manoeuvre.duration();
+        let steps = (duration / self.dt).ceil();
+        check::step_count("dt", steps, "the manoeuvre's length over dt", "")?;
+        crate::error::check::trace_memory(
+            "record_every",
+            steps / self.record_every as f64,
+            super::trace::COLUMNS.len(),
+        )?;
+        let m = &self.manoeuvre;
+        let (path, lanes) = match m.kind {
+            ManoeuvreKind::LaneChange => {
+                let l = LaneLayout::for_width(self.car.width, 0.0);
+                (Path::Lanes(l.clone()), Some(l))
+            }
+            ManoeuvreKind::SplitMuBrake => (Path::Straight, None),
+            _ => (Path::None, None),
+        };
+        let swd = if m.kind == ManoeuvreKind::SineWithDwell {
+            let (a, measured) = match m.a_deg {
+                Some(a) => (a, false),
+                None => (super::series::measure_a(self, m.speed_kmh)?, true),
+            };
+            let amps = super::fmvss::amplitudes(a);
+            let shown = m.amplitude_deg.unwrap_or(*amps.last().unwrap_or(&a));
+            check::within("manoeuvre.amplitude_deg", shown, 1.0, 720.0)?;
+            let mut others = Vec::new();
+            if m.series {
+                for &amp in &amps {
+                    for left in [true, false] {
+                        if !(amp == shown && left == m.left_first) {
+                            others.push((amp, left));
+                        }
+                    }
+                }
+            }
+            Some(SwdPlan {
+                a_deg: a,
+                a_measured: measured,
+                shown_deg: shown,
+                others,
+            })
+        } else {
+            None
+        };
+        Ok(VehicleModel {
+            body,
+            dt: self.dt,
+            steps: (duration / self.dt).ceil() as u64,
+            record_every: self.record_every,
+            delay_steps: (self.car.brake_delay / self.dt).round() as usize,
+            v_stop: self.v_stop,
+            manoeuvre: self.manoeuvre.clone(),
+            driver: self.driver,
+            path,
+            lanes,
+            swd,
+            road_map: road,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_default_builds_and_bad_fields_are_named() {
+        assert!(VehicleConfig::default().build().is_ok());
+        let bad = VehicleConfig {
+            dt: 0.1,
+            ..VehicleConfig::default()
+        };
+        assert_eq!(bad.build().unwrap_err().field, "dt");
+        let mut c = VehicleConfig::default();
+        c.car.mass = f64::NAN;
+        assert_eq!(c.build().unwrap_err().field, "car.mass");
+    }
+}

@@ -1,0 +1,88 @@
+//! The vehicle run's summary: each key null when not reached (docs/summary.md).
+
+use serde::Serialize;
+
+use super::fmvss::SwdRun;
+use crate::outcome::Outcome;
+use crate::trace::Trace;
+
+/// The FMVSS 126 table of a sine with dwell.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct FmvssTable {
+    /// `A`, deg.
+    pub a_deg: f64,
+    /// True when `A` was measured on this car by a slowly increasing steer.
+    pub a_measured: bool,
+    /// The amplitude of the run the trace shows, deg.
+    pub shown_amplitude_deg: f64,
+    /// One row per run (amplitude and direction), in the order of the amplitudes.
+    pub runs: Vec<SwdRun>,
+    /// True when every run of the series passes; null until the series has run (or with it
+    /// off).
+    pub pass: Option<bool>,
+    /// How many runs fail so far.
+    pub failed_runs: usize,
+    /// The largest yaw-rate ratio 1.0 s after the completion of steer so far (null before one
+    /// is measured).
+    pub worst_yaw_ratio_1_0s: Option<f64>,
+}
+
+/// Summary metrics of a vehicle run.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct VehicleSummary {
+    /// How the run ended.
+    pub outcome: Outcome,
+    /// The manoeuvre's kind.
+    pub manoeuvre: &'static str,
+    /// Steps of the shown run.
+    pub steps: u64,
+    /// The step, s.
+    pub dt: f64,
+    /// The method (`rk4`).
+    pub integrator: &'static str,
+    /// Yaw rate of a run that ends steady (its last 0.5 s within 0.5 %), rad/s.
+    pub steady_yaw_rate: Option<f64>,
+    /// Sideslip then, rad.
+    pub steady_sideslip: Option<f64>,
+    /// Lateral acceleration then, m/s^2.
+    pub steady_lateral_accel: Option<f64>,
+    /// Largest |r|, rad/s.
+    pub max_abs_yaw_rate: Option<f64>,
+    /// Distance travelled from the pedal's start to the stop (speed under `v_stop`), m.
+    pub stopping_distance_m: Option<f64>,
+    /// Heading at the end less heading at the start, deg.
+    pub heading_change_deg: Option<f64>,
+    /// Largest distance of the centre of gravity from the intended path, m (a manoeuvre with
+    /// one).
+    pub lateral_deviation_m: Option<f64>,
+    /// Largest distance of a body corner outside ISO 3888-2's lanes, m (0: no cone hit).
+    pub lane_excursion_m: Option<f64>,
+    /// When the car came to rest (its speed under `v_stop`), s; null when it did not.
+    pub stopped_at_s: Option<f64>,
+    /// Speed at the end, km/h.
+    pub final_speed_kmh: f64,
+    /// The sine with dwell's FMVSS 126 table.
+    pub fmvss: Option<FmvssTable>,
+}
+
+/// The steady values `(r, beta, a_y)` of a trace whose last 0.5 s hold r, beta and a_y within
+/// 0.5 % of their means (plus 1e-4 absolute); None otherwise.
+pub fn steady(trace: &Trace) -> Option<(f64, f64, f64)> {
+    let t = trace.column_by_name("t")?;
+    let end = *t.last()?;
+    let from = t.iter().position(|&x| x >= end - 0.5)?;
+    if end - t[from] < 0.25 || t[0] > end - 0.5 {
+        return None;
+    }
+    let mut out = [0.0; 3];
+    for (k, name) in ["r", "beta", "a_y"].iter().enumerate() {
+        let c = &trace.column_by_name(name)?[from..];
+        let mean = c.iter().sum::<f64>() / c.len() as f64;
+        let spread = c.iter().fold(0.0_f64, |m, v| m.max((v - mean).abs()));
+        if spread > 0.005 * mean.abs() + 1e-4 {
+            return None;
+        }
+        out[k] = mean;
+    }
+    Some((out[0], out[1], out[2]))
+}

@@ -1,0 +1,47 @@
+//! The vehicle trace's columns: the body's motion, the driver's inputs and, per wheel (FL, FR,
+//! RL, RR), slip, slip angle, forces, normal load and brake pressure.
+
+use super::body::{ix, Outputs, State};
+
+/// Column names, in order.
+pub const COLUMNS: [&str; 37] = [
+    "t", "x", "y", "psi", "v_x", "v_y", "r", "beta", "a_x", "a_y", "delta", "delta_sw", "pedal",
+    "kappa_fl", "kappa_fr", "kappa_rl", "kappa_rr", "alpha_fl", "alpha_fr", "alpha_rl", "alpha_rr",
+    "fx_fl", "fx_fr", "fx_rl", "fx_rr", "fy_fl", "fy_fr", "fy_rl", "fy_rr", "fz_fl", "fz_fr",
+    "fz_rl", "fz_rr", "p_fl", "p_fr", "p_rl", "p_rr",
+];
+
+/// Sideslip `beta = atan(v_y / v_x)`, rad (0 at a standstill).
+pub fn sideslip(s: &State) -> f64 {
+    if s[ix::VX] == 0.0 && s[ix::VY] == 0.0 {
+        0.0
+    } else {
+        libm::atan2(s[ix::VY], s[ix::VX].abs())
+    }
+}
+
+/// One row: time, state, the stage's outputs, the steering-wheel angle (rad) and the pedal
+/// (bar).
+pub fn row(t: f64, s: &State, o: &Outputs, steering_wheel: f64, pedal: f64) -> [f64; 37] {
+    let mut r = [0.0; 37];
+    r[0] = t;
+    r[1] = s[ix::X];
+    r[2] = s[ix::Y];
+    r[3] = s[ix::PSI];
+    r[4] = s[ix::VX];
+    r[5] = s[ix::VY];
+    r[6] = s[ix::R];
+    r[7] = sideslip(s);
+    r[8] = o.ax;
+    r[9] = o.ay;
+    r[10] = s[ix::DELTA];
+    r[11] = steering_wheel;
+    r[12] = pedal;
+    r[13..17].copy_from_slice(&o.kappa);
+    r[17..21].copy_from_slice(&o.alpha);
+    r[21..25].copy_from_slice(&o.fx);
+    r[25..29].copy_from_slice(&o.fy);
+    r[29..33].copy_from_slice(&o.fz);
+    r[33..37].copy_from_slice(&s[ix::P..ix::P + 4]);
+    r
+}
