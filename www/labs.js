@@ -4,3 +4,4 @@
 export { trackingLab } from './tracking/lab.js';
 export { absLab } from './abs/lab.js';
 export { vssLab } from './vss/lab.js';
+export { vehicleLab } from './vehicle/lab.js';
