@@ -55,6 +55,38 @@ fn example1_through_wasm_matches_the_native_golden_summary() {
 }
 
 #[wasm_bindgen_test]
+fn the_vehicle_test_bed_through_wasm_matches_the_native_golden_summaries() {
+    for (name, golden) in [
+        (
+            "vehicle-step-steer",
+            include_str!("golden/vehicle-step-steer.summary.json"),
+        ),
+        (
+            "vehicle-split-mu-brake",
+            include_str!("golden/vehicle-split-mu-brake.summary.json"),
+        ),
+    ] {
+        let mut sim = Simulation::new(config_js(name, &[])).unwrap();
+        assert_eq!(sim.lab(), "vehicle");
+        sim.run();
+        assert!(sim.finished());
+        let got: serde_json::Value =
+            serde_wasm_bindgen::from_value(sim.summary().unwrap()).unwrap();
+        let want: serde_json::Value = serde_json::from_str(golden).unwrap();
+        let d = max_rel_diff(&got, &want);
+        assert!(d < 1e-9, "{name}: relative difference {d}: {got}");
+    }
+    let e = Simulation::new(config_js(
+        "vehicle-split-mu-brake",
+        &[("road.other", "lava".into())],
+    ))
+    .err()
+    .map(message)
+    .unwrap();
+    assert!(e.starts_with("road.other must be one of"), "{e}");
+}
+
+#[wasm_bindgen_test]
 fn the_error_controlled_runs_through_wasm_match_the_native_golden_summaries() {
     let adaptive = [("integrator.method", serde_json::json!("dormand_prince"))];
     for (name, golden) in [
@@ -321,7 +353,7 @@ fn schema_and_summary_facts_come_from_rust() {
         .iter()
         .map(|s| s["lab"].as_str().unwrap())
         .collect();
-    assert_eq!(labs, ["tracking", "abs", "vss"]);
+    assert_eq!(labs, ["tracking", "abs", "vss", "vehicle"]);
     let abs: serde_json::Value =
         serde_wasm_bindgen::from_value(schema("abs".into()).unwrap()).unwrap();
     let field = |path: &str| {

@@ -76,7 +76,7 @@ pub fn split_mu_brake(steering: SplitSteering) -> VehicleConfig {
             speed_kmh: 100.0,
             at_s: 0.5,
             // Locked wheels spin the car onto the ice, where it slides for a long time.
-            t_end: 40.0,
+            t_end: 60.0,
             pedal_bar: 150.0,
             pedal_ramp_s: 0.2,
             steering,
