@@ -101,6 +101,30 @@ for (const [name, target] of Object.entries(BARE_TARGETS)) {
   console.log(`${name} wasm bare run (${summary.integrator}, ${summary.steps} steps): median ${med.toFixed(2)} ms (min ${Math.min(...ms).toFixed(2)}); target at most ${target} ms: ${med <= target ? 'met' : 'NOT met'}`);
 }
 
+// The vehicle test bed (issue 29): one 10 s sine with dwell (a passing 3 A run, A given so
+// that the slowly increasing steer is not in the time), construction to summary; target at most
+// 20 ms. And the whole S7.9 series of the preset (A measured, 2 x 31 runs), for the record.
+{
+  const base = presets().find((p) => p.name === 'vehicle-sine-with-dwell').config;
+  const one = structuredClone(base);
+  Object.assign(one.manoeuvre, { series: false, a_deg: 16.5, amplitude_deg: 49.5, after_s: 10 - 0.5 - 1 / 0.7 - 0.5 });
+  for (const [label, config, target] of [['vehicle 10 s sine with dwell', one, 20], ['vehicle sine-with-dwell series', base, null]]) {
+    const ms = [];
+    let summary;
+    for (let round = 0; round < (target ? RUNS : 3); round++) {
+      const start = performance.now();
+      const sim = new Simulation(config);
+      sim.run();
+      summary = sim.summary();
+      ms.push(performance.now() - start);
+      sim.free();
+    }
+    const med = median(ms);
+    const verdict = target ? `; target at most ${target} ms: ${med <= target ? 'met' : 'NOT met'}` : ` (${summary.fmvss.runs.length} runs)`;
+    console.log(`${label} wasm bare run (${summary.integrator}, ${summary.steps} steps of ${summary.dt} s): median ${med.toFixed(2)} ms (min ${Math.min(...ms).toFixed(2)})${verdict}`);
+  }
+}
+
 // Example 2 under RK4 in the wasm module beside the hand-written C loop, natively, round by
 // round, once both are seen to give the same summary.
 {

@@ -35,7 +35,10 @@ fn example1_matches_the_golden_summary() {
 #[test]
 fn the_vehicle_presets_match_their_golden_summaries() {
     for name in ["vehicle-step-steer", "vehicle-split-mu-brake"] {
-        let path = format!("{}/tests/golden/{name}.summary.json", env!("CARGO_MANIFEST_DIR"));
+        let path = format!(
+            "{}/tests/golden/{name}.summary.json",
+            env!("CARGO_MANIFEST_DIR")
+        );
         assert_golden(&path, &summary_of(name));
     }
 }

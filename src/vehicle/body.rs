@@ -12,7 +12,7 @@
 //! frame (docs/vehicle-lab.md, "The model").
 
 use super::car::{CarParams, G};
-use super::load_transfer::normal_loads;
+use super::load_transfer::LoadTransfer;
 use super::road::FrictionMap;
 use super::tyre::forces;
 use crate::abs::brake::{derivative as brake_derivative, BrakeParams, Command};
@@ -117,6 +117,12 @@ pub struct Body {
     pub wheels: [[f64; 2]; 4],
     /// Speed-hold gains: proportional (1/s) and integral (1/s^2).
     pub hold_gains: [f64; 2],
+    /// The load transfer's constants.
+    pub loads: LoadTransfer,
+    /// The road's friction scale when it is the same everywhere (no wheel position needed).
+    pub uniform: Option<f64>,
+    /// `(sin, cos)` of the grade.
+    pub grade_sc: (f64, f64),
 }
 
 /// Each wheel's velocity in its own frame `(v_long, v_lat)`, m/s, and the sine and cosine of
@@ -140,7 +146,7 @@ pub fn wheel_velocities(body: &Body, s: &State) -> [[f64; 4]; 4] {
 /// The steady slip angle of a wheel moving at `(v_long, v_lat)`: `-atan(v_lat / |v_long|)`.
 #[inline]
 pub fn slip_angle(v_long: f64, v_lat: f64) -> f64 {
-    -libm::atan2(v_lat, v_long.abs().max(V_FLOOR))
+    -libm::atan(v_lat / v_long.abs().max(V_FLOOR))
 }
 
 /// Longitudinal slip `(omega R - v_long) / |v_long|`, the denominator held at [`V_FLOOR`].
@@ -157,7 +163,7 @@ impl Body {
         let mut o = Outputs::default();
         let (psi, vx, vy, r) = (s[ix::PSI], s[ix::VX], s[ix::VY], s[ix::R]);
         let (sp, cp) = libm::sincos(psi);
-        o.fz = normal_loads(car, s[ix::AX_LT], s[ix::AY_LT], self.grade);
+        o.fz = self.loads.loads(s[ix::AX_LT], s[ix::AY_LT]);
         let vel = wheel_velocities(self, s);
         let radius = car.wheel_radius;
         let relax = car.relaxation_length > 0.0;
@@ -183,8 +189,12 @@ impl Body {
         for i in 0..4 {
             let [v_long, v_lat, ss, cs] = vel[i];
             let [xi, yi] = self.wheels[i];
-            let (gx, gy) = (s[ix::X] + xi * cp - yi * sp, s[ix::Y] + xi * sp + yi * cp);
-            let scale = self.road.scale_at(gx, gy);
+            let scale = match self.uniform {
+                Some(k) => k,
+                None => self
+                    .road
+                    .scale_at(s[ix::X] + xi * cp - yi * sp, s[ix::Y] + xi * sp + yi * cp),
+            };
             let omega = s[ix::OMEGA + i];
             let kappa = longitudinal_slip(omega * radius, v_long);
             let alpha_ss = slip_angle(v_long, v_lat);
@@ -231,7 +241,7 @@ impl Body {
             o.mu_scale[i] = scale;
         }
         let drag = 0.5 * car.air_density * car.drag_area * vx * vx.abs();
-        let (sg, _) = libm::sincos(self.grade);
+        let (sg, _) = self.grade_sc;
         let gx = -car.mass * G * sg * cp;
         let gy = car.mass * G * sg * sp;
         o.ax = (sum_x - drag) / car.mass;

@@ -125,6 +125,9 @@ impl VehicleConfig {
             brake_gain: self.car.brake_gain(),
             wheels: self.car.wheel_positions(),
             hold_gains: [4.0, 4.0],
+            loads: super::load_transfer::LoadTransfer::new(&self.car, self.grade),
+            uniform: road.uniform(),
+            grade_sc: libm::sincos(self.grade),
         };
         let duration = self.manoeuvre.duration();
         let steps = (duration / self.dt).ceil();

@@ -33,9 +33,91 @@ pub fn normal_loads(car: &CarParams, ax: f64, ay: f64, grade: f64) -> [f64; 4] {
     [fl, fr, rl, rr]
 }
 
+/// [`normal_loads`] with what does not change within a run worked out once: the stage's
+/// fast path (a randomized test holds it to the formula as written).
+#[derive(Clone, Debug, PartialEq)]
+pub struct LoadTransfer {
+    on: bool,
+    weight: f64,
+    axle: [f64; 2],
+    dx: f64,
+    dy: [f64; 2],
+}
+
+impl LoadTransfer {
+    /// The constants of `car` on a grade of `grade` rad.
+    pub fn new(car: &CarParams, grade: f64) -> Self {
+        let l = car.wheelbase();
+        let weight = car.mass * G * libm::cos(grade);
+        let m_h = car.mass * car.cg_height;
+        Self {
+            on: car.load_transfer,
+            weight,
+            axle: [weight * car.b / l, weight * car.a / l],
+            dx: m_h / l,
+            dy: [
+                m_h * car.roll_share_front / car.track_front,
+                m_h * (1.0 - car.roll_share_front) / car.track_rear,
+            ],
+        }
+    }
+
+    /// Normal loads FL, FR, RL, RR, N, under body accelerations `ax`, `ay`.
+    #[inline]
+    pub fn loads(&self, ax: f64, ay: f64) -> [f64; 4] {
+        let [front, rear] = self.axle;
+        if !self.on {
+            return [front / 2.0, front / 2.0, rear / 2.0, rear / 2.0];
+        }
+        let dx = self.dx * ax;
+        let axle_f = (front - dx).max(0.0);
+        let axle_r = (rear + dx).max(0.0);
+        let side = |axle: f64, d: f64| {
+            let left = (axle / 2.0 - d).clamp(0.0, axle);
+            [left, axle - left]
+        };
+        let [fl, fr] = side(axle_f, self.dy[0] * ay);
+        let [rl, rr] = side(axle_r, self.dy[1] * ay);
+        let total = fl + fr + rl + rr;
+        if total > 0.0 && (total - self.weight).abs() > 1e-9 * self.weight {
+            let k = self.weight / total;
+            return [fl * k, fr * k, rl * k, rr * k];
+        }
+        [fl, fr, rl, rr]
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_prepared_loads_agree_with_the_formula() {
+        let u = |i: u64, lo: f64, hi: f64| {
+            lo + (hi - lo) * 0.5 * (1.0 + crate::rng::uniform_pm1(11, i % 5, i / 5))
+        };
+        for n in 0..3000u64 {
+            let car = CarParams {
+                cg_height: u(5 * n, 0.2, 1.2),
+                roll_share_front: u(5 * n + 1, 0.0, 1.0),
+                load_transfer: n % 7 != 0,
+                ..CarParams::default()
+            };
+            let (ax, ay, grade) = (
+                u(5 * n + 2, -15.0, 15.0),
+                u(5 * n + 3, -15.0, 15.0),
+                u(5 * n + 4, -0.3, 0.3),
+            );
+            let want = normal_loads(&car, ax, ay, grade);
+            let got = LoadTransfer::new(&car, grade).loads(ax, ay);
+            for k in 0..4 {
+                assert!(
+                    (got[k] - want[k]).abs() <= 1e-9 * want.iter().sum::<f64>(),
+                    "{n}: {got:?} {want:?}"
+                );
+            }
+        }
+    }
 
     #[test]
     fn loads_sum_to_the_weight_and_move_as_the_textbook_says() {

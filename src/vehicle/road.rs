@@ -214,6 +214,14 @@ impl RoadConfig {
 }
 
 impl FrictionMap {
+    /// The scale everywhere, for a uniform map.
+    pub fn uniform(&self) -> Option<f64> {
+        match self.kind {
+            MapKind::Uniform(k) => Some(k),
+            _ => None,
+        }
+    }
+
     /// The friction scale at road position `(x, y)`.
     #[inline]
     pub fn scale_at(&self, x: f64, y: f64) -> f64 {
