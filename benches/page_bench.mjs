@@ -69,6 +69,8 @@ for (const [query, path, values, label, target] of [
   ...cases,
   ['?lab=abs&preset=abs-dry-smc', 'controller.smc_gain', [40, 50], 'abs-dry-smc (default lanes)', 100],
   ['?lab=abs&preset=dry-to-ice&lanes=none,bang_bang,rule_based,fuzzy,sliding_mode,optimum_search,surface_id', 'controller.smc_gain', [40, 50], 'dry-to-ice, all lanes', 500],
+  // Issue 29: a 10 s sine with dwell (one run) redrawn within 100 ms of an edit.
+  ['?lab=vehicle&preset=vehicle-sine-with-dwell&manoeuvre.series=false&manoeuvre.a_deg=16.5&manoeuvre.amplitude_deg=49.5&manoeuvre.after_s=7.5714', 'manoeuvre.speed_kmh', [79, 80], 'vehicle 10 s sine with dwell', 100],
   // The fixed step, for comparison (docs/integration.md), and the ABS lab's error control.
   ['?lab=tracking&preset=example1&integrator.method=rk4', 'controller.mu', [200, 250], 'example1, RK4'],
   ['?lab=tracking&preset=example2&integrator.method=rk4', 'controller.mu', [200, 250], 'example2, RK4'],
@@ -142,9 +144,9 @@ for (const [query, path, dir, label] of [
 }
 
 if (!only) {
-// Playing Example 2 at x1 for 3 s: frame intervals.
-{
-  const p = await page('?lab=tracking&preset=example2');
+// Playing Example 2 and the vehicle's sine with dwell at x1 for 3 s: frame intervals.
+for (const [query, label] of [['?lab=tracking&preset=example2', 'example2'], ['?lab=vehicle&preset=vehicle-sine-with-dwell&manoeuvre.series=false', 'vehicle-sine-with-dwell']]) {
+  const p = await page(query);
   const r = await p.evaluate(() => new Promise((ok) => {
     window.smclab.controller.play();
     const gaps = [];
@@ -159,7 +161,7 @@ if (!only) {
     requestAnimationFrame(frame);
   }));
   const gaps = r.slice(5);
-  rows.push(`example2 playing at x1: ${(1000 / median(gaps)).toFixed(0)} fps (median frame ${median(gaps).toFixed(1)} ms), longest frame ${Math.max(...gaps).toFixed(0)} ms`);
+  rows.push(`${label} playing at x1: ${(1000 / median(gaps)).toFixed(0)} fps (median frame ${median(gaps).toFixed(1)} ms), longest frame ${Math.max(...gaps).toFixed(0)} ms`);
   await p.close();
 }
 

@@ -35,7 +35,7 @@ test('a failed retune leaves the Simulation usable', () => {
 test('arguments of the wrong type are named errors, never a trap', () => {
   assert.throws(() => smc.schema({}), /^Error: lab must be one of tracking, abs, vss/);
   assert.throws(() => smc.schema(5), /got number/);
-  assert.equal(smc.schema().length, 3);
+  assert.equal(smc.schema().length, 4);
   assert.equal(smc.schema('abs').lab, 'abs');
   const tuner = new smc.Tuner(smc.tuningSpecs()['tune-sphere-4d']);
   assert.throws(() => tuner.cost({}), /unit must be an array of numbers, got object/);

@@ -23,7 +23,7 @@ export default {
     },
     {
       title: 'The magic formula',
-      tex: String.raw`F = D \sin\!\left(C \arctan\!\left(B x - E\,(B x - \arctan B x)\right)\right), \qquad D = \mu F_z, \quad B C D = K`,
+      tex: String.raw`F = D \sin\!\left(C \arctan\!\left(B x - E\,(B x - \arctan B x)\right)\right), \qquad D = \mu\,\F{p_{dy1}}{car.tyre.mf.p_dy1} F_z, \quad B C D = \F{p_{ky1}}{car.tyre.mf.p_ky1} F_z`,
       tag: '',
       text: 'Pacejka MF 5.2 with CommonRoad\'s coefficients: x is the slip κ (longitudinal) or the slip angle α (lateral); the road scales the peak D, and combined slip weights each force by the other slip.',
     },
@@ -35,7 +35,7 @@ export default {
     },
     {
       title: 'FMVSS 126: the sine with dwell',
-      tex: String.raw`\delta_{sw} = A_k \sin(2\pi\,0.7\,t), \qquad \frac{r(t_{cos} + 1.0)}{r_{peak}} \le 35\,\%, \quad \frac{r(t_{cos} + 1.75)}{r_{peak}} \le 20\,\%, \quad y(t_{bos} + 1.07) \ge 1.83\ \mathrm{m}`,
+      tex: String.raw`\delta_{sw} = A_k \sin(2\pi\,\F{f}{manoeuvre.frequency_hz}\,t), \qquad \frac{r(t_{cos} + 1.0)}{r_{peak}} \le 35\,\%, \quad \frac{r(t_{cos} + 1.75)}{r_{peak}} \le 20\,\%, \quad y(t_{bos} + 1.07) \ge 1.83\ \mathrm{m}`,
       tag: '',
       text: 'A 500 ms dwell at the second peak; amplitudes from 1.5 A (A: 0.3 g in a slowly increasing steer) up past 270 deg. The yaw rate must die away after the completion of steer, and the car must move aside at 5 A and more.',
     },

@@ -1,0 +1,74 @@
+// Browser end-to-end tests of the vehicle test bed's tab (issue 29): the top-down view, the
+// charts, the summary per lane and the FMVSS 126 table, from the module's own runs.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { start, open } from './browser.mjs';
+
+let run;
+before(async () => { run = await start(); });
+after(async () => { await run?.close(); });
+
+const inked = (page, selector) => page.evaluate((s) => {
+  const c = document.querySelector(s);
+  const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+  const seen = new Set();
+  for (let i = 0; i < d.length; i += 4 * 7) seen.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
+  return seen.size;
+}, selector);
+
+test('the step steer draws the road, the car and its path, and settles at CommonRoad\'s yaw rate', async () => {
+  const { page, errors, foreign } = await open(run.browser, `${run.url}?lab=vehicle&preset=vehicle-step-steer`);
+  assert.deepEqual(errors, []);
+  assert.deepEqual(foreign, []);
+  assert.ok(await inked(page, '#top-view') > 20, 'the top view has a road, a path and a car');
+  const row = await page.textContent('#summary tr[data-key="asphalt_dry"]');
+  assert.match(row, /0\.3198 rad\/s/, row);
+  assert.match(row, /completed/);
+  for (const title of ['Yaw rate r', 'Sideslip β', 'Lateral acceleration a_y', 'Steering', 'Longitudinal slip κ']) {
+    assert.match(await page.textContent('#charts'), new RegExp(title));
+  }
+  assert.equal(await page.locator('#fmvss').isHidden(), true, 'no FMVSS table for a step steer');
+  await page.close();
+});
+
+test('lanes on other surfaces race the same manoeuvre, and each summary row says how it ended', async () => {
+  const { page, errors } = await open(run.browser, `${run.url}?lab=vehicle&preset=vehicle-brake-in-turn&lanes=asphalt_dry,asphalt_wet,snow`);
+  assert.deepEqual(errors, []);
+  const row = (k) => page.textContent(`#summary tr[data-key="${k}"]`);
+  const [dry, wet, snow] = [await row('asphalt_dry'), await row('asphalt_wet'), await row('snow')];
+  const distance = (t) => Number(/°([\d.]+) m/.exec(t)?.[1]);
+  assert.match(dry, /stopped at/);
+  assert.ok(distance(wet) > 0 && distance(dry) > 0, `${wet} / ${dry}`);
+  // On the wet road the braked turn turns further round.
+  const heading = (t) => Number(/rad\/s(-?[\d.]+)°/.exec(t)?.[1]);
+  assert.ok(heading(wet) > heading(dry), `${wet} against ${dry}`);
+  // On snow the car has not stopped by t_max: no distance, and the row says why.
+  assert.match(snow, /stopped at the t_max of 15 s/);
+  assert.ok(Number.isNaN(distance(snow)), snow);
+  await page.close();
+});
+
+test('the sine with dwell fills the FMVSS 126 table, each amplitude pass or fail as S5.2 says', async () => {
+  const { page, errors } = await open(run.browser, `${run.url}?lab=vehicle&preset=vehicle-sine-with-dwell`);
+  assert.deepEqual(errors, []);
+  await page.waitForFunction(() => /runs fail|every run passes/.test(document.querySelector('#fmvss h2')?.textContent ?? ''));
+  const head = await page.textContent('#fmvss h2');
+  assert.match(head, /A = 16\.5\d*° \(measured by S7\.6 on this car\)/);
+  const rows = await page.$$eval('#fmvss tr', (trs) => trs.slice(1).map((tr) => [...tr.children].map((td) => td.textContent)));
+  assert.equal(rows.length, 62);
+  assert.deepEqual(rows.slice(0, 12).map((r) => r[7]), Array(12).fill('pass'), 'the small amplitudes pass');
+  assert.equal(rows.at(-1)[7], 'FAIL');
+  assert.match(head, /(\d+) of 62 runs fail/);
+  assert.equal(await page.locator('#fmvss tr.fail').count(), Number(/(\d+) of 62/.exec(head)[1]));
+  await page.close();
+});
+
+test('a bad field is named and the other settings stay', async () => {
+  const { page } = await open(run.browser, `${run.url}?lab=vehicle&preset=vehicle-split-mu-brake&manoeuvre.speed_kmh=90`, undefined, { until: 'summary' });
+  const input = page.locator('label.field[data-path="car.mass"] input');
+  await input.fill('-5');
+  await input.press('Enter');
+  await page.waitForFunction(() => /car\.mass must be in/.test(document.body.textContent));
+  assert.equal(await page.evaluate(() => window.smclab.controller.state.config.manoeuvre.speed_kmh), 90);
+  await page.close();
+});
