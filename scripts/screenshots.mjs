@@ -8,6 +8,15 @@ const shot = async (query, viewport, file, act) => {
   await page.screenshot({ path: `docs/${file}` });
   await page.close();
 };
+// Every lab at a phone's and a laptop's width (docs/screens/).
+for (const [lab, preset] of [['tracking', 'example2'], ['abs', 'abs-dry-smc'], ['vss', 'vss-double-integrator-gao'], ['vehicle', 'vehicle-sine-with-dwell']]) {
+  if (process.env.SMCLAB_SCREENS && !process.env.SMCLAB_SCREENS.split(',').includes(lab)) continue;
+  for (const width of [390, 1280]) await shot(`?lab=${lab}&preset=${preset}`, { width, height: width === 390 ? 844 : 900 }, `screens/${lab}-${width}.png`);
+}
+if (process.env.SMCLAB_SCREENS) {
+  await run.close();
+  process.exit(0);
+}
 await shot('?lab=vss&preset=vss-double-integrator-gao', { width: 390, height: 844 }, 'layout-phone.png');
 await shot('?lab=abs&preset=abs-dry-smc&embed=1', { width: 800, height: 700 }, 'layout-iframe.png');
 await shot('?lab=tracking&preset=example2', { width: 1280, height: 720 }, 'layout-projector.png');
