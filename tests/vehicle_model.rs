@@ -180,7 +180,7 @@ fn a_coasting_car_only_loses_kinetic_energy() {
             last = e;
             steps += 1;
         }
-        assert!(steps > 1000);
+        assert!(steps > 500);
         let start = 0.5 * c.car.mass * (80.0_f64 / 3.6).powi(2);
         assert!(
             last < start * 0.99,

@@ -163,6 +163,7 @@ fn braking_in_a_turn_tightens_the_line_and_stops() {
 fn a_step_past_the_wheels_stability_limit_is_named() {
     let mut c = config("vehicle-brake-in-turn");
     c.dt = 5e-3;
+    c.substeps_max = 1;
     let (_, s) = run(&c);
     match s.outcome {
         smclab::outcome::Outcome::StepPastStabilityLimit {
@@ -180,4 +181,19 @@ fn a_step_past_the_wheels_stability_limit_is_named() {
         s.stopping_distance_m.is_none(),
         "a stop not reached is null"
     );
+    // With sub-steps the same step reaches the stop: the step is cut where the mode needs it.
+    c.substeps_max = 64;
+    let (_, s) = run(&c);
+    assert!(
+        matches!(s.outcome, smclab::outcome::Outcome::Completed),
+        "{:?}",
+        s.outcome
+    );
+    assert!(s.substeps_max_used > 1);
+    let (_, fine) = run(&config("vehicle-brake-in-turn"));
+    let (a, b) = (
+        s.stopping_distance_m.unwrap(),
+        fine.stopping_distance_m.unwrap(),
+    );
+    assert!((a / b - 1.0).abs() < 0.02, "{a} {b}");
 }

@@ -60,16 +60,16 @@ pub fn sine_with_dwell() -> VehicleConfig {
     }
 }
 
-/// Braking runs take a step of 0.5 ms (the others 2 ms): near the stop a rolling wheel's spin
-/// mode stiffens as `1/v`, and RK4 at 1 ms would leave its stability limit at about 1.6 m/s,
-/// at 2 ms near 3 m/s (the guard says so).
-const BRAKING_DT: f64 = 5e-4;
+/// Braking runs take a step of 2 ms (the others 4 ms), so that the brakes' 10 ms transport
+/// delay is a whole number of steps; near the stop a rolling wheel's spin mode stiffens as
+/// `1/v` and the step is cut into sub-steps for it.
+const BRAKING_DT: f64 = 2e-3;
 
 /// Full braking at 100 km/h on dry asphalt left and ice right, no ABS.
 pub fn split_mu_brake(steering: SplitSteering) -> VehicleConfig {
     VehicleConfig {
         dt: BRAKING_DT,
-        record_every: 10,
+        record_every: 2,
         road: RoadConfig::split("asphalt_dry", "ice"),
         manoeuvre: ManoeuvreConfig {
             kind: ManoeuvreKind::SplitMuBrake,
@@ -105,7 +105,7 @@ pub fn lane_change() -> VehicleConfig {
 pub fn brake_in_turn() -> VehicleConfig {
     VehicleConfig {
         dt: BRAKING_DT,
-        record_every: 10,
+        record_every: 2,
         manoeuvre: ManoeuvreConfig {
             kind: ManoeuvreKind::BrakeInTurn,
             speed_kmh: 80.0,

@@ -20,6 +20,10 @@ pub struct VehicleConfig {
     pub record_every: usize,
     /// A braking run ends when the car's speed falls below this, m/s.
     pub v_stop: f64,
+    /// Most RK4 sub-steps a step may take where the wheels' spin mode needs them (1: none;
+    /// past it the run stops by name).
+    #[serde(default = "default_substeps")]
+    pub substeps_max: u32,
     /// The car.
     #[serde(default)]
     pub car: CarParams,
@@ -37,12 +41,17 @@ pub struct VehicleConfig {
     pub driver: DriverConfig,
 }
 
+fn default_substeps() -> u32 {
+    64
+}
+
 impl Default for VehicleConfig {
     fn default() -> Self {
         Self {
-            dt: 2e-3,
-            record_every: 2,
+            dt: 4e-3,
+            record_every: 1,
             v_stop: 1.0,
+            substeps_max: default_substeps(),
             car: CarParams::default(),
             road: RoadConfig::default(),
             grade: 0.0,
@@ -61,6 +70,8 @@ pub struct VehicleModel {
     pub dt: f64,
     /// Steps of the longest run.
     pub steps: u64,
+    /// Most sub-steps a step may take.
+    pub substeps_max: u32,
     /// A trace row every this many steps.
     pub record_every: usize,
     /// Brake transport delay in steps.
@@ -106,6 +117,12 @@ impl VehicleConfig {
             ));
         }
         check::within("v_stop", self.v_stop, 0.1, 20.0)?;
+        if !(1..=1024).contains(&self.substeps_max) {
+            return Err(ConfigError::new(
+                "substeps_max",
+                format!("must be in [1, 1024], got {}", self.substeps_max),
+            ));
+        }
         check::within("grade", self.grade, -0.5, 0.5)?;
         self.car.validate()?;
         self.manoeuvre.validate()?;
@@ -177,6 +194,7 @@ impl VehicleConfig {
             body,
             dt: self.dt,
             steps: (duration / self.dt).ceil() as u64,
+            substeps_max: self.substeps_max,
             record_every: self.record_every,
             delay_steps: (self.car.brake_delay / self.dt).round() as usize,
             v_stop: self.v_stop,

@@ -11,6 +11,10 @@ use crate::outcome::Outcome;
 /// RK4's stability limit on the negative real axis.
 pub const RK4_LIMIT: f64 = 2.785;
 
+/// The sub-steps keep `|lambda| h` of the wheels' spin mode at most this: half the limit, where
+/// RK4 is still accurate on the mode, not only stable.
+pub const SUBSTEP_LAMBDA_H: f64 = 0.5 * RK4_LIMIT;
+
 /// One run in progress.
 #[derive(Clone, Debug)]
 pub struct Run {
@@ -26,17 +30,21 @@ pub struct Run {
     pub out: Outputs,
     /// How the run ended, or `Running`.
     pub outcome: Outcome,
+    /// The most sub-steps a step took (1: none).
+    pub substeps_used: u32,
     /// Set once the car has stopped under braking.
     pub stopped: bool,
     driver: Driver,
     delays: [DelayLine; 4],
     dt: f64,
+    substeps_max: u32,
     steps: u64,
     v_stop: f64,
     brake_start: Option<f64>,
 }
 
-fn rk4(body: &Body, s: &State, inputs: &Inputs, dt: f64) -> (State, Outputs) {
+/// Classical RK4 from `s` over `dt`, its first stage `k1` given.
+fn rk4(body: &Body, s: &State, k1: &State, inputs: &Inputs, dt: f64) -> State {
     let add = |a: &State, k: &State, h: f64| {
         let mut o = *a;
         for i in 0..ix::N {
@@ -44,7 +52,7 @@ fn rk4(body: &Body, s: &State, inputs: &Inputs, dt: f64) -> (State, Outputs) {
         }
         o
     };
-    let (k1, out) = body.derivative(s, inputs);
+    let k1 = *k1;
     let (k2, _) = body.derivative(&add(s, &k1, dt / 2.0), inputs);
     let (k3, _) = body.derivative(&add(s, &k2, dt / 2.0), inputs);
     let (k4, _) = body.derivative(&add(s, &k3, dt), inputs);
@@ -52,7 +60,16 @@ fn rk4(body: &Body, s: &State, inputs: &Inputs, dt: f64) -> (State, Outputs) {
     for i in 0..ix::N {
         n[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
     }
-    (n, out)
+    n
+}
+
+/// The wheel and pressure limits after a step: a wheel does not spin backward under its
+/// brake, a pressure stays in `[0, P_max]`.
+fn limit(s: &mut State, p_max: f64) {
+    for i in 0..4 {
+        s[ix::OMEGA + i] = s[ix::OMEGA + i].max(0.0);
+        s[ix::P + i] = s[ix::P + i].clamp(0.0, p_max);
+    }
 }
 
 impl Run {
@@ -80,11 +97,13 @@ impl Run {
             command: DriverOut::default(),
             out: Outputs::default(),
             outcome: Outcome::Running,
+            substeps_used: 1,
             stopped: false,
             brake_start: model.manoeuvre.brake_start(),
             driver,
             delays: [delay(), delay(), delay(), delay()],
             dt: model.dt,
+            substeps_max: model.substeps_max,
             steps: model.steps,
             v_stop: model.v_stop,
         }
@@ -118,25 +137,48 @@ impl Run {
             brake_cmd,
             hold_speed: self.command.hold_speed,
         };
-        let (mut next, out) = rk4(body, &self.s, &inputs, dt);
+        let (k1, out) = body.derivative(&self.s, &inputs);
         self.out = out;
-        // The guard: the wheels' spin mode at this step's start against RK4's limit.
-        let lambda_dt = body.wheel_mode_rate(&self.s, &out) * dt;
-        if lambda_dt > RK4_LIMIT {
+        // The wheels' spin mode at this step's start: a step it would take past RK4's limit is
+        // cut into sub-steps (up to `substeps_max`); past that, the guard stops the run by name.
+        let lambda = body.wheel_mode_rate(&self.s, &out);
+        let lambda_dt = lambda * dt;
+        let n = if lambda_dt <= SUBSTEP_LAMBDA_H {
+            1
+        } else {
+            (lambda_dt / SUBSTEP_LAMBDA_H).ceil() as u32
+        };
+        let needed = if self.substeps_max == 1 {
+            lambda_dt > RK4_LIMIT
+        } else {
+            n > self.substeps_max
+        };
+        if needed {
+            let h = dt / self.substeps_max as f64;
             self.outcome = Outcome::StepPastStabilityLimit {
                 at_s: self.t,
                 method: "rk4".into(),
                 mode: "wheel spin".into(),
-                lambda_dt,
+                lambda_dt: lambda * h,
                 limit: RK4_LIMIT,
-                dt_max: RK4_LIMIT / (lambda_dt / dt),
+                dt_max: RK4_LIMIT / lambda * self.substeps_max as f64,
             };
             return;
         }
-        for i in 0..4 {
-            next[ix::OMEGA + i] = next[ix::OMEGA + i].max(0.0);
-            next[ix::P + i] = next[ix::P + i].clamp(0.0, body.brake.p_max);
-        }
+        let mut next = if n <= 1 {
+            rk4(body, &self.s, &k1, &inputs, dt)
+        } else {
+            self.substeps_used = self.substeps_used.max(n);
+            let h = dt / n as f64;
+            let mut x = rk4(body, &self.s, &k1, &inputs, h);
+            for _ in 1..n {
+                limit(&mut x, body.brake.p_max);
+                let (k, _) = body.derivative(&x, &inputs);
+                x = rk4(body, &x, &k, &inputs, h);
+            }
+            x
+        };
+        limit(&mut next, body.brake.p_max);
         if let Some(bad) = diverged(&next) {
             self.outcome = Outcome::Diverged {
                 at_s: self.t + dt,

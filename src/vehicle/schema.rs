@@ -153,7 +153,8 @@ pub fn schema() -> LabSchema {
         number("driver.preview_s", "driver preview").unit("s").within(0.05, 5.0).when(vec![is("manoeuvre.kind", &["lane_change", "split_mu_brake"])]).group(DRV),
         number("driver.lag_s", "driver lag").unit("s").within(0.0, 2.0).when(vec![is("manoeuvre.kind", &["lane_change", "split_mu_brake"])]).group(DRV),
         number("driver.rate_deg_s", "driver's steering rate").unit("deg/s").within(1.0, 5000.0).when(vec![is("manoeuvre.kind", &["lane_change", "split_mu_brake"])]).group(DRV),
-        number("dt", "dt").unit("s").within(1e-5, 5e-3).group(DRV).help("classical RK4's step; the run stops by name past its stability limit on the wheels' spin"),
+        number("dt", "dt").unit("s").within(1e-5, 5e-3).group(DRV).help("classical RK4's step, cut into sub-steps where the wheels' spin mode needs them"),
+        field("substeps_max", "sub-steps at most", FieldKind::Integer).within(1.0, 1024.0).group(DRV).help("RK4 sub-steps a step may take where the wheels' spin mode needs them; 1: none, the run stops by name past RK4's limit"),
         field("record_every", "a row every", FieldKind::Integer).within(1.0, 1e6).group(DRV).help("steps"),
         number("v_stop", "stopped below").unit("m/s").within(0.1, 20.0).group(DRV),
     ];

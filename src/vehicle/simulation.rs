@@ -246,6 +246,7 @@ impl VehicleSim {
             steps: self.run.k,
             dt: self.model.dt,
             integrator: "rk4",
+            substeps_max_used: self.run.substeps_used,
             steady_yaw_rate: st.map(|x| x.0),
             steady_sideslip: st.map(|x| x.1),
             steady_lateral_accel: st.map(|x| x.2),

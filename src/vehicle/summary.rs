@@ -40,6 +40,8 @@ pub struct VehicleSummary {
     pub dt: f64,
     /// The method (`rk4`).
     pub integrator: &'static str,
+    /// The most RK4 sub-steps a step took for the wheels' spin mode (1: none).
+    pub substeps_max_used: u32,
     /// Yaw rate of a run that ends steady (its last 0.5 s within 0.5 %), rad/s.
     pub steady_yaw_rate: Option<f64>,
     /// Sideslip then, rad.
