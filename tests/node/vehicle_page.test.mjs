@@ -36,6 +36,7 @@ test('lanes on other surfaces race the same manoeuvre, and each summary row says
   assert.deepEqual(errors, []);
   const row = (k) => page.textContent(`#summary tr[data-key="${k}"]`);
   const [dry, wet, snow] = [await row('asphalt_dry'), await row('asphalt_wet'), await row('snow')];
+  assert.equal(await page.getAttribute('#top-view', 'data-lanes'), '3', 'a strip of road a lane');
   const distance = (t) => Number(/°([\d.]+) m/.exec(t)?.[1]);
   assert.match(dry, /stopped at/);
   assert.ok(distance(wet) > 0 && distance(dry) > 0, `${wet} / ${dry}`);

@@ -99,7 +99,7 @@ export const vehicleLab = {
           const b = r.buffers[0];
           const n = b.length;
           const last = (name) => (n ? b.get(name)[n - 1] : 0);
-          return { label: label[r.key] ?? r.key, colour: colours[r.key] ?? colour('fg'), xs: b.get('x'), ys: b.get('y'),
+          return { label: label[r.key] ?? r.key, colour: colours[r.key] ?? colour('fg'), xs: b.get('x'), ys: b.get('y'), regions: r.info?.regions,
             pose: { x: last('x'), y: last('y'), psi: last('psi'), delta: last('delta') } };
         });
         view.draw(cars, focus.info);

@@ -1,6 +1,7 @@
-// The top-down view of the vehicle lab: the road's friction regions, ISO 3888-2's cones and
-// path, each run's path, and each car's outline with its wheels (the front ones turned) at the
-// instant the run has reached. The scale fits the paths and never shrinks within a run.
+// The top-down view of the vehicle lab: the lanes race side by side, a strip of the road each
+// (its friction regions, ISO 3888-2's cones and path), with the lane's path and its car's
+// outline and wheels (the front ones turned) at the instant its run has reached. The scale fits
+// every path, is the same in every strip and never shrinks within a run.
 import { colour } from '../theme.js';
 import { fitCanvas } from '../canvas.js';
 
@@ -12,8 +13,9 @@ export function regionFill(scale) {
   return `rgb(${mix(138, 207)}, ${mix(143, 232)}, ${mix(150, 247)})`;
 }
 
-/** A canvas in `host`; `draw(cars, info)` with cars `[{label, colour, xs, ys, pose: {x, y, psi,
- * delta}}]` and the run's `info` (regions, cones, lane_path, car). */
+/** A canvas in `host`; `draw(cars, info)` with cars `[{label, colour, xs, ys, regions?, pose:
+ * {x, y, psi, delta}}]` (each lane's own road, else the charted run's) and the charted run's
+ * `info` (regions, cones, lane_path, car). */
 export function makeTopView(host) {
   const canvas = document.createElement('canvas');
   canvas.id = 'top-view';
@@ -33,8 +35,6 @@ export function makeTopView(host) {
 
   function draw(cars, info) {
     const w = Math.max(320, canvas.clientWidth || 800);
-    const h = Math.round(Math.min(360, Math.max(200, w * 0.38)));
-    const g = fitCanvas(canvas, w, h, true);
     const car = info.car;
     // What must be seen: every path, the cones, a car length around the start.
     const want = [-car.length, car.length, -car.width * 2, car.width * 2];
@@ -45,56 +45,72 @@ export function makeTopView(host) {
     for (let k = 0; k < 4; k++) box[k] = k % 2 ? Math.max(box[k], want[k]) : Math.min(box[k], want[k]);
     const pad = 3;
     const [x0, x1, y0, y1] = [box[0] - pad, box[1] + pad, box[2] - pad, box[3] + pad];
-    const scale = Math.min(w / (x1 - x0), h / (y1 - y0));
-    // x to the right, y up (the road frame's left is up on screen).
+    // The lanes race side by side: one strip of the road each, stacked, the same scale.
+    const n = Math.max(1, cars.length);
+    const stripH = Math.round(Math.min(360, Math.max(120, (w * 0.38) / Math.sqrt(n))));
+    const h = stripH * n;
+    const g = fitCanvas(canvas, w, h, true);
+    const scale = Math.min(w / (x1 - x0), stripH / (y1 - y0));
     const cx = (w - scale * (x1 - x0)) / 2;
-    const cy = (h - scale * (y1 - y0)) / 2;
     const px = (x) => cx + (x - x0) * scale;
-    const py = (y) => h - (cy + (y - y0) * scale);
     g.fillStyle = colour('bg');
     g.fillRect(0, 0, w, h);
-    for (const r of info.regions ?? []) {
-      const a = Math.max(r.x[0], x0), b = Math.min(r.x[1], x1);
-      const c = Math.max(r.y[0], y0), d = Math.min(r.y[1], y1);
-      if (b <= a || d <= c) continue;
-      g.fillStyle = regionFill(r.scale);
-      g.fillRect(px(a), py(d), (b - a) * scale, (d - c) * scale);
-    }
-    // A metre grid, every 10 m.
-    g.strokeStyle = 'rgba(255,255,255,0.35)';
-    g.lineWidth = 1;
-    for (let x = Math.ceil(x0 / 10) * 10; x <= x1; x += 10) {
-      g.beginPath();
-      g.moveTo(px(x), 0);
-      g.lineTo(px(x), h);
-      g.stroke();
-    }
-    g.fillStyle = colour('fg');
-    g.font = '11px system-ui, sans-serif';
-    g.fillText(`10 m grid · ${Math.round(x1 - x0)} m across`, 6, h - 6);
-    if (info.lane_path) {
-      g.strokeStyle = 'rgba(255,255,255,0.9)';
-      g.setLineDash([6, 5]);
-      g.beginPath();
-      info.lane_path.forEach(([x, y], i) => (i ? g.lineTo(px(x), py(y)) : g.moveTo(px(x), py(y))));
-      g.stroke();
-      g.setLineDash([]);
-    }
-    g.fillStyle = '#f28e2b';
-    for (const [x, y] of info.cones ?? []) {
-      g.beginPath();
-      g.arc(px(x), py(y), Math.max(2, 0.25 * scale), 0, 2 * Math.PI);
-      g.fill();
-    }
-    for (const c of cars) {
+    cars.forEach((c, lane) => {
+      // x to the right, y up (the road frame's left is up on screen), in this lane's strip.
+      const top = lane * stripH + (stripH - scale * (y1 - y0)) / 2;
+      const py = (y) => top + (y1 - y) * scale;
+      for (const r of c.regions ?? info.regions ?? []) {
+        const a = Math.max(r.x[0], x0), b = Math.min(r.x[1], x1);
+        const lo = Math.max(r.y[0], y0), hi = Math.min(r.y[1], y1);
+        if (b <= a || hi <= lo) continue;
+        g.fillStyle = regionFill(r.scale);
+        g.fillRect(px(a), py(hi), (b - a) * scale, (hi - lo) * scale);
+      }
+      // A grid line every 10 m.
+      g.strokeStyle = 'rgba(255,255,255,0.35)';
+      g.lineWidth = 1;
+      for (let x = Math.ceil(x0 / 10) * 10; x <= x1; x += 10) {
+        g.beginPath();
+        g.moveTo(px(x), py(y1));
+        g.lineTo(px(x), py(y0));
+        g.stroke();
+      }
+      if (info.lane_path) {
+        g.strokeStyle = 'rgba(255,255,255,0.9)';
+        g.setLineDash([6, 5]);
+        g.beginPath();
+        info.lane_path.forEach(([x, y], i) => (i ? g.lineTo(px(x), py(y)) : g.moveTo(px(x), py(y))));
+        g.stroke();
+        g.setLineDash([]);
+      }
+      g.fillStyle = '#f28e2b';
+      for (const [x, y] of info.cones ?? []) {
+        g.beginPath();
+        g.arc(px(x), py(y), Math.max(2, 0.25 * scale), 0, 2 * Math.PI);
+        g.fill();
+      }
       g.strokeStyle = c.colour;
       g.lineWidth = 2;
       g.beginPath();
       for (let i = 0; i < c.xs.length; i++) (i ? g.lineTo(px(c.xs[i]), py(c.ys[i])) : g.moveTo(px(c.xs[i]), py(c.ys[i])));
       g.stroke();
       drawCar(g, car, c.pose, c.colour, px, py, scale);
-    }
+      g.fillStyle = colour('fg');
+      g.font = '12px system-ui, sans-serif';
+      if (n > 1) g.fillText(c.label, 6, lane * stripH + 14);
+      if (lane > 0) {
+        g.strokeStyle = colour('fg');
+        g.beginPath();
+        g.moveTo(0, lane * stripH + 0.5);
+        g.lineTo(w, lane * stripH + 0.5);
+        g.stroke();
+      }
+    });
+    g.fillStyle = colour('fg');
+    g.font = '11px system-ui, sans-serif';
+    g.fillText(`10 m grid · ${Math.round(x1 - x0)} m across`, 6, h - 6);
     canvas.dataset.span = String(Math.round(x1 - x0));
+    canvas.dataset.lanes = String(n);
   }
 
   return { canvas, draw, reset() { box = null; } };
