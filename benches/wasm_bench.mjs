@@ -85,11 +85,11 @@ if (!process.env.SMCLAB_BENCH_ONLY) {
 
 // The bare run under the lab's default integrator: construction to summary, as a re-run costs
 // the worker before the page draws anything.
-for (const [name, target] of Object.entries(BARE_TARGETS)) {
-  const config = presets().find((p) => p.name === name).config;
+/** `rounds` bare runs of `config`: the milliseconds of each and the last summary. */
+function bareRuns(config, rounds = RUNS) {
   const ms = [];
   let summary;
-  for (let round = 0; round < RUNS; round++) {
+  for (let round = 0; round < rounds; round++) {
     const start = performance.now();
     const sim = new Simulation(config);
     sim.run();
@@ -97,6 +97,11 @@ for (const [name, target] of Object.entries(BARE_TARGETS)) {
     ms.push(performance.now() - start);
     sim.free();
   }
+  return { ms, summary };
+}
+
+for (const [name, target] of Object.entries(BARE_TARGETS)) {
+  const { ms, summary } = bareRuns(presets().find((p) => p.name === name).config);
   const med = median(ms);
   console.log(`${name} wasm bare run (${summary.integrator}, ${summary.steps} steps): median ${med.toFixed(2)} ms (min ${Math.min(...ms).toFixed(2)}); target at most ${target} ms: ${med <= target ? 'met' : 'NOT met'}`);
 }
@@ -109,16 +114,7 @@ for (const [name, target] of Object.entries(BARE_TARGETS)) {
   const one = structuredClone(base);
   Object.assign(one.manoeuvre, { series: false, a_deg: 16.5, amplitude_deg: 49.5, after_s: 10 - 0.5 - 1 / 0.7 - 0.5 });
   for (const [label, config, target] of [['vehicle 10 s sine with dwell', one, 20], ['vehicle sine-with-dwell series', base, null]]) {
-    const ms = [];
-    let summary;
-    for (let round = 0; round < (target ? RUNS : 3); round++) {
-      const start = performance.now();
-      const sim = new Simulation(config);
-      sim.run();
-      summary = sim.summary();
-      ms.push(performance.now() - start);
-      sim.free();
-    }
+    const { ms, summary } = bareRuns(config, target ? RUNS : 3);
     const med = median(ms);
     const verdict = target ? `; target at most ${target} ms: ${med <= target ? 'met' : 'NOT met'}` : ` (${summary.fmvss.runs.length} runs)`;
     console.log(`${label} wasm bare run (${summary.integrator}, ${summary.steps} steps of ${summary.dt} s): median ${med.toFixed(2)} ms (min ${Math.min(...ms).toFixed(2)})${verdict}`);

@@ -13,3 +13,15 @@ export function fitCanvas(canvas, w, h, keepWidth = false) {
   g.clearRect(0, 0, w, h);
   return g;
 }
+
+/** A canvas appended to `host` with `id`, `className` and, as an image, `label` for screen
+ * readers (the views describe their data in it as they draw). */
+export function makeCanvas(host, id, className, label) {
+  const canvas = document.createElement('canvas');
+  canvas.id = id;
+  canvas.className = className;
+  canvas.setAttribute('role', 'img');
+  canvas.setAttribute('aria-label', label);
+  host.append(canvas);
+  return canvas;
+}

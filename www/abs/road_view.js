@@ -1,7 +1,7 @@
 // The road view: one lane per controller on the same road, the cars moving in real time,
 // skid marks where a wheel locks, each stopping point marked, and the ideal distance.
 import { colour } from '../theme.js';
-import { fitCanvas } from '../canvas.js';
+import { fitCanvas, makeCanvas } from '../canvas.js';
 
 const SURFACE_COLOURS = {
   asphalt_dry: '#8a8f96', asphalt_wet: '#5f7386', concrete_dry: '#b3b1aa', cobblestone_dry: '#9b8672',
@@ -16,12 +16,7 @@ function niceStep(span) {
 
 /** A canvas in `host`; `draw(lanes, road)` with lanes `[{label, colour, x, stop, skids}]`. */
 export function makeRoadView(host) {
-  const canvas = document.createElement('canvas');
-  canvas.id = 'road';
-  canvas.className = 'road';
-  canvas.setAttribute('role', 'img');
-  canvas.setAttribute('aria-label', 'road view: each controller braking in its lane');
-  host.append(canvas);
+  const canvas = makeCanvas(host, 'road', 'road', 'road view: each controller braking in its lane');
   let span = 50;
 
   function draw(lanes, road) {

@@ -3,7 +3,7 @@
 // outline and wheels (the front ones turned) at the instant its run has reached. The scale fits
 // every path, is the same in every strip and never shrinks within a run.
 import { colour } from '../theme.js';
-import { fitCanvas } from '../canvas.js';
+import { fitCanvas, makeCanvas } from '../canvas.js';
 
 /** The fill of a region by its friction scale (1: dry asphalt; toward 0: ice). */
 export function regionFill(scale) {
@@ -17,12 +17,7 @@ export function regionFill(scale) {
  * {x, y, psi, delta}}]` (each lane's own road, else the charted run's) and the charted run's
  * `info` (regions, cones, lane_path, car). */
 export function makeTopView(host) {
-  const canvas = document.createElement('canvas');
-  canvas.id = 'top-view';
-  canvas.className = 'road top-view';
-  canvas.setAttribute('role', 'img');
-  canvas.setAttribute('aria-label', 'top-down view of the road and the car');
-  host.append(canvas);
+  const canvas = makeCanvas(host, 'top-view', 'road top-view', 'top-down view of the road and the car');
   let box = null;
 
   function grow(b, x, y) {
