@@ -208,3 +208,56 @@ fn load_transfer_moves_load_forward_in_braking_and_outward_in_a_turn() {
     assert!(fz_rl[braking] < fz_rl[0]);
     let _ = G;
 }
+
+#[test]
+fn a_relaxation_length_delays_the_side_force_but_not_the_steady_turn() {
+    let base = catalogue::step_steer();
+    let mut relaxed = base.clone();
+    relaxed.car.relaxation_length = 0.5;
+    let (a, b) = (run(&base), run(&relaxed));
+    let at = |sim: &VehicleSim, time: f64| {
+        let t = column(sim, "t");
+        column(sim, "r")[t.iter().position(|&x| x >= time).unwrap()]
+    };
+    // Early in the step the relaxed tyre has built less force: a smaller yaw rate.
+    assert!(
+        at(&b, 0.65) < 0.9 * at(&a, 0.65),
+        "{} {}",
+        at(&b, 0.65),
+        at(&a, 0.65)
+    );
+    let (ra, rb) = (
+        a.summary().steady_yaw_rate.unwrap(),
+        b.summary().steady_yaw_rate.unwrap(),
+    );
+    assert!((ra / rb - 1.0).abs() < 1e-3, "{ra} {rb}");
+}
+
+#[test]
+fn the_brakes_act_through_the_abs_labs_delay_and_lag() {
+    let mut c = catalogue::brake_in_turn();
+    c.record_every = 1;
+    let sim = run(&c);
+    let (t, p, pedal) = (
+        column(&sim, "t"),
+        column(&sim, "p_fl"),
+        column(&sim, "pedal"),
+    );
+    let start = c.manoeuvre.at_s;
+    let delay = c.car.brake_delay;
+    let first_pedal = t[pedal.iter().position(|&x| x > 0.0).unwrap()];
+    let first_pressure = t[p.iter().position(|&x| x > 0.0).unwrap()];
+    // The pedal's ramp leaves zero one step after it starts.
+    assert!((first_pedal - start - c.dt).abs() <= 1e-9, "{first_pedal}");
+    // The pressure starts a transport delay after the pedal (to a step).
+    assert!(
+        (first_pressure - first_pedal - delay).abs() <= 2.0 * c.dt + 1e-12,
+        "{first_pressure} {first_pedal}"
+    );
+    // Then it follows the pedal's ramp through the lag, to the pedal's 40 bar.
+    let settled = p[t
+        .iter()
+        .position(|&x| x >= start + c.manoeuvre.pedal_ramp_s + delay + 5.0 * c.car.brake_lag)
+        .unwrap()];
+    assert!((settled - c.manoeuvre.pedal_bar).abs() < 0.1, "{settled}");
+}
