@@ -63,9 +63,46 @@ impl SingleTrack {
     }
 }
 
+/// Share of the friction limit `mu g / v` an ESC's yaw-rate target may use (REFERENCES §6,
+/// Rajamani's number, unverified: about 0.85).
+pub const YAW_LIMIT_SHARE: f64 = 0.85;
+
+impl SingleTrack {
+    /// The yaw-rate target an ESC tracks (the next stage's reference): the steady yaw rate of
+    /// this single-track car at speed `v` and road-wheel angle `delta`, bounded by
+    /// `0.85 mu g / v`, the yaw rate at which the tyres' friction `mu` is used up
+    /// (`|a_y| = |v r| <= mu g`).
+    pub fn yaw_rate_target(&self, v: f64, delta: f64, mu: f64) -> f64 {
+        let r = self.steady(v, delta).yaw_rate;
+        let bound = YAW_LIMIT_SHARE * mu * super::car::G / v.abs().max(0.1);
+        r.clamp(-bound, bound)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_yaw_rate_target_is_the_steady_turn_within_the_friction_limit() {
+        let car = SingleTrack {
+            mass: 1093.3,
+            a: 1.156,
+            b: 1.423,
+            c_f: 1.2e5,
+            c_r: 1.3e5,
+        };
+        let v = 22.0;
+        // A small steer: the steady turn itself.
+        let small = car.yaw_rate_target(v, 0.005, 1.0);
+        assert_eq!(small, car.steady(v, 0.005).yaw_rate);
+        // A large one: 0.85 mu g / v, whichever way, and lower on a slippery road.
+        let big = car.yaw_rate_target(v, 0.2, 1.0);
+        assert!((big - 0.85 * 9.81 / v).abs() < 1e-12);
+        assert!((car.yaw_rate_target(v, -0.2, 1.0) + big).abs() < 1e-12);
+        assert!(car.yaw_rate_target(v, 0.2, 0.3) < big);
+        assert!((v * car.yaw_rate_target(v, 0.2, 0.5)).abs() <= 0.5 * 9.81);
+    }
 
     #[test]
     fn neutral_car_turns_as_the_kinematic_one_and_the_gradient_has_its_sign() {
