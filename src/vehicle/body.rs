@@ -94,10 +94,6 @@ pub struct Outputs {
     pub ax: f64,
     /// See `ax`.
     pub ay: f64,
-    /// Yaw moment of the tyre forces about the centre of gravity, N m.
-    pub mz: f64,
-    /// Drive torque (total), N m.
-    pub drive: f64,
 }
 
 /// The parts of the model the right-hand side reads.
@@ -107,8 +103,6 @@ pub struct Body {
     pub car: CarParams,
     /// The road.
     pub road: FrictionMap,
-    /// Road grade, rad (uphill positive along x).
-    pub grade: f64,
     /// The brakes' hydraulics (lag and pressure limit).
     pub brake: BrakeParams,
     /// Brake torque per bar, per wheel.
@@ -121,7 +115,7 @@ pub struct Body {
     pub loads: LoadTransfer,
     /// The road's friction scale when it is the same everywhere (no wheel position needed).
     pub uniform: Option<f64>,
-    /// `(sin, cos)` of the grade.
+    /// `(sin, cos)` of the road's grade (uphill positive along x).
     pub grade_sc: (f64, f64),
 }
 
@@ -178,7 +172,6 @@ impl Body {
             let pushing = (want > car.drive_torque_max && v_set > vx) || (want < 0.0 && v_set < vx);
             d[ix::HOLD] = if pushing { 0.0 } else { v_set - vx };
         }
-        o.drive = drive;
         let share = [
             car.drive_share_front / 2.0,
             car.drive_share_front / 2.0,
@@ -246,7 +239,6 @@ impl Body {
         let gy = car.mass * G * sg * sp;
         o.ax = (sum_x - drag) / car.mass;
         o.ay = sum_y / car.mass;
-        o.mz = mz;
         d[ix::X] = vx * cp - vy * sp;
         d[ix::Y] = vx * sp + vy * cp;
         d[ix::PSI] = r;

@@ -6,7 +6,7 @@ use super::body::Body;
 use super::car::CarParams;
 use super::driver::{DriverConfig, ManoeuvreConfig, ManoeuvreKind, Path};
 use super::iso3888::LaneLayout;
-use super::road::{FrictionMap, RoadConfig};
+use super::road::RoadConfig;
 use crate::abs::brake::BrakeParams;
 use crate::error::{check, ConfigError};
 
@@ -84,12 +84,18 @@ pub struct VehicleModel {
     pub driver: DriverConfig,
     /// The intended path.
     pub path: Path,
-    /// The ISO 3888-2 lanes, for a lane change.
-    pub lanes: Option<LaneLayout>,
     /// The sine with dwell: `A`, deg (given or measured), the shown amplitude and the series.
     pub swd: Option<SwdPlan>,
-    /// The map, as the configuration gave it (for the page).
-    pub road_map: FrictionMap,
+}
+
+impl VehicleModel {
+    /// The ISO 3888-2 lanes, for a lane change.
+    pub fn lanes(&self) -> Option<&LaneLayout> {
+        match &self.path {
+            Path::Lanes(l) => Some(l),
+            _ => None,
+        }
+    }
 }
 
 /// The sine with dwell's runs.
@@ -133,7 +139,6 @@ impl VehicleConfig {
         let body = Body {
             car: self.car.clone(),
             road: road.clone(),
-            grade: self.grade,
             brake: BrakeParams {
                 lag: self.car.brake_lag,
                 p_max: self.car.brake_p_max,
@@ -155,13 +160,10 @@ impl VehicleConfig {
             super::trace::COLUMNS.len(),
         )?;
         let m = &self.manoeuvre;
-        let (path, lanes) = match m.kind {
-            ManoeuvreKind::LaneChange => {
-                let l = LaneLayout::for_width(self.car.width, 0.0);
-                (Path::Lanes(l.clone()), Some(l))
-            }
-            ManoeuvreKind::SplitMuBrake => (Path::Straight, None),
-            _ => (Path::None, None),
+        let path = match m.kind {
+            ManoeuvreKind::LaneChange => Path::Lanes(LaneLayout::for_width(self.car.width, 0.0)),
+            ManoeuvreKind::SplitMuBrake => Path::Straight,
+            _ => Path::None,
         };
         let swd = if m.kind == ManoeuvreKind::SineWithDwell {
             let (a, measured) = match m.a_deg {
@@ -201,9 +203,7 @@ impl VehicleConfig {
             manoeuvre: self.manoeuvre.clone(),
             driver: self.driver,
             path,
-            lanes,
             swd,
-            road_map: road,
         })
     }
 }

@@ -80,9 +80,9 @@ impl Lab for VehicleSim {
         let m = self.model();
         let c = &m.body.car;
         json!({
-            "regions": m.road_map.regions(),
-            "cones": m.lanes.as_ref().map(|l| l.cones()),
-            "lane_path": m.lanes.as_ref().map(|l| {
+            "regions": m.body.road.regions(),
+            "cones": m.lanes().map(|l| l.cones()),
+            "lane_path": m.lanes().map(|l| {
                 (0..=80).map(|i| {
                     let x = l.start - 10.0 + i as f64 * (l.end() - l.start + 20.0) / 80.0;
                     [x, l.centre_y(x)]

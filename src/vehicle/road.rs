@@ -47,14 +47,6 @@ impl SurfaceRef {
             SurfaceRef::Table { table } => Ok(FrictionTable::new(table, field)?.peak().1),
         }
     }
-
-    /// A short label for the page and the summary.
-    pub fn label(&self) -> String {
-        match self {
-            SurfaceRef::Named(n) => n.clone(),
-            SurfaceRef::Table { .. } => "own table".into(),
-        }
-    }
 }
 
 /// A rectangle of another surface, in road coordinates (x along the road, y to the left).

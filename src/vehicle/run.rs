@@ -28,6 +28,8 @@ pub struct Run {
     pub command: DriverOut,
     /// See `command`.
     pub out: Outputs,
+    /// The last step's inputs to the body (the delayed brake commands among them).
+    pub inputs: Inputs,
     /// How the run ended, or `Running`.
     pub outcome: Outcome,
     /// The most sub-steps a step took (1: none).
@@ -96,6 +98,7 @@ impl Run {
             k: 0,
             command: DriverOut::default(),
             out: Outputs::default(),
+            inputs: Inputs::default(),
             outcome: Outcome::Running,
             substeps_used: 1,
             stopped: false,
@@ -112,11 +115,6 @@ impl Run {
     /// True once the run has ended.
     pub fn finished(&self) -> bool {
         self.outcome.is_final()
-    }
-
-    /// The driver's path-following state is the driver's own; the lanes and path, for meters.
-    pub fn driver(&self) -> &Driver {
-        &self.driver
     }
 
     /// One step; nothing once finished.
@@ -139,6 +137,7 @@ impl Run {
         };
         let (k1, out) = body.derivative(&self.s, &inputs);
         self.out = out;
+        self.inputs = inputs;
         // The wheels' spin mode at this step's start: a step it would take past RK4's limit is
         // cut into sub-steps (up to `substeps_max`); past that, the guard stops the run by name.
         let lambda = body.wheel_mode_rate(&self.s, &out);

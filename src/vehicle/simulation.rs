@@ -148,12 +148,7 @@ impl VehicleSim {
         }
         if self.run.finished() {
             let c = self.run.command;
-            let inputs = super::body::Inputs {
-                delta_cmd: c.steering_wheel / self.model.body.car.steering_ratio,
-                brake_cmd: [c.pedal; 4],
-                hold_speed: c.hold_speed,
-            };
-            let (_, out) = self.model.body.derivative(&self.run.s, &inputs);
+            let (_, out) = self.model.body.derivative(&self.run.s, &self.run.inputs);
             self.trace.push_row(row(
                 self.run.t,
                 &self.run.s,
@@ -167,7 +162,7 @@ impl VehicleSim {
         if let Some(y) = self.model.path.y_at(s[ix::X]) {
             self.max_deviation = self.max_deviation.max((s[ix::Y] - y).abs());
         }
-        if let Some(l) = &self.model.lanes {
+        if let Some(l) = self.model.lanes() {
             let c = &self.model.body.car;
             let (sp, cp) = libm::sincos(s[ix::PSI]);
             for (dx, dy) in [(1.0, 1.0), (1.0, -1.0), (-1.0, 1.0), (-1.0, -1.0)] {
@@ -256,7 +251,7 @@ impl VehicleSim {
             heading_change_deg: Some((s[ix::PSI] - self.psi0).to_degrees()),
             lateral_deviation_m: (!matches!(self.model.path, super::driver::Path::None))
                 .then_some(self.max_deviation),
-            lane_excursion_m: self.model.lanes.as_ref().map(|_| self.lane_excursion),
+            lane_excursion_m: self.model.lanes().map(|_| self.lane_excursion),
             stopped_at_s: stopped.then_some(self.run.t),
             final_speed_kmh: s[ix::VX].hypot(s[ix::VY]) * 3.6,
             fmvss: self.model.swd.as_ref().map(|p| super::summary::FmvssTable {

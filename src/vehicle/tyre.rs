@@ -162,14 +162,6 @@ impl TyreConfig {
             TyreKind::Linear => self.longitudinal,
         }
     }
-
-    /// Cornering stiffness per unit load at the origin, 1/rad (front, rear).
-    pub fn cornering_per_load(&self) -> [f64; 2] {
-        match self.kind {
-            TyreKind::MagicFormula => [self.mf.p_ky1, self.mf.p_ky1],
-            TyreKind::Linear => [self.front_cornering, self.rear_cornering],
-        }
-    }
 }
 
 /// The magic formula `y = D sin(C atan(B x - E (B x - atan(B x))))`.
