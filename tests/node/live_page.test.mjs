@@ -76,9 +76,10 @@ test('the VSS law\'s gain changes live; when paused, a change re-runs as before'
 });
 
 test('a run that cannot keep up with the speed asked says so plainly, and one that can does not', async () => {
-  // The 12-unit RBF network at x100 needs 5 M RK4 steps a second, above what wasm reaches here
-  // (about 1 M, docs/speed.md); at x1 it needs 50,000.
-  const { page, errors } = await open(run.browser, `${run.url}?lab=tracking&preset=example2-rbf&t_end=400&speed=100`);
+  // The 12-unit RBF network on fixed-step RK4 at x100 needs 5 M steps a second, above what
+  // wasm reaches here (about 1 M, docs/speed.md); at x1 it needs 50,000. RK4 by name: the
+  // default error-controlled method takes a few hundred times fewer steps and keeps up.
+  const { page, errors } = await open(run.browser, `${run.url}?lab=tracking&preset=example2-rbf&integrator.method=rk4&t_end=400&speed=100`);
   await page.click('#play');
   await page.waitForSelector('.lab[data-behind="1"]', { timeout: 20000 });
   assert.match(await page.textContent('#status'), /running at ×\d+(\.\d+)? \(falls behind ×100: the simulation cannot go faster on this machine\)$/);

@@ -56,9 +56,14 @@ test('the Slurm array script, each task in turn, merges to one process\'s output
   for (let id = 0; id < CHUNKS; id++) assert.equal(task(id).status, 0, `task ${id}`);
   const merged = () => readdirSync(dir).filter((f) => /^out\.\d{4}$/.test(f)).sort().map((f) => readFileSync(join(dir, f), 'utf8')).join('');
   assert.equal(merged(), whole);
-  // A task killed midway leaves a partial output; rerun alone, it replaces it exactly.
+  // A task killed midway leaves a partial output; rerun alone, it replaces it exactly. The
+  // kill is made certain, not timed: an `smclab` first on PATH passes on the real batch's
+  // first two lines and then is killed, as Slurm kills a task out of time.
   const before = readFileSync(join(dir, 'out.0002'), 'utf8');
-  const killed = spawnSync('timeout', ['-s', 'KILL', '0.05', 'bash', 'sweep.sbatch'], { cwd: dir, env: { ...env, SLURM_ARRAY_TASK_ID: '2', SLURM_CPUS_PER_TASK: '1' } });
+  assert.ok(before.split('\n').length > 3, 'chunk 2 has more than two lines');
+  mkdirSync(join(dir, 'killbin'));
+  writeFileSync(join(dir, 'killbin', 'smclab'), `#!/bin/bash\n"${BIN}" "$@" | head -n 2\nkill -KILL $$\n`, { mode: 0o755 });
+  const killed = spawnSync('bash', ['sweep.sbatch'], { cwd: dir, env: { ...env, PATH: `${join(dir, 'killbin')}:${env.PATH}`, SLURM_ARRAY_TASK_ID: '2', SLURM_CPUS_PER_TASK: '1' } });
   assert.notEqual(killed.status, 0, 'the task was killed');
   assert.notEqual(readFileSync(join(dir, 'out.0002'), 'utf8'), before, 'the killed task left a partial output');
   assert.equal(task(2).status, 0);
