@@ -45,8 +45,11 @@ pub mod ix {
     pub const P: usize = 17;
     /// The speed-hold driver's integral of the speed error, m.
     pub const HOLD: usize = 21;
+    /// The valves' lagged pressure rates FL, FR, RL, RR, bar/s (the ABS lab's valve path;
+    /// zero under pressure commands).
+    pub const Q: usize = 22;
     /// The state's length.
-    pub const N: usize = 22;
+    pub const N: usize = 26;
 }
 
 /// The state vector.
@@ -64,15 +67,30 @@ pub const WHEEL_MODE_SKIP: f64 = 500.0;
 /// The slip above which the drive's traction control takes torque away (all gone at twice it).
 pub const TRACTION_SLIP: f64 = 0.1;
 
-/// What the driver (and later the controllers) set for a step.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+/// What the driver and the controllers set for a step.
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Inputs {
     /// Road-wheel angle command, rad.
     pub delta_cmd: f64,
-    /// Each wheel's brake pressure command after the transport delay, bar.
-    pub brake_cmd: [f64; 4],
+    /// Each wheel's brake command after the transport delay: a pressure (bar) or, from the
+    /// ABS lab's valve laws, a pressure rate (bar/s).
+    pub brake_cmd: [Command; 4],
+    /// Each wheel's pressure ceiling, bar (the driver's demand, which ABS may only lower, or
+    /// the build-up delay's limit), within `P_max`.
+    pub brake_upper: [f64; 4],
     /// Held speed, m/s, or None to coast (no drive torque).
     pub hold_speed: Option<f64>,
+}
+
+impl Default for Inputs {
+    fn default() -> Self {
+        Self {
+            delta_cmd: 0.0,
+            brake_cmd: [Command::Pressure(0.0); 4],
+            brake_upper: [f64::INFINITY; 4],
+            hold_speed: None,
+        }
+    }
 }
 
 /// Everything a stage computes that the trace and the summary show.
@@ -214,15 +232,16 @@ impl Body {
                 0.0
             };
             // The brake's hydraulics under the delayed command.
-            let upper = self.brake.p_max;
-            let [dp, _] = brake_derivative(
+            let upper = self.brake.p_max.min(inputs.brake_upper[i]);
+            let [dp, dq] = brake_derivative(
                 &self.brake,
-                Command::Pressure(inputs.brake_cmd[i]),
+                inputs.brake_cmd[i],
                 s[ix::P + i],
-                0.0,
+                s[ix::Q + i],
                 upper,
             );
             d[ix::P + i] = dp;
+            d[ix::Q + i] = dq;
             let (bx, by) = (fx * cs - fy * ss, fx * ss + fy * cs);
             sum_x += bx;
             sum_y += by;

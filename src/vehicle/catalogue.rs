@@ -5,6 +5,7 @@ use super::driver::{ManoeuvreConfig, ManoeuvreKind, SplitSteering};
 use super::road::RoadConfig;
 use super::tyre::TyreConfig;
 use super::VehicleConfig;
+use crate::abs::config::AbsKind;
 use crate::lab::Preset;
 
 /// The step steer at 60 km/h: a 0.05 rad road-wheel step at the steering-rate limit, speed held.
@@ -86,6 +87,24 @@ pub fn split_mu_brake(steering: SplitSteering) -> VehicleConfig {
     }
 }
 
+/// The yaw-rate feedback of the split-friction driver with ABS, s: 6 s steers 34 deg at the
+/// steering wheel against 0.1 rad/s of yaw (with the path's pull, a driver who catches the
+/// car; at 0 the car with ABS on each wheel spins before the path moves).
+pub const SPLIT_DRIVER_YAW_GAIN: f64 = 6.0;
+
+/// The split-friction stop with production ABS (the ABS lab's sliding-mode law on each front
+/// wheel, select-low at the rear, a 0.7 s yaw-moment build-up, realistic sensors) and a
+/// driver who counter-steers back to the line; after it, the trade-off table.
+pub fn split_mu_abs() -> VehicleConfig {
+    let mut c = split_mu_brake(SplitSteering::Counter);
+    c.abs.controller.kind = AbsKind::SlidingMode;
+    c.abs.rear_select_low = true;
+    c.abs.buildup_s = super::split_mu::DEFAULT_BUILDUP_S;
+    c.driver.yaw_gain_s = SPLIT_DRIVER_YAW_GAIN;
+    c.split_mu_table = true;
+    c
+}
+
 /// ISO 3888-2 at 80 km/h, throttle released.
 pub fn lane_change() -> VehicleConfig {
     VehicleConfig {
@@ -133,6 +152,7 @@ pub fn all() -> Vec<Preset<VehicleConfig>> {
         Preset::new("vehicle-sine-with-dwell", f, "Vehicle: FMVSS 126 S7.9's sine with dwell at 80 km/h, the whole series from 1.5 A in both directions, judged by S5.2", sine_with_dwell()),
         Preset::new("vehicle-split-mu-brake", b, "Vehicle: full braking at 100 km/h on dry asphalt left and ice right, no ABS, steering held: the car yaws toward the high-friction side", split_mu_brake(SplitSteering::Held)),
         Preset::new("vehicle-split-mu-brake-counter", b, "Vehicle: the split-friction stop with a driver who counter-steers back to the line", split_mu_brake(SplitSteering::Counter)),
+        Preset::new("vehicle-split-mu-abs", b, "Vehicle: the split-friction stop with ABS (sliding mode, select-low at the rear, a 0.7 s yaw-moment build-up) and a counter-steering driver, then the trade-off table: no ABS, ABS on each wheel, select-low, build-up, both", split_mu_abs()),
         Preset::new("vehicle-brake-in-turn", b, "Vehicle: a 0.5 g turn at 80 km/h, then braking at 40 bar with the steering held: the car tightens its line", brake_in_turn()),
     ]
 }

@@ -5,8 +5,10 @@ use serde::{Deserialize, Serialize};
 use super::body::Body;
 use super::car::CarParams;
 use super::driver::{DriverConfig, ManoeuvreConfig, ManoeuvreKind, Path};
+use super::four_wheel_abs::{AbsUnitConfig, FourWheelAbs};
 use super::iso3888::LaneLayout;
 use super::road::RoadConfig;
+use super::sensing::SensingConfig;
 use crate::abs::brake::BrakeParams;
 use crate::error::{check, ConfigError};
 
@@ -39,6 +41,16 @@ pub struct VehicleConfig {
     /// The path-following driver.
     #[serde(default)]
     pub driver: DriverConfig,
+    /// The four-wheel ABS.
+    #[serde(default)]
+    pub abs: AbsUnitConfig,
+    /// What the ABS and ESC units measure.
+    #[serde(default)]
+    pub sensors: SensingConfig,
+    /// Split friction: after the shown run, the trade-off table of no ABS, ABS, ABS with
+    /// select-low and ABS with the build-up delay ([`super::split_mu`]).
+    #[serde(default)]
+    pub split_mu_table: bool,
 }
 
 fn default_substeps() -> u32 {
@@ -57,6 +69,9 @@ impl Default for VehicleConfig {
             grade: 0.0,
             manoeuvre: ManoeuvreConfig::default(),
             driver: DriverConfig::default(),
+            abs: AbsUnitConfig::default(),
+            sensors: SensingConfig::default(),
+            split_mu_table: false,
         }
     }
 }
@@ -86,6 +101,12 @@ pub struct VehicleModel {
     pub path: Path,
     /// The sine with dwell: `A`, deg (given or measured), the shown amplitude and the series.
     pub swd: Option<SwdPlan>,
+    /// The four-wheel ABS, or None.
+    pub abs: Option<FourWheelAbs>,
+    /// The sensors' settings.
+    pub sensors: SensingConfig,
+    /// The split-friction table's variants after the shown run (empty: none).
+    pub split_mu: Vec<super::split_mu::Variant>,
 }
 
 impl VehicleModel {
@@ -135,7 +156,14 @@ impl VehicleConfig {
         check::within("driver.preview_s", self.driver.preview_s, 0.05, 5.0)?;
         check::within("driver.lag_s", self.driver.lag_s, 0.0, 2.0)?;
         check::within("driver.rate_deg_s", self.driver.rate_deg_s, 1.0, 5000.0)?;
+        check::within("driver.yaw_gain_s", self.driver.yaw_gain_s, 0.0, 10.0)?;
         let road = self.road.build()?;
+        self.sensors.validate("sensors")?;
+        let abs = self.abs.build(
+            self.car.brake_lag,
+            self.car.brake_p_max,
+            self.car.brake_delay,
+        )?;
         let body = Body {
             car: self.car.clone(),
             road: road.clone(),
@@ -204,6 +232,13 @@ impl VehicleConfig {
             driver: self.driver,
             path,
             swd,
+            abs,
+            sensors: self.sensors.clone(),
+            split_mu: if self.split_mu_table {
+                super::split_mu::variants(self)?
+            } else {
+                Vec::new()
+            },
         })
     }
 }

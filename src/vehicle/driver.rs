@@ -120,6 +120,11 @@ pub struct DriverConfig {
     pub lag_s: f64,
     /// Largest steering-wheel rate of the driver, deg/s.
     pub rate_deg_s: f64,
+    /// Yaw-rate feedback: the driver also steers `-k (r - r_path)` at the steering wheel,
+    /// `r_path = v kappa_path` (zero on a straight line), s (0: the path alone). A driver
+    /// catching a car that yaws on split friction reacts to the yaw before the path moves.
+    #[serde(default)]
+    pub yaw_gain_s: f64,
 }
 
 impl Default for DriverConfig {
@@ -128,6 +133,7 @@ impl Default for DriverConfig {
             preview_s: 0.8,
             lag_s: 0.1,
             rate_deg_s: 800.0,
+            yaw_gain_s: 0.0,
         }
     }
 }
@@ -330,9 +336,25 @@ impl Driver {
         libm::atan(2.0 * self.wheelbase * yb / d2) * self.ratio
     }
 
+    /// The yaw rate of a car on the path at its speed, `v kappa(x)`, rad/s (the path's
+    /// curvature by central differences over 1 m).
+    fn path_yaw_rate(&self, s: &State) -> f64 {
+        let x = s[ix::X];
+        let (Some(a), Some(b), Some(c)) = (
+            self.path.y_at(x - 1.0),
+            self.path.y_at(x),
+            self.path.y_at(x + 1.0),
+        ) else {
+            return 0.0;
+        };
+        let slope = (c - a) / 2.0;
+        let curvature = (c - 2.0 * b + a) / (1.0 + slope * slope).powf(1.5);
+        s[ix::VX] * curvature
+    }
+
     /// The path follower's lagged, rate-limited steering after a step of `dt`.
     fn follow(&mut self, s: &State, dt: f64) -> f64 {
-        let want = self.pursue(s);
+        let want = self.pursue(s) - self.settings.yaw_gain_s * (s[ix::R] - self.path_yaw_rate(s));
         let lag = self.settings.lag_s;
         self.lagged += if lag > 0.0 {
             (want - self.lagged) * (dt / lag).min(1.0)

@@ -5,6 +5,8 @@
 use super::body::{ix, Body, Inputs, Outputs, State};
 use super::config::VehicleModel;
 use super::driver::{Driver, DriverOut};
+use super::four_wheel_abs::{FourWheelAbs, WheelUnits};
+use super::sensing::{Sensed, Sensing};
 use crate::abs::brake::{Command, DelayLine};
 use crate::outcome::Outcome;
 
@@ -36,7 +38,13 @@ pub struct Run {
     pub substeps_used: u32,
     /// Set once the car has stopped under braking.
     pub stopped: bool,
+    /// What the units measured at the last step's start (the truth without ABS).
+    pub sensed: Sensed,
     driver: Driver,
+    abs: Option<FourWheelAbs>,
+    sensing: Option<Sensing>,
+    /// The last step's first-stage derivative (what ideal sensors read as accelerations).
+    last_d: State,
     delays: [DelayLine; 4],
     dt: f64,
     substeps_max: u32,
@@ -92,8 +100,20 @@ impl Run {
             car.wheelbase(),
         );
         let delay = || DelayLine::new(model.delay_steps, Command::Pressure(0.0));
+        let s = model.body.rolling_at(model.manoeuvre.speed());
+        let sensing = model.abs.as_ref().map(|_| {
+            let b = &model.body;
+            let y = b.wheels.map(|w| w[1]);
+            Sensing::new(
+                &model.sensors,
+                s[ix::VX],
+                s[ix::OMEGA],
+                y,
+                b.car.wheel_radius,
+            )
+        });
         Self {
-            s: model.body.rolling_at(model.manoeuvre.speed()),
+            s,
             t: 0.0,
             k: 0,
             command: DriverOut::default(),
@@ -102,8 +122,12 @@ impl Run {
             outcome: Outcome::Running,
             substeps_used: 1,
             stopped: false,
+            sensed: Sensed::default(),
             brake_start: model.manoeuvre.brake_start(),
             driver,
+            abs: model.abs.clone(),
+            sensing,
+            last_d: [0.0; ix::N],
             delays: [delay(), delay(), delay(), delay()],
             dt: model.dt,
             substeps_max: model.substeps_max,
@@ -124,20 +148,39 @@ impl Run {
         }
         let dt = self.dt;
         self.command = self.driver.command(self.t, &self.s, dt);
-        let mut brake_cmd = [0.0; 4];
-        for (i, d) in self.delays.iter_mut().enumerate() {
-            if let Command::Pressure(p) = d.push(Command::Pressure(self.command.pedal)) {
-                brake_cmd[i] = p;
+        let pedal = self.command.pedal;
+        let (wanted, brake_upper) = match (&mut self.abs, &mut self.sensing) {
+            (Some(abs), Some(sensing)) => {
+                let y = body.wheels.map(|w| w[1]);
+                let radius = body.car.wheel_radius;
+                let sensed = sensing.sample(self.t, dt, &self.s, &self.last_d, &self.out);
+                self.sensed = sensed;
+                let units = WheelUnits {
+                    radius,
+                    inertia: body.car.wheel_inertia,
+                    gain: body.brake_gain,
+                    y,
+                    loads: body.loads.loads(sensed.ax, sensed.ay),
+                    period: dt,
+                };
+                abs.commands(self.t, &sensed, &units, pedal)
             }
+            _ => ([Command::Pressure(pedal); 4], [f64::INFINITY; 4]),
+        };
+        let mut brake_cmd = wanted;
+        for (c, d) in brake_cmd.iter_mut().zip(self.delays.iter_mut()) {
+            *c = d.push(*c);
         }
         let inputs = Inputs {
             delta_cmd: self.command.steering_wheel / body.car.steering_ratio,
             brake_cmd,
+            brake_upper,
             hold_speed: self.command.hold_speed,
         };
         let (k1, out) = body.derivative(&self.s, &inputs);
         self.out = out;
         self.inputs = inputs;
+        self.last_d = k1;
         // The wheels' spin mode at this step's start: a step it would take past RK4's limit is
         // cut into sub-steps (up to `substeps_max`); past that, the guard stops the run by name.
         let lambda = body.wheel_mode_rate(&self.s, &out);
@@ -184,6 +227,9 @@ impl Run {
                 variable: bad.into(),
             };
             return;
+        }
+        if let Some(sensing) = &mut self.sensing {
+            sensing.advance(self.t, dt, &self.s, &next);
         }
         self.s = next;
         self.k += 1;

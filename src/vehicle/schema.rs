@@ -3,6 +3,7 @@
 
 use crate::abs::friction::SURFACES;
 use crate::form::{field, is, json, number, Field, FieldKind, FirstStep, LabSchema, Slider};
+use std::sync::OnceLock;
 
 const MAN: &str = "Manoeuvre";
 const ROAD: &str = "Road";
@@ -10,6 +11,7 @@ const CAR: &str = "Car";
 const TYRE: &str = "Tyres";
 const ACT: &str = "Steering and brakes";
 const DRV: &str = "Driver and integration";
+const UNIT: &str = "ABS and sensors";
 
 /// The manoeuvres with their labels.
 pub const MANOEUVRES: &[(&str, &str)] = &[
@@ -49,7 +51,8 @@ pub fn schema() -> LabSchema {
             .when(vec![is("car.tyre.kind", &["linear"])])
             .group(TYRE)
     };
-    let fields = vec![
+    let real = |f: Field| f.when(vec![is("sensors.mode", &["realistic"])]).group(UNIT);
+    let mut fields = vec![
         field("manoeuvre.kind", "manoeuvre", FieldKind::Select)
             .options(MANOEUVRES)
             .group(MAN),
@@ -153,11 +156,30 @@ pub fn schema() -> LabSchema {
         number("driver.preview_s", "driver preview").unit("s").within(0.05, 5.0).when(vec![is("manoeuvre.kind", &["lane_change", "split_mu_brake"])]).group(DRV),
         number("driver.lag_s", "driver lag").unit("s").within(0.0, 2.0).when(vec![is("manoeuvre.kind", &["lane_change", "split_mu_brake"])]).group(DRV),
         number("driver.rate_deg_s", "driver's steering rate").unit("deg/s").within(1.0, 5000.0).when(vec![is("manoeuvre.kind", &["lane_change", "split_mu_brake"])]).group(DRV),
+        number("driver.yaw_gain_s", "driver's yaw feedback").unit("s").within(0.0, 10.0).when(vec![is("manoeuvre.kind", &["lane_change", "split_mu_brake"])]).group(DRV).help("the driver also steers -k (r - r_path) at the steering wheel; 0: the path alone"),
+        field("abs.rear_select_low", "rear axle", FieldKind::Bool).bool_labels("select-low", "each wheel").group(UNIT),
+        number("abs.buildup_s", "yaw-moment build-up T_b").unit("s").within(0.0, 5.0).group(UNIT).help("the high-friction front wheel may lead the low one by P_driver (t - t0)/T_b; 0: off"),
+        on(field("split_mu_table", "trade-off table", FieldKind::Bool).bool_labels("after the run", "off"), &["split_mu_brake"]).group(UNIT),
+        number("abs.apply_rate", "valve apply rate").unit("bar/s").within(1.0, 1e5).when(vec![is("abs.controller.kind", &["bang_bang", "rule_based"])]).group(UNIT),
+        number("abs.release_rate", "valve release rate").unit("bar/s").within(1.0, 1e5).when(vec![is("abs.controller.kind", &["bang_bang", "rule_based"])]).group(UNIT),
+        field("sensors.mode", "sensors", FieldKind::Select).options(&[("realistic", "realistic: tone wheels, accelerometers, gyro"), ("ideal", "ideal: the true state")]).group(UNIT),
+        real(field("sensors.teeth", "tone-wheel teeth", FieldKind::Integer).within(4.0, 1000.0)),
+        real(number("sensors.edge_jitter", "edge jitter").unit("s").within(0.0, 1e-3)),
+        real(number("sensors.wheel_accel_filter", "wheel acceleration filter").unit("s").within(1e-4, 0.5)),
+        real(number("sensors.accel_noise", "accelerometer noise").unit("m/s²").within(0.0, 5.0)),
+        real(number("sensors.accel_bias", "accelerometer bias").unit("m/s²").within(-5.0, 5.0)),
+        real(number("sensors.gyro_noise", "gyro noise").unit("rad/s").within(0.0, 1.0)),
+        real(number("sensors.gyro_bias", "gyro bias").unit("rad/s").within(-1.0, 1.0)),
+        real(number("sensors.pressure_noise", "pressure noise").unit("bar").within(0.0, 20.0)),
+        real(number("sensors.estimator_gain", "reference speed gain").unit("1/s").within(1.0, 1e5)),
+        real(number("sensors.free_rolling_pressure", "free rolling below").unit("bar").within(0.0, 50.0)),
+        real(field("sensors.seed", "noise seed", FieldKind::Integer).within(0.0, 1e15)),
         number("dt", "dt").unit("s").within(1e-5, 5e-3).group(DRV).help("classical RK4's step, cut into sub-steps where the wheels' spin mode needs them"),
         field("substeps_max", "sub-steps at most", FieldKind::Integer).within(1.0, 1024.0).group(DRV).help("RK4 sub-steps a step may take where the wheels' spin mode needs them; 1: none, the run stops by name past RK4's limit"),
         field("record_every", "a row every", FieldKind::Integer).within(1.0, 1e6).group(DRV).help("steps"),
         number("v_stop", "stopped below").unit("m/s").within(0.1, 20.0).group(DRV),
     ];
+    fields.extend(abs_law_fields());
     LabSchema {
         lab: "vehicle",
         title: "Vehicle test bed",
@@ -169,6 +191,43 @@ pub fn schema() -> LabSchema {
         },
     }
     .with_controls(SLIDERS, KEY_FIELDS)
+}
+
+/// The ABS lab's law fields under `abs.controller.`, in use as there; the lab's features the
+/// vehicle does not have yet (the prediction, the anticipating start, the low-speed hold) kept
+/// out of the panel (the model refuses them by name). Made once: a field's path is static.
+fn abs_law_fields() -> Vec<Field> {
+    static FIELDS: OnceLock<Vec<Field>> = OnceLock::new();
+    let leak = |p: &str| -> &'static str { Box::leak(format!("abs.{p}").into_boxed_str()) };
+    FIELDS
+        .get_or_init(|| {
+            let absent = [
+                "controller.predictor",
+                "controller.start_mu",
+                "controller.hold",
+            ];
+            crate::abs::schema::schema()
+                .fields
+                .into_iter()
+                .filter(|f| f.path.starts_with("controller."))
+                .map(|mut f| {
+                    let shown = !absent.iter().any(|a| f.path.starts_with(a));
+                    f.path = leak(f.path);
+                    for all in &mut f.used_when {
+                        all.retain(|c| c.path.starts_with("controller."));
+                        for c in all.iter_mut() {
+                            c.path = leak(c.path);
+                        }
+                    }
+                    f.group = shown.then_some(UNIT);
+                    f.live = false;
+                    f.slider = None;
+                    f.key = false;
+                    f
+                })
+                .collect()
+        })
+        .clone()
 }
 
 /// The range controls. The lab takes no change while it runs, so a drag re-runs it.

@@ -7,6 +7,7 @@ use super::config::VehicleModel;
 use super::fmvss::{SwdMeter, SwdRun};
 use super::run::Run;
 use super::series::{handwheel_deg, meter, run_one, status};
+use super::split_mu::{run_row, SplitMuRow};
 use super::summary::{steady, VehicleSummary};
 use super::trace::{row, COLUMNS};
 use crate::outcome::Outcome;
@@ -22,6 +23,7 @@ pub struct VehicleSim {
     shown: Option<SwdRun>,
     series: Vec<SwdRun>,
     pending: usize,
+    split_rows: Vec<SplitMuRow>,
     max_abs_r: f64,
     max_deviation: f64,
     lane_excursion: f64,
@@ -49,6 +51,7 @@ impl VehicleSim {
             shown: None,
             series: Vec::new(),
             pending: 0,
+            split_rows: Vec::new(),
             max_abs_r: 0.0,
             max_deviation: 0.0,
             lane_excursion: 0.0,
@@ -91,11 +94,14 @@ impl VehicleSim {
         self.run.finished() && self.series_left() == 0
     }
 
+    /// The runs still to make after the shown one: the sine with dwell's series, or the
+    /// split-friction table's rows.
     fn series_left(&self) -> usize {
         self.model
             .swd
             .as_ref()
             .map_or(0, |p| p.others.len() - self.pending)
+            + (self.model.split_mu.len() - self.split_rows.len())
     }
 
     /// How the shown run ended, or `Running` (also while the series goes on).
@@ -120,6 +126,9 @@ impl VehicleSim {
                 }
                 self.pending += 1;
             }
+        }
+        if let Some(v) = self.model.split_mu.get(self.split_rows.len()) {
+            self.split_rows.push(run_row(v));
         }
     }
 
@@ -270,6 +279,8 @@ impl VehicleSim {
                     .reduce(f64::max),
                 runs,
             }),
+            split_mu_table: (!self.model.split_mu.is_empty()).then(|| self.split_rows.clone()),
+            abs: self.model.abs.is_some(),
         }
     }
 }

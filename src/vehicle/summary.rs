@@ -65,6 +65,10 @@ pub struct VehicleSummary {
     pub final_speed_kmh: f64,
     /// The sine with dwell's FMVSS 126 table.
     pub fmvss: Option<FmvssTable>,
+    /// The split-friction table's rows so far (null when it is off).
+    pub split_mu_table: Option<Vec<super::split_mu::SplitMuRow>>,
+    /// True when the four-wheel ABS ran.
+    pub abs: bool,
 }
 
 /// The steady values `(r, beta, a_y)` of a trace whose last 0.5 s hold r, beta and a_y within

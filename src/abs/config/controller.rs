@@ -286,7 +286,7 @@ impl AbsControllerConfig {
     }
 
     /// The controller of one wheel unit; `brake` gives the valve laws their rates.
-    pub(super) fn build(&self, brake: &BrakeConfig) -> Result<AbsController, ConfigError> {
+    pub(crate) fn build(&self, brake: &BrakeConfig) -> Result<AbsController, ConfigError> {
         let c = self;
         let f = |name: &str| format!("controller.{name}");
         let target = check::within(&f("target_slip"), c.target_slip, 0.0, 1.0)?;

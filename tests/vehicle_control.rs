@@ -1,0 +1,131 @@
+//! The report's controllers on the vehicle (issue 30): each claim the lab makes of them, run
+//! through the registry's data path as the CLI and the page run it.
+
+use smclab::abs::config::AbsKind;
+use smclab::shell::presets;
+use smclab::vehicle::split_mu::SplitMuRow;
+use smclab::vehicle::summary::VehicleSummary;
+use smclab::vehicle::{VehicleConfig, VehicleSim};
+
+fn config(name: &str) -> VehicleConfig {
+    let p = presets::all()
+        .into_iter()
+        .find(|p| p.name == name)
+        .unwrap_or_else(|| panic!("no preset {name}"));
+    match p.config {
+        smclab::shell::registry::LabConfig::Vehicle(c) => c,
+        _ => panic!("{name} is not a vehicle preset"),
+    }
+}
+
+fn run(c: &VehicleConfig) -> VehicleSummary {
+    let mut sim = VehicleSim::from_model(c.build().unwrap());
+    while !sim.finished() {
+        sim.step();
+    }
+    sim.summary()
+}
+
+fn row<'a>(rows: &'a [SplitMuRow], name: &str) -> &'a SplitMuRow {
+    rows.iter()
+        .find(|r| r.variant == name)
+        .unwrap_or_else(|| panic!("no row {name}"))
+}
+
+#[test]
+fn four_wheel_abs_stops_shorter_than_locked_wheels_with_every_law_of_the_abs_lab() {
+    // Full braking from 100 km/h on dry asphalt, realistic sensors: the locked car slides
+    // 46.7 m; every law keeps the wheels turning and stops shorter, straight.
+    let mut c = config("vehicle-split-mu-abs");
+    c.road.kind = smclab::vehicle::road::RoadKind::Uniform;
+    c.split_mu_table = false;
+    c.abs.controller.kind = AbsKind::None;
+    let locked = run(&c).stopping_distance_m.unwrap();
+    assert!((locked - 46.7).abs() < 0.5, "{locked}");
+    for kind in [
+        AbsKind::BangBang,
+        AbsKind::RuleBased,
+        AbsKind::Fuzzy,
+        AbsKind::SlidingMode,
+    ] {
+        c.abs.controller.kind = kind;
+        let s = run(&c);
+        let d = s.stopping_distance_m.unwrap();
+        assert!(
+            d < 0.95 * locked,
+            "{kind:?}: {d} m against {locked} m locked"
+        );
+        assert!(
+            s.heading_change_deg.unwrap().abs() < 1.0,
+            "{kind:?}: {:?}",
+            s.heading_change_deg
+        );
+    }
+    // The sliding-mode law within 10 % of the friction limit v^2 / (2 mu g) plus the pedal's
+    // delay and ramp (0.11 s at 27.8 m/s).
+    c.abs.controller.kind = AbsKind::SlidingMode;
+    let smc = run(&c).stopping_distance_m.unwrap();
+    let limit = 27.78_f64.powi(2) / (2.0 * 1.1739 * 9.81) + 0.11 * 27.78;
+    assert!(smc < 1.1 * limit, "{smc} against {limit}");
+}
+
+#[test]
+fn the_split_friction_table_shows_what_select_low_and_the_build_up_buy_and_cost() {
+    let s = run(&config("vehicle-split-mu-abs"));
+    let rows = s.split_mu_table.as_ref().expect("the table");
+    assert_eq!(rows.len(), 5);
+    for r in rows {
+        assert_eq!(r.status, "completed", "{r:?}");
+    }
+    let none = row(rows, "no ABS");
+    let abs = row(rows, "ABS");
+    let low = row(rows, "ABS + select-low");
+    let both = row(rows, "ABS + select-low + build-up");
+    let buildup = row(rows, "ABS + build-up");
+    // Locked wheels: the longest stop and the fastest yaw (the car spins on the ice).
+    for r in rows.iter().filter(|r| r.variant != "no ABS") {
+        assert!(
+            none.stopping_distance_m.unwrap() > 3.0 * r.stopping_distance_m.unwrap(),
+            "{r:?}"
+        );
+        assert!(none.peak_yaw_rate > r.peak_yaw_rate, "{r:?}");
+    }
+    // ABS on each wheel brakes the dry-side rear wheel at its peak, whose side force goes:
+    // the car spins even with the driver counter-steering. Select-low keeps it straight.
+    assert!(abs.max_heading_change_deg > 90.0, "{abs:?}");
+    for r in [low, both] {
+        assert!(r.peak_yaw_rate < 0.25 * abs.peak_yaw_rate, "{r:?}");
+        assert!(r.max_heading_change_deg < 30.0, "{r:?}");
+    }
+    // The build-up alone slows the yaw a little but does not save the car; with select-low it
+    // gives the least yaw and the least correction in the first 2 s, for a longer stop.
+    assert!(buildup.peak_yaw_rate < abs.peak_yaw_rate, "{buildup:?}");
+    assert!(both.peak_yaw_rate < low.peak_yaw_rate, "{both:?}");
+    assert!(
+        both.steering_correction_2s_deg < low.steering_correction_2s_deg,
+        "{both:?}"
+    );
+    assert!(both.steering_correction_2s_deg <= 120.0, "{both:?}");
+    assert!(
+        both.stopping_distance_m.unwrap() > low.stopping_distance_m.unwrap(),
+        "{both:?}"
+    );
+    // The shown run is the preset's own setting, the last row.
+    assert!((s.stopping_distance_m.unwrap() - both.stopping_distance_m.unwrap()).abs() < 1e-9);
+}
+
+#[test]
+fn the_table_is_only_for_split_friction_and_bad_abs_fields_are_named() {
+    let mut c = config("vehicle-step-steer");
+    c.split_mu_table = true;
+    assert_eq!(c.build().unwrap_err().field, "split_mu_table");
+    let mut c = config("vehicle-split-mu-abs");
+    c.abs.buildup_s = -1.0;
+    assert_eq!(c.build().unwrap_err().field, "abs.buildup_s");
+    let mut c = config("vehicle-split-mu-abs");
+    c.abs.controller.target_slip = 2.0;
+    assert_eq!(c.build().unwrap_err().field, "abs.controller.target_slip");
+    let mut c = config("vehicle-split-mu-abs");
+    c.sensors.teeth = 1;
+    assert_eq!(c.build().unwrap_err().field, "sensors.teeth");
+}
