@@ -4,7 +4,7 @@
 use super::Lesson;
 
 /// Each built-in lesson's id and file text, in the order the picker lists them.
-pub const FILES: [(&str, &str); 19] = [
+pub const FILES: [(&str, &str); 20] = [
     (
         "tracking-epsilons",
         include_str!("../../lessons/tracking-epsilons.json"),
@@ -73,6 +73,10 @@ pub const FILES: [(&str, &str); 19] = [
     (
         "vehicle-split-mu",
         include_str!("../../lessons/vehicle-split-mu.json"),
+    ),
+    (
+        "vehicle-split-mu-abs",
+        include_str!("../../lessons/vehicle-split-mu-abs.json"),
     ),
     (
         "vehicle-sine-with-dwell",

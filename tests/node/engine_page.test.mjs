@@ -48,9 +48,10 @@ test('the worst link runs in the worker: frames keep coming, progress shows, the
   await page.fill('.field[data-path="driver.pressure"] input', '150');
   await page.press('.field[data-path="driver.pressure"] input', 'Enter');
   await waitDone(page, 30000);
+  // The edited run's rows, once drawn (the frame that marks the runs done may come before the
+  // one that draws the last lane's row: CI once read its '…').
+  await page.waitForFunction(() => /^3\d\.\d+ m$/.test(document.querySelector('#summary tr[data-key="sliding_mode"] td.distance')?.textContent ?? ''), null, { timeout: 30000 });
   assert.equal(await page.isVisible('#progress'), false);
-  const d = await page.textContent('#summary tr[data-key="sliding_mode"] td.distance');
-  assert.match(d, /^3\d\.\d+ m$/, d);
   assert.match(page.url(), /driver\.pressure=150/);
   assert.deepEqual(errors, []);
   await page.close();

@@ -73,3 +73,19 @@ test('a bad field is named and the other settings stay', async () => {
   assert.equal(await page.evaluate(() => window.smclab.controller.state.config.manoeuvre.speed_kmh), 90);
   await page.close();
 });
+
+test('the split-friction stop with ABS fills the trade-off table: select-low keeps the car straight where ABS on each wheel spins it (issue 30)', async () => {
+  const { page, errors } = await open(run.browser, `${run.url}?lab=vehicle&preset=vehicle-split-mu-abs`);
+  assert.deepEqual(errors, []);
+  await page.waitForFunction(() => document.querySelectorAll('#split-mu tr[data-variant]').length === 5 && !/so far/.test(document.querySelector('#split-mu h2').textContent));
+  const cells = (v) => page.$eval(`#split-mu tr[data-variant="${v}"]`, (tr) => [...tr.children].map((td) => td.textContent));
+  const num = (t) => Number(/-?[\d.]+/.exec(t)[0]);
+  const [none, abs, low, both] = [await cells('no ABS'), await cells('ABS'), await cells('ABS + select-low'), await cells('ABS + select-low + build-up')];
+  assert.ok(num(none[1]) > 3 * num(low[1]), `${none} / ${low}`);
+  assert.ok(num(abs[3]) > 90 && num(low[3]) < 30 && num(both[3]) < 30, `${abs} / ${low} / ${both}`);
+  assert.ok(num(both[4]) < num(low[4]), `${both} / ${low}`);
+  // The shown run is the preset's production setting: its summary row has the last row's stop.
+  const shown = await page.textContent('#summary tr[data-key="asphalt_dry"]');
+  assert.match(shown, new RegExp(`${both[1].replace(' m', '')} m`), shown);
+  await page.close();
+});

@@ -25,9 +25,10 @@ export const vehicleLab = {
     const viewHost = el('section', { className: 'road-box' });
     const summaryTable = el('table', { id: 'summary', className: 'summary lanes-summary' });
     const fmvssBox = el('section', { className: 'summary-box fmvss', id: 'fmvss', hidden: true, tabIndex: 0, ariaLabel: 'FMVSS 126 table' });
+    const splitBox = el('section', { className: 'summary-box split-mu', id: 'split-mu', hidden: true, tabIndex: 0, ariaLabel: 'split-friction trade-off table' });
     const chartHost = el('section', { className: 'charts', id: 'charts' });
     results.append(viewHost, el('section', { className: 'summary-box', tabIndex: 0, ariaLabel: 'summary' }, el('h2', { textContent: 'Summary' }), summaryTable),
-      fmvssBox, chartHost);
+      fmvssBox, splitBox, chartHost);
     const view = makeTopView(viewHost);
     let charts = null;
 
@@ -88,6 +89,26 @@ export const vehicleLab = {
         el('div', { className: 'table-scroll' }, el('table', { className: 'summary fmvss-table' }, head, ...rows)));
     }
 
+    // The split-friction trade-off (issue 30): each setting's stop, yaw and the driver's
+    // correction, with UN R13-H's limits on the correction.
+    function renderSplit(summary) {
+      const rows = summary.split_mu_table;
+      splitBox.hidden = !rows;
+      if (!rows) return;
+      const head = el('tr', {}, ...['setting', 'stopping distance', 'peak |r|', 'largest heading change', 'steering correction in 2 s (≤ 120°)', 'in all (≤ 240°)', 'end'].map((h) => el('th', { textContent: h })));
+      const body = rows.map((r) => {
+        const row = el('tr', { className: r.within_r13h ? '' : 'fail' }, el('th', { textContent: r.variant }),
+          cell(r.stopping_distance_m, ' m', 4), cell(r.peak_yaw_rate, ' rad/s', 3), cell(r.max_heading_change_deg, '°', 3),
+          cell(r.steering_correction_2s_deg, '°', 3), cell(r.steering_correction_deg, '°', 3),
+          el('td', { className: 'value end', textContent: r.stopped_at_s === null ? `not stopped (${r.status})` : `stopped at ${fmt(r.stopped_at_s, 3)} s` }));
+        row.dataset.variant = r.variant;
+        return row;
+      });
+      const note = rows.length < 5 ? ` · ${rows.length} of 5 runs so far` : '';
+      splitBox.replaceChildren(el('h2', { textContent: `Split friction: what ABS, select-low and the yaw-moment build-up buy and cost${note}` }),
+        el('div', { className: 'table-scroll' }, el('table', { className: 'summary split-table' }, head, ...body)));
+    }
+
     return {
       reset() { view.reset(); },
       render(state) {
@@ -114,13 +135,15 @@ export const vehicleLab = {
         charts.slip.set([t, ...WHEELS.map((w) => b.get(`kappa_${w}`))], null, pinned(state, 'slip', (x) => [x.get('t'), ...WHEELS.map((w) => x.get(`kappa_${w}`))]));
         renderSummary(runs, state.pins);
         renderFmvss(focus.summary);
+        renderSplit(focus.summary);
       },
       status(state) {
         const runs = state.runs;
         if (!runs.length) return '';
         const t = Math.max(...runs.map((r) => r.time));
         const s = runs[0].summary;
-        const series = s.fmvss && !runs[0].finished && s.fmvss.runs.length > 0 ? ` · the FMVSS series: ${s.fmvss.runs.length} runs` : '';
+        const series = s.fmvss && !runs[0].finished && s.fmvss.runs.length > 0 ? ` · the FMVSS series: ${s.fmvss.runs.length} runs`
+          : s.split_mu_table && !runs[0].finished ? ` · the split-friction table: ${s.split_mu_table.length} of 5 runs` : '';
         return `t = ${t.toFixed(2)} s · ${fmt(s.final_speed_kmh, 3)} km/h${series}${runs.every((r) => r.finished) ? ' · done' : ''}`;
       },
     };
