@@ -129,3 +129,114 @@ fn the_table_is_only_for_split_friction_and_bad_abs_fields_are_named() {
     c.sensors.teeth = 1;
     assert_eq!(c.build().unwrap_err().field, "sensors.teeth");
 }
+
+#[test]
+fn the_sine_with_dwell_fails_without_esc_and_passes_every_amplitude_with_each_law() {
+    // The default car oversteers at the limit: without ESC (ABS on the wheels or not) the
+    // series fails S5.2 from its middle amplitudes.
+    let mut without = config("vehicle-sine-with-dwell-esc");
+    without.esc.kind = smclab::vehicle::esc::EscKind::Off;
+    let f = run(&without).fmvss.unwrap();
+    assert_eq!(f.pass, Some(false));
+    assert!(
+        f.failed_runs > f.runs.len() / 2,
+        "{} of {}",
+        f.failed_runs,
+        f.runs.len()
+    );
+    use smclab::vehicle::esc::EscKind;
+    for kind in [
+        EscKind::Pid,
+        EscKind::Fuzzy,
+        EscKind::Rbf,
+        EscKind::SelfOrganising,
+    ] {
+        let mut c = config("vehicle-sine-with-dwell-esc");
+        c.esc.kind = kind;
+        let s = run(&c);
+        let f = s.fmvss.as_ref().unwrap();
+        assert_eq!(
+            f.pass,
+            Some(true),
+            "{kind:?}: {} of {} fail",
+            f.failed_runs,
+            f.runs.len()
+        );
+        // Every run of the series, both directions, up to the last above 270 deg.
+        assert!(f.runs.len() >= 60, "{kind:?}: {}", f.runs.len());
+        assert!(f.runs.last().unwrap().amplitude_deg > 270.0);
+        let esc = s.esc.as_ref().unwrap();
+        assert_eq!(esc.law, kind);
+        assert!(esc.brake_bar_s > 0.0, "{kind:?}: the ESC braked");
+        if kind == EscKind::SelfOrganising {
+            assert!(esc.units_final.unwrap() > 1, "{esc:?}: the network grew");
+        }
+    }
+}
+
+#[test]
+fn theorem_2s_bound_holds_while_its_assumptions_do_and_tightens_with_epsilon() {
+    let c = config("vehicle-sine-with-dwell-esc");
+    let s = run(&c);
+    let esc = s.esc.as_ref().unwrap();
+    // sqrt(sum eps / mu) once the start's term has decayed: sqrt(12 / 2).
+    assert!(
+        (esc.bound_final.unwrap() - 6.0_f64.sqrt()).abs() < 1e-9,
+        "{esc:?}"
+    );
+    assert_eq!(esc.bound_violations, Some(0), "{esc:?}");
+    // A tighter bound asks for more moment: the law saturates longer, and while it is
+    // saturated the bound's assumption fails and it is not checked.
+    let mut tight = c.clone();
+    tight.esc.eps = [0.05, 0.3, 0.05];
+    let t = run(&tight);
+    let te = t.esc.as_ref().unwrap();
+    assert!(te.bound_final.unwrap() < 0.5, "{te:?}");
+    assert!(te.saturated_s > esc.saturated_s, "{te:?} against {esc:?}");
+    assert!(
+        te.max_abs_sigma > te.bound_final.unwrap(),
+        "{te:?}: past the bound, saturated"
+    );
+    assert_eq!(te.bound_violations, Some(0), "{te:?}");
+    // The trace carries the bound and the reference for the page.
+    let model = c.build().unwrap();
+    let mut sim = VehicleSim::from_model(model);
+    while !sim.run().finished() {
+        sim.step();
+    }
+    // sqrt(e^(-2 mu t) sigma_0^2 + 6): sigma_0 is the first sample's (the gyro's bias and noise,
+    // a few mrad/s), its term gone within a second.
+    let bound = sim.trace().column_by_name("esc_bound").unwrap();
+    let floor = 6.0_f64.sqrt();
+    assert!(bound
+        .iter()
+        .all(|b| *b >= floor - 1e-12 && *b <= (6.0_f64 + 1e-4).sqrt()));
+    assert!((bound.last().unwrap() - floor).abs() < 1e-12);
+    let r_ref = sim.trace().column_by_name("r_ref").unwrap();
+    assert!(r_ref.iter().any(|r| r.abs() > 0.3));
+    // The PID has no bound: null, never 0.
+    let mut pid = c.clone();
+    pid.esc.kind = smclab::vehicle::esc::EscKind::Pid;
+    let p = run(&pid);
+    assert_eq!(p.esc.as_ref().unwrap().bound_final, None);
+    assert_eq!(p.esc.as_ref().unwrap().bound_violations, None);
+}
+
+#[test]
+fn esc_needs_abs_on_the_wheels_and_its_bad_fields_are_named() {
+    let mut c = config("vehicle-sine-with-dwell-esc");
+    c.abs.controller.kind = AbsKind::None;
+    let e = c.build().unwrap_err();
+    assert_eq!(e.field, "esc.kind");
+    assert!(e.message.contains("abs.controller.kind"), "{}", e.message);
+    let mut c = config("vehicle-sine-with-dwell-esc");
+    c.esc.theta_g_bounds = [0.0, 1e-3];
+    assert_eq!(c.build().unwrap_err().field, "esc.theta_g_bounds");
+    let mut c = config("vehicle-sine-with-dwell-esc");
+    c.esc.eps[1] = 0.0;
+    assert_eq!(c.build().unwrap_err().field, "esc.eps.1");
+    let mut c = config("vehicle-sine-with-dwell-esc");
+    c.esc.kind = smclab::vehicle::esc::EscKind::Rbf;
+    c.esc.network.grid = vec![5];
+    assert!(c.build().unwrap_err().field.starts_with("esc.network"));
+}

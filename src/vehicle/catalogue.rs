@@ -61,6 +61,16 @@ pub fn sine_with_dwell() -> VehicleConfig {
     }
 }
 
+/// The sine with dwell with production ABS (the ABS lab's sliding-mode law on each wheel) and
+/// ESC by controller II (44)/(50) with the fuzzy system: the series passes S5.2 where the car
+/// without ESC fails it.
+pub fn sine_with_dwell_esc() -> VehicleConfig {
+    let mut c = sine_with_dwell();
+    c.abs.controller.kind = AbsKind::SlidingMode;
+    c.esc.kind = super::esc::EscKind::Fuzzy;
+    c
+}
+
 /// Braking runs take a step of 2 ms (the others 4 ms), so that the brakes' 10 ms transport
 /// delay is a whole number of steps; near the stop a rolling wheel's spin mode stiffens as
 /// `1/v` and the step is cut into sub-steps for it.
@@ -150,6 +160,7 @@ pub fn all() -> Vec<Preset<VehicleConfig>> {
         Preset::new("vehicle-lane-change", g, "Vehicle: ISO 3888-2's severe lane change at 80 km/h with a path-following driver, throttle released", lane_change()),
         Preset::new("vehicle-slowly-increasing-steer", f, "Vehicle: FMVSS 126 S7.6 at 80 km/h, the steering wheel turned at 13.5 deg/s, speed held: A is the angle of 0.3 g", slowly_increasing_steer()),
         Preset::new("vehicle-sine-with-dwell", f, "Vehicle: FMVSS 126 S7.9's sine with dwell at 80 km/h, the whole series from 1.5 A in both directions, judged by S5.2", sine_with_dwell()),
+        Preset::new("vehicle-sine-with-dwell-esc", f, "Vehicle: the sine with dwell with ABS and ESC by controller II (44)/(50) with the fuzzy system: every run of the series passes S5.2, Theorem 2's bound checked while its assumptions hold", sine_with_dwell_esc()),
         Preset::new("vehicle-split-mu-brake", b, "Vehicle: full braking at 100 km/h on dry asphalt left and ice right, no ABS, steering held: the car yaws toward the high-friction side", split_mu_brake(SplitSteering::Held)),
         Preset::new("vehicle-split-mu-brake-counter", b, "Vehicle: the split-friction stop with a driver who counter-steers back to the line", split_mu_brake(SplitSteering::Counter)),
         Preset::new("vehicle-split-mu-abs", b, "Vehicle: the split-friction stop with ABS (sliding mode, select-low at the rear, a 0.7 s yaw-moment build-up) and a counter-steering driver, then the trade-off table: no ABS, ABS on each wheel, select-low, build-up, both", split_mu_abs()),

@@ -5,6 +5,7 @@ use serde::{Deserialize, Serialize};
 use super::body::Body;
 use super::car::CarParams;
 use super::driver::{DriverConfig, ManoeuvreConfig, ManoeuvreKind, Path};
+use super::esc::{EscConfig, EscUnit};
 use super::four_wheel_abs::{AbsUnitConfig, FourWheelAbs};
 use super::iso3888::LaneLayout;
 use super::road::RoadConfig;
@@ -47,6 +48,9 @@ pub struct VehicleConfig {
     /// What the ABS and ESC units measure.
     #[serde(default)]
     pub sensors: SensingConfig,
+    /// The ESC.
+    #[serde(default)]
+    pub esc: EscConfig,
     /// Split friction: after the shown run, the trade-off table of no ABS, ABS, ABS with
     /// select-low and ABS with the build-up delay ([`super::split_mu`]).
     #[serde(default)]
@@ -71,6 +75,7 @@ impl Default for VehicleConfig {
             driver: DriverConfig::default(),
             abs: AbsUnitConfig::default(),
             sensors: SensingConfig::default(),
+            esc: EscConfig::default(),
             split_mu_table: false,
         }
     }
@@ -103,6 +108,8 @@ pub struct VehicleModel {
     pub swd: Option<SwdPlan>,
     /// The four-wheel ABS, or None.
     pub abs: Option<FourWheelAbs>,
+    /// The ESC, or None.
+    pub esc: Option<EscUnit>,
     /// The sensors' settings.
     pub sensors: SensingConfig,
     /// The split-friction table's variants after the shown run (empty: none).
@@ -164,6 +171,15 @@ impl VehicleConfig {
             self.car.brake_p_max,
             self.car.brake_delay,
         )?;
+        let esc = self.esc.build(&self.car, self.car.brake_p_max)?;
+        if esc.is_some() && abs.is_none() {
+            return Err(ConfigError::new(
+                "esc.kind",
+                "needs abs.controller.kind other than none: the ESC brakes wheels one by one and \
+                 each wheel's ABS keeps it within the tyre's friction (UN R140: ESC works while \
+                 ABS acts)",
+            ));
+        }
         let body = Body {
             car: self.car.clone(),
             road: road.clone(),
@@ -233,6 +249,7 @@ impl VehicleConfig {
             path,
             swd,
             abs,
+            esc,
             sensors: self.sensors.clone(),
             split_mu: if self.split_mu_table {
                 super::split_mu::variants(self)?

@@ -161,25 +161,25 @@ impl FourWheelAbs {
         }
     }
 
-    /// The four brake commands and their ceilings at `t`: the laws' commands under the
-    /// driver's demand `pedal`, select-low and the build-up delay applied.
+    /// The four brake commands and their ceilings at `t`: the laws' commands under each
+    /// wheel's demand (the driver's pedal, or the ESC's pressure where it is higher),
+    /// select-low and the build-up delay applied. A wheel with no demand is not braked.
     pub fn commands(
         &mut self,
         t: f64,
         s: &Sensed,
         u: &WheelUnits,
-        pedal: f64,
+        demand: [f64; 4],
     ) -> ([Command; 4], [f64; 4]) {
-        let m: [Measurement; 4] = std::array::from_fn(|w| Self::measurement(t, w, s, u, pedal));
-        let mut cmd = [Command::Pressure(pedal); 4];
-        let mut upper = [pedal; 4];
-        if pedal <= 0.0 {
-            return (cmd, upper);
-        }
+        let m: [Measurement; 4] = std::array::from_fn(|w| Self::measurement(t, w, s, u, demand[w]));
+        let mut cmd = demand.map(Command::Pressure);
+        let mut upper = demand;
         for w in 0..2 {
-            cmd[w] = self.laws[w].command(&m[w]);
+            if demand[w] > 0.0 {
+                cmd[w] = self.laws[w].command(&m[w]);
+            }
         }
-        if self.select_low {
+        if self.select_low && demand[2] > 0.0 && demand[3] > 0.0 {
             // The rear wheel that slips more (the one on less friction) rules the axle.
             let w = if m[2].slip >= m[3].slip { 2 } else { 3 };
             let c = self.laws[2].command(&m[w]);
@@ -187,23 +187,25 @@ impl FourWheelAbs {
             cmd[3] = c;
         } else {
             for w in 2..4 {
-                cmd[w] = self.laws[w].command(&m[w]);
+                if demand[w] > 0.0 {
+                    cmd[w] = self.laws[w].command(&m[w]);
+                }
             }
         }
         if let Some(tb) = self.buildup {
             if self.low_front.is_none() {
-                let lowers = |c: Command| match c {
-                    Command::Pressure(p) => p < pedal - 1.0,
+                let lowers = |w: usize| match cmd[w] {
+                    Command::Pressure(p) => p < demand[w] - 1.0,
                     Command::Rate(r) => r < 0.0,
                 };
-                if let Some(w) = (0..2).find(|&w| lowers(cmd[w])) {
+                if let Some(w) = (0..2).find(|&w| demand[w] > 0.0 && lowers(w)) {
                     self.low_front = Some((w, t));
                 }
             }
             if let Some((low, t0)) = self.low_front {
                 let high = 1 - low;
-                let limit = s.pressure[low] + pedal * ((t - t0) / tb).min(1.0);
-                upper[high] = limit.min(pedal);
+                let limit = s.pressure[low] + demand[high] * ((t - t0) / tb).min(1.0);
+                upper[high] = limit.min(demand[high]);
                 if s.pressure[high] > limit {
                     cmd[high] = Command::Pressure(limit);
                 }
@@ -293,7 +295,7 @@ mod tests {
         // left wheels and keeps the right ones on the driver's pressure.
         let s = sensed(0.4, 0.05, 100.0);
         let mut own = unit(AbsKind::SlidingMode, false, 0.0);
-        let (c, _) = own.commands(1.0, &s, &units(), 100.0);
+        let (c, _) = own.commands(1.0, &s, &units(), [100.0; 4]);
         let p = |c: Command| match c {
             Command::Pressure(p) => p,
             Command::Rate(_) => f64::NAN,
@@ -301,11 +303,11 @@ mod tests {
         assert!(p(c[0]) < 50.0 && p(c[2]) < 50.0, "{c:?}");
         assert!(p(c[1]) > 99.0 && p(c[3]) > 99.0, "{c:?}");
         let mut low = unit(AbsKind::SlidingMode, true, 0.0);
-        let (c, _) = low.commands(1.0, &s, &units(), 100.0);
+        let (c, _) = low.commands(1.0, &s, &units(), [100.0; 4]);
         assert_eq!(c[2], c[3]);
         assert!(p(c[2]) < 50.0, "{c:?}");
         // Without a pedal the unit passes nothing on.
-        let (c, u) = low.commands(1.0, &s, &units(), 0.0);
+        let (c, u) = low.commands(1.0, &s, &units(), [0.0; 4]);
         assert_eq!((c[0], u[0]), (Command::Pressure(0.0), 0.0));
     }
 
@@ -316,12 +318,12 @@ mod tests {
         s.pressure = [10.0, 100.0, 10.0, 100.0];
         // The left (ice) wheel lowers first at t = 1: the right one may lead it by 100 bar
         // (t - 1) / 0.5.
-        let (_, u) = b.commands(1.0, &s, &units(), 100.0);
+        let (_, u) = b.commands(1.0, &s, &units(), [100.0; 4]);
         assert!((u[1] - 10.0).abs() < 1e-9, "{u:?}");
-        let (c, u) = b.commands(1.25, &s, &units(), 100.0);
+        let (c, u) = b.commands(1.25, &s, &units(), [100.0; 4]);
         assert!((u[1] - 60.0).abs() < 1e-9, "{u:?}");
         assert_eq!(c[1], Command::Pressure(60.0));
-        let (_, u) = b.commands(2.0, &s, &units(), 100.0);
+        let (_, u) = b.commands(2.0, &s, &units(), [100.0; 4]);
         assert!((u[1] - 100.0).abs() < 1e-9, "{u:?}");
         assert_eq!(u[0], 100.0);
     }

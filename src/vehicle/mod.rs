@@ -11,6 +11,7 @@ pub mod car;
 pub mod catalogue;
 pub mod config;
 pub mod driver;
+pub mod esc;
 pub mod fmvss;
 pub mod four_wheel_abs;
 pub mod iso3888;

@@ -5,6 +5,7 @@
 use super::body::{ix, Body, Inputs, Outputs, State};
 use super::config::VehicleModel;
 use super::driver::{Driver, DriverOut};
+use super::esc::{EscOutput, EscUnit};
 use super::four_wheel_abs::{FourWheelAbs, WheelUnits};
 use super::sensing::{Sensed, Sensing};
 use crate::abs::brake::{Command, DelayLine};
@@ -40,8 +41,13 @@ pub struct Run {
     pub stopped: bool,
     /// What the units measured at the last step's start (the truth without ABS).
     pub sensed: Sensed,
+    /// What the ESC computed at the last step's start (zero without ESC).
+    pub esc_out: EscOutput,
+    /// The ESC's measures so far.
+    pub esc_stats: EscStats,
     driver: Driver,
     abs: Option<FourWheelAbs>,
+    esc: Option<EscUnit>,
     sensing: Option<Sensing>,
     /// The last step's first-stage derivative (what ideal sensors read as accelerations).
     last_d: State,
@@ -51,6 +57,51 @@ pub struct Run {
     steps: u64,
     v_stop: f64,
     brake_start: Option<f64>,
+}
+
+/// What a run measures of its ESC.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct EscStats {
+    /// Largest `|r - r_ref|` while the unit works, rad/s.
+    pub max_abs_yaw_error: f64,
+    /// Largest `|sigma|` while the unit works, rad/s.
+    pub max_abs_sigma: f64,
+    /// `sigma` at the first sample, rad/s (the bound's `sigma_0`).
+    pub sigma0: Option<f64>,
+    /// Samples past Theorem 2's bound while its assumptions held (the moment within its
+    /// limit, the unit working).
+    pub bound_violations: usize,
+    /// Samples checked against the bound.
+    pub bound_checked: usize,
+    /// Time the law asked more than the actuator's limit, s (Theorem 2 assumes the moment it
+    /// asks is made).
+    pub saturated_s: f64,
+    /// The ESC's brake pressures integrated, bar s (all wheels).
+    pub brake_bar_s: f64,
+}
+
+impl EscStats {
+    /// Takes in the sample `o` of `esc` at `t` (period `dt`), and notes Theorem 2's bound
+    /// in it.
+    fn note(&mut self, esc: &EscUnit, o: &mut EscOutput, t: f64, dt: f64) {
+        let sigma0 = *self.sigma0.get_or_insert(o.sigma);
+        o.bound = esc.bound(t, sigma0);
+        if !o.active {
+            return;
+        }
+        self.max_abs_yaw_error = self.max_abs_yaw_error.max(o.yaw_error.abs());
+        self.max_abs_sigma = self.max_abs_sigma.max(o.sigma.abs());
+        self.brake_bar_s += o.pressures.iter().sum::<f64>() * dt;
+        let saturated = o.m_asked.abs() > esc.m_max();
+        if saturated {
+            self.saturated_s += dt;
+        } else if let Some(b) = o.bound {
+            self.bound_checked += 1;
+            if o.sigma.abs() > b {
+                self.bound_violations += 1;
+            }
+        }
+    }
 }
 
 /// Classical RK4 from `s` over `dt`, its first stage `k1` given.
@@ -123,6 +174,9 @@ impl Run {
             substeps_used: 1,
             stopped: false,
             sensed: Sensed::default(),
+            esc_out: EscOutput::default(),
+            esc_stats: EscStats::default(),
+            esc: model.esc.clone(),
             brake_start: model.manoeuvre.brake_start(),
             driver,
             abs: model.abs.clone(),
@@ -134,6 +188,11 @@ impl Run {
             steps: model.steps,
             v_stop: model.v_stop,
         }
+    }
+
+    /// The ESC's approximator units now (controller II).
+    pub fn esc_units(&self) -> Option<usize> {
+        self.esc.as_ref().and_then(EscUnit::units)
     }
 
     /// True once the run has ended.
@@ -155,6 +214,31 @@ impl Run {
                 let radius = body.car.wheel_radius;
                 let sensed = sensing.sample(self.t, dt, &self.s, &self.last_d, &self.out);
                 self.sensed = sensed;
+                let mut demand = [pedal; 4];
+                if let Some(esc) = &mut self.esc {
+                    // The sideslip from the true state: the observer is not built yet.
+                    let beta = super::trace::sideslip(&self.s);
+                    let delta = self.command.steering_wheel / body.car.steering_ratio;
+                    match esc.sample(dt, sensed.v_ref, sensed.r, beta, delta) {
+                        Ok(mut o) => {
+                            for (d, p) in demand.iter_mut().zip(o.pressures) {
+                                *d = d.max(p);
+                            }
+                            self.esc_stats.note(esc, &mut o, self.t, dt);
+                            self.esc_out = o;
+                        }
+                        Err(e) => {
+                            self.outcome = Outcome::Diverged {
+                                at_s: self.t,
+                                variable: format!(
+                                    "ESC regressor (no rule fires at input {} = {})",
+                                    e.input, e.value
+                                ),
+                            };
+                            return;
+                        }
+                    }
+                }
                 let units = WheelUnits {
                     radius,
                     inertia: body.car.wheel_inertia,
@@ -163,7 +247,7 @@ impl Run {
                     loads: body.loads.loads(sensed.ax, sensed.ay),
                     period: dt,
                 };
-                abs.commands(self.t, &sensed, &units, pedal)
+                abs.commands(self.t, &sensed, &units, demand)
             }
             _ => ([Command::Pressure(pedal); 4], [f64::INFINITY; 4]),
         };

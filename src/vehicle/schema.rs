@@ -12,6 +12,7 @@ const TYRE: &str = "Tyres";
 const ACT: &str = "Steering and brakes";
 const DRV: &str = "Driver and integration";
 const UNIT: &str = "ABS and sensors";
+const ESC: &str = "ESC";
 
 /// The manoeuvres with their labels.
 pub const MANOEUVRES: &[(&str, &str)] = &[
@@ -180,6 +181,7 @@ pub fn schema() -> LabSchema {
         number("v_stop", "stopped below").unit("m/s").within(0.1, 20.0).group(DRV),
     ];
     fields.extend(abs_law_fields());
+    fields.extend(esc_fields());
     LabSchema {
         lab: "vehicle",
         title: "Vehicle test bed",
@@ -228,6 +230,128 @@ fn abs_law_fields() -> Vec<Field> {
                 .collect()
         })
         .clone()
+}
+
+/// The ESC's fields: the reference, the allocation, and each law's own.
+fn esc_fields() -> Vec<Field> {
+    let on = |f: Field, kinds: &[&str]| f.when(vec![is("esc.kind", kinds)]).group(ESC);
+    let any = &["pid", "fuzzy", "rbf", "self_organising"];
+    let adaptive = &["fuzzy", "rbf", "self_organising"];
+    let nets = &["rbf", "self_organising"];
+    vec![
+        field("esc.kind", "ESC law", FieldKind::Select)
+            .options(&[
+                ("off", "off"),
+                ("pid", "PID (baseline)"),
+                ("fuzzy", "controller II (44), fuzzy system"),
+                ("rbf", "controller II (44), RBF network"),
+                (
+                    "self_organising",
+                    "controller II (44), self-organising network",
+                ),
+            ])
+            .group(ESC)
+            .help(
+                "the corrective yaw moment from the yaw-rate error; needs an ABS law on the wheels",
+            ),
+        on(number("esc.mu_ref", "reference μ").within(0.05, 2.0), any)
+            .help("the friction of the reference's bound 0.85 μ g / v and of β_max"),
+        on(
+            field("esc.beta_max", "sideslip bound β_max", FieldKind::Optional)
+                .unit("rad")
+                .within(0.005, 1.0),
+            any,
+        )
+        .help("empty: atan(0.02 μ g)"),
+        on(
+            number("esc.beta_gain", "pull past β_max")
+                .unit("1/s")
+                .within(0.0, 100.0),
+            any,
+        ),
+        on(
+            number("esc.m_max", "largest moment M_max")
+                .unit("N m")
+                .within(1.0, 1e5),
+            any,
+        ),
+        on(
+            number("esc.deadband", "deadband")
+                .unit("N m")
+                .within(0.0, 1e4),
+            any,
+        ),
+        on(
+            number("esc.min_speed_kmh", "works above")
+                .unit("km/h")
+                .within(0.0, 300.0),
+            any,
+        ),
+        on(json("esc.pid_gains", "k_p, k_i, k_d"), &["pid"])
+            .help("[N m per rad/s, per rad, per rad/s²]"),
+        on(
+            number("esc.pid_tau_d", "derivative filter")
+                .unit("s")
+                .within(1e-4, 1.0),
+            &["pid"],
+        ),
+        on(
+            number("esc.lambda", "surface λ")
+                .unit("1/s")
+                .within(0.0, 1e3),
+            adaptive,
+        )
+        .help("σ = λ ∫e + e"),
+        on(
+            number("esc.mu", "μ of (44)").unit("1/s").within(1e-3, 1e3),
+            adaptive,
+        ),
+        on(json("esc.gamma", "γ_f, γ_g"), adaptive),
+        on(json("esc.theta_f_bounds", "θ_f bounds"), adaptive).help("[lower, upper], rad/s²"),
+        on(json("esc.theta_g_bounds", "θ_g bounds"), adaptive)
+            .help("[lower > 0, upper], 1/(kg m²)"),
+        on(number("esc.theta_f0", "θ_f(0)"), adaptive),
+        on(
+            field("esc.theta_g0", "θ_g(0)", FieldKind::Optional),
+            adaptive,
+        )
+        .help("empty: 1/I_z"),
+        on(json("esc.d_fg", "d_f, d_g"), adaptive)
+            .help("the approximation errors' bounds (21), (40)"),
+        on(json("esc.eps", "ε1, ε2, ε3 of (50)"), adaptive)
+            .help("Theorem 2's bound is sqrt(Σε/μ) after the start"),
+        on(
+            field("esc.g_lower", "g lower bound", FieldKind::Optional),
+            adaptive,
+        )
+        .help("empty: θ_g's lower bound"),
+        on(
+            field("esc.anti_windup", "protection at M_max", FieldKind::Select).options(&[
+                ("off", "off"),
+                ("freeze", "freeze adaptation"),
+                ("modified", "modified σ"),
+            ]),
+            adaptive,
+        ),
+        on(json("esc.network.grid", "RBF grid"), nets),
+        on(json("esc.network.widths", "RBF widths"), nets).help("empty: the grid spacing"),
+        on(
+            field("esc.network.max_units", "most units", FieldKind::Integer).within(1.0, 400.0),
+            &["self_organising"],
+        ),
+        on(
+            number("esc.network.grow_distance", "grow beyond").within(0.0, 100.0),
+            &["self_organising"],
+        )
+        .help("widths from the nearest unit"),
+        on(
+            number("esc.network.grow_error", "grow above |e|")
+                .unit("rad/s")
+                .within(0.0, 10.0),
+            &["self_organising"],
+        ),
+        on(json("esc.fuzzy", "fuzzy sets on β, r"), adaptive),
+    ]
 }
 
 /// The range controls. The lab takes no change while it runs, so a drag re-runs it.

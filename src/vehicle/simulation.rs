@@ -145,6 +145,7 @@ impl VehicleSim {
                 &self.run.out,
                 self.run.command.steering_wheel,
                 self.run.command.pedal,
+                &self.run.esc_out,
             ));
             self.finish_shown();
             return;
@@ -152,8 +153,14 @@ impl VehicleSim {
         if k0 % self.model.record_every as u64 == 0 {
             // The row holds the state at the step's start with that step's commands and forces.
             let c = self.run.command;
-            self.trace
-                .push_row(row(t0, &before, &self.run.out, c.steering_wheel, c.pedal));
+            self.trace.push_row(row(
+                t0,
+                &before,
+                &self.run.out,
+                c.steering_wheel,
+                c.pedal,
+                &self.run.esc_out,
+            ));
         }
         if self.run.finished() {
             let c = self.run.command;
@@ -164,6 +171,7 @@ impl VehicleSim {
                 &out,
                 c.steering_wheel,
                 c.pedal,
+                &self.run.esc_out,
             ));
         }
         let s = self.run.s;
@@ -281,6 +289,21 @@ impl VehicleSim {
             }),
             split_mu_table: (!self.model.split_mu.is_empty()).then(|| self.split_rows.clone()),
             abs: self.model.abs.is_some(),
+            esc: self.model.esc.as_ref().map(|e| {
+                let st = &self.run.esc_stats;
+                let adaptive = e.kind().approximator().is_some();
+                super::summary::EscSummary {
+                    law: e.kind(),
+                    units_final: self.run.esc_units(),
+                    sideslip_source: "true state (the observer is not built yet)",
+                    max_abs_yaw_error: st.max_abs_yaw_error,
+                    max_abs_sigma: st.max_abs_sigma,
+                    bound_final: self.run.esc_out.bound,
+                    bound_violations: adaptive.then_some(st.bound_violations),
+                    saturated_s: st.saturated_s,
+                    brake_bar_s: st.brake_bar_s,
+                }
+            }),
         }
     }
 }

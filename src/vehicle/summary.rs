@@ -69,6 +69,33 @@ pub struct VehicleSummary {
     pub split_mu_table: Option<Vec<super::split_mu::SplitMuRow>>,
     /// True when the four-wheel ABS ran.
     pub abs: bool,
+    /// The ESC's measures of the shown run (null without ESC).
+    pub esc: Option<EscSummary>,
+}
+
+/// What the shown run measured of its ESC.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct EscSummary {
+    /// The law (`pid`, `fuzzy`, `rbf`, `self_organising`: controller II with that
+    /// approximator).
+    pub law: super::esc::EscKind,
+    /// The approximator's units at the end (controller II).
+    pub units_final: Option<usize>,
+    /// Where the sideslip the reference and the law read came from.
+    pub sideslip_source: &'static str,
+    /// Largest `|r - r_ref|` while the unit worked, rad/s.
+    pub max_abs_yaw_error: f64,
+    /// Largest `|sigma|` while the unit worked, rad/s.
+    pub max_abs_sigma: f64,
+    /// Theorem 2's bound on `|sigma|` at the end, rad/s (controller II; null for the PID).
+    pub bound_final: Option<f64>,
+    /// Samples past the bound while its assumptions held (controller II; null for the PID).
+    pub bound_violations: Option<usize>,
+    /// Time the law asked more than the actuator's limit, s: Theorem 2 assumes the moment it
+    /// asks is made, so the bound is not checked then.
+    pub saturated_s: f64,
+    /// The ESC's brake pressures integrated, bar s.
+    pub brake_bar_s: f64,
 }
 
 /// The steady values `(r, beta, a_y)` of a trace whose last 0.5 s hold r, beta and a_y within

@@ -117,6 +117,35 @@ impl AdaptiveLaw for FuzzyUnknownG {
         rates: &mut AdaptationRates<M>,
         adapt: A,
     ) -> Result<ControlOutput, NoRuleFires> {
+        self.learnt_with::<DENSE, P, M, A>(input, rates, adapt)
+    }
+}
+
+impl FuzzyUnknownG {
+    /// Control law (44) and adaptation (48) on a plant outside the tracking lab: controller II
+    /// reads neither `f` nor `g` of its plant (both are learnt), so the vehicle's ESC (issue
+    /// 30) calls it with the yaw's tracking error. Over the dense regressor when the
+    /// approximator is a network.
+    pub fn evaluate_learnt<P: Params, M: RuleMarks>(
+        &mut self,
+        input: &ControlInput<P>,
+        rates: &mut AdaptationRates<M>,
+    ) -> Result<ControlOutput, NoRuleFires> {
+        match (self.limit, self.approx.dense()) {
+            (None, false) => self.learnt_with::<false, P, M, _>(input, rates, Unlimited),
+            (None, true) => self.learnt_with::<true, P, M, _>(input, rates, Unlimited),
+            (Some(l), false) => self.learnt_with::<false, P, M, _>(input, rates, l),
+            (Some(l), true) => self.learnt_with::<true, P, M, _>(input, rates, l),
+        }
+    }
+
+    #[inline(always)]
+    fn learnt_with<const DENSE: bool, P: Params, M: RuleMarks, A: AdaptationSigma>(
+        &mut self,
+        input: &ControlInput<P>,
+        rates: &mut AdaptationRates<M>,
+        adapt: A,
+    ) -> Result<ControlOutput, NoRuleFires> {
         let sigma = self.surface.sigma(&input.e);
         let kte = self.surface.k_dot_e(&input.e);
         let Self {
