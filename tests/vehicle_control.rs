@@ -240,3 +240,35 @@ fn esc_needs_abs_on_the_wheels_and_its_bad_fields_are_named() {
     c.esc.network.grid = vec![5];
     assert!(c.build().unwrap_err().field.starts_with("esc.network"));
 }
+
+#[test]
+fn the_esc_runs_on_the_observers_sideslip_within_its_error_bound() {
+    use smclab::vehicle::esc::sideslip::SideslipSource;
+    // Realistic sensors (0.05 m/s^2 accelerometer bias, 0.002 rad/s gyro bias): over the
+    // series' largest steer the sliding-mode observer stays within 0.08 rad of the true
+    // sideslip (measured 0.059), the kinematic relation alone within 0.1 (0.068).
+    let c = config("vehicle-sine-with-dwell-esc");
+    let s = run(&c);
+    assert_eq!(
+        s.esc.as_ref().unwrap().sideslip_source,
+        SideslipSource::SlidingMode
+    );
+    let err = s.max_abs_sideslip_estimation_error.unwrap();
+    assert!(err < 0.08 && err > 0.0, "{err}");
+    // With a 0.5 m/s^2 bias the kinematic estimate drifts past 0.3 rad; the observer's
+    // correction halves that.
+    let mut biased = c.clone();
+    biased.sensors.accel_bias = 0.5;
+    biased.esc.sideslip.source = SideslipSource::Kinematic;
+    let kinematic = run(&biased).max_abs_sideslip_estimation_error.unwrap();
+    biased.esc.sideslip.source = SideslipSource::SlidingMode;
+    let observed = run(&biased).max_abs_sideslip_estimation_error.unwrap();
+    assert!(kinematic > 0.3, "{kinematic}");
+    assert!(observed < 0.6 * kinematic, "{observed} against {kinematic}");
+    // The true state's source reads the truth; without ESC the key is null, never 0.
+    biased.esc.sideslip.source = SideslipSource::TrueState;
+    assert_eq!(run(&biased).max_abs_sideslip_estimation_error, Some(0.0));
+    let mut off = c.clone();
+    off.esc.kind = smclab::vehicle::esc::EscKind::Off;
+    assert_eq!(run(&off).max_abs_sideslip_estimation_error, None);
+}

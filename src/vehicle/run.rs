@@ -78,20 +78,31 @@ pub struct EscStats {
     pub saturated_s: f64,
     /// The ESC's brake pressures integrated, bar s (all wheels).
     pub brake_bar_s: f64,
+    /// Largest `|beta_hat - beta|` while the unit works, rad.
+    pub max_abs_sideslip_error: f64,
+    /// Time the unit worked without making its moment (the yaw error within its threshold), s.
+    pub idle_s: f64,
 }
 
 impl EscStats {
     /// Takes in the sample `o` of `esc` at `t` (period `dt`), and notes Theorem 2's bound
     /// in it.
-    fn note(&mut self, esc: &EscUnit, o: &mut EscOutput, t: f64, dt: f64) {
+    fn note(&mut self, esc: &EscUnit, o: &mut EscOutput, t: f64, dt: f64, true_beta: f64) {
         let sigma0 = *self.sigma0.get_or_insert(o.sigma);
         o.bound = esc.bound(t, sigma0);
         if !o.active {
             return;
         }
+        self.max_abs_sideslip_error = self.max_abs_sideslip_error.max((o.beta - true_beta).abs());
         self.max_abs_yaw_error = self.max_abs_yaw_error.max(o.yaw_error.abs());
         self.max_abs_sigma = self.max_abs_sigma.max(o.sigma.abs());
         self.brake_bar_s += o.pressures.iter().sum::<f64>() * dt;
+        // Theorem 2 assumes the moment the law asks is made: not below the threshold, nor
+        // past the limit.
+        if !o.acting {
+            self.idle_s += dt;
+            return;
+        }
         let saturated = o.m_asked.abs() > esc.m_max();
         if saturated {
             self.saturated_s += dt;
@@ -216,15 +227,14 @@ impl Run {
                 self.sensed = sensed;
                 let mut demand = [pedal; 4];
                 if let Some(esc) = &mut self.esc {
-                    // The sideslip from the true state: the observer is not built yet.
                     let beta = super::trace::sideslip(&self.s);
                     let delta = self.command.steering_wheel / body.car.steering_ratio;
-                    match esc.sample(dt, sensed.v_ref, sensed.r, beta, delta) {
+                    match esc.sample(dt, sensed.v_ref, sensed.r, sensed.ay, delta, beta) {
                         Ok(mut o) => {
                             for (d, p) in demand.iter_mut().zip(o.pressures) {
                                 *d = d.max(p);
                             }
-                            self.esc_stats.note(esc, &mut o, self.t, dt);
+                            self.esc_stats.note(esc, &mut o, self.t, dt, beta);
                             self.esc_out = o;
                         }
                         Err(e) => {

@@ -289,19 +289,26 @@ impl VehicleSim {
             }),
             split_mu_table: (!self.model.split_mu.is_empty()).then(|| self.split_rows.clone()),
             abs: self.model.abs.is_some(),
+            max_abs_sideslip_estimation_error: self
+                .model
+                .esc
+                .as_ref()
+                .map(|_| self.run.esc_stats.max_abs_sideslip_error),
             esc: self.model.esc.as_ref().map(|e| {
                 let st = &self.run.esc_stats;
                 let adaptive = e.kind().approximator().is_some();
                 super::summary::EscSummary {
                     law: e.kind(),
                     units_final: self.run.esc_units(),
-                    sideslip_source: "true state (the observer is not built yet)",
+                    sideslip_source: e.sideslip_source(),
                     max_abs_yaw_error: st.max_abs_yaw_error,
                     max_abs_sigma: st.max_abs_sigma,
                     bound_final: self.run.esc_out.bound,
                     bound_violations: adaptive.then_some(st.bound_violations),
                     saturated_s: st.saturated_s,
                     brake_bar_s: st.brake_bar_s,
+                    idle_s: st.idle_s,
+                    bound_checked: adaptive.then_some(st.bound_checked),
                 }
             }),
         }

@@ -71,6 +71,9 @@ pub struct VehicleSummary {
     pub abs: bool,
     /// The ESC's measures of the shown run (null without ESC).
     pub esc: Option<EscSummary>,
+    /// Largest `|beta_hat - beta|` of the ESC's sideslip while it worked, rad (null without
+    /// ESC).
+    pub max_abs_sideslip_estimation_error: Option<f64>,
 }
 
 /// What the shown run measured of its ESC.
@@ -82,7 +85,7 @@ pub struct EscSummary {
     /// The approximator's units at the end (controller II).
     pub units_final: Option<usize>,
     /// Where the sideslip the reference and the law read came from.
-    pub sideslip_source: &'static str,
+    pub sideslip_source: super::esc::sideslip::SideslipSource,
     /// Largest `|r - r_ref|` while the unit worked, rad/s.
     pub max_abs_yaw_error: f64,
     /// Largest `|sigma|` while the unit worked, rad/s.
@@ -96,6 +99,11 @@ pub struct EscSummary {
     pub saturated_s: f64,
     /// The ESC's brake pressures integrated, bar s.
     pub brake_bar_s: f64,
+    /// Time the unit worked with the yaw error within its threshold (no moment made, the
+    /// bound not checked), s.
+    pub idle_s: f64,
+    /// Samples checked against the bound (controller II; null for the PID).
+    pub bound_checked: Option<usize>,
 }
 
 /// The steady values `(r, beta, a_y)` of a trace whose last 0.5 s hold r, beta and a_y within

@@ -1,12 +1,12 @@
 //! The vehicle trace's columns: the body's motion, the driver's inputs and, per wheel (FL, FR,
 //! RL, RR), slip, slip angle, forces, normal load and brake pressure; the ESC's reference,
-//! sliding variable, moment and Theorem 2's bound (zero without ESC).
+//! sliding variable, moment, Theorem 2's bound and the sideslip it read (zero without ESC).
 
 use super::body::{ix, Outputs, State};
 use super::esc::EscOutput;
 
 /// Column names, in order.
-pub const COLUMNS: [&str; 41] = [
+pub const COLUMNS: [&str; 42] = [
     "t",
     "x",
     "y",
@@ -48,6 +48,7 @@ pub const COLUMNS: [&str; 41] = [
     "esc_sigma",
     "esc_mz",
     "esc_bound",
+    "beta_hat",
 ];
 
 /// Sideslip `beta = atan(v_y / v_x)`, rad (0 at a standstill).
@@ -68,8 +69,8 @@ pub fn row(
     steering_wheel: f64,
     pedal: f64,
     esc: &EscOutput,
-) -> [f64; 41] {
-    let mut r = [0.0; 41];
+) -> [f64; 42] {
+    let mut r = [0.0; 42];
     r[0] = t;
     r[1] = s[ix::X];
     r[2] = s[ix::Y];
@@ -93,5 +94,6 @@ pub fn row(
     r[38] = esc.sigma;
     r[39] = esc.m_z;
     r[40] = esc.bound.unwrap_or(0.0);
+    r[41] = esc.beta;
     r
 }

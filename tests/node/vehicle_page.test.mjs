@@ -89,3 +89,21 @@ test('the split-friction stop with ABS fills the trade-off table: select-low kee
   assert.match(shown, new RegExp(`${both[1].replace(' m', '')} m`), shown);
   await page.close();
 });
+
+test('the sine with dwell with ESC races the car without ESC, the PID and each adaptive law: only the car without ESC fails S5.2, and the bound is drawn (issue 30)', async () => {
+  const { page, errors } = await open(run.browser, `${run.url}?lab=vehicle&preset=vehicle-sine-with-dwell-esc`);
+  assert.deepEqual(errors, []);
+  const keys = ['fuzzy', 'off', 'pid', 'rbf', 'self_organising'];
+  await page.waitForFunction((keys) => keys.every((k) => /pass|FAIL/.test(document.querySelector(`#summary tr[data-key="${k}"]`)?.textContent ?? '')), keys, { timeout: 120000 });
+  const row = (k) => page.textContent(`#summary tr[data-key="${k}"]`);
+  assert.match(await row('off'), /FAIL \(\d+ of \d+\)/);
+  for (const k of ['fuzzy', 'pid', 'rbf', 'self_organising']) assert.match(await row(k), /pass/, `${k}: ${await row(k)}`);
+  const charts = await page.textContent('#charts');
+  assert.match(charts, /r_ref/);
+  assert.match(charts, /Theorem 2's bound/);
+  assert.match(charts, /corrective yaw moment/);
+  const note = await page.textContent('#esc-note');
+  assert.match(note, /^ESC, controller II \(44\), fuzzy system: .*Theorem 2's bound on \|σ\| 2\.449 rad\/s, 0 of \d+ samples past it while its assumptions held; the theorem assumes the moment asked is made, which fails while the law asks past M_max \([\d.]+ s\)/);
+  assert.match(await page.textContent('#fmvss h2'), /every run passes/);
+  await page.close();
+});

@@ -18,7 +18,17 @@ export const vehicleLab = {
   theory,
   defaultPreset: 'vehicle-step-steer',
   speeds: [0.1, 0.25, 0.5, 1, 2, 5],
-  choices: { legend: 'Lanes (surface)', field: 'road.surface', defaults: ['asphalt_dry'] },
+  choices: [
+    { legend: 'Lanes (surface)', field: 'road.surface', defaults: ['asphalt_dry'] },
+    { legend: 'ESC laws compared', field: 'esc.kind', defaults: [] },
+  ],
+  // The sine with dwell with ESC races the car without ESC, the PID baseline and each adaptive
+  // law (issue 30); the other presets drop those lanes.
+  onPreset(name, state) {
+    const laws = ['off', 'pid', 'fuzzy', 'rbf', 'self_organising'];
+    if (name === 'vehicle-sine-with-dwell-esc') state.lanes = laws;
+    else if (state.lanes) state.lanes = state.lanes.filter((k) => !laws.includes(k));
+  },
 
   mount({ results, options, colours }) {
     const label = Object.fromEntries(options.map((o) => [o.value, o.label]));
@@ -27,18 +37,28 @@ export const vehicleLab = {
     const fmvssBox = el('section', { className: 'summary-box fmvss', id: 'fmvss', hidden: true, tabIndex: 0, ariaLabel: 'FMVSS 126 table' });
     const splitBox = el('section', { className: 'summary-box split-mu', id: 'split-mu', hidden: true, tabIndex: 0, ariaLabel: 'split-friction trade-off table' });
     const chartHost = el('section', { className: 'charts', id: 'charts' });
-    results.append(viewHost, el('section', { className: 'summary-box', tabIndex: 0, ariaLabel: 'summary' }, el('h2', { textContent: 'Summary' }), summaryTable),
+    const escNote = el('p', { className: 'note', id: 'esc-note', hidden: true });
+    results.append(viewHost, el('section', { className: 'summary-box', tabIndex: 0, ariaLabel: 'summary' }, el('h2', { textContent: 'Summary' }), summaryTable, escNote),
       fmvssBox, splitBox, chartHost);
     const view = makeTopView(viewHost);
     let charts = null;
 
-    function build() {
+    // With ESC the yaw chart carries the reference, and two charts more: sigma within
+    // Theorem 2's bound, and the corrective moment.
+    function build(esc) {
       if (charts) for (const c of charts.all) c.destroy?.();
       chartHost.replaceChildren();
-      const c = { all: [] };
+      const c = { all: [], esc };
       const add = (key, opts) => { c[key] = makeChart(chartHost, opts); c.all.push(c[key]); };
-      add('r', { title: 'Yaw rate r', yLabel: 'rad/s', series: [{ label: 'r', color: colour('fg'), width: 2 }] });
-      add('beta', { title: 'Sideslip β at the centre of gravity', yLabel: 'deg', series: [{ label: 'β', color: PALETTE[1], width: 2 }] });
+      add('r', { title: esc ? 'Yaw rate r and the ESC\'s reference r_ref' : 'Yaw rate r', yLabel: 'rad/s',
+        series: [{ label: 'r', color: colour('fg'), width: 2 }, ...(esc ? [{ label: 'r_ref', color: PALETTE[5], dash: [6, 4] }] : [])] });
+      if (esc) {
+        add('sigma', { title: 'ESC: σ and Theorem 2\'s bound ±√(e^(−2μt) σ0² + Σε/μ)', yLabel: 'rad/s',
+          series: [{ label: 'σ', color: PALETTE[0], width: 2 }, { label: '+bound', color: PALETTE[7], dash: [3, 3] }, { label: '−bound', color: PALETTE[7], dash: [3, 3] }] });
+        add('mz', { title: 'ESC: the corrective yaw moment M_z', yLabel: 'N m', series: [{ label: 'M_z', color: PALETTE[2], width: 2 }] });
+      }
+      add('beta', { title: esc ? 'Sideslip β and the ESC\'s estimate β̂' : 'Sideslip β at the centre of gravity', yLabel: 'deg',
+        series: [{ label: 'β', color: PALETTE[1], width: 2 }, ...(esc ? [{ label: 'β̂', color: PALETTE[8], dash: [6, 4] }] : [])] });
       add('ay', { title: 'Lateral acceleration a_y', yLabel: 'g', series: [{ label: 'a_y', color: PALETTE[2], width: 2 }] });
       add('steer', { title: 'Steering: the steering wheel (δ_sw) and the road wheels (δ)', yLabel: 'deg',
         series: [{ label: 'δ_sw', color: PALETTE[3], width: 2 }, { label: 'δ × 10', color: PALETTE[4], dash: [5, 4] }] });
@@ -48,8 +68,10 @@ export const vehicleLab = {
 
     const cell = (v, unit = '', digits) => el('td', { className: 'value', textContent: v === null || v === undefined ? '—' : `${fmt(v, digits)}${unit}` });
 
+    const swdVerdict = (f) => (!f ? '—' : f.pass === null || f.pass === undefined ? `${f.runs.length} runs…` : f.pass ? 'pass' : `FAIL (${f.failed_runs} of ${f.runs.length})`);
+
     function renderSummary(runs, pins) {
-      const heads = ['lane', 'steady r', 'steady β', 'max |r|', 'heading change', 'stopping distance', 'off the path', 'end'];
+      const heads = ['lane', 'steady r', 'steady β', 'max |r|', 'heading change', 'stopping distance', 'off the path', 'S5.2', 'end'];
       const rows = [...runs, ...pins.map((p) => ({ ...p, name: `kept ${p.n}` }))].map((r) => {
         const s = r.summary;
         const o = s.outcome ?? {};
@@ -60,7 +82,7 @@ export const vehicleLab = {
         const row = el('tr', { className: r.id ? 'kept' : '' }, el('th', { textContent: r.name ?? label[r.key] ?? r.key }),
           cell(s.steady_yaw_rate, ' rad/s', 4), cell(s.steady_sideslip === null || s.steady_sideslip === undefined ? null : s.steady_sideslip * DEG, '°', 3),
           cell(s.max_abs_yaw_rate, ' rad/s', 3), cell(s.heading_change_deg, '°', 3), cell(s.stopping_distance_m, ' m', 4),
-          cell(s.lateral_deviation_m, ' m', 3), el('td', { className: 'value end', textContent: end }));
+          cell(s.lateral_deviation_m, ' m', 3), el('td', { className: 'verdict', textContent: swdVerdict(s.fmvss) }), el('td', { className: 'value end', textContent: end }));
         row.dataset.key = r.id ?? r.key;
         return row;
       });
@@ -89,6 +111,19 @@ export const vehicleLab = {
         el('div', { className: 'table-scroll' }, el('table', { className: 'summary fmvss-table' }, head, ...rows)));
     }
 
+    // What the ESC measured, and when Theorem 2's bound was not checked and why.
+    function renderEsc(e, betaError) {
+      escNote.hidden = !e;
+      if (!e) return;
+      const law = label[e.law] ?? e.law;
+      const bound = e.bound_final === null ? 'no Lyapunov bound (the PID baseline)'
+        : `Theorem 2's bound on |σ| ${fmt(e.bound_final, 4)} rad/s, ${e.bound_violations} of ${e.bound_checked} samples past it while its assumptions held`;
+      const saturated = e.saturated_s > 0 || e.idle_s > 0 ? `; the theorem assumes the moment asked is made, which fails while the law asks past M_max (${fmt(e.saturated_s, 3)} s) or the yaw error is within the threshold (${fmt(e.idle_s, 3)} s): the bound is not checked then` : '';
+      const units = e.units_final === null ? '' : `; ${e.units_final} units`;
+      const source = { sliding_mode: 'the sliding-mode observer', kinematic: 'the kinematic relation', true_state: 'the true state' }[e.sideslip_source] ?? e.sideslip_source;
+      escNote.textContent = `ESC, ${law}: largest |r − r_ref| ${fmt(e.max_abs_yaw_error, 3)} rad/s; ${bound}${saturated}${units}; ESC braking ${fmt(e.brake_bar_s, 4)} bar s; the sideslip from ${source}, at most ${fmt(betaError * DEG, 3)}° off.`;
+    }
+
     // The split-friction trade-off (issue 30): each setting's stop, yaw and the driver's
     // correction, with UN R13-H's limits on the correction.
     function renderSplit(summary) {
@@ -115,7 +150,8 @@ export const vehicleLab = {
         const runs = state.runs;
         const focus = runs[0];
         if (!focus || !focus.info) return;
-        if (!charts) build();
+        const esc = !!focus.summary.esc;
+        if (!charts || charts.esc !== esc) build(esc);
         const cars = runs.map((r) => {
           const b = r.buffers[0];
           const n = b.length;
@@ -128,8 +164,14 @@ export const vehicleLab = {
         const t = b.get('t');
         const scaled = (name, k) => b.get(name).map((v) => v * k);
         const keep = (name, k = 1) => (x) => [x.get('t'), x.get(name).map((v) => v * k)];
-        charts.r.set([t, b.get('r')], null, pinned(state, 'r', keep('r')));
-        charts.beta.set([t, scaled('beta', DEG)], null, pinned(state, 'beta', keep('beta', DEG)));
+        charts.r.set(esc ? [t, b.get('r'), b.get('r_ref')] : [t, b.get('r')], null, pinned(state, 'r', keep('r')));
+        if (esc) {
+          const bound = b.get('esc_bound');
+          charts.sigma.set([t, b.get('esc_sigma'), bound, bound.map((v) => -v)]);
+          charts.mz.set([t, b.get('esc_mz')]);
+        }
+        renderEsc(focus.summary.esc, focus.summary.max_abs_sideslip_estimation_error);
+        charts.beta.set(esc ? [t, scaled('beta', DEG), scaled('beta_hat', DEG)] : [t, scaled('beta', DEG)], null, pinned(state, 'beta', keep('beta', DEG)));
         charts.ay.set([t, scaled('a_y', 1 / 9.81)], null, pinned(state, 'ay', keep('a_y', 1 / 9.81)));
         charts.steer.set([t, scaled('delta_sw', DEG), scaled('delta', 10 * DEG)], null, pinned(state, 'steer', keep('delta_sw', DEG)));
         charts.slip.set([t, ...WHEELS.map((w) => b.get(`kappa_${w}`))], null, pinned(state, 'slip', (x) => [x.get('t'), ...WHEELS.map((w) => x.get(`kappa_${w}`))]));

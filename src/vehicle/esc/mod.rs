@@ -9,6 +9,7 @@ pub mod adaptive;
 pub mod allocation;
 pub mod pid;
 pub mod reference;
+pub mod sideslip;
 
 use serde::{Deserialize, Serialize};
 
@@ -16,6 +17,7 @@ use self::adaptive::AdaptiveYaw;
 use self::allocation::Allocation;
 use self::pid::YawPid;
 use self::reference::{sideslip_bound, YawReference};
+use self::sideslip::{SideslipConfig, SideslipObserver};
 use crate::basis::NoRuleFires;
 use crate::error::{check, ConfigError};
 use crate::fuzzy::{FuzzyConfig, InputConfig};
@@ -101,6 +103,9 @@ pub struct EscConfig {
     pub m_max: f64,
     /// Below this moment no wheel is braked, N m.
     pub deadband: f64,
+    /// The moment is made only while `|r - r_ref|` exceeds this, rad/s (production units
+    /// intervene past a threshold; the law keeps computing and learning below it).
+    pub threshold: f64,
     /// The ESC works above this speed, km/h (UN R140: 20).
     pub min_speed_kmh: f64,
     /// PID: `[k_p, k_i, k_d]`, N m per rad/s, per rad, per rad/s^2.
@@ -133,6 +138,8 @@ pub struct EscConfig {
     pub network: EscNetwork,
     /// Controller II: the fuzzy sets on the inputs `beta` (rad) and `r` (rad/s).
     pub fuzzy: FuzzyConfig,
+    /// Where the sideslip the reference and the law read comes from: the observer.
+    pub sideslip: SideslipConfig,
 }
 
 impl Default for EscConfig {
@@ -151,6 +158,7 @@ impl Default for EscConfig {
             beta_gain: 5.0,
             m_max: 5000.0,
             deadband: 50.0,
+            threshold: 0.05,
             min_speed_kmh: 20.0,
             pid_gains: [15000.0, 0.0, 0.0],
             pid_tau_d: 0.02,
@@ -172,6 +180,7 @@ impl Default for EscConfig {
                     input("r", vec![-1.5, -0.5, 0.0, 0.5, 1.5]),
                 ],
             },
+            sideslip: SideslipConfig::default(),
         }
     }
 }
@@ -202,18 +211,24 @@ pub struct EscOutput {
     pub pressures: [f64; 4],
     /// True while the unit works (above its speed).
     pub active: bool,
+    /// True while it makes its moment (working, and the yaw error past its threshold).
+    pub acting: bool,
     /// Theorem 2's bound on `|sigma|` at this sample (controller II), rad/s.
     pub bound: Option<f64>,
+    /// The sideslip the unit read, rad.
+    pub beta: f64,
 }
 
 /// The ESC unit of a run.
 #[derive(Clone, Debug)]
 pub struct EscUnit {
     reference: YawReference,
+    observer: SideslipObserver,
     allocation: Allocation,
     law: YawLaw,
     kind: EscKind,
     m_max: f64,
+    threshold: f64,
     min_speed: f64,
     /// The previous reference, for its rate.
     last_ref: Option<f64>,
@@ -272,12 +287,15 @@ impl EscConfig {
                 (YawLaw::Adaptive(Box::new(adaptive)), Some(theorem))
             }
         };
+        self.sideslip.validate()?;
         Ok(Some(EscUnit {
+            observer: SideslipObserver::new(self.sideslip.clone(), reference.car, mu_ref),
             reference,
             allocation,
             law,
             kind: self.kind,
             m_max,
+            threshold: check::within(&f("threshold"), self.threshold, 0.0, 10.0)?,
             min_speed: check::within(&f("min_speed_kmh"), self.min_speed_kmh, 0.0, 300.0)? / 3.6,
             last_ref: None,
             ref_dot: 0.0,
@@ -371,16 +389,19 @@ impl EscConfig {
 }
 
 impl EscUnit {
-    /// A sample at `t` (period `dt`): speed `v`, yaw rate `r`, sideslip `beta` as the unit
-    /// knows them and the road-wheel angle `delta` from the steering-wheel sensor.
+    /// A sample of period `dt`: speed `v`, yaw rate `r` and lateral acceleration `a_y` as the
+    /// unit measures them, the road-wheel angle `delta` from the steering-wheel sensor; the
+    /// sideslip from the observer (`true_beta` when its source is the true state).
     pub fn sample(
         &mut self,
         dt: f64,
         v: f64,
         r: f64,
-        beta: f64,
+        ay: f64,
         delta: f64,
+        true_beta: f64,
     ) -> Result<EscOutput, NoRuleFires> {
+        let beta = self.observer.update(dt, v, r, ay, delta, true_beta);
         let r_ref = self.reference.at(v, delta, beta);
         if let Some(last) = self.last_ref {
             let raw = (r_ref - last) / dt;
@@ -391,6 +412,7 @@ impl EscUnit {
         let e = r - r_ref;
         let mut out = EscOutput {
             r_ref,
+            beta,
             yaw_error: e,
             sigma: e,
             active: v >= self.min_speed,
@@ -405,7 +427,8 @@ impl EscUnit {
             }
         };
         out.m_asked = asked;
-        if out.active {
+        out.acting = out.active && e.abs() > self.threshold;
+        if out.acting {
             out.m_z = asked.clamp(-self.m_max, self.m_max);
             out.pressures = self.allocation.pressures(out.m_z, r);
         }
@@ -417,6 +440,11 @@ impl EscUnit {
     pub fn bound(&self, t: f64, sigma0: f64) -> Option<f64> {
         self.theorem
             .map(|(mu, eps)| theorem_bound(t, mu, sigma0, eps).sqrt())
+    }
+
+    /// Where the sideslip comes from.
+    pub fn sideslip_source(&self) -> sideslip::SideslipSource {
+        self.observer.config.source
     }
 
     /// The actuator's limit the law knows, N m.
