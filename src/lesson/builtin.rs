@@ -4,7 +4,7 @@
 use super::Lesson;
 
 /// Each built-in lesson's id and file text, in the order the picker lists them.
-pub const FILES: [(&str, &str); 20] = [
+pub const FILES: [(&str, &str); 21] = [
     (
         "tracking-epsilons",
         include_str!("../../lessons/tracking-epsilons.json"),
@@ -77,6 +77,10 @@ pub const FILES: [(&str, &str); 20] = [
     (
         "vehicle-split-mu-abs",
         include_str!("../../lessons/vehicle-split-mu-abs.json"),
+    ),
+    (
+        "vehicle-esc",
+        include_str!("../../lessons/vehicle-esc.json"),
     ),
     (
         "vehicle-sine-with-dwell",

@@ -1,5 +1,7 @@
 // The vehicle test bed's theory: the single-track model and the understeer gradient, load
-// transfer, the magic formula and FMVSS 126's measures (docs/vehicle-lab.md).
+// transfer, the magic formula and FMVSS 126's measures (docs/vehicle-lab.md); the controllers
+// on the car: select-low, the ESC's reference, controller II on the yaw, the allocation and the
+// sideslip observer (docs/vehicle-control.md).
 export default {
   intro: 'The test bed is a twin-track car: four wheels, each with its own load, slip and friction. Its linear limit is the single-track (bicycle) model, whose closed form the lab is checked against.',
   equations: [
@@ -38,6 +40,36 @@ export default {
       tex: String.raw`\delta_{sw} = A_k \sin(2\pi\,\F{f}{manoeuvre.frequency_hz}\,t), \qquad \frac{r(t_{cos} + 1.0)}{r_{peak}} \le 35\,\%, \quad \frac{r(t_{cos} + 1.75)}{r_{peak}} \le 20\,\%, \quad y(t_{bos} + 1.07) \ge 1.83\ \mathrm{m}`,
       tag: '',
       text: 'A 500 ms dwell at the second peak; amplitudes from 1.5 A (A: 0.3 g in a slowly increasing steer) up past 270 deg. The yaw rate must die away after the completion of steer, and the car must move aside at 5 A and more.',
+    },
+    {
+      title: 'Four-wheel ABS on split friction: select-low and the build-up',
+      tex: String.raw`P_{RL} = P_{RR} = Pig(	ext{the rear wheel that slips more}ig), \qquad P_{high} \le P_{low} + P_d \min\!\left(1, rac{t - t_0}{\F{T_b}{abs.buildup_s}}ight)`,
+      tag: '',
+      text: 'Each wheel runs an ABS lab law on its own signals. Select-low brakes the rear axle at what the low-friction wheel takes, so the other rear tyre keeps its side force; the build-up lets the high-friction front wheel lead the low one slowly, so the yaw moment grows at a pace a driver can catch.',
+    },
+    {
+      title: 'The ESC\'s yaw-rate reference',
+      tex: String.raw`r_{ref} = \operatorname{clamp}\!\left(rac{v\,\delta}{L + K_{us} v^2},\ \pmrac{0.85\,\F{\mu}{esc.mu_ref}\,g}{v}ight) + \F{k_eta}{esc.beta_gain}\left(\hateta - \operatorname{clamp}(\hateta, \pmeta_{max})ight)`,
+      tag: '',
+      text: 'What the driver asks for, within what the road can give; past the sideslip bound (atan(0.02 μ g) unless set) the reference is pulled back, since a car sliding sideways is not to be turned further.',
+    },
+    {
+      title: 'Controller II on the yaw',
+      tex: String.raw`\ddot\psi = \dot r = f(eta, r) + g\,M_z, \quad e = r - r_{ref}, \quad \sigma = \F{\lambda}{esc.lambda} 	extstyle\int e + e, \quad M_z = u_a - rac{\F{\mu}{esc.mu}}{g_{lower}}\sigma - k_s\sigma, \quad \sigma^2 \le e^{-2\mu t}\sigma_0^2 + rac{\sumarepsilon}{\mu}`,
+      tag: '(44), (50)',
+      text: 'The report\'s form with f (the tyres\' moment: cornering stiffness and friction unknown) and g (1/I_z times how much of the asked moment the braked tyres make) both learnt by the tracking lab\'s fuzzy system, RBF or self-organising network. Theorem 2\'s bound holds while the moment asked is made: not past M_max, nor below the intervention threshold.',
+    },
+    {
+      title: 'The allocation',
+      tex: String.raw`M_z\,r < 0 \Rightarrow 	ext{outer front}, \qquad M_z\,r > 0 \Rightarrow 	ext{inner rear}, \qquad P = rac{|M_z|\,R}{(t/2)\,K_b} \le P_{max}`,
+      tag: '',
+      text: 'Against oversteer the outer front wheel is braked, against understeer the inner rear one (production units do the same); past P_max the other wheel of that side takes the rest, and each wheel\'s ABS keeps the slip.',
+    },
+    {
+      title: 'The sideslip observer',
+      tex: String.raw`\dot{\hat v}_y = a_y - r v - k\,w\,\operatorname{sat}\!\left(rac{a_y - \hat a_y(\hat v_y)}{\phi}ight), \quad \hat a_y = rac{C_f \hatlpha_f + C_r \hatlpha_r}{m}, \quad w = \max\!\left(0, 1 - rac{|a_y|}{s\,\mu g}ight)`,
+      tag: '',
+      text: 'The kinematic relation drifts with the accelerometer\'s bias; the sliding-mode term pulls it toward the linear single-track model\'s prediction, faded out near the friction limit where that model no longer holds.',
     },
   ],
 };
