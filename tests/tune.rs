@@ -327,3 +327,40 @@ fn the_start_individual_is_the_base_itself_so_the_best_is_never_worse() {
         }
     }
 }
+
+#[test]
+fn the_built_in_esc_tuning_keeps_the_series_passing_with_less_braking() {
+    // tune-esc (issue 30, item 5): controller II's mu, lambda, the threshold and M_max on the
+    // whole FMVSS 126 series. The base passes every run, so its cost is the yaw ratios plus
+    // 1e-4 per bar s of ESC braking; the tuning must keep every run passing and lower it.
+    let r = tune(spec("tune-esc", &[]));
+    let base = r.base_cost.unwrap();
+    assert!(
+        r.best_cost < 0.7 * base,
+        "tuned {} against the preset's {base}",
+        r.best_cost
+    );
+    let config =
+        smclab::shell::registry::LabConfig::from_value(r.best_config.clone().unwrap()).unwrap();
+    let mut run = smclab::shell::LabRun::new(&config).unwrap();
+    run.run();
+    let s = run.summary();
+    assert_eq!(s["fmvss"]["pass"], true, "{}", s["fmvss"]);
+    assert_eq!(s["fmvss"]["failed_runs"], 0);
+    // The cost is the summary's own: the ratios' mean plus the braking.
+    let runs = s["fmvss"]["runs"].as_array().unwrap();
+    let ratios: f64 = runs
+        .iter()
+        .map(|x| {
+            x["yaw_ratio_1_0s"].as_f64().unwrap().abs()
+                + x["yaw_ratio_1_75s"].as_f64().unwrap().abs()
+        })
+        .sum::<f64>()
+        / runs.len() as f64;
+    let cost = ratios + 1e-4 * s["esc"]["brake_bar_s"].as_f64().unwrap();
+    assert!(
+        (cost - r.best_cost).abs() < 1e-9 * cost,
+        "{cost} against {}",
+        r.best_cost
+    );
+}

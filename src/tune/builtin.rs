@@ -5,12 +5,13 @@ use serde_json::json;
 use super::spec::TuningSpec;
 
 /// The built-in specs' names.
-pub const NAMES: [&str; 5] = [
+pub const NAMES: [&str; 6] = [
     "tune-sphere-4d",
     "tune-rosenbrock-4d",
     "tune-example1-gains",
     "tune-abs-fuzzy-scaling",
     "tune-vss-gao-reaching",
+    "tune-esc",
 ];
 
 /// The built-in spec called `name`.
@@ -66,6 +67,20 @@ pub fn find(name: &str) -> Option<TuningSpec> {
             ],
             "cost": {"kind": "vss", "chatter_weight": 1.0},
             "population": 12, "generations": 8, "seed": 1
+        }),
+        // ESC by controller II on FMVSS 126's series: mu and the surface's lambda of (44), the
+        // intervention threshold and the moment's limit, for small yaw ratios, no failed run,
+        // the displacement S5.3 asks, and little braking.
+        "tune-esc" => json!({
+            "base": "vehicle-sine-with-dwell-esc",
+            "genes": [
+                {"path": "esc.mu", "min": 0.2, "max": 20.0, "log": true},
+                {"path": "esc.lambda", "min": 0.1, "max": 20.0, "log": true},
+                {"path": "esc.threshold", "min": 0.01, "max": 0.2, "log": true},
+                {"path": "esc.m_max", "min": 1000.0, "max": 6000.0}
+            ],
+            "cost": {"kind": "esc"},
+            "population": 8, "generations": 4, "seed": 1
         }),
         _ => return None,
     };

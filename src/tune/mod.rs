@@ -147,12 +147,13 @@ impl Tuning {
                 .windows(2)
                 .map(|w| 100.0 * (w[1] - w[0] * w[0]).powi(2) + (1.0 - w[0]).powi(2))
                 .sum(),
-            CostSpec::Tracking { .. } | CostSpec::Abs { .. } | CostSpec::Vss { .. } => {
-                match self.config_of(unit) {
-                    Ok(c) => self.run_cost(c).unwrap_or(f64::INFINITY),
-                    Err(_) => f64::INFINITY,
-                }
-            }
+            CostSpec::Tracking { .. }
+            | CostSpec::Abs { .. }
+            | CostSpec::Vss { .. }
+            | CostSpec::Esc { .. } => match self.config_of(unit) {
+                Ok(c) => self.run_cost(c).unwrap_or(f64::INFINITY),
+                Err(_) => f64::INFINITY,
+            },
         }
     }
 
@@ -255,6 +256,35 @@ impl Tuning {
                 }
                 _ => divergence_penalty,
             },
+            CostSpec::Esc {
+                fail_weight,
+                displacement_weight,
+                brake_weight,
+                divergence_penalty,
+            } => {
+                let runs = s["fmvss"]["runs"].as_array();
+                let a = s["fmvss"]["a_deg"].as_f64();
+                match (runs, a) {
+                    (Some(runs), Some(a)) if completed && !runs.is_empty() => {
+                        let mut cost = 0.0;
+                        for r in runs {
+                            let f = |k: &str| r[k].as_f64();
+                            let ratios = f("yaw_ratio_1_0s").unwrap_or(1.0).abs()
+                                + f("yaw_ratio_1_75s").unwrap_or(1.0).abs();
+                            cost += ratios / runs.len() as f64;
+                            if r["pass"] == false {
+                                cost += fail_weight;
+                            }
+                            if f("amplitude_deg").unwrap_or(0.0) >= 5.0 * a - 1e-9 {
+                                let y = f("lateral_displacement_m").unwrap_or(0.0).abs();
+                                cost += displacement_weight * (1.83 - y).max(0.0);
+                            }
+                        }
+                        cost + brake_weight * s["esc"]["brake_bar_s"].as_f64().unwrap_or(0.0)
+                    }
+                    _ => divergence_penalty,
+                }
+            }
             CostSpec::Sphere | CostSpec::Rosenbrock => {
                 unreachable!("test functions are not simulated")
             }

@@ -94,6 +94,26 @@ pub enum CostSpec {
         #[serde(default = "default_divergence_penalty")]
         divergence_penalty: f64,
     },
+    /// A vehicle's sine-with-dwell series with ESC (FMVSS 126): the mean over the series' runs
+    /// of the yaw-rate ratios 1.0 s and 1.75 s after the completion of steer, plus
+    /// `fail_weight` per run that fails S5.2, `displacement_weight` per metre of lateral
+    /// displacement short of 1.83 m on the runs of 5 A and more, and `brake_weight` per bar s
+    /// of the ESC's braking on the shown run; `divergence_penalty` for a series that did not
+    /// complete.
+    Esc {
+        /// Cost of a run that fails S5.2.
+        #[serde(default = "default_fail_weight")]
+        fail_weight: f64,
+        /// Cost per metre of lateral displacement short of 1.83 m.
+        #[serde(default = "default_fail_weight")]
+        displacement_weight: f64,
+        /// Cost per bar s of the ESC's braking.
+        #[serde(default = "default_brake_weight")]
+        brake_weight: f64,
+        /// Cost of a series that did not complete.
+        #[serde(default = "default_divergence_penalty")]
+        divergence_penalty: f64,
+    },
     /// A discrete VSS run: the reaching step plus `chatter_weight` times the control's
     /// chattering amplitude once on the surface; `divergence_penalty` when the band is never
     /// reached or the run does not complete.
@@ -105,6 +125,14 @@ pub enum CostSpec {
         #[serde(default = "default_divergence_penalty")]
         divergence_penalty: f64,
     },
+}
+
+fn default_fail_weight() -> f64 {
+    1.0
+}
+
+fn default_brake_weight() -> f64 {
+    1e-4
 }
 
 fn default_chatter_weight() -> f64 {
@@ -308,6 +336,17 @@ impl TuningSpec {
                 divergence_penalty,
             } => {
                 check::non_negative("cost.chatter_weight", *chatter_weight)?;
+                check::positive("cost.divergence_penalty", *divergence_penalty)?;
+            }
+            CostSpec::Esc {
+                fail_weight,
+                displacement_weight,
+                brake_weight,
+                divergence_penalty,
+            } => {
+                check::non_negative("cost.fail_weight", *fail_weight)?;
+                check::non_negative("cost.displacement_weight", *displacement_weight)?;
+                check::non_negative("cost.brake_weight", *brake_weight)?;
                 check::positive("cost.divergence_penalty", *divergence_penalty)?;
             }
             CostSpec::Sphere | CostSpec::Rosenbrock => {}

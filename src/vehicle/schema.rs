@@ -238,6 +238,13 @@ fn esc_fields() -> Vec<Field> {
     let any = &["pid", "fuzzy", "rbf", "self_organising"];
     let adaptive = &["fuzzy", "rbf", "self_organising"];
     let nets = &["rbf", "self_organising"];
+    let observer = |f: Field| {
+        f.when(vec![
+            is("esc.kind", any),
+            is("esc.sideslip.source", &["sliding_mode"]),
+        ])
+        .group(ESC)
+    };
     vec![
         field("esc.kind", "ESC law", FieldKind::Select)
             .options(&[
@@ -287,6 +294,33 @@ fn esc_fields() -> Vec<Field> {
                 .within(0.0, 300.0),
             any,
         ),
+        on(
+            number("esc.threshold", "acts past |r − r_ref|")
+                .unit("rad/s")
+                .within(0.0, 10.0),
+            any,
+        )
+        .help("below it no moment is made (the law still learns)"),
+        on(
+            field("esc.sideslip.source", "sideslip from", FieldKind::Select).options(&[
+                ("sliding_mode", "the sliding-mode observer"),
+                ("kinematic", "the kinematic relation"),
+                ("true_state", "the true state"),
+            ]),
+            any,
+        ),
+        observer(
+            number("esc.sideslip.gain", "observer gain k")
+                .unit("m/s²")
+                .within(0.0, 100.0),
+        ),
+        observer(
+            number("esc.sideslip.boundary", "observer layer φ")
+                .unit("m/s²")
+                .within(1e-3, 10.0),
+        ),
+        observer(number("esc.sideslip.trust", "linear model trusted below").within(0.05, 1.0))
+            .help("the share of μ g of |a_y| where the correction is gone"),
         on(json("esc.pid_gains", "k_p, k_i, k_d"), &["pid"])
             .help("[N m per rad/s, per rad, per rad/s²]"),
         on(

@@ -148,3 +148,15 @@ test('the Tune panel runs at most one worker a core, and says so when asked for 
   assert.deepEqual(errors, []);
   await page.close();
 });
+
+test('the vehicle lab tunes its ESC on the FMVSS 126 series in workers, the result the same as one thread told in order (issue 30)', async () => {
+  const { page, errors } = await open(run.browser, `${run.url}?lab=vehicle&preset=vehicle-sine-with-dwell-esc`);
+  await page.click('#tune > summary');
+  assert.equal(await page.inputValue('#tune-spec'), 'tune-esc');
+  const reference = await sequential('tune-esc');
+  const two = await tune(page, 2);
+  assert.equal(two.best, reference.best_cost, 'two workers give the sequential result');
+  assert.ok(reference.best_cost < 0.7 * reference.base_cost, `${reference.best_cost} against ${reference.base_cost}`);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
