@@ -71,6 +71,8 @@ for (const [query, path, values, label, target] of [
   ['?lab=abs&preset=dry-to-ice&lanes=none,bang_bang,rule_based,fuzzy,sliding_mode,optimum_search,surface_id', 'controller.smc_gain', [40, 50], 'dry-to-ice, all lanes', 500],
   // Issue 29: a 10 s sine with dwell (one run) redrawn within 100 ms of an edit.
   ['?lab=vehicle&preset=vehicle-sine-with-dwell&manoeuvre.series=false&manoeuvre.a_deg=16.5&manoeuvre.amplitude_deg=49.5&manoeuvre.after_s=7.5714', 'manoeuvre.speed_kmh', [79, 80], 'vehicle 10 s sine with dwell', 100],
+  // Issue 30: the same with ESC by controller II and the observer (the charted lane alone).
+  ['?lab=vehicle&preset=vehicle-sine-with-dwell-esc&lanes=fuzzy&manoeuvre.series=false&manoeuvre.a_deg=16.5&manoeuvre.amplitude_deg=49.5&manoeuvre.after_s=7.5714', 'manoeuvre.speed_kmh', [79, 80], 'vehicle 10 s sine with dwell with ESC', 100],
   // The fixed step, for comparison (docs/integration.md), and the ABS lab's error control.
   ['?lab=tracking&preset=example1&integrator.method=rk4', 'controller.mu', [200, 250], 'example1, RK4'],
   ['?lab=tracking&preset=example2&integrator.method=rk4', 'controller.mu', [200, 250], 'example2, RK4'],

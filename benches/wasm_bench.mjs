@@ -113,7 +113,11 @@ for (const [name, target] of Object.entries(BARE_TARGETS)) {
   const base = presets().find((p) => p.name === 'vehicle-sine-with-dwell').config;
   const one = structuredClone(base);
   Object.assign(one.manoeuvre, { series: false, a_deg: 16.5, amplitude_deg: 49.5, after_s: 10 - 0.5 - 1 / 0.7 - 0.5 });
-  for (const [label, config, target] of [['vehicle 10 s sine with dwell', one, 20], ['vehicle sine-with-dwell series', base, null]]) {
+  // Issue 30: the same run with ABS on each wheel, ESC by controller II and the sideslip
+  // observer; target at most 30 ms.
+  const esc = structuredClone(presets().find((p) => p.name === 'vehicle-sine-with-dwell-esc').config);
+  Object.assign(esc.manoeuvre, one.manoeuvre);
+  for (const [label, config, target] of [['vehicle 10 s sine with dwell', one, 20], ['vehicle 10 s sine with dwell with ESC and the observer', esc, 30], ['vehicle sine-with-dwell series', base, null]]) {
     const { ms, summary } = bareRuns(config, target ? RUNS : 3);
     const med = median(ms);
     const verdict = target ? `; target at most ${target} ms: ${med <= target ? 'met' : 'NOT met'}` : ` (${summary.fmvss.runs.length} runs)`;

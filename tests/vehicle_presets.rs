@@ -5,15 +5,10 @@ use smclab::shell::presets;
 use smclab::vehicle::summary::VehicleSummary;
 use smclab::vehicle::{VehicleConfig, VehicleSim};
 
+mod common;
+
 fn config(name: &str) -> VehicleConfig {
-    let p = presets::all()
-        .into_iter()
-        .find(|p| p.name == name)
-        .unwrap_or_else(|| panic!("no preset {name}"));
-    match p.config {
-        smclab::shell::registry::LabConfig::Vehicle(c) => c,
-        _ => panic!("{name} is not a vehicle preset"),
-    }
+    common::vehicle_preset(name)
 }
 
 fn run(c: &VehicleConfig) -> (VehicleSim, VehicleSummary) {

@@ -17,6 +17,14 @@ pub fn lab_preset(name: &str, edits: &[(&str, serde_json::Value)]) -> LabConfig 
     LabConfig::from_value(v).expect("valid config")
 }
 
+/// The vehicle preset `name`.
+pub fn vehicle_preset(name: &str) -> smclab::vehicle::VehicleConfig {
+    match lab_preset(name, &[]) {
+        LabConfig::Vehicle(c) => c,
+        _ => panic!("{name} is not a vehicle preset"),
+    }
+}
+
 /// The tracking preset `name` with `edits` applied.
 pub fn preset(name: &str, edits: &[(&str, serde_json::Value)]) -> TrackingConfig {
     match lab_preset(name, edits) {
