@@ -1,5 +1,5 @@
 //! ESC by the report's tracking controllers (issue 30, item 2): the yaw rate tracks a
-//! reference from the single-track model ([`reference`]); a law computes the corrective yaw
+//! reference from the single-track model ([`mod@reference`]); a law computes the corrective yaw
 //! moment (the PID baseline [`pid`], or controller II (44)/(50) with the tracking lab's
 //! approximators, [`adaptive`]); the allocation ([`allocation`]) turns it into one or two
 //! wheels' brake pressure, which the wheels' ABS keeps within the tyres' friction. Theorem 2's
