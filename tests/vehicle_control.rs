@@ -266,3 +266,42 @@ fn the_esc_runs_on_the_observers_sideslip_within_its_error_bound() {
     off.esc.kind = smclab::vehicle::esc::EscKind::Off;
     assert_eq!(run(&off).max_abs_sideslip_estimation_error, None);
 }
+
+#[test]
+fn what_controller_ii_learns_of_the_moment_and_how_the_freeze_keeps_it() {
+    use smclab::tracking::controller::anti_windup::AntiWindup;
+    // With the adaptation frozen while the law asks past M_max (the default), g_hat stays
+    // within 1 % of 1/I_z: on the series' largest steer the law is saturated whenever its
+    // error is large. With the adaptation always on, g_hat learns that the braked tyres make
+    // far less moment than asked and falls to its lower bound; the series still passes.
+    let c = config("vehicle-sine-with-dwell-esc");
+    let frozen = run(&c);
+    let e = frozen.esc.as_ref().unwrap();
+    assert!(
+        (e.g_hat_final.unwrap() / e.g_nominal - 1.0).abs() < 0.01,
+        "{e:?}"
+    );
+    let mut open = c.clone();
+    open.esc.anti_windup = AntiWindup::Off;
+    let s = run(&open);
+    let e = s.esc.as_ref().unwrap();
+    assert!(
+        (e.g_hat_final.unwrap() - c.esc.theta_g_bounds[0]).abs() < 1e-12,
+        "{e:?}"
+    );
+    assert!(
+        e.g_hat_range.unwrap()[1] <= e.g_nominal * (1.0 + 1e-9),
+        "{e:?}"
+    );
+    assert_eq!(s.fmvss.as_ref().unwrap().pass, Some(true));
+    // The modified sigma is the tracking lab's: refused by name here.
+    let mut modified = c.clone();
+    modified.esc.anti_windup = AntiWindup::Modified;
+    let err = modified.build().unwrap_err();
+    assert_eq!(err.field, "esc.anti_windup");
+    assert!(err.message.contains("got modified"), "{}", err.message);
+    // The PID learns nothing: null, never 0.
+    let mut pid = c.clone();
+    pid.esc.kind = smclab::vehicle::esc::EscKind::Pid;
+    assert_eq!(run(&pid).esc.unwrap().g_hat_final, None);
+}

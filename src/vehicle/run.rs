@@ -82,6 +82,8 @@ pub struct EscStats {
     pub max_abs_sideslip_error: f64,
     /// Time the unit worked without making its moment (the yaw error within its threshold), s.
     pub idle_s: f64,
+    /// The least and largest `g_hat` while the unit worked (controller II), 1/(kg m^2).
+    pub g_hat_range: Option<[f64; 2]>,
 }
 
 impl EscStats {
@@ -94,6 +96,11 @@ impl EscStats {
             return;
         }
         self.max_abs_sideslip_error = self.max_abs_sideslip_error.max((o.beta - true_beta).abs());
+        if esc.kind().approximator().is_some() {
+            let [lo, hi] = self.g_hat_range.get_or_insert([o.g_hat, o.g_hat]);
+            *lo = lo.min(o.g_hat);
+            *hi = hi.max(o.g_hat);
+        }
         self.max_abs_yaw_error = self.max_abs_yaw_error.max(o.yaw_error.abs());
         self.max_abs_sigma = self.max_abs_sigma.max(o.sigma.abs());
         self.brake_bar_s += o.pressures.iter().sum::<f64>() * dt;

@@ -360,11 +360,8 @@ fn esc_fields() -> Vec<Field> {
         )
         .help("empty: θ_g's lower bound"),
         on(
-            field("esc.anti_windup", "protection at M_max", FieldKind::Select).options(&[
-                ("off", "off"),
-                ("freeze", "freeze adaptation"),
-                ("modified", "modified σ"),
-            ]),
+            field("esc.anti_windup", "protection at M_max", FieldKind::Select)
+                .options(&[("off", "off"), ("freeze", "freeze adaptation")]),
             adaptive,
         ),
         on(json("esc.network.grid", "RBF grid"), nets),

@@ -309,6 +309,9 @@ impl VehicleSim {
                     brake_bar_s: st.brake_bar_s,
                     idle_s: st.idle_s,
                     bound_checked: adaptive.then_some(st.bound_checked),
+                    g_hat_final: adaptive.then_some(self.run.esc_out.g_hat),
+                    g_hat_range: st.g_hat_range,
+                    g_nominal: 1.0 / self.model.body.car.yaw_inertia,
                 }
             }),
         }

@@ -104,6 +104,13 @@ pub struct EscSummary {
     pub idle_s: f64,
     /// Samples checked against the bound (controller II; null for the PID).
     pub bound_checked: Option<usize>,
+    /// What controller II learnt of the moment's effect: `g_hat = theta_g^T xi` at the end,
+    /// 1/(kg m^2) (null for the PID).
+    pub g_hat_final: Option<f64>,
+    /// Its least and largest values while the unit worked.
+    pub g_hat_range: Option<[f64; 2]>,
+    /// `1/I_z`, the `g` of a moment made in full, 1/(kg m^2).
+    pub g_nominal: f64,
 }
 
 /// The steady values `(r, beta, a_y)` of a trace whose last 0.5 s hold r, beta and a_y within

@@ -217,6 +217,8 @@ pub struct EscOutput {
     pub bound: Option<f64>,
     /// The sideslip the unit read, rad.
     pub beta: f64,
+    /// Controller II's `g_hat = theta_g^T xi` at this sample (0 for the PID), 1/(kg m^2).
+    pub g_hat: f64,
 }
 
 /// The ESC unit of a run.
@@ -382,6 +384,13 @@ impl EscConfig {
             g_lower,
             approx,
         );
+        if self.anti_windup == AntiWindup::Modified {
+            return Err(ConfigError::new(
+                f("anti_windup"),
+                "must be off or freeze, got modified: the modified sigma's chi is a state of the \
+                 tracking lab's simulation, not on the ESC yet",
+            ));
+        }
         law.limit = Limit::new(Some(m_max), self.anti_windup);
         let eps_total: f64 = self.eps.iter().sum();
         Ok((law, (mu, eps_total), theta0, [bf, bg], domain))
@@ -423,6 +432,7 @@ impl EscUnit {
             YawLaw::Adaptive(a) => {
                 let o = a.moment(beta, r, e, self.ref_dot, dt)?;
                 out.sigma = o.sigma;
+                out.g_hat = o.g_hat;
                 o.u
             }
         };
