@@ -213,11 +213,6 @@ impl FourWheelAbs {
         }
         (cmd, upper)
     }
-
-    /// The slip each law aims at now, where it has one.
-    pub fn target_slips(&self) -> [Option<f64>; 4] {
-        std::array::from_fn(|w| self.laws[w].target_slip())
-    }
 }
 
 #[cfg(test)]

@@ -48,6 +48,8 @@ pub struct Run {
     driver: Driver,
     abs: Option<FourWheelAbs>,
     esc: Option<EscUnit>,
+    /// What the ABS laws know of the wheels (the loads set at each sample).
+    units: WheelUnits,
     sensing: Option<Sensing>,
     /// The last step's first-stage derivative (what ideal sensors read as accelerations).
     last_d: State,
@@ -195,6 +197,14 @@ impl Run {
             esc_out: EscOutput::default(),
             esc_stats: EscStats::default(),
             esc: model.esc.clone(),
+            units: WheelUnits {
+                radius: model.body.car.wheel_radius,
+                inertia: model.body.car.wheel_inertia,
+                gain: model.body.brake_gain,
+                y: model.body.wheels.map(|w| w[1]),
+                loads: [0.0; 4],
+                period: model.dt,
+            },
             brake_start: model.manoeuvre.brake_start(),
             driver,
             abs: model.abs.clone(),
@@ -228,8 +238,6 @@ impl Run {
         let pedal = self.command.pedal;
         let (wanted, brake_upper) = match (&mut self.abs, &mut self.sensing) {
             (Some(abs), Some(sensing)) => {
-                let y = body.wheels.map(|w| w[1]);
-                let radius = body.car.wheel_radius;
                 let sensed = sensing.sample(self.t, dt, &self.s, &self.last_d, &self.out);
                 self.sensed = sensed;
                 let mut demand = [pedal; 4];
@@ -256,15 +264,8 @@ impl Run {
                         }
                     }
                 }
-                let units = WheelUnits {
-                    radius,
-                    inertia: body.car.wheel_inertia,
-                    gain: body.brake_gain,
-                    y,
-                    loads: body.loads.loads(sensed.ax, sensed.ay),
-                    period: dt,
-                };
-                abs.commands(self.t, &sensed, &units, demand)
+                self.units.loads = body.loads.loads(sensed.ax, sensed.ay);
+                abs.commands(self.t, &sensed, &self.units, demand)
             }
             _ => ([Command::Pressure(pedal); 4], [f64::INFINITY; 4]),
         };

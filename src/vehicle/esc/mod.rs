@@ -275,7 +275,7 @@ impl EscConfig {
             deadband: check::within(&f("deadband"), self.deadband, 0.0, 1e4)?,
         };
         let (law, theorem) = match self.kind {
-            EscKind::Off => unreachable!("returned above"),
+            EscKind::Off => return Ok(None),
             EscKind::Pid => {
                 for (i, g) in self.pid_gains.iter().enumerate() {
                     check::within(&f(&format!("pid_gains.{i}")), *g, 0.0, 1e7)?;
