@@ -26,9 +26,19 @@ test('axe finds no serious or critical violation in any lab, panel, theme or wid
         await page.waitForSelector('#theory[data-ready="1"]', { state: 'attached' });
         await page.waitForSelector('#lesson-panel:not([hidden])');
         await page.waitForSelector('#tune-genes', { state: 'attached' });
-        await page.evaluate(AXE);
-        const found = await page.evaluate(async () => (await window.axe.run(document, { resultTypes: ['violations'] })).violations
-          .map((v) => ({ id: v.id, impact: v.impact, nodes: v.nodes.length, where: v.nodes.slice(0, 2).map((n) => n.target.join(' ')) })));
+        // CI once saw the page's context replaced under axe ("Execution context was destroyed"):
+        // then the page is awaited again and axe run once more on the new context.
+        const audit = async () => {
+          await page.evaluate(AXE);
+          return page.evaluate(async () => (await window.axe.run(document, { resultTypes: ['violations'] })).violations
+            .map((v) => ({ id: v.id, impact: v.impact, nodes: v.nodes.length, where: v.nodes.slice(0, 2).map((n) => n.target.join(' ')) })));
+        };
+        const found = await audit().catch(async (e) => {
+          if (!/Execution context was destroyed/.test(e.message)) throw e;
+          await page.waitForLoadState('load');
+          await page.waitForSelector('#theory[data-ready="1"]', { state: 'attached' });
+          return audit();
+        });
         const bad = found.filter((v) => v.impact === 'serious' || v.impact === 'critical');
         assert.deepEqual(bad, [], `${lab}, ${scheme}, ${width} px`);
         counts.push(`${lab}/${scheme}/${width}: ${found.map((v) => `${v.id} (${v.impact}) ${v.nodes}`).join(', ') || 'none'}`);
