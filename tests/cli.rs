@@ -23,8 +23,9 @@ fn presets_one_line_each() {
     // vehicle forms, 7 surfaces x 2 laws with the predictor, one named for its realistic
     // sensors and one with ideal ones, the split road twice, MathWorks twice, six laws under
     // a 10 % model mismatch; 3 VSS plants x 4 laws and the two-input plant with 2; the vehicle
-    // test bed's 8 manoeuvres, the split-friction stop with ABS and the sine with dwell with ESC.
-    assert_eq!(names.len(), 3 + 15 + 98 + 14 + 2 + 4 + 6 + 12 + 2 + 8 + 2);
+    // test bed's 8 manoeuvres, the split-friction stop with ABS, the sine with dwell with ESC
+    // and the snow step with ESC.
+    assert_eq!(names.len(), 3 + 15 + 98 + 14 + 2 + 4 + 6 + 12 + 2 + 8 + 3);
     for n in [
         "vss-dc-motor-gao",
         "abs-dry-smc",

@@ -305,3 +305,70 @@ fn what_controller_ii_learns_of_the_moment_and_how_the_freeze_keeps_it() {
     pid.esc.kind = smclab::vehicle::esc::EscKind::Pid;
     assert_eq!(run(&pid).esc.unwrap().g_hat_final, None);
 }
+
+#[test]
+fn on_snow_a_yaw_rate_esc_for_a_dry_road_spins_the_car_and_the_sideslip_shows_it_first() {
+    use smclab::vehicle::esc::sideslip::SideslipSource;
+    use smclab::vehicle::esc::EscKind;
+    let c = config("vehicle-step-steer-snow-esc");
+    let heading = |c: &VehicleConfig| {
+        let s = run(c);
+        (s.heading_change_deg.unwrap(), s)
+    };
+    // Without ESC the car on snow understeers: 30 deg of heading in 6 s, r below 0.13 rad/s.
+    let mut off = c.clone();
+    off.esc.kind = EscKind::Off;
+    let (h_off, s_off) = heading(&off);
+    assert!(
+        h_off < 35.0 && s_off.max_abs_yaw_rate.unwrap() < 0.13,
+        "{h_off} {s_off:?}"
+    );
+    // The preset: the ESC asks the yaw rate of a dry road, brakes the inner rear and spins
+    // the car; the default sideslip bound (0.19 rad, dry) wakes too late to matter.
+    let (h_esc, s_esc) = heading(&c);
+    assert!(
+        h_esc > 100.0 && s_esc.max_abs_yaw_rate.unwrap() > 0.4,
+        "{h_esc}"
+    );
+    let mut yaw_only = c.clone();
+    yaw_only.esc.beta_gain = 0.0;
+    assert!(heading(&yaw_only).0 > 100.0);
+    // A bound for snow led by the sideslip's rate: the reference gives way while the sideslip
+    // is still small. On the kinematic sideslip the spin is cut to under 60 deg; on the
+    // sliding-mode observer, whose model is of a dry road, far less (its estimate is off by
+    // more than 0.3 rad, the summary says).
+    let mut led = c.clone();
+    led.esc.beta_max = Some(0.03);
+    led.esc.beta_rate_s = 1.0;
+    led.esc.beta_gain = 20.0;
+    led.esc.sideslip.source = SideslipSource::Kinematic;
+    let (h_kin, s_kin) = heading(&led);
+    assert!(h_kin < 60.0, "{h_kin}");
+    assert!(s_kin.max_abs_sideslip_estimation_error.unwrap() < 0.1);
+    led.esc.sideslip.source = SideslipSource::SlidingMode;
+    let (h_sm, s_sm) = heading(&led);
+    assert!(h_sm > h_kin + 20.0, "{h_sm} {h_kin}");
+    assert!(s_sm.max_abs_sideslip_estimation_error.unwrap() > 0.3);
+    // With the friction known, the ESC stays out: the understeering car's heading, never
+    // saturated.
+    let mut known = c.clone();
+    known.esc.mu_ref = 0.2;
+    let (h_known, s_known) = heading(&known);
+    assert!((h_known - h_off).abs() < 2.0, "{h_known} {h_off}");
+    assert_eq!(s_known.esc.unwrap().saturated_s, 0.0);
+}
+
+#[test]
+fn a_on_snow_cannot_be_measured_and_says_so_by_name() {
+    // S7.6's A is the angle of 0.3 g; on snow the car peaks near 0.17 g. The regression is not
+    // extrapolated along the saturated car's plateau (it gave a negative A before).
+    let mut c = config("vehicle-sine-with-dwell-esc");
+    c.road = smclab::vehicle::road::RoadConfig::uniform("snow");
+    let err = c.build().unwrap_err();
+    assert_eq!(err.field, "manoeuvre.a_deg");
+    assert!(
+        err.message.contains("did not reach 0.3 g"),
+        "{}",
+        err.message
+    );
+}

@@ -31,7 +31,7 @@ fn every_vehicle_preset_is_listed_and_runs_to_an_end_it_names() {
         .filter(|p| p.config.lab() == "vehicle")
         .map(|p| p.name)
         .collect();
-    assert_eq!(names.len(), 10, "{names:?}");
+    assert_eq!(names.len(), 11, "{names:?}");
     for n in names {
         let (_, s) = run(&config(&n));
         assert!(completed(&s), "{n}: {:?}", s.outcome);

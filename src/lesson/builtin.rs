@@ -4,7 +4,7 @@
 use super::Lesson;
 
 /// Each built-in lesson's id and file text, in the order the picker lists them.
-pub const FILES: [(&str, &str); 21] = [
+pub const FILES: [(&str, &str); 22] = [
     (
         "tracking-epsilons",
         include_str!("../../lessons/tracking-epsilons.json"),
@@ -81,6 +81,10 @@ pub const FILES: [(&str, &str); 21] = [
     (
         "vehicle-esc",
         include_str!("../../lessons/vehicle-esc.json"),
+    ),
+    (
+        "vehicle-esc-sideslip",
+        include_str!("../../lessons/vehicle-esc-sideslip.json"),
     ),
     (
         "vehicle-sine-with-dwell",

@@ -71,6 +71,18 @@ pub fn sine_with_dwell_esc() -> VehicleConfig {
     c
 }
 
+/// The step steer on snow with ABS and the yaw-rate PID, whose reference assumes a dry road
+/// (`mu_ref = 1`, the sideslip bound `atan(0.02 g)` = 0.19 rad), for 6 s: the ESC reads the
+/// car's understeer as a yaw rate to be made, brakes the inner rear wheel and spins the car.
+pub fn step_steer_snow_esc() -> VehicleConfig {
+    let mut c = step_steer();
+    c.road = RoadConfig::uniform("snow");
+    c.manoeuvre.t_end = 6.0;
+    c.abs.controller.kind = AbsKind::SlidingMode;
+    c.esc.kind = super::esc::EscKind::Pid;
+    c
+}
+
 /// Braking runs take a step of 2 ms (the others 4 ms), so that the brakes' 10 ms transport
 /// delay is a whole number of steps; near the stop a rolling wheel's spin mode stiffens as
 /// `1/v` and the step is cut into sub-steps for it.
@@ -158,6 +170,7 @@ pub fn all() -> Vec<Preset<VehicleConfig>> {
         Preset::new("vehicle-step-steer", g, "Vehicle: a 0.05 rad road-wheel step at 60 km/h at the steering-rate limit, speed held (CommonRoad's reference: a steady yaw rate of 0.32 rad/s)", step_steer()),
         Preset::new("vehicle-step-steer-linear", g, "Vehicle: the same step on linear tyres without load transfer, the single-track model's closed form r = v delta / (L + K_us v^2)", step_steer_linear()),
         Preset::new("vehicle-lane-change", g, "Vehicle: ISO 3888-2's severe lane change at 80 km/h with a path-following driver, throttle released", lane_change()),
+        Preset::new("vehicle-step-steer-snow-esc", g, "Vehicle: the step steer on snow with the yaw-rate PID ESC, its reference for a dry road: it spins (120 deg of heading) a car that without ESC only understeers (30 deg); a sideslip bound for snow with its rate lead and the kinematic sideslip cut it to 42 deg, the friction known to 30", step_steer_snow_esc()),
         Preset::new("vehicle-slowly-increasing-steer", f, "Vehicle: FMVSS 126 S7.6 at 80 km/h, the steering wheel turned at 13.5 deg/s, speed held: A is the angle of 0.3 g", slowly_increasing_steer()),
         Preset::new("vehicle-sine-with-dwell", f, "Vehicle: FMVSS 126 S7.9's sine with dwell at 80 km/h, the whole series from 1.5 A in both directions, judged by S5.2", sine_with_dwell()),
         Preset::new("vehicle-sine-with-dwell-esc", f, "Vehicle: the sine with dwell with ABS and ESC by controller II (44)/(50) with the fuzzy system: every run of the series passes S5.2, Theorem 2's bound checked while its assumptions hold", sine_with_dwell_esc()),

@@ -199,8 +199,13 @@ pub fn amplitudes(a_deg: f64) -> Vec<f64> {
 
 /// `A` from a slowly increasing steer: the least-squares line of the steering-wheel angle
 /// (deg) against the lateral acceleration (g) through the samples between 0.1 g and 0.375 g,
-/// read at 0.3 g; None when fewer than two samples fall there.
+/// read at 0.3 g; None when fewer than two samples fall there, when the car never reached
+/// 0.3 g (a road whose friction cannot carry it: the line would be extrapolated along the
+/// plateau of a saturated car), or when the line does not rise.
 pub fn a_from_ramp(samples: &[(f64, f64)]) -> Option<f64> {
+    if !samples.iter().any(|(_, g)| g.abs() >= A_AT_G) {
+        return None;
+    }
     let pts: Vec<&(f64, f64)> = samples
         .iter()
         .filter(|(_, g)| (0.1..=0.375).contains(&g.abs()))
@@ -223,7 +228,8 @@ pub fn a_from_ramp(samples: &[(f64, f64)]) -> Option<f64> {
         return None;
     }
     let slope = sxy / sxx;
-    Some(my + slope * (A_AT_G - mx))
+    let a = my + slope * (A_AT_G - mx);
+    (slope > 0.0 && a > 0.0).then_some(a)
 }
 
 #[cfg(test)]
@@ -251,6 +257,11 @@ mod tests {
             .collect();
         assert!((a_from_ramp(&s).unwrap() - 17.0).abs() < 1e-9);
         assert_eq!(a_from_ramp(&[(1.0, 0.01)]), None);
+        // A car that saturates at 0.25 g (snow) has no A, though samples fall in the band.
+        let snow: Vec<(f64, f64)> = (0..400)
+            .map(|i| (f64::from(i), (0.01 * f64::from(i)).min(0.25)))
+            .collect();
+        assert_eq!(a_from_ramp(&snow), None);
     }
 
     #[test]

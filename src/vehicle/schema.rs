@@ -277,6 +277,13 @@ fn esc_fields() -> Vec<Field> {
             any,
         ),
         on(
+            number("esc.beta_rate_s", "sideslip-rate lead τ_β")
+                .unit("s")
+                .within(0.0, 5.0),
+            any,
+        )
+        .help("the bound is on β + τ_β β', β' = a_y/v − r measured: 0 for β alone"),
+        on(
             number("esc.m_max", "largest moment M_max")
                 .unit("N m")
                 .within(1.0, 1e5),

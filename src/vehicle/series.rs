@@ -30,10 +30,12 @@ pub fn measure_a(config: &VehicleConfig, speed_kmh: f64) -> Result<f64, ConfigEr
     let model = ramp.build()?;
     let mut run = Run::new(&model, 0.0, None);
     let mut samples = Vec::new();
+    let mut peak: f64 = 0.0;
     while !run.finished() {
         run.step(&model.body);
         let g = run.out.ay / G;
         samples.push((run.command.steering_wheel.to_degrees(), g));
+        peak = peak.max(g.abs());
         if g.abs() > 0.45 {
             break;
         }
@@ -42,7 +44,7 @@ pub fn measure_a(config: &VehicleConfig, speed_kmh: f64) -> Result<f64, ConfigEr
         ConfigError::new(
             "manoeuvre.a_deg",
             format!(
-                "could not be measured: in a slowly increasing steer at {speed_kmh} km/h the car did not pass 0.1-0.375 g within 30 s; give a_deg"
+                "could not be measured: in a slowly increasing steer at {speed_kmh} km/h the car did not reach 0.3 g within 30 s (its peak {peak:.2} g: the road's friction cannot carry it); give a_deg"
             ),
         )
     })

@@ -6,7 +6,8 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import { start, open } from './browser.mjs';
-import { fieldPaths } from '../../www/theory/panel.js';
+import katex from 'katex';
+import { fieldPaths, KATEX_OPTIONS } from '../../www/theory/panel.js';
 import * as labPages from '../../www/labs.js';
 
 let run;
@@ -24,6 +25,17 @@ test('every lab of the module has a page with a theory whose every symbol names 
     const used = fieldPaths(content);
     assert.ok(used.length >= 6, `${lab}: ${used.length} symbols tied to fields`);
     for (const p of used) assert.ok(paths.has(p), `${lab}: ${p} is not a field`);
+  }
+});
+
+test('every equation of every lab typesets without a TeX error and holds no control character', () => {
+  // A TeX string written through a language's escapes loses its \\frac, \\beta and \\right to
+  // form feeds, backspaces and carriage returns; the page would show KaTeX's red error text.
+  for (const p of Object.values(labPages)) {
+    for (const e of p.theory.equations) {
+      assert.doesNotMatch(e.tex, /[\u0000-\u001f]/, `${p.name}: ${e.title} holds a control character`);
+      assert.doesNotThrow(() => katex.renderToString(e.tex, { ...KATEX_OPTIONS, throwOnError: true }), `${p.name}: ${e.title}`);
+    }
   }
 });
 

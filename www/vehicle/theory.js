@@ -43,31 +43,31 @@ export default {
     },
     {
       title: 'Four-wheel ABS on split friction: select-low and the build-up',
-      tex: String.raw`P_{RL} = P_{RR} = Pig(	ext{the rear wheel that slips more}ig), \qquad P_{high} \le P_{low} + P_d \min\!\left(1, rac{t - t_0}{\F{T_b}{abs.buildup_s}}ight)`,
+      tex: String.raw`P_{RL} = P_{RR} = P\big(\text{the rear wheel that slips more}\big), \qquad P_{high} \le P_{low} + P_d \min\!\left(1, \frac{t - t_0}{\F{T_b}{abs.buildup_s}}\right)`,
       tag: '',
       text: 'Each wheel runs an ABS lab law on its own signals. Select-low brakes the rear axle at what the low-friction wheel takes, so the other rear tyre keeps its side force; the build-up lets the high-friction front wheel lead the low one slowly, so the yaw moment grows at a pace a driver can catch.',
     },
     {
       title: 'The ESC\'s yaw-rate reference',
-      tex: String.raw`r_{ref} = \operatorname{clamp}\!\left(rac{v\,\delta}{L + K_{us} v^2},\ \pmrac{0.85\,\F{\mu}{esc.mu_ref}\,g}{v}ight) + \F{k_eta}{esc.beta_gain}\left(\hateta - \operatorname{clamp}(\hateta, \pmeta_{max})ight)`,
+      tex: String.raw`r_{ref} = \operatorname{clamp}\!\left(\frac{v\,\delta}{L + K_{us} v^2},\ \pm\frac{0.85\,\F{\mu}{esc.mu_ref}\,g}{v}\right) + \F{k_\beta}{esc.beta_gain}\left(b - \operatorname{clamp}(b, \pm\F{\beta_{max}}{esc.beta_max})\right), \quad b = \hat\beta + \F{\tau_\beta}{esc.beta_rate_s}\left(\frac{a_y}{v} - r\right)`,
       tag: '',
-      text: 'What the driver asks for, within what the road can give; past the sideslip bound (atan(0.02 μ g) unless set) the reference is pulled back, since a car sliding sideways is not to be turned further.',
+      text: 'What the driver asks for, within what the road can give; past the sideslip bound (atan(0.02 μ g) unless set) the reference is pulled back, since a car sliding sideways is not to be turned further. The lead τ_β β′ (the phase plane\'s |β′ + β/τ_β| ≤ β_max/τ_β) wakes the pull while the sideslip is still small but growing; β′ = a_y/v − r is measured, not differentiated.',
     },
     {
       title: 'Controller II on the yaw',
-      tex: String.raw`\ddot\psi = \dot r = f(eta, r) + g\,M_z, \quad e = r - r_{ref}, \quad \sigma = \F{\lambda}{esc.lambda} 	extstyle\int e + e, \quad M_z = u_a - rac{\F{\mu}{esc.mu}}{g_{lower}}\sigma - k_s\sigma, \quad \sigma^2 \le e^{-2\mu t}\sigma_0^2 + rac{\sumarepsilon}{\mu}`,
+      tex: String.raw`\ddot\psi = \dot r = f(\beta, r) + g\,M_z, \quad e = r - r_{ref}, \quad \sigma = \F{\lambda}{esc.lambda} \textstyle\int e + e, \quad M_z = u_a - \frac{\F{\mu}{esc.mu}}{g_{lower}}\sigma - k_s\sigma, \quad \sigma^2 \le e^{-2\mu t}\sigma_0^2 + \frac{\sum\varepsilon}{\mu}`,
       tag: '(44), (50)',
       text: 'The report\'s form with f (the tyres\' moment: cornering stiffness and friction unknown) and g (1/I_z times how much of the asked moment the braked tyres make) both learnt by the tracking lab\'s fuzzy system, RBF or self-organising network. Theorem 2\'s bound holds while the moment asked is made: not past M_max, nor below the intervention threshold.',
     },
     {
       title: 'The allocation',
-      tex: String.raw`M_z\,r < 0 \Rightarrow 	ext{outer front}, \qquad M_z\,r > 0 \Rightarrow 	ext{inner rear}, \qquad P = rac{|M_z|\,R}{(t/2)\,K_b} \le P_{max}`,
+      tex: String.raw`M_z\,r < 0 \Rightarrow \text{outer front}, \qquad M_z\,r > 0 \Rightarrow \text{inner rear}, \qquad P = \frac{|M_z|\,R}{(t/2)\,K_b} \le P_{max}`,
       tag: '',
       text: 'Against oversteer the outer front wheel is braked, against understeer the inner rear one (production units do the same); past P_max the other wheel of that side takes the rest, and each wheel\'s ABS keeps the slip.',
     },
     {
       title: 'The sideslip observer',
-      tex: String.raw`\dot{\hat v}_y = a_y - r v - k\,w\,\operatorname{sat}\!\left(rac{a_y - \hat a_y(\hat v_y)}{\phi}ight), \quad \hat a_y = rac{C_f \hatlpha_f + C_r \hatlpha_r}{m}, \quad w = \max\!\left(0, 1 - rac{|a_y|}{s\,\mu g}ight)`,
+      tex: String.raw`\dot{\hat v}_y = a_y - r v - k\,w\,\operatorname{sat}\!\left(\frac{a_y - \hat a_y(\hat v_y)}{\phi}\right), \quad \hat a_y = \frac{C_f \hat\alpha_f + C_r \hat\alpha_r}{m}, \quad w = \max\!\left(0, 1 - \frac{|a_y|}{s\,\mu g}\right)`,
       tag: '',
       text: 'The kinematic relation drifts with the accelerometer\'s bias; the sliding-mode term pulls it toward the linear single-track model\'s prediction, faded out near the friction limit where that model no longer holds.',
     },

@@ -99,6 +99,9 @@ pub struct EscConfig {
     pub beta_max: Option<f64>,
     /// The reference's pull past the sideslip bound, 1/s.
     pub beta_gain: f64,
+    /// The sideslip rate's lead, s: the bound is on `beta + beta_rate_s beta'`, with
+    /// `beta' = a_y / v - r` from the unit's sensors.
+    pub beta_rate_s: f64,
     /// The largest corrective moment, N m (the actuator's limit the laws know).
     pub m_max: f64,
     /// Below this moment no wheel is braked, N m.
@@ -156,6 +159,7 @@ impl Default for EscConfig {
             mu_ref: 1.0,
             beta_max: None,
             beta_gain: 5.0,
+            beta_rate_s: 0.0,
             m_max: 5000.0,
             deadband: 50.0,
             threshold: 0.05,
@@ -265,6 +269,7 @@ impl EscConfig {
             mu: mu_ref,
             beta_max,
             beta_gain: check::within(&f("beta_gain"), self.beta_gain, 0.0, 100.0)?,
+            beta_rate_s: check::within(&f("beta_rate_s"), self.beta_rate_s, 0.0, 5.0)?,
         };
         let gains = car.brake_gain();
         let allocation = Allocation {
@@ -411,7 +416,8 @@ impl EscUnit {
         true_beta: f64,
     ) -> Result<EscOutput, NoRuleFires> {
         let beta = self.observer.update(dt, v, r, ay, delta, true_beta);
-        let r_ref = self.reference.at(v, delta, beta);
+        let beta_dot = if v > 1.0 { ay / v - r } else { 0.0 };
+        let r_ref = self.reference.at(v, delta, beta, beta_dot);
         if let Some(last) = self.last_ref {
             let raw = (r_ref - last) / dt;
             // The reference's rate over 20 ms: the steering sensor's steps are not the driver's.
