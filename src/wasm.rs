@@ -32,7 +32,16 @@ fn plain(message: &str) -> JsValue {
     js_sys::Error::new(message).into()
 }
 
+/// `value` as a plain JS value, through a JSON value: every type's serialiser is then compiled
+/// for `serde_json`'s value alone (the CLI's and the summaries' path), and only the JSON value's
+/// for the JS serialiser, instead of each type twice.
 fn to_js<T: Serialize>(value: &T) -> Result<JsValue, JsValue> {
+    let value = serde_json::to_value(value).map_err(|e| plain(&e.to_string()))?;
+    value_to_js(&value)
+}
+
+#[inline(never)]
+fn value_to_js(value: &serde_json::Value) -> Result<JsValue, JsValue> {
     value
         .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
         .map_err(|e| plain(&e.to_string()))

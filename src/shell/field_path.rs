@@ -52,34 +52,8 @@ impl<'de> de::Deserializer<'de> for Tracked<'_> {
 
     fn deserialize_any<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, Error> {
         match self.value {
-            Value::Array(items) => {
-                let len = items.len();
-                let mut seq = Entries {
-                    items: items.into_iter(),
-                    index: 0,
-                    path: self.path,
-                };
-                let out = visitor.visit_seq(&mut seq)?;
-                if seq.items.len() == 0 {
-                    Ok(out)
-                } else {
-                    Err(de::Error::invalid_length(len, &"fewer elements in array"))
-                }
-            }
-            Value::Object(map) => {
-                let len = map.len();
-                let mut fields = Fields {
-                    entries: map.into_iter(),
-                    value: None,
-                    path: self.path,
-                };
-                let out = visitor.visit_map(&mut fields)?;
-                if fields.entries.len() == 0 {
-                    Ok(out)
-                } else {
-                    Err(de::Error::invalid_length(len, &"fewer elements in map"))
-                }
-            }
+            Value::Array(items) => read_seq(items, self.path, visitor),
+            Value::Object(map) => read_map(map, self.path, visitor),
             Value::Null => visitor.visit_unit(),
             Value::Bool(b) => visitor.visit_bool(b),
             // As `serde_json` visits them: a non-negative integer, a negative one, a float.
@@ -90,6 +64,49 @@ impl<'de> de::Deserializer<'de> for Tracked<'_> {
             },
             Value::String(s) => visitor.visit_string(s),
         }
+    }
+
+    /// A struct is read from an object alone (`serde_json` would take a list of its fields in
+    /// order too): the derived readers' list visitors are then never compiled in, which is
+    /// about a tenth of the wasm module.
+    fn deserialize_struct<V: Visitor<'de>>(
+        self,
+        _name: &'static str,
+        _fields: &'static [&'static str],
+        visitor: V,
+    ) -> Result<V::Value, Error> {
+        self.deserialize_map(visitor)
+    }
+
+    fn deserialize_map<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, Error> {
+        match self.value {
+            Value::Object(map) => read_map(map, self.path, visitor),
+            other => Err(de::Error::invalid_type(unexpected(&other), &visitor)),
+        }
+    }
+
+    fn deserialize_seq<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, Error> {
+        match self.value {
+            Value::Array(items) => read_seq(items, self.path, visitor),
+            other => Err(de::Error::invalid_type(unexpected(&other), &visitor)),
+        }
+    }
+
+    fn deserialize_tuple<V: Visitor<'de>>(
+        self,
+        _len: usize,
+        visitor: V,
+    ) -> Result<V::Value, Error> {
+        self.deserialize_seq(visitor)
+    }
+
+    fn deserialize_tuple_struct<V: Visitor<'de>>(
+        self,
+        _name: &'static str,
+        _len: usize,
+        visitor: V,
+    ) -> Result<V::Value, Error> {
+        self.deserialize_seq(visitor)
     }
 
     fn deserialize_option<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, Error> {
@@ -151,7 +168,47 @@ impl<'de> de::Deserializer<'de> for Tracked<'_> {
 
     serde::forward_to_deserialize_any! {
         bool i8 i16 i32 i64 i128 u8 u16 u32 u64 u128 f32 f64 char str string bytes byte_buf
-        unit unit_struct seq tuple tuple_struct map struct
+        unit unit_struct
+    }
+}
+
+/// `visitor` on the list `items`, each entry read at its index.
+fn read_seq<'de, V: Visitor<'de>>(
+    items: Vec<Value>,
+    path: &Path,
+    visitor: V,
+) -> Result<V::Value, Error> {
+    let len = items.len();
+    let mut seq = Entries {
+        items: items.into_iter(),
+        index: 0,
+        path,
+    };
+    let out = visitor.visit_seq(&mut seq)?;
+    if seq.items.len() == 0 {
+        Ok(out)
+    } else {
+        Err(de::Error::invalid_length(len, &"fewer elements in array"))
+    }
+}
+
+/// `visitor` on the object `map`, each value read at its key.
+fn read_map<'de, V: Visitor<'de>>(
+    map: serde_json::Map<String, Value>,
+    path: &Path,
+    visitor: V,
+) -> Result<V::Value, Error> {
+    let len = map.len();
+    let mut fields = Fields {
+        entries: map.into_iter(),
+        value: None,
+        path,
+    };
+    let out = visitor.visit_map(&mut fields)?;
+    if fields.entries.len() == 0 {
+        Ok(out)
+    } else {
+        Err(de::Error::invalid_length(len, &"fewer elements in map"))
     }
 }
 
@@ -376,6 +433,23 @@ mod tests {
         let theirs = reference::<T>(value.clone()).map(|_| ());
         match (ours, theirs) {
             (Ok(()), Ok(())) => false,
+            // A list where a struct belongs: `serde_json` reads the list as the struct's fields
+            // in order (and fails inside it or on its length, or takes an empty one for the
+            // defaults); ours refuses the list itself.
+            (Err((p, e)), theirs)
+                if e.to_string()
+                    .starts_with("invalid type: sequence, expected struct") =>
+            {
+                let q = theirs.err().map_or_else(|| p.clone(), |(q, _)| q);
+                let node = p.iter().try_fold(value, |v, k| match v {
+                    Value::Object(m) => m.get(k),
+                    Value::Array(a) => a.get(k.parse::<usize>().ok()?),
+                    _ => None,
+                });
+                assert!(matches!(node, Some(Value::Array(_))), "{what}: {p:?} {e}");
+                assert!(q.starts_with(&p), "{what}: {p:?} against {q:?}");
+                true
+            }
             (Err((p, e)), Err((q, f))) => {
                 assert_eq!((&p, e.to_string()), (&q, f), "{what}");
                 true
