@@ -107,3 +107,21 @@ test('the sine with dwell with ESC races the car without ESC, the PID and each a
   assert.match(await page.textContent('#fmvss h2'), /every run passes/);
   await page.close();
 });
+
+test('the snow step races its ESC against the car without one: the ESC for a dry road spins the car that alone only understeers (issue 30)', async () => {
+  const { page, errors } = await open(run.browser, `${run.url}?lab=vehicle&preset=vehicle-step-steer-snow-esc`);
+  assert.deepEqual(errors, []);
+  await page.waitForFunction(() => document.querySelector('#summary tr[data-key="off"]')?.textContent.includes('completed'), null, { timeout: 60000 });
+  const head = await page.$$eval('#summary tr th', (t) => t.map((x) => x.textContent));
+  const col = head.indexOf('heading change');
+  assert.ok(col > 0, head.join('|'));
+  const heading = async (k) => Number.parseFloat(await page.$eval(`#summary tr[data-key="${k}"]`, (r, col) => r.children[col].textContent, col));
+  const rows = await page.$$eval('#summary tr[data-key]', (r) => r.map((x) => x.dataset.key));
+  const own = rows.find((k) => !['off', 'asphalt_dry'].includes(k));
+  assert.ok(own, rows.join(' '));
+  const off = await heading('off');
+  const esc = await heading(own);
+  assert.ok(off < 35, `without ESC: ${off}`);
+  assert.ok(esc > 100, `with the ESC for a dry road (${own}): ${esc}`);
+  await page.close();
+});

@@ -23,11 +23,14 @@ export const vehicleLab = {
     { legend: 'ESC laws compared', field: 'esc.kind', defaults: [] },
   ],
   // The sine with dwell with ESC races the car without ESC, the PID baseline and each adaptive
-  // law (issue 30); the other presets drop those lanes.
+  // law (issue 30); the snow step races its ESC against the car without one, beside the
+  // default dry lane; the other presets drop those lanes.
   onPreset(name, state) {
     const laws = ['off', 'pid', 'fuzzy', 'rbf', 'self_organising'];
+    const others = (state.lanes ?? []).filter((k) => !laws.includes(k));
     if (name === 'vehicle-sine-with-dwell-esc') state.lanes = laws;
-    else if (state.lanes) state.lanes = state.lanes.filter((k) => !laws.includes(k));
+    else if (name === 'vehicle-step-steer-snow-esc') state.lanes = [...others, 'off'];
+    else if (state.lanes) state.lanes = others;
   },
 
   mount({ results, options, colours }) {
