@@ -249,6 +249,9 @@ fn the_esc_runs_on_the_observers_sideslip_within_its_error_bound() {
     );
     let err = s.max_abs_sideslip_estimation_error.unwrap();
     assert!(err < 0.08 && err > 0.0, "{err}");
+    // On dry asphalt its model is never lost: the correction is held at its bound for at most
+    // 0.62 s at a time over the series, below the 1 s that declares it lost.
+    assert_eq!(s.esc.as_ref().unwrap().sideslip_model_lost_s, Some(0.0));
     // With a 0.5 m/s^2 bias the kinematic estimate drifts past 0.3 rad; the observer's
     // correction halves that.
     let mut biased = c.clone();
@@ -348,7 +351,23 @@ fn on_snow_a_yaw_rate_esc_for_a_dry_road_spins_the_car_and_the_sideslip_shows_it
     led.esc.sideslip.source = SideslipSource::SlidingMode;
     let (h_sm, s_sm) = heading(&led);
     assert!(h_sm > h_kin + 20.0, "{h_sm} {h_kin}");
-    assert!(s_sm.max_abs_sideslip_estimation_error.unwrap() > 0.3);
+    assert!(s_sm.max_abs_sideslip_estimation_error.unwrap() > 0.2);
+    // The observer says its model is lost: on the preset for over 3 s of the 6, after which it
+    // runs on the kinematic relation (0.62 rad off at most, 0.72 with the model kept).
+    let lost = s_esc.esc.as_ref().unwrap().sideslip_model_lost_s.unwrap();
+    assert!(lost > 3.0, "{lost}");
+    let mut kept = c.clone();
+    kept.esc.sideslip.lost_after_s = 100.0;
+    let s_kept = run(&kept);
+    assert_eq!(
+        s_kept.esc.as_ref().unwrap().sideslip_model_lost_s,
+        Some(0.0)
+    );
+    assert!(
+        s_esc.max_abs_sideslip_estimation_error.unwrap()
+            < s_kept.max_abs_sideslip_estimation_error.unwrap() - 0.05
+    );
+    assert_eq!(s_kin.esc.as_ref().unwrap().sideslip_model_lost_s, None);
     // With the friction known, the ESC stays out: the understeering car's heading, never
     // saturated.
     let mut known = c.clone();

@@ -223,6 +223,12 @@ impl Run {
         self.esc.as_ref().and_then(EscUnit::units)
     }
 
+    /// The time the sideslip observer's model has been lost so far, s (the sliding-mode
+    /// observer only).
+    pub fn esc_sideslip_lost_s(&self) -> Option<f64> {
+        self.esc.as_ref().and_then(EscUnit::sideslip_lost_s)
+    }
+
     /// True once the run has ended.
     pub fn finished(&self) -> bool {
         self.outcome.is_final()

@@ -328,6 +328,12 @@ fn esc_fields() -> Vec<Field> {
         ),
         observer(number("esc.sideslip.trust", "linear model trusted below").within(0.05, 1.0))
             .help("the share of μ g of |a_y| where the correction is gone"),
+        observer(
+            number("esc.sideslip.lost_after_s", "model lost after")
+                .unit("s")
+                .within(0.01, 100.0),
+        )
+        .help("the correction held at its bound this long: the observer runs on the kinematic relation until the innovation is back inside φ as long"),
         on(json("esc.pid_gains", "k_p, k_i, k_d"), &["pid"])
             .help("[N m per rad/s, per rad, per rad/s²]"),
         on(

@@ -301,6 +301,7 @@ impl VehicleSim {
                     law: e.kind(),
                     units_final: self.run.esc_units(),
                     sideslip_source: e.sideslip_source(),
+                    sideslip_model_lost_s: self.run.esc_sideslip_lost_s(),
                     max_abs_yaw_error: st.max_abs_yaw_error,
                     max_abs_sigma: st.max_abs_sigma,
                     bound_final: self.run.esc_out.bound,

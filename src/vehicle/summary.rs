@@ -86,6 +86,10 @@ pub struct EscSummary {
     pub units_final: Option<usize>,
     /// Where the sideslip the reference and the law read came from.
     pub sideslip_source: super::esc::sideslip::SideslipSource,
+    /// Time the sliding-mode observer's model was lost (its correction held at its bound past
+    /// `esc.sideslip.lost_after_s`) and the sideslip came from the kinematic relation, s; null
+    /// for the other sources.
+    pub sideslip_model_lost_s: Option<f64>,
     /// Largest `|r - r_ref|` while the unit worked, rad/s.
     pub max_abs_yaw_error: f64,
     /// Largest `|sigma|` while the unit worked, rad/s.

@@ -123,5 +123,7 @@ test('the snow step races its ESC against the car without one: the ESC for a dry
   const esc = await heading(own);
   assert.ok(off < 35, `without ESC: ${off}`);
   assert.ok(esc > 100, `with the ESC for a dry road (${own}): ${esc}`);
+  // The observer's model of a dry road is lost on snow, and the note says so.
+  assert.match(await page.textContent('#esc-note'), /its tyre model lost for [\d.]+ s/);
   await page.close();
 });

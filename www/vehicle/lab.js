@@ -124,8 +124,9 @@ export const vehicleLab = {
       const saturated = e.saturated_s > 0 || e.idle_s > 0 ? `; the theorem assumes the moment asked is made, which fails while the law asks past M_max (${fmt(e.saturated_s, 3)} s) or the yaw error is within the threshold (${fmt(e.idle_s, 3)} s): the bound is not checked then` : '';
       const units = e.units_final === null ? '' : `; ${e.units_final} units`;
       const learnt = e.g_hat_final === null ? '' : `; it learnt ĝ = ${fmt(e.g_hat_final, 3)} (1/I_z = ${fmt(e.g_nominal, 3)}: the moment a full braking makes)`;
+      const lost = e.sideslip_model_lost_s > 0 ? `; its tyre model lost for ${fmt(e.sideslip_model_lost_s, 3)} s (the correction held at its bound), the kinematic relation used then` : '';
       const source = { sliding_mode: 'the sliding-mode observer', kinematic: 'the kinematic relation', true_state: 'the true state' }[e.sideslip_source] ?? e.sideslip_source;
-      escNote.textContent = `ESC, ${law}: largest |r − r_ref| ${fmt(e.max_abs_yaw_error, 3)} rad/s; ${bound}${saturated}${units}${learnt}; ESC braking ${fmt(e.brake_bar_s, 4)} bar s; the sideslip from ${source}, at most ${fmt(betaError * DEG, 3)}° off.`;
+      escNote.textContent = `ESC, ${law}: largest |r − r_ref| ${fmt(e.max_abs_yaw_error, 3)} rad/s; ${bound}${saturated}${units}${learnt}; ESC braking ${fmt(e.brake_bar_s, 4)} bar s; the sideslip from ${source}, at most ${fmt(betaError * DEG, 3)}° off${lost}.`;
     }
 
     // The split-friction trade-off (issue 30): each setting's stop, yaw and the driver's

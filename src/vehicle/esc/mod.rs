@@ -463,6 +463,13 @@ impl EscUnit {
         self.observer.config.source
     }
 
+    /// The time the observer's model has been lost, s; None unless the sideslip comes from the
+    /// sliding-mode observer.
+    pub fn sideslip_lost_s(&self) -> Option<f64> {
+        (self.observer.config.source == sideslip::SideslipSource::SlidingMode)
+            .then(|| self.observer.lost_s())
+    }
+
     /// The actuator's limit the law knows, N m.
     pub fn m_max(&self) -> f64 {
         self.m_max

@@ -19,6 +19,16 @@
 //!   observer does. The linear model holds only while the tyres are far from their friction,
 //!   so the correction fades out as `|a_y|` nears the share `s` of `mu g` (the blend production
 //!   estimators make). Past it, the estimate runs on the kinematic relation alone.
+//!
+//!   On a road whose friction is far below the model's `mu` (snow under a model of a dry road)
+//!   the fade does not come, `|a_y|` staying small, and the model pulls the estimate toward
+//!   the small sideslip that makes its stiff tyres give the measured `a_y`: off by 0.7 rad in
+//!   `vehicle-step-steer-snow-esc`. What shows it is the correction held at its bound: on dry
+//!   asphalt the innovation stays past `phi`, with the correction in force (`w > 0.3`), for at
+//!   most 0.62 s at a time over the whole FMVSS series; on snow for 5 s. So after
+//!   `lost_after_s` of it the model is **lost**: the correction is off and the estimate runs
+//!   on the kinematic relation, until the innovation has been back inside `phi` for as long.
+//!   The summary reports the time lost (`esc.sideslip_model_lost_s`).
 //! - `true_state`: the true sideslip (for teaching the laws alone).
 //!
 //! Levant's differentiator is not used here: the observer needs no derivative of a measured
@@ -58,6 +68,8 @@ pub struct SideslipConfig {
     pub boundary: f64,
     /// The share `s` of `mu g` where the linear model's correction is gone.
     pub trust: f64,
+    /// After this long with the correction at its bound the model is lost, s.
+    pub lost_after_s: f64,
 }
 
 impl Default for SideslipConfig {
@@ -67,6 +79,7 @@ impl Default for SideslipConfig {
             gain: 2.0,
             boundary: 0.5,
             trust: 0.6,
+            lost_after_s: 1.0,
         }
     }
 }
@@ -77,6 +90,7 @@ impl SideslipConfig {
         check::within("esc.sideslip.gain", self.gain, 0.0, 100.0)?;
         check::within("esc.sideslip.boundary", self.boundary, 1e-3, 10.0)?;
         check::within("esc.sideslip.trust", self.trust, 0.05, 1.0)?;
+        check::within("esc.sideslip.lost_after_s", self.lost_after_s, 0.01, 100.0)?;
         Ok(())
     }
 }
@@ -91,7 +105,17 @@ pub struct SideslipObserver {
     /// The friction of the trust's `mu g`.
     pub mu: f64,
     vy: f64,
+    /// How long the correction has been at its bound (or, while lost, the innovation back
+    /// inside its boundary layer), s.
+    held: f64,
+    /// True while the model is lost.
+    lost: bool,
+    /// The time spent lost, s.
+    lost_s: f64,
 }
+
+/// Above this weight the correction is in force for the lost-model test.
+const IN_FORCE: f64 = 0.3;
 
 impl SideslipObserver {
     /// The observer at rest (`v_y = 0`).
@@ -101,7 +125,20 @@ impl SideslipObserver {
             car,
             mu,
             vy: 0.0,
+            held: 0.0,
+            lost: false,
+            lost_s: 0.0,
         }
+    }
+
+    /// The time the model has been lost so far, s.
+    pub fn lost_s(&self) -> f64 {
+        self.lost_s
+    }
+
+    /// True while the model is lost and the estimate runs on the kinematic relation.
+    pub fn is_lost(&self) -> bool {
+        self.lost
     }
 
     /// The lateral acceleration the nominal model predicts at `v_y`, m/s^2.
@@ -127,7 +164,23 @@ impl SideslipObserver {
         if c.source == SideslipSource::SlidingMode {
             let innovation = ay - self.predicted_ay(self.vy, v, r, delta);
             let weight = (1.0 - ay.abs() / (c.trust * self.mu * G)).max(0.0);
-            rate -= c.gain * weight * (innovation / c.boundary).clamp(-1.0, 1.0);
+            let inside = innovation.abs() <= c.boundary;
+            // Lost: the correction held at its bound; found again: the innovation back inside.
+            let counts = if self.lost {
+                inside
+            } else {
+                !inside && weight > IN_FORCE
+            };
+            self.held = if counts { self.held + dt } else { 0.0 };
+            if self.held >= c.lost_after_s {
+                self.lost = !self.lost;
+                self.held = 0.0;
+            }
+            if self.lost {
+                self.lost_s += dt;
+            } else {
+                rate -= c.gain * weight * (innovation / c.boundary).clamp(-1.0, 1.0);
+            }
         }
         self.vy += dt * rate;
         libm::atan2(self.vy, v)
@@ -189,5 +242,41 @@ mod tests {
         let held = run(SideslipSource::SlidingMode);
         assert!(held.abs() < 0.2 * drift.abs(), "{held} against {drift}");
         assert_eq!(run(SideslipSource::TrueState), 0.0);
+    }
+
+    #[test]
+    fn a_model_whose_correction_stays_at_its_bound_is_lost_and_found_again() {
+        // A car spinning on snow: the tyres give 1.6 m/s^2 while the yaw rate is 0.4 rad/s,
+        // so the sideslip grows at (a_y - r v)/v; the model of a dry road's stiff tyres holds
+        // that a_y comes with a small sideslip, and its correction (at most k w = 1.46 m/s^2)
+        // stays at its bound against the kinematic 5.1 m/s^2.
+        let (v, delta, r, ay) = (16.7, 0.05, 0.4, 1.6);
+        let beta = -0.05;
+        let config = SideslipConfig::default();
+        let mut o = SideslipObserver::new(config.clone(), car(), 1.0);
+        o.vy = v * libm::tan(beta);
+        let dt = 4e-3;
+        let steps = |s: f64| (s / dt).round() as usize;
+        for _ in 0..steps(0.9) {
+            o.update(dt, v, r, ay, delta, beta);
+        }
+        assert!(!o.is_lost() && o.lost_s() == 0.0, "not yet, {}", o.lost_s());
+        for _ in 0..steps(0.2) {
+            o.update(dt, v, r, ay, delta, beta);
+        }
+        assert!(o.is_lost(), "lost after 1 s at the bound");
+        // Lost, the estimate follows the kinematic relation.
+        let vy = o.vy;
+        o.update(dt, v, r, ay, delta, beta);
+        assert!((o.vy - (vy + dt * (ay - r * v))).abs() < 1e-12);
+        // Driving straight again, the model agrees (innovation inside phi) and is found after
+        // as long.
+        o.vy = 0.0;
+        for _ in 0..steps(1.1) {
+            o.update(dt, v, 0.0, 0.0, 0.0, 0.0);
+        }
+        assert!(!o.is_lost(), "found again");
+        let lost = o.lost_s();
+        assert!(lost > 1.0 && lost < 1.3, "{lost}");
     }
 }
