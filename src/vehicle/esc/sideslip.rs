@@ -252,8 +252,7 @@ mod tests {
         // stays at its bound against the kinematic 5.1 m/s^2.
         let (v, delta, r, ay) = (16.7, 0.05, 0.4, 1.6);
         let beta = -0.05;
-        let config = SideslipConfig::default();
-        let mut o = SideslipObserver::new(config.clone(), car(), 1.0);
+        let mut o = SideslipObserver::new(SideslipConfig::default(), car(), 1.0);
         o.vy = v * libm::tan(beta);
         let dt = 4e-3;
         let steps = |s: f64| (s / dt).round() as usize;
