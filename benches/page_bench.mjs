@@ -1,6 +1,7 @@
 // The page's budgets of issue 14 in headless Chromium, measured as a user meets them:
-// - re-run: an edit of a parameter to the charted run's end (every lane of the lab), and to
-//   the first chunk of the new run on screen, medians of 5 edits per default preset;
+// - re-run: an edit of a parameter to the charted run's end drawn (every lane of the lab), and
+//   to the first chunk of the new run drawn, medians of 5 edits per default preset (until
+//   2026-12-24 both ended when the chunk reached the page's state, a frame before its draw);
 // - playing at x1: the frame rate and the longest frame over 3 s of Example 2;
 // - top speed: the simulated seconds per real second of each lab's default preset with a long
 //   T at the lab's top speed.
@@ -37,11 +38,18 @@ async function rerun(p, path, values) {
       const t0 = performance.now();
       let shown = null;
       c.edit(path, value);
+      // On screen: the page draws a chunk in the animation frame after it came (lab_page.js's
+      // frame, whose callback is registered before this one's), so a chunk is on screen when
+      // a callback asked for after it came has run.
       const poll = () => {
         const s = c.state;
-        if (shown === null && s.runs[0] && s.runs[0] !== before) shown = performance.now() - t0;
-        if (shown !== null && !s.pending.length && s.runs.length && s.runs.every((x) => x.finished)) ok({ shown, done: performance.now() - t0 });
-        else setTimeout(poll, 0);
+        if (shown === null && s.runs[0] && s.runs[0] !== before) {
+          shown = -1;
+          requestAnimationFrame(() => { shown = performance.now() - t0; });
+        }
+        if (shown !== null && !s.pending.length && s.runs.length && s.runs.every((x) => x.finished)) {
+          requestAnimationFrame(() => ok({ shown, done: performance.now() - t0 }));
+        } else setTimeout(poll, 0);
       };
       poll();
     }), { path, value });

@@ -227,6 +227,14 @@ pub fn check_goal(goal: JsValue, summary: JsValue, changed: JsValue) -> Result<J
     to_js(&goal.check(&summary, &changed))
 }
 
+/// With `on`, a tracking run whose best fit (assumption (21)'s check) is not cached starts
+/// without it: its summary says `best_fit_pending` until `complete()`. The page's worker
+/// draws the run first.
+#[wasm_bindgen(js_name = deferFits)]
+pub fn defer_fits(on: bool) {
+    crate::tracking::defer_fits(on);
+}
+
 /// Checks a configuration; throws the validation message when it is not valid.
 #[wasm_bindgen]
 pub fn validate(config: JsValue) -> Result<(), JsValue> {
@@ -356,6 +364,17 @@ impl Simulation {
     /// The summary metrics so far, as a plain object, with the run's `outcome` in it.
     pub fn summary(&self) -> Result<JsValue, JsValue> {
         to_js(&self.inner.summary())
+    }
+
+    /// Computes what the summary was left to wait for (the tracking lab's best fit after
+    /// `deferFits(true)`); true when there was something, and the summary has it now.
+    pub fn complete(&mut self) -> bool {
+        self.inner.complete()
+    }
+
+    /// True while the summary waits for `complete()` (a best fit put off by `deferFits`).
+    pub fn pending(&self) -> bool {
+        self.inner.pending()
     }
 
     /// How the run ended: `{status: "running" | "completed" | "diverged" |

@@ -439,3 +439,43 @@ fn two_inputs_bad_shapes_and_a_singular_s_b_give_named_errors() {
     assert_eq!(s.outcome, smclab::outcome::Outcome::Completed);
     assert!(s.reaching_step.is_some());
 }
+
+/// The page runs a compared law without the continuous companion (6)-(7) (`www/vss/lab.js`,
+/// `lane`): a law's own figures and trace do not depend on it, on every VSS preset.
+#[test]
+fn a_law_runs_the_same_without_its_continuous_companion() {
+    let names: Vec<String> = smclab::shell::presets::all()
+        .into_iter()
+        .filter(|p| matches!(p.config, LabConfig::Vss(_)))
+        .map(|p| p.name.to_string())
+        .collect();
+    assert_eq!(names.len(), 14);
+    for name in &names {
+        for law in ["equivalent", "gao", "sampled_sign", "sampled_sat"] {
+            let kind = ("controller.kind", json!(law));
+            let (on_sim, mut on) = run(name, std::slice::from_ref(&kind));
+            let (off_sim, off) = run(name, &[kind, ("continuous.enabled", json!(false))]);
+            assert!(off.continuous_outcome.is_none() && off.sigma_drift.is_none());
+            on.continuous_outcome = None;
+            on.continuous_left_out = None;
+            on.sigma_drift = None;
+            on.reaching_time_s = None;
+            assert_eq!(on, off, "{name} under {law}");
+            // To the bit (the band of a law without one is NaN throughout).
+            let bits = |sim: &VssSim| -> Vec<Vec<u64>> {
+                let t = sim.trace();
+                t.names()
+                    .iter()
+                    .map(|n| {
+                        t.column_by_name(n)
+                            .unwrap()
+                            .iter()
+                            .map(|v| v.to_bits())
+                            .collect()
+                    })
+                    .collect()
+            };
+            assert_eq!(bits(&on_sim), bits(&off_sim), "{name} under {law}");
+        }
+    }
+}

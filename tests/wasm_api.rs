@@ -7,7 +7,8 @@ mod common;
 use common::max_rel_diff;
 use serde::Serialize;
 use smclab::wasm::{
-    check_goal, lessons, presets, read_lesson, schema, tuning_specs, validate, Simulation, Tuner,
+    check_goal, defer_fits, lessons, presets, read_lesson, schema, tuning_specs, validate,
+    Simulation, Tuner,
 };
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::wasm_bindgen_test;
@@ -108,6 +109,34 @@ fn the_error_controlled_runs_through_wasm_match_the_native_golden_summaries() {
         assert!(d < 1e-9, "{name}: relative difference {d}: {got}");
         assert!(got["rejected_steps"].as_u64().unwrap() > 0, "{name}");
     }
+}
+
+/// The page's worker draws a run before a best fit it has not cached (`deferFits`), then
+/// `complete()` fills the summary's fit keys in: the summary is then the eager run's.
+#[wasm_bindgen_test]
+fn a_deferred_best_fit_is_pending_until_complete() {
+    let get = |sim: &Simulation| -> serde_json::Value {
+        serde_wasm_bindgen::from_value(sim.summary().unwrap()).unwrap()
+    };
+    // A plant no other test builds, so that its fit is not cached.
+    let config = || config_js("example1", &[("plant.j", serde_json::json!(0.0987654))]);
+    defer_fits(true);
+    let mut sim = Simulation::new(config()).unwrap();
+    defer_fits(false);
+    sim.run();
+    let pending = get(&sim);
+    assert_eq!(pending["best_fit_pending"], true);
+    assert!(pending["best_fit_max_error"].is_null() && pending["assumption_21"].is_null());
+    assert!(sim.complete());
+    assert!(!sim.complete());
+    let done = get(&sim);
+    assert_eq!(done["best_fit_pending"], false);
+    assert_eq!(done["assumption_21"], "holds");
+    // An eager run of the same plant (its fit from the cache) has the same summary.
+    let mut eager = Simulation::new(config()).unwrap();
+    eager.run();
+    assert!(!eager.complete());
+    assert_eq!(get(&eager), done);
 }
 
 #[wasm_bindgen_test]

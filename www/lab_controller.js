@@ -20,9 +20,11 @@ export function choiceGroups(lab) {
  * The runs of `config`: the configuration itself first (the charted run, keyed by its value of
  * the field being compared), then one run for each chosen value of each group (the ABS lanes,
  * the VSS overlays, the compared approximators), that field set to it. `optionsOf(field)`
- * lists a field's values, to tell which group a chosen value belongs to.
+ * lists a field's values, to tell which group a chosen value belongs to; `lane(config)` is
+ * what a compared run's configuration becomes (the lab's `lane`: what the page draws of the
+ * charted run alone left out).
  */
-export function runsOf(config, lanes, groups, optionsOf = () => null) {
+export function runsOf(config, lanes, groups, optionsOf = () => null, lane = (c) => c) {
   if (!groups.length) return [{ key: 'run', config }];
   const chosen = lanes ?? groups.flatMap((g) => g.defaults);
   // The charted run is keyed in the group being compared (the first with a chosen value).
@@ -33,7 +35,7 @@ export function runsOf(config, lanes, groups, optionsOf = () => null) {
     const here = getPath(config, g.field);
     for (const v of chosen) {
       if (v === here || (own && !own.includes(v)) || runs.some((r) => r.key === v)) continue;
-      runs.push({ key: v, config: withPath(config, g.field, v) });
+      runs.push({ key: v, config: lane(withPath(config, g.field, v)) });
     }
   }
   return runs;
@@ -41,8 +43,8 @@ export function runsOf(config, lanes, groups, optionsOf = () => null) {
 
 /**
  * `lab`: `{name, defaultPreset, choices?: {legend, field, defaults} or a list of them,
- * adjust?(candidate, path, value), adjusted?(path), onPreset?(name, state)}`; the first run
- * is the charted one.
+ * adjust?(candidate, path, value), adjusted?(path), onPreset?(name, state), lane?(config)}`;
+ * the first run is the charted one.
  * `engine`: the worker client (`run`, `sweep`). `presets`, `schema`: from the wasm module.
  * `location`: `{search(), replace(query), push?(query)}` (a user's change of preset,
  * parameters, lanes or a loaded file pushes a history entry, so Back undoes it). `view`: `{config(c), error(path, msg) -> bool,
@@ -124,6 +126,13 @@ export function createLabController({ lab, engine, presets, schema, location, vi
       }
       part.traces.forEach((t, j) => run.buffers[j].append(t));
       run.summary = part.summary;
+      // A run kept while its summary waited for its best fit takes the fit when it comes.
+      for (const p of state.pins) {
+        if (p.source === run && !part.summary?.best_fit_pending) {
+          p.summary = part.summary;
+          p.source = null;
+        }
+      }
       run.snapshot = part.snapshot;
       if (part.info !== undefined) run.info = part.info;
       run.time = part.time;
@@ -152,7 +161,7 @@ export function createLabController({ lab, engine, presets, schema, location, vi
   /** Sends `config` as a new job; it replaces the runs on screen once the worker accepts it. */
   function submit(config, { overrides = state.overrides, path = '', play = state.play, onReject = null, andPlay = false, note = '', push = false } = {}) {
     const entry = { config, overrides, path, play, andPlay, note, push };
-    const job = engine.run(runsOf(config, state.lanes, groups, optionsOf), {
+    const job = engine.run(runsOf(config, state.lanes, groups, optionsOf, lab.lane), {
       play,
       chunk: (msg) => {
         const i = state.pending.indexOf(entry);
@@ -384,6 +393,8 @@ export function createLabController({ lab, engine, presets, schema, location, vi
       summary: run.summary,
       snapshot: run.snapshot,
       finished: !!run.finished,
+      // Only while the summary waits for its best fit (see apply).
+      source: run.summary?.best_fit_pending ? run : null,
       ...pinStyle(pinCount),
       cache: new Map(),
     };

@@ -70,6 +70,15 @@ pub trait Lab: Any {
     fn info(&self) -> Value {
         Value::Null
     }
+    /// Computes what the summary was left to wait for (the tracking lab's best fit, when
+    /// [`crate::tracking::defer_fits`] put it off); true when there was something.
+    fn complete(&mut self) -> bool {
+        false
+    }
+    /// True while the summary waits for [`Lab::complete`].
+    fn pending(&self) -> bool {
+        false
+    }
     /// For lab-specific accessors.
     fn as_any(&self) -> &dyn Any;
     /// For lab-specific accessors.

@@ -135,6 +135,17 @@ impl LabRun {
         self.sim_mut().snapshot()
     }
 
+    /// Computes what the summary was left to wait for (see [`Lab::complete`]); true when
+    /// there was something.
+    pub fn complete(&mut self) -> bool {
+        self.sim_mut().complete()
+    }
+
+    /// True while the summary waits for [`LabRun::complete`].
+    pub fn pending(&self) -> bool {
+        self.sim().pending()
+    }
+
     /// What does not change during the run (see [`Lab::info`]).
     pub fn info(&self) -> Value {
         self.sim().info()

@@ -54,6 +54,7 @@ pub fn scale_sweep(
         .into_iter()
         .map(|(f, mut run)| {
             run.run();
+            run.complete();
             (f, run.summary(), run.outcome())
         })
         .collect())

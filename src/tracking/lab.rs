@@ -120,6 +120,12 @@ impl Lab for TrackingSim {
     fn as_any(&self) -> &dyn Any {
         self
     }
+    fn complete(&mut self) -> bool {
+        self.complete_fit()
+    }
+    fn pending(&self) -> bool {
+        self.fit_pending()
+    }
     fn as_any_mut(&mut self) -> &mut dyn Any {
         self
     }

@@ -12,6 +12,7 @@ pub mod controller;
 mod dynamics;
 pub mod estimation;
 pub mod lab;
+pub mod lawson;
 pub mod plant;
 pub mod presets;
 pub mod projection;
@@ -25,5 +26,5 @@ pub mod worst_case_fit;
 
 pub use config::TrackingConfig;
 pub use lab::TrackingLab;
-pub use simulation::{LearnedCurve, TrackingSim};
+pub use simulation::{defer_fits, LearnedCurve, TrackingSim};
 pub use summary::TrackingSummary;

@@ -116,6 +116,10 @@ pub struct TrackingSummary {
     /// `d_f` (`d_g`), `fails` when even the lower bound exceeds it, so that the bound (31)/(49)
     /// is not guaranteed, `not_shown` between; null with `best_fit_max_error`.
     pub assumption_21: Option<crate::tracking::worst_case_fit::Assumption>,
+    /// True while the best fit's keys above are null because the fit is still to be computed
+    /// (put off by [`crate::tracking::defer_fits`], as the page does, until
+    /// [`crate::lab::Lab::complete`]); false once they are known or do not apply.
+    pub best_fit_pending: bool,
     /// RMS of the final `theta_f^T xi - f` over the recorded states (null before the end).
     pub learned_f_rms_error: Option<f64>,
     /// RMS of `f` over the same states.
@@ -243,6 +247,7 @@ impl Metrics {
             best_fit_max_error_lower: None,
             best_fit_max_error_g: None,
             assumption_21: None,
+            best_fit_pending: false,
             learned_f_rms_error: None,
             f_rms_visited: None,
             diverged_at_s: None,

@@ -3,18 +3,10 @@
 //! minimum lie within `d_f` (and (40) within `d_g` for `g`). Bounds (31) and (49) hold only
 //! when it does.
 //!
-//! The discrete Chebyshev problem `min_theta max_p |f_p - theta^T xi_p|` is solved by Lawson's
-//! algorithm (C. L. Lawson, "Contributions to the theory of linear least maximum
-//! approximation", PhD thesis, UCLA, 1961; see Rice and Usow, "The Lawson algorithm and
-//! extensions", Math. Comp. 22, 1968): weighted least squares whose weights are multiplied by
-//! the absolute residuals at each pass. Every pass gives two bounds on the minimum `E*`:
-//!
-//! - a lower one, `(sum_p w_p r_p^2)^(1/2)` with `sum w = 1` at the weighted least-squares
-//!   solution: no `theta` has a smaller weighted mean square, and a mean never exceeds a
-//!   maximum, so `E* >=` it; on the coarse fitting grid it is also a lower bound of the
-//!   supremum over the whole region;
-//! - an upper one, `max_p |r_p|` of the pass's `theta` (clamped into the projection bounds of
-//!   (22), where the report's `theta*` lies), evaluated afterwards on a finer grid.
+//! The discrete Chebyshev problem `min_theta max_p |f_p - theta^T xi_p|` on a coarse grid is
+//! solved by Lawson's algorithm ([`super::lawson`]), whose every pass bounds the minimum from
+//! below and gives parameters whose error, evaluated here on a finer grid with an exchange of
+//! the worst points, bounds it from above.
 //!
 //! The summary reports the upper one as `best_fit_max_error`, and assumption (21) as holding
 //! when it is within `d_f`, failing when even the lower one exceeds `d_f`, and not shown when
@@ -23,6 +15,7 @@
 use serde::Serialize;
 
 use super::approximator::Approximator;
+use super::lawson::{dot, lawson_from, SparseRows, GAP};
 use super::plant::Plant;
 
 /// Points per input of the grid the weights are fitted on.
@@ -33,8 +26,6 @@ pub const EVAL_GRID: usize = 201;
 pub const MAX_UNITS: usize = 64;
 /// Most Lawson passes.
 const PASSES: usize = 30;
-/// The passes stop early when the bounds are this close (relative).
-const GAP: f64 = 1e-3;
 /// Rounds of the exchange, and the points each adds to the fitting set.
 const ROUNDS: usize = 5;
 const EXCHANGED: usize = 100;
@@ -88,161 +79,9 @@ pub fn both(a: Assumption, b: Assumption) -> Assumption {
     }
 }
 
-/// Lawson's algorithm on the `n x m` regressors `xi` (row major) and targets `y`, the
-/// parameters within `[lo, hi]` each: the best parameters found and a lower bound of the
-/// smallest worst-case error; `passes` at most.
-pub fn lawson(xi: &[f64], y: &[f64], m: usize, bounds: [f64; 2], passes: usize) -> (Vec<f64>, f64) {
-    let mut w = vec![1.0 / y.len() as f64; y.len()];
-    lawson_from(xi, y, m, bounds, passes, &mut w)
-}
-
-/// [`lawson`] from the weights `w` (positive, any sum), which it leaves where it stopped: a
-/// later call on more points continues from them.
-fn lawson_from(
-    xi: &[f64],
-    y: &[f64],
-    m: usize,
-    bounds: [f64; 2],
-    passes: usize,
-    w: &mut [f64],
-) -> (Vec<f64>, f64) {
-    let n = y.len();
-    let total: f64 = w.iter().sum();
-    for w in w.iter_mut() {
-        *w /= total;
-    }
-    let mut best: Option<(f64, Vec<f64>)> = None;
-    let mut lower: f64 = 0.0;
-    let mut r = vec![0.0; n];
-    let mut theta = None;
-    for _ in 0..passes.max(1) {
-        let Some((t, bound)) = weighted_box_least_squares(xi, y, w, m, bounds, theta.as_deref())
-        else {
-            break;
-        };
-        lower = lower.max(bound);
-        for p in 0..n {
-            r[p] = y[p] - dot(&xi[p * m..][..m], &t);
-        }
-        let worst = r.iter().fold(0.0, |a: f64, r| a.max(r.abs()));
-        if best.as_ref().is_none_or(|(b, _)| worst < *b) {
-            best = Some((worst, t.clone()));
-        }
-        theta = Some(t);
-        let upper = best.as_ref().map_or(f64::INFINITY, |b| b.0);
-        if upper - lower <= GAP * upper {
-            break;
-        }
-        // w_p <- w_p |r_p| / sum w |r|.
-        let sum: f64 = w.iter().zip(&r).map(|(w, r)| w * r.abs()).sum();
-        if sum <= 0.0 || !sum.is_finite() {
-            break;
-        }
-        for (w, r) in w.iter_mut().zip(&r) {
-            *w *= r.abs() / sum;
-        }
-    }
-    let theta = best.map_or_else(|| vec![0.0; m], |b| b.1);
-    (theta, lower)
-}
-
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(a, b)| a * b).sum()
-}
-
-/// Sweeps of the box-constrained coordinate descent.
-const SWEEPS: usize = 400;
-
-/// `argmin sum_p w_p (y_p - theta^T xi_p)^2` over the box (`sum w = 1`), from `start` (or the
-/// clamped unconstrained solution), by coordinate descent on the normal equations; with a
-/// lower bound of the square root of the minimum that holds however far the descent got: by
-/// convexity `q(theta) >= q(t) + grad q(t)^T (theta - t)`, whose least value over the box is
-/// `q(t) + sum_i min(g_i (lo - t_i), g_i (hi - t_i))`.
-fn weighted_box_least_squares(
-    xi: &[f64],
-    y: &[f64],
-    w: &[f64],
-    m: usize,
-    [lo, hi]: [f64; 2],
-    start: Option<&[f64]>,
-) -> Option<(Vec<f64>, f64)> {
-    let mut a = vec![0.0; m * m];
-    let mut b = vec![0.0; m];
-    for (p, (&yp, &wp)) in y.iter().zip(w).enumerate() {
-        if wp == 0.0 {
-            continue;
-        }
-        let row = &xi[p * m..][..m];
-        for i in 0..m {
-            let wi = wp * row[i];
-            if wi == 0.0 {
-                continue;
-            }
-            b[i] += wi * yp;
-            for j in 0..=i {
-                a[i * m + j] += wi * row[j];
-            }
-        }
-    }
-    for i in 0..m {
-        for j in 0..i {
-            a[j * m + i] = a[i * m + j];
-        }
-    }
-    let mut t: Vec<f64> = match start {
-        Some(s) => s.to_vec(),
-        None => {
-            let mut ridged = a.clone();
-            let ridge = 1e-12 * (0..m).map(|i| a[i * m + i]).sum::<f64>() / m as f64;
-            for i in 0..m {
-                ridged[i * m + i] += ridge.max(1e-300);
-            }
-            super::best_fit::solve_spd(&ridged, m, &b)?
-        }
-    };
-    for v in &mut t {
-        *v = v.clamp(lo, hi);
-    }
-    for _ in 0..SWEEPS {
-        let mut moved: f64 = 0.0;
-        for i in 0..m {
-            if a[i * m + i] <= 0.0 {
-                continue;
-            }
-            let r: f64 = (0..m)
-                .filter(|&j| j != i)
-                .map(|j| a[i * m + j] * t[j])
-                .sum();
-            let v = ((b[i] - r) / a[i * m + i]).clamp(lo, hi);
-            moved = moved.max((v - t[i]).abs());
-            t[i] = v;
-        }
-        if moved <= 1e-12 * (1.0 + t.iter().fold(0.0, |a: f64, v| a.max(v.abs()))) {
-            break;
-        }
-    }
-    // q(t) from the residuals, and the gradient 2 (A t - b).
-    let q: f64 = (0..y.len())
-        .map(|p| {
-            let r = y[p] - dot(&xi[p * m..][..m], &t);
-            w[p] * r * r
-        })
-        .sum();
-    let mut below = q;
-    for i in 0..m {
-        let g = 2.0 * (dot(&a[i * m..][..m], &t) - b[i]);
-        let reach = |edge: f64| {
-            let d = edge - t[i];
-            if d == 0.0 || !d.is_finite() && g == 0.0 {
-                0.0
-            } else {
-                g * d
-            }
-        };
-        below += reach(lo).min(reach(hi));
-    }
-    Some((t, below.max(0.0).sqrt()))
-}
+/// Most stored entries of the evaluation grid's regressors (16 bytes each): beyond them
+/// (a large dense network) each round evaluates them afresh.
+pub(crate) const EVAL_ENTRIES: usize = 1 << 20;
 
 /// The regressor of `approx` at `x`, dense over its `m` units, added to `out`.
 fn regressor_into(
@@ -285,6 +124,19 @@ pub fn worst_case_fit(
     bounds: [[f64; 2]; 2],
     with_g: bool,
 ) -> Option<(WorstCase, Option<WorstCase>)> {
+    fit_keeping(approx, plant, domains, bounds, with_g, EVAL_ENTRIES)
+}
+
+/// [`worst_case_fit`], keeping the evaluation grid's regressors when they have at most
+/// `eval_entries` non-zero entries.
+pub(crate) fn fit_keeping(
+    approx: &mut Approximator,
+    plant: &Plant,
+    domains: [[f64; 2]; 2],
+    bounds: [[f64; 2]; 2],
+    with_g: bool,
+    eval_entries: usize,
+) -> Option<(WorstCase, Option<WorstCase>)> {
     let m = approx.units();
     if m == 0 || m > MAX_UNITS {
         return None;
@@ -295,6 +147,22 @@ pub fn worst_case_fit(
     for x in grid(domains, FIT_GRID) {
         regressor_into(approx, &mut reg, &x, m, &mut fit_xi)?;
         fit_points.push(x);
+    }
+    // The evaluation grid's regressors, the same in every round and for f and g: kept, when
+    // they are few enough.
+    let eval_points: Vec<[f64; 2]> = grid(domains, EVAL_GRID).collect();
+    let mut eval_rows = Some(SparseRows::new());
+    let mut row = Vec::with_capacity(m);
+    for x in &eval_points {
+        let Some(rows) = eval_rows.as_mut() else {
+            break;
+        };
+        row.clear();
+        regressor_into(approx, &mut reg, x, m, &mut row)?;
+        rows.push(&row);
+        if rows.entries() > eval_entries {
+            eval_rows = None;
+        }
     }
     let n = (fit_points.len() + ROUNDS * (EXCHANGED + CLIMBS)) as f64;
     let passes = ((WORK / (n * (m * (m + 1) / 2) as f64)) as usize).clamp(3, PASSES);
@@ -312,7 +180,10 @@ pub fn worst_case_fit(
             lower: 0.0,
             upper: f64::INFINITY,
         };
-        let mut row = Vec::with_capacity(m);
+        let eval_y: Vec<f64> = match eval_rows {
+            Some(_) => eval_points.iter().map(value).collect(),
+            None => Vec::new(),
+        };
         let mut w: Vec<f64> = Vec::new();
         for _ in 0..ROUNDS {
             // New points join at the mean weight.
@@ -328,9 +199,18 @@ pub fn worst_case_fit(
                 regressor_into(approx, &mut reg, x, m, &mut row)?;
                 Some((value(x) - dot(&row, &theta)).abs())
             };
-            let mut grid: Vec<(f64, [f64; 2])> = grid(domains, EVAL_GRID)
-                .map(|x| error(&x).map(|e| (e, x)))
-                .collect::<Option<_>>()?;
+            let mut grid: Vec<(f64, [f64; 2])> = match &eval_rows {
+                Some(rows) => eval_points
+                    .iter()
+                    .zip(&eval_y)
+                    .enumerate()
+                    .map(|(p, (x, y))| ((y - rows.dot(p, &theta)).abs(), *x))
+                    .collect(),
+                None => eval_points
+                    .iter()
+                    .map(|x| error(x).map(|e| (e, *x)))
+                    .collect::<Option<_>>()?,
+            };
             let worst_first = |a: &(f64, [f64; 2]), b: &(f64, [f64; 2])| b.0.total_cmp(&a.0);
             let take = EXCHANGED.min(grid.len() - 1);
             grid.select_nth_unstable_by(take, worst_first);
@@ -387,55 +267,6 @@ pub fn worst_case_fit(
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// `n` points of `[-1, 1]` with the regressors `[1, t]`.
-    fn affine(n: usize) -> (Vec<f64>, Vec<f64>) {
-        let t: Vec<f64> = (0..n)
-            .map(|k| -1.0 + 2.0 * k as f64 / (n - 1) as f64)
-            .collect();
-        let xi = t.iter().flat_map(|t| [1.0, *t]).collect();
-        (xi, t)
-    }
-
-    #[test]
-    fn the_best_line_through_a_parabola_is_off_by_a_half() {
-        // Chebyshev: t^2 - 1/2 equioscillates at -1, 0, 1, so the best line is 1/2 with error
-        // 1/2.
-        let (xi, t) = affine(201);
-        let y: Vec<f64> = t.iter().map(|t| t * t).collect();
-        let (theta, lower) = lawson(&xi, &y, 2, [-10.0, 10.0], 200);
-        let worst = (0..t.len())
-            .map(|p| (y[p] - theta[0] - theta[1] * t[p]).abs())
-            .fold(0.0, f64::max);
-        assert!(
-            lower <= 0.5 + 1e-12 && worst >= 0.5 - 1e-12,
-            "{lower} {worst}"
-        );
-        assert!(worst - lower < 1e-3, "{lower} .. {worst}");
-        assert!(
-            (theta[0] - 0.5).abs() < 1e-3 && theta[1].abs() < 1e-6,
-            "{theta:?}"
-        );
-    }
-
-    #[test]
-    fn the_box_is_kept_and_both_bounds_know_it() {
-        // |t| by a line with both coefficients in [0, 0.3]: the line can reach at most 0.3 at
-        // t = -1, so the error there is at least 0.7, and theta = (0.3, 0) reaches exactly 0.7
-        // (0.5 without the box).
-        let (xi, t) = affine(101);
-        let y: Vec<f64> = t.iter().map(|t| t.abs()).collect();
-        let (theta, lower) = lawson(&xi, &y, 2, [0.0, 0.3], 100);
-        assert!(theta.iter().all(|v| (0.0..=0.3).contains(v)), "{theta:?}");
-        let worst = (0..t.len())
-            .map(|p| (y[p] - theta[0] - theta[1] * t[p]).abs())
-            .fold(0.0, f64::max);
-        assert!(
-            lower <= 0.7 + 1e-12 && worst >= 0.7 - 1e-12,
-            "{lower} {worst}"
-        );
-        assert!(lower > 0.69 && worst < 0.71, "{lower} .. {worst}");
-    }
 
     #[test]
     fn the_assumption_is_read_from_both_bounds() {

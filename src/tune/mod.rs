@@ -212,6 +212,7 @@ impl Tuning {
         let config = LabConfig::from_value(config)?;
         let mut run = LabRun::new(&config)?;
         run.run();
+        run.complete();
         let s = run.summary();
         let num = |k: &str| s.get(k).and_then(Value::as_f64);
         let completed = s["outcome"]["status"] == "completed";

@@ -35,15 +35,16 @@ function fakeEngine() {
   };
 }
 
-/** A chunk for `job` with the runs at time `t`; `done` when they have ended. */
-function chunk(job, { t = 1, done = true, rows = 2 } = {}) {
+/** A chunk for `job` with the runs at time `t`; `done` when they have ended; `summary`: more
+ * of each run's summary. */
+function chunk(job, { t = 1, done = true, rows = 2, summary = {} } = {}) {
   job.waiting = false;
   job.hooks.chunk({
     job: job.id,
     parts: job.runs.map((r) => ({
       key: r.key,
       traces: [{ names: ['t', 'y'], from: 0, rows, columns: { t: new Float64Array(rows), y: new Float64Array(rows).fill(r.config.gain) } }],
-      summary: { gain: r.config.gain, outcome: { status: done ? 'completed' : 'running' } },
+      summary: { gain: r.config.gain, outcome: { status: done ? 'completed' : 'running' }, ...summary },
       snapshot: null,
       info: null,
       time: t,
@@ -117,6 +118,22 @@ test('edit -> validate -> run: a valid edit replaces the run once the worker acc
   assert.deepEqual(c.state.overrides, { gain: 3 });
   assert.match(log.urls.at(-1), /gain=3/);
   assert.equal(c.state.runs[0].buffers[0].get('y')[0], 3);
+});
+
+test('a run kept while its best fit is still coming takes the fit when it comes (issue 27)', () => {
+  const { c, engine } = setup();
+  c.start();
+  chunk(engine.jobs[0], { summary: { best_fit_pending: true, best_fit_max_error: null } });
+  const pin = c.keep();
+  assert.equal(pin.summary.best_fit_pending, true);
+  chunk(engine.jobs[0], { summary: { best_fit_pending: false, best_fit_max_error: 3.5 } });
+  assert.equal(pin.summary.best_fit_max_error, 3.5);
+  assert.equal(pin.source, null, 'the pin no longer holds the run');
+  // A pin of a whole summary holds no run, and a later chunk does not touch it.
+  const whole = c.keep();
+  assert.equal(whole.source, null);
+  chunk(engine.jobs[0], { summary: { best_fit_pending: false, best_fit_max_error: 9 } });
+  assert.equal(whole.summary.best_fit_max_error, 3.5);
 });
 
 test('an invalid edit shows its message beside the field and keeps the last valid run', () => {

@@ -106,6 +106,35 @@ test('approximators side by side: the units plane, the growth chart and one summ
   await page.close();
 });
 
+test('a run is drawn before a best fit the worker has not cached, and the fit follows (issue 27)', async () => {
+  const { page, errors } = await open(run.browser, `${run.url}?lab=tracking&preset=example1`);
+  const seen = await page.evaluate(() => new Promise((ok) => {
+    const c = window.smclab.controller;
+    const before = c.state.runs[0];
+    // A plant no other test sets, so that its fit is not cached.
+    c.edit('plant.j', 0.1031);
+    let first = null;
+    const poll = () => {
+      const r = c.state.runs[0];
+      if (r !== before && r?.finished && !c.state.pending.length) {
+        first ??= { pending: r.summary.best_fit_pending, cell: document.querySelector('#summary tr[data-key="assumption_21"] td.value')?.textContent };
+        if (!r.summary.best_fit_pending) {
+          ok({ first, last: r.summary.assumption_21, lastFit: r.summary.best_fit_max_error });
+          return;
+        }
+      }
+      setTimeout(poll, 0);
+    };
+    poll();
+  }));
+  assert.equal(seen.first.pending, true, 'the run came before its fit');
+  assert.equal(seen.last, 'holds');
+  assert.ok(seen.lastFit > 0);
+  await page.waitForFunction(() => document.querySelector('#summary tr[data-key="assumption_21"] td.value')?.textContent === 'holds');
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test('assumption (21) is named on the page: it holds for the sized RBF preset and fails with widths of one spacing', async () => {
   const { page, errors } = await open(run.browser, `${run.url}?lab=tracking&preset=example1-rbf&t_end=0.2`);
   const value = (key) => page.textContent(`#summary tr[data-key="${key}"] td.value`);

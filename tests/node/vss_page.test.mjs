@@ -42,6 +42,20 @@ test('the continuous row says why the companion is left out, and is gone when it
   await page.close();
 });
 
+test('the compared laws run without the continuous companion, which the charted law alone draws (issue 27)', async () => {
+  const { page, errors } = await open(run.browser, `${run.url}?lab=vss&preset=vss-double-integrator-gao`);
+  const runs = await page.evaluate(() => window.smclab.controller.state.runs.map((r) => ({
+    key: r.key, traces: r.buffers.length, continuous: r.summary.continuous_outcome ? r.summary.continuous_outcome.status : null,
+  })));
+  assert.equal(runs.length, 4);
+  assert.deepEqual(runs[0], { key: 'gao', traces: 2, continuous: 'completed' });
+  for (const r of runs.slice(1)) assert.deepEqual({ traces: r.traces, continuous: r.continuous }, { traces: 1, continuous: null }, r.key);
+  // (tests/vss_presets.rs: a law's own figures do not depend on its companion.)
+  assert.match(await page.textContent('#summary tr[data-key="continuous"]'), /σ drift/);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test('clicking in the phase plane sets the initial state and re-runs', async () => {
   const { page, errors } = await open(run.browser, `${run.url}?lab=vss&preset=vss-double-integrator-eq`);
   const before = await cell(page, 'gao', 1);

@@ -175,9 +175,10 @@ export function createEngine({ createWorker, module, budgetMs = ANSWER_BUDGET_MS
         if (msg.type === 'retuned') {
           retuned.shift()?.(msg);
         } else if (msg.type === 'chunk') {
-          // Streaming: more chunks come until done; while playing, one per advance.
-          self.waiting = !msg.done && !play;
-          if (msg.done) self.finish();
+          // Streaming: more chunks come until done (and, with `more`, one after it: the
+          // summaries' best fit); while playing, one per advance.
+          self.waiting = (!msg.done || !!msg.more) && !play;
+          if (msg.done && !msg.more) self.finish();
           chunk(msg);
         } else if (msg.type === 'rejected') {
           self.finish();

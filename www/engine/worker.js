@@ -19,10 +19,13 @@
 //               {type: 'retuned', job, ok, message, field}   (the answer to a retune)
 //               {type: 'rejected', job, message, field}       (the first run's config is invalid;
 //                                                              the job in flight goes on)
-//               {type: 'chunk', job, parts: [...], skipped, done, progress}
+//               {type: 'chunk', job, parts: [...], skipped, done, more, progress}
+//                                                            (more: done, and one more chunk
+//                                                             follows with the summaries' best
+//                                                             fit, put off to draw the runs first)
 //               {type: 'sweep', job, summaries, progress, done}
 //               {type: 'failed', job, message}
-import { checkGoal, initSync, lessons, presets, readLesson, schema, Simulation, tuningSpecs } from '../pkg/smclab.js';
+import { checkGoal, deferFits, initSync, lessons, presets, readLesson, schema, Simulation, tuningSpecs } from '../pkg/smclab.js';
 import { handleTuning } from './tuning.js';
 
 const SLICE_MS = 12; // work per slice before the worker reads its messages again
@@ -86,7 +89,18 @@ function post(job) {
   const transfer = [];
   const parts = job.runs.map((r) => partOf(r, transfer));
   const progress = Math.min(...job.runs.map((r) => (r.sim.finished() ? 1 : r.sim.time() / r.sim.tEnd())));
-  self.postMessage({ type: 'chunk', job: job.job, parts, skipped: job.skipped, progress, done: job.runs.every((r) => r.sim.finished()) }, transfer);
+  const done = job.runs.every((r) => r.sim.finished());
+  // `more`: the runs are done, and their summaries' best fit follows in one more chunk.
+  const more = done && job.runs.some((r) => r.sim.pending());
+  self.postMessage({ type: 'chunk', job: job.job, parts, skipped: job.skipped, progress, done, more }, transfer);
+}
+
+/** Computes what the ended runs of `job` left their summaries to wait for (a tracking run's
+ * best fit, put off so that a run to its end is drawn first); true when a summary changed. */
+function complete(job) {
+  let changed = false;
+  for (const r of job.runs) if (r.sim.finished() && r.sim.complete()) changed = true;
+  return changed;
 }
 
 function free(job) {
@@ -150,7 +164,11 @@ async function runToEnd(job, received) {
       post(job);
       next = now + POST_EVERY_MS;
     }
-    if (done) return;
+    if (done) {
+      // The run is drawn; then the summary's fit, and its chunk again.
+      if (complete(job)) post(job);
+      return;
+    }
     await yieldNow();
     if (current !== job) return;
   }
@@ -176,7 +194,11 @@ function start(msg) {
   }
   free(current);
   current = { job: msg.job, runs, skipped, play: !!msg.play };
-  if (current.play) post(current);
+  if (current.play) {
+    // A played run shows its summary for as long as it plays: its best fit comes first.
+    for (const r of runs) r.sim.complete();
+    post(current);
+  }
   else runToEnd(current, received);
 }
 
@@ -218,6 +240,7 @@ async function sweep(msg) {
       await yieldNow();
       if (current !== job) { sim.free(); return; }
     }
+    sim.complete();
     summaries.push(sim.summary());
     sim.free();
     job.runs = [];
@@ -231,6 +254,9 @@ self.onmessage = ({ data: msg }) => {
     switch (msg.type) {
       case 'init':
         initSync({ module: msg.module });
+        // The page's runs are drawn before a best fit they do not find cached; a pool worker
+        // computes costs from whole summaries.
+        if (!msg.lean) deferFits(true);
         // A pool worker (`lean`) needs no presets or schema: it only computes costs.
         self.postMessage(msg.lean ? { type: 'ready' } : { type: 'ready', presets: presets(), schema: schema(), tuningSpecs: tuningSpecs(), lessons: lessons() });
         break;

@@ -240,7 +240,8 @@ export function mountLessonPanel({ results, toolbar, after, controller, engine, 
     const c = current();
     if (!c) return;
     const run = state.runs[0];
-    if (!run || !run.finished || state.pending.length || run === checked) return;
+    // A summary still waiting for its best fit (drawn first) is judged once the fit is in.
+    if (!run || !run.finished || run.summary?.best_fit_pending || state.pending.length || run === checked) return;
     // A step with a question shows what to look for, and is judged, once the prediction is
     // in and the step has run.
     if (!committed(c.lesson, c.n)) return;

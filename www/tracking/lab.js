@@ -179,8 +179,11 @@ export const trackingLab = {
     }
 
     /** One value column per run, the charted one first, then one per kept run. */
+    const FIT_KEYS = ['assumption_21', 'best_fit_max_error', 'best_fit_max_error_lower', 'best_fit_max_error_g'];
     function renderSummary(runs, pins = []) {
-      const values = [...runs, ...pins].map(({ summary: s }) => ({ ...s, diverged_at_s: s.outcome?.status === 'diverged' ? s.outcome.at_s : null, assumption_21: ASSUMPTION[s.assumption_21] ?? s.assumption_21 }));
+      const values = [...runs, ...pins].map(({ summary: s }) => ({ ...s, diverged_at_s: s.outcome?.status === 'diverged' ? s.outcome.at_s : null, assumption_21: ASSUMPTION[s.assumption_21] ?? s.assumption_21,
+        // The worker draws a run before a best fit it has not cached, and sends the fit after.
+        ...(s.best_fit_pending ? Object.fromEntries(FIT_KEYS.map((k) => [k, 'computing…'])) : {}) }));
       const names = [...runs.map((r) => (runs.length > 1 ? label[r.key] : 'this run')), ...pins.map((p) => `kept ${p.n}`)];
       const head = names.length > 1
         ? [el('tr', { className: 'runs' }, el('th'), ...names.map((n) => el('th', { textContent: n })), el('th'))]

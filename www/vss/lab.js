@@ -35,6 +35,10 @@ export const vssLab = {
     return c;
   },
   adjusted: (path) => (MATRIX_PATHS.includes(path) ? SIZED : []),
+  /** A compared law runs without the continuous companion (6)-(7): it does not depend on the
+   * discrete law, and the page draws and tabulates the charted law's alone. Each law's copy
+   * was most of a re-run (two RK4 runs of 20 substeps a period, and their traces posted). */
+  lane: (config) => (config.continuous?.enabled ? withPath(config, 'continuous.enabled', false) : config),
 
   mount({ results, extra, controller, colours, options }) {
     const label = Object.fromEntries(options.map((o) => [o.value, o.label]));

@@ -21,6 +21,7 @@ mod reading;
 mod retune;
 mod stability;
 mod stepper;
+pub use fit_quality::defer_fits;
 pub use learning::LearnedCurve;
 pub use stability::{StepPastLimit, RK4_REAL_LIMIT};
 
@@ -91,6 +92,8 @@ pub struct TrackingSim {
     theta_star: Option<[Vec<f64>; 2]>,
     /// `||theta(0) - theta*||`.
     param_error_initial: Option<f64>,
+    /// The key of a best fit put off by [`fit_quality::defer_fits`], until it is computed.
+    fit_due: Option<String>,
     /// The best fit's worst-case errors of `f` and `g` (see [`crate::tracking::worst_case_fit`]).
     worst_case: Option<(
         crate::tracking::worst_case_fit::WorstCase,
@@ -214,6 +217,7 @@ impl TrackingSim {
             added: Vec::new(),
             theta_star,
             param_error_initial: None,
+            fit_due: None,
             worst_case: None,
             learned: None,
             d_fg,
