@@ -34,6 +34,7 @@ pub mod fuzzy;
 pub mod integrator;
 pub mod lab;
 pub mod neural;
+pub mod order;
 pub mod outcome;
 pub mod rng;
 pub mod trace;

@@ -114,7 +114,7 @@ impl Partition {
             .collect();
         pts.push(lo);
         pts.push(hi);
-        pts.sort_by(f64::total_cmp);
+        crate::order::ascending(&mut pts);
         pts.dedup();
         let mids: Vec<f64> = pts.windows(2).map(|w| 0.5 * (w[0] + w[1])).collect();
         for &p in pts.iter().chain(&mids) {

@@ -183,8 +183,7 @@ impl CmaEs {
                 }
             })
             .collect();
-        let mut order: Vec<usize> = (0..self.lambda).collect();
-        order.sort_by(|&a, &b| ranked[a].total_cmp(&ranked[b]).then(a.cmp(&b)));
+        let order = crate::order::ranking(&ranked[..self.lambda]);
         let old = self.mean.clone();
         let sigma = self.sigma;
         // y_i = (x_i:lambda - m_old) / sigma for the mu best.

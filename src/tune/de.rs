@@ -61,10 +61,8 @@ impl DifferentialEvolution {
         #[allow(clippy::needless_range_loop)]
         for g in 0..genes {
             // A shuffle of the strata by sorting random keys (fixed for a seed).
-            let mut order: Vec<(f64, usize)> =
-                (0..n).map(|i| (draw(seed, 0, i, INIT, 2 * g), i)).collect();
-            order.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-            for (stratum, &(_, i)) in order.iter().enumerate() {
+            let keys: Vec<f64> = (0..n).map(|i| draw(seed, 0, i, INIT, 2 * g)).collect();
+            for (stratum, &i) in crate::order::ranking(&keys).iter().enumerate() {
                 let u = draw(seed, 0, i, INIT, 2 * g + 1);
                 pop[i][g] = (stratum as f64 + u) / n as f64;
             }

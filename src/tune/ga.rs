@@ -350,9 +350,7 @@ pub(super) fn best_index(costs: &[f64]) -> usize {
 
 /// Indices from the lowest cost up (ties by index, so the order is fixed).
 fn ranking(costs: &[f64]) -> Vec<usize> {
-    let mut order: Vec<usize> = (0..costs.len()).collect();
-    order.sort_by(|&a, &b| costs[a].total_cmp(&costs[b]).then(a.cmp(&b)));
-    order
+    crate::order::ranking(costs)
 }
 
 /// The record of a generation with `costs`, the best so far `best`.

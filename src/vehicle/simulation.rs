@@ -247,11 +247,13 @@ impl VehicleSim {
         if let Some(r) = &self.shown {
             runs.push(r.clone());
         }
-        runs.sort_by(|a, b| {
+        let order = crate::order::ranking_by(runs.len(), &|a, b| {
+            let (a, b) = (&runs[a], &runs[b]);
             a.amplitude_deg
                 .total_cmp(&b.amplitude_deg)
                 .then(b.direction.cmp(a.direction))
         });
+        let runs: Vec<_> = order.into_iter().map(|i| runs[i].clone()).collect();
         VehicleSummary {
             outcome,
             manoeuvre: self.model.manoeuvre.kind(),

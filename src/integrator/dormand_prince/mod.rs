@@ -398,7 +398,7 @@ mod tests {
         let mut y = y0.to_vec();
         let mut t = 0.0;
         let mut stops: Vec<f64> = breaks.iter().copied().chain([t_end]).collect();
-        stops.sort_by(f64::total_cmp);
+        crate::order::ascending(&mut stops);
         for stop in stops {
             while t < stop {
                 dp.step(&mut t, &mut y, stop, &mut f).unwrap();
