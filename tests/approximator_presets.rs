@@ -282,3 +282,33 @@ fn widths_of_one_spacing_break_assumption_21_and_the_summary_says_so() {
     assert_eq!(s.best_fit_max_error, None);
     assert_eq!(s.assumption_21, None);
 }
+
+#[test]
+fn a_kept_theta_star_gives_the_run_of_a_fresh_one_to_the_bit() {
+    // theta* is kept by what it depends on (tracking/best_fit.rs): the first run of a plant no
+    // other test uses fits it afresh, the second takes the kept one. Same trace, same summary.
+    for name in ["example1", "example2-rbf", "pendulum"] {
+        let c = preset(name, &[]);
+        let j = 1.0 + 1e-9 * std::f64::consts::PI; // a plant of this test's own
+                                                   // (Every plant has j; the fit key holds it whether the plant reads it or not.)
+        let edited = preset(name, &[("plant.j", json!(c.plant.j * j))]);
+        let (a, sa) = run(&edited);
+        let (b, sb) = run(&edited);
+        assert!(sa.param_error_final.is_some(), "{name}: a theta*");
+        assert_eq!(
+            serde_json::to_string(&sa).unwrap(),
+            serde_json::to_string(&sb).unwrap(),
+            "{name}"
+        );
+        let (ta, tb) = (a.trace(), b.trace());
+        assert_eq!(ta.names(), tb.names());
+        for i in 0..ta.names().len() {
+            let bits = |c: &[f64]| c.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+            assert_eq!(
+                bits(ta.column(i).unwrap()),
+                bits(tb.column(i).unwrap()),
+                "{name}"
+            );
+        }
+    }
+}

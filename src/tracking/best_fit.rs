@@ -19,6 +19,45 @@ pub const MAX_UNITS: usize = 256;
 /// Sweeps of the bounded coordinate descent.
 const SWEEPS: usize = 500;
 
+/// A `theta*` of [`best_fit`], or none.
+pub type ThetaStar = Option<[Vec<f64>; 2]>;
+
+/// The `theta*` of the last configurations, by what it depends on (the fit key of
+/// [`crate::tracking::config::TrackingModel::fit_key`]: the plant, the sets, the approximator,
+/// the law and the parameters' bounds). A re-run on the page, a sweep or a tuning that changes
+/// only gains or the reference fits the same `theta*` every time (about a twentieth of a bare
+/// run of Example 1).
+static KEPT: std::sync::Mutex<Vec<(String, ThetaStar)>> = std::sync::Mutex::new(Vec::new());
+
+/// Configurations whose `theta*` [`KEPT`] holds.
+const KEPT_STARS: usize = 16;
+
+/// [`best_fit`] for a configuration whose `theta*` depends on `key` alone, from [`KEPT`] when
+/// it was computed before (an empty key is never kept).
+pub fn best_fit_kept(
+    key: &str,
+    approx: &mut Approximator,
+    plant: &Plant,
+    domains: [[f64; 2]; 2],
+    bounds: [[f64; 2]; 2],
+) -> ThetaStar {
+    let kept = KEPT
+        .lock()
+        .ok()
+        .and_then(|v| v.iter().find(|(k, _)| k == key).map(|(_, s)| s.clone()));
+    if let (Some(star), false) = (kept, key.is_empty()) {
+        return star;
+    }
+    let star = best_fit(approx, plant, domains, bounds);
+    if let (Ok(mut v), false) = (KEPT.lock(), key.is_empty()) {
+        if v.len() >= KEPT_STARS {
+            v.remove(0);
+        }
+        v.push((key.to_string(), star.clone()));
+    }
+    star
+}
+
 /// `[theta_f*, theta_g*]` over the approximator's units in use, by least squares of `f` and `g`
 /// on a `GRID x GRID` grid of `domains` within `bounds` (of `theta_f`, `theta_g`); None when
 /// there are too many units or a point has no regressor (a normalised network far from every

@@ -194,7 +194,9 @@ impl TrackingSim {
         let groups = usize::from(params[0] > 0) + usize::from(params[1] > 0);
         let mut controller = controller;
         let theta_star = match controller.approximator_mut() {
-            Some(a) => crate::tracking::best_fit::best_fit(a, &plant, domains, theta_bounds),
+            Some(a) => {
+                crate::tracking::best_fit::best_fit_kept(&fit_key, a, &plant, domains, theta_bounds)
+            }
             None => None,
         };
         let total_steps = steps_for(t_end, dt);
