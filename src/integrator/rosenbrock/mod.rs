@@ -264,15 +264,7 @@ impl Ros34pw2 {
                 if s == 0 {
                     us.copy_from_slice(&self.f0);
                 } else {
-                    self.y_stage.copy_from_slice(y);
-                    for (j, uj) in done.iter().enumerate() {
-                        let a = self.co.a[s][j];
-                        if a != 0.0 {
-                            for (o, &v) in self.y_stage.iter_mut().zip(uj) {
-                                *o += a * v;
-                            }
-                        }
-                    }
+                    stage_sum(&mut self.y_stage, y, done, &self.co.a[s]);
                     let ts = if self.alpha[s] == 1.0 && cut {
                         before(t_stop)
                     } else {
@@ -280,12 +272,11 @@ impl Ros34pw2 {
                     };
                     f(ts, &self.y_stage, us).map_err(Failure::Rhs)?;
                     self.stats.evaluations += 1;
-                    for (j, uj) in done.iter().enumerate() {
-                        let c = self.co.c[s][j] / h;
-                        for (o, &v) in us.iter_mut().zip(uj) {
-                            *o += c * v;
-                        }
+                    let mut c = [0.0; 4];
+                    for (cj, &co) in c.iter_mut().zip(&self.co.c[s]) {
+                        *cj = co / h;
                     }
+                    stage_add(us, done, &c);
                 }
                 solve(*t, y, inv_hg, us);
             }
@@ -357,6 +348,71 @@ impl Ros34pw2 {
     }
 }
 
+/// `out = y + sum_j a_j u_j` over the stages `u` done so far, each component in one pass with
+/// its terms in the order of `j`, a zero `a_j` skipped (the loops of the textbook's sum, by
+/// stage, fused).
+#[inline(always)]
+fn stage_sum(out: &mut [f64], y: &[f64], u: &[Vec<f64>], a: &[f64; 4]) {
+    let nz = |j: usize| a[j] != 0.0;
+    match u {
+        [u0] if nz(0) => {
+            for ((o, &y), &v0) in out.iter_mut().zip(y).zip(u0) {
+                *o = y + a[0] * v0;
+            }
+        }
+        [u0, u1] if nz(0) && nz(1) => {
+            for (((o, &y), &v0), &v1) in out.iter_mut().zip(y).zip(u0).zip(u1) {
+                *o = y + a[0] * v0 + a[1] * v1;
+            }
+        }
+        [u0, u1, u2] if nz(0) && nz(1) && nz(2) => {
+            for ((((o, &y), &v0), &v1), &v2) in out.iter_mut().zip(y).zip(u0).zip(u1).zip(u2) {
+                *o = y + a[0] * v0 + a[1] * v1 + a[2] * v2;
+            }
+        }
+        _ => {
+            out.copy_from_slice(y);
+            for (uj, &aj) in u.iter().zip(a) {
+                if aj != 0.0 {
+                    for (o, &v) in out.iter_mut().zip(uj) {
+                        *o += aj * v;
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// `out += sum_j c_j u_j` over the stages `u` done so far, each component in one pass with
+/// its terms in the order of `j` (the loops of the textbook's sum, by stage, fused).
+#[inline(always)]
+fn stage_add(out: &mut [f64], u: &[Vec<f64>], c: &[f64; 4]) {
+    match u {
+        [u0] => {
+            for (o, &v0) in out.iter_mut().zip(u0) {
+                *o += c[0] * v0;
+            }
+        }
+        [u0, u1] => {
+            for ((o, &v0), &v1) in out.iter_mut().zip(u0).zip(u1) {
+                *o = *o + c[0] * v0 + c[1] * v1;
+            }
+        }
+        [u0, u1, u2] => {
+            for (((o, &v0), &v1), &v2) in out.iter_mut().zip(u0).zip(u1).zip(u2) {
+                *o = *o + c[0] * v0 + c[1] * v1 + c[2] * v2;
+            }
+        }
+        _ => {
+            for (uj, &cj) in u.iter().zip(c) {
+                for (o, &v) in out.iter_mut().zip(uj) {
+                    *o += cj * v;
+                }
+            }
+        }
+    }
+}
+
 /// The largest time below `t`: a stage at a breakpoint is evaluated on the side the step
 /// lies on.
 fn before(t: f64) -> f64 {
@@ -370,6 +426,60 @@ fn before(t: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_fused_stage_sums_are_the_sums_by_stage_to_the_bit() {
+        // The loops as the textbook's sum runs them, one stage at a time.
+        let by_stage = |y: &[f64], u: &[Vec<f64>], a: &[f64; 4], skip: bool| {
+            let mut out = y.to_vec();
+            for (uj, &aj) in u.iter().zip(a) {
+                if !skip || aj != 0.0 {
+                    for (o, &v) in out.iter_mut().zip(uj) {
+                        *o += aj * v;
+                    }
+                }
+            }
+            out
+        };
+        let r = |k: u64| crate::rng::uniform_pm1(7, k, 0) * 1e3;
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        for case in 0..200u64 {
+            let n = 1 + (case % 9) as usize;
+            let stages = 1 + (case % 3) as usize;
+            let mut a = [0.0; 4];
+            for (j, aj) in a.iter_mut().enumerate().take(stages) {
+                // Some coefficients zero, and some entries -0 or infinite.
+                *aj = if (case + j as u64) % 4 == 0 {
+                    0.0
+                } else {
+                    r(case * 10 + j as u64)
+                };
+            }
+            let entry = |k: u64| match k % 17 {
+                0 => -0.0,
+                1 => f64::INFINITY,
+                _ => r(1000 + k),
+            };
+            let y: Vec<f64> = (0..n).map(|i| entry(case * 100 + i as u64)).collect();
+            let u: Vec<Vec<f64>> = (0..stages)
+                .map(|j| {
+                    (0..n)
+                        .map(|i| entry(case * 100 + 50 + (j * n + i) as u64))
+                        .collect()
+                })
+                .collect();
+            let mut out = vec![0.0; n];
+            stage_sum(&mut out, &y, &u, &a);
+            assert_eq!(bits(&out), bits(&by_stage(&y, &u, &a, true)), "case {case}");
+            let mut out = y.clone();
+            stage_add(&mut out, &u, &a);
+            assert_eq!(
+                bits(&out),
+                bits(&by_stage(&y, &u, &a, false)),
+                "case {case}"
+            );
+        }
+    }
 
     /// `(inv_h_gamma I - diag(w)) x' = x`, for a diagonal `W`.
     fn diagonal(w: Vec<f64>) -> impl FnMut(f64, &[f64], f64, &mut [f64]) {
