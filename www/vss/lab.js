@@ -173,7 +173,10 @@ export const vssLab = {
     }
 
     return {
-      reset() { built = ''; },
+      // The charts are rebuilt when their shape (the laws, the law charted, the inputs) changes,
+      // not at every run: a uPlot built afresh costs the page's layout and commit more than
+      // its drawing.
+      reset() {},
       render(state) {
         if (!state.runs.length) return;
         last = state;
