@@ -2,7 +2,6 @@
 // bar, the status line and the error line, wired to the lab controller; the lab itself only
 // adds its views. Rendering happens once per animation frame, after the controller's frame.
 import { fieldOfMessage } from './config_edit.js';
-import { createLinkWriter } from './link_writer.js';
 import { buildPanel, el } from './form.js';
 import { choiceGroups, createLabController } from './lab_controller.js';
 import { PALETTE } from './charts.js';
@@ -131,15 +130,17 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {},
     render(state) { viewState = state; dirty = true; },
   };
 
-  // The link, written after the frame that draws the change (link_writer.js).
-  const link = createLinkWriter({ history: window.history, current: () => window.location.search });
   controller = createLabController({
     lab,
     engine,
     presets,
     schema,
     view,
-    location: link,
+    location: {
+      search: () => window.location.search,
+      replace: (q) => window.history.replaceState(null, '', q),
+      push: (q) => window.history.pushState(null, '', q),
+    },
   });
   // The presets under their groups (from Rust), each by a human name: its description
   // without the lab's prefix; the machine name stays in the URL and the tooltip.
@@ -199,7 +200,6 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {},
   };
   loadBtn.addEventListener('click', () => fileInput.click());
   linkBtn.addEventListener('click', async () => {
-    link.flush();
     const url = window.location.href;
     // A lesson loaded from a file does not ride in a link: the link says so.
     const note = controller.state.lesson?.file ? ` It names the lesson ${controller.state.lesson.id}, loaded from a file, which a link cannot carry: send the lesson's file with it.` : '';
@@ -229,8 +229,6 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {},
     present(on, { fullscreen: true });
   });
   window.addEventListener('popstate', () => {
-    // Back leaves a link not yet written behind with the state it recorded.
-    link.drop();
     // A field keeps what is typed in it while it has the focus; Back replaces every value.
     document.activeElement?.blur?.();
     view.clearErrors();
@@ -357,7 +355,6 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {},
       // For tests and embedding pages: what the runs on screen are doing.
       labRoot.dataset.run = s.running ? 'running' : s.playing ? 'playing' : s.runs.length && s.runs.every((r) => r.finished) ? 'done' : 'ready';
     }
-    link.flush();
   }
   controller.start();
   if (controller.state.present) present(true);

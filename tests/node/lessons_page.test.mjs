@@ -76,8 +76,6 @@ test('steps ride in the link and the history; the picker opens and closes lesson
   assert.equal(param(page, 'disturbance.kind'), null);
   await page.selectOption('#lesson', '');
   assert.equal(await page.isHidden('#lesson-panel'), true);
-  // The link is written after the frame that draws the change.
-  await page.waitForFunction(() => new URL(location.href).searchParams.get('lesson') === null);
   assert.equal(param(page, 'lesson'), null);
   // Another lab's lesson: that lab's page opens on it.
   await page.selectOption('#lesson', 'abs-why-abs');
