@@ -133,3 +133,25 @@ test('two inputs: both σ components per law, u per input with Kotta\'s box, bot
   assert.deepEqual(errors, []);
   await page.close();
 });
+
+test('a re-run keeps the charts and redraws them; a change of their shape rebuilds them', async () => {
+  const { page, errors } = await open(run.browser, `${run.url}?lab=vss&preset=vss-dc-motor-gao`);
+  // Mark the charts on screen, re-run with another seed, and see the marked ones redrawn.
+  const marked = () => page.evaluate(() => [...document.querySelectorAll('#charts .chart')].map((c) => c.dataset.mark ?? null));
+  await page.evaluate(() => document.querySelectorAll('#charts .chart').forEach((c, i) => { c.dataset.mark = String(i); }));
+  const ink = () => page.evaluate(() => {
+    const c = document.querySelector('#charts .chart canvas');
+    return c.toDataURL();
+  });
+  const before = await ink();
+  await page.evaluate(() => { const c = window.smclab.controller; c.edit('x0', c.state.config.x0.map((v) => v / 2)); });
+  await page.waitForFunction(() => document.querySelector('.lab').dataset.run === 'done' && new URL(location.href).searchParams.has('x0'));
+  assert.deepEqual(await marked(), ['0', '1'], 'the same two charts');
+  assert.notEqual(await ink(), before, 'drawn with the new run');
+  // Another law charted: other series, so new charts.
+  await page.selectOption('.field[data-path="controller.kind"] select', 'equivalent');
+  await page.waitForFunction(() => document.querySelector('.lab').dataset.run === 'done' && new URL(location.href).searchParams.get('controller.kind') === 'equivalent');
+  assert.deepEqual(await marked(), [null, null], 'built afresh');
+  assert.deepEqual(errors, []);
+  await page.close();
+});
