@@ -223,7 +223,15 @@ impl AbsSim {
             if tick > t1 * (1.0 + 1e-12) {
                 break;
             }
-            if !a.dp.dense(tick, &mut y_k) {
+            // A row reads the whole state; the tone wheels between rows read the wheel speeds.
+            let row = a.next_tick % every == 0;
+            let wheels = (0..self.model.wheels).map(|w| GLOBAL + PER_WHEEL * w);
+            let inside = if row {
+                a.dp.dense(tick, &mut y_k)
+            } else {
+                a.dp.dense_of(tick, wheels, &mut y_k)
+            };
+            if !inside {
                 y_k.copy_from_slice(&y1);
             }
             for w in 0..self.model.wheels {
@@ -233,7 +241,7 @@ impl AbsSim {
                 }
                 a.omega_tick[w] = Some(o);
             }
-            if a.next_tick % every == 0 {
+            if row {
                 self.y.copy_from_slice(&y_k);
                 self.last = self.eval_at(tick, &y_k, &mut a.dy, &a.modes);
                 self.metrics_over(every as f64 * dt);

@@ -328,36 +328,54 @@ impl DormandPrince {
 
     /// The solution at `t` inside the last accepted step, by the continuous extension of
     /// order 4, into `out`; false when `t` is outside it (or no step was taken).
-    #[allow(clippy::needless_range_loop)]
     pub fn dense(&self, t: f64, out: &mut [f64]) -> bool {
-        let Some((t0, h)) = self.last else {
+        let Some((th, h)) = self.dense_at(t) else {
             return false;
         };
-        if !(t >= t0 && t <= t0 + h) {
-            return false;
+        for (i, o) in out.iter_mut().enumerate() {
+            *o = self.extension(i, th, h);
         }
-        let th = (t - t0) / h;
+        true
+    }
+
+    /// [`Self::dense`] of the components `indices` alone (the others of `out` are left as they
+    /// are): the same value of each, for a reader that needs a few of a long state.
+    pub fn dense_of(&self, t: f64, indices: impl Iterator<Item = usize>, out: &mut [f64]) -> bool {
+        let Some((th, h)) = self.dense_at(t) else {
+            return false;
+        };
+        for i in indices {
+            out[i] = self.extension(i, th, h);
+        }
+        true
+    }
+
+    /// `(theta, h)` of `t` inside the last accepted step, or None outside it.
+    fn dense_at(&self, t: f64) -> Option<(f64, f64)> {
+        let (t0, h) = self.last?;
+        (t >= t0 && t <= t0 + h).then(|| ((t - t0) / h, h))
+    }
+
+    /// Component `i` of the continuous extension at `theta` in a step of `h`.
+    #[inline(always)]
+    fn extension(&self, i: usize, th: f64, h: f64) -> f64 {
         let th1 = 1.0 - th;
         // After the swap in `accept`, k[0] is the last stage (f at the new state) and k[6]
         // the first stage of the step.
         let [k7, _, k3, k4, k5, k6, k1] = &self.k;
-        let n = out.len();
-        for i in 0..n {
-            let y0 = self.y_old[i];
-            let dy = self.y_new[i] - y0;
-            let r3 = h * k1[i] - dy;
-            let r4 = dy - h * k7[i] - r3;
-            // D[1] = 0.
-            let r5 = h
-                * (D[0] * k1[i]
-                    + D[2] * k3[i]
-                    + D[3] * k4[i]
-                    + D[4] * k5[i]
-                    + D[5] * k6[i]
-                    + D[6] * k7[i]);
-            out[i] = y0 + th * (dy + th1 * (r3 + th * (r4 + th1 * r5)));
-        }
-        true
+        let y0 = self.y_old[i];
+        let dy = self.y_new[i] - y0;
+        let r3 = h * k1[i] - dy;
+        let r4 = dy - h * k7[i] - r3;
+        // D[1] = 0.
+        let r5 = h
+            * (D[0] * k1[i]
+                + D[2] * k3[i]
+                + D[3] * k4[i]
+                + D[4] * k5[i]
+                + D[5] * k6[i]
+                + D[6] * k7[i]);
+        y0 + th * (dy + th1 * (r3 + th * (r4 + th1 * r5)))
     }
 }
 
@@ -520,6 +538,41 @@ mod tests {
             assert!(!dp.dense(t + h, &mut out), "outside the last step");
         }
         assert!(worst < 1e-8, "dense output error {worst}");
+    }
+
+    #[test]
+    fn the_dense_output_of_some_components_is_theirs_in_the_whole_one() {
+        // Three oscillators; the extension of components 1 and 4 alone, to the bit, and the
+        // others left as they were.
+        let mut dp = DormandPrince::new(6, tol(1e-8), 0.1, 0.1);
+        let (mut t, mut y) = (0.0, vec![1.0, 0.0, 0.5, -0.2, 2.0, 0.3]);
+        let rhs = |_: f64, y: &[f64], dy: &mut [f64]| -> Result<(), ()> {
+            for k in 0..3 {
+                dy[2 * k] = y[2 * k + 1];
+                dy[2 * k + 1] = -((k + 1) as f64).powi(2) * y[2 * k];
+            }
+            Ok(())
+        };
+        let mut none = [0.0; 6];
+        assert!(!dp.dense_of(0.0, [1].into_iter(), &mut none), "no step yet");
+        for _ in 0..5 {
+            let t0 = t;
+            let h = dp.step(&mut t, &mut y, 10.0, rhs).unwrap();
+            for q in 0..=7 {
+                let tq = t0 + h * q as f64 / 7.0;
+                let mut whole = [0.0; 6];
+                assert!(dp.dense(tq, &mut whole));
+                let mut some = [f64::NAN; 6];
+                assert!(dp.dense_of(tq, [1, 4].into_iter(), &mut some));
+                for i in 0..6 {
+                    if i == 1 || i == 4 {
+                        assert_eq!(some[i].to_bits(), whole[i].to_bits(), "component {i}");
+                    } else {
+                        assert!(some[i].is_nan(), "component {i} left alone");
+                    }
+                }
+            }
+        }
     }
 
     #[test]
