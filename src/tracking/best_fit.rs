@@ -32,8 +32,8 @@ static KEPT: std::sync::Mutex<Vec<(String, ThetaStar)>> = std::sync::Mutex::new(
 /// Configurations whose `theta*` [`KEPT`] holds.
 const KEPT_STARS: usize = 16;
 
-/// [`best_fit`] for a configuration whose `theta*` depends on `key` alone, from [`KEPT`] when
-/// it was computed before (an empty key is never kept).
+/// [`best_fit`] for a configuration whose `theta*` depends on `key` alone, from the kept
+/// ones when it was computed before (an empty key is never kept).
 pub fn best_fit_kept(
     key: &str,
     approx: &mut Approximator,
