@@ -17,7 +17,7 @@ use crate::error::ConfigError;
 use crate::shell::config::{set_path, LabConfig};
 use crate::shell::LabRun;
 use ga::{GaResult, GenerationRecord};
-pub use spec::{CostSpec, Gene, Method, TuningSpec};
+pub use spec::{AbsCost, CostSpec, EscCost, Gene, Method, TrackingCost, TuningSpec, VssCost};
 
 /// A validated tuning, ready to evaluate genes.
 #[derive(Clone, Debug)]
@@ -147,13 +147,12 @@ impl Tuning {
                 .windows(2)
                 .map(|w| 100.0 * (w[1] - w[0] * w[0]).powi(2) + (1.0 - w[0]).powi(2))
                 .sum(),
-            CostSpec::Tracking { .. }
-            | CostSpec::Abs { .. }
-            | CostSpec::Vss { .. }
-            | CostSpec::Esc { .. } => match self.config_of(unit) {
-                Ok(c) => self.run_cost(c).unwrap_or(f64::INFINITY),
-                Err(_) => f64::INFINITY,
-            },
+            CostSpec::Tracking(_) | CostSpec::Abs(_) | CostSpec::Vss(_) | CostSpec::Esc(_) => {
+                match self.config_of(unit) {
+                    Ok(c) => self.run_cost(c).unwrap_or(f64::INFINITY),
+                    Err(_) => f64::INFINITY,
+                }
+            }
         }
     }
 
@@ -183,14 +182,14 @@ impl Tuning {
     fn run_cost(&self, config: Value) -> Result<f64, ConfigError> {
         let mut variants = Vec::new();
         match &self.spec.cost {
-            CostSpec::Tracking { seeds, .. } if !seeds.is_empty() => {
+            CostSpec::Tracking(TrackingCost { seeds, .. }) if !seeds.is_empty() => {
                 for &seed in seeds {
                     let mut c = config.clone();
                     set_path(&mut c, "seed", serde_json::json!(seed))?;
                     variants.push(c);
                 }
             }
-            CostSpec::Abs { surfaces, .. } => {
+            CostSpec::Abs(AbsCost { surfaces, .. }) => {
                 for name in surfaces {
                     let mut c = config.clone();
                     set_path(&mut c, "road.0.surface", serde_json::json!(name))?;
@@ -217,13 +216,13 @@ impl Tuning {
         let num = |k: &str| s.get(k).and_then(Value::as_f64);
         let completed = s["outcome"]["status"] == "completed";
         Ok(match self.spec.cost {
-            CostSpec::Tracking {
+            CostSpec::Tracking(TrackingCost {
                 energy_weight,
                 envelope_weight,
                 saturation_weight,
                 divergence_penalty,
                 ..
-            } => {
+            }) => {
                 if !completed {
                     return Ok(divergence_penalty);
                 }
@@ -238,31 +237,31 @@ impl Tuning {
                 }
                 cost
             }
-            CostSpec::Abs {
+            CostSpec::Abs(AbsCost {
                 oscillation_weight,
                 divergence_penalty,
                 ..
-            } => match num("ratio_to_ideal") {
+            }) => match num("ratio_to_ideal") {
                 Some(ratio) if completed => {
                     ratio + oscillation_weight * num("abs_frequency_hz").unwrap_or(0.0)
                 }
                 _ => divergence_penalty,
             },
-            CostSpec::Vss {
+            CostSpec::Vss(VssCost {
                 chatter_weight,
                 divergence_penalty,
-            } => match num("reaching_step") {
+            }) => match num("reaching_step") {
                 Some(k) if completed => {
                     k + chatter_weight * num("u_chatter_amplitude").unwrap_or(0.0)
                 }
                 _ => divergence_penalty,
             },
-            CostSpec::Esc {
+            CostSpec::Esc(EscCost {
                 fail_weight,
                 displacement_weight,
                 brake_weight,
                 divergence_penalty,
-            } => {
+            }) => {
                 let runs = s["fmvss"]["runs"].as_array();
                 let a = s["fmvss"]["a_deg"].as_f64();
                 match (runs, a) {

@@ -52,79 +52,140 @@ impl Gene {
     }
 }
 
-/// What a run costs.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+/// What a run costs. In JSON an object tagged by `kind` (`{"kind": "tracking",
+/// "energy_weight": 1e-6}`), with the fields of that kind.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
 pub enum CostSpec {
     /// The sphere `sum (x_i - 1)^2` of the genes (no simulation): minimum 0 at all ones.
     Sphere,
     /// Rosenbrock's `sum 100 (x_(i+1) - x_i^2)^2 + (1 - x_i)^2`: minimum 0 at all ones.
     Rosenbrock,
-    /// A tracking run: `integral e^2 dt + energy_weight integral u^2 dt`, plus
-    /// `envelope_weight` per envelope violation, `saturation_weight` when |u| reached the
-    /// actuator limit, and `divergence_penalty` for a run that diverged or stopped early.
-    Tracking {
-        /// Weight of the control energy.
-        #[serde(default = "default_energy_weight")]
-        energy_weight: f64,
-        /// Cost of one recorded envelope violation.
-        #[serde(default)]
-        envelope_weight: f64,
-        /// Cost of reaching the actuator limit.
-        #[serde(default)]
-        saturation_weight: f64,
-        /// Cost of a run that did not complete.
-        #[serde(default = "default_divergence_penalty")]
-        divergence_penalty: f64,
-        /// Seeds to average the cost over (the base's own seed when empty).
-        #[serde(default)]
-        seeds: Vec<u64>,
-    },
-    /// An ABS stop on each of `surfaces` (the first road segment's surface): the mean ratio
-    /// of the stopping distance to the ideal, plus `oscillation_weight` times the mean ABS
-    /// cycling frequency (Hz), and `divergence_penalty` for a car that did not stop.
-    Abs {
-        /// Built-in surface names.
-        #[serde(default = "default_surfaces")]
-        surfaces: Vec<String>,
-        /// Weight of the slip's cycling frequency, per Hz.
-        #[serde(default)]
-        oscillation_weight: f64,
-        /// Cost of a run that did not stop.
-        #[serde(default = "default_divergence_penalty")]
-        divergence_penalty: f64,
-    },
-    /// A vehicle's sine-with-dwell series with ESC (FMVSS 126): the mean over the series' runs
-    /// of the yaw-rate ratios 1.0 s and 1.75 s after the completion of steer, plus
-    /// `fail_weight` per run that fails S5.2, `displacement_weight` per metre of lateral
-    /// displacement short of 1.83 m on the runs of 5 A and more, and `brake_weight` per bar s
-    /// of the ESC's braking on the shown run; `divergence_penalty` for a series that did not
-    /// complete.
-    Esc {
-        /// Cost of a run that fails S5.2.
-        #[serde(default = "default_fail_weight")]
-        fail_weight: f64,
-        /// Cost per metre of lateral displacement short of 1.83 m.
-        #[serde(default = "default_fail_weight")]
-        displacement_weight: f64,
-        /// Cost per bar s of the ESC's braking.
-        #[serde(default = "default_brake_weight")]
-        brake_weight: f64,
-        /// Cost of a series that did not complete.
-        #[serde(default = "default_divergence_penalty")]
-        divergence_penalty: f64,
-    },
-    /// A discrete VSS run: the reaching step plus `chatter_weight` times the control's
-    /// chattering amplitude once on the surface; `divergence_penalty` when the band is never
-    /// reached or the run does not complete.
-    Vss {
-        /// Weight of the chattering amplitude of u, per unit of u.
-        #[serde(default = "default_chatter_weight")]
-        chatter_weight: f64,
-        /// Cost of a run that never reaches the band.
-        #[serde(default = "default_divergence_penalty")]
-        divergence_penalty: f64,
-    },
+    /// A tracking run.
+    Tracking(TrackingCost),
+    /// An ABS stop on each of a list of surfaces.
+    Abs(AbsCost),
+    /// A vehicle's sine-with-dwell series with ESC (FMVSS 126).
+    Esc(EscCost),
+    /// A discrete VSS run.
+    Vss(VssCost),
+}
+
+/// The kinds of cost, as `kind` names them.
+const COST_KINDS: &[&str] = &["sphere", "rosenbrock", "tracking", "abs", "esc", "vss"];
+
+/// A tracking run: `integral e^2 dt + energy_weight integral u^2 dt`, plus `envelope_weight`
+/// per envelope violation, `saturation_weight` when |u| reached the actuator limit, and
+/// `divergence_penalty` for a run that diverged or stopped early.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TrackingCost {
+    /// Weight of the control energy.
+    #[serde(default = "default_energy_weight")]
+    pub energy_weight: f64,
+    /// Cost of one recorded envelope violation.
+    #[serde(default)]
+    pub envelope_weight: f64,
+    /// Cost of reaching the actuator limit.
+    #[serde(default)]
+    pub saturation_weight: f64,
+    /// Cost of a run that did not complete.
+    #[serde(default = "default_divergence_penalty")]
+    pub divergence_penalty: f64,
+    /// Seeds to average the cost over (the base's own seed when empty).
+    #[serde(default)]
+    pub seeds: Vec<u64>,
+}
+
+/// An ABS stop on each of `surfaces` (the first road segment's surface): the mean ratio of the
+/// stopping distance to the ideal, plus `oscillation_weight` times the mean ABS cycling
+/// frequency (Hz), and `divergence_penalty` for a car that did not stop.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AbsCost {
+    /// Built-in surface names.
+    #[serde(default = "default_surfaces")]
+    pub surfaces: Vec<String>,
+    /// Weight of the slip's cycling frequency, per Hz.
+    #[serde(default)]
+    pub oscillation_weight: f64,
+    /// Cost of a run that did not stop.
+    #[serde(default = "default_divergence_penalty")]
+    pub divergence_penalty: f64,
+}
+
+/// A vehicle's sine-with-dwell series with ESC (FMVSS 126): the mean over the series' runs of
+/// the yaw-rate ratios 1.0 s and 1.75 s after the completion of steer, plus `fail_weight` per
+/// run that fails S5.2, `displacement_weight` per metre of lateral displacement short of
+/// 1.83 m on the runs of 5 A and more, and `brake_weight` per bar s of the ESC's braking on the
+/// shown run; `divergence_penalty` for a series that did not complete.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EscCost {
+    /// Cost of a run that fails S5.2.
+    #[serde(default = "default_fail_weight")]
+    pub fail_weight: f64,
+    /// Cost per metre of lateral displacement short of 1.83 m.
+    #[serde(default = "default_fail_weight")]
+    pub displacement_weight: f64,
+    /// Cost per bar s of the ESC's braking.
+    #[serde(default = "default_brake_weight")]
+    pub brake_weight: f64,
+    /// Cost of a series that did not complete.
+    #[serde(default = "default_divergence_penalty")]
+    pub divergence_penalty: f64,
+}
+
+/// A discrete VSS run: the reaching step plus `chatter_weight` times the control's chattering
+/// amplitude once on the surface; `divergence_penalty` when the band is never reached or the
+/// run does not complete.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VssCost {
+    /// Weight of the chattering amplitude of u, per unit of u.
+    #[serde(default = "default_chatter_weight")]
+    pub chatter_weight: f64,
+    /// Cost of a run that never reaches the band.
+    #[serde(default = "default_divergence_penalty")]
+    pub divergence_penalty: f64,
+}
+
+/// No fields (the test functions' costs).
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct NoFields {}
+
+/// Read as `serde` reads an internally tagged enum, without its buffered form of every
+/// variant (about 4 kB of the gzipped wasm module, docs/speed.md): `kind` is taken out and the
+/// rest read as that kind's fields, by the configuration reader (whose errors name the field).
+impl<'de> Deserialize<'de> for CostSpec {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        use serde::de::Error;
+        let mut fields = serde_json::Map::<String, Value>::deserialize(d)?;
+        let kind = match fields.remove("kind") {
+            Some(Value::String(k)) => k,
+            Some(other) => {
+                return Err(D::Error::invalid_type(
+                    serde::de::Unexpected::Other(&other.to_string()),
+                    &"a string naming the kind of cost",
+                ))
+            }
+            None => return Err(D::Error::missing_field("kind")),
+        };
+        fn read<T: serde::de::DeserializeOwned, E: Error>(fields: Value) -> Result<T, E> {
+            crate::shell::config::deserialize(fields).map_err(|e| E::custom(e.to_string()))
+        }
+        let fields = Value::Object(fields);
+        Ok(match kind.as_str() {
+            "sphere" => read::<NoFields, _>(fields).map(|_| CostSpec::Sphere)?,
+            "rosenbrock" => read::<NoFields, _>(fields).map(|_| CostSpec::Rosenbrock)?,
+            "tracking" => CostSpec::Tracking(read(fields)?),
+            "abs" => CostSpec::Abs(read(fields)?),
+            "esc" => CostSpec::Esc(read(fields)?),
+            "vss" => CostSpec::Vss(read(fields)?),
+            other => return Err(D::Error::unknown_variant(other, COST_KINDS)),
+        })
+    }
 }
 
 fn default_fail_weight() -> f64 {
@@ -288,13 +349,13 @@ impl TuningSpec {
             ));
         }
         match &self.cost {
-            CostSpec::Tracking {
+            CostSpec::Tracking(TrackingCost {
                 energy_weight,
                 envelope_weight,
                 saturation_weight,
                 divergence_penalty,
                 seeds,
-            } => {
+            }) => {
                 check::non_negative("cost.energy_weight", *energy_weight)?;
                 check::non_negative("cost.envelope_weight", *envelope_weight)?;
                 check::non_negative("cost.saturation_weight", *saturation_weight)?;
@@ -306,11 +367,11 @@ impl TuningSpec {
                     ));
                 }
             }
-            CostSpec::Abs {
+            CostSpec::Abs(AbsCost {
                 surfaces,
                 oscillation_weight,
                 divergence_penalty,
-            } => {
+            }) => {
                 if surfaces.is_empty() || surfaces.len() > 7 {
                     return Err(ConfigError::new(
                         "cost.surfaces",
@@ -331,19 +392,19 @@ impl TuningSpec {
                 check::non_negative("cost.oscillation_weight", *oscillation_weight)?;
                 check::positive("cost.divergence_penalty", *divergence_penalty)?;
             }
-            CostSpec::Vss {
+            CostSpec::Vss(VssCost {
                 chatter_weight,
                 divergence_penalty,
-            } => {
+            }) => {
                 check::non_negative("cost.chatter_weight", *chatter_weight)?;
                 check::positive("cost.divergence_penalty", *divergence_penalty)?;
             }
-            CostSpec::Esc {
+            CostSpec::Esc(EscCost {
                 fail_weight,
                 displacement_weight,
                 brake_weight,
                 divergence_penalty,
-            } => {
+            }) => {
                 check::non_negative("cost.fail_weight", *fail_weight)?;
                 check::non_negative("cost.displacement_weight", *displacement_weight)?;
                 check::non_negative("cost.brake_weight", *brake_weight)?;
@@ -363,5 +424,67 @@ impl TuningSpec {
             seed: self.seed,
             ..GaSettings::default()
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::json;
+
+    fn read(v: Value) -> Result<CostSpec, String> {
+        crate::shell::config::deserialize::<CostSpec>(v).map_err(|e| e.to_string())
+    }
+
+    #[test]
+    fn every_kind_reads_back_what_it_writes_with_its_defaults() {
+        for v in [
+            json!({"kind": "sphere"}),
+            json!({"kind": "rosenbrock"}),
+            json!({"kind": "tracking", "seeds": [1, 2]}),
+            json!({"kind": "abs", "surfaces": ["ice"]}),
+            json!({"kind": "esc"}),
+            json!({"kind": "vss", "chatter_weight": 3.0}),
+        ] {
+            let c = read(v.clone()).unwrap();
+            let written = serde_json::to_value(&c).unwrap();
+            assert_eq!(
+                written["kind"], v["kind"],
+                "the tag first-class in the output"
+            );
+            assert_eq!(read(written).unwrap(), c, "{v}");
+        }
+        match read(json!({"kind": "tracking"})).unwrap() {
+            CostSpec::Tracking(t) => {
+                assert_eq!(t.energy_weight, 1e-6);
+                assert_eq!(t.divergence_penalty, 1e6);
+                assert!(t.seeds.is_empty());
+            }
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn a_bad_cost_is_refused_by_name() {
+        let e = read(json!({"energy_weight": 1})).unwrap_err();
+        assert!(e.contains("missing field `kind`"), "{e}");
+        let e = read(json!({"kind": "nope"})).unwrap_err();
+        assert!(
+            e.contains("unknown variant `nope`, expected one of `sphere`"),
+            "{e}"
+        );
+        let e = read(json!({"kind": 3})).unwrap_err();
+        assert!(e.contains("a string naming the kind of cost"), "{e}");
+        let e = read(json!({"kind": "tracking", "energy_weight": "x"})).unwrap_err();
+        assert!(
+            e.contains("energy_weight is invalid: invalid type: string \"x\""),
+            "{e}"
+        );
+        let e = read(json!({"kind": "abs", "bogus": 1})).unwrap_err();
+        assert!(e.contains("unknown field `bogus`"), "{e}");
+        let e = read(json!({"kind": "sphere", "x": 1})).unwrap_err();
+        assert!(e.contains("unknown field `x`"), "{e}");
+        let e = read(json!([1])).unwrap_err();
+        assert!(e.contains("invalid type"), "{e}");
     }
 }
