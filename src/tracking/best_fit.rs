@@ -8,6 +8,7 @@
 //! unconstrained solution).
 
 use super::approximator::Approximator;
+use super::kept::Kept;
 use super::plant::Plant;
 
 /// Grid points per input of the fit.
@@ -22,15 +23,11 @@ const SWEEPS: usize = 500;
 /// A `theta*` of [`best_fit`], or none.
 pub type ThetaStar = Option<[Vec<f64>; 2]>;
 
-/// The `theta*` of the last configurations, by what it depends on (the fit key of
-/// [`crate::tracking::config::TrackingModel::fit_key`]: the plant, the sets, the approximator,
-/// the law and the parameters' bounds). A re-run on the page, a sweep or a tuning that changes
-/// only gains or the reference fits the same `theta*` every time (about a twentieth of a bare
-/// run of Example 1).
-static KEPT: std::sync::Mutex<Vec<(String, ThetaStar)>> = std::sync::Mutex::new(Vec::new());
-
-/// Configurations whose `theta*` [`KEPT`] holds.
-const KEPT_STARS: usize = 16;
+/// The `theta*` of the last 16 configurations, by what it depends on (the fit key: the plant,
+/// the sets, the approximator, the law and the parameters' bounds). A re-run on the page, a
+/// sweep or a tuning that changes only gains or the reference fits the same `theta*` every
+/// time (about a twentieth of a bare run of Example 1).
+static KEPT: Kept<ThetaStar> = Kept::new(16);
 
 /// [`best_fit`] for a configuration whose `theta*` depends on `key` alone, from the kept
 /// ones when it was computed before (an empty key is never kept).
@@ -41,20 +38,11 @@ pub fn best_fit_kept(
     domains: [[f64; 2]; 2],
     bounds: [[f64; 2]; 2],
 ) -> ThetaStar {
-    let kept = KEPT
-        .lock()
-        .ok()
-        .and_then(|v| v.iter().find(|(k, _)| k == key).map(|(_, s)| s.clone()));
-    if let (Some(star), false) = (kept, key.is_empty()) {
+    if let Some(star) = KEPT.get(key) {
         return star;
     }
     let star = best_fit(approx, plant, domains, bounds);
-    if let (Ok(mut v), false) = (KEPT.lock(), key.is_empty()) {
-        if v.len() >= KEPT_STARS {
-            v.remove(0);
-        }
-        v.push((key.to_string(), star.clone()));
-    }
+    KEPT.keep(key, star.clone());
     star
 }
 

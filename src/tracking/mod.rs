@@ -11,6 +11,7 @@ pub mod config;
 pub mod controller;
 mod dynamics;
 pub mod estimation;
+mod kept;
 pub mod lab;
 pub mod lawson;
 pub mod plant;

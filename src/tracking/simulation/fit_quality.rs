@@ -3,6 +3,7 @@
 //! the learned `f` against the true one over the states the run visited.
 
 use super::TrackingSim;
+use crate::tracking::kept::Kept;
 use crate::tracking::summary::TrackingSummary;
 use crate::tracking::worst_case_fit::{both, worst_case_fit, WorstCase};
 
@@ -18,10 +19,7 @@ pub(super) struct Learned {
 /// changes only gains builds the same fit hundreds of times, and a slider on the page
 /// rebuilds the run at every step of a drag.
 type Fit = Option<(WorstCase, Option<WorstCase>)>;
-static FITS: std::sync::Mutex<Vec<(String, Fit)>> = std::sync::Mutex::new(Vec::new());
-
-/// Configurations whose fit [`FITS`] keeps.
-const KEPT_FITS: usize = 16;
+static FITS: Kept<Fit> = Kept::new(16);
 
 thread_local! {
     /// Whether a run puts off a best fit it does not find in [`FITS`] (see [`defer_fits`]).
@@ -40,11 +38,7 @@ impl TrackingSim {
     /// [`Self::compute_worst_case`] for a run whose fit depends on `key`, from [`FITS`] when it
     /// has it; put off (`fit_due`) when [`defer_fits`] asked for that.
     pub(super) fn compute_worst_case_for(&mut self, key: &str) {
-        let cached = FITS
-            .lock()
-            .ok()
-            .and_then(|f| f.iter().find(|(k, _)| *k == key).map(|(_, v)| *v));
-        if let Some(fit) = cached {
+        if let Some(fit) = FITS.get(key) {
             self.worst_case = fit;
             return;
         }
@@ -58,12 +52,7 @@ impl TrackingSim {
     /// Computes the best fit for `key` and keeps it in [`FITS`].
     fn compute_worst_case_and_keep(&mut self, key: &str) {
         self.compute_worst_case();
-        if let Ok(mut fits) = FITS.lock() {
-            if fits.len() >= KEPT_FITS {
-                fits.remove(0);
-            }
-            fits.push((key.to_string(), self.worst_case));
-        }
+        FITS.keep(key, self.worst_case);
     }
 
     /// True while a best fit put off by [`defer_fits`] waits for [`Self::complete_fit`].

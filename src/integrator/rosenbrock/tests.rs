@@ -1,0 +1,180 @@
+//! Tests of the method: its coefficients and order, its error control on stiff and mild
+//! problems, and its fused stage sums against the sums by stage.
+
+use super::*;
+
+#[test]
+fn the_fused_stage_sums_are_the_sums_by_stage_to_the_bit() {
+    // The loops as the textbook's sum runs them, one stage at a time.
+    let by_stage = |y: &[f64], u: &[Vec<f64>], a: &[f64; 4], skip: bool| {
+        let mut out = y.to_vec();
+        for (uj, &aj) in u.iter().zip(a) {
+            if !skip || aj != 0.0 {
+                for (o, &v) in out.iter_mut().zip(uj) {
+                    *o += aj * v;
+                }
+            }
+        }
+        out
+    };
+    let r = |k: u64| crate::rng::uniform_pm1(7, k, 0) * 1e3;
+    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    for case in 0..200u64 {
+        let n = 1 + (case % 9) as usize;
+        let stages = 1 + (case % 3) as usize;
+        let mut a = [0.0; 4];
+        for (j, aj) in a.iter_mut().enumerate().take(stages) {
+            // Some coefficients zero, and some entries -0 or infinite.
+            *aj = if (case + j as u64) % 4 == 0 {
+                0.0
+            } else {
+                r(case * 10 + j as u64)
+            };
+        }
+        let entry = |k: u64| match k % 17 {
+            0 => -0.0,
+            1 => f64::INFINITY,
+            _ => r(1000 + k),
+        };
+        let y: Vec<f64> = (0..n).map(|i| entry(case * 100 + i as u64)).collect();
+        let u: Vec<Vec<f64>> = (0..stages)
+            .map(|j| {
+                (0..n)
+                    .map(|i| entry(case * 100 + 50 + (j * n + i) as u64))
+                    .collect()
+            })
+            .collect();
+        let mut out = vec![0.0; n];
+        stage_sum(&mut out, &y, &u, &a);
+        assert_eq!(bits(&out), bits(&by_stage(&y, &u, &a, true)), "case {case}");
+        let mut out = y.clone();
+        stage_add(&mut out, &u, &a);
+        assert_eq!(
+            bits(&out),
+            bits(&by_stage(&y, &u, &a, false)),
+            "case {case}"
+        );
+    }
+}
+
+/// `(inv_h_gamma I - diag(w)) x' = x`, for a diagonal `W`.
+fn diagonal(w: Vec<f64>) -> impl FnMut(f64, &[f64], f64, &mut [f64]) {
+    move |_, _, inv, x: &mut [f64]| {
+        for (xi, wi) in x.iter_mut().zip(&w) {
+            *xi /= inv - wi;
+        }
+    }
+}
+
+#[test]
+fn the_coefficients_meet_the_order_conditions() {
+    let g = |i: usize, j: usize| if i == j { GAMMA } else { GAMMA_IJ[i][j] };
+    let beta: Vec<f64> = (0..4)
+        .map(|i| (0..=i).map(|j| ALPHA[i][j] + g(i, j)).sum())
+        .collect();
+    let a = stage_times();
+    for (w, order) in [(B, 3), (B_HAT, 2)] {
+        let sum: f64 = w.iter().sum();
+        assert!((sum - 1.0).abs() < 1e-14, "order 1: {sum}");
+        // Order 2: sum b_i beta'_i = 1/2 - gamma, with beta'_i = sum_j (alpha_ij + gamma_ij).
+        let bp: Vec<f64> = (0..4).map(|i| beta[i] - GAMMA).collect();
+        let o2: f64 = (0..4).map(|i| w[i] * bp[i]).sum();
+        assert!((o2 - (0.5 - GAMMA)).abs() < 1e-13, "order 2: {o2}");
+        if order == 3 {
+            // Order 3 (W-method conditions include the classical ones): sum b_i alpha_i^2
+            // = 1/3.
+            let o3: f64 = (0..4).map(|i| w[i] * a[i] * a[i]).sum();
+            assert!((o3 - 1.0 / 3.0).abs() < 1e-13, "order 3: {o3}");
+            // And sum b_i beta_ij beta'_j = 1/6 - gamma + gamma^2 (beta_ij = alpha_ij
+            // + gamma_ij below the diagonal).
+            let o3b: f64 = (0..4)
+                .map(|i| {
+                    w[i] * (0..i)
+                        .map(|j| (ALPHA[i][j] + GAMMA_IJ[i][j]) * bp[j])
+                        .sum::<f64>()
+                })
+                .sum();
+            let want = 1.0 / 6.0 - GAMMA + GAMMA * GAMMA;
+            assert!((o3b - want).abs() < 1e-13, "order 3: {o3b} against {want}");
+        }
+    }
+    // Stiffly accurate: the weights are the last row of alpha + gamma.
+    for j in 0..4 {
+        assert!((B[j] - (ALPHA[3][j] + g(3, j))).abs() < 1e-15);
+    }
+}
+
+#[test]
+fn a_very_stiff_problem_takes_a_few_steps_and_meets_its_tolerance() {
+    // Prothero-Robinson: y' = lambda (y - sin t) + cos t, y(0) = 0, exact y = sin t, with
+    // lambda = -1e6: an explicit method needs about 1e6 steps a second of it.
+    let lambda = -1e6;
+    let mut ros = Ros34pw2::new(
+        1,
+        Tolerances {
+            rtol: 1e-6,
+            atol: 1e-9,
+        },
+        1e-3,
+        1.0,
+    );
+    let (mut t, mut y) = (0.0, vec![0.0]);
+    while t < 10.0 {
+        ros.step(
+            &mut t,
+            &mut y,
+            10.0,
+            |t, y, dy: &mut [f64]| -> Result<(), ()> {
+                dy[0] = lambda * (y[0] - t.sin()) + t.cos();
+                Ok(())
+            },
+            diagonal(vec![lambda]),
+        )
+        .unwrap();
+    }
+    assert!((y[0] - 10f64.sin()).abs() < 1e-5, "{}", y[0]);
+    assert!(ros.stats().steps < 2_000, "{:?}", ros.stats());
+}
+
+#[test]
+fn a_wrong_matrix_keeps_the_accuracy_on_a_mild_problem() {
+    // A W-method: with W = 0 (explicit), W = the Jacobian or W = twice it, the same
+    // tolerance gives the same accuracy on the nonstiff y' = -y + sin(3 t) (only the steps
+    // differ).
+    let exact = |t: f64| {
+        // y = C e^-t + (sin 3t - 3 cos 3t) / 10, y(0) = 1.
+        let c = 1.0 + 0.3;
+        c * (-t).exp() + ((3.0 * t).sin() - 3.0 * (3.0 * t).cos()) / 10.0
+    };
+    for w in [0.0, -1.0, -2.0] {
+        let mut ros = Ros34pw2::new(
+            1,
+            Tolerances {
+                rtol: 1e-8,
+                atol: 1e-10,
+            },
+            1e-3,
+            1.0,
+        );
+        let (mut t, mut y) = (0.0, vec![1.0]);
+        while t < 5.0 {
+            ros.step(
+                &mut t,
+                &mut y,
+                5.0,
+                |t, y, dy: &mut [f64]| -> Result<(), ()> {
+                    dy[0] = -y[0] + (3.0 * t).sin();
+                    Ok(())
+                },
+                diagonal(vec![w]),
+            )
+            .unwrap();
+        }
+        assert!((y[0] - exact(5.0)).abs() < 1e-6, "W = {w}: {}", y[0]);
+        // The dense output inside the last step is within the tolerance too.
+        let (t0, h) = ros.last.unwrap();
+        let mut out = [0.0];
+        assert!(ros.dense(t0 + 0.5 * h, &mut out));
+        assert!((out[0] - exact(t0 + 0.5 * h)).abs() < 1e-6);
+    }
+}
