@@ -16,7 +16,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { performance } from 'node:perf_hooks';
 import { brotliCompressSync, constants, gzipSync } from 'node:zlib';
-import { initSync, presets, Simulation } from '../www/pkg/smclab.js';
+import { initSync, labs, presets, Simulation } from '../www/pkg/smclab.js';
 
 const RUNS = 9;
 const TARGET = 2.5e6;
@@ -61,9 +61,24 @@ console.log(
     `(min ${m(Math.min(...rates[0]))}, max ${m(Math.max(...rates[0]))}); ${(fuzzy / TARGET).toFixed(2)} x the 2.5 M steps/s target; module ${(size / 1024).toFixed(0)} KiB`,
 );
 // The module's size: issue 27 holds its gzip size at 450 kB (the 300 kB goal is withdrawn).
-const brotli = brotliCompressSync(wasm, { params: { [constants.BROTLI_PARAM_QUALITY]: 11 } }).length;
-const gzip = gzipSync(wasm, { level: 9 }).length;
-console.log(`wasm module: ${kB(size)}, gzip -9 ${kB(gzip)} (target at most ${kB(GZIP_TARGET)}: ${gzip <= GZIP_TARGET ? 'met' : 'NOT met'}), brotli ${kB(brotli)}`);
+// The served page loads the module of the lab it shows (www/pkg/labs/<lab>.wasm); the module
+// of every lab serves node, the offline file and the tests, and is reported beside them.
+const packed = (bytes) => ({
+  gzip: gzipSync(bytes, { level: 9 }).length,
+  brotli: brotliCompressSync(bytes, { params: { [constants.BROTLI_PARAM_QUALITY]: 11 } }).length,
+});
+const whole = packed(wasm);
+console.log(`wasm module of every lab (node, offline file): ${kB(size)}, gzip -9 ${kB(whole.gzip)} (${whole.gzip <= GZIP_TARGET ? 'within' : 'over'} ${kB(GZIP_TARGET)}), brotli ${kB(whole.brotli)}`);
+const own = [];
+for (const { lab } of labs()) {
+  const bytes = await readFile(new URL(`../www/pkg/labs/${lab}.wasm`, import.meta.url)).catch(() => null);
+  if (!bytes) continue;
+  const p = packed(bytes);
+  own.push(p.gzip);
+  console.log(`  the ${lab} page's module: ${kB(bytes.length)}, gzip -9 ${kB(p.gzip)}, brotli ${kB(p.brotli)}`);
+}
+const largest = own.length ? Math.max(...own) : whole.gzip;
+console.log(`wasm module a page loads, the largest: gzip -9 ${kB(largest)} (target at most ${kB(GZIP_TARGET)}: ${largest <= GZIP_TARGET ? 'met' : 'NOT met'})`);
 NETWORKS.forEach((name, k) => {
   const r = rates[k + 1];
   const ratio = median(r.map((v, i) => v / rates[0][i]));

@@ -166,6 +166,14 @@ pub fn presets() -> Result<JsValue, JsValue> {
     to_js(&crate::shell::presets::all())
 }
 
+/// Every lab of the registry as `[{lab, title, carried}]`, in the order of the page's tabs:
+/// `carried` is false for a lab this build of the module leaves out (the page's module of one
+/// lab lists the others to link to their pages, whose modules carry them).
+#[wasm_bindgen]
+pub fn labs() -> Result<JsValue, JsValue> {
+    to_js(&crate::shell::schema::REGISTERED)
+}
+
 /// The form schema of lab `lab` (`tracking`, `abs`, `vss`), or of every lab when it is
 /// undefined: `{lab, title, fields: [{path, label, unit, kind, min?, max?, options?,
 /// used_when?, group?, help?}]}`.

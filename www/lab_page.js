@@ -39,7 +39,7 @@ function makeChoices({ legend, options, colours, selected, onChange }) {
  * status(state), config?, error?, clearErrors?}}`; `ctx` has `{results, side, extra,
  * controller, engine, fields, options, colours}`.
  */
-export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {}, lessons = [] }) {
+export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {}, lessons = [], labs = schema }) {
   const toolbarButton = (id, text) => el('button', { id, type: 'button', textContent: text });
   const presetSelect = el('select', { id: 'preset', title: 'preset' });
   const playBtn = toolbarButton('play', 'Play');
@@ -280,7 +280,7 @@ export function mountLab(root, { lab, engine, presets, schema, tuningSpecs = {},
   // It gives way to an open lesson (the lesson panel says when it draws) and to embed mode.
   const showFirstStep = () => { if (firstStep) firstStep.hidden = !lessonPanel.el.hidden || controller.state.embed; };
   const lessonPanel = mountLessonPanel({ results, toolbar, after: presetLabel, controller, engine, lessons, lab: lab.name,
-    labs: schema.map((s) => ({ lab: s.lab, title: s.title })),
+    labs: labs.map((s) => ({ lab: s.lab, title: s.title })),
     presets: controller.presets, say: (text) => view.general(text),
     onDraw: () => showFirstStep() });
   const viewError = el('p', { className: 'view-error', id: 'view-error', hidden: true });

@@ -2,8 +2,11 @@
 // lab from the URL and mounts that lab's page. Everything that simulates runs in the worker.
 import 'uplot/dist/uPlot.min.css';
 import './style.css';
-// The module's URL through Vite: a file next to the page, or inlined in the offline build.
+// The modules' URLs through Vite: files next to the page, or inlined in the offline build.
+// The module of every lab serves the offline file (whose list of one-lab modules is empty)
+// and a build without them; the served page loads the module of the lab it shows.
 import wasmUrl from './pkg/smclab_bg.wasm?url';
+import labModules from './pkg/labs/index.js';
 // The worker as a Blob URL in both builds, so the single offline file carries it too.
 import SimWorker from './engine/worker.js?worker&inline';
 import { createEngine } from './engine/client.js';
@@ -26,10 +29,18 @@ function showFatal(message) {
 window.addEventListener('error', (ev) => showFatal(`The page stopped: ${ev.message}. Reload the page to start again.`));
 window.addEventListener('unhandledrejection', (ev) => showFatal(`The page stopped: ${ev.reason}`));
 
-/** The lab tabs, one per lab of the module (its schema's title), the lab on the page marked. */
-function drawTabs(schema, lab) {
+/**
+ * The module for the lab a link asks for: that lab's own, or for a link to no such lab the
+ * first lab's (which the page then opens), or the module of every lab when there are none.
+ */
+function moduleUrl(asked) {
+  return (labModules.find(([name]) => name === asked) ?? labModules[0])?.[1] ?? wasmUrl;
+}
+
+/** The lab tabs, one per lab of the registry (`labs()`: its title), the lab on the page marked. */
+function drawTabs(labs, lab) {
   const nav = document.querySelector('nav.tabs');
-  nav.replaceChildren(...schema.map((s) => {
+  nav.replaceChildren(...labs.map((s) => {
     const a = document.createElement('a');
     a.href = `?lab=${s.lab}`;
     a.className = `tab${s.lab === lab ? ' active' : ''}`;
@@ -43,13 +54,13 @@ function drawTabs(schema, lab) {
 async function boot() {
   const { embed } = readState(window.location.search);
   document.body.classList.toggle('embed', embed);
-  const bytes = await (await fetch(wasmUrl)).arrayBuffer();
+  const bytes = await (await fetch(moduleUrl(readState(window.location.search).lab))).arrayBuffer();
   const module = await WebAssembly.compile(bytes);
   const engine = createEngine({ module, createWorker: () => new SimWorker({ name: 'smclab' }) });
-  const { presets, schema, tuningSpecs, lessons } = await engine.ready;
+  const { presets, schema, tuningSpecs, lessons, labs } = await engine.ready;
   // The labs are the module's; a link to no such lab opens the first.
   const { lab } = readState(window.location.search, null, schema.map((s) => s.lab));
-  drawTabs(schema, lab);
+  drawTabs(labs, lab);
   if (!PAGES[lab]) throw new Error(`the module has a lab "${lab}" for which the page has no view (www/labs.js lists the pages)`);
   // A link to another lab's lesson opens that lab.
   const wanted = readState(window.location.search).lesson;
@@ -72,7 +83,7 @@ async function boot() {
   const app = document.getElementById('app');
   app.replaceChildren();
   // For tests and embedding pages: the lab's controller, the engine, and the chart maker.
-  window.smclab = { controller: mountLab(app, { lab: PAGES[lab], engine, presets, schema, tuningSpecs, lessons }), engine, makeChart };
+  window.smclab = { controller: mountLab(app, { lab: PAGES[lab], engine, presets, schema, tuningSpecs, lessons, labs }), engine, makeChart };
 }
 
 boot().catch((e) => showFatal(`The simulator could not start: ${e.message ?? e}`));

@@ -20,6 +20,7 @@ pub struct AbsLab;
 
 impl LabDef for AbsLab {
     const NAME: &'static str = "abs";
+    const TITLE: &'static str = "ABS lab";
     const LIVE: &'static [&'static str] = &[];
     type Config = AbsConfig;
     type Model = AbsModel;

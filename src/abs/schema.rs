@@ -374,8 +374,8 @@ pub fn schema() -> LabSchema {
     fields.extend(model_error());
     fields.extend(crate::integrator::choice::schema_fields(RUN, false));
     LabSchema {
-        lab: "abs",
-        title: "ABS lab",
+        lab: <super::AbsLab as crate::lab::LabDef>::NAME,
+        title: <super::AbsLab as crate::lab::LabDef>::TITLE,
         fields,
         first_step: FirstStep {
             intro: "A car brakes hard on a chosen road: without ABS its wheels lock and it slides; the fuzzy and sliding-mode laws hold each wheel near the peak of the road's friction curve and stop it shorter, despite the brake's lag and delay.",

@@ -91,6 +91,8 @@ pub trait Lab: Any {
 pub trait LabDef: 'static {
     /// Its name in configurations, links and on the CLI (`"lab": "tracking"`).
     const NAME: &'static str;
+    /// Its title on the page's tab and in its form (`"Tracking lab"`).
+    const TITLE: &'static str;
     /// The fields a running simulation takes from its current state (a path holds the paths
     /// inside it); empty for a lab that restarts on any change.
     const LIVE: &'static [&'static str];

@@ -4,12 +4,12 @@
 use serde_json::Value;
 
 pub use super::registry::LabConfig;
-use super::registry::LABS;
+use super::registry::{LABS, REGISTERED};
 use crate::error::ConfigError;
 
 impl LabConfig {
     /// Reads a configuration from a JSON value. A missing `"lab"` means the registry's first
-    /// lab (`"tracking"`).
+    /// lab (`"tracking"`), in a build of one other lab too (which then refuses it by name).
     /// Type errors and unknown fields name the field's dotted path.
     pub fn from_value(mut value: Value) -> Result<Self, ConfigError> {
         let Some(obj) = value.as_object_mut() else {
@@ -19,7 +19,7 @@ impl LabConfig {
             ));
         };
         let lab = match obj.remove("lab") {
-            None => LABS[0].to_string(),
+            None => REGISTERED[0].lab.to_string(),
             Some(Value::String(s)) => s,
             Some(other) => {
                 return Err(ConfigError::new(
@@ -32,9 +32,18 @@ impl LabConfig {
             }
         };
         LabConfig::read_as(&lab, value).unwrap_or_else(|| {
+            let all: Vec<&str> = REGISTERED.iter().map(|r| r.lab).collect();
             Err(ConfigError::new(
                 "lab",
-                format!("must be one of {}, got \"{lab}\"", quoted(LABS)),
+                if all.contains(&lab.as_str()) {
+                    format!(
+                        "names the {lab} lab, which this build leaves out (it carries {}): \
+                         the {lab} lab's page loads a module that carries it",
+                        quoted(LABS)
+                    )
+                } else {
+                    format!("must be one of {}, got \"{lab}\"", quoted(&all))
+                },
             ))
         })
     }

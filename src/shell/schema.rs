@@ -2,7 +2,7 @@
 
 use crate::form::{Field, LabSchema};
 
-pub use super::registry::LABS;
+pub use super::registry::{Registered, LABS, REGISTERED};
 
 /// The schema of lab `name` with its live fields marked, if there is such a lab.
 pub fn lab(name: &str) -> Option<LabSchema> {

@@ -42,6 +42,7 @@ pub struct TrackingLab;
 
 impl LabDef for TrackingLab {
     const NAME: &'static str = "tracking";
+    const TITLE: &'static str = "Tracking lab";
     const LIVE: &'static [&'static str] = &LIVE;
     type Config = TrackingConfig;
     type Model = TrackingModel;

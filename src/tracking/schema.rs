@@ -386,8 +386,8 @@ pub fn schema() -> LabSchema {
     fields.extend(measurement());
     fields.extend(crate::integrator::choice::schema_fields(RUN, true));
     LabSchema {
-        lab: "tracking",
-        title: "Tracking lab",
+        lab: <super::TrackingLab as crate::lab::LabDef>::NAME,
+        title: <super::TrackingLab as crate::lab::LabDef>::TITLE,
         fields,
         first_step: FirstStep {
             intro: "A motor's shaft follows a reference while a fuzzy system learns the part of its dynamics the controller does not know, and a sliding surface with a robust term keeps the error inside the bound of Theorem 1.",

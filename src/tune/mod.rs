@@ -359,7 +359,9 @@ impl Tuning {
 /// The actuator limit of a tracking configuration, when it has one.
 fn config_u_max(config: &LabConfig) -> Option<f64> {
     match config {
+        #[cfg(feature = "tracking")]
         LabConfig::Tracking(c) => c.controller.u_max,
+        #[allow(unreachable_patterns)]
         _ => None,
     }
 }

@@ -21,6 +21,7 @@ pub struct VehicleLab;
 
 impl LabDef for VehicleLab {
     const NAME: &'static str = "vehicle";
+    const TITLE: &'static str = "Vehicle test bed";
     const LIVE: &'static [&'static str] = &[];
     type Config = VehicleConfig;
     type Model = VehicleModel;

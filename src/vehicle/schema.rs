@@ -183,8 +183,8 @@ pub fn schema() -> LabSchema {
     fields.extend(abs_law_fields());
     fields.extend(esc_fields());
     LabSchema {
-        lab: "vehicle",
-        title: "Vehicle test bed",
+        lab: <super::VehicleLab as crate::lab::LabDef>::NAME,
+        title: <super::VehicleLab as crate::lab::LabDef>::TITLE,
         fields,
         first_step: FirstStep {
             intro: "A car that brakes, steers and skids on its four tyres, the test bed the report's controllers are for: steer it, brake it on split friction and put it through FMVSS 126's sine with dwell.",

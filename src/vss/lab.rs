@@ -31,6 +31,7 @@ pub struct VssLab;
 
 impl LabDef for VssLab {
     const NAME: &'static str = "vss";
+    const TITLE: &'static str = "Discrete VSS lab";
     const LIVE: &'static [&'static str] = &LIVE;
     type Config = VssConfig;
     type Model = VssModel;

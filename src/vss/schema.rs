@@ -126,8 +126,8 @@ pub fn schema() -> LabSchema {
             .group(d),
     ];
     LabSchema {
-        lab: "vss",
-        title: "Discrete VSS lab",
+        lab: <super::VssLab as crate::lab::LabDef>::NAME,
+        title: <super::VssLab as crate::lab::LabDef>::TITLE,
         fields,
         first_step: FirstStep {
             intro: "A sampled plant is driven to its sliding surface one period at a time: the discrete equivalent control reaches it in one step, and the reaching laws show what a sampled sliding mode can and cannot do.",

@@ -42,7 +42,7 @@ export function createEngine({ createWorker, module, budgetMs = ANSWER_BUDGET_MS
     ch.heard = clock();
     if (msg.type === 'ready') {
       ch.owed = Math.max(0, ch.owed - 1);
-      if (ch.name === 'main') readyResolve({ presets: msg.presets, schema: msg.schema, tuningSpecs: msg.tuningSpecs ?? {}, lessons: msg.lessons ?? [] });
+      if (ch.name === 'main') readyResolve({ presets: msg.presets, schema: msg.schema, tuningSpecs: msg.tuningSpecs ?? {}, lessons: msg.lessons ?? [], labs: msg.labs ?? msg.schema });
       return;
     }
     const job = ch.jobs.get(msg.job);

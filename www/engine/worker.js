@@ -14,7 +14,7 @@
 //               {type: 'call', job, fn, args}                (a pure function of the module:
 //                                                              checkGoal, readLesson)
 //               tuning messages: see tuning.js
-// Messages out: {type: 'ready', presets, schema, tuningSpecs, lessons}
+// Messages out: {type: 'ready', presets, schema, tuningSpecs, lessons, labs}
 //               {type: 'result', job, value}                 (the answer to a call)
 //               {type: 'retuned', job, ok, message, field}   (the answer to a retune)
 //               {type: 'rejected', job, message, field}       (the first run's config is invalid;
@@ -25,7 +25,7 @@
 //                                                             fit, put off to draw the runs first)
 //               {type: 'sweep', job, summaries, progress, done}
 //               {type: 'failed', job, message}
-import { checkGoal, deferFits, initSync, lessons, presets, readLesson, schema, Simulation, tuningSpecs } from '../pkg/smclab.js';
+import { checkGoal, deferFits, initSync, labs, lessons, presets, readLesson, schema, Simulation, tuningSpecs } from '../pkg/smclab.js';
 import { handleTuning } from './tuning.js';
 
 const SLICE_MS = 12; // work per slice before the worker reads its messages again
@@ -258,7 +258,7 @@ self.onmessage = ({ data: msg }) => {
         // computes costs from whole summaries.
         if (!msg.lean) deferFits(true);
         // A pool worker (`lean`) needs no presets or schema: it only computes costs.
-        self.postMessage(msg.lean ? { type: 'ready' } : { type: 'ready', presets: presets(), schema: schema(), tuningSpecs: tuningSpecs(), lessons: lessons() });
+        self.postMessage(msg.lean ? { type: 'ready' } : { type: 'ready', presets: presets(), schema: schema(), tuningSpecs: tuningSpecs(), lessons: lessons(), labs: labs() });
         break;
       case 'run':
         start(msg);
