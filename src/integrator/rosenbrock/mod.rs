@@ -155,6 +155,12 @@ pub struct Ros34pw2 {
     fresh: bool,
     /// The last accepted step's start and length, for the dense output.
     last: Option<(f64, f64)>,
+    /// The step the error control proposed after the first step past the last restart: a
+    /// restart tries at most this, since a jump of the right-hand side like the last one
+    /// takes about the same first step (infinite before the first restart).
+    h_restart: f64,
+    /// True from a restart to the first whole step after it.
+    after_restart: bool,
     stats: Stats,
 }
 
@@ -178,6 +184,8 @@ impl Ros34pw2 {
             err: vec![0.0; len],
             fresh: false,
             last: None,
+            h_restart: f64::INFINITY,
+            after_restart: false,
             stats: Stats {
                 steps: 0,
                 rejected: 0,
@@ -203,9 +211,15 @@ impl Ros34pw2 {
     }
 
     /// After a breakpoint (the right-hand side jumps): the next step evaluates its first
-    /// stage afresh.
+    /// stage afresh, and tries at most the step the error control proposed after the last
+    /// restart's first step. (Trying the step of the smooth stretch before the jump was
+    /// rejected about three times at every disturbance jump of `example2`.) A restart where
+    /// nothing jumps finds a small error, and the next restart may try up to five times as
+    /// much again.
     pub fn restart(&mut self) {
         self.fresh = false;
+        self.after_restart = true;
+        self.h = self.h.min(self.h_restart);
     }
 
     /// One accepted step from `*t` towards `t_stop` (never past it): `y` and `*t` advance and
@@ -313,6 +327,10 @@ impl Ros34pw2 {
                 let fac = (libm::pow(err.max(1e-10), 1.0 / 3.0) / 0.9).clamp(0.2, 5.0);
                 let next = (h / fac).min(self.h_max);
                 self.h = if cut { next.max(self.h) } else { next };
+                if self.after_restart && !cut {
+                    self.h_restart = next;
+                    self.after_restart = false;
+                }
                 return Ok(h);
             }
             self.stats.rejected += 1;
