@@ -178,3 +178,71 @@ fn a_wrong_matrix_keeps_the_accuracy_on_a_mild_problem() {
         assert!((out[0] - exact(t0 + 0.5 * h)).abs() < 1e-6);
     }
 }
+
+#[test]
+fn a_restart_tries_the_step_that_followed_the_last_restart_not_the_smooth_stretchs() {
+    // A stiff mode relaxing to a level that jumps every 10 ms, as the sliding variable of
+    // example2 at its disturbance's jumps: y' = lambda (y - d_k), d_k = +-1, lambda = -4000.
+    let lambda = -4000.0;
+    let mut ros = Ros34pw2::new(
+        1,
+        Tolerances {
+            rtol: 1e-4,
+            atol: 1e-6,
+        },
+        1e-5,
+        1e-2,
+    );
+    let (mut t, mut y) = (0.0, vec![0.0]);
+    let jumps = 100;
+    let mut proposed_after_first = None;
+    let mut at_jumps = 0;
+    for k in 0..jumps {
+        let d = if k % 2 == 0 { 1.0 } else { -1.0 };
+        let (t0, y0) = (t, y[0]);
+        let end = 0.01 * (k + 1) as f64;
+        if k > 0 {
+            let before = ros.next_step();
+            ros.restart();
+            let tried = ros.next_step();
+            // Before the first restart there is no such step: it tries what it would have.
+            let cap = proposed_after_first.unwrap_or(f64::INFINITY);
+            assert_eq!(tried, before.min(cap), "jump {k}");
+        }
+        let mut first = true;
+        while t < end {
+            let rejected = ros.stats().rejected;
+            ros.step(
+                &mut t,
+                &mut y,
+                end,
+                |_, y, dy: &mut [f64]| -> Result<(), ()> {
+                    dy[0] = lambda * (y[0] - d);
+                    Ok(())
+                },
+                diagonal(vec![lambda]),
+            )
+            .unwrap();
+            if first && k > 0 {
+                at_jumps += ros.stats().rejected - rejected;
+                if t < end {
+                    proposed_after_first = Some(ros.next_step());
+                }
+                first = false;
+            }
+        }
+        let exact = d + (y0 - d) * (lambda * (t - t0)).exp();
+        assert!(
+            (y[0] - exact).abs() < 1e-3,
+            "jump {k}: {} against {exact}",
+            y[0]
+        );
+    }
+    // Trying the smooth stretch's step (near 10 ms) at each jump was rejected three or four
+    // times a jump; the step after the last jump is rejected at most now and then.
+    assert!(
+        at_jumps < jumps / 10,
+        "{at_jumps} rejected at the jumps, {:?}",
+        ros.stats()
+    );
+}
