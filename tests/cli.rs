@@ -367,6 +367,29 @@ fn tune_gives_the_same_result_on_1_and_4_threads() {
 }
 
 #[test]
+fn labs_lists_the_registry_as_the_wasm_modules_labs_does() {
+    let out = smclab(&["labs"]);
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert_eq!(
+        text.lines().collect::<Vec<_>>(),
+        [
+            "tracking  Tracking lab",
+            "abs       ABS lab",
+            "vss       Discrete VSS lab",
+            "vehicle   Vehicle test bed"
+        ]
+    );
+    let json: serde_json::Value =
+        serde_json::from_slice(&smclab(&["labs", "--json"]).stdout).unwrap();
+    assert_eq!(
+        json[1],
+        serde_json::json!({"lab": "abs", "title": "ABS lab", "carried": true})
+    );
+    assert_eq!(json.as_array().unwrap().len(), 4);
+}
+
+#[test]
 fn lessons_list_and_a_goal_is_checked_with_set_or_the_solution() {
     let out = smclab(&["lessons", "--lab", "vss"]);
     assert!(out.status.success());

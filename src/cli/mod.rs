@@ -81,6 +81,13 @@ enum Command {
         #[arg(long = "set", value_name = "PATH=VALUE")]
         set: Vec<String>,
     },
+    /// List the labs of the registry, in the order of the page's tabs: name, title and
+    /// whether this build carries it (JSON `[{lab, title, carried}]` with --json).
+    Labs {
+        /// Print `[{lab, title, carried}]` as JSON, as the wasm module's `labs()`.
+        #[arg(long)]
+        json: bool,
+    },
     /// Print the form schema of one lab or of all: every field's path, label, unit, bounds,
     /// options and the settings that use it, as JSON.
     Schema {
@@ -220,6 +227,20 @@ fn run(command: Command) -> Result<u8, Failure> {
             } else {
                 list.iter()
                     .try_for_each(|p| out(&format!("{:<26} {}", p.name, p.description)))
+            }
+        }
+        Command::Labs { json } => {
+            if json {
+                out(&json_text(&schema::REGISTERED))
+            } else {
+                schema::REGISTERED.iter().try_for_each(|l| {
+                    let carried = if l.carried {
+                        ""
+                    } else {
+                        "  (not in this build)"
+                    };
+                    out(&format!("{:<9} {}{carried}", l.lab, l.title))
+                })
             }
         }
         Command::Schema { lab } => match lab {
