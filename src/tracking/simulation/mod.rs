@@ -4,7 +4,7 @@
 use super::config::{TrackingConfig, TrackingModel};
 use super::controller::{ControlOutput, Controller};
 use super::dynamics::{Dynamics, Held, Rk4Step, THETA};
-use super::summary::{theorem_bound, Metrics, Sample};
+use super::summary::{Metrics, Sample};
 use crate::basis::NoRuleFires;
 use crate::error::ConfigError;
 use crate::integrator::{SparseTailRk4, Touched};
@@ -21,9 +21,11 @@ mod reading;
 mod retune;
 mod stability;
 mod stepper;
+mod trace_rows;
 pub use fit_quality::defer_fits;
 pub use learning::LearnedCurve;
 pub use stability::{StepPastLimit, RK4_REAL_LIMIT};
+use trace_rows::trace_columns;
 
 /// The fixed steps of `dt` that reach `t_end` (at least one).
 fn steps_for(t_end: f64, dt: f64) -> u64 {
@@ -128,28 +130,6 @@ fn initial_state(x0: [f64; 2], params: [usize; 2], theta0: [f64; 2]) -> Vec<f64>
     y[THETA..THETA + params[0]].fill(theta0[0]);
     y[THETA + params[0]..].fill(theta0[1]);
     y
-}
-
-/// The trace's columns: the signals, then what the run has (the distance to the best fit,
-/// the estimator's, a growing network's unit count), then the parameters.
-fn trace_columns(best_fit: bool, estimated: bool, grows: bool, params: [usize; 2]) -> Vec<String> {
-    let mut names: Vec<String> = [
-        "t", "x", "x_dot", "x_d", "e", "sigma", "u", "k_s", "eta", "bound",
-    ]
-    .map(String::from)
-    .to_vec();
-    if best_fit {
-        names.push("param_error".to_string());
-    }
-    if estimated {
-        names.extend(["sigma_true", "y", "x_hat", "x_dot_hat"].map(String::from));
-    }
-    if grows {
-        names.push("units".to_string());
-    }
-    names.extend((1..=params[0]).map(|i| format!("theta_f{i}")));
-    names.extend((1..=params[1]).map(|i| format!("theta_g{i}")));
-    names
 }
 
 impl TrackingSim {
@@ -364,41 +344,6 @@ impl TrackingSim {
             &mut self.scratch,
             held,
         )
-    }
-
-    fn bound(&self, t: f64) -> f64 {
-        theorem_bound(t - self.bound_from, self.mu, self.sigma0, self.eps_total)
-    }
-
-    /// Keeps the parameters of state `y` (None: the current state) for the next row.
-    fn keep_row_theta(&mut self, y: Option<&[f64]>) {
-        self.row_theta.clear();
-        self.row_theta
-            .extend_from_slice(&y.unwrap_or(&self.y)[THETA..]);
-    }
-
-    /// The trace row of sample `s`, with the parameters [`Self::keep_row_theta`] kept.
-    fn record(&mut self, s: &Sample) {
-        let bound = self.bound(s.t);
-        self.metrics.on_record(s, bound);
-        let head = [
-            s.t, s.x, s.x_dot, s.x_d, s.e, s.sigma, s.u, s.k_s, s.eta, bound,
-        ];
-        let units = self.run.grows.then(|| self.units() as f64);
-        let param_error = self.param_error_of(&self.row_theta);
-        let estimate = self
-            .estimation
-            .as_ref()
-            .map(|(_, est)| [s.sigma_true, self.reading, est.z0, est.z1])
-            .into_iter()
-            .flatten();
-        self.trace.push_row(
-            head.into_iter()
-                .chain(param_error)
-                .chain(estimate)
-                .chain(units)
-                .chain(self.row_theta.iter().copied()),
-        );
     }
 
     // The failure paths are cold and kept out of the step's body, which stays small.
