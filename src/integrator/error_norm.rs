@@ -89,7 +89,7 @@ mod tests {
                 2 if case % 5 == 0 => f64::NAN,
                 _ => r(case * 1000 + k) * 10f64.powi((k % 7) as i32 - 3),
             };
-            let y: Vec<f64> = (0..n as u64).map(|i| pick(i)).collect();
+            let y: Vec<f64> = (0..n as u64).map(&pick).collect();
             let y_new: Vec<f64> = (0..n as u64).map(|i| pick(100 + i)).collect();
             // Most errors exactly zero, as most parameters of a step are.
             let err: Vec<f64> = (0..n as u64)
