@@ -65,6 +65,13 @@ test('each lab\'s module is smaller than the module of every lab', () => {
   }
 });
 
+test('the offline file carries the module of every lab once, and no one-lab module', () => {
+  const html = readFileSync('dist-offline/index.html', 'utf8');
+  const inlined = [...html.matchAll(/data:application\/wasm;base64,([A-Za-z0-9+/=]+)/g)];
+  assert.equal(inlined.length, 1);
+  assert.equal(Buffer.from(inlined[0][1], 'base64').length, readFileSync(pkg('smclab_bg.wasm')).length);
+});
+
 let browser;
 before(async () => { browser = await start(); });
 after(async () => { await browser?.close(); });
