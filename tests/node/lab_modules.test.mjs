@@ -76,17 +76,22 @@ let browser;
 before(async () => { browser = await start(); });
 after(async () => { await browser?.close(); });
 
-/** The .wasm files `url` fetches, by name without Vite's hash. */
-async function modulesFetched(url) {
-  const page = await browser.browser.newPage();
+/** Records the .wasm files `page` fetches, by name without Vite's hash, into the list returned. */
+function recordModules(page) {
   const fetched = [];
   page.on('request', (r) => { const m = /\/([a-z_]+)-[\w-]+\.wasm$/.exec(r.url()); if (m) fetched.push(m[1]); });
+  return fetched;
+}
+
+/** The .wasm files `url` fetches, and its tabs. */
+async function modulesFetched(url) {
+  const page = await browser.browser.newPage();
+  const fetched = recordModules(page);
   await page.goto(url);
   await page.waitForSelector('#summary td.value');
   const tabs = await page.evaluate(() => [...document.querySelectorAll('nav.tabs a')].map((a) => [a.dataset.lab, a.getAttribute('href'), a.textContent, a.getAttribute('aria-current')]));
-  const shown = await page.evaluate(() => window.smclab.controller.state.lab ?? document.querySelector('nav.tabs a.active')?.dataset.lab);
   await page.close();
-  return { fetched, tabs, shown };
+  return { fetched, tabs };
 }
 
 test('the page of each lab fetches that lab\'s module alone and still shows every tab', async () => {
@@ -107,8 +112,7 @@ test('a link to another lab\'s lesson opens that lab\'s page on its module', asy
   const page = await browser.browser.newPage();
   const errors = [];
   page.on('pageerror', (e) => errors.push(String(e)));
-  const fetched = [];
-  page.on('request', (r) => { const m = /\/([a-z_]+)-[\w-]+\.wasm$/.exec(r.url()); if (m) fetched.push(m[1]); });
+  const fetched = recordModules(page);
   await page.goto(`${browser.url}?lab=vss&lesson=abs-why-abs`);
   await page.waitForURL(/lab=abs/);
   await page.waitForSelector('#summary td.value');

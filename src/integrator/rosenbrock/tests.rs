@@ -66,6 +66,33 @@ fn diagonal(w: Vec<f64>) -> impl FnMut(f64, &[f64], f64, &mut [f64]) {
     }
 }
 
+/// A stepper for one component with tolerances `rtol`, `atol`, first step `h0`, largest `h_max`.
+fn scalar(rtol: f64, atol: f64, h0: f64, h_max: f64) -> Ros34pw2 {
+    Ros34pw2::new(1, Tolerances { rtol, atol }, h0, h_max)
+}
+
+/// One accepted step of the scalar `y' = f(t, y)` towards `t_stop`, with `W = [w]`.
+fn step_scalar(
+    ros: &mut Ros34pw2,
+    t: &mut f64,
+    y: &mut [f64],
+    t_stop: f64,
+    f: impl Fn(f64, f64) -> f64,
+    w: f64,
+) {
+    ros.step(
+        t,
+        y,
+        t_stop,
+        |t, y, dy: &mut [f64]| -> Result<(), ()> {
+            dy[0] = f(t, y[0]);
+            Ok(())
+        },
+        diagonal(vec![w]),
+    )
+    .unwrap();
+}
+
 #[test]
 fn the_coefficients_meet_the_order_conditions() {
     let g = |i: usize, j: usize| if i == j { GAMMA } else { GAMMA_IJ[i][j] };
@@ -109,28 +136,11 @@ fn a_very_stiff_problem_takes_a_few_steps_and_meets_its_tolerance() {
     // Prothero-Robinson: y' = lambda (y - sin t) + cos t, y(0) = 0, exact y = sin t, with
     // lambda = -1e6: an explicit method needs about 1e6 steps a second of it.
     let lambda = -1e6;
-    let mut ros = Ros34pw2::new(
-        1,
-        Tolerances {
-            rtol: 1e-6,
-            atol: 1e-9,
-        },
-        1e-3,
-        1.0,
-    );
+    let mut ros = scalar(1e-6, 1e-9, 1e-3, 1.0);
     let (mut t, mut y) = (0.0, vec![0.0]);
     while t < 10.0 {
-        ros.step(
-            &mut t,
-            &mut y,
-            10.0,
-            |t, y, dy: &mut [f64]| -> Result<(), ()> {
-                dy[0] = lambda * (y[0] - t.sin()) + t.cos();
-                Ok(())
-            },
-            diagonal(vec![lambda]),
-        )
-        .unwrap();
+        let f = |t: f64, y: f64| lambda * (y - t.sin()) + t.cos();
+        step_scalar(&mut ros, &mut t, &mut y, 10.0, f, lambda);
     }
     assert!((y[0] - 10f64.sin()).abs() < 1e-5, "{}", y[0]);
     assert!(ros.stats().steps < 2_000, "{:?}", ros.stats());
@@ -147,28 +157,11 @@ fn a_wrong_matrix_keeps_the_accuracy_on_a_mild_problem() {
         c * (-t).exp() + ((3.0 * t).sin() - 3.0 * (3.0 * t).cos()) / 10.0
     };
     for w in [0.0, -1.0, -2.0] {
-        let mut ros = Ros34pw2::new(
-            1,
-            Tolerances {
-                rtol: 1e-8,
-                atol: 1e-10,
-            },
-            1e-3,
-            1.0,
-        );
+        let mut ros = scalar(1e-8, 1e-10, 1e-3, 1.0);
         let (mut t, mut y) = (0.0, vec![1.0]);
         while t < 5.0 {
-            ros.step(
-                &mut t,
-                &mut y,
-                5.0,
-                |t, y, dy: &mut [f64]| -> Result<(), ()> {
-                    dy[0] = -y[0] + (3.0 * t).sin();
-                    Ok(())
-                },
-                diagonal(vec![w]),
-            )
-            .unwrap();
+            let f = |t: f64, y: f64| -y + (3.0 * t).sin();
+            step_scalar(&mut ros, &mut t, &mut y, 5.0, f, w);
         }
         assert!((y[0] - exact(5.0)).abs() < 1e-6, "W = {w}: {}", y[0]);
         // The dense output inside the last step is within the tolerance too.
@@ -184,15 +177,7 @@ fn a_restart_tries_the_step_that_followed_the_last_restart_not_the_smooth_stretc
     // A stiff mode relaxing to a level that jumps every 10 ms, as the sliding variable of
     // example2 at its disturbance's jumps: y' = lambda (y - d_k), d_k = +-1, lambda = -4000.
     let lambda = -4000.0;
-    let mut ros = Ros34pw2::new(
-        1,
-        Tolerances {
-            rtol: 1e-4,
-            atol: 1e-6,
-        },
-        1e-5,
-        1e-2,
-    );
+    let mut ros = scalar(1e-4, 1e-6, 1e-5, 1e-2);
     let (mut t, mut y) = (0.0, vec![0.0]);
     let jumps = 100;
     let mut proposed_after_first = None;
@@ -212,17 +197,14 @@ fn a_restart_tries_the_step_that_followed_the_last_restart_not_the_smooth_stretc
         let mut first = true;
         while t < end {
             let rejected = ros.stats().rejected;
-            ros.step(
+            step_scalar(
+                &mut ros,
                 &mut t,
                 &mut y,
                 end,
-                |_, y, dy: &mut [f64]| -> Result<(), ()> {
-                    dy[0] = lambda * (y[0] - d);
-                    Ok(())
-                },
-                diagonal(vec![lambda]),
-            )
-            .unwrap();
+                |_, y| lambda * (y - d),
+                lambda,
+            );
             if first && k > 0 {
                 at_jumps += ros.stats().rejected - rejected;
                 if t < end {
