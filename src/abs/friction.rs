@@ -96,6 +96,42 @@ pub struct FrictionTable {
     slip: Vec<f64>,
     mu: Vec<f64>,
     peak: (f64, f64),
+    /// Where to start looking for a slip's interval ([`Self::interval`]).
+    buckets: Buckets,
+}
+
+/// The most buckets a table's lookup keeps (a table with points closer than its range over
+/// this scans a few intervals after its bucket's first).
+const MAX_BUCKETS: usize = 4096;
+
+/// Equal buckets over the slip range, each with the interval its lower end falls in, so that
+/// a lookup scans from there instead of searching the whole table: about as many buckets as
+/// the range holds of the table's smallest spacing, so most buckets meet at most one point.
+#[derive(Clone, Debug, PartialEq)]
+struct Buckets {
+    /// Buckets per unit of slip.
+    scale: f64,
+    /// Per bucket, the `i` of `s[i] <= lower end < s[i + 1]`.
+    start: Vec<u32>,
+}
+
+impl Buckets {
+    fn new(slip: &[f64]) -> Self {
+        let (first, last) = (slip[0], slip[slip.len() - 1]);
+        let gap = slip
+            .windows(2)
+            .map(|w| w[1] - w[0])
+            .fold(f64::INFINITY, f64::min);
+        let count = ((last - first) / gap).ceil().clamp(1.0, MAX_BUCKETS as f64) as usize;
+        let scale = count as f64 / (last - first);
+        let start = (0..count)
+            .map(|b| {
+                let lower = first + b as f64 / scale;
+                (slip.partition_point(|&x| x <= lower).max(1) - 1).min(slip.len() - 2) as u32
+            })
+            .collect();
+        Self { scale, start }
+    }
 }
 
 impl FrictionTable {
@@ -142,7 +178,13 @@ impl FrictionTable {
                 peak = (s, m);
             }
         }
-        Ok(Self { slip, mu, peak })
+        let buckets = Buckets::new(&slip);
+        Ok(Self {
+            slip,
+            mu,
+            peak,
+            buckets,
+        })
     }
 
     /// The table of built-in surface `index` (into [`SURFACES`]), from the data file.
@@ -170,10 +212,36 @@ impl FrictionTable {
         if slip >= s[last] {
             return m[last];
         }
-        // Binary search for the interval s[i] <= slip < s[i + 1].
-        let i = s.partition_point(|&x| x <= slip) - 1;
+        let i = self.interval(slip);
         let f = (slip - s[i]) / (s[i + 1] - s[i]);
         m[i] + f * (m[i + 1] - m[i])
+    }
+
+    /// The `i` of `s[i] <= slip < s[i + 1]` for a slip strictly inside the table: from the
+    /// first interval of the slip's bucket, scanned forward (and back, should the bucket's
+    /// rounding land one past), so it is the one interval the binary search finds
+    /// ([`Self::interval_searched`]).
+    #[inline]
+    fn interval(&self, slip: f64) -> usize {
+        let s = &self.slip;
+        let b = &self.buckets;
+        // In range since s[0] < slip < s[last]; the cast saturates and the `min` holds it.
+        let bucket = (((slip - s[0]) * b.scale) as usize).min(b.start.len() - 1);
+        let mut i = b.start[bucket] as usize;
+        while s[i + 1] <= slip {
+            i += 1;
+        }
+        while s[i] > slip {
+            i -= 1;
+        }
+        i
+    }
+
+    /// [`Self::interval`] as the textbook writes it: a binary search of the whole table (the
+    /// randomized test holds the two equal).
+    #[cfg(test)]
+    fn interval_searched(&self, slip: f64) -> usize {
+        self.slip.partition_point(|&x| x <= slip) - 1
     }
 
     /// The optimum slip `lambda*` and the peak `mu` (the first highest point).
@@ -248,6 +316,52 @@ mod tests {
         assert_eq!(t.mu(2.0), 0.6);
         assert_eq!(t.mu(f64::NAN), 0.0);
         assert_eq!(t.peak(), (0.2, 1.0));
+    }
+
+    #[test]
+    fn the_bucket_lookup_finds_the_binary_searchs_interval() {
+        use proptest::prelude::*;
+        use proptest::test_runner::{Config, TestRunner};
+        // Tables of 2 to 120 points, spaced from 1e-9 to 0.3 (so some tables have more
+        // points than buckets), and slips anywhere inside, on the points themselves too.
+        let tables = prop::collection::vec((1e-9f64..0.3, 0.0f64..2.0), 2..120);
+        let mut runner = TestRunner::new(Config::with_cases(300));
+        runner
+            .run(
+                &(tables, prop::collection::vec(0.0f64..1.0, 50)),
+                |(gaps, at)| {
+                    let mut x = 0.0;
+                    let mut points = Vec::new();
+                    for &(gap, mu) in &gaps {
+                        if x > 1.0 {
+                            break;
+                        }
+                        points.push([x, mu]);
+                        x += gap;
+                    }
+                    prop_assume!(points.len() >= 2);
+                    let t = FrictionTable::new(&points, "t").unwrap();
+                    let (first, last) = (points[0][0], points[points.len() - 1][0]);
+                    let inside = at
+                        .iter()
+                        .map(|&a| first + a * (last - first))
+                        .chain(points.iter().map(|p| p[0]))
+                        .filter(|&s| s > first && s < last);
+                    for s in inside {
+                        prop_assert_eq!(t.interval(s), t.interval_searched(s), "slip {}", s);
+                    }
+                    Ok(())
+                },
+            )
+            .unwrap();
+        // Every built-in table, on a fine grid and at its points.
+        for i in 0..SURFACES.len() {
+            let t = FrictionTable::builtin(i);
+            let grid = (1..100_000).map(|k| k as f64 * 1e-5);
+            for s in grid.chain(builtin_grid()).filter(|&s| s > 0.0 && s < 1.0) {
+                assert_eq!(t.interval(s), t.interval_searched(s), "slip {s}");
+            }
+        }
     }
 
     #[test]

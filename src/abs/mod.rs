@@ -3,6 +3,7 @@
 //! surface identification.
 
 pub mod anticipating_start;
+pub mod balance;
 pub mod brake;
 pub mod catalogue;
 pub mod config;

@@ -97,7 +97,7 @@ impl Vehicle {
         }
     }
 
-    fn cos_sin_grade(&self) -> (f64, f64) {
+    pub(super) fn cos_sin_grade(&self) -> (f64, f64) {
         if self.grade == 0.0 {
             return (1.0, 0.0);
         }
@@ -159,6 +159,7 @@ impl Vehicle {
     /// loads depend on the ground force `G = sum mu_i N_i + rolling`, and `N_i` is linear in
     /// `G` ([`Self::normal_loads_under`]), so `G = (mu_f A_f + mu_r A_r + rolling) / (1 - (h /
     /// L)(mu_f - mu_r))` with `A` the static loads.
+    #[inline]
     pub fn forces(&self, mu: [f64; 2], v: f64) -> Forces {
         let m = self.translational_mass();
         let external = self.external(v);

@@ -63,8 +63,13 @@ impl Rk4 {
         }
         f(3, t + dt, &self.tmp, &mut self.k4);
         let sixth = dt / 6.0;
-        for (i, yi) in y.iter_mut().enumerate() {
-            *yi += sixth * (self.k1[i] + 2.0 * (self.k2[i] + self.k3[i]) + self.k4[i]);
+        let stages = self
+            .k1
+            .iter()
+            .zip(&self.k2)
+            .zip(self.k3.iter().zip(&self.k4));
+        for (yi, ((&k1, &k2), (&k3, &k4))) in y.iter_mut().zip(stages) {
+            *yi += sixth * (k1 + 2.0 * (k2 + k3) + k4);
         }
     }
 }

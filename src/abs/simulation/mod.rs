@@ -126,6 +126,7 @@ impl AbsSim {
             relaxation: m.relaxation_length,
             omega_max: m.omega_max,
             wheels,
+            balance: crate::abs::balance::Balance::new(&vehicle),
             vehicle,
             road: m.road,
             brake: m.brake,
@@ -333,7 +334,8 @@ impl AbsSim {
     /// The trace row at time `t` of state `y`, with the last evaluation (which must be `y`'s)
     /// and the sensors as they read at `t`.
     fn row(&self, t: f64, y: &[f64]) -> Vec<f64> {
-        let mut row = vec![
+        let mut row = Vec::with_capacity(6 + 7 * self.model.wheels);
+        row.extend([
             t,
             y[0],
             y[1],
@@ -342,7 +344,7 @@ impl AbsSim {
             self.sensors
                 .as_ref()
                 .map_or(f64::NAN, Sensors::speed_estimate),
-        ];
+        ]);
         for w in 0..self.model.wheels {
             let base = GLOBAL + PER_WHEEL * w;
             row.extend([

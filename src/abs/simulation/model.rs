@@ -2,6 +2,7 @@
 //! brake hydraulics and the tire's slip dynamics, under the delayed commands.
 
 use super::slip;
+use crate::abs::balance::Balance;
 use crate::abs::brake::{self, BrakeParams, Command};
 use crate::abs::road::Road;
 use crate::abs::vehicle::Vehicle;
@@ -14,6 +15,8 @@ pub(super) const PER_WHEEL: usize = 4;
 #[derive(Clone, Debug)]
 pub(super) struct Model {
     pub(super) vehicle: Vehicle,
+    /// The vehicle's balance with its constants worked out.
+    pub(super) balance: Balance,
     pub(super) road: Road,
     pub(super) brake: BrakeParams,
     /// Brake torque per bar of each unit (wheels per unit included), N m/bar.
@@ -67,6 +70,29 @@ impl Model {
         upper: f64,
         modes: Option<&[WheelMode]>,
     ) -> Eval {
+        // The wheel count as a constant, so that the loops over the units unroll.
+        if self.wheels == 1 {
+            self.eval_units::<1>(y, dy, applied, upper, modes)
+        } else {
+            self.eval_units::<2>(y, dy, applied, upper, modes)
+        }
+    }
+
+    /// [`Self::eval_modes`] for `W` wheel units (`W == self.wheels`).
+    #[inline(always)]
+    fn eval_units<const W: usize>(
+        &self,
+        y: &[f64],
+        dy: &mut [f64],
+        applied: &[Command],
+        upper: f64,
+        modes: Option<&[WheelMode]>,
+    ) -> Eval {
+        let (y, dy) = (
+            &y[..GLOBAL + PER_WHEEL * W],
+            &mut dy[..GLOBAL + PER_WHEEL * W],
+        );
+        let applied = &applied[..W];
         let (x, v) = (y[0], y[1].max(0.0));
         let segment = self.road.index_at(x);
         let table = &self.road.segments()[segment].table;
@@ -75,7 +101,7 @@ impl Model {
             segment,
             ..Eval::default()
         };
-        for w in 0..self.wheels {
+        for w in 0..W {
             let s = &y[GLOBAL + PER_WHEEL * w..];
             e.slip[w] = slip(v, s[0], r);
             let used = if self.relaxation > 0.0 {
@@ -85,11 +111,11 @@ impl Model {
             };
             e.mu[w] = table.mu(used);
         }
-        let forces = self.vehicle.forces(e.mu, v);
+        let forces = self.balance.forces(e.mu, v);
         e.decel = forces.decel;
         dy[0] = v;
         dy[1] = -forces.decel;
-        for w in 0..self.wheels {
+        for w in 0..W {
             let base = GLOBAL + PER_WHEEL * w;
             let (omega, p, q, lt) = (y[base], y[base + 1], y[base + 2], y[base + 3]);
             // J omega' = F R - T_b; a locked wheel stays locked, and no wheel exceeds omega_max.
