@@ -72,6 +72,54 @@ impl Rk4 {
             *yi += sixth * (k1 + 2.0 * (k2 + k3) + k4);
         }
     }
+
+    /// [`Self::step`] on a state of `N` components, a number known when compiling, so that
+    /// the loops over the components unroll: the same sums in the same order, so the same
+    /// bits (a randomized test holds the two to it). Buffers of another length than `N` take
+    /// [`Self::step`].
+    #[inline]
+    pub fn step_fixed<const N: usize, F>(&mut self, t: f64, dt: f64, y: &mut [f64; N], mut f: F)
+    where
+        F: FnMut(usize, f64, &[f64], &mut [f64]),
+    {
+        let Self {
+            k1,
+            k2,
+            k3,
+            k4,
+            tmp,
+        } = self;
+        fn fixed<const N: usize>(v: &mut [f64]) -> Option<&mut [f64; N]> {
+            v.try_into().ok()
+        }
+        let (Some(k1), Some(k2), Some(k3), Some(k4), Some(tmp)) = (
+            fixed::<N>(k1),
+            fixed::<N>(k2),
+            fixed::<N>(k3),
+            fixed::<N>(k4),
+            fixed::<N>(tmp),
+        ) else {
+            return self.step(t, dt, y, f);
+        };
+        let half = 0.5 * dt;
+        f(0, t, y, k1);
+        for i in 0..N {
+            tmp[i] = y[i] + half * k1[i];
+        }
+        f(1, t + half, tmp, k2);
+        for i in 0..N {
+            tmp[i] = y[i] + half * k2[i];
+        }
+        f(2, t + half, tmp, k3);
+        for i in 0..N {
+            tmp[i] = y[i] + dt * k3[i];
+        }
+        f(3, t + dt, tmp, k4);
+        let sixth = dt / 6.0;
+        for i in 0..N {
+            y[i] += sixth * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+        }
+    }
 }
 
 #[cfg(test)]
@@ -109,6 +157,40 @@ mod tests {
         let energy = y[0] * y[0] + y[1] * y[1];
         assert!((energy - 1.0).abs() < 1e-10);
         assert!((y[0] - 10.0f64.cos()).abs() < 1e-9);
+    }
+
+    #[test]
+    fn the_fixed_length_step_is_the_step_to_the_bit() {
+        use proptest::prelude::*;
+        use proptest::test_runner::{Config, TestRunner};
+        // A random nonlinear right-hand side on 6 components, 20 steps.
+        let case = (
+            prop::collection::vec(-50.0f64..50.0, 36),
+            prop::collection::vec(-10.0f64..10.0, 6),
+            1e-6f64..0.1,
+        );
+        let mut runner = TestRunner::new(Config::with_cases(200));
+        runner
+            .run(&case, |(a, y0, dt)| {
+                let f = |_: usize, t: f64, y: &[f64], dy: &mut [f64]| {
+                    for i in 0..6 {
+                        let row: f64 = (0..6).map(|j| a[6 * i + j] * y[j]).sum();
+                        dy[i] = row.sin() * (1.0 + t) - 0.1 * y[i] * y[i].abs();
+                    }
+                };
+                let (mut plain, mut fixed) = (Rk4::new(6), Rk4::new(6));
+                let (mut y, mut z) = ([0.0; 6], [0.0; 6]);
+                y.copy_from_slice(&y0);
+                z.copy_from_slice(&y0);
+                for k in 0..20 {
+                    let t = k as f64 * dt;
+                    plain.step(t, dt, &mut y, f);
+                    fixed.step_fixed(t, dt, &mut z, f);
+                }
+                prop_assert_eq!(y.map(f64::to_bits), z.map(f64::to_bits));
+                Ok(())
+            })
+            .unwrap();
     }
 
     #[test]

@@ -400,13 +400,23 @@ impl AbsSim {
         let model = &self.model;
         let applied = &self.applied;
         let mut first = Eval::default();
-        self.rk
-            .step(self.time(), dt, &mut self.y, |stage, _, y, dy| {
-                let e = model.eval(y, dy, applied, upper);
-                if stage == 0 {
-                    first = e;
-                }
-            });
+        let f = |stage, _, y: &[f64], dy: &mut [f64]| {
+            let e = model.eval(y, dy, applied, upper);
+            if stage == 0 {
+                first = e;
+            }
+        };
+        let t = self.time();
+        // The state of one or two wheel units, of a length known when compiling (the loops
+        // unroll).
+        let y = self.y.as_mut_slice();
+        if let Ok(y) = <&mut [f64; GLOBAL + PER_WHEEL]>::try_from(&mut *y) {
+            self.rk.step_fixed(t, dt, y, f);
+        } else if let Ok(y) = <&mut [f64; GLOBAL + 2 * PER_WHEEL]>::try_from(&mut *y) {
+            self.rk.step_fixed(t, dt, y, f);
+        } else {
+            self.rk.step(t, dt, y, f);
+        }
         self.last = first;
         if recording {
             let row = self.row(t0, &self.row_state);
