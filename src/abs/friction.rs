@@ -201,7 +201,7 @@ impl FrictionTable {
     }
 
     /// `mu` at `slip` (clamped into the table's range).
-    #[inline]
+    #[inline(always)]
     pub fn mu(&self, slip: f64) -> f64 {
         let (s, m) = (&self.slip, &self.mu);
         let last = s.len() - 1;
@@ -221,7 +221,7 @@ impl FrictionTable {
     /// first interval of the slip's bucket, scanned forward (and back, should the bucket's
     /// rounding land one past), so it is the one interval the binary search finds
     /// ([`Self::interval_searched`]).
-    #[inline]
+    #[inline(always)]
     fn interval(&self, slip: f64) -> usize {
         let s = &self.slip;
         let b = &self.buckets;
