@@ -400,22 +400,36 @@ impl AbsSim {
         let model = &self.model;
         let applied = &self.applied;
         let mut first = Eval::default();
-        let f = |stage, _, y: &[f64], dy: &mut [f64]| {
-            let e = model.eval(y, dy, applied, upper);
-            if stage == 0 {
-                first = e;
+        // The stages of `W` wheel units: the model inlined, its loops over the units unrolled.
+        fn stages<'a, const W: usize>(
+            model: &'a Model,
+            applied: &'a [Command],
+            upper: f64,
+            first: &'a mut Eval,
+        ) -> impl FnMut(usize, f64, &[f64], &mut [f64]) + 'a {
+            move |stage, _, y, dy| {
+                let e = model.eval_units::<W>(y, dy, applied, upper, None);
+                if stage == 0 {
+                    *first = e;
+                }
             }
-        };
+        }
         let t = self.time();
-        // The state of one or two wheel units, of a length known when compiling (the loops
-        // unroll).
+        // The state of one or two wheel units, of a length known when compiling.
         let y = self.y.as_mut_slice();
         if let Ok(y) = <&mut [f64; GLOBAL + PER_WHEEL]>::try_from(&mut *y) {
+            let f = stages::<1>(model, applied, upper, &mut first);
             self.rk.step_fixed(t, dt, y, f);
         } else if let Ok(y) = <&mut [f64; GLOBAL + 2 * PER_WHEEL]>::try_from(&mut *y) {
+            let f = stages::<2>(model, applied, upper, &mut first);
             self.rk.step_fixed(t, dt, y, f);
         } else {
-            self.rk.step(t, dt, y, f);
+            self.rk.step(t, dt, y, |stage, _, y, dy| {
+                let e = model.eval(y, dy, applied, upper);
+                if stage == 0 {
+                    first = e;
+                }
+            });
         }
         self.last = first;
         if recording {

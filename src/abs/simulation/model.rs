@@ -51,7 +51,6 @@ pub(super) struct WheelMode {
 impl Model {
     #[allow(clippy::needless_range_loop)] // wheel index into state, commands and results
     /// Writes `y'` under the delayed commands `applied`, pressures capped at `upper`.
-    #[inline(always)]
     pub(super) fn eval(&self, y: &[f64], dy: &mut [f64], applied: &[Command], upper: f64) -> Eval {
         self.eval_modes(y, dy, applied, upper, None)
     }
@@ -63,7 +62,6 @@ impl Model {
     /// may only leave it. So no right-hand side jumps inside a step. Without modes, a wheel at
     /// `omega <= 0` decelerating and a pressure at a limit pushing past it are held, as the
     /// fixed step clamps them.
-    #[inline(always)]
     pub(super) fn eval_modes(
         &self,
         y: &[f64],
@@ -82,7 +80,7 @@ impl Model {
 
     /// [`Self::eval_modes`] for `W` wheel units (`W == self.wheels`).
     #[inline(always)]
-    fn eval_units<const W: usize>(
+    pub(super) fn eval_units<const W: usize>(
         &self,
         y: &[f64],
         dy: &mut [f64],
