@@ -73,6 +73,9 @@ pub struct CurveFit {
     /// The slip range the optimum is sought in.
     range: [f64; 2],
     samples: usize,
+    /// The best fit after the last sample ([`Self::best_of_bank`], kept: a controller sample
+    /// reads it more than once).
+    best: Option<FittedCurve>,
 }
 
 impl CurveFit {
@@ -91,6 +94,7 @@ impl CurveFit {
             bank,
             range,
             samples: 0,
+            best: None,
         }
     }
 
@@ -104,6 +108,7 @@ impl CurveFit {
             r.update(slip, mu, beta);
         }
         self.samples += 1;
+        self.best = self.best_of_bank();
     }
 
     /// Samples taken.
@@ -113,6 +118,11 @@ impl CurveFit {
 
     /// The best fit so far (None before any sample).
     pub fn best(&self) -> Option<FittedCurve> {
+        self.best
+    }
+
+    /// The estimator with the smallest misfit, its curve and the curve's optimum.
+    fn best_of_bank(&self) -> Option<FittedCurve> {
         if self.samples == 0 {
             return None;
         }
