@@ -37,6 +37,7 @@ pub fn slip(v: f64, omega: f64, radius: f64) -> f64 {
 mod adaptive;
 mod model;
 mod reading;
+mod trace_rows;
 use model::{Eval, Model, GLOBAL, PER_WHEEL};
 
 /// What the run reads besides the model's right-hand side (from [`AbsModel`]).
@@ -148,23 +149,6 @@ impl AbsSim {
         for w in 0..wheels {
             y[GLOBAL + PER_WHEEL * w] = (v0 / model.vehicle.wheel_radius).min(model.omega_max);
         }
-        let mut names: Vec<String> = ["t", "x", "v", "decel", "segment", "v_est"]
-            .iter()
-            .map(|s| s.to_string())
-            .collect();
-        for n in model.vehicle.wheel_names() {
-            for c in [
-                "omega_r",
-                "slip",
-                "target",
-                "pressure",
-                "mu",
-                "mu_hat",
-                "omega_r_sensed",
-            ] {
-                names.push(format!("{n}_{c}"));
-            }
-        }
         let idle = Command::Pressure(0.0);
         let mut sim = Self {
             run: RunSettings {
@@ -243,7 +227,7 @@ impl AbsSim {
             hold_steps: m.hold_steps as u64,
             v0,
             last: Eval::default(),
-            trace: Trace::new(names),
+            trace: Trace::new(trace_rows::names(&model.vehicle)),
             metrics: vec![WheelMetrics::default(); wheels],
             finished: false,
             stopped: false,
@@ -321,47 +305,6 @@ impl AbsSim {
             .unwrap_or_else(|| self.model.road.segments()[self.last.segment].table.peak().0)
     }
 
-    fn record(&mut self) {
-        self.record_at(self.time());
-    }
-
-    /// A trace row at time `t` from the current state and last evaluation.
-    fn record_at(&mut self, t: f64) {
-        let row = self.row(t, &self.y);
-        self.trace.push_row(row);
-    }
-
-    /// The trace row at time `t` of state `y`, with the last evaluation (which must be `y`'s)
-    /// and the sensors as they read at `t`.
-    fn row(&self, t: f64, y: &[f64]) -> Vec<f64> {
-        let mut row = Vec::with_capacity(6 + 7 * self.model.wheels);
-        row.extend([
-            t,
-            y[0],
-            y[1],
-            self.last.decel,
-            self.last.segment as f64,
-            self.sensors
-                .as_ref()
-                .map_or(f64::NAN, Sensors::speed_estimate),
-        ]);
-        for w in 0..self.model.wheels {
-            let base = GLOBAL + PER_WHEEL * w;
-            row.extend([
-                y[base] * self.model.vehicle.wheel_radius,
-                self.last.slip[w],
-                self.controllers[w].target_slip().unwrap_or(f64::NAN),
-                y[base + 1],
-                self.last.mu[w],
-                self.controllers[w].mu_estimate().unwrap_or(f64::NAN),
-                self.sensors.as_ref().map_or(f64::NAN, |s| {
-                    s.wheel_speed(w, t) * self.model.vehicle.wheel_radius
-                }),
-            ]);
-        }
-        row
-    }
-
     /// Entry `k` of each wheel unit's state (`0` omega, `1` pressure), zero past the last unit.
     fn wheel_states(&self, k: usize) -> [f64; 2] {
         let mut out = [0.0; 2];
@@ -400,36 +343,34 @@ impl AbsSim {
         let model = &self.model;
         let applied = &self.applied;
         let mut first = Eval::default();
-        // The stages of `W` wheel units: the model inlined, its loops over the units unrolled.
-        fn stages<'a, const W: usize>(
-            model: &'a Model,
-            applied: &'a [Command],
-            upper: f64,
+        // The stages: the model's evaluation `eval`, the first stage's kept for the row.
+        fn stages<'a>(
+            mut eval: impl FnMut(&[f64], &mut [f64]) -> Eval + 'a,
             first: &'a mut Eval,
         ) -> impl FnMut(usize, f64, &[f64], &mut [f64]) + 'a {
             move |stage, _, y, dy| {
-                let e = model.eval_units::<W>(y, dy, applied, upper, None);
+                let e = eval(y, dy);
                 if stage == 0 {
                     *first = e;
                 }
             }
         }
         let t = self.time();
-        // The state of one or two wheel units, of a length known when compiling.
+        // One or two wheel units: the state's length known when compiling, the model inlined
+        // for that unit count (its loops unrolled).
         let y = self.y.as_mut_slice();
+        let first_eval = &mut first;
         if let Ok(y) = <&mut [f64; GLOBAL + PER_WHEEL]>::try_from(&mut *y) {
-            let f = stages::<1>(model, applied, upper, &mut first);
-            self.rk.step_fixed(t, dt, y, f);
+            let eval =
+                |y: &[f64], dy: &mut [f64]| model.eval_units::<1>(y, dy, applied, upper, None);
+            self.rk.step_fixed(t, dt, y, stages(eval, first_eval));
         } else if let Ok(y) = <&mut [f64; GLOBAL + 2 * PER_WHEEL]>::try_from(&mut *y) {
-            let f = stages::<2>(model, applied, upper, &mut first);
-            self.rk.step_fixed(t, dt, y, f);
+            let eval =
+                |y: &[f64], dy: &mut [f64]| model.eval_units::<2>(y, dy, applied, upper, None);
+            self.rk.step_fixed(t, dt, y, stages(eval, first_eval));
         } else {
-            self.rk.step(t, dt, y, |stage, _, y, dy| {
-                let e = model.eval(y, dy, applied, upper);
-                if stage == 0 {
-                    first = e;
-                }
-            });
+            let eval = |y: &[f64], dy: &mut [f64]| model.eval(y, dy, applied, upper);
+            self.rk.step(t, dt, y, stages(eval, first_eval));
         }
         self.last = first;
         if recording {
