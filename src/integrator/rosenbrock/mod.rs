@@ -262,7 +262,6 @@ impl Ros34pw2 {
             self.stats.evaluations += 1;
             self.fresh = true;
         }
-        let n = y.len();
         loop {
             let room = t_stop - *t;
             let cut = 1.01 * self.h >= room;
@@ -294,16 +293,21 @@ impl Ros34pw2 {
                 }
                 solve(*t, y, inv_hg, us);
             }
-            // y_new = y + sum m_i u_i; the error sum (m_i - m^_i) u_i.
-            for i in 0..n {
-                let mut yn = y[i];
-                let mut e = 0.0;
-                for s in 0..4 {
-                    yn += self.co.m[s] * self.u[s][i];
-                    e += (self.co.m[s] - self.co.m_hat[s]) * self.u[s][i];
-                }
-                self.y_new[i] = yn;
-                self.err[i] = e;
+            // y_new = y + sum m_i u_i; the error sum (m_i - m^_i) u_i; each a sum over the
+            // stages in their order, one pass over the components.
+            let m = self.co.m;
+            let d: [f64; 4] = std::array::from_fn(|s| m[s] - self.co.m_hat[s]);
+            let [u0, u1, u2, u3] = &self.u;
+            let stages = u0.iter().zip(u1).zip(u2).zip(u3);
+            for (((yn, e), &y), (((&v0, &v1), &v2), &v3)) in self
+                .y_new
+                .iter_mut()
+                .zip(self.err.iter_mut())
+                .zip(y.iter())
+                .zip(stages)
+            {
+                *yn = y + m[0] * v0 + m[1] * v1 + m[2] * v2 + m[3] * v3;
+                *e = 0.0 + d[0] * v0 + d[1] * v1 + d[2] * v2 + d[3] * v3;
             }
             let err = norm.norm(&self.tol, y, &self.y_new, &self.err);
             if err <= 1.0 || h <= self.min_step {

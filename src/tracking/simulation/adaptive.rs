@@ -361,14 +361,15 @@ impl TrackingSim {
         let (row, du_dsigma) = self.sigma_row();
         a.norm.du_dsigma = du_dsigma;
         a.norm.s1 = self.surface_s1();
-        a.norm.star.clear();
-        if let Some(star) = &self.theta_star {
-            for (g, star) in star.iter().enumerate().take(self.dyn_.groups) {
-                let at = THETA + g * self.m[0];
-                a.norm
-                    .star
-                    .extend(star.iter().enumerate().map(|(i, &v)| (at + i, v)));
-            }
+        // theta* by groups, each block copied into the one kept from the last step.
+        let stars = self
+            .theta_star
+            .as_ref()
+            .map_or(&[][..], |s| &s[..self.dyn_.groups.min(2)]);
+        a.norm.star.resize_with(stars.len(), Default::default);
+        for (g, (block, star)) in a.norm.star.iter_mut().zip(stars).enumerate() {
+            block.0 = THETA + g * self.m[0];
+            block.1.clone_from(star);
         }
         let held = self.hold_steps.map(|_| &self.held);
         let n = self.y.len();

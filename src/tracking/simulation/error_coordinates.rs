@@ -40,9 +40,10 @@ pub(super) struct TrackingErrorNorm {
     peak_e: f64,
     peak_e_dot: f64,
     peak_u: f64,
-    /// `(index in the state, theta*_i)` of the parameters compared with the best fit; empty
-    /// when it is not known.
-    pub(super) star: Vec<(usize, f64)>,
+    /// The best fit `theta*` the parameters are compared with, by blocks of consecutive
+    /// parameters: the index in the state of a block's first, and the block's `theta*_i`;
+    /// empty when it is not known.
+    pub(super) star: Vec<(usize, Vec<f64>)>,
 }
 
 impl TrackingErrorNorm {
@@ -98,11 +99,15 @@ impl TrackingErrorNorm {
             return 0.0;
         }
         let (mut d0, mut d1, mut dot) = (0.0, 0.0, 0.0);
-        for &(i, s) in &self.star {
-            let (a, b) = (y[i] - s, y_new[i] - s);
-            d0 += a * a;
-            d1 += b * b;
-            dot += b * err[i];
+        for (at, star) in &self.star {
+            let range = *at..*at + star.len();
+            let (y, y_new, err) = (&y[range.clone()], &y_new[range.clone()], &err[range]);
+            for (((&s, &y), &y_new), &err) in star.iter().zip(y).zip(y_new).zip(err) {
+                let (a, b) = (y - s, y_new - s);
+                d0 += a * a;
+                d1 += b * b;
+                dot += b * err;
+            }
         }
         if d1 == 0.0 {
             return 0.0;
@@ -174,7 +179,7 @@ mod tests {
     fn the_distance_to_the_best_fit_is_measured_against_itself() {
         let mut n = TrackingErrorNorm::new(1.0);
         n.reach(1.0, 1.0, 1.0);
-        n.star = vec![(4, 100.0), (5, 100.0)];
+        n.star = vec![(4, vec![100.0, 100.0])];
         // theta = (103, 104): p = 5; an error of (3e-3, 4e-3) along theta - theta* moves p
         // by 5e-3, a tolerance of it, though only 4e-5 of the parameters themselves.
         let y = [0.0, 0.0, 0.0, 0.0, 103.0, 104.0];
