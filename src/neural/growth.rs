@@ -21,7 +21,7 @@ impl Growth {
     /// True when `net` should get a unit at `x` for error `e`: both criteria hold and it has
     /// room.
     pub fn wants(&self, net: &RbfNetwork, x: &[f64], e: f64) -> bool {
-        net.units() < net.capacity() && e.abs() > self.error && net.nearest(x) > self.distance
+        net.units() < net.capacity() && e.abs() > self.error && net.farther_than(x, self.distance)
     }
 
     /// The index of a unit added to `net` at `x` for error `e`, or None.

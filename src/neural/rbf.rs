@@ -117,6 +117,22 @@ impl RbfNetwork {
         d2.sqrt()
     }
 
+    /// Whether every centre is farther than `d` widths from `v`: `nearest(v) > d`, decided
+    /// unit by unit from the newest (where a growing network's state has just been), so it
+    /// stops at the first centre within `d`. The square root is taken of each distance, as
+    /// `nearest` takes it of the smallest: a root is monotone, so the two agree exactly.
+    pub fn farther_than(&self, v: &[f64], d: f64) -> bool {
+        match &self.layout {
+            Layout::Centres { centres, .. } => centres
+                .iter()
+                .rev()
+                .all(|c| self.scaled_sq(v, c).sqrt() > d),
+            Layout::Grid(_) => (0..self.units())
+                .rev()
+                .all(|i| self.scaled_sq(v, &self.centre(i)).sqrt() > d),
+        }
+    }
+
     fn scaled_sq(&self, v: &[f64], c: &[f64]) -> f64 {
         v.iter()
             .zip(c)
@@ -431,5 +447,39 @@ mod tests {
         // Far from every unit a normalised network fires nothing: an error, not a NaN.
         let mut reg = net.regressor();
         assert!(net.fire(&[1e6, 0.0], &mut reg).is_err());
+    }
+
+    /// The growth rule's early-stopping test against the distance it stands for, on random
+    /// networks of either layout, random points and thresholds, and thresholds equal to a
+    /// unit's own distance (where `>` decides).
+    #[test]
+    fn farther_than_is_the_nearest_distance_compared() {
+        use crate::rng::uniform_pm1;
+        let grid = RbfNetwork::new(
+            Layout::Grid(vec![vec![-1.5, 0.0, 1.5], vec![-20.0, -5.0, 5.0, 20.0]]),
+            &[1.0, 8.0],
+            true,
+        );
+        for seed in 0..200u64 {
+            let r = |i: u64| uniform_pm1(seed, 7, i);
+            let centres = (0..1 + seed % 9)
+                .map(|i| vec![3.0 * r(2 * i), 30.0 * r(2 * i + 1)])
+                .collect();
+            let free = RbfNetwork::new(
+                Layout::Centres {
+                    centres,
+                    capacity: 16,
+                },
+                &[0.5 + r(100).abs(), 4.0 + 4.0 * r(101)],
+                true,
+            );
+            for net in [&grid, &free] {
+                let v = [3.0 * r(200), 30.0 * r(201)];
+                let nearest = net.nearest(&v);
+                for d in [nearest, nearest * (1.0 + 1e-15), 2.0 * r(300).abs()] {
+                    assert_eq!(net.farther_than(&v, d), nearest > d, "{v:?} {d}");
+                }
+            }
+        }
     }
 }

@@ -327,7 +327,8 @@ impl DormandPrince {
     }
 
     /// The solution at `t` inside the last accepted step, by the continuous extension of
-    /// order 4, into `out`; false when `t` is outside it (or no step was taken).
+    /// order 4, into `out` (the state's first `out.len()` components); false when `t` is
+    /// outside it (or no step was taken).
     pub fn dense(&self, t: f64, out: &mut [f64]) -> bool {
         let Some((th, h)) = self.dense_at(t) else {
             return false;

@@ -344,7 +344,8 @@ impl Ros34pw2 {
     }
 
     /// The solution at `t` inside the last accepted step, by the cubic Hermite interpolant on
-    /// its ends' states and slopes (order 3, as the method), into `out`; false when `t` is
+    /// its ends' states and slopes (order 3, as the method), into `out` (the state's first
+    /// `out.len()` components: a shorter `out` interpolates only those); false when `t` is
     /// outside it.
     pub fn dense(&self, t: f64, out: &mut [f64]) -> bool {
         let Some((t0, h)) = self.last else {

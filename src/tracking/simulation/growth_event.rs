@@ -7,7 +7,7 @@
 //! then cut back to that instant, and grows there.
 
 use super::adaptive::{to_state, Adaptive};
-use super::TrackingSim;
+use super::{TrackingSim, THETA};
 
 /// The refinement of an instant found on the `dt` grid.
 const REFINE: u32 = 10;
@@ -39,18 +39,19 @@ impl TrackingSim {
         None
     }
 
-    /// Whether the growth rule holds on the continuous extension at `t`.
+    /// Whether the growth rule holds on the continuous extension at `t`. The rule reads the
+    /// state's head alone (`e`, `e'` and the reference model's `r_1`, `r_2`, for `x` and
+    /// `x'`), so only the head is interpolated: the parameters, most of a grown network's
+    /// state, are not.
     fn rule_holds(&mut self, a: &mut Adaptive, t: f64) -> bool {
-        let mut z = std::mem::take(&mut a.y_row);
-        let mut holds = false;
-        if a.dp.dense(t, &mut z) {
-            let e = z[0];
-            to_state(&self.dyn_, t, &mut z);
-            if let Some(approx) = self.controller.approximator_mut() {
-                holds = approx.wants_unit(&[z[0], z[1]], e);
-            }
+        let mut z = [0.0; THETA];
+        if !a.dp.dense(t, &mut z) {
+            return false;
         }
-        a.y_row = z;
-        holds
+        let e = z[0];
+        to_state(&self.dyn_, t, &mut z);
+        self.controller
+            .approximator_mut()
+            .is_some_and(|approx| approx.wants_unit(&[z[0], z[1]], e))
     }
 }
