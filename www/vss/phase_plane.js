@@ -126,12 +126,24 @@ export function makePhasePlane(host, onPick) {
  * switching line. */
 export function describePlane(caption, runs, surfaceRows, [i, j]) {
   const p = (v) => Number(v).toPrecision(3);
-  const finite = (r) => Array.from(r.xs, (x, k) => [x, r.ys[k]]).filter(([x, y]) => Number.isFinite(x) && Number.isFinite(y));
+  // The points with both coordinates finite: how many, the first and the last (counted in
+  // place: a continuous run has thousands of points, and the label is written every draw).
+  const finite = (r) => {
+    let count = 0;
+    let first = -1;
+    let last = -1;
+    for (let k = 0; k < r.xs.length; k++) {
+      if (!Number.isFinite(r.xs[k]) || !Number.isFinite(r.ys[k])) continue;
+      if (first < 0) first = k;
+      last = k;
+      count += 1;
+    }
+    return { count, first, last };
+  };
   const parts = runs.map((r) => {
-    const pts = finite(r);
-    if (!pts.length) return `${r.label}: no points`;
-    const [a, b] = [pts[0], pts[pts.length - 1]];
-    return `${r.label}${r.faded ? ' (kept)' : ''}: ${pts.length} points from (${p(a[0])}, ${p(a[1])}) to (${p(b[0])}, ${p(b[1])})`;
+    const { count, first, last } = finite(r);
+    if (!count) return `${r.label}: no points`;
+    return `${r.label}${r.faded ? ' (kept)' : ''}: ${count} points from (${p(r.xs[first])}, ${p(r.ys[first])}) to (${p(r.xs[last])}, ${p(r.ys[last])})`;
   });
   const lines = surfaceRows.filter((row) => Math.abs(row[i]) > 1e-12 || Math.abs(row[j]) > 1e-12)
     .map((row) => `${p(row[i])} x${i + 1} + ${p(row[j])} x${j + 1} = 0`);
