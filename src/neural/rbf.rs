@@ -117,19 +117,18 @@ impl RbfNetwork {
         d2.sqrt()
     }
 
-    /// Whether every centre is farther than `d` widths from `v`: `nearest(v) > d`, decided
-    /// unit by unit from the newest (where a growing network's state has just been), so it
-    /// stops at the first centre within `d`. The square root is taken of each distance, as
-    /// `nearest` takes it of the smallest: a root is monotone, so the two agree exactly.
+    /// Whether every centre is farther than `d` widths from `v`: `nearest(v) > d`. With free
+    /// centres (the layout that grows) it is decided unit by unit from the newest (where a
+    /// growing network's state has just been), stopping at the first centre within `d`; the
+    /// square root is taken of each distance, as `nearest` takes it of the smallest: a root is
+    /// monotone, so the two agree exactly. A grid, which does not grow, asks `nearest`.
     pub fn farther_than(&self, v: &[f64], d: f64) -> bool {
         match &self.layout {
             Layout::Centres { centres, .. } => centres
                 .iter()
                 .rev()
                 .all(|c| self.scaled_sq(v, c).sqrt() > d),
-            Layout::Grid(_) => (0..self.units())
-                .rev()
-                .all(|i| self.scaled_sq(v, &self.centre(i)).sqrt() > d),
+            Layout::Grid(_) => self.nearest(v) > d,
         }
     }
 

@@ -94,7 +94,8 @@ struct Transformed {
     a: [[f64; 4]; 4],
     c: [[f64; 4]; 4],
     m: [f64; 4],
-    m_hat: [f64; 4],
+    /// `m - m^`: the weights of the error estimate.
+    m_err: [f64; 4],
 }
 
 impl Transformed {
@@ -122,11 +123,12 @@ impl Transformed {
                 c[i][j] = -inv[i][j];
             }
         }
+        let (m, m_hat) = (times(&B), times(&B_HAT));
         Self {
             a,
             c,
-            m: times(&B),
-            m_hat: times(&B_HAT),
+            m,
+            m_err: std::array::from_fn(|s| m[s] - m_hat[s]),
         }
     }
 }
@@ -295,8 +297,7 @@ impl Ros34pw2 {
             }
             // y_new = y + sum m_i u_i; the error sum (m_i - m^_i) u_i; each a sum over the
             // stages in their order, one pass over the components.
-            let m = self.co.m;
-            let d: [f64; 4] = std::array::from_fn(|s| m[s] - self.co.m_hat[s]);
+            let (m, d) = (self.co.m, self.co.m_err);
             let [u0, u1, u2, u3] = &self.u;
             let stages = u0.iter().zip(u1).zip(u2).zip(u3);
             for (((yn, e), &y), (((&v0, &v1), &v2), &v3)) in self

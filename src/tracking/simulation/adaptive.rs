@@ -10,7 +10,7 @@
 //! step's continuous extension; the summary's maxima and energy are read at those rows (and
 //! at the steps' ends), so they do not depend on where the steps fell.
 
-use super::error_coordinates::TrackingErrorNorm;
+use super::error_coordinates::{StepMeasure, TrackingErrorNorm};
 use super::stepper::{Matrix, Stepper, EXTRA};
 use super::{TrackingSim, THETA};
 use crate::basis::NoRuleFires;
@@ -235,7 +235,7 @@ struct DpStep<'a> {
     w: Matrix,
     /// `mu`, for `chi`'s decay rate `mu + k_s`; None without the modified sliding variable.
     chi_mu: Option<f64>,
-    norm: &'a mut TrackingErrorNorm,
+    norm: &'a mut StepMeasure<'a>,
     t: &'a mut f64,
     y: &'a mut [f64],
     end_sample: &'a mut Option<Sample>,
@@ -361,15 +361,14 @@ impl TrackingSim {
         let (row, du_dsigma) = self.sigma_row();
         a.norm.du_dsigma = du_dsigma;
         a.norm.s1 = self.surface_s1();
-        // theta* by groups, each block copied into the one kept from the last step.
-        let stars = self
-            .theta_star
-            .as_ref()
-            .map_or(&[][..], |s| &s[..self.dyn_.groups.min(2)]);
-        a.norm.star.resize_with(stars.len(), Default::default);
-        for (g, (block, star)) in a.norm.star.iter_mut().zip(stars).enumerate() {
-            block.0 = THETA + g * self.m[0];
-            block.1.clone_from(star);
+        // The step's measure: the run's, with theta* by groups, borrowed for the step.
+        let mut measure = StepMeasure::without_star(&a.norm);
+        if let Some(star) = &self.theta_star {
+            for (g, (block, star)) in measure.star.iter_mut().zip(star).enumerate() {
+                if g < self.dyn_.groups {
+                    *block = (THETA + g * self.m[0], star);
+                }
+            }
         }
         let held = self.hold_steps.map(|_| &self.held);
         let n = self.y.len();
@@ -388,7 +387,7 @@ impl TrackingSim {
         let result = self.controller.with_law_once(DpStep {
             w: Matrix { row, chi_rate },
             chi_mu,
-            norm: &mut a.norm,
+            norm: &mut measure,
             dyn_,
             rk,
             scratch,

@@ -2,7 +2,7 @@
 //! with the sigma mode's block in its matrix, behind one interface, in the tracking-error
 //! coordinates of `adaptive.rs` and with the step's measure of `error_coordinates.rs`.
 
-use super::error_coordinates::TrackingErrorNorm;
+use super::error_coordinates::StepMeasure;
 use crate::basis::NoRuleFires;
 use crate::integrator::dormand_prince::Failure;
 use crate::integrator::rosenbrock::Ros34pw2;
@@ -82,7 +82,7 @@ impl Stepper {
         t_stop: f64,
         f: &mut Rhs,
         w: Matrix,
-        norm: &mut TrackingErrorNorm,
+        norm: &mut StepMeasure,
     ) -> Result<f64, Failure<NoRuleFires>> {
         let chi = y.len() - EXTRA;
         match self {
