@@ -159,6 +159,48 @@ fn surface_identification_adapts_on_dry_to_ice() {
     );
 }
 
+/// `dry-to-ice` takes twice the lab's usual step (its runs are 44-50 s long, mostly on ice):
+/// every lane's stopping distance stays within 0.2 % of a twentieth of that step (measured:
+/// 0.07 % at most; at the usual 1e-4 s up to 0.15 %), and the identification still ends on
+/// ice. (The stopping time is no measure of the step: the switching laws' times differ by up
+/// to 0.7 % between 1e-5 and 2e-5 s themselves.)
+#[test]
+fn dry_to_ice_at_its_step_stops_where_a_twentieth_of_it_does() {
+    use rayon::prelude::*;
+    let preset = abs_preset("dry-to-ice", &[]);
+    assert_eq!(preset.dt, 2e-4);
+    let kinds = [
+        "none",
+        "bang_bang",
+        "rule_based",
+        "fuzzy",
+        "sliding_mode",
+        "optimum_search",
+        "surface_id",
+    ];
+    kinds.par_iter().for_each(|kind| {
+        let at = |dt: f64, every: usize| {
+            let edits = [
+                ("controller.kind", json!(kind)),
+                ("dt", json!(dt)),
+                ("record_every", json!(every)),
+            ];
+            run_abs(&abs_preset("dry-to-ice", &edits)).1
+        };
+        let (got, fine) = (
+            at(preset.dt, preset.record_every),
+            at(preset.dt / 20.0, 200),
+        );
+        let rel = |a: Option<f64>, b: Option<f64>| (a.unwrap() - b.unwrap()).abs() / b.unwrap();
+        let d = rel(got.stopping_distance_m, fine.stopping_distance_m);
+        assert!(d < 2e-3, "{kind}: distance {d:.2e} off");
+        assert_eq!(
+            got.wheels[0].identified_surface, fine.wheels[0].identified_surface,
+            "{kind}"
+        );
+    });
+}
+
 #[test]
 fn no_nan_at_any_speed() {
     for v in [0.2, 1.0, 5.0, 30.0, 250.0] {

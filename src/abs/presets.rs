@@ -170,6 +170,11 @@ pub fn surface_controller(surface: &str, kind: AbsKind, two_axle: bool) -> AbsCo
 
 /// Dry asphalt for 15 m, then ice; `identify` puts surface identification around the
 /// sliding-mode law, otherwise the law keeps its dry-road target.
+///
+/// The run brakes for 44-50 s, mostly on ice, so it takes `dt = 2e-4` s (five steps a
+/// controller sample, a row every 2 ms as elsewhere): every lane's stopping distance is then
+/// as close to `dt = 1e-5` as at the lab's usual 1e-4 (within 0.07 % against 0.15 %;
+/// tests/abs_presets.rs, docs/speed.md), in half the steps.
 pub fn dry_to_ice(identify: bool) -> AbsConfig {
     let kind = if identify {
         AbsKind::SurfaceId
@@ -177,6 +182,8 @@ pub fn dry_to_ice(identify: bool) -> AbsConfig {
         AbsKind::SlidingMode
     };
     let mut c = base("asphalt_dry", kind);
+    c.dt = 2e-4;
+    c.record_every = 10;
     c.road.push(SegmentConfig {
         from_m: 15.0,
         surface: "ice".into(),
