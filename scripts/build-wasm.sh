@@ -27,7 +27,7 @@ build_module() {
     exit 1
   fi
   if [ -x node_modules/.bin/wasm-opt ]; then
-    node_modules/.bin/wasm-opt -O3 --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext --enable-mutable-globals --enable-reference-types --enable-multivalue "$tmp/smclab_bg.wasm" -o "$out"
+    node_modules/.bin/wasm-opt -O3 --enable-simd --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext --enable-mutable-globals --enable-reference-types --enable-multivalue "$tmp/smclab_bg.wasm" -o "$out"
   else
     cp "$tmp/smclab_bg.wasm" "$out"
   fi

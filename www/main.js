@@ -13,6 +13,7 @@ import { createEngine } from './engine/client.js';
 import { makeChart } from './charts.js';
 import { mountLab } from './lab_page.js';
 import { formatState, readState } from './url_state.js';
+import { missingFeature } from './wasm_features.js';
 import * as labPages from './labs.js';
 
 /** The page of each lab, by name. */
@@ -54,6 +55,8 @@ function drawTabs(labs, lab) {
 async function boot() {
   const { embed } = readState(window.location.search);
   document.body.classList.toggle('embed', embed);
+  const missing = missingFeature();
+  if (missing) throw new Error(missing);
   const bytes = await (await fetch(moduleUrl(readState(window.location.search).lab))).arrayBuffer();
   const module = await WebAssembly.compile(bytes);
   const engine = createEngine({ module, createWorker: () => new SimWorker({ name: 'smclab' }) });
