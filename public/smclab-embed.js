@@ -4,8 +4,8 @@
 //   <script type="module" src="https://…/smclab/smclab-embed.js"></script>
 //   <smclab-lab preset="abs-dry-smc" height="720"></smclab-lab>
 //
-// Attributes: `preset` (a preset name), `lab` (tracking, abs or vss; found from the preset
-// when absent), `settings` (link settings such as "controller.mu=100&speed=10"), `height`
+// Attributes: `preset` (a preset name), `lab` (tracking, abs, vss or vehicle; found from the
+// preset when absent), `settings` (link settings such as "controller.mu=100&speed=10"), `height`
 // (px, default 720). The lab runs in an iframe of the page in embed mode, so the course
 // page's styles and scripts and the lab's never meet; a change of attribute reloads it.
 
@@ -15,6 +15,7 @@ const PAGE = new URL('./index.html', import.meta.url);
 function labOf(name) {
   if (!name) return 'tracking';
   if (name.startsWith('vss-')) return 'vss';
+  if (name.startsWith('vehicle-')) return 'vehicle';
   if (name.startsWith('abs-') || name.startsWith('dry-to-ice') || name.startsWith('mathworks')) return 'abs';
   return 'tracking';
 }

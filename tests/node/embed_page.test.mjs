@@ -2,6 +2,8 @@
 // page, in embed mode, from its attributes, and follows a change of them.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import * as smc from '../../www/pkg/smclab.js';
 import { start } from './browser.mjs';
 
 let run;
@@ -31,5 +33,33 @@ test('the example course page mounts two labs by their presets and settings', as
   const again = await frameOf('vss');
   await again.waitForFunction(() => document.querySelector('#preset').value === 'vss-unstable3-eq');
   assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('the element finds the lab of every preset from its name', async () => {
+  smc.initSync({ module: readFileSync(new URL('../../www/pkg/smclab_bg.wasm', import.meta.url)) });
+  const presets = smc.presets().map((p) => [p.name, p.config.lab]);
+  assert.ok(new Set(presets.map(([, lab]) => lab)).size >= 4);
+  const page = await run.browser.newPage();
+  await page.goto(new URL('embed-example.html', run.url).href);
+  const wrong = await page.evaluate((presets) => {
+    const Lab = customElements.get('smclab-lab');
+    return presets.filter(([name, lab]) => {
+      const el = new Lab();
+      el.setAttribute('preset', name);
+      return new URL(el.src()).searchParams.get('lab') !== lab;
+    }).map(([name, lab]) => `${name} (${lab})`);
+  }, presets);
+  assert.deepEqual(wrong, []);
+  // And a vehicle preset opens the vehicle test bed with that preset.
+  await page.evaluate(() => {
+    const el = document.createElement('smclab-lab');
+    el.id = 'vehicle';
+    el.setAttribute('preset', 'vehicle-sine-with-dwell');
+    document.body.append(el);
+  });
+  const frame = await (await page.waitForSelector('#vehicle iframe')).contentFrame();
+  await frame.waitForSelector('.lab[data-run="done"]', { timeout: 60000 });
+  assert.equal(await frame.inputValue('#preset'), 'vehicle-sine-with-dwell');
   await page.close();
 });
