@@ -169,15 +169,8 @@ fn dry_to_ice_at_its_step_stops_where_a_twentieth_of_it_does() {
     use rayon::prelude::*;
     let preset = abs_preset("dry-to-ice", &[]);
     assert_eq!(preset.dt, 2e-4);
-    let kinds = [
-        "none",
-        "bang_bang",
-        "rule_based",
-        "fuzzy",
-        "sliding_mode",
-        "optimum_search",
-        "surface_id",
-    ];
+    // Every law, as the presets name them (the lab's own list).
+    let kinds = smclab::abs::presets::CONTROLLER_NAMES.map(|(_, kind)| kind);
     kinds.par_iter().for_each(|kind| {
         let at = |dt: f64, every: usize| {
             let edits = [
@@ -193,10 +186,10 @@ fn dry_to_ice_at_its_step_stops_where_a_twentieth_of_it_does() {
         );
         let rel = |a: Option<f64>, b: Option<f64>| (a.unwrap() - b.unwrap()).abs() / b.unwrap();
         let d = rel(got.stopping_distance_m, fine.stopping_distance_m);
-        assert!(d < 2e-3, "{kind}: distance {d:.2e} off");
+        assert!(d < 2e-3, "{kind:?}: distance {d:.2e} off");
         assert_eq!(
             got.wheels[0].identified_surface, fine.wheels[0].identified_surface,
-            "{kind}"
+            "{kind:?}"
         );
     });
 }
