@@ -329,7 +329,7 @@ impl Ros34pw2 {
                 if !cut {
                     self.stats.smallest = self.stats.smallest.min(h);
                 }
-                let fac = (libm::pow(err.max(1e-10), 1.0 / 3.0) / 0.9).clamp(0.2, 5.0);
+                let fac = growth_divisor(err);
                 let next = (h / fac).min(self.h_max);
                 self.h = if cut { next.max(self.h) } else { next };
                 if self.after_restart && !cut {
@@ -371,6 +371,22 @@ impl Ros34pw2 {
         true
     }
 }
+
+/// The accepted step's `h` is divided by `(err^(1/3) / 0.9)` kept in `[0.2, 5]` (growth at
+/// most five times, never a cut). Where the error is so small that the factor is below 0.2
+/// anyway (`err < 0.005832`) the power is not taken: a root costs about a twentieth of a
+/// step in the wasm module. [`SURELY_AT_MOST_GROWTH`] leaves room for rounding, so the result
+/// is the clamped power's to the bit.
+#[inline(always)]
+fn growth_divisor(err: f64) -> f64 {
+    if err <= SURELY_AT_MOST_GROWTH {
+        return 0.2;
+    }
+    (libm::pow(err.max(1e-10), 1.0 / 3.0) / 0.9).clamp(0.2, 5.0)
+}
+
+/// An error below which `err^(1/3) / 0.9 < 0.2` with room to spare (`0.18^3 = 0.005832`).
+const SURELY_AT_MOST_GROWTH: f64 = 0.0058;
 
 /// `out = y + sum_j a_j u_j` over the stages `u` done so far, each component in one pass with
 /// its terms in the order of `j`, a zero `a_j` skipped (the loops of the textbook's sum, by

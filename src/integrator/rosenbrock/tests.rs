@@ -228,3 +228,26 @@ fn a_restart_tries_the_step_that_followed_the_last_restart_not_the_smooth_stretc
         ros.stats()
     );
 }
+
+#[test]
+fn the_growth_divisor_is_the_clamped_root_to_the_bit() {
+    // As the step control writes it: (err^(1/3) / 0.9) kept in [0.2, 5].
+    let plain = |err: f64| (libm::pow(err.max(1e-10), 1.0 / 3.0) / 0.9).clamp(0.2, 5.0);
+    let mut errs = vec![0.0, 1e-300, 1e-10, SURELY_AT_MOST_GROWTH, 0.005832, 1.0];
+    // Every error on a fine grid about the threshold, and at random over [0, 1].
+    let at = 0.18f64.powi(3);
+    errs.extend((-2000..=2000).map(|k| at * (1.0 + k as f64 * 1e-5)));
+    errs.extend((0..5000u64).map(|k| 0.5 + 0.5 * crate::rng::uniform_pm1(11, k, 0)));
+    for err in errs {
+        assert_eq!(
+            growth_divisor(err).to_bits(),
+            plain(err).to_bits(),
+            "err {err}"
+        );
+    }
+    // The shortcut is taken below the threshold, and the root is below 0.2 there.
+    assert!(
+        plain(SURELY_AT_MOST_GROWTH) == 0.2
+            && libm::pow(SURELY_AT_MOST_GROWTH, 1.0 / 3.0) / 0.9 < 0.2
+    );
+}
