@@ -13,7 +13,10 @@
 //! friction conditions", IET Control Theory & Applications 3(7), 2009.
 
 /// One recursive least-squares estimator of `theta = (c1, c3)` for a fixed `c2`, on the
-/// regressor `phi = (1 - exp(-c2 lambda), -lambda)`.
+/// regressor `phi = (1 - exp(-c2 lambda), -lambda)`: the update as the textbook writes it,
+/// one estimator at a time. [`Bank`] runs the same arithmetic over all of them at once, and a
+/// test holds the two to each other bit for bit.
+#[cfg(test)]
 #[derive(Clone, Debug)]
 struct Rls {
     c2: f64,
@@ -24,6 +27,7 @@ struct Rls {
     misfit: f64,
 }
 
+#[cfg(test)]
 impl Rls {
     fn new(c2: f64) -> Self {
         Self {
@@ -55,6 +59,76 @@ impl Rls {
     }
 }
 
+/// The bank of estimators as columns, one entry an estimator (`Rls` of each `c2`): the
+/// regressors' exponentials first, one call each, then the updates, which have no call and
+/// no branch, over the columns, so the compiler runs them two estimators at a time. Each
+/// entry's arithmetic is `Rls::update`'s, in its order.
+#[derive(Clone, Debug)]
+struct Bank {
+    c2: [f64; CurveFit::GRID],
+    /// `phi_1 = 1 - exp(-c2 lambda)` of the sample in hand.
+    phi: [f64; CurveFit::GRID],
+    theta: [[f64; CurveFit::GRID]; 2],
+    /// The covariances' `p11`, `p12`, `p22`.
+    p: [[f64; CurveFit::GRID]; 3],
+    misfit: [f64; CurveFit::GRID],
+}
+
+impl Bank {
+    fn new(c2: [f64; CurveFit::GRID]) -> Self {
+        Self {
+            c2,
+            phi: [0.0; CurveFit::GRID],
+            theta: [[0.5; CurveFit::GRID], [0.2; CurveFit::GRID]],
+            p: [
+                [1e3; CurveFit::GRID],
+                [0.0; CurveFit::GRID],
+                [1e3; CurveFit::GRID],
+            ],
+            misfit: [0.0; CurveFit::GRID],
+        }
+    }
+
+    /// One sample `(lambda, mu)` for every estimator, with forgetting factor `beta`.
+    fn update(&mut self, slip: f64, mu: f64, beta: f64) {
+        for (phi, &c2) in self.phi.iter_mut().zip(&self.c2) {
+            *phi = 1.0 - libm::exp(-c2 * slip);
+        }
+        let phi1 = -slip;
+        let [t0, t1] = &mut self.theta;
+        let [p11, p12, p22] = &mut self.p;
+        let rows = t0.iter_mut().zip(t1.iter_mut());
+        let covs = p11.iter_mut().zip(p12.iter_mut()).zip(p22.iter_mut());
+        for ((((t0, t1), ((p11, p12), p22)), misfit), &phi0) in
+            rows.zip(covs).zip(self.misfit.iter_mut()).zip(&self.phi)
+        {
+            let pp = [*p11 * phi0 + *p12 * phi1, *p12 * phi0 + *p22 * phi1];
+            let denom = beta + phi0 * pp[0] + phi1 * pp[1];
+            let gain = [pp[0] / denom, pp[1] / denom];
+            let error = mu - (*t0 * phi0 + *t1 * phi1);
+            *misfit = beta * *misfit + error * error;
+            *t0 += gain[0] * error;
+            *t1 += gain[1] * error;
+            (*p11, *p12, *p22) = (
+                (*p11 - gain[0] * pp[0]) / beta,
+                (*p12 - gain[0] * pp[1]) / beta,
+                (*p22 - gain[1] * pp[1]) / beta,
+            );
+        }
+    }
+
+    /// The estimator with the smallest misfit (the first of equals).
+    fn best(&self) -> usize {
+        let mut best = 0;
+        for (k, m) in self.misfit.iter().enumerate() {
+            if m.total_cmp(&self.misfit[best]).is_lt() {
+                best = k;
+            }
+        }
+        best
+    }
+}
+
 /// The fitted curve of the best estimator so far.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FittedCurve {
@@ -69,7 +143,7 @@ pub struct FittedCurve {
 /// A bank of estimators over `c2` from 3 to 400, 48 values on a logarithmic grid.
 #[derive(Clone, Debug)]
 pub struct CurveFit {
-    bank: Vec<Rls>,
+    bank: Box<Bank>,
     /// The slip range the optimum is sought in.
     range: [f64; 2],
     samples: usize,
@@ -86,16 +160,18 @@ impl CurveFit {
 
     /// A fit whose optimum is sought in the slip range `range` (for example `[0.03, 0.6]`).
     pub fn new(range: [f64; 2]) -> Self {
-        let [lo, hi] = Self::C2_RANGE.map(f64::ln);
-        let bank = (0..Self::GRID)
-            .map(|k| Rls::new((lo + (hi - lo) * k as f64 / (Self::GRID - 1) as f64).exp()))
-            .collect();
         Self {
-            bank,
+            bank: Box::new(Bank::new(Self::grid())),
             range,
             samples: 0,
             best: None,
         }
+    }
+
+    /// The grid of `c2`.
+    fn grid() -> [f64; Self::GRID] {
+        let [lo, hi] = Self::C2_RANGE.map(f64::ln);
+        std::array::from_fn(|k| (lo + (hi - lo) * k as f64 / (Self::GRID - 1) as f64).exp())
     }
 
     /// One sample of the friction `mu` in use at slip `slip`, with forgetting factor `beta`
@@ -104,9 +180,7 @@ impl CurveFit {
         if !(slip.is_finite() && mu.is_finite()) {
             return;
         }
-        for r in &mut self.bank {
-            r.update(slip, mu, beta);
-        }
+        self.bank.update(slip, mu, beta);
         self.samples += 1;
         self.best = self.best_of_bank();
     }
@@ -126,11 +200,8 @@ impl CurveFit {
         if self.samples == 0 {
             return None;
         }
-        let r = self
-            .bank
-            .iter()
-            .min_by(|a, b| a.misfit.total_cmp(&b.misfit))?;
-        let c = [r.theta[0], r.c2, r.theta[1]];
+        let (b, k) = (&self.bank, self.bank.best());
+        let c = [b.theta[0][k], b.c2[k], b.theta[1][k]];
         let optimum_slip = optimum(c, self.range);
         Some(FittedCurve {
             coefficients: c,
@@ -198,6 +269,60 @@ mod tests {
                 "{c:?}: {got:?}"
             );
         }
+    }
+
+    #[test]
+    fn the_bank_is_the_estimators_one_at_a_time_to_the_bit() {
+        let grid = CurveFit::grid();
+        let mut twins: Vec<Rls> = grid.iter().map(|&c2| Rls::new(c2)).collect();
+        let mut bank = Bank::new(grid);
+        let bits = |v: f64| v.to_bits();
+        for k in 0..4000u64 {
+            // Slips over [0, 1] (some exactly zero), frictions and forgetting factors at random.
+            let slip = if k % 97 == 0 {
+                0.0
+            } else {
+                0.5 + 0.5 * uniform_pm1(3, 0, k)
+            };
+            let mu = 0.6 + 0.6 * uniform_pm1(3, 1, k);
+            let beta = 0.99 + 0.01 * uniform_pm1(3, 2, k).abs();
+            bank.update(slip, mu, beta);
+            for (i, r) in twins.iter_mut().enumerate() {
+                r.update(slip, mu, beta);
+                assert_eq!(bits(bank.c2[i]), bits(r.c2));
+                assert_eq!(
+                    bits(bank.theta[0][i]),
+                    bits(r.theta[0]),
+                    "sample {k}, c2 {}",
+                    r.c2
+                );
+                assert_eq!(
+                    bits(bank.theta[1][i]),
+                    bits(r.theta[1]),
+                    "sample {k}, c2 {}",
+                    r.c2
+                );
+                for j in 0..3 {
+                    assert_eq!(bits(bank.p[j][i]), bits(r.p[j]), "sample {k}, c2 {}", r.c2);
+                }
+                assert_eq!(
+                    bits(bank.misfit[i]),
+                    bits(r.misfit),
+                    "sample {k}, c2 {}",
+                    r.c2
+                );
+            }
+            // The best is the textbook's: the first of the smallest misfits.
+            let first = twins
+                .iter()
+                .enumerate()
+                .min_by(|a, b| a.1.misfit.total_cmp(&b.1.misfit))
+                .unwrap()
+                .0;
+            assert_eq!(bank.best(), first, "sample {k}");
+        }
+        // Equal misfits (every estimator before its first sample): the first.
+        assert_eq!(Bank::new(grid).best(), 0);
     }
 
     #[test]
