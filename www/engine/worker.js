@@ -32,8 +32,12 @@ const SLICE_MS = 12; // work per slice before the worker reads its messages agai
 const FIRST_SLICE_MIN_MS = 2; // the least first slice of a run to its end
 const MAX_FIRST_STEPS = 200;
 // A run to its end posts its first chunk after about two slices (a run done by then is drawn
-// once), and later chunks at most every 50 ms: the main thread draws every chunk it gets, and
-// one it has drawn fewer of is free to draw the last as soon as it comes (issue 27, item 6).
+// once), and later chunks at most every 50 ms a lane: the main thread draws every chunk it
+// gets, and one it has drawn fewer of is free to draw the last as soon as it comes (issue 27,
+// item 6). A chunk's draw costs about as much again for every lane, so with n lanes a chunk
+// every 50 n ms keeps the page's share of one lane's, and on two cores the worker keeps its
+// own (dry-to-ice's seven lanes: the main thread busy 455 ms of a 620 ms re-run at 50 ms,
+// about 200 ms of 510 at 350 ms; docs/speed.md, ninth round).
 const FIRST_POST_MS = 24;
 const POST_EVERY_MS = 50;
 
@@ -146,7 +150,7 @@ function slice(job, budget, seconds) {
 
 /** Runs `job` to its end in slices, reading its messages between them, and posts a chunk
  * when the job is done, [`FIRST_POST_MS`] after it arrived (`received`, its set-up included)
- * and then every [`POST_EVERY_MS`]. The first chunk does not come at t = 0: a run that ends
+ * and then every [`POST_EVERY_MS`] a lane. The first chunk does not come at t = 0: a run that ends
  * within it is drawn once, and the page does not spend a frame drawing an empty run while the
  * worker finishes it. The first slice ends one slice after the job arrived, so that many
  * lanes still show within the first chart's budget. */
@@ -162,7 +166,7 @@ async function runToEnd(job, received) {
     const now = performance.now();
     if (done || now >= next - 2) {
       post(job);
-      next = now + POST_EVERY_MS;
+      next = now + POST_EVERY_MS * Math.max(1, job.runs.length);
     }
     if (done) {
       // The run is drawn; then the summary's fit, and its chunk again.
