@@ -12,6 +12,8 @@
 //! the approach of Tanelli, Piroddi and Savaresi, "Real-time identification of tire-road
 //! friction conditions", IET Control Theory & Applications 3(7), 2009.
 
+use super::exponential;
+
 /// One recursive least-squares estimator of `theta = (c1, c3)` for a fixed `c2`, on the
 /// regressor `phi = (1 - exp(-c2 lambda), -lambda)`: the update as the textbook writes it,
 /// one estimator at a time. [`Bank`] runs the same arithmetic over all of them at once, and a
@@ -91,8 +93,16 @@ impl Bank {
 
     /// One sample `(lambda, mu)` for every estimator, with forgetting factor `beta`.
     fn update(&mut self, slip: f64, mu: f64, beta: f64) {
-        for (phi, &c2) in self.phi.iter_mut().zip(&self.c2) {
-            *phi = 1.0 - libm::exp(-c2 * slip);
+        // `libm::exp` as the textbook's, without its branches where every argument is inside
+        // their range (`exponential.rs`; the grid's largest `c2` is its last).
+        if (self.c2[CurveFit::GRID - 1] * slip).abs() < exponential::LIMIT {
+            for (phi, &c2) in self.phi.iter_mut().zip(&self.c2) {
+                *phi = 1.0 - exponential::exp(-c2 * slip);
+            }
+        } else {
+            for (phi, &c2) in self.phi.iter_mut().zip(&self.c2) {
+                *phi = 1.0 - libm::exp(-c2 * slip);
+            }
         }
         let phi1 = -slip;
         let [t0, t1] = &mut self.theta;
@@ -279,8 +289,11 @@ mod tests {
         let bits = |v: f64| v.to_bits();
         for k in 0..4000u64 {
             // Slips over [0, 1] (some exactly zero), frictions and forgetting factors at random.
+            // (A few far outside it, where the bank takes libm's exp itself.)
             let slip = if k % 97 == 0 {
                 0.0
+            } else if k % 101 == 0 {
+                3.0 * uniform_pm1(3, 3, k)
             } else {
                 0.5 + 0.5 * uniform_pm1(3, 0, k)
             };

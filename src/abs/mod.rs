@@ -9,6 +9,7 @@ pub mod catalogue;
 pub mod config;
 pub mod controller;
 pub mod curve_fit;
+pub mod exponential;
 pub mod friction;
 pub mod lab;
 pub mod low_speed_hold;
