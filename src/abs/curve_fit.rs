@@ -62,9 +62,9 @@ impl Rls {
 }
 
 /// The bank of estimators as columns, one entry an estimator (`Rls` of each `c2`): the
-/// regressors' exponentials first, one call each, then the updates, which have no call and
-/// no branch, over the columns, so the compiler runs them two estimators at a time. Each
-/// entry's arithmetic is `Rls::update`'s, in its order.
+/// regressors' exponentials first (`exponential.rs`, libm's without its branches), then the
+/// updates, which have no call and no branch, over the columns, so the compiler runs them two
+/// estimators at a time. Each entry's arithmetic is `Rls::update`'s, in its order.
 #[derive(Clone, Debug)]
 struct Bank {
     c2: [f64; CurveFit::GRID],
