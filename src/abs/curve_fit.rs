@@ -68,8 +68,6 @@ impl Rls {
 #[derive(Clone, Debug)]
 struct Bank {
     c2: [f64; CurveFit::GRID],
-    /// `phi_1 = 1 - exp(-c2 lambda)` of the sample in hand.
-    phi: [f64; CurveFit::GRID],
     theta: [[f64; CurveFit::GRID]; 2],
     /// The covariances' `p11`, `p12`, `p22`.
     p: [[f64; CurveFit::GRID]; 3],
@@ -80,7 +78,6 @@ impl Bank {
     fn new(c2: [f64; CurveFit::GRID]) -> Self {
         Self {
             c2,
-            phi: [0.0; CurveFit::GRID],
             theta: [[0.5; CurveFit::GRID], [0.2; CurveFit::GRID]],
             p: [
                 [1e3; CurveFit::GRID],
@@ -95,12 +92,14 @@ impl Bank {
     fn update(&mut self, slip: f64, mu: f64, beta: f64) {
         // `libm::exp` as the textbook's, without its branches where every argument is inside
         // their range (`exponential.rs`; the grid's largest `c2` is its last).
+        // `phi_1 = 1 - exp(-c2 lambda)` of each estimator.
+        let mut phi = [0.0; CurveFit::GRID];
         if (self.c2[CurveFit::GRID - 1] * slip).abs() < exponential::LIMIT {
-            for (phi, &c2) in self.phi.iter_mut().zip(&self.c2) {
+            for (phi, &c2) in phi.iter_mut().zip(&self.c2) {
                 *phi = 1.0 - exponential::exp(-c2 * slip);
             }
         } else {
-            for (phi, &c2) in self.phi.iter_mut().zip(&self.c2) {
+            for (phi, &c2) in phi.iter_mut().zip(&self.c2) {
                 *phi = 1.0 - libm::exp(-c2 * slip);
             }
         }
@@ -110,7 +109,7 @@ impl Bank {
         let rows = t0.iter_mut().zip(t1.iter_mut());
         let covs = p11.iter_mut().zip(p12.iter_mut()).zip(p22.iter_mut());
         for ((((t0, t1), ((p11, p12), p22)), misfit), &phi0) in
-            rows.zip(covs).zip(self.misfit.iter_mut()).zip(&self.phi)
+            rows.zip(covs).zip(self.misfit.iter_mut()).zip(&phi)
         {
             let pp = [*p11 * phi0 + *p12 * phi1, *p12 * phi0 + *p22 * phi1];
             let denom = beta + phi0 * pp[0] + phi1 * pp[1];
